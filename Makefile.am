@@ -1,0 +1,51 @@
+## cglab: one non-recursive Makefile for the program, its libraries, tests and
+## benchmarks.
+
+ACLOCAL_AMFLAGS = -I m4
+AM_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src -D_XOPEN_SOURCE=700
+AM_CFLAGS = -std=c99 $(WARN_CFLAGS) $(SAN_CFLAGS)
+AM_LDFLAGS = $(SAN_CFLAGS)
+
+bin_PROGRAMS = cglab
+noinst_LIBRARIES = libcgcore.a libcgapp.a
+
+## The core: algorithms only, no X.
+libcgcore_a_SOURCES = \
+	include/cglab/canvas.h src/core/canvas.c \
+	include/cglab/font.h src/core/font.c src/core/font_glyphs.h \
+	include/cglab/geom.h \
+	include/cglab/imm.h src/core/imm.c \
+	include/cglab/line.h src/core/line.c \
+	include/cglab/pixfmt.h src/core/pixfmt.c \
+	include/cglab/polyfill.h src/core/polyfill.c \
+	include/cglab/ppm.h src/core/ppm.c \
+	include/cglab/xform.h src/core/xform.c \
+	src/core/intmath.h
+
+## The labs and the shell around them: pure C, shared by both frontends.
+libcgapp_a_SOURCES = \
+	src/labs/lab.h src/labs/registry.c \
+	src/labs/keys.h src/labs/keys.c \
+	src/labs/theme.h \
+	src/labs/primitives.c \
+	src/app/app.h src/app/app.c \
+	src/app/menu.h src/app/menu.c \
+	src/app/options.h src/app/options.c \
+	src/app/replay.h src/app/replay.c \
+	src/app/script.h src/app/script.c
+
+cglab_SOURCES = \
+	src/main.c \
+	src/headless/render.h src/headless/render.c \
+	src/x11/x11.h src/x11/loop.c \
+	src/x11/backbuffer.h src/x11/backbuffer.c \
+	src/x11/menuwin.h src/x11/menuwin.c \
+	src/x11/window.h src/x11/window.c \
+	src/x11/xerror.h src/x11/xerror.c
+cglab_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
+cglab_LDADD = libcgapp.a libcgcore.a $(X11_LIBS) $(LIBS)
+
+include tests/Makefile.inc
+include bench/Makefile.inc
+
+EXTRA_DIST = autogen.sh README.md

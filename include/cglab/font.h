@@ -1,0 +1,32 @@
+#ifndef CGLAB_FONT_H
+#define CGLAB_FONT_H
+
+/*
+ * cglab's own bitmap font: printable ASCII in a 6x11 pixel cell (5x9 glyphs,
+ * one column and two rows of spacing), drawn at an integer scale.  Characters
+ * outside 0x20..0x7e draw as '?'.  Text is drawn with its cell's top-left
+ * corner at (x, y); '\n' starts a new line.
+ */
+
+#include "cglab/canvas.h"
+
+enum {
+	FONT_GLYPH_W = 5,
+	FONT_GLYPH_H = 9,
+	FONT_CELL_W = 6,
+	FONT_CELL_H = 11,
+};
+
+/* font_glyph_ink tells whether pixel (gx, gy) of character ch is ink. */
+bool font_glyph_ink(char ch, int gx, int gy);
+
+/* font_text_width is the width in pixels of the widest line of s at scale. */
+int font_text_width(const char *s, int scale);
+
+/* font_text_height is the height in pixels of s's lines at scale. */
+int font_text_height(const char *s, int scale);
+
+/* font_draw draws s and returns the x just past its last line's end. */
+int font_draw(Canvas *c, int x, int y, const char *s, uint32_t color, int scale);
+
+#endif

@@ -1,0 +1,415 @@
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cglab/font.h"
+#include "../labs/theme.h"
+#include "app.h"
+
+typedef enum {
+	ACT_LAB_ITEM, /* arg: the lab's item id */
+	ACT_HOME,
+	ACT_OPEN_LAB, /* arg: index into the lab registry */
+	ACT_CLEAR,
+	ACT_HELP,
+	ACT_QUIT,
+} ActionKind;
+
+typedef struct {
+	ActionKind kind;
+	int arg;
+} Action;
+
+struct App {
+	int width, height;
+	const Lab *lab; /* NULL: the home screen */
+	void *state;
+	bool help, quit, dirty;
+	int pointer_x, pointer_y;
+	bool pointer_in;
+	MenuEntry entries[MENU_MAX];
+	Action actions[MENU_MAX];
+	size_t nentries;
+	char title[64];
+};
+
+enum {
+	HOME_TOP = 92,   /* first lab row on the home screen */
+	HOME_ROW_H = 30, /* height of a lab row */
+	HOME_LEFT = 28,
+};
+
+/* The status line takes the bottom rows unless the window is tiny. */
+static int status_height(const App *a)
+{
+	return a->height >= 3 * THEME_STATUS_H ? THEME_STATUS_H : 0;
+}
+
+static int lab_height(const App *a)
+{
+	return a->height - status_height(a);
+}
+
+static void add_entry(App *a, const char *label, unsigned key, unsigned mods, bool checked,
+                      ActionKind kind, int arg)
+{
+	if (a->nentries >= MENU_MAX)
+		return;
+	MenuEntry *e = &a->entries[a->nentries];
+	e->label = label;
+	e->checked = checked;
+	e->accel[0] = 0;
+	if (label && key)
+		key_label(key, mods, e->accel, sizeof e->accel);
+	a->actions[a->nentries] = (Action){kind, arg};
+	a->nentries++;
+}
+
+/* Rebuilds the menu: lab items, separator, labs, separator, global items. */
+static void build_menu(App *a)
+{
+	a->nentries = 0;
+	if (a->lab) {
+		for (size_t i = 0; i < a->lab->menu_len; i++) {
+			const MenuItem *it = &a->lab->menu[i];
+			if (!it->label) {
+				add_entry(a, NULL, 0, 0, false, ACT_LAB_ITEM, 0);
+				continue;
+			}
+			bool on = a->lab->checked && a->lab->checked(a->state, it->id);
+			add_entry(a, it->label, it->key, it->mods, on, ACT_LAB_ITEM, it->id);
+		}
+		add_entry(a, NULL, 0, 0, false, ACT_LAB_ITEM, 0);
+	}
+	add_entry(a, "Home screen", KEY_HOME, 0, a->lab == NULL, ACT_HOME, 0);
+	for (size_t i = 0; i < lab_count(); i++) {
+		const Lab *l = lab_at(i);
+		add_entry(a, l->title, KEY_F(l->number + 1), 0, l == a->lab, ACT_OPEN_LAB, (int)i);
+	}
+	add_entry(a, NULL, 0, 0, false, ACT_LAB_ITEM, 0);
+	if (a->lab)
+		add_entry(a, "Clear", KEY_DELETE, 0, false, ACT_CLEAR, 0);
+	add_entry(a, "Help", 'h', 0, a->help, ACT_HELP, 0);
+	add_entry(a, "Quit", 'q', MOD_CTRL, false, ACT_QUIT, 0);
+	snprintf(a->title, sizeof a->title, "cglab%s%s", a->lab ? ": " : "",
+	         a->lab ? a->lab->title : "");
+}
+
+App *app_new(int width, int height)
+{
+	App *a = calloc(1, sizeof *a);
+	if (!a)
+		return NULL;
+	a->width = width;
+	a->height = height;
+	a->dirty = true;
+	build_menu(a);
+	return a;
+}
+
+void app_free(App *a)
+{
+	if (!a)
+		return;
+	if (a->lab)
+		a->lab->destroy(a->state);
+	free(a);
+}
+
+bool app_open(App *a, const Lab *lab)
+{
+	void *st = NULL;
+	if (lab && !(st = lab->create(a->width, lab_height(a))))
+		return false;
+	if (a->lab)
+		a->lab->destroy(a->state);
+	a->lab = lab;
+	a->state = st;
+	a->help = false;
+	a->dirty = true;
+	build_menu(a);
+	return true;
+}
+
+const Lab *app_lab(const App *a) { return a->lab; }
+
+void app_size(const App *a, int *width, int *height)
+{
+	*width = a->width;
+	*height = a->height;
+}
+bool app_quit_requested(const App *a) { return a->quit; }
+const char *app_title(const App *a) { return a->title; }
+
+bool app_animating(const App *a)
+{
+	return a->lab && a->lab->animating && a->lab->animating(a->state);
+}
+
+bool app_take_dirty(App *a)
+{
+	bool d = a->dirty;
+	a->dirty = false;
+	return d;
+}
+
+const MenuEntry *app_menu(const App *a, size_t *n)
+{
+	*n = a->nentries;
+	return a->entries;
+}
+
+int app_menu_find(const App *a, const char *label)
+{
+	for (size_t i = 0; i < a->nentries; i++)
+		if (a->entries[i].label && strcmp(a->entries[i].label, label) == 0)
+			return (int)i;
+	return -1;
+}
+
+/* Feeds the lab; its choices may have changed, so the menu's marks follow. */
+static void lab_event(App *a, const Event *ev)
+{
+	if (a->lab->event(a->state, ev))
+		a->dirty = true;
+	build_menu(a);
+}
+
+static void perform(App *a, Action act)
+{
+	switch (act.kind) {
+	case ACT_LAB_ITEM:
+		if (a->lab)
+			lab_event(a, &(Event){.type = EV_MENU, .id = act.arg});
+		break;
+	case ACT_HOME:
+		app_open(a, NULL);
+		break;
+	case ACT_OPEN_LAB:
+		app_open(a, lab_at((size_t)act.arg));
+		break;
+	case ACT_CLEAR:
+		if (a->lab)
+			lab_event(a, &(Event){.type = EV_MENU, .id = MENU_CLEAR});
+		break;
+	case ACT_HELP:
+		a->help = !a->help;
+		break;
+	case ACT_QUIT:
+		a->quit = true;
+		break;
+	}
+	a->dirty = true;
+	build_menu(a);
+}
+
+/* The home screen row under (x, y): an index into the registry, or -1. */
+static int home_hit(const App *a, int x, int y)
+{
+	if (x < HOME_LEFT - 8 || x >= a->width - 8 || y < HOME_TOP)
+		return -1;
+	size_t row = (size_t)((y - HOME_TOP) / HOME_ROW_H);
+	return row < lab_count() ? (int)row : -1;
+}
+
+static const Lab *lab_numbered(int number)
+{
+	for (size_t i = 0; i < lab_count(); i++)
+		if (lab_at(i)->number == number)
+			return lab_at(i);
+	return NULL;
+}
+
+/* Shell keys; returns true if the key was one. */
+static bool shell_key(App *a, unsigned key, unsigned mods)
+{
+	if (a->help) {
+		/* Any key closes the help overlay. */
+		a->help = false;
+		a->dirty = true;
+		build_menu(a);
+		return true;
+	}
+	if (key == KEY_F1 || (key == 'h' && !(mods & (MOD_CTRL | MOD_ALT)))) {
+		perform(a, (Action){ACT_HELP, 0});
+		return true;
+	}
+	if ((key == 'q' || key == 'Q') && (mods & MOD_CTRL)) {
+		perform(a, (Action){ACT_QUIT, 0});
+		return true;
+	}
+	if (key == KEY_HOME) {
+		perform(a, (Action){ACT_HOME, 0});
+		return true;
+	}
+	if (key >= KEY_F(2) && key <= KEY_F(9)) {
+		const Lab *l = lab_numbered((int)(key - KEY_F(2)) + 1);
+		if (l)
+			app_open(a, l);
+		return true;
+	}
+	if (!a->lab) {
+		if (key == 'q' || key == KEY_ESCAPE)
+			perform(a, (Action){ACT_QUIT, 0});
+		else if (key >= '1' && key <= '9' && lab_numbered((int)(key - '0')))
+			app_open(a, lab_numbered((int)(key - '0')));
+		return true;
+	}
+	if (key == KEY_DELETE) {
+		perform(a, (Action){ACT_CLEAR, 0});
+		return true;
+	}
+	return false;
+}
+
+void app_event(App *a, const Event *ev)
+{
+	switch (ev->type) {
+	case EV_RESIZE:
+		a->width = ev->width;
+		a->height = ev->height;
+		a->dirty = true;
+		if (a->lab)
+			lab_event(a, &(Event){.type = EV_RESIZE, .width = a->width, .height = lab_height(a)});
+		return;
+	case EV_MOTION:
+	case EV_PRESS:
+	case EV_RELEASE:
+		a->pointer_x = ev->x;
+		a->pointer_y = ev->y;
+		a->pointer_in = true;
+		if (a->help && ev->type == EV_PRESS) {
+			a->help = false;
+			a->dirty = true;
+			build_menu(a);
+			return;
+		}
+		if (!a->lab) {
+			if (ev->type == EV_PRESS && ev->button == 1 && home_hit(a, ev->x, ev->y) >= 0)
+				app_open(a, lab_at((size_t)home_hit(a, ev->x, ev->y)));
+			else if (ev->type == EV_MOTION)
+				a->dirty = true; /* the row under the pointer is highlighted */
+			return;
+		}
+		a->dirty = true; /* the status line shows the pointer */
+		lab_event(a, ev);
+		return;
+	case EV_KEY:
+		if (shell_key(a, ev->key, ev->mods))
+			return;
+		for (size_t i = 0; i < a->lab->menu_len; i++) {
+			const MenuItem *it = &a->lab->menu[i];
+			if (it->label && it->key == ev->key &&
+			    (it->mods & (MOD_CTRL | MOD_ALT)) == (ev->mods & (MOD_CTRL | MOD_ALT))) {
+				perform(a, (Action){ACT_LAB_ITEM, it->id});
+				return;
+			}
+		}
+		lab_event(a, ev);
+		return;
+	case EV_MENU:
+		if (ev->id >= 0 && (size_t)ev->id < a->nentries && a->entries[ev->id].label)
+			perform(a, a->actions[ev->id]);
+		return;
+	case EV_TICK:
+		if (a->lab)
+			lab_event(a, ev);
+		return;
+	}
+}
+
+static void draw_home(App *a, Canvas *c)
+{
+	canvas_clear(c, THEME_BG);
+	font_draw(c, HOME_LEFT, 20, "cglab", THEME_ACCENT, 3);
+	font_draw(c, HOME_LEFT, 58, "A computer graphics laboratory: choose an experiment.",
+	          THEME_DIM, 1);
+	int hover = a->pointer_in ? home_hit(a, a->pointer_x, a->pointer_y) : -1;
+	for (size_t i = 0; i < lab_count(); i++) {
+		const Lab *l = lab_at(i);
+		int y = HOME_TOP + (int)i * HOME_ROW_H;
+		if ((int)i == hover)
+			canvas_fill_rect(c, (Rect){HOME_LEFT - 8, y, a->width - 8, y + HOME_ROW_H - 2},
+			                 THEME_STATUS_BG);
+		char num[8];
+		snprintf(num, sizeof num, "%d", l->number);
+		font_draw(c, HOME_LEFT, y + 4, num, THEME_ACCENT, 2);
+		font_draw(c, HOME_LEFT + 28, y + 4, l->title, THEME_TEXT, 1);
+		font_draw(c, HOME_LEFT + 28, y + 16, l->summary, THEME_DIM, 1);
+	}
+	int y = HOME_TOP + (int)lab_count() * HOME_ROW_H + 12;
+	font_draw(c, HOME_LEFT, y,
+	          "Click a lab or press its number.  Right-click for the menu, h for help,\n"
+	          "q to quit.",
+	          THEME_DIM, 1);
+}
+
+static void draw_status(App *a, Canvas *c)
+{
+	int h = status_height(a);
+	if (h == 0)
+		return;
+	int y0 = a->height - h;
+	canvas_fill_rect(c, (Rect){0, y0, a->width, a->height}, THEME_STATUS_BG);
+	char text[256];
+	if (a->lab) {
+		char lab[200] = "";
+		a->lab->status(a->state, lab, sizeof lab);
+		snprintf(text, sizeof text, "%s | %s", a->lab->title, lab);
+	} else {
+		snprintf(text, sizeof text, "Home | choose a lab");
+	}
+	font_draw(c, 4, y0 + 3, text, THEME_STATUS_FG, 1);
+	const char *hint = "h: help  right button: menu";
+	int hw = font_text_width(hint, 1);
+	int tw = font_text_width(text, 1);
+	if (a->width - hw - 6 > tw + 12) {
+		canvas_fill_rect(c, (Rect){a->width - hw - 10, y0, a->width, a->height}, THEME_STATUS_BG);
+		font_draw(c, a->width - hw - 6, y0 + 3, hint, THEME_DIM, 1);
+	}
+}
+
+static void draw_help(App *a, Canvas *c)
+{
+	char text[4096];
+	size_t len = 0;
+	len += (size_t)snprintf(text + len, sizeof text - len, "%s: keys and menu\n\n",
+	                        a->lab ? a->lab->title : "cglab");
+	for (size_t i = 0; i < a->nentries && len < sizeof text - 80; i++) {
+		if (!a->entries[i].label) {
+			len += (size_t)snprintf(text + len, sizeof text - len, "\n");
+			continue;
+		}
+		len += (size_t)snprintf(text + len, sizeof text - len, "%-8s %s\n",
+		                        a->entries[i].accel, a->entries[i].label);
+	}
+	if (a->lab && a->lab->help && len < sizeof text)
+		snprintf(text + len, sizeof text - len, "\n%s\n", a->lab->help);
+	int tw = font_text_width(text, 1), th = font_text_height(text, 1);
+	int x0 = (a->width - tw) / 2 - 12, y0 = (lab_height(a) - th) / 2 - 10;
+	if (x0 < 0)
+		x0 = 0;
+	if (y0 < 0)
+		y0 = 0;
+	Rect box = {x0, y0, x0 + tw + 24, y0 + th + 20};
+	canvas_blend_rect(c, (Rect){0, 0, a->width, lab_height(a)}, 0, 128);
+	canvas_fill_rect(c, box, THEME_HELP_BG);
+	canvas_frame(c, box, THEME_AXIS);
+	font_draw(c, x0 + 12, y0 + 10, text, THEME_TEXT, 1);
+}
+
+void app_draw(App *a, Canvas *c)
+{
+	Canvas view = *c;
+	canvas_reset_clip(&view);
+	if (!a->lab) {
+		draw_home(a, &view);
+	} else {
+		Canvas lab;
+		canvas_sub(&view, (Rect){0, 0, a->width, lab_height(a)}, &lab);
+		a->lab->draw(a->state, &lab);
+	}
+	draw_status(a, &view);
+	if (a->help)
+		draw_help(a, &view);
+}

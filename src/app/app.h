@@ -1,0 +1,54 @@
+#ifndef CGLAB_APP_H
+#define CGLAB_APP_H
+
+/*
+ * The application shell, shared by the X window and the headless renderer:
+ * the home screen, the current lab, the status line, the help overlay and
+ * the menu's contents (the lab's own items, then switch lab, clear, help and
+ * quit).  Pure C; it draws its whole picture into a canvas on request.
+ *
+ * Shell keys: h or F1 help, Home the home screen, F2..F9 labs 1..8, Delete
+ * clear, Ctrl+Q quit (and q or Escape on the home screen); on the home
+ * screen, 1..8 or a click open a lab.  Any other key that is a lab menu
+ * item's accelerator chooses that item; the rest go to the lab.
+ */
+
+#include "cglab/canvas.h"
+#include "../labs/lab.h"
+#include "menu.h"
+
+typedef struct App App;
+
+/* app_new starts on the home screen at width x height; NULL if out of memory. */
+App *app_new(int width, int height);
+void app_free(App *a);
+
+/* app_open switches to lab (NULL: the home screen); false if out of memory. */
+bool app_open(App *a, const Lab *lab);
+const Lab *app_lab(const App *a);
+
+/*
+ * app_event feeds one event.  Pointer coordinates are window coordinates.
+ * EV_MENU events carry the index of an entry of app_menu, not a lab id.
+ */
+void app_event(App *a, const Event *ev);
+
+/* The menu for the current screen; entries stay valid until the next event. */
+const MenuEntry *app_menu(const App *a, size_t *n);
+/* app_menu_find returns the index of the entry labelled label, or -1. */
+int app_menu_find(const App *a, const char *label);
+
+/* app_size is the window size the shell draws. */
+void app_size(const App *a, int *width, int *height);
+
+bool app_animating(const App *a);
+bool app_quit_requested(const App *a);
+/* app_take_dirty tells whether the picture changed since the last call. */
+bool app_take_dirty(App *a);
+/* app_title is the window title for the current screen. */
+const char *app_title(const App *a);
+
+/* app_draw draws the whole window (a->width x a->height) into c. */
+void app_draw(App *a, Canvas *c);
+
+#endif

@@ -1,0 +1,166 @@
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "options.h"
+
+const char options_usage[] =
+	"Usage: cglab [OPTION]...\n"
+	"       cglab --render LAB [--size WxH] [--script FILE] -o OUT.ppm\n"
+	"A computer graphics laboratory: the classic 2D algorithms, drawn pixel by pixel.\n"
+	"\n"
+	"Window options:\n"
+	"  -display NAME      X display to use (default: $DISPLAY)\n"
+	"  -geometry GEOM     window size and position, WxH+X+Y\n"
+	"  --lab NAME         open lab NAME (or its number) instead of the home screen\n"
+	"  --no-shm           present with XPutImage, not the MIT-SHM extension\n"
+	"\n"
+	"Headless options:\n"
+	"  --render LAB       replay a script without a display and write the last frame\n"
+	"  --size WxH         canvas size for --render (default 800x600)\n"
+	"  --script FILE      event script to replay (default: none, the demo scene)\n"
+	"  -o, --output FILE  binary PPM to write (required with --render)\n"
+	"\n"
+	"  --list             list the labs and exit\n"
+	"  --help             show this help and exit\n"
+	"  --version          show the version and exit\n"
+	"\n"
+	"Exit status: 0 success, 1 failure (display, files), 2 bad usage or script.\n";
+
+/* Reads a decimal int in [lo, hi] from *s, advancing it. */
+static bool read_int(const char **s, long lo, long hi, int *out)
+{
+	char *end;
+	if (**s < '0' || **s > '9')
+		return false;
+	errno = 0;
+	long v = strtol(*s, &end, 10);
+	if (errno || v < lo || v > hi)
+		return false;
+	*s = end;
+	*out = (int)v;
+	return true;
+}
+
+bool parse_geometry(const char *s, Geometry *g)
+{
+	memset(g, 0, sizeof *g);
+	if (!*s)
+		return false;
+	if (*s != '+' && *s != '-') {
+		if (!read_int(&s, 1, MAX_SIDE, &g->width) || (*s != 'x' && *s != 'X'))
+			return false;
+		s++;
+		if (!read_int(&s, 1, MAX_SIDE, &g->height))
+			return false;
+		g->has_size = true;
+	}
+	if (*s) {
+		if (*s != '+' && *s != '-')
+			return false;
+		g->x_negative = *s++ == '-';
+		if (!read_int(&s, 0, 1000000, &g->x) || (*s != '+' && *s != '-'))
+			return false;
+		g->y_negative = *s++ == '-';
+		if (!read_int(&s, 0, 1000000, &g->y) || *s)
+			return false;
+		g->has_pos = true;
+	}
+	return true;
+}
+
+bool parse_size(const char *s, int *w, int *h)
+{
+	Geometry g;
+	if (!parse_geometry(s, &g) || !g.has_size || g.has_pos)
+		return false;
+	*w = g.width;
+	*h = g.height;
+	return true;
+}
+
+/* The value of option argv[*i], or NULL (with a message) if missing. */
+static const char *value(int argc, char **argv, int *i, char *err, size_t errlen)
+{
+	if (*i + 1 >= argc) {
+		snprintf(err, errlen, "option '%s' needs a value", argv[*i]);
+		return NULL;
+	}
+	return argv[++*i];
+}
+
+bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
+{
+	memset(o, 0, sizeof *o);
+	o->mode = MODE_WINDOW;
+	o->width = DEFAULT_WIDTH;
+	o->height = DEFAULT_HEIGHT;
+	bool size_given = false, window_only = false;
+	for (int i = 1; i < argc; i++) {
+		const char *a = argv[i], *v;
+		if (!strcmp(a, "--help") || !strcmp(a, "-h") || !strcmp(a, "-help")) {
+			o->mode = MODE_HELP;
+			return true;
+		} else if (!strcmp(a, "--version") || !strcmp(a, "-version")) {
+			o->mode = MODE_VERSION;
+			return true;
+		} else if (!strcmp(a, "--list")) {
+			o->mode = MODE_LIST;
+		} else if (!strcmp(a, "-display") || !strcmp(a, "--display") || !strcmp(a, "-d")) {
+			if (!(o->display = value(argc, argv, &i, err, errlen)))
+				return false;
+			window_only = true;
+		} else if (!strcmp(a, "-geometry") || !strcmp(a, "--geometry") || !strcmp(a, "-g")) {
+			if (!(v = value(argc, argv, &i, err, errlen)))
+				return false;
+			if (!parse_geometry(v, &o->geometry)) {
+				snprintf(err, errlen, "bad geometry '%s': expected WxH+X+Y (sides 1..%d)", v,
+				         MAX_SIDE);
+				return false;
+			}
+			window_only = true;
+		} else if (!strcmp(a, "--lab")) {
+			if (!(o->lab = value(argc, argv, &i, err, errlen)))
+				return false;
+		} else if (!strcmp(a, "--no-shm")) {
+			o->no_shm = true;
+			window_only = true;
+		} else if (!strcmp(a, "--render")) {
+			if (!(o->lab = value(argc, argv, &i, err, errlen)))
+				return false;
+			o->mode = MODE_RENDER;
+		} else if (!strcmp(a, "--size")) {
+			if (!(v = value(argc, argv, &i, err, errlen)))
+				return false;
+			if (!parse_size(v, &o->width, &o->height)) {
+				snprintf(err, errlen, "bad size '%s': expected WxH with sides 1..%d", v, MAX_SIDE);
+				return false;
+			}
+			size_given = true;
+		} else if (!strcmp(a, "--script")) {
+			if (!(o->script = value(argc, argv, &i, err, errlen)))
+				return false;
+		} else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
+			if (!(o->output = value(argc, argv, &i, err, errlen)))
+				return false;
+		} else {
+			snprintf(err, errlen, "unknown option '%s' (try --help)", a);
+			return false;
+		}
+	}
+	if (o->mode == MODE_RENDER) {
+		if (!o->output) {
+			snprintf(err, errlen, "--render needs an output file: -o OUT.ppm");
+			return false;
+		}
+		if (window_only) {
+			snprintf(err, errlen, "-display, -geometry and --no-shm do not apply to --render");
+			return false;
+		}
+	} else if (o->mode == MODE_WINDOW && (size_given || o->script || o->output)) {
+		snprintf(err, errlen, "--size, --script and -o go with --render (use -geometry for the window)");
+		return false;
+	}
+	return true;
+}

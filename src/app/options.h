@@ -1,0 +1,53 @@
+#ifndef CGLAB_OPTIONS_H
+#define CGLAB_OPTIONS_H
+
+/*
+ * Command-line options.  Parsing is pure: it fills an Options and reports
+ * the first bad argument in a message, and main decides what to print.
+ */
+
+#include <stdbool.h>
+#include <stddef.h>
+
+typedef enum {
+	MODE_WINDOW, /* the default: open an X window */
+	MODE_RENDER, /* --render LAB: replay a script headless, write a PPM */
+	MODE_LIST,   /* --list: print the labs */
+	MODE_HELP,
+	MODE_VERSION,
+} Mode;
+
+/* An X geometry "WxH+X+Y"; each part optional. */
+typedef struct {
+	bool has_size, has_pos;
+	int width, height;
+	int x, y;
+	bool x_negative, y_negative; /* -X / -Y: from the right / bottom edge */
+} Geometry;
+
+typedef struct {
+	Mode mode;
+	const char *display;  /* -display NAME, or NULL for $DISPLAY */
+	Geometry geometry;    /* -geometry */
+	const char *lab;      /* --lab NAME (window) or the --render argument */
+	bool no_shm;          /* --no-shm */
+	int width, height;    /* --size WxH for --render (default 800x600) */
+	const char *script;   /* --script FILE */
+	const char *output;   /* -o FILE */
+} Options;
+
+enum { DEFAULT_WIDTH = 800, DEFAULT_HEIGHT = 600, MAX_SIDE = 8192 };
+
+/* options_parse returns false with a one-line message in err on bad usage. */
+bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen);
+
+/* parse_geometry parses "WxH", "+X+Y", "WxH-X+Y", ... */
+bool parse_geometry(const char *s, Geometry *g);
+
+/* parse_size parses "WxH" with both sides in 1..MAX_SIDE. */
+bool parse_size(const char *s, int *w, int *h);
+
+/* The --help text. */
+extern const char options_usage[];
+
+#endif

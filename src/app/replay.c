@@ -1,0 +1,73 @@
+#include <stdio.h>
+
+#include "replay.h"
+
+typedef struct {
+	App *app;
+	int x, y;
+	bool known;   /* the pointer position has been set */
+	int buttons;  /* bit b-1 set while button b is held */
+} Pointer;
+
+static int lowest_button(int mask)
+{
+	for (int b = 1; b <= 5; b++)
+		if (mask & (1 << (b - 1)))
+			return b;
+	return 0;
+}
+
+static void travel(Pointer *p, int x, int y)
+{
+	if (p->known && p->x == x && p->y == y)
+		return;
+	p->x = x;
+	p->y = y;
+	p->known = true;
+	app_event(p->app, &(Event){.type = EV_MOTION, .x = x, .y = y,
+	                           .button = lowest_button(p->buttons)});
+}
+
+static void button(Pointer *p, EventType type, int b, int x, int y)
+{
+	travel(p, x, y);
+	if (type == EV_PRESS)
+		p->buttons |= 1 << (b - 1);
+	else
+		p->buttons &= ~(1 << (b - 1));
+	app_event(p->app, &(Event){.type = type, .x = x, .y = y, .button = b});
+}
+
+bool replay_script(App *a, const Script *s, char *err, size_t errlen)
+{
+	Pointer p = {.app = a};
+	for (size_t i = 0; i < s->n; i++) {
+		const ScriptStep *st = &s->steps[i];
+		const Event *ev = &st->ev;
+		switch (st->kind) {
+		case STEP_CLICK:
+			button(&p, EV_PRESS, ev->button, ev->x, ev->y);
+			button(&p, EV_RELEASE, ev->button, ev->x, ev->y);
+			break;
+		case STEP_MENU: {
+			int idx = app_menu_find(a, st->label);
+			if (idx < 0) {
+				snprintf(err, errlen, "%d: no menu item '%s' here (see the menu or --help)",
+				         st->line, st->label);
+				return false;
+			}
+			app_event(a, &(Event){.type = EV_MENU, .id = idx});
+			break;
+		}
+		case STEP_EVENT:
+			if (ev->type == EV_PRESS || ev->type == EV_RELEASE)
+				button(&p, ev->type, ev->button, ev->x, ev->y);
+			else if (ev->type == EV_MOTION)
+				travel(&p, ev->x, ev->y);
+			else
+				app_event(a, ev);
+			break;
+		}
+	}
+	return true;
+}

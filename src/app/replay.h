@@ -1,0 +1,21 @@
+#ifndef CGLAB_REPLAY_H
+#define CGLAB_REPLAY_H
+
+/*
+ * Replays a parsed script into the shell exactly as the X frontend would
+ * deliver the same input: a press, release or click at a new position is
+ * preceded by a motion there (the pointer travels before it clicks), and a
+ * click is a press then a release.
+ */
+
+#include "app.h"
+#include "script.h"
+
+/*
+ * replay_script feeds every step; it stops at the first step that cannot be
+ * carried out (a menu label absent from the menu at that point) and writes
+ * "LINE: message" into err.
+ */
+bool replay_script(App *a, const Script *s, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,214 @@
+#include <ctype.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "script.h"
+
+enum { COORD_LIMIT = 1000000000, MAX_TICK = 3600000, MAX_SIDE = 8192, MAX_WORDS = 8 };
+
+typedef struct {
+	char *word[MAX_WORDS];
+	int n;
+	const char *rest; /* the text after the first word, trimmed (for menu) */
+} Words;
+
+static void trim_right(char *s)
+{
+	size_t n = strlen(s);
+	while (n > 0 && isspace((unsigned char)s[n - 1]))
+		s[--n] = 0;
+}
+
+/* Splits line (modified in place) into words; returns false if too many. */
+static bool split(char *line, Words *w, char **rest_copy)
+{
+	w->n = 0;
+	w->rest = "";
+	char *p = line;
+	while (isspace((unsigned char)*p))
+		p++;
+	*rest_copy = NULL;
+	/* The menu label keeps its inner spaces: copy the rest before splitting. */
+	char *after = p;
+	while (*after && !isspace((unsigned char)*after))
+		after++;
+	while (isspace((unsigned char)*after))
+		after++;
+	*rest_copy = strdup(after);
+	if (!*rest_copy)
+		return false;
+	trim_right(*rest_copy);
+	w->rest = *rest_copy;
+	while (*p) {
+		if (w->n == MAX_WORDS)
+			return false;
+		w->word[w->n++] = p;
+		while (*p && !isspace((unsigned char)*p))
+			p++;
+		if (*p)
+			*p++ = 0;
+		while (isspace((unsigned char)*p))
+			p++;
+	}
+	return true;
+}
+
+static bool parse_int(const char *s, long lo, long hi, long *out)
+{
+	char *end;
+	errno = 0;
+	long v = strtol(s, &end, 10);
+	if (errno || end == s || *end || v < lo || v > hi)
+		return false;
+	*out = v;
+	return true;
+}
+
+static bool push(Script *s, ScriptStep st)
+{
+	if (s->n == s->cap) {
+		size_t cap = s->cap ? s->cap * 2 : 32;
+		ScriptStep *n = realloc(s->steps, cap * sizeof *n);
+		if (!n)
+			return false;
+		s->steps = n;
+		s->cap = cap;
+	}
+	s->steps[s->n++] = st;
+	return true;
+}
+
+/* Parses "ctrl+alt+NAME" into a key and modifiers. */
+static bool parse_key(const char *spec, unsigned *key, unsigned *mods)
+{
+	*mods = 0;
+	for (;;) {
+		if (strncasecmp(spec, "ctrl+", 5) == 0 && spec[5]) {
+			*mods |= MOD_CTRL;
+			spec += 5;
+		} else if (strncasecmp(spec, "alt+", 4) == 0 && spec[4]) {
+			*mods |= MOD_ALT;
+			spec += 4;
+		} else {
+			break;
+		}
+	}
+	*key = key_from_name(spec);
+	return *key != 0;
+}
+
+/* Parses one line; returns NULL on success or a message. */
+static const char *parse_line(char *line, int lineno, Script *s)
+{
+	char *hash = strchr(line, '#');
+	if (hash)
+		*hash = 0;
+	Words w;
+	char *rest = NULL;
+	if (!split(line, &w, &rest)) {
+		free(rest);
+		return "too many words; expected a command such as 'click 1 120 80'";
+	}
+	const char *msg = NULL;
+	long v[3];
+	ScriptStep st = {.line = lineno};
+	const char *cmd = w.n ? w.word[0] : "";
+	if (w.n == 0) {
+		free(rest);
+		return NULL;
+	} else if (!strcmp(cmd, "click") || !strcmp(cmd, "press") || !strcmp(cmd, "release")) {
+		if (w.n != 4)
+			msg = "expected 'BUTTON X Y' after the command";
+		else if (!parse_int(w.word[1], 1, 5, &v[0]))
+			msg = "expected a button number from 1 to 5";
+		else if (!parse_int(w.word[2], -COORD_LIMIT, COORD_LIMIT, &v[1]) ||
+		         !parse_int(w.word[3], -COORD_LIMIT, COORD_LIMIT, &v[2]))
+			msg = "expected integer coordinates X Y within +-1000000000";
+		else {
+			st.kind = !strcmp(cmd, "click") ? STEP_CLICK : STEP_EVENT;
+			st.ev.type = !strcmp(cmd, "release") ? EV_RELEASE : EV_PRESS;
+			st.ev.button = (int)v[0];
+			st.ev.x = (int)v[1];
+			st.ev.y = (int)v[2];
+		}
+	} else if (!strcmp(cmd, "motion")) {
+		if (w.n != 3 || !parse_int(w.word[1], -COORD_LIMIT, COORD_LIMIT, &v[0]) ||
+		    !parse_int(w.word[2], -COORD_LIMIT, COORD_LIMIT, &v[1]))
+			msg = "expected 'motion X Y' with integer coordinates within +-1000000000";
+		else
+			st.ev = (Event){.type = EV_MOTION, .x = (int)v[0], .y = (int)v[1]};
+	} else if (!strcmp(cmd, "key")) {
+		if (w.n != 2 || !parse_key(w.word[1], &st.ev.key, &st.ev.mods))
+			msg = "expected 'key NAME' with an X keysym name (a, Return, Escape, F1, plus, space)";
+		else
+			st.ev.type = EV_KEY;
+	} else if (!strcmp(cmd, "menu")) {
+		if (!*rest)
+			msg = "expected 'menu LABEL' with the label of a menu item";
+		else {
+			st.kind = STEP_MENU;
+			st.ev.type = EV_MENU;
+			st.label = rest;
+			rest = NULL;
+		}
+	} else if (!strcmp(cmd, "tick")) {
+		if (w.n != 2 || !parse_int(w.word[1], 0, MAX_TICK, &v[0]))
+			msg = "expected 'tick MS' with milliseconds from 0 to 3600000";
+		else
+			st.ev = (Event){.type = EV_TICK, .ms = (unsigned)v[0]};
+	} else if (!strcmp(cmd, "resize")) {
+		if (w.n != 3 || !parse_int(w.word[1], 1, MAX_SIDE, &v[0]) ||
+		    !parse_int(w.word[2], 1, MAX_SIDE, &v[1]))
+			msg = "expected 'resize W H' with sizes from 1 to 8192";
+		else
+			st.ev = (Event){.type = EV_RESIZE, .width = (int)v[0], .height = (int)v[1]};
+	} else {
+		msg = "unknown command; expected click, press, release, motion, key, menu, tick or resize";
+	}
+	free(rest);
+	if (!msg && !push(s, st)) {
+		free(st.label);
+		msg = "out of memory";
+	} else if (msg) {
+		free(st.label);
+	}
+	return msg;
+}
+
+bool script_parse(const char *text, Script *s, char *err, size_t errlen)
+{
+	memset(s, 0, sizeof *s);
+	int lineno = 0;
+	const char *p = text;
+	while (*p) {
+		lineno++;
+		const char *eol = strchr(p, '\n');
+		size_t len = eol ? (size_t)(eol - p) : strlen(p);
+		char *line = malloc(len + 1);
+		const char *msg = "out of memory";
+		if (line) {
+			memcpy(line, p, len);
+			line[len] = 0;
+			msg = memchr(p, 0, len) ? "NUL byte in line" : parse_line(line, lineno, s);
+			free(line);
+		}
+		if (msg) {
+			snprintf(err, errlen, "%d: %s", lineno, msg);
+			script_free(s);
+			return false;
+		}
+		p += len + (eol != NULL);
+	}
+	return true;
+}
+
+void script_free(Script *s)
+{
+	for (size_t i = 0; i < s->n; i++)
+		free(s->steps[i].label);
+	free(s->steps);
+	memset(s, 0, sizeof *s);
+}

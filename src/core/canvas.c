@@ -1,0 +1,140 @@
+#include <stdlib.h>
+#include <string.h>
+
+#include "cglab/canvas.h"
+
+enum { CANVAS_MAX_SIDE = 32768 };
+
+bool canvas_new(Canvas *c, int width, int height)
+{
+	memset(c, 0, sizeof *c);
+	if (width < 1 || height < 1 || width > CANVAS_MAX_SIDE || height > CANVAS_MAX_SIDE)
+		return false;
+	uint32_t *px = calloc((size_t)width * (size_t)height, sizeof *px);
+	if (!px)
+		return false;
+	canvas_wrap(c, px, width, height, width);
+	c->owns = true;
+	return true;
+}
+
+void canvas_wrap(Canvas *c, uint32_t *pixels, int width, int height, int stride)
+{
+	c->pixels = pixels;
+	c->width = width;
+	c->height = height;
+	c->stride = stride;
+	c->owns = false;
+	canvas_reset_clip(c);
+}
+
+void canvas_free(Canvas *c)
+{
+	if (c->owns)
+		free(c->pixels);
+	memset(c, 0, sizeof *c);
+}
+
+Rect rect_intersect(Rect a, Rect b)
+{
+	Rect r = {
+		a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0,
+		a.x1 < b.x1 ? a.x1 : b.x1, a.y1 < b.y1 ? a.y1 : b.y1,
+	};
+	if (rect_empty(r))
+		r.x1 = r.x0, r.y1 = r.y0;
+	return r;
+}
+
+void canvas_sub(const Canvas *c, Rect r, Canvas *out)
+{
+	Rect v = rect_intersect(r, c->clip);
+	out->owns = false;
+	out->stride = c->stride;
+	out->width = v.x1 - v.x0;
+	out->height = v.y1 - v.y0;
+	out->pixels = c->pixels + (size_t)v.y0 * (size_t)c->stride + (size_t)v.x0;
+	canvas_reset_clip(out);
+}
+
+void canvas_set_clip(Canvas *c, Rect r)
+{
+	c->clip = rect_intersect(r, (Rect){0, 0, c->width, c->height});
+}
+
+void canvas_reset_clip(Canvas *c)
+{
+	c->clip = (Rect){0, 0, c->width, c->height};
+}
+
+/* Fills n pixels; a plain loop that compilers turn into vector stores. */
+static void fill32(uint32_t *p, size_t n, uint32_t color)
+{
+	if (color == 0 || color == 0xffffffffu) {
+		memset(p, (int)(color & 0xff), n * sizeof *p);
+		return;
+	}
+	for (size_t i = 0; i < n; i++)
+		p[i] = color;
+}
+
+void canvas_span(Canvas *c, int y, int x0, int x1, uint32_t color)
+{
+	if (y < c->clip.y0 || y >= c->clip.y1)
+		return;
+	if (x0 < c->clip.x0)
+		x0 = c->clip.x0;
+	if (x1 > c->clip.x1)
+		x1 = c->clip.x1;
+	if (x0 >= x1)
+		return;
+	fill32(c->pixels + (size_t)y * (size_t)c->stride + (size_t)x0, (size_t)(x1 - x0), color);
+}
+
+void canvas_fill_rect(Canvas *c, Rect r, uint32_t color)
+{
+	Rect v = rect_intersect(r, c->clip);
+	if (rect_empty(v))
+		return;
+	size_t n = (size_t)(v.x1 - v.x0);
+	if (v.x0 == 0 && n == (size_t)c->stride) {
+		/* Whole rows: one contiguous run. */
+		fill32(c->pixels + (size_t)v.y0 * n, n * (size_t)(v.y1 - v.y0), color);
+		return;
+	}
+	for (int y = v.y0; y < v.y1; y++)
+		fill32(c->pixels + (size_t)y * (size_t)c->stride + (size_t)v.x0, n, color);
+}
+
+void canvas_frame(Canvas *c, Rect r, uint32_t color)
+{
+	if (rect_empty(r))
+		return;
+	canvas_fill_rect(c, (Rect){r.x0, r.y0, r.x1, r.y0 + 1}, color);
+	canvas_fill_rect(c, (Rect){r.x0, r.y1 - 1, r.x1, r.y1}, color);
+	canvas_fill_rect(c, (Rect){r.x0, r.y0 + 1, r.x0 + 1, r.y1 - 1}, color);
+	canvas_fill_rect(c, (Rect){r.x1 - 1, r.y0 + 1, r.x1, r.y1 - 1}, color);
+}
+
+void canvas_clear(Canvas *c, uint32_t color)
+{
+	canvas_fill_rect(c, c->clip, color);
+}
+
+void canvas_blend_rect(Canvas *c, Rect r, uint32_t color, unsigned alpha)
+{
+	Rect v = rect_intersect(r, c->clip);
+	if (alpha > 256)
+		alpha = 256;
+	unsigned keep = 256 - alpha;
+	uint32_t crb = color & 0xff00ffu, cg = color & 0x00ff00u;
+	for (int y = v.y0; y < v.y1; y++) {
+		uint32_t *p = c->pixels + (size_t)y * (size_t)c->stride;
+		for (int x = v.x0; x < v.x1; x++) {
+			uint32_t s = p[x];
+			uint32_t rb = ((s & 0xff00ffu) * keep + crb * alpha) >> 8;
+			uint32_t g = ((s & 0x00ff00u) * keep + cg * alpha) >> 8;
+			p[x] = (rb & 0xff00ffu) | (g & 0x00ff00u);
+		}
+	}
+}

@@ -1,0 +1,68 @@
+#include <string.h>
+
+#include "cglab/font.h"
+#include "font_glyphs.h"
+
+/* Each glyph string holds 9 rows of 5 characters plus a space: 6 per row. */
+bool font_glyph_ink(char ch, int gx, int gy)
+{
+	unsigned char u = (unsigned char)ch;
+	if (u < 0x20 || u > 0x7e)
+		u = '?';
+	if (gx < 0 || gy < 0 || gx >= FONT_GLYPH_W || gy >= FONT_GLYPH_H)
+		return false;
+	return font_glyphs[u - 0x20][gy * (FONT_GLYPH_W + 1) + gx] == '#';
+}
+
+int font_text_width(const char *s, int scale)
+{
+	int widest = 0, cur = 0;
+	for (; *s; s++) {
+		if (*s == '\n') {
+			cur = 0;
+			continue;
+		}
+		cur += FONT_CELL_W * scale;
+		if (cur > widest)
+			widest = cur;
+	}
+	return widest;
+}
+
+int font_text_height(const char *s, int scale)
+{
+	int lines = 1;
+	for (; *s; s++)
+		lines += *s == '\n';
+	return lines * FONT_CELL_H * scale;
+}
+
+static void draw_glyph(Canvas *c, int x, int y, char ch, uint32_t color, int scale)
+{
+	Rect cell = {x, y, x + FONT_GLYPH_W * scale, y + FONT_GLYPH_H * scale};
+	if (rect_empty(rect_intersect(cell, c->clip)))
+		return;
+	for (int gy = 0; gy < FONT_GLYPH_H; gy++)
+		for (int gx = 0; gx < FONT_GLYPH_W; gx++)
+			if (font_glyph_ink(ch, gx, gy))
+				canvas_fill_rect(c, (Rect){x + gx * scale, y + gy * scale,
+				                           x + (gx + 1) * scale, y + (gy + 1) * scale}, color);
+}
+
+int font_draw(Canvas *c, int x, int y, const char *s, uint32_t color, int scale)
+{
+	int cx = x;
+	if (scale < 1)
+		scale = 1;
+	for (; *s; s++) {
+		if (*s == '\n') {
+			cx = x;
+			y += FONT_CELL_H * scale;
+			continue;
+		}
+		if (*s != ' ')
+			draw_glyph(c, cx, y, *s, color, scale);
+		cx += FONT_CELL_W * scale;
+	}
+	return cx;
+}

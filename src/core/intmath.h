@@ -1,0 +1,64 @@
+#ifndef CGLAB_INTMATH_H
+#define CGLAB_INTMATH_H
+
+/*
+ * Exact integer helpers for the rasterizers (private to the core).
+ *
+ * The rasterizers accept any int coordinates, so differences reach 2^32 and
+ * their products 2^65: one step past int64_t.  Products are formed in a
+ * 128-bit type where the compiler has one (gcc and clang on 64-bit targets);
+ * elsewhere in long double, which is exact while |a*b| < 2^64, i.e. for
+ * coordinates within about +-2^31 / 2 of each other.
+ */
+
+#include <stdint.h>
+
+#if defined(__SIZEOF_INT128__)
+__extension__ typedef __int128 Wide;
+#else
+typedef long double Wide;
+#endif
+
+/* floor(a / b) for b > 0. */
+static inline int64_t floor_div(int64_t a, int64_t b)
+{
+	int64_t q = a / b;
+	return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
+/* ceil(a / b) for b > 0. */
+static inline int64_t ceil_div(int64_t a, int64_t b)
+{
+	int64_t q = a / b;
+	return (a % b != 0 && a > 0) ? q + 1 : q;
+}
+
+/* floor(n / b) of a wide numerator, b > 0, result assumed to fit int64. */
+static inline int64_t wide_floor_div(Wide n, int64_t b)
+{
+#if defined(__SIZEOF_INT128__)
+	Wide q = n / b;
+	return (int64_t)((n % b != 0 && n < 0) ? q - 1 : q);
+#else
+	long double q = n / (long double)b;
+	int64_t f = (int64_t)q;
+	return (long double)f > q ? f - 1 : f;
+#endif
+}
+
+/* ceil(n / b) of a wide numerator, b > 0. */
+static inline int64_t wide_ceil_div(Wide n, int64_t b)
+{
+	return -wide_floor_div(-n, b);
+}
+
+/* n mod b in [0, b), b > 0. */
+static inline int64_t wide_mod(Wide n, int64_t b)
+{
+	return (int64_t)(n - (Wide)wide_floor_div(n, b) * b);
+}
+
+static inline int64_t imax64(int64_t a, int64_t b) { return a > b ? a : b; }
+static inline int64_t imin64(int64_t a, int64_t b) { return a < b ? a : b; }
+
+#endif

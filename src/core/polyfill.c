@@ -1,0 +1,159 @@
+#include <stdlib.h>
+
+#include "cglab/polyfill.h"
+#include "intmath.h"
+
+/*
+ * One non-horizontal edge, stepped down the scan lines.  Between its top
+ * (xt, yt) and bottom y, the exact crossing with scan line y is
+ *     x(y) = xt + (y - yt) * dx / dy,   dy > 0,
+ * kept as xt + q + e/dy with 0 <= e < dy, so ceil(x) = xt + q + (e > 0).
+ * One scan line adds dx/dy = dq + dr/dy (0 <= dr < dy): an exact DDA.
+ */
+typedef struct {
+	int64_t y_first, y_end; /* visible scan lines [y_first, y_end) */
+	int64_t x;              /* xt + q at the current scan line */
+	int64_t e, dq, dr, dy;
+	int winding;            /* +1 for an edge going down, -1 going up */
+	int64_t xc;             /* ceil(x) at the current scan line */
+} Edge;
+
+enum { SMALL_EDGES = 16 };
+
+static int cmp_edge_start(const void *a, const void *b)
+{
+	const Edge *ea = *(Edge *const *)a, *eb = *(Edge *const *)b;
+	return (ea->y_first > eb->y_first) - (ea->y_first < eb->y_first);
+}
+
+/* Builds the edge of p -> q if it is visible in [ylo, yhi). */
+static bool edge_make(Edge *e, Point p, Point q, int64_t ylo, int64_t yhi)
+{
+	if (p.y == q.y)
+		return false;
+	e->winding = q.y > p.y ? 1 : -1;
+	if (q.y < p.y) {
+		Point t = p; p = q; q = t;
+	}
+	int64_t dy = (int64_t)q.y - p.y, dx = (int64_t)q.x - p.x;
+	e->y_first = imax64(p.y, ylo);
+	e->y_end = imin64(q.y, yhi);
+	if (e->y_first >= e->y_end)
+		return false;
+	Wide n = (Wide)(e->y_first - p.y) * dx;
+	e->dy = dy;
+	e->x = p.x + wide_floor_div(n, dy);
+	e->e = wide_mod(n, dy);
+	e->dq = floor_div(dx, dy);
+	e->dr = dx - e->dq * dy;
+	return true;
+}
+
+static void edge_step(Edge *e)
+{
+	e->x += e->dq;
+	e->e += e->dr;
+	if (e->e >= e->dy) {
+		e->e -= e->dy;
+		e->x++;
+	}
+}
+
+static void span(Canvas *c, int64_t y, int64_t xa, int64_t xb, uint32_t color)
+{
+	if (xa < c->clip.x0)
+		xa = c->clip.x0;
+	if (xb > c->clip.x1)
+		xb = c->clip.x1;
+	if (xa < xb)
+		canvas_span(c, (int)y, (int)xa, (int)xb, color);
+}
+
+bool poly_fill_contours(Canvas *c, const Point *pts, const size_t *counts,
+                        size_t ncontours, FillRule rule, uint32_t color)
+{
+	size_t total = 0;
+	for (size_t k = 0; k < ncontours; k++)
+		total += counts[k];
+	if (total < 3 || rect_empty(c->clip))
+		return true;
+
+	Edge small[SMALL_EDGES];
+	Edge *small_active[SMALL_EDGES], *small_table[SMALL_EDGES];
+	Edge *edges = small, **active = small_active, **table = small_table;
+	void *heap = NULL;
+	if (total > SMALL_EDGES) {
+		heap = malloc(total * (sizeof(Edge) + 2 * sizeof(Edge *)));
+		if (!heap)
+			return false;
+		edges = heap;
+		active = (Edge **)(edges + total);
+		table = active + total;
+	}
+
+	/* The edge table: visible edges sorted by their first scan line. */
+	size_t nedges = 0, first = 0;
+	for (size_t k = 0; k < ncontours; first += counts[k], k++)
+		for (size_t i = 0; i < counts[k]; i++) {
+			Point p = pts[first + i], q = pts[first + (i + 1) % counts[k]];
+			if (edge_make(&edges[nedges], p, q, c->clip.y0, c->clip.y1)) {
+				table[nedges] = &edges[nedges];
+				nedges++;
+			}
+		}
+	qsort(table, nedges, sizeof *table, cmp_edge_start);
+
+	size_t nactive = 0, next = 0;
+	int64_t y = nedges ? table[0]->y_first : 0;
+	while (next < nedges || nactive > 0) {
+		if (nactive == 0 && table[next]->y_first > y)
+			y = table[next]->y_first;
+		while (next < nedges && table[next]->y_first == y)
+			active[nactive++] = table[next++];
+
+		/* Crossings, kept sorted by insertion (they rarely change order). */
+		for (size_t i = 0; i < nactive; i++) {
+			Edge *e = active[i];
+			e->xc = e->x + (e->e > 0);
+			size_t j = i;
+			while (j > 0 && active[j - 1]->xc > e->xc) {
+				active[j] = active[j - 1];
+				j--;
+			}
+			active[j] = e;
+		}
+
+		if (rule == FILL_EVEN_ODD) {
+			for (size_t i = 0; i + 1 < nactive; i += 2)
+				span(c, y, active[i]->xc, active[i + 1]->xc, color);
+		} else {
+			int wind = 0;
+			int64_t start = 0;
+			for (size_t i = 0; i < nactive; i++) {
+				int before = wind;
+				wind += active[i]->winding;
+				if (before == 0 && wind != 0)
+					start = active[i]->xc;
+				else if (before != 0 && wind == 0)
+					span(c, y, start, active[i]->xc, color);
+			}
+		}
+
+		/* Next scan line: drop finished edges, step the rest. */
+		y++;
+		size_t kept = 0;
+		for (size_t i = 0; i < nactive; i++)
+			if (active[i]->y_end > y) {
+				edge_step(active[i]);
+				active[kept++] = active[i];
+			}
+		nactive = kept;
+	}
+	free(heap);
+	return true;
+}
+
+bool poly_fill(Canvas *c, const Point *pts, size_t n, FillRule rule, uint32_t color)
+{
+	return poly_fill_contours(c, pts, &n, 1, rule, color);
+}

@@ -1,0 +1,107 @@
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cglab/ppm.h"
+#include "../app/replay.h"
+#include "render.h"
+
+enum { MAX_SCRIPT_BYTES = 64 << 20 };
+
+char *read_text_file(const char *path, size_t max_bytes)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return NULL;
+	size_t cap = 4096, len = 0;
+	char *buf = malloc(cap);
+	while (buf) {
+		if (len + 1 >= cap) {
+			char *nb = cap <= max_bytes ? realloc(buf, cap * 2) : NULL;
+			if (!nb) {
+				free(buf);
+				buf = NULL;
+				errno = cap > max_bytes ? EFBIG : ENOMEM;
+				break;
+			}
+			buf = nb;
+			cap *= 2;
+		}
+		size_t got = fread(buf + len, 1, cap - len - 1, f);
+		len += got;
+		if (got == 0) {
+			if (ferror(f)) {
+				free(buf);
+				buf = NULL;
+			}
+			break;
+		}
+	}
+	int e = errno;
+	fclose(f);
+	if (buf)
+		buf[len] = 0;
+	errno = e;
+	return buf;
+}
+
+int render_run(const Options *o)
+{
+	const Lab *lab = lab_find(o->lab);
+	if (!lab) {
+		fprintf(stderr, "cglab: unknown lab '%s' (cglab --list shows them)\n", o->lab);
+		return 2;
+	}
+	Script script = {0};
+	if (o->script) {
+		char *text = read_text_file(o->script, MAX_SCRIPT_BYTES);
+		if (!text) {
+			fprintf(stderr, "cglab: %s: %s\n", o->script, strerror(errno));
+			return 1;
+		}
+		char err[256];
+		bool ok = script_parse(text, &script, err, sizeof err);
+		free(text);
+		if (!ok) {
+			fprintf(stderr, "cglab: %s:%s\n", o->script, err);
+			return 2;
+		}
+	}
+
+	int status = 1;
+	Canvas canvas = {0};
+	App *app = app_new(o->width, o->height);
+	if (!app || !app_open(app, lab) || !canvas_new(&canvas, o->width, o->height)) {
+		fprintf(stderr, "cglab: out of memory for a %dx%d canvas\n", o->width, o->height);
+		goto out;
+	}
+	char err[256];
+	if (!replay_script(app, &script, err, sizeof err)) {
+		fprintf(stderr, "cglab: %s:%s\n", o->script, err);
+		status = 2;
+		goto out;
+	}
+	/* A script may resize the window: the frame has the final size. */
+	int w, h;
+	app_size(app, &w, &h);
+	if (w != o->width || h != o->height) {
+		canvas_free(&canvas);
+		if (!canvas_new(&canvas, w, h)) {
+			fprintf(stderr, "cglab: out of memory for a %dx%d canvas\n", w, h);
+			goto out;
+		}
+	}
+	app_draw(app, &canvas);
+	PpmStatus ps = ppm_save(o->output, &canvas);
+	if (ps != PPM_OK) {
+		fprintf(stderr, "cglab: cannot write %s: %s\n", o->output, ppm_strerror(ps));
+		goto out;
+	}
+	status = 0;
+out:
+	canvas_free(&canvas);
+	app_free(app);
+	script_free(&script);
+	return status;
+}

@@ -1,0 +1,84 @@
+#ifndef CGLAB_LAB_H
+#define CGLAB_LAB_H
+
+/*
+ * The contract between the application shell and one experiment.
+ *
+ * A lab is a table of callbacks over an opaque state.  It sees abstract
+ * events only, in the coordinates of its own canvas (the window minus the
+ * status line; origin top-left, y down), and draws its whole picture on
+ * request.  It never sees X, never prints and never exits, so the window and
+ * the headless renderer drive it identically.
+ */
+
+#include <stddef.h>
+
+#include "cglab/canvas.h"
+#include "keys.h"
+
+typedef enum {
+	EV_PRESS,   /* button pressed at (x, y) */
+	EV_RELEASE, /* button released at (x, y) */
+	EV_MOTION,  /* pointer moved to (x, y); button: the lowest one held, or 0 */
+	EV_KEY,     /* key (keys.h) with mods, not claimed by the menu or shell */
+	EV_MENU,    /* a menu item was chosen: id, from the menu or its key */
+	EV_RESIZE,  /* the canvas is now width x height */
+	EV_TICK,    /* ms milliseconds of animation time passed */
+} EventType;
+
+typedef struct {
+	EventType type;
+	int x, y;
+	int button; /* 1 left, 2 middle, 3 right, 4/5 wheel */
+	unsigned key, mods;
+	int id;
+	int width, height;
+	unsigned ms;
+} Event;
+
+/* Menu ids every lab receives from the shell's global part. */
+enum {
+	MENU_CLEAR = -1, /* clear the user's work and return to the demo scene */
+};
+
+/* One item of a lab's own menu; every item has a key. */
+typedef struct {
+	const char *label;
+	unsigned key, mods;
+	int id;
+	const char *group; /* items of one group are exclusive choices, or NULL */
+} MenuItem;
+
+typedef struct Lab {
+	int number;          /* the experiment's number in the course, 1..8 */
+	const char *name;    /* for --lab and --render: "primitives" */
+	const char *title;   /* "Primitives" */
+	const char *summary; /* one line for the home screen */
+	const MenuItem *menu;
+	size_t menu_len;
+
+	/* create returns NULL only when out of memory. */
+	void *(*create)(int width, int height);
+	void (*destroy)(void *self);
+	/* event returns true when the picture changed. */
+	bool (*event)(void *self, const Event *ev);
+	/* animating (may be NULL) tells whether ticks are wanted now. */
+	bool (*animating)(const void *self);
+	void (*draw)(void *self, Canvas *c);
+	/* status writes the lab's part of the status line. */
+	void (*status)(const void *self, char *buf, size_t len);
+	/* checked (may be NULL) tells whether item id is the current choice. */
+	bool (*checked)(const void *self, int id);
+	/* help (may be NULL) is extra text for the help overlay. */
+	const char *help;
+} Lab;
+
+/* The labs that exist, in course order. */
+extern const Lab lab_primitives;
+
+size_t lab_count(void);
+const Lab *lab_at(size_t i);
+/* lab_find matches a name ("primitives") or a course number ("1"). */
+const Lab *lab_find(const char *name);
+
+#endif

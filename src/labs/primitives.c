@@ -1,0 +1,325 @@
+/*
+ * Lab 1, Primitives: the ten OpenGL Begin/End primitive types.
+ *
+ * The gallery shows each type on sample vertices, numbered in order, with
+ * each assembled piece in its own colour (flat shading takes the provoking
+ * vertex's colour).  In the draw view the user's clicked vertices are
+ * grouped by the chosen type, so switching the type shows how the same
+ * vertices make different primitives.  Everything is drawn through the
+ * core's immediate-mode layer (imm.h).
+ */
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cglab/font.h"
+#include "cglab/imm.h"
+#include "lab.h"
+#include "theme.h"
+
+enum {
+	MAX_VERTICES = 4096,
+	ID_TYPE0 = 0, /* ID_TYPE0 + ImmPrim: choose that type */
+	ID_NEXT = 100,
+	ID_GALLERY,
+	ID_OUTLINE,
+	ID_UNDO,
+	POINT_SIZE = 5,
+};
+
+typedef struct {
+	int width, height;
+	ImmPrim prim;
+	bool gallery; /* the gallery, or the user's own vertices */
+	bool outline; /* filled types drawn as outlines only */
+	PointF verts[MAX_VERTICES];
+	size_t nverts;
+	int px, py;   /* the pointer */
+} Primitives;
+
+static const MenuItem menu[] = {
+	{"Points", '1', 0, ID_TYPE0 + IMM_POINTS, "type"},
+	{"Lines", '2', 0, ID_TYPE0 + IMM_LINES, "type"},
+	{"Line strip", '3', 0, ID_TYPE0 + IMM_LINE_STRIP, "type"},
+	{"Line loop", '4', 0, ID_TYPE0 + IMM_LINE_LOOP, "type"},
+	{"Triangles", '5', 0, ID_TYPE0 + IMM_TRIANGLES, "type"},
+	{"Triangle strip", '6', 0, ID_TYPE0 + IMM_TRIANGLE_STRIP, "type"},
+	{"Triangle fan", '7', 0, ID_TYPE0 + IMM_TRIANGLE_FAN, "type"},
+	{"Quads", '8', 0, ID_TYPE0 + IMM_QUADS, "type"},
+	{"Quad strip", '9', 0, ID_TYPE0 + IMM_QUAD_STRIP, "type"},
+	{"Polygon", '0', 0, ID_TYPE0 + IMM_POLYGON, "type"},
+	{NULL, 0, 0, 0, NULL},
+	{"Next type", KEY_TAB, 0, ID_NEXT, NULL},
+	{"Gallery", 'g', 0, ID_GALLERY, NULL},
+	{"Outline only", 'w', 0, ID_OUTLINE, NULL},
+	{"Remove last vertex", KEY_BACKSPACE, 0, ID_UNDO, NULL},
+};
+
+/* Sample vertices for each type in a [-1,1] square, y up. */
+typedef struct {
+	size_t n;
+	PointF v[8];
+} Sample;
+
+static const Sample samples[IMM_PRIM_COUNT] = {
+	[IMM_POINTS] = {6, {{0, .75}, {.65, .38}, {.65, -.38}, {0, -.75}, {-.65, -.38}, {-.65, .38}}},
+	[IMM_LINES] = {6, {{-.8, -.6}, {-.4, .7}, {-.2, -.7}, {.2, .6}, {.4, -.6}, {.8, .7}}},
+	[IMM_LINE_STRIP] = {6, {{-.8, -.5}, {-.5, .6}, {-.15, -.4}, {.15, .7}, {.5, -.5}, {.8, .5}}},
+	[IMM_LINE_LOOP] = {6, {{-.3, .75}, {.45, .6}, {.8, -.1}, {.35, -.75}, {-.5, -.6}, {-.8, .15}}},
+	[IMM_TRIANGLES] = {6, {{-.85, -.6}, {-.15, -.6}, {-.5, .6}, {.1, .6}, {.85, .6}, {.45, -.6}}},
+	[IMM_TRIANGLE_STRIP] = {6, {{-.85, -.5}, {-.6, .5}, {-.25, -.5}, {0, .5}, {.35, -.5}, {.6, .5}}},
+	[IMM_TRIANGLE_FAN] = {6, {{0, -.6}, {-.8, .1}, {-.45, .6}, {0, .75}, {.45, .6}, {.8, .1}}},
+	[IMM_QUADS] = {8, {{-.85, -.5}, {-.15, -.5}, {-.15, .5}, {-.85, .5},
+	                   {.1, -.3}, {.85, -.6}, {.7, .6}, {.2, .4}}},
+	[IMM_QUAD_STRIP] = {8, {{-.85, .5}, {-.85, -.5}, {-.3, .6}, {-.3, -.4},
+	                        {.25, .5}, {.25, -.5}, {.85, .6}, {.85, -.4}}},
+	[IMM_POLYGON] = {5, {{0, .75}, {.72, .22}, {.45, -.62}, {-.45, -.62}, {-.72, .22}}},
+};
+
+static const char *piece_word(ImmPrim p, size_t count)
+{
+	bool one = count == 1;
+	switch (p) {
+	case IMM_POINTS: return one ? "point" : "points";
+	case IMM_LINES: case IMM_LINE_STRIP: case IMM_LINE_LOOP: return one ? "segment" : "segments";
+	case IMM_TRIANGLES: case IMM_TRIANGLE_STRIP: case IMM_TRIANGLE_FAN:
+		return one ? "triangle" : "triangles";
+	case IMM_QUADS: case IMM_QUAD_STRIP: return one ? "quad" : "quads";
+	default: return one ? "polygon" : "polygons";
+	}
+}
+
+static bool is_area(ImmPrim p)
+{
+	return p >= IMM_TRIANGLES;
+}
+
+static void *create(int width, int height)
+{
+	Primitives *s = calloc(1, sizeof *s);
+	if (!s)
+		return NULL;
+	s->width = width;
+	s->height = height;
+	s->prim = IMM_TRIANGLES;
+	s->gallery = true;
+	return s;
+}
+
+static void destroy(void *self)
+{
+	free(self);
+}
+
+/* The gallery's grid: 5x2 in landscape, 2x5 in portrait. */
+static void grid_shape(const Primitives *s, int *cols, int *rows)
+{
+	bool landscape = s->width >= s->height;
+	*cols = landscape ? 5 : 2;
+	*rows = landscape ? 2 : 5;
+}
+
+static Rect cell_rect(const Primitives *s, int i)
+{
+	int cols, rows;
+	grid_shape(s, &cols, &rows);
+	int cw = s->width / cols, ch = s->height / rows;
+	int cx = i % cols, cy = i / cols;
+	return (Rect){cx * cw, cy * ch, (cx + 1) * cw, (cy + 1) * ch};
+}
+
+static int cell_at(const Primitives *s, int x, int y)
+{
+	for (int i = 0; i < IMM_PRIM_COUNT; i++)
+		if (rect_contains(cell_rect(s, i), x, y))
+			return i;
+	return -1;
+}
+
+static bool event(void *self, const Event *ev)
+{
+	Primitives *s = self;
+	switch (ev->type) {
+	case EV_MOTION:
+		s->px = ev->x;
+		s->py = ev->y;
+		return true;
+	case EV_PRESS:
+		if (ev->button != 1)
+			return false;
+		if (s->gallery) {
+			int c = cell_at(s, ev->x, ev->y);
+			if (c < 0)
+				return false;
+			s->prim = (ImmPrim)c;
+			s->gallery = false;
+		} else if (s->nverts < MAX_VERTICES) {
+			s->verts[s->nverts++] = (PointF){ev->x, ev->y};
+		}
+		return true;
+	case EV_MENU:
+		if (ev->id == MENU_CLEAR) {
+			s->nverts = 0;
+			s->gallery = true;
+		} else if (ev->id >= ID_TYPE0 && ev->id < ID_TYPE0 + IMM_PRIM_COUNT) {
+			s->prim = (ImmPrim)(ev->id - ID_TYPE0);
+		} else if (ev->id == ID_NEXT) {
+			s->prim = (ImmPrim)((s->prim + 1) % IMM_PRIM_COUNT);
+		} else if (ev->id == ID_GALLERY) {
+			s->gallery = !s->gallery;
+		} else if (ev->id == ID_OUTLINE) {
+			s->outline = !s->outline;
+		} else if (ev->id == ID_UNDO) {
+			if (s->nverts > 0)
+				s->nverts--;
+			s->gallery = false;
+		}
+		return true;
+	case EV_RESIZE:
+		s->width = ev->width;
+		s->height = ev->height;
+		return true;
+	default:
+		return false;
+	}
+}
+
+/* Draws the vertices as prim: coloured pieces, then their edges. */
+static void draw_prim(Imm *g, ImmPrim prim, const PointF *v, size_t n, bool outline)
+{
+	imm_point_size(g, POINT_SIZE);
+	imm_polygon_mode(g, outline ? IMM_OUTLINE : IMM_FILL);
+	imm_begin(g, prim);
+	for (size_t i = 0; i < n; i++) {
+		imm_color(g, theme_palette[i % THEME_PALETTE_LEN]);
+		imm_vertex(g, v[i].x, v[i].y);
+	}
+	imm_end(g);
+	if (is_area(prim) && !outline) {
+		/* The same pieces' edges on top, so the grouping shows. */
+		imm_polygon_mode(g, IMM_OUTLINE);
+		imm_color(g, THEME_TEXT);
+		imm_begin(g, prim);
+		for (size_t i = 0; i < n; i++)
+			imm_vertex(g, v[i].x, v[i].y);
+		imm_end(g);
+	}
+}
+
+/* Vertex markers and their numbers; (ox, oy) is g's canvas origin within c. */
+static void draw_vertex_labels(Canvas *c, const Imm *g, int ox, int oy, const PointF *v, size_t n)
+{
+	for (size_t i = 0; i < n; i++) {
+		Point p = imm_project(g, v[i].x, v[i].y);
+		p.x += ox;
+		p.y += oy;
+		char num[24];
+		snprintf(num, sizeof num, "v%zu", i);
+		canvas_fill_rect(c, (Rect){p.x - 1, p.y - 1, p.x + 2, p.y + 2}, THEME_ACCENT);
+		font_draw(c, p.x + 5, p.y - FONT_CELL_H + 1, num, THEME_BG, 1);
+		font_draw(c, p.x + 4, p.y - FONT_CELL_H, num, THEME_TEXT, 1);
+	}
+}
+
+static void draw_gallery(Primitives *s, Canvas *c)
+{
+	for (int i = 0; i < IMM_PRIM_COUNT; i++) {
+		Rect r = cell_rect(s, i);
+		Canvas cell;
+		canvas_sub(c, r, &cell);
+		bool selected = (ImmPrim)i == s->prim;
+		canvas_frame(&cell, (Rect){0, 0, cell.width, cell.height},
+		             selected ? THEME_ACCENT : THEME_GRID);
+		const char *name = imm_prim_name((ImmPrim)i);
+		font_draw(&cell, (cell.width - font_text_width(name, 1)) / 2, 6, name,
+		          selected ? THEME_ACCENT : THEME_TEXT, 1);
+		/* The drawing area: the largest square under the label, centred. */
+		int top = 6 + FONT_CELL_H + 4, side = cell.height - top - 8;
+		if (cell.width - 16 < side)
+			side = cell.width - 16;
+		if (side < 8)
+			continue;
+		int ax = (cell.width - side) / 2, ay = top + (cell.height - top - side) / 2;
+		Canvas area;
+		canvas_sub(&cell, (Rect){ax, ay, ax + side, ay + side}, &area);
+		Imm g;
+		imm_init(&g, &area);
+		/* A margin around the unit square leaves room for the labels. */
+		imm_ortho(&g, -1.2, 1.2, -1.2, 1.2);
+		const Sample *sm = &samples[i];
+		draw_prim(&g, (ImmPrim)i, sm->v, sm->n, s->outline);
+		draw_vertex_labels(&cell, &g, ax, ay, sm->v, sm->n);
+		imm_free(&g);
+	}
+}
+
+static void draw_own(Primitives *s, Canvas *c)
+{
+	const PointF *v = s->verts;
+	Imm g;
+	imm_init(&g, c);
+	draw_prim(&g, s->prim, v, s->nverts, s->outline);
+	draw_vertex_labels(c, &g, 0, 0, v, s->nverts);
+	imm_free(&g);
+	char title[96];
+	size_t pieces = imm_assemble(s->prim, s->nverts, NULL, 0);
+	snprintf(title, sizeof title, "%s: %zu vertices make %zu %s", imm_prim_name(s->prim),
+	         s->nverts, pieces, piece_word(s->prim, pieces));
+	font_draw(c, 10, 8, title, THEME_ACCENT, 1);
+	if (s->nverts == 0)
+		font_draw(c, 10, 24, "Click to add vertices; 0-9 or the menu change the type.",
+		          THEME_DIM, 1);
+}
+
+static void draw(void *self, Canvas *c)
+{
+	Primitives *s = self;
+	canvas_clear(c, THEME_BG);
+	if (s->gallery)
+		draw_gallery(s, c);
+	else
+		draw_own(s, c);
+}
+
+static void status(const void *self, char *buf, size_t len)
+{
+	const Primitives *s = self;
+	if (s->gallery)
+		snprintf(buf, len, "gallery, %s selected | (%d, %d) | click a type to draw your own",
+		         imm_prim_name(s->prim), s->px, s->py);
+	else
+		snprintf(buf, len, "%s | %zu vertices | (%d, %d) | click to add a vertex",
+		         imm_prim_name(s->prim), s->nverts, s->px, s->py);
+}
+
+static bool checked(const void *self, int id)
+{
+	const Primitives *s = self;
+	if (id >= ID_TYPE0 && id < ID_TYPE0 + IMM_PRIM_COUNT)
+		return s->prim == (ImmPrim)(id - ID_TYPE0);
+	if (id == ID_GALLERY)
+		return s->gallery;
+	if (id == ID_OUTLINE)
+		return s->outline;
+	return false;
+}
+
+const Lab lab_primitives = {
+	.number = 1,
+	.name = "primitives",
+	.title = "Primitives",
+	.summary = "The ten OpenGL Begin/End primitive types on sample and clicked vertices.",
+	.menu = menu,
+	.menu_len = sizeof menu / sizeof menu[0],
+	.create = create,
+	.destroy = destroy,
+	.event = event,
+	.animating = NULL,
+	.draw = draw,
+	.status = status,
+	.checked = checked,
+	.help = "Left click: add a vertex (draw view) or pick a type (gallery).\n"
+	        "Vertices v0, v1, ... are grouped as OpenGL groups them; each piece\n"
+	        "takes the colour of its provoking vertex.",
+};

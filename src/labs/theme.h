@@ -1,0 +1,40 @@
+#ifndef CGLAB_THEME_H
+#define CGLAB_THEME_H
+
+/*
+ * Every default look-and-feel value in one place: colours, the status line,
+ * the menu's metrics.  Static const tables, read by the shell and the labs.
+ */
+
+#include <stdint.h>
+
+enum {
+	THEME_BG = 0x101820,        /* canvas background */
+	THEME_GRID = 0x1c2a36,      /* faint grid lines */
+	THEME_AXIS = 0x3c5a72,      /* coordinate axes */
+	THEME_TEXT = 0xe8eef2,      /* labels */
+	THEME_DIM = 0x8a9aa8,       /* secondary labels */
+	THEME_ACCENT = 0xffcc33,    /* selection, vertices */
+	THEME_PREVIEW = 0x66ccff,   /* rubber bands */
+	THEME_STATUS_BG = 0x26323c, /* status line */
+	THEME_STATUS_FG = 0xe8eef2,
+	THEME_HELP_BG = 0x0b1116,   /* help overlay panel */
+	THEME_MENU_BG = 0xeceff1,
+	THEME_MENU_FG = 0x1a1a1a,
+	THEME_MENU_DIM = 0x6b7780,
+	THEME_MENU_HI_BG = 0x2f6fb0,
+	THEME_MENU_HI_FG = 0xffffff,
+	THEME_MENU_BORDER = 0x56616b,
+};
+
+/* Height of the status line at the bottom of the window, in pixels. */
+enum { THEME_STATUS_H = 16 };
+
+/* Distinct colours for primitives, cycled by index. */
+static const uint32_t theme_palette[] = {
+	0xe6194b, 0x3cb44b, 0xffe119, 0x4363d8, 0xf58231, 0x911eb4,
+	0x46f0f0, 0xf032e6, 0xbcf60c, 0xfabebe, 0x008080, 0xe6beff,
+};
+enum { THEME_PALETTE_LEN = sizeof theme_palette / sizeof theme_palette[0] };
+
+#endif

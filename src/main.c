@@ -1,0 +1,51 @@
+/*
+ * cglab: parse the options, then run one frontend: the X11 window, or the
+ * headless renderer.
+ */
+
+#include <stdio.h>
+#include <string.h>
+
+#include "app/options.h"
+#include "config.h"
+#include "headless/render.h"
+#include "labs/lab.h"
+#include "x11/x11.h"
+
+static int list_labs(void)
+{
+	for (size_t i = 0; i < lab_count(); i++) {
+		const Lab *l = lab_at(i);
+		printf("%d  %-12s %s\n", l->number, l->name, l->summary);
+	}
+	return 0;
+}
+
+int main(int argc, char **argv)
+{
+	Options o;
+	char err[256];
+	if (!options_parse(argc, argv, &o, err, sizeof err)) {
+		fprintf(stderr, "cglab: %s\n", err);
+		return 2;
+	}
+	switch (o.mode) {
+	case MODE_HELP:
+		fputs(options_usage, stdout);
+		return 0;
+	case MODE_VERSION:
+		printf("%s %s\n", PACKAGE_NAME, PACKAGE_VERSION);
+		return 0;
+	case MODE_LIST:
+		return list_labs();
+	case MODE_RENDER:
+		return render_run(&o);
+	case MODE_WINDOW:
+		if (o.lab && !lab_find(o.lab)) {
+			fprintf(stderr, "cglab: unknown lab '%s' (cglab --list shows them)\n", o.lab);
+			return 2;
+		}
+		return x11_run(&o);
+	}
+	return 2;
+}

@@ -1,0 +1,322 @@
+/*
+ * The X frontend's event loop.
+ *
+ * One select() on the connection.  Events already queued inside Xlib do not
+ * wake select, so XPending is drained first; the timeout is the next frame
+ * deadline on CLOCK_MONOTONIC while the lab animates and infinite otherwise,
+ * so an idle cglab makes no wake-ups at all.  The picture is redrawn and
+ * presented at most once per pass, only when something changed.
+ */
+
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/select.h>
+#include <time.h>
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <X11/keysym.h>
+
+#include "../app/app.h"
+#include "backbuffer.h"
+#include "menuwin.h"
+#include "window.h"
+#include "x11.h"
+#include "xerror.h"
+
+enum { FRAME_NS = 1000000000 / 60 };
+
+typedef struct {
+	Display *dpy;
+	TopWindow top;
+	Backbuffer bb;
+	MenuWindow menu;
+	App *app;
+	bool running;
+	bool need_present;     /* the window lost its pixels (Expose) */
+	int pending_w, pending_h; /* the latest ConfigureNotify size */
+	bool mapped;
+	char title[64];
+	int64_t next_frame;    /* deadline of the next tick, ns */
+	int64_t anim_start;    /* when animation time started counting */
+	uint64_t ms_sent;      /* animation ms delivered since anim_start */
+	bool animating;
+} X;
+
+static int64_t now_ns(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec;
+}
+
+/* Keysyms to the abstract key codes: mostly the identity. */
+static unsigned translate_key(XKeyEvent *ev, unsigned *mods)
+{
+	char buf[8];
+	KeySym ks = NoSymbol;
+	XLookupString(ev, buf, sizeof buf, &ks, NULL);
+	*mods = ev->state & (ShiftMask | ControlMask | Mod1Mask);
+	*mods = (*mods & ShiftMask ? MOD_SHIFT : 0) | (*mods & ControlMask ? MOD_CTRL : 0) |
+	        (*mods & Mod1Mask ? MOD_ALT : 0);
+	if (ks >= XK_KP_0 && ks <= XK_KP_9)
+		ks = '0' + (ks - XK_KP_0);
+	switch (ks) {
+	case XK_KP_Add: ks = '+'; break;
+	case XK_KP_Subtract: ks = '-'; break;
+	case XK_KP_Multiply: ks = '*'; break;
+	case XK_KP_Divide: ks = '/'; break;
+	case XK_KP_Decimal: ks = '.'; break;
+	case XK_ISO_Left_Tab: ks = XK_Tab; break;
+	default: break;
+	}
+	/* A printable key already carries its shift level. */
+	if (ks >= 0x20 && ks < 0x100)
+		*mods &= ~(unsigned)MOD_SHIFT;
+	return ks <= 0xffff ? (unsigned)ks : 0;
+}
+
+static void feed(X *x, Event ev)
+{
+	app_event(x->app, &ev);
+}
+
+static void on_key(X *x, XEvent *ev)
+{
+	unsigned mods, key = translate_key(&ev->xkey, &mods);
+	if (!key)
+		return;
+	if (x->menu.open) {
+		int chosen;
+		if (menuwin_key(&x->menu, key, &chosen) == MENU_CHOSEN)
+			feed(x, (Event){.type = EV_MENU, .id = chosen});
+		return;
+	}
+	feed(x, (Event){.type = EV_KEY, .key = key, .mods = mods});
+}
+
+static int held_button(unsigned state)
+{
+	if (state & Button1Mask)
+		return 1;
+	if (state & Button2Mask)
+		return 2;
+	if (state & Button3Mask)
+		return 3;
+	return 0;
+}
+
+static void on_button(X *x, XEvent *ev)
+{
+	XButtonEvent *b = &ev->xbutton;
+	if (x->menu.open)
+		return;
+	if (b->button == Button3) {
+		if (ev->type == ButtonPress) {
+			size_t n;
+			const MenuEntry *e = app_menu(x->app, &n);
+			menuwin_open(&x->menu, e, n, b->x_root, b->y_root, b->time);
+		}
+		return;
+	}
+	feed(x, (Event){.type = ev->type == ButtonPress ? EV_PRESS : EV_RELEASE, .x = b->x,
+	                .y = b->y, .button = (int)b->button});
+}
+
+static void on_motion(X *x, XEvent *ev)
+{
+	feed(x, (Event){.type = EV_MOTION, .x = ev->xmotion.x, .y = ev->xmotion.y,
+	                .button = held_button(ev->xmotion.state)});
+}
+
+static void on_configure(X *x, XEvent *ev)
+{
+	x->pending_w = ev->xconfigure.width;
+	x->pending_h = ev->xconfigure.height;
+}
+
+static void on_client_message(X *x, XEvent *ev)
+{
+	if (ev->xclient.message_type == x->top.wm_protocols &&
+	    (Atom)ev->xclient.data.l[0] == x->top.wm_delete)
+		x->running = false;
+}
+
+static void handle(X *x, XEvent *ev)
+{
+	if (backbuffer_event(&x->bb, ev))
+		return;
+	if (ev->xany.window == x->menu.win && x->menu.open) {
+		int chosen;
+		if (menuwin_event(&x->menu, ev, &chosen) == MENU_CHOSEN)
+			feed(x, (Event){.type = EV_MENU, .id = chosen});
+		return;
+	}
+	if (x->menu.open && (ev->type == ButtonPress || ev->type == ButtonRelease ||
+	                     ev->type == MotionNotify)) {
+		/* Grabbed pointer events are reported to the menu window. */
+		int chosen;
+		if (menuwin_event(&x->menu, ev, &chosen) == MENU_CHOSEN)
+			feed(x, (Event){.type = EV_MENU, .id = chosen});
+		return;
+	}
+	switch (ev->type) {
+	case KeyPress: on_key(x, ev); break;
+	case ButtonPress:
+	case ButtonRelease: on_button(x, ev); break;
+	case MotionNotify: on_motion(x, ev); break;
+	case ConfigureNotify: on_configure(x, ev); break;
+	case Expose:
+		if (ev->xexpose.count == 0)
+			x->need_present = true;
+		break;
+	case MapNotify: x->mapped = true; x->need_present = true; break;
+	case UnmapNotify: x->mapped = false; break;
+	case ClientMessage: on_client_message(x, ev); break;
+	default: break;
+	}
+}
+
+/* Applies a pending resize to the shell and the backbuffer. */
+static bool apply_resize(X *x)
+{
+	int w = x->pending_w, h = x->pending_h;
+	if (w <= 0 || h <= 0 || (w == x->bb.width && h == x->bb.height))
+		return true;
+	if (!backbuffer_resize(&x->bb, w, h)) {
+		fprintf(stderr, "cglab: out of memory for a %dx%d window\n", w, h);
+		return false;
+	}
+	feed(x, (Event){.type = EV_RESIZE, .width = w, .height = h});
+	return true;
+}
+
+/* Delivers the animation time elapsed since the last tick. */
+static void tick(X *x, int64_t now)
+{
+	bool anim = app_animating(x->app);
+	if (anim && !x->animating) {
+		x->anim_start = now;
+		x->ms_sent = 0;
+		x->next_frame = now + FRAME_NS;
+	}
+	x->animating = anim;
+	if (!anim || now < x->next_frame)
+		return;
+	uint64_t total_ms = (uint64_t)((now - x->anim_start) / 1000000);
+	if (total_ms > x->ms_sent) {
+		feed(x, (Event){.type = EV_TICK, .ms = (unsigned)(total_ms - x->ms_sent)});
+		x->ms_sent = total_ms;
+	}
+	x->next_frame += FRAME_NS;
+	if (x->next_frame <= now) /* fell behind: skip, don't burst */
+		x->next_frame = now + FRAME_NS;
+}
+
+static void draw_if_needed(X *x)
+{
+	bool dirty = app_take_dirty(x->app);
+	if (strcmp(x->title, app_title(x->app)) != 0) {
+		snprintf(x->title, sizeof x->title, "%s", app_title(x->app));
+		topwin_set_title(&x->top, x->title);
+	}
+	if (!x->mapped || (!dirty && !x->need_present))
+		return;
+	if (dirty) {
+		backbuffer_wait(&x->bb);
+		app_draw(x->app, &x->bb.canvas);
+	}
+	backbuffer_present(&x->bb);
+	x->need_present = false;
+}
+
+static int wait_for_input(X *x)
+{
+	int fd = ConnectionNumber(x->dpy);
+	for (;;) {
+		fd_set rd;
+		FD_ZERO(&rd);
+		FD_SET(fd, &rd);
+		struct timeval tv, *timeout = NULL;
+		if (x->animating) {
+			int64_t left = x->next_frame - now_ns();
+			if (left < 0)
+				left = 0;
+			tv.tv_sec = (time_t)(left / 1000000000);
+			tv.tv_usec = (suseconds_t)(left % 1000000000 / 1000);
+			timeout = &tv;
+		}
+		int r = select(fd + 1, &rd, NULL, NULL, timeout);
+		if (r >= 0)
+			return 0;
+		if (errno != EINTR) {
+			perror("cglab: select");
+			return -1;
+		}
+	}
+}
+
+static int run(X *x)
+{
+	while (x->running) {
+		while (XPending(x->dpy) && x->running) {
+			XEvent ev;
+			XNextEvent(x->dpy, &ev);
+			handle(x, &ev);
+		}
+		if (!x->running || app_quit_requested(x->app))
+			break;
+		if (!apply_resize(x))
+			return 1;
+		tick(x, now_ns());
+		draw_if_needed(x);
+		XFlush(x->dpy);
+		if (XPending(x->dpy))
+			continue;
+		if (wait_for_input(x) < 0)
+			return 1;
+	}
+	return 0;
+}
+
+int x11_run(const Options *o)
+{
+	const char *name = o->display ? o->display : XDisplayName(NULL);
+	Display *dpy = XOpenDisplay(o->display);
+	if (!dpy) {
+		fprintf(stderr,
+		        "cglab: cannot open display '%s'; set DISPLAY or -display, or run without a "
+		        "display: cglab --render LAB -o out.ppm (or under xvfb-run)\n",
+		        name && *name ? name : "");
+		return 1;
+	}
+	xerror_install(DisplayString(dpy));
+	X x = {.dpy = dpy, .running = true};
+	char err[256];
+	int status = 1;
+	if (!topwin_create(&x.top, dpy, &o->geometry, err, sizeof err) ||
+	    !backbuffer_init(&x.bb, dpy, x.top.win, x.top.visual, x.top.depth, !o->no_shm, err,
+	                     sizeof err) ||
+	    !menuwin_init(&x.menu, dpy, x.top.root, x.top.visual, x.top.depth, x.top.cmap, err,
+	                  sizeof err)) {
+		fprintf(stderr, "cglab: display %s: %s\n", DisplayString(dpy), err);
+		goto out;
+	}
+	x.app = app_new(x.top.width, x.top.height);
+	if (!x.app || !backbuffer_resize(&x.bb, x.top.width, x.top.height) ||
+	    (o->lab && !app_open(x.app, lab_find(o->lab)))) {
+		fprintf(stderr, "cglab: out of memory\n");
+		goto out;
+	}
+	x.pending_w = x.top.width;
+	x.pending_h = x.top.height;
+	XMapWindow(dpy, x.top.win);
+	status = run(&x);
+out:
+	app_free(x.app);
+	menuwin_free(&x.menu);
+	backbuffer_free(&x.bb);
+	topwin_destroy(&x.top);
+	XCloseDisplay(dpy);
+	return status;
+}

@@ -1,0 +1,117 @@
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+#include <X11/Xatom.h>
+#include <X11/Xutil.h>
+
+#include "window.h"
+
+/* Chooses the default visual if TrueColor, else a 24-bit TrueColor one. */
+static bool pick_visual(TopWindow *t)
+{
+	t->visual = DefaultVisual(t->dpy, t->screen);
+	t->depth = DefaultDepth(t->dpy, t->screen);
+	t->cmap = DefaultColormap(t->dpy, t->screen);
+	if (t->visual->class == TrueColor)
+		return true;
+	XVisualInfo vi;
+	if (!XMatchVisualInfo(t->dpy, t->screen, 24, TrueColor, &vi))
+		return false;
+	t->visual = vi.visual;
+	t->depth = vi.depth;
+	t->cmap = XCreateColormap(t->dpy, t->root, vi.visual, AllocNone);
+	t->own_cmap = true;
+	return true;
+}
+
+bool topwin_create(TopWindow *t, Display *dpy, const Geometry *g, char *err, size_t errlen)
+{
+	memset(t, 0, sizeof *t);
+	t->dpy = dpy;
+	t->screen = DefaultScreen(dpy);
+	t->root = RootWindow(dpy, t->screen);
+	if (!pick_visual(t)) {
+		/* Let the backbuffer name the unusable default visual. */
+		t->visual = DefaultVisual(dpy, t->screen);
+		t->depth = DefaultDepth(dpy, t->screen);
+		t->cmap = DefaultColormap(dpy, t->screen);
+	}
+	int sw = DisplayWidth(dpy, t->screen), sh = DisplayHeight(dpy, t->screen);
+	t->width = g->has_size ? g->width : DEFAULT_WIDTH;
+	t->height = g->has_size ? g->height : DEFAULT_HEIGHT;
+	int x = 0, y = 0;
+	if (g->has_pos) {
+		x = g->x_negative ? sw - t->width - g->x : g->x;
+		y = g->y_negative ? sh - t->height - g->y : g->y;
+	}
+	XSetWindowAttributes wa = {
+		.background_pixmap = None,
+		.border_pixel = 0,
+		.colormap = t->cmap,
+		.bit_gravity = NorthWestGravity,
+		.event_mask = ExposureMask | StructureNotifyMask | KeyPressMask | ButtonPressMask |
+		              ButtonReleaseMask | PointerMotionMask | LeaveWindowMask,
+	};
+	t->win = XCreateWindow(dpy, t->root, x, y, (unsigned)t->width, (unsigned)t->height, 0,
+	                       t->depth, InputOutput, t->visual,
+	                       CWBackPixmap | CWBorderPixel | CWColormap | CWBitGravity | CWEventMask,
+	                       &wa);
+	if (!t->win) {
+		snprintf(err, errlen, "cannot create a window");
+		return false;
+	}
+
+	XSizeHints *size = XAllocSizeHints();
+	XWMHints *wm = XAllocWMHints();
+	XClassHint *cls = XAllocClassHint();
+	if (size) {
+		size->flags = PMinSize | (g->has_size ? USSize : PSize) | (g->has_pos ? USPosition : 0);
+		size->min_width = MIN_WIDTH;
+		size->min_height = MIN_HEIGHT;
+		size->width = t->width;
+		size->height = t->height;
+		size->x = x;
+		size->y = y;
+	}
+	if (wm) {
+		wm->flags = InputHint | StateHint;
+		wm->input = True;
+		wm->initial_state = NormalState;
+	}
+	if (cls) {
+		cls->res_name = "cglab";
+		cls->res_class = "Cglab";
+	}
+	XmbSetWMProperties(dpy, t->win, "cglab", "cglab", NULL, 0, size, wm, cls);
+	XFree(size);
+	XFree(wm);
+	XFree(cls);
+
+	t->wm_protocols = XInternAtom(dpy, "WM_PROTOCOLS", False);
+	t->wm_delete = XInternAtom(dpy, "WM_DELETE_WINDOW", False);
+	t->net_wm_name = XInternAtom(dpy, "_NET_WM_NAME", False);
+	t->utf8_string = XInternAtom(dpy, "UTF8_STRING", False);
+	XSetWMProtocols(dpy, t->win, &t->wm_delete, 1);
+	long pid = (long)getpid();
+	XChangeProperty(dpy, t->win, XInternAtom(dpy, "_NET_WM_PID", False), XA_CARDINAL, 32,
+	                PropModeReplace, (unsigned char *)&pid, 1);
+	topwin_set_title(t, "cglab");
+	return true;
+}
+
+void topwin_set_title(TopWindow *t, const char *title)
+{
+	XStoreName(t->dpy, t->win, title);
+	XSetIconName(t->dpy, t->win, title);
+	XChangeProperty(t->dpy, t->win, t->net_wm_name, t->utf8_string, 8, PropModeReplace,
+	                (const unsigned char *)title, (int)strlen(title));
+}
+
+void topwin_destroy(TopWindow *t)
+{
+	if (t->win)
+		XDestroyWindow(t->dpy, t->win);
+	if (t->own_cmap)
+		XFreeColormap(t->dpy, t->cmap);
+	t->win = 0;
+}

@@ -1,0 +1,51 @@
+#include <stdio.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include "xerror.h"
+
+static const char *display_label = "";
+static int trapping;
+static int trapped_code;
+
+static int on_error(Display *dpy, XErrorEvent *e)
+{
+	if (trapping) {
+		if (!trapped_code)
+			trapped_code = e->error_code;
+		return 0;
+	}
+	char text[128];
+	XGetErrorText(dpy, e->error_code, text, sizeof text);
+	fprintf(stderr, "cglab: X error on display %s: %s (request %d.%d, resource 0x%lx)\n",
+	        display_label, text, e->request_code, e->minor_code, e->resourceid);
+	exit(1);
+}
+
+static int on_io_error(Display *dpy)
+{
+	(void)dpy;
+	fprintf(stderr, "cglab: lost the connection to display %s\n", display_label);
+	_exit(1);
+}
+
+void xerror_install(const char *display_name)
+{
+	display_label = display_name ? display_name : "";
+	XSetErrorHandler(on_error);
+	XSetIOErrorHandler(on_io_error);
+}
+
+void xerror_trap_begin(Display *dpy)
+{
+	XSync(dpy, False);
+	trapping = 1;
+	trapped_code = 0;
+}
+
+int xerror_trap_end(Display *dpy)
+{
+	XSync(dpy, False);
+	trapping = 0;
+	return trapped_code;
+}

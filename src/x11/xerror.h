@@ -1,0 +1,22 @@
+#ifndef CGLAB_XERROR_H
+#define CGLAB_XERROR_H
+
+/*
+ * X error handling.  Xlib's handlers take no user data, so the trap below
+ * keeps its state in file scope (xerror.c): the one place that does.
+ *
+ * By default an X protocol error prints the failed request and exits with
+ * status 1; losing the connection prints one line and exits with status 1.
+ * Between xerror_trap_begin and xerror_trap_end errors are recorded instead.
+ */
+
+#include <X11/Xlib.h>
+
+/* xerror_install sets the handlers; display_name is used in messages. */
+void xerror_install(const char *display_name);
+
+void xerror_trap_begin(Display *dpy);
+/* xerror_trap_end syncs and returns the first trapped error code, or 0. */
+int xerror_trap_end(Display *dpy);
+
+#endif

@@ -1,0 +1,3 @@
+## Test suites (included from the top Makefile.am).
+TESTS =
+check_PROGRAMS =
