@@ -146,6 +146,11 @@ static void handle(X *x, XEvent *ev)
 {
 	if (backbuffer_event(&x->bb, ev))
 		return;
+	if (ev->type == KeyPress) {
+		/* The menu's keyboard grab reports keys to its window: on_key routes them. */
+		on_key(x, ev);
+		return;
+	}
 	if (ev->xany.window == x->menu.win && x->menu.open) {
 		int chosen;
 		if (menuwin_event(&x->menu, ev, &chosen) == MENU_CHOSEN)
@@ -161,7 +166,6 @@ static void handle(X *x, XEvent *ev)
 		return;
 	}
 	switch (ev->type) {
-	case KeyPress: on_key(x, ev); break;
 	case ButtonPress:
 	case ButtonRelease: on_button(x, ev); break;
 	case MotionNotify: on_motion(x, ev); break;
