@@ -1,3 +1,44 @@
 ## Test suites (included from the top Makefile.am).
-TESTS =
-check_PROGRAMS =
+##
+## One check suite per module; each program runs its suite and exits 0 only
+## if every test passed.  test_xoracle compares the core with the X server's
+## own rasterizer and test_xsuite drives the real window; both start a
+## private Xvfb and skip (exit 77) when none is installed.
+
+UNIT_SUITES = tests/test_canvas tests/test_font tests/test_ppm tests/test_line \
+	tests/test_polyfill tests/test_xform tests/test_imm tests/test_pixfmt \
+	tests/test_script tests/test_menu tests/test_options tests/test_labs
+
+TESTS = $(UNIT_SUITES)
+check_PROGRAMS = $(UNIT_SUITES)
+check_LIBRARIES = tests/libtestmain.a
+tests_libtestmain_a_SOURCES = tests/check_main.c tests/testutil.h tests/xvfb.c tests/xvfb.h
+tests_libtestmain_a_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+TEST_LIBS = tests/libtestmain.a libcgapp.a libcgcore.a $(CHECK_LIBS) $(LIBS)
+
+tests_test_canvas_CFLAGS = $(TEST_CFLAGS)
+tests_test_canvas_LDADD = $(TEST_LIBS)
+tests_test_font_CFLAGS = $(TEST_CFLAGS)
+tests_test_font_LDADD = $(TEST_LIBS)
+tests_test_ppm_CFLAGS = $(TEST_CFLAGS)
+tests_test_ppm_LDADD = $(TEST_LIBS)
+tests_test_line_CFLAGS = $(TEST_CFLAGS)
+tests_test_line_LDADD = $(TEST_LIBS)
+tests_test_polyfill_CFLAGS = $(TEST_CFLAGS)
+tests_test_polyfill_LDADD = $(TEST_LIBS)
+tests_test_xform_CFLAGS = $(TEST_CFLAGS)
+tests_test_xform_LDADD = $(TEST_LIBS)
+tests_test_imm_CFLAGS = $(TEST_CFLAGS)
+tests_test_imm_LDADD = $(TEST_LIBS)
+tests_test_pixfmt_CFLAGS = $(TEST_CFLAGS)
+tests_test_pixfmt_LDADD = $(TEST_LIBS)
+tests_test_script_CFLAGS = $(TEST_CFLAGS)
+tests_test_script_LDADD = $(TEST_LIBS)
+tests_test_menu_CFLAGS = $(TEST_CFLAGS)
+tests_test_menu_LDADD = $(TEST_LIBS)
+tests_test_options_CFLAGS = $(TEST_CFLAGS)
+tests_test_options_LDADD = $(TEST_LIBS)
+tests_test_labs_CFLAGS = $(TEST_CFLAGS)
+tests_test_labs_LDADD = $(TEST_LIBS)

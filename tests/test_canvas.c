@@ -1,0 +1,138 @@
+#include <limits.h>
+#include <stdlib.h>
+
+#include "cglab/canvas.h"
+#include "testutil.h"
+
+/* A new canvas is black, with the clip rectangle covering it. */
+START_TEST(new_is_black_and_unclipped)
+{
+	Canvas c;
+	ck_assert(canvas_new(&c, 7, 5));
+	for (int i = 0; i < 35; i++)
+		ck_assert_uint_eq(c.pixels[i], 0);
+	ck_assert_int_eq(c.clip.x0, 0);
+	ck_assert_int_eq(c.clip.x1, 7);
+	ck_assert_int_eq(c.clip.y1, 5);
+	canvas_free(&c);
+}
+END_TEST
+
+/* Bad sizes are refused and leave a zeroed canvas that canvas_free accepts. */
+START_TEST(bad_sizes_refused)
+{
+	Canvas c;
+	ck_assert(!canvas_new(&c, 0, 5));
+	ck_assert(!canvas_new(&c, 5, -1));
+	ck_assert(!canvas_new(&c, 40000, 1));
+	ck_assert_ptr_null(c.pixels);
+	canvas_free(&c);
+}
+END_TEST
+
+/* Rectangles are half-open: [1,4) x [1,3) lights 3x2 pixels. */
+START_TEST(fill_rect_half_open)
+{
+	Canvas c;
+	canvas_new(&c, 5, 4);
+	canvas_fill_rect(&c, (Rect){1, 1, 4, 3}, 1);
+	static const char *const want[] = {".....", ".###.", ".###.", "....."};
+	ck_assert(canvas_matches_grid(&c, want, 1));
+	canvas_free(&c);
+}
+END_TEST
+
+/* Writes far outside the canvas, at INT_MIN/INT_MAX, are dropped safely. */
+START_TEST(huge_coordinates_are_clipped)
+{
+	Canvas c;
+	canvas_new(&c, 4, 4);
+	canvas_put(&c, INT_MIN, INT_MAX, 1);
+	canvas_span(&c, 2, INT_MIN, INT_MAX, 2);
+	canvas_fill_rect(&c, (Rect){INT_MIN, INT_MIN, INT_MAX, 1}, 3);
+	canvas_span(&c, INT_MAX, 0, 4, 4);
+	static const char *const row0[] = {"3333", "....", "2222", "...."};
+	uint32_t legend[256] = {0};
+	legend['2'] = 2;
+	legend['3'] = 3;
+	Canvas want;
+	canvas_new(&want, 4, 4);
+	canvas_from_grid(&want, row0, legend);
+	for (int i = 0; i < 16; i++)
+		ck_assert_uint_eq(c.pixels[i], want.pixels[i]);
+	canvas_free(&want);
+	canvas_free(&c);
+}
+END_TEST
+
+/* The clip rectangle limits every write, and is kept inside the canvas. */
+START_TEST(clip_rect_limits_writes)
+{
+	Canvas c;
+	canvas_new(&c, 6, 3);
+	canvas_set_clip(&c, (Rect){2, -5, 100, 2});
+	ck_assert_int_eq(c.clip.x1, 6);
+	ck_assert_int_eq(c.clip.y0, 0);
+	canvas_clear(&c, 1);
+	canvas_put(&c, 0, 0, 1);
+	static const char *const want[] = {"..####", "..####", "......"};
+	ck_assert(canvas_matches_grid(&c, want, 1));
+	canvas_free(&c);
+}
+END_TEST
+
+/* A sub-canvas shares pixels, with its origin at the rectangle's corner. */
+START_TEST(sub_canvas_views_pixels)
+{
+	Canvas c, s;
+	canvas_new(&c, 5, 5);
+	canvas_sub(&c, (Rect){1, 2, 4, 10}, &s);
+	ck_assert_int_eq(s.width, 3);
+	ck_assert_int_eq(s.height, 3);
+	canvas_put(&s, 0, 0, 9);
+	canvas_put(&s, 3, 0, 9); /* outside the view: dropped */
+	ck_assert_uint_eq(c.pixels[2 * 5 + 1], 9);
+	ck_assert_uint_eq(c.pixels[2 * 5 + 4], 0);
+	canvas_free(&c);
+}
+END_TEST
+
+/* A one-pixel frame outlines the rectangle from the inside. */
+START_TEST(frame_outlines)
+{
+	Canvas c;
+	canvas_new(&c, 5, 4);
+	canvas_frame(&c, (Rect){0, 0, 5, 4}, 1);
+	static const char *const want[] = {"#####", "#...#", "#...#", "#####"};
+	ck_assert(canvas_matches_grid(&c, want, 1));
+	canvas_free(&c);
+}
+END_TEST
+
+/* Blending at alpha 128 halves each channel towards the colour. */
+START_TEST(blend_halves)
+{
+	Canvas c;
+	canvas_new(&c, 1, 1);
+	c.pixels[0] = 0xc86420;
+	canvas_blend_rect(&c, (Rect){0, 0, 1, 1}, 0, 128);
+	ck_assert_uint_eq(c.pixels[0], 0x643210);
+	canvas_free(&c);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("canvas");
+	TCase *t = tcase_create("writes");
+	tcase_add_test(t, new_is_black_and_unclipped);
+	tcase_add_test(t, bad_sizes_refused);
+	tcase_add_test(t, fill_rect_half_open);
+	tcase_add_test(t, huge_coordinates_are_clipped);
+	tcase_add_test(t, clip_rect_limits_writes);
+	tcase_add_test(t, sub_canvas_views_pixels);
+	tcase_add_test(t, frame_outlines);
+	tcase_add_test(t, blend_halves);
+	suite_add_tcase(s, t);
+	return s;
+}

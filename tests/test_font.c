@@ -1,0 +1,105 @@
+#include <string.h>
+
+#include "cglab/font.h"
+#include "testutil.h"
+
+/* Every printable character has a 5x9 glyph, and all but space have ink. */
+START_TEST(every_glyph_has_ink)
+{
+	for (int ch = 0x21; ch < 0x7f; ch++) {
+		int ink = 0;
+		for (int y = 0; y < FONT_GLYPH_H; y++)
+			for (int x = 0; x < FONT_GLYPH_W; x++)
+				ink += font_glyph_ink((char)ch, x, y);
+		ck_assert_msg(ink > 0, "glyph %c is empty", ch);
+	}
+	for (int y = 0; y < FONT_GLYPH_H; y++)
+		for (int x = 0; x < FONT_GLYPH_W; x++)
+			ck_assert(!font_glyph_ink(' ', x, y));
+}
+END_TEST
+
+/* No two printable glyphs are identical (each character is readable). */
+START_TEST(glyphs_are_distinct)
+{
+	for (int a = 0x21; a < 0x7f; a++)
+		for (int b = a + 1; b < 0x7f; b++) {
+			bool same = true;
+			for (int y = 0; y < FONT_GLYPH_H && same; y++)
+				for (int x = 0; x < FONT_GLYPH_W && same; x++)
+					same = font_glyph_ink((char)a, x, y) == font_glyph_ink((char)b, x, y);
+			ck_assert_msg(!same, "glyphs %c and %c are identical", a, b);
+		}
+}
+END_TEST
+
+/* Descenders reach below the baseline; capitals do not. */
+START_TEST(descenders_below_baseline)
+{
+	const char *desc = "gjpqy", *caps = "ABCXYZ";
+	for (const char *p = desc; *p; p++) {
+		bool below = false;
+		for (int x = 0; x < FONT_GLYPH_W; x++)
+			below |= font_glyph_ink(*p, x, 7) || font_glyph_ink(*p, x, 8);
+		ck_assert_msg(below, "%c has no descender", *p);
+	}
+	for (const char *p = caps; *p; p++)
+		for (int x = 0; x < FONT_GLYPH_W; x++)
+			ck_assert(!font_glyph_ink(*p, x, 7) && !font_glyph_ink(*p, x, 8));
+}
+END_TEST
+
+/* Text is measured per cell and per line, times the scale. */
+START_TEST(measures)
+{
+	ck_assert_int_eq(font_text_width("abc", 1), 3 * FONT_CELL_W);
+	ck_assert_int_eq(font_text_width("ab\nwxyz", 2), 4 * FONT_CELL_W * 2);
+	ck_assert_int_eq(font_text_height("a\nb\nc", 1), 3 * FONT_CELL_H);
+	ck_assert_int_eq(font_text_width("", 1), 0);
+}
+END_TEST
+
+/* Drawn text lights exactly the glyph's ink, at the given origin. */
+START_TEST(draw_matches_glyph)
+{
+	Canvas c;
+	canvas_new(&c, 20, 12);
+	int end = font_draw(&c, 3, 2, "A", 7, 1);
+	ck_assert_int_eq(end, 3 + FONT_CELL_W);
+	for (int y = 0; y < 12; y++)
+		for (int x = 0; x < 20; x++) {
+			bool ink = font_glyph_ink('A', x - 3, y - 2);
+			ck_assert_uint_eq(c.pixels[y * 20 + x], ink ? 7u : 0u);
+		}
+	canvas_free(&c);
+}
+END_TEST
+
+/* Characters outside ASCII draw as '?', and text off the canvas is safe. */
+START_TEST(non_ascii_and_offscreen)
+{
+	Canvas a, b;
+	canvas_new(&a, 8, 12);
+	canvas_new(&b, 8, 12);
+	font_draw(&a, 0, 0, "\x81", 1, 1);
+	font_draw(&b, 0, 0, "?", 1, 1);
+	ck_assert_int_eq(memcmp(a.pixels, b.pixels, 8 * 12 * 4), 0);
+	font_draw(&a, -100000, 2000000000, "offscreen", 1, 3);
+	canvas_free(&a);
+	canvas_free(&b);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("font");
+	TCase *t = tcase_create("glyphs");
+	tcase_add_test(t, every_glyph_has_ink);
+	tcase_add_test(t, glyphs_are_distinct);
+	tcase_add_test(t, descenders_below_baseline);
+	tcase_add_test(t, measures);
+	tcase_add_test(t, draw_matches_glyph);
+	tcase_add_test(t, non_ascii_and_offscreen);
+	suite_add_tcase(s, t);
+	return s;
+}

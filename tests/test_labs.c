@@ -1,0 +1,213 @@
+/* The shell and the Primitives lab, driven headless by scripts. */
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "app/replay.h"
+#include "cglab/imm.h"
+#include "labs/theme.h"
+#include "testutil.h"
+
+enum { W = 640, H = 480 };
+
+static App *run(const char *lab, const char *script, Canvas *c)
+{
+	App *a = app_new(W, H);
+	ck_assert_ptr_nonnull(a);
+	if (lab)
+		ck_assert(app_open(a, lab_find(lab)));
+	Script s;
+	char err[256];
+	ck_assert_msg(script_parse(script, &s, err, sizeof err), "%s", err);
+	ck_assert_msg(replay_script(a, &s, err, sizeof err), "%s", err);
+	script_free(&s);
+	int w, h;
+	app_size(a, &w, &h);
+	ck_assert(canvas_new(c, w, h));
+	app_draw(a, c);
+	return a;
+}
+
+/* The home screen lists the labs; a number key opens one. */
+START_TEST(home_opens_lab)
+{
+	Canvas c;
+	App *a = run(NULL, "key 1", &c);
+	ck_assert_ptr_eq(app_lab(a), &lab_primitives);
+	ck_assert_str_eq(app_title(a), "cglab: Primitives");
+	app_free(a);
+	canvas_free(&c);
+	a = run(NULL, "click 1 100 100", &c);
+	ck_assert_ptr_eq(app_lab(a), &lab_primitives); /* the first row */
+	app_free(a);
+	canvas_free(&c);
+}
+END_TEST
+
+/* The menu has the lab's items, then the labs, then Clear, Help and Quit. */
+START_TEST(menu_contents)
+{
+	Canvas c;
+	App *a = run("primitives", "", &c);
+	ck_assert_int_ge(app_menu_find(a, "Triangle fan"), 0);
+	ck_assert_int_ge(app_menu_find(a, "Home screen"), 0);
+	ck_assert_int_ge(app_menu_find(a, "Clear"), 0);
+	ck_assert_int_ge(app_menu_find(a, "Help"), 0);
+	ck_assert_int_ge(app_menu_find(a, "Quit"), 0);
+	ck_assert_int_eq(app_menu_find(a, "No such item"), -1);
+	size_t n;
+	const MenuEntry *e = app_menu(a, &n);
+	int tri = app_menu_find(a, "Triangles");
+	ck_assert(e[tri].checked); /* the default type */
+	ck_assert_str_eq(e[tri].accel, "5");
+	app_free(a);
+	canvas_free(&c);
+}
+END_TEST
+
+/* A menu label that does not exist is an error naming the script line. */
+START_TEST(unknown_menu_label)
+{
+	App *a = app_new(W, H);
+	app_open(a, &lab_primitives);
+	Script s;
+	char err[256];
+	ck_assert(script_parse("key 1\n\nmenu Flood fill", &s, err, sizeof err));
+	ck_assert(!replay_script(a, &s, err, sizeof err));
+	ck_assert_str_eq(err, "3: no menu item 'Flood fill' here (see the menu or --help)");
+	script_free(&s);
+	app_free(a);
+}
+END_TEST
+
+/* Clicked vertices are drawn with the chosen type: a triangle's pixels. */
+START_TEST(clicked_triangle_drawn)
+{
+	Canvas c;
+	App *a = run("primitives", "key g\nclick 1 100 100\nclick 1 300 100\nclick 1 200 300\n", &c);
+	/* The triangles type fills the clicked triangle with v2's colour. */
+	ck_assert_uint_eq(c.pixels[180 * W + 200], theme_palette[2]);
+	ck_assert_uint_eq(c.pixels[350 * W + 200], THEME_BG);
+	app_free(a);
+	canvas_free(&c);
+}
+END_TEST
+
+/* Switching type regroups the same vertices: points light only the markers. */
+START_TEST(type_switch_regroups)
+{
+	Canvas c;
+	App *a = run("primitives",
+	             "key g\nclick 1 100 100\nclick 1 300 100\nclick 1 200 300\nmenu Points\n", &c);
+	ck_assert_uint_eq(c.pixels[180 * W + 200], THEME_BG);
+	ck_assert_uint_ne(c.pixels[100 * W + 100], THEME_BG);
+	app_free(a);
+	canvas_free(&c);
+}
+END_TEST
+
+/* In the gallery a click picks the type under it and opens the draw view. */
+START_TEST(gallery_click_picks_type)
+{
+	Canvas c;
+	App *a = run("primitives", "click 1 600 400\n", &c); /* bottom-right: polygon */
+	size_t n;
+	const MenuEntry *e = app_menu(a, &n);
+	ck_assert(e[app_menu_find(a, "Polygon")].checked);
+	ck_assert(!e[app_menu_find(a, "Gallery")].checked);
+	app_free(a);
+	canvas_free(&c);
+}
+END_TEST
+
+/* Help shows on h and any key closes it; the picture returns exactly. */
+START_TEST(help_overlay_toggles)
+{
+	Canvas plain, helped, closed;
+	App *a = run("primitives", "", &plain);
+	App *b = run("primitives", "key h", &helped);
+	App *d = run("primitives", "key h\nkey x", &closed);
+	ck_assert_int_ne(memcmp(plain.pixels, helped.pixels, W * H * 4), 0);
+	ck_assert_int_eq(memcmp(plain.pixels, closed.pixels, W * H * 4), 0);
+	app_free(a);
+	app_free(b);
+	app_free(d);
+	canvas_free(&plain);
+	canvas_free(&helped);
+	canvas_free(&closed);
+}
+END_TEST
+
+/* Clear returns to the demo scene; Quit asks the frontend to stop. */
+START_TEST(clear_and_quit)
+{
+	Canvas demo, cleared;
+	App *a = run("primitives", "motion 0 0", &demo);
+	App *b = run("primitives", "key g\nclick 1 10 10\nclick 1 50 50\nkey Delete\nmotion 0 0",
+	             &cleared);
+	ck_assert_int_eq(memcmp(demo.pixels, cleared.pixels, W * H * 4), 0);
+	ck_assert(!app_quit_requested(b));
+	app_event(b, &(Event){.type = EV_KEY, .key = 'q', .mods = MOD_CTRL});
+	ck_assert(app_quit_requested(b));
+	app_free(a);
+	app_free(b);
+	canvas_free(&demo);
+	canvas_free(&cleared);
+}
+END_TEST
+
+/* Tiny and huge windows, and clicks far outside, draw without harm. */
+START_TEST(extreme_sizes_and_coordinates)
+{
+	static const int sizes[][2] = {{1, 1}, {2, 50}, {4096, 4096}, {3, 3000}};
+	for (size_t i = 0; i < 4; i++) {
+		App *a = app_new(sizes[i][0], sizes[i][1]);
+		Canvas c;
+		ck_assert(canvas_new(&c, sizes[i][0], sizes[i][1]));
+		for (int k = 0; k < 2; k++) {
+			app_open(a, k ? &lab_primitives : NULL);
+			app_event(a, &(Event){.type = EV_KEY, .key = 'g'});
+			app_event(a, &(Event){.type = EV_PRESS, .button = 1, .x = -1000000000, .y = 999999999});
+			app_event(a, &(Event){.type = EV_PRESS, .button = 1, .x = 1000000000, .y = -5});
+			app_event(a, &(Event){.type = EV_PRESS, .button = 1, .x = 3, .y = 1000000000});
+			app_event(a, &(Event){.type = EV_KEY, .key = 'h'});
+			app_draw(a, &c);
+		}
+		app_free(a);
+		canvas_free(&c);
+	}
+}
+END_TEST
+
+/* A resize in the script changes the frame and the lab follows it. */
+START_TEST(resize_follows)
+{
+	Canvas c;
+	App *a = run("primitives", "resize 300 200", &c);
+	ck_assert_int_eq(c.width, 300);
+	ck_assert_int_eq(c.height, 200);
+	app_free(a);
+	canvas_free(&c);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("labs");
+	TCase *t = tcase_create("shell");
+	tcase_set_timeout(t, 60);
+	tcase_add_test(t, home_opens_lab);
+	tcase_add_test(t, menu_contents);
+	tcase_add_test(t, unknown_menu_label);
+	tcase_add_test(t, help_overlay_toggles);
+	tcase_add_test(t, clear_and_quit);
+	tcase_add_test(t, extreme_sizes_and_coordinates);
+	tcase_add_test(t, resize_follows);
+	suite_add_tcase(s, t);
+	t = tcase_create("primitives");
+	tcase_add_test(t, clicked_triangle_drawn);
+	tcase_add_test(t, type_switch_regroups);
+	tcase_add_test(t, gallery_click_picks_type);
+	suite_add_tcase(s, t);
+	return s;
+}

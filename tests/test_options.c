@@ -1,0 +1,127 @@
+#include <stdarg.h>
+#include <string.h>
+
+#include "app/options.h"
+#include "testutil.h"
+
+static bool parse(Options *o, char *err, const char *a0, ...)
+{
+	char *argv[16] = {"cglab"};
+	int argc = 1;
+	va_list ap;
+	va_start(ap, a0);
+	for (const char *a = a0; a && argc < 15; a = va_arg(ap, const char *))
+		argv[argc++] = (char *)a;
+	va_end(ap);
+	return options_parse(argc, argv, o, err, 256);
+}
+
+/* No options: a window on $DISPLAY at the default size, the home screen. */
+START_TEST(defaults)
+{
+	Options o;
+	char err[256];
+	ck_assert(parse(&o, err, NULL));
+	ck_assert_int_eq(o.mode, MODE_WINDOW);
+	ck_assert_ptr_null(o.display);
+	ck_assert_ptr_null(o.lab);
+	ck_assert(!o.geometry.has_size);
+}
+END_TEST
+
+/* The window options are taken as X programs take them. */
+START_TEST(window_options)
+{
+	Options o;
+	char err[256];
+	ck_assert(parse(&o, err, "-display", ":3", "-geometry", "640x480+10-20", "--lab", "lines",
+	                "--no-shm", NULL));
+	ck_assert_str_eq(o.display, ":3");
+	ck_assert(o.geometry.has_size && o.geometry.has_pos);
+	ck_assert_int_eq(o.geometry.width, 640);
+	ck_assert_int_eq(o.geometry.y, 20);
+	ck_assert(o.geometry.y_negative && !o.geometry.x_negative);
+	ck_assert_str_eq(o.lab, "lines");
+	ck_assert(o.no_shm);
+}
+END_TEST
+
+/* --render takes a lab, a size, a script and an output. */
+START_TEST(render_options)
+{
+	Options o;
+	char err[256];
+	ck_assert(parse(&o, err, "--render", "primitives", "--size", "320x200", "--script", "s.txt",
+	                "-o", "out.ppm", NULL));
+	ck_assert_int_eq(o.mode, MODE_RENDER);
+	ck_assert_str_eq(o.lab, "primitives");
+	ck_assert_int_eq(o.width, 320);
+	ck_assert_int_eq(o.height, 200);
+	ck_assert_str_eq(o.script, "s.txt");
+	ck_assert_str_eq(o.output, "out.ppm");
+}
+END_TEST
+
+/* Geometry strings: every X form, and the malformed ones refused. */
+START_TEST(geometries)
+{
+	Geometry g;
+	ck_assert(parse_geometry("800x600", &g) && g.has_size && !g.has_pos);
+	ck_assert(parse_geometry("+5+6", &g) && !g.has_size && g.has_pos && g.x == 5 && g.y == 6);
+	ck_assert(parse_geometry("1x1-0-0", &g) && g.x_negative && g.y_negative);
+	static const char *const bad[] = {"", "800", "800x", "x600", "0x10", "10x0", "9000x10",
+	                                  "10x10+5", "10x10+5+", "10x10+a+b", "-5x10", "10x10+1+2z",
+	                                  "10X10junk"};
+	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+		ck_assert_msg(!parse_geometry(bad[i], &g), "'%s' accepted", bad[i]);
+}
+END_TEST
+
+/* Bad usage is a one-line message naming the problem. */
+START_TEST(bad_usage)
+{
+	Options o;
+	char err[256];
+	ck_assert(!parse(&o, err, "--frobnicate", NULL));
+	ck_assert_ptr_nonnull(strstr(err, "unknown option '--frobnicate'"));
+	ck_assert(!parse(&o, err, "-geometry", NULL));
+	ck_assert_ptr_nonnull(strstr(err, "needs a value"));
+	ck_assert(!parse(&o, err, "-geometry", "big", NULL));
+	ck_assert_ptr_nonnull(strstr(err, "bad geometry 'big'"));
+	ck_assert(!parse(&o, err, "--render", "lines", NULL));
+	ck_assert_ptr_nonnull(strstr(err, "-o OUT.ppm"));
+	ck_assert(!parse(&o, err, "--render", "lines", "--size", "10x", "-o", "x", NULL));
+	ck_assert_ptr_nonnull(strstr(err, "bad size '10x'"));
+	ck_assert(!parse(&o, err, "--render", "lines", "-o", "x", "--no-shm", NULL));
+	ck_assert(!parse(&o, err, "--size", "10x10", NULL));
+	ck_assert(!strchr(err, '\n'));
+}
+END_TEST
+
+/* --help and --version win over everything after them. */
+START_TEST(help_and_version)
+{
+	Options o;
+	char err[256];
+	ck_assert(parse(&o, err, "--help", "--bogus", NULL));
+	ck_assert_int_eq(o.mode, MODE_HELP);
+	ck_assert(parse(&o, err, "--version", NULL));
+	ck_assert_int_eq(o.mode, MODE_VERSION);
+	ck_assert(parse(&o, err, "--list", NULL));
+	ck_assert_int_eq(o.mode, MODE_LIST);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("options");
+	TCase *t = tcase_create("parse");
+	tcase_add_test(t, defaults);
+	tcase_add_test(t, window_options);
+	tcase_add_test(t, render_options);
+	tcase_add_test(t, geometries);
+	tcase_add_test(t, bad_usage);
+	tcase_add_test(t, help_and_version);
+	suite_add_tcase(s, t);
+	return s;
+}
