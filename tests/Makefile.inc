@@ -9,8 +9,13 @@ UNIT_SUITES = tests/test_canvas tests/test_font tests/test_ppm tests/test_line \
 	tests/test_polyfill tests/test_xform tests/test_imm tests/test_pixfmt \
 	tests/test_script tests/test_menu tests/test_options tests/test_labs
 
-TESTS = $(UNIT_SUITES)
-check_PROGRAMS = $(UNIT_SUITES)
+X_SUITES = tests/test_xoracle
+if HAVE_XTST
+X_SUITES += tests/test_xsuite
+endif
+
+TESTS = $(UNIT_SUITES) $(X_SUITES)
+check_PROGRAMS = $(UNIT_SUITES) $(X_SUITES)
 check_LIBRARIES = tests/libtestmain.a
 tests_libtestmain_a_SOURCES = tests/check_main.c tests/testutil.h tests/xvfb.c tests/xvfb.h
 tests_libtestmain_a_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
@@ -42,3 +47,16 @@ tests_test_options_CFLAGS = $(TEST_CFLAGS)
 tests_test_options_LDADD = $(TEST_LIBS)
 tests_test_labs_CFLAGS = $(TEST_CFLAGS)
 tests_test_labs_LDADD = $(TEST_LIBS)
+
+X_TEST_CFLAGS = $(TEST_CFLAGS) $(X11_CFLAGS)
+X_TEST_LIBS = tests/libxoracle.a $(TEST_LIBS) $(X11_LIBS)
+check_LIBRARIES += tests/libxoracle.a
+tests_libxoracle_a_SOURCES = tests/xoracle.c tests/xoracle.h
+tests_libxoracle_a_CFLAGS = $(X_TEST_CFLAGS)
+
+tests_test_xoracle_CFLAGS = $(X_TEST_CFLAGS)
+tests_test_xoracle_LDADD = $(X_TEST_LIBS)
+
+tests_test_xsuite_CPPFLAGS = $(AM_CPPFLAGS) -DCGLAB_BIN='"$(abs_top_builddir)/cglab$(EXEEXT)"'
+tests_test_xsuite_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
+tests_test_xsuite_LDADD = $(X_TEST_LIBS) $(XTST_LIBS)
