@@ -7,7 +7,7 @@ AM_CFLAGS = -std=c99 $(WARN_CFLAGS) $(SAN_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS)
 
 bin_PROGRAMS = cglab
-noinst_LIBRARIES = libcgcore.a libcgapp.a
+noinst_LIBRARIES = libcgcore.a libcgapp.a libcgx11.a
 
 ## The core: algorithms only, no X.
 libcgcore_a_SOURCES = \
@@ -34,18 +34,21 @@ libcgapp_a_SOURCES = \
 	src/app/replay.h src/app/replay.c \
 	src/app/script.h src/app/script.c
 
-cglab_SOURCES = \
-	src/main.c \
+## The two frontends: the X11 window and the headless renderer.
+libcgx11_a_SOURCES = \
 	src/headless/render.h src/headless/render.c \
 	src/x11/x11.h src/x11/loop.c \
 	src/x11/backbuffer.h src/x11/backbuffer.c \
 	src/x11/menuwin.h src/x11/menuwin.c \
 	src/x11/window.h src/x11/window.c \
 	src/x11/xerror.h src/x11/xerror.c
+libcgx11_a_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
+
+cglab_SOURCES = src/main.c
 cglab_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
-cglab_LDADD = libcgapp.a libcgcore.a $(X11_LIBS) $(LIBS)
+cglab_LDADD = libcgx11.a libcgapp.a libcgcore.a $(X11_LIBS) $(LIBS)
 
 include tests/Makefile.inc
 include bench/Makefile.inc
 
-EXTRA_DIST = autogen.sh README.md
+EXTRA_DIST = autogen.sh README.md LICENSE NEWS BENCHMARKS.md tools/debian-deps.sh doc/screenshots

@@ -1,1 +1,14 @@
-## Benchmarks (included from the top Makefile.am).
+## Benchmarks (included from the top Makefile.am): built by `make bench`,
+## never by `make check`; they measure, they do not assert.
+
+EXTRA_PROGRAMS = bench/cgbench
+bench_cgbench_SOURCES = bench/bench.c bench/bench.h bench/bench_foundation.c \
+	tests/xvfb.c tests/xvfb.h
+bench_cgbench_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS) -O2
+bench_cgbench_LDADD = libcgx11.a libcgapp.a libcgcore.a $(X11_LIBS) $(LIBS)
+
+.PHONY: bench
+bench: bench/cgbench$(EXEEXT)
+	./bench/cgbench$(EXEEXT)
+
+CLEANFILES = bench/cgbench$(EXEEXT)

@@ -1,5 +1,8 @@
 #include <stdlib.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "cglab/canvas.h"
 
@@ -67,13 +70,52 @@ void canvas_reset_clip(Canvas *c)
 	c->clip = (Rect){0, 0, c->width, c->height};
 }
 
-/* Fills n pixels; a plain loop that compilers turn into vector stores. */
+/*
+ * Fills n pixels.  Runs larger than the caches are written with streaming
+ * (non-temporal) stores, as memset does: ordinary stores would first read
+ * every line they overwrite, halving the bandwidth.  Shorter runs use
+ * ordinary 16-byte stores (gcc -O2 does not vectorize the plain loop).
+ */
+enum { STREAM_MIN_PIXELS = 1 << 18 }; /* 1 MiB */
+
 static void fill32(uint32_t *p, size_t n, uint32_t color)
 {
-	if (color == 0 || color == 0xffffffffu) {
-		memset(p, (int)(color & 0xff), n * sizeof *p);
+	if (color == 0) {
+		memset(p, 0, n * sizeof *p);
 		return;
 	}
+#if defined(__SSE2__)
+	if (n >= STREAM_MIN_PIXELS) {
+		while (((uintptr_t)p & 15) && n) {
+			*p++ = color;
+			n--;
+		}
+		__m128i v = _mm_set1_epi32((int)color);
+		size_t blocks = n / 16;
+		for (size_t i = 0; i < blocks; i++, p += 16) {
+			_mm_stream_si128((__m128i *)(void *)p, v);
+			_mm_stream_si128((__m128i *)(void *)(p + 4), v);
+			_mm_stream_si128((__m128i *)(void *)(p + 8), v);
+			_mm_stream_si128((__m128i *)(void *)(p + 12), v);
+		}
+		_mm_sfence();
+		n %= 16;
+	}
+	if (n >= 8) {
+		__m128i v = _mm_set1_epi32((int)color);
+		uint32_t *end = p + n;
+		for (; p + 8 <= end; p += 8) {
+			_mm_storeu_si128((__m128i *)(void *)p, v);
+			_mm_storeu_si128((__m128i *)(void *)(p + 4), v);
+		}
+		/* The tail: one overlapping store or two ending exactly at end. */
+		if (p < end) {
+			_mm_storeu_si128((__m128i *)(void *)(end - 8), v);
+			_mm_storeu_si128((__m128i *)(void *)(end - 4), v);
+		}
+		return;
+	}
+#endif
 	for (size_t i = 0; i < n; i++)
 		p[i] = color;
 }

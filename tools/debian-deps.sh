@@ -1,0 +1,15 @@
+#!/bin/sh
+# Installs the Debian packages cglab needs to build, test and be looked at.
+# Run as root on Debian or a derivative.  Usage: tools/debian-deps.sh
+set -e
+if [ "$(id -u)" -ne 0 ]; then
+	echo "tools/debian-deps.sh: run as root (apt-get installs packages)" >&2
+	exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+apt-get install -y -q --no-install-recommends \
+	build-essential autoconf automake pkg-config \
+	libx11-dev libxext-dev libxtst-dev check \
+	xvfb xauth x11-apps xdotool imagemagick \
+	man-db groff-base desktop-file-utils
