@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <X11/Xlib.h>
 
+#include "cglab/circle.h"
+#include "cglab/line.h"
 #include "cglab/polyfill.h"
 #include "testutil.h"
 #include "xoracle.h"
@@ -103,6 +105,164 @@ START_TEST(self_intersecting_equals_xfillpolygon)
 }
 END_TEST
 
+typedef struct {
+	Canvas *c;
+	uint32_t bit;
+} XorPlot;
+
+static void plot_xor(void *ctx, int x, int y, int64_t i)
+{
+	XorPlot *p = ctx;
+	(void)i;
+	p->c->pixels[y * p->c->stride + x] ^= p->bit;
+}
+
+/*
+ * Bresenham equals XDrawLine on Xvfb -linebias 216 for 10,000 random lines,
+ * many leaving the pixmap.  Lines are drawn in batches with GXxor, line k
+ * toggling bit k mod 24 on both sides, so any pixel either side lit
+ * differently shows in the batch's final image.
+ */
+START_TEST(bresenham_equals_xdrawline)
+{
+	enum { BATCH = 250, LINES = 10000 };
+	Oracle o;
+	oracle_open(&o, server.display, W, H);
+	XSetFunction(o.dpy, o.gc, GXxor);
+	Canvas ours, theirs;
+	canvas_new(&ours, W, H);
+	canvas_new(&theirs, W, H);
+	unsigned long long seed = 2024;
+	for (int b = 0; b < LINES / BATCH; b++) {
+		canvas_clear(&ours, 0);
+		XSetFunction(o.dpy, o.gc, GXcopy);
+		oracle_clear(&o);
+		XSetFunction(o.dpy, o.gc, GXxor);
+		for (int k = 0; k < BATCH; k++) {
+			int x0 = test_range(&seed, -120, W + 120), y0 = test_range(&seed, -120, H + 120);
+			int x1 = test_range(&seed, -120, W + 120), y1 = test_range(&seed, -120, H + 120);
+			XorPlot p = {&ours, 1u << (k % 24)};
+			line_walk(ours.clip, x0, y0, x1, y1, plot_xor, &p);
+			XSetForeground(o.dpy, o.gc, p.bit);
+			XDrawLine(o.dpy, o.pix, o.gc, x0, y0, x1, y1);
+		}
+		oracle_read(&o, &theirs);
+		for (int i = 0; i < W * H; i++)
+			ck_assert_msg(ours.pixels[i] == theirs.pixels[i],
+			              "batch %d: pixel (%d,%d) is %06x ours, %06x X", b, i % W, i / W,
+			              ours.pixels[i], theirs.pixels[i]);
+	}
+	canvas_free(&ours);
+	canvas_free(&theirs);
+	oracle_close(&o);
+}
+END_TEST
+
+/* The midpoint circle equals XDrawArc for every radius from 2 to 340. */
+START_TEST(circle_equals_xdrawarc)
+{
+	enum { S = 700 };
+	Oracle o;
+	oracle_open(&o, server.display, S, S);
+	Canvas ours, theirs;
+	canvas_new(&ours, S, S);
+	canvas_new(&theirs, S, S);
+	for (int r = 0; r <= 340; r++) {
+		int cx = 350 - r % 7, cy = 350 + r % 5;
+		canvas_clear(&ours, 0);
+		oracle_clear(&o);
+		circle_draw(&ours, cx, cy, r, 0xffffff);
+		XDrawArc(o.dpy, o.pix, o.gc, cx - r, cy - r, (unsigned)(2 * r), (unsigned)(2 * r), 0,
+		         360 * 64);
+		oracle_read(&o, &theirs);
+		long d = oracle_diff(&ours, &theirs, "circle");
+		/* The documented exceptions (circle.h): r = 0 and r = 1. */
+		if (r == 0)
+			ck_assert_int_eq(d, 1);
+		else if (r == 1)
+			ck_assert_int_eq(d, 4);
+		else
+			ck_assert_msg(d == 0, "radius %d: %ld pixels differ", r, d);
+	}
+	canvas_free(&ours);
+	canvas_free(&theirs);
+	oracle_close(&o);
+}
+END_TEST
+
+/* The filled disc equals XFillArc for every radius from 0 to 340. */
+START_TEST(disc_equals_xfillarc)
+{
+	enum { S = 700 };
+	Oracle o;
+	oracle_open(&o, server.display, S, S);
+	Canvas ours, theirs;
+	canvas_new(&ours, S, S);
+	canvas_new(&theirs, S, S);
+	for (int r = 0; r <= 340; r++) {
+		int cx = 350 + r % 3, cy = 350 - r % 4;
+		canvas_clear(&ours, 0);
+		oracle_clear(&o);
+		circle_fill(&ours, cx, cy, r, 0xffffff);
+		XFillArc(o.dpy, o.pix, o.gc, cx - r, cy - r, (unsigned)(2 * r), (unsigned)(2 * r), 0,
+		         360 * 64);
+		oracle_read(&o, &theirs);
+		ck_assert_msg(oracle_diff(&ours, &theirs, "disc") == 0, "radius %d differs", r);
+	}
+	canvas_free(&ours);
+	canvas_free(&theirs);
+	oracle_close(&o);
+}
+END_TEST
+
+/*
+ * Wide lines against XDrawLine with a line width (CapButt).  Tolerance:
+ * pixels whose centres lie exactly on a long edge of the ideal rectangle
+ * (slopes like 3:4, where the corners land on pixel centres) may go either
+ * way, since the X server computes the edges in fixed point: at most 12
+ * pixels on any line and 1 in 10,000 of all lit pixels.
+ */
+START_TEST(wide_lines_near_xdrawline)
+{
+	Oracle o;
+	oracle_open(&o, server.display, W, H);
+	Canvas ours, theirs;
+	canvas_new(&ours, W, H);
+	canvas_new(&theirs, W, H);
+	unsigned long long seed = 77;
+	static const int widths[] = {2, 3, 4, 5, 8, 11, 15};
+	for (size_t wi = 0; wi < sizeof widths / sizeof widths[0]; wi++) {
+		int width = widths[wi];
+		XSetLineAttributes(o.dpy, o.gc, (unsigned)width, LineSolid, CapButt, JoinMiter);
+		long diff = 0, lit = 0;
+		for (int k = 0; k < 300; k++) {
+			int x0 = test_range(&seed, -50, W + 50), y0 = test_range(&seed, -50, H + 50);
+			int x1 = test_range(&seed, -50, W + 50), y1 = test_range(&seed, -50, H + 50);
+			if (x0 == x1 && y0 == y1)
+				continue;
+			canvas_clear(&ours, 0);
+			oracle_clear(&o);
+			LinePen pen = {{LINE_BRESENHAM, 1, 1, width}, 0};
+			line_styled(&ours, &pen, x0, y0, x1, y1, 0xffffff);
+			XDrawLine(o.dpy, o.pix, o.gc, x0, y0, x1, y1);
+			oracle_read(&o, &theirs);
+			long d = 0;
+			for (int i = 0; i < W * H; i++) {
+				d += (ours.pixels[i] != 0) != (theirs.pixels[i] != 0);
+				lit += theirs.pixels[i] != 0;
+			}
+			ck_assert_msg(d <= 12, "width %d (%d,%d)-(%d,%d): %ld pixels differ", width, x0, y0,
+			              x1, y1, d);
+			diff += d;
+		}
+		ck_assert_msg(diff * 10000 <= lit, "width %d: %ld of %ld pixels differ", width, diff, lit);
+	}
+	canvas_free(&ours);
+	canvas_free(&theirs);
+	oracle_close(&o);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	if (!xvfb_available()) {
@@ -116,6 +276,14 @@ Suite *make_suite(void)
 	tcase_add_test(t, convex_equals_xfillpolygon);
 	tcase_add_test(t, star_equals_xfillpolygon);
 	tcase_add_test(t, self_intersecting_equals_xfillpolygon);
+	suite_add_tcase(s, t);
+	t = tcase_create("lines and circles");
+	tcase_add_unchecked_fixture(t, start_server, stop_server);
+	tcase_set_timeout(t, 240);
+	tcase_add_test(t, bresenham_equals_xdrawline);
+	tcase_add_test(t, circle_equals_xdrawarc);
+	tcase_add_test(t, disc_equals_xfillarc);
+	tcase_add_test(t, wide_lines_near_xdrawline);
 	suite_add_tcase(s, t);
 	return s;
 }

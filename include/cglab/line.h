@@ -23,11 +23,15 @@
 #include "cglab/canvas.h"
 
 /*
- * A line pixel visitor: called for each visible pixel in walk order, with i
- * the pixel's index along the major axis from the normalised start (for
- * dash phases).
+ * A line pixel visitor: called for each visible pixel, with i the pixel's
+ * distance in major-axis steps from (x0, y0) as given, so i runs 0..n where
+ * n = max(|dx|, |dy|) (for dash phases).  Pixels come in walk order, which
+ * for Bresenham may run from either end.
  */
 typedef void (*LinePlot)(void *ctx, int x, int y, int64_t i);
+
+/* line_steps is n = max(|x1 - x0|, |y1 - y0|): a line has n + 1 pixels. */
+int64_t line_steps(int x0, int y0, int x1, int y1);
 
 /* line_draw draws the Bresenham line from (x0,y0) to (x1,y1). */
 void line_draw(Canvas *c, int x0, int y0, int x1, int y1, uint32_t color);
@@ -37,5 +41,68 @@ void line_draw(Canvas *c, int x0, int y0, int x1, int y1, uint32_t color);
  * plot for each.  Returns the number of pixels visited.
  */
 int64_t line_walk(Rect clip, int x0, int y0, int x1, int y1, LinePlot plot, void *ctx);
+
+/*
+ * The DDA (digital differential analyser) line.
+ *
+ * Pixel rule: from (x0, y0) as given, n = max(|dx|, |dy|) steps of one pixel
+ * along the major axis; at step i the minor coordinate is
+ *     floor(b0 + i * (db / n) + 0.5)
+ * with the slope db / n in double precision, evaluated afresh at each step
+ * (not accumulated, so long lines do not drift).  Ties round towards +inf,
+ * not away from the start, so unlike Bresenham a DDA line may light
+ * different pixels when drawn in the other direction; the two algorithms
+ * agree except for a pixel off by one on the minor axis where the exact
+ * value is (nearly) half way between two pixels.  Both endpoints are lit.
+ */
+void line_dda_draw(Canvas *c, int x0, int y0, int x1, int y1, uint32_t color);
+int64_t line_dda_walk(Rect clip, int x0, int y0, int x1, int y1, LinePlot plot, void *ctx);
+
+typedef enum {
+	LINE_BRESENHAM,
+	LINE_DDA,
+} LineAlgo;
+
+/*
+ * Line styles: an on/off mask over the pixel steps and a width.
+ *
+ * Step i of a line (counted from the polyline's first pixel, see LinePen) is
+ * lit when bit (i mod period) of mask is set, bit 0 first.  With width 1 the
+ * lit steps are the algorithm's pixels.  With width w >= 2 the line is the
+ * X11 wide-line model with butt caps: the pixels whose centres lie inside
+ * the rectangle of width w centred on the segment, from one endpoint to the
+ * other, under the fill rule of polyfill.h; each run of lit steps a..b is the
+ * part of that rectangle between a/n and (b+1)/n of the way along (the last
+ * run ending at the far endpoint).  A zero-length wide line is a w x w square.
+ */
+enum { LINE_MAX_WIDTH = 64 };
+
+typedef struct {
+	LineAlgo algo;
+	uint32_t mask; /* bit k: step k of each period is lit */
+	int period;    /* 1..32 */
+	int width;     /* 1..LINE_MAX_WIDTH */
+} LineStyle;
+
+/* The syllabus's styles: simple, dotted (1 on, 3 off), dashed (8 on, 4 off). */
+static const LineStyle LINE_SIMPLE = {LINE_BRESENHAM, 0x1u, 1, 1};
+static const LineStyle LINE_DOTTED = {LINE_BRESENHAM, 0x1u, 4, 1};
+static const LineStyle LINE_DASHED = {LINE_BRESENHAM, 0xffu, 12, 1};
+
+/* A pen carries a style and the phase at which the next segment starts. */
+typedef struct {
+	LineStyle style;
+	int64_t phase;
+} LinePen;
+
+/* line_style_valid tells whether period, mask and width are in range. */
+bool line_style_valid(const LineStyle *s);
+
+/*
+ * line_styled draws one segment with the pen and advances its phase by the
+ * segment's n, so the next segment of a polyline continues the pattern (the
+ * shared vertex has the same phase in both).
+ */
+void line_styled(Canvas *c, LinePen *pen, int x0, int y0, int x1, int y1, uint32_t color);
 
 #endif

@@ -1,6 +1,8 @@
+#include <math.h>
 #include <stdlib.h>
 
 #include "cglab/line.h"
+#include "cglab/polyfill.h"
 #include "intmath.h"
 
 /*
@@ -25,13 +27,16 @@ typedef struct {
 	int64_t two_dx, two_ady;
 	int sy;
 	int64_t major0, minor0;
+	int64_t n;     /* the major length */
+	bool swapped;  /* the endpoints were exchanged to make the major axis increase */
 } Walk;
 
 /* Sets up the walk of a line whose major axis is "a" and minor axis "b". */
 static bool walk_init(Walk *w, int64_t a0, int64_t b0, int64_t a1, int64_t b1,
                       int64_t amin, int64_t amax, int64_t bmin, int64_t bmax)
 {
-	if (a1 < a0) {
+	w->swapped = a1 < a0;
+	if (w->swapped) {
 		int64_t t = a0; a0 = a1; a1 = t;
 		t = b0; b0 = b1; b1 = t;
 	}
@@ -42,6 +47,7 @@ static bool walk_init(Walk *w, int64_t a0, int64_t b0, int64_t a1, int64_t b1,
 	w->two_ady = 2 * ady;
 	w->major0 = a0;
 	w->minor0 = b0;
+	w->n = dx;
 
 	int64_t ilo = imax64(0, amin - a0), ihi = imin64(dx, amax - a0);
 	int64_t kmin, kmax;
@@ -121,11 +127,11 @@ int64_t line_walk(Rect clip, int x0, int y0, int x1, int y1, LinePlot plot, void
 		return 0;
 	int64_t b = w.minor0 + w.sy * w.k, r = w.r;
 	for (int64_t i = w.i0; i <= w.i1; i++) {
-		int64_t a = w.major0 + i;
+		int64_t a = w.major0 + i, given = w.swapped ? w.n - i : i;
 		if (xmajor)
-			plot(ctx, (int)a, (int)b, i);
+			plot(ctx, (int)a, (int)b, given);
 		else
-			plot(ctx, (int)b, (int)a, i);
+			plot(ctx, (int)b, (int)a, given);
 		r += w.two_ady;
 		if (r >= w.two_dx) {
 			r -= w.two_dx;
@@ -133,4 +139,222 @@ int64_t line_walk(Rect clip, int x0, int y0, int x1, int y1, LinePlot plot, void
 		}
 	}
 	return w.i1 - w.i0 + 1;
+}
+
+int64_t line_steps(int x0, int y0, int x1, int y1)
+{
+	int64_t adx = llabs((long long)x1 - x0), ady = llabs((long long)y1 - y0);
+	return adx > ady ? adx : ady;
+}
+
+/*
+ * The DDA's visible steps: the major axis clip gives an exact range of i;
+ * the minor axis is clipped per pixel (only where the line crosses the clip
+ * edge), after narrowing the range with the real-valued line.
+ */
+typedef struct {
+	int64_t a0, b0, n, i0, i1;
+	int sa;
+	double m;
+	bool xmajor;
+} Dda;
+
+static bool dda_init(Dda *d, Rect clip, int x0, int y0, int x1, int y1)
+{
+	if (rect_empty(clip))
+		return false;
+	int64_t dx = (int64_t)x1 - x0, dy = (int64_t)y1 - y0;
+	d->xmajor = llabs((long long)dx) >= llabs((long long)dy);
+	int64_t da = d->xmajor ? dx : dy, db = d->xmajor ? dy : dx;
+	d->a0 = d->xmajor ? x0 : y0;
+	d->b0 = d->xmajor ? y0 : x0;
+	d->n = da < 0 ? -da : da;
+	d->sa = da < 0 ? -1 : 1;
+	d->m = d->n ? (double)db / (double)d->n : 0;
+	int64_t amin = d->xmajor ? clip.x0 : clip.y0, amax = (d->xmajor ? clip.x1 : clip.y1) - 1;
+	int64_t bmin = d->xmajor ? clip.y0 : clip.x0, bmax = (d->xmajor ? clip.y1 : clip.x1) - 1;
+	/* a = a0 + sa*i in [amin, amax]. */
+	int64_t lo = d->sa > 0 ? amin - d->a0 : d->a0 - amax;
+	int64_t hi = d->sa > 0 ? amax - d->a0 : d->a0 - amin;
+	lo = imax64(lo, 0);
+	hi = imin64(hi, d->n);
+	/* b0 + i*m within [bmin - 1, bmax + 1]: a real interval of i, widened by one. */
+	if (d->m != 0) {
+		double ia = ((double)(bmin - 1) - (double)d->b0) / d->m;
+		double ib = ((double)(bmax + 1) - (double)d->b0) / d->m;
+		if (ia > ib) {
+			double t = ia; ia = ib; ib = t;
+		}
+		if (ia > (double)lo)
+			lo = ia > 9e18 ? INT64_MAX : (int64_t)floor(ia) - 1;
+		if (ib < (double)hi)
+			hi = ib < -9e18 ? INT64_MIN : (int64_t)ceil(ib) + 1;
+		lo = imax64(lo, 0);
+		hi = imin64(hi, d->n);
+	} else if (d->b0 < bmin || d->b0 > bmax) {
+		return false;
+	}
+	d->i0 = lo;
+	d->i1 = hi;
+	return lo <= hi;
+}
+
+int64_t line_dda_walk(Rect clip, int x0, int y0, int x1, int y1, LinePlot plot, void *ctx)
+{
+	Dda d;
+	if (!dda_init(&d, clip, x0, y0, x1, y1))
+		return 0;
+	int64_t count = 0;
+	for (int64_t i = d.i0; i <= d.i1; i++) {
+		int64_t a = d.a0 + d.sa * i;
+		int64_t b = (int64_t)floor((double)d.b0 + (double)i * d.m + 0.5);
+		int64_t x = d.xmajor ? a : b, y = d.xmajor ? b : a;
+		if (x < clip.x0 || x >= clip.x1 || y < clip.y0 || y >= clip.y1)
+			continue;
+		plot(ctx, (int)x, (int)y, i);
+		count++;
+	}
+	return count;
+}
+
+typedef struct {
+	Canvas *c;
+	uint32_t color;
+} Solid;
+
+static void plot_solid(void *ctx, int x, int y, int64_t i)
+{
+	Solid *s = ctx;
+	(void)i;
+	s->c->pixels[(size_t)y * (size_t)s->c->stride + (size_t)x] = s->color;
+}
+
+void line_dda_draw(Canvas *c, int x0, int y0, int x1, int y1, uint32_t color)
+{
+	Solid s = {c, color};
+	line_dda_walk(c->clip, x0, y0, x1, y1, plot_solid, &s);
+}
+
+bool line_style_valid(const LineStyle *s)
+{
+	return s->period >= 1 && s->period <= 32 && s->width >= 1 && s->width <= LINE_MAX_WIDTH &&
+	       (s->algo == LINE_BRESENHAM || s->algo == LINE_DDA);
+}
+
+typedef struct {
+	Canvas *c;
+	uint32_t color, mask;
+	int64_t phase;
+	int period;
+} Masked;
+
+static bool lit(uint32_t mask, int period, int64_t step)
+{
+	int64_t k = step % period;
+	if (k < 0)
+		k += period;
+	return (mask >> k) & 1u;
+}
+
+static void plot_masked(void *ctx, int x, int y, int64_t i)
+{
+	Masked *m = ctx;
+	if (lit(m->mask, m->period, m->phase + i))
+		m->c->pixels[(size_t)y * (size_t)m->c->stride + (size_t)x] = m->color;
+}
+
+/* The part of the wide line from fraction t0 to t1 along it: a rectangle. */
+static void wide_piece(Canvas *c, double x0, double y0, double x1, double y1, double t0,
+                       double t1, double half, uint32_t color)
+{
+	double dx = x1 - x0, dy = y1 - y0, len = sqrt(dx * dx + dy * dy);
+	double nx = -dy / len * half, ny = dx / len * half;
+	double ax = x0 + dx * t0, ay = y0 + dy * t0, bx = x0 + dx * t1, by = y0 + dy * t1;
+	PointF r[4] = {{ax + nx, ay + ny}, {bx + nx, by + ny}, {bx - nx, by - ny}, {ax - nx, ay - ny}};
+	poly_fill_f(c, r, 4, FILL_NONZERO, color);
+}
+
+static void wide_line(Canvas *c, const LinePen *pen, int x0, int y0, int x1, int y1,
+                      uint32_t color)
+{
+	const LineStyle *s = &pen->style;
+	double half = s->width / 2.0;
+	int64_t n = line_steps(x0, y0, x1, y1);
+	if (n == 0) {
+		int lo = (s->width - 1) / 2;
+		if (lit(s->mask, s->period, pen->phase))
+			canvas_fill_rect(c, (Rect){x0 - lo, y0 - lo, x0 - lo + s->width, y0 - lo + s->width},
+			                 color);
+		return;
+	}
+	uint32_t full = s->period == 32 ? 0xffffffffu : ((1u << s->period) - 1);
+	if ((s->mask & full) == full) {
+		wide_piece(c, x0, y0, x1, y1, 0, 1, half, color);
+		return;
+	}
+	/* Each run of lit steps a..b becomes one rectangle.  Only the runs that can
+	 * touch the clip rectangle matter; far off-canvas segments are bounded by
+	 * skipping to the steps near the visible part. */
+	int64_t i = 0;
+	int64_t limit = n;
+	if (n > 4 * (int64_t)(c->width + c->height) + 4 * LINE_MAX_WIDTH) {
+		/* A very long dashed wide line: walk only steps whose centre line is near the canvas. */
+		double margin = half + 2;
+		double len = (double)n;
+		double lo = 1e300, hi = -1e300;
+		double xs[2] = {c->clip.x0 - margin, c->clip.x1 + margin};
+		double ys[2] = {c->clip.y0 - margin, c->clip.y1 + margin};
+		double dx = (double)x1 - x0, dy = (double)y1 - y0;
+		/* Parameter range where the segment is inside the widened clip box. */
+		double t0 = 0, t1 = 1;
+		double p[4] = {-dx, dx, -dy, dy};
+		double q[4] = {x0 - xs[0], xs[1] - x0, y0 - ys[0], ys[1] - y0};
+		for (int k = 0; k < 4; k++) {
+			if (p[k] == 0) {
+				if (q[k] < 0)
+					return;
+				continue;
+			}
+			double r = q[k] / p[k];
+			if (p[k] < 0) {
+				if (r > t0)
+					t0 = r;
+			} else if (r < t1) {
+				t1 = r;
+			}
+		}
+		if (t0 > t1)
+			return;
+		lo = floor(t0 * len) - 1;
+		hi = ceil(t1 * len) + 1;
+		i = lo < 0 ? 0 : (int64_t)lo;
+		limit = hi > len ? n : (int64_t)hi;
+	}
+	while (i <= limit) {
+		if (!lit(s->mask, s->period, pen->phase + i)) {
+			i++;
+			continue;
+		}
+		int64_t a = i;
+		while (i + 1 <= limit && lit(s->mask, s->period, pen->phase + i + 1))
+			i++;
+		double t0 = (double)a / (double)n, t1 = (double)(i + 1) / (double)n;
+		wide_piece(c, x0, y0, x1, y1, t0, t1 > 1 ? 1 : t1, half, color);
+		i++;
+	}
+}
+
+void line_styled(Canvas *c, LinePen *pen, int x0, int y0, int x1, int y1, uint32_t color)
+{
+	const LineStyle *s = &pen->style;
+	if (s->width >= 2) {
+		wide_line(c, pen, x0, y0, x1, y1, color);
+	} else {
+		Masked m = {c, color, s->mask, pen->phase, s->period};
+		if (s->algo == LINE_DDA)
+			line_dda_walk(c->clip, x0, y0, x1, y1, plot_masked, &m);
+		else
+			line_walk(c->clip, x0, y0, x1, y1, plot_masked, &m);
+	}
+	pen->phase += line_steps(x0, y0, x1, y1);
 }

@@ -1,3 +1,4 @@
+#include <math.h>
 #include <stdlib.h>
 
 #include "cglab/polyfill.h"
@@ -156,4 +157,101 @@ bool poly_fill_contours(Canvas *c, const Point *pts, const size_t *counts,
 bool poly_fill(Canvas *c, const Point *pts, size_t n, FillRule rule, uint32_t color)
 {
 	return poly_fill_contours(c, pts, &n, 1, rule, color);
+}
+
+/* An edge with real end points, for poly_fill_f. */
+typedef struct {
+	double x0, y0, slope; /* top point and dx/dy */
+	int64_t y_first, y_end;
+	int winding;
+	double xc;
+} EdgeF;
+
+static int cmp_edgef_start(const void *a, const void *b)
+{
+	const EdgeF *ea = *(EdgeF *const *)a, *eb = *(EdgeF *const *)b;
+	return (ea->y_first > eb->y_first) - (ea->y_first < eb->y_first);
+}
+
+/* ceil to int64, saturating far outside the canvas. */
+static int64_t ceil_sat(double v)
+{
+	if (!(v > -4e18))
+		return INT64_MIN / 2;
+	if (!(v < 4e18))
+		return INT64_MAX / 2;
+	return (int64_t)ceil(v);
+}
+
+bool poly_fill_f(Canvas *c, const PointF *pts, size_t n, FillRule rule, uint32_t color)
+{
+	if (n < 3 || rect_empty(c->clip))
+		return true;
+	EdgeF *edges = malloc(n * (sizeof(EdgeF) + 2 * sizeof(EdgeF *)));
+	if (!edges)
+		return false;
+	EdgeF **active = (EdgeF **)(edges + n), **table = active + n;
+	size_t nedges = 0;
+	for (size_t i = 0; i < n; i++) {
+		PointF p = pts[i], q = pts[(i + 1) % n];
+		if (!(p.y == p.y) || !(q.y == q.y) || p.y == q.y)
+			continue;
+		EdgeF *e = &edges[nedges];
+		e->winding = q.y > p.y ? 1 : -1;
+		if (q.y < p.y) {
+			PointF t = p; p = q; q = t;
+		}
+		/* Scan lines y with p.y <= y < q.y: ceil(p.y) .. ceil(q.y) - 1. */
+		e->y_first = imax64(ceil_sat(p.y), c->clip.y0);
+		e->y_end = imin64(ceil_sat(q.y), c->clip.y1);
+		if (e->y_first >= e->y_end)
+			continue;
+		e->x0 = p.x;
+		e->y0 = p.y;
+		e->slope = (q.x - p.x) / (q.y - p.y);
+		table[nedges] = e;
+		nedges++;
+	}
+	qsort(table, nedges, sizeof *table, cmp_edgef_start);
+	size_t nactive = 0, next = 0;
+	int64_t y = nedges ? table[0]->y_first : 0;
+	while (next < nedges || nactive > 0) {
+		if (nactive == 0 && table[next]->y_first > y)
+			y = table[next]->y_first;
+		while (next < nedges && table[next]->y_first == y)
+			active[nactive++] = table[next++];
+		for (size_t i = 0; i < nactive; i++) {
+			EdgeF *e = active[i];
+			e->xc = ceil(e->x0 + ((double)y - e->y0) * e->slope);
+			size_t j = i;
+			while (j > 0 && active[j - 1]->xc > e->xc) {
+				active[j] = active[j - 1];
+				j--;
+			}
+			active[j] = e;
+		}
+		int wind = 0;
+		double start = 0;
+		for (size_t i = 0; i < nactive; i++) {
+			if (rule == FILL_EVEN_ODD) {
+				if (i % 2 == 1)
+					span(c, y, ceil_sat(active[i - 1]->xc), ceil_sat(active[i]->xc), color);
+				continue;
+			}
+			int before = wind;
+			wind += active[i]->winding;
+			if (before == 0 && wind != 0)
+				start = active[i]->xc;
+			else if (before != 0 && wind == 0)
+				span(c, y, ceil_sat(start), ceil_sat(active[i]->xc), color);
+		}
+		y++;
+		size_t kept = 0;
+		for (size_t i = 0; i < nactive; i++)
+			if (active[i]->y_end > y)
+				active[kept++] = active[i];
+		nactive = kept;
+	}
+	free(edges);
+	return true;
 }

@@ -1,0 +1,150 @@
+#include <limits.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cglab/circle.h"
+#include "testutil.h"
+
+/* Radius 3: the textbook octant (0,3) (1,3) (2,2) and its mirror images. */
+START_TEST(radius_three)
+{
+	Point o[8];
+	ck_assert_uint_eq(circle_octant(3, o, 8), 3);
+	ck_assert(o[0].x == 0 && o[0].y == 3);
+	ck_assert(o[1].x == 1 && o[1].y == 3);
+	ck_assert(o[2].x == 2 && o[2].y == 2);
+	Canvas c;
+	canvas_new(&c, 7, 7);
+	circle_draw(&c, 3, 3, 3, 1);
+	static const char *const want[] = {"..###..", ".#...#.", "#.....#", "#.....#",
+	                                   "#.....#", ".#...#.", "..###.."};
+	ck_assert(canvas_matches_grid(&c, want, 1));
+	canvas_free(&c);
+}
+END_TEST
+
+/* Every circle is symmetric under the eight reflections of the square. */
+START_TEST(eight_way_symmetry)
+{
+	enum { S = 101 };
+	Canvas c;
+	canvas_new(&c, S, S);
+	for (int r = 0; r <= 50; r++) {
+		canvas_clear(&c, 0);
+		circle_draw(&c, 50, 50, r, 1);
+		for (int y = 0; y < S; y++)
+			for (int x = 0; x < S; x++) {
+				uint32_t v = c.pixels[y * S + x];
+				int dx = x - 50, dy = y - 50;
+				ck_assert_uint_eq(v, c.pixels[(50 + dy) * S + (50 - dx)]);
+				ck_assert_uint_eq(v, c.pixels[(50 - dy) * S + (50 + dx)]);
+				ck_assert_uint_eq(v, c.pixels[(50 + dx) * S + (50 + dy)]);
+			}
+	}
+	canvas_free(&c);
+}
+END_TEST
+
+/* Each octant point is the nearest the midpoint rule allows: x^2+y^2 within r of r^2. */
+START_TEST(octant_points_near_circle)
+{
+	Point o[2000];
+	for (int r = 1; r < 1000; r += 7) {
+		size_t n = circle_octant(r, o, 2000);
+		for (size_t i = 0; i < n; i++) {
+			long e = (long)o[i].x * o[i].x + (long)o[i].y * o[i].y - (long)r * r;
+			ck_assert_int_le(labs(e), r);
+			ck_assert_int_eq(o[i].x, (int)i);
+			if (i)
+				ck_assert(o[i].y == o[i - 1].y || o[i].y == o[i - 1].y - 1);
+		}
+	}
+}
+END_TEST
+
+/* A clipped circle lights exactly the visible part of the whole circle. */
+START_TEST(clip_is_subset)
+{
+	enum { S = 200 };
+	Canvas whole, part;
+	canvas_new(&whole, S, S);
+	canvas_new(&part, S, S);
+	unsigned long long seed = 3;
+	for (int k = 0; k < 300; k++) {
+		int cx = test_range(&seed, -50, 250), cy = test_range(&seed, -50, 250);
+		int r = test_range(&seed, 0, 200);
+		Rect clip = {test_range(&seed, 0, 100), test_range(&seed, 0, 100),
+		             test_range(&seed, 100, 200), test_range(&seed, 100, 200)};
+		canvas_clear(&whole, 0);
+		canvas_clear(&part, 0);
+		circle_draw(&whole, cx, cy, r, 1);
+		canvas_set_clip(&part, clip);
+		circle_draw(&part, cx, cy, r, 1);
+		for (int y = 0; y < S; y++)
+			for (int x = 0; x < S; x++)
+				if (!rect_contains(clip, x, y))
+					whole.pixels[y * S + x] = 0;
+		ck_assert_msg(memcmp(whole.pixels, part.pixels, S * S * 4) == 0, "circle %d", k);
+	}
+	canvas_free(&whole);
+	canvas_free(&part);
+}
+END_TEST
+
+/* Huge circles that graze the canvas draw their visible arc, quickly. */
+START_TEST(huge_circles_safe)
+{
+	Canvas c;
+	canvas_new(&c, 64, 64);
+	/* Centre far left: the arc passes through (32, y) near the canvas. */
+	circle_draw(&c, 32 - 2000000000, 32, 2000000000, 1);
+	long lit = 0;
+	for (int i = 0; i < 64 * 64; i++)
+		lit += c.pixels[i];
+	ck_assert_int_gt(lit, 60); /* a near-vertical arc down the middle */
+	ck_assert_int_le(lit, 66);
+	circle_draw(&c, INT_MAX, INT_MIN, INT_MAX, 1);
+	circle_fill(&c, INT_MIN, 0, INT_MAX, 2);
+	circle_fill(&c, 32, 32, INT_MAX, 3);
+	ck_assert_uint_eq(c.pixels[0], 3);
+	circle_draw(&c, 0, 0, -5, 1);
+	canvas_free(&c);
+}
+END_TEST
+
+/* The disc contains the circle's interior and lies inside radius r. */
+START_TEST(disc_inside_radius)
+{
+	enum { S = 81 };
+	Canvas c;
+	canvas_new(&c, S, S);
+	for (int r = 1; r <= 40; r++) {
+		canvas_clear(&c, 0);
+		circle_fill(&c, 40, 40, r, 1);
+		for (int y = 0; y < S; y++)
+			for (int x = 0; x < S; x++) {
+				long d = (long)(x - 40) * (x - 40) + (long)(y - 40) * (y - 40);
+				if (d < (long)r * r)
+					ck_assert_uint_eq(c.pixels[y * S + x], 1);
+				if (d > (long)r * r)
+					ck_assert_uint_eq(c.pixels[y * S + x], 0);
+			}
+	}
+	canvas_free(&c);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("circle");
+	TCase *t = tcase_create("midpoint");
+	tcase_set_timeout(t, 60);
+	tcase_add_test(t, radius_three);
+	tcase_add_test(t, eight_way_symmetry);
+	tcase_add_test(t, octant_points_near_circle);
+	tcase_add_test(t, clip_is_subset);
+	tcase_add_test(t, huge_circles_safe);
+	tcase_add_test(t, disc_inside_radius);
+	suite_add_tcase(s, t);
+	return s;
+}
