@@ -28,7 +28,10 @@ libcgapp_a_SOURCES = \
 	src/labs/lab.h src/labs/registry.c \
 	src/labs/keys.h src/labs/keys.c \
 	src/labs/theme.h \
+	src/labs/plane.h src/labs/plane.c \
 	src/labs/primitives.c \
+	src/labs/lines.c \
+	src/labs/circles.c \
 	src/app/app.h src/app/app.c \
 	src/app/menu.h src/app/menu.c \
 	src/app/options.h src/app/options.c \

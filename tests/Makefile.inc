@@ -7,7 +7,8 @@
 
 UNIT_SUITES = tests/test_canvas tests/test_circle tests/test_font tests/test_ppm tests/test_line \
 	tests/test_polyfill tests/test_xform tests/test_imm tests/test_pixfmt \
-	tests/test_script tests/test_menu tests/test_options tests/test_labs
+	tests/test_script tests/test_menu tests/test_options tests/test_labs \
+	tests/test_lab_lines
 
 X_SUITES = tests/test_xoracle
 if HAVE_XTST
@@ -17,7 +18,7 @@ endif
 TESTS = $(UNIT_SUITES) $(X_SUITES)
 check_PROGRAMS = $(UNIT_SUITES) $(X_SUITES)
 check_LIBRARIES = tests/libtestmain.a
-tests_libtestmain_a_SOURCES = tests/check_main.c tests/testutil.h tests/xvfb.c tests/xvfb.h
+tests_libtestmain_a_SOURCES = tests/check_main.c tests/testutil.h tests/labutil.h tests/xvfb.c tests/xvfb.h
 tests_libtestmain_a_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 
 TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
@@ -47,6 +48,8 @@ tests_test_menu_CFLAGS = $(TEST_CFLAGS)
 tests_test_menu_LDADD = $(TEST_LIBS)
 tests_test_options_CFLAGS = $(TEST_CFLAGS)
 tests_test_options_LDADD = $(TEST_LIBS)
+tests_test_lab_lines_CFLAGS = $(TEST_CFLAGS)
+tests_test_lab_lines_LDADD = $(TEST_LIBS)
 tests_test_labs_CFLAGS = $(TEST_CFLAGS)
 tests_test_labs_LDADD = $(TEST_LIBS)
 

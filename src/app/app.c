@@ -344,6 +344,17 @@ static void draw_home(App *a, Canvas *c)
 	          THEME_DIM, 1);
 }
 
+void app_status(const App *a, char *buf, size_t len)
+{
+	if (a->lab) {
+		char lab[200] = "";
+		a->lab->status(a->state, lab, sizeof lab);
+		snprintf(buf, len, "%s | %s", a->lab->title, lab);
+	} else {
+		snprintf(buf, len, "Home | choose a lab");
+	}
+}
+
 static void draw_status(App *a, Canvas *c)
 {
 	int h = status_height(a);
@@ -352,13 +363,7 @@ static void draw_status(App *a, Canvas *c)
 	int y0 = a->height - h;
 	canvas_fill_rect(c, (Rect){0, y0, a->width, a->height}, THEME_STATUS_BG);
 	char text[256];
-	if (a->lab) {
-		char lab[200] = "";
-		a->lab->status(a->state, lab, sizeof lab);
-		snprintf(text, sizeof text, "%s | %s", a->lab->title, lab);
-	} else {
-		snprintf(text, sizeof text, "Home | choose a lab");
-	}
+	app_status(a, text, sizeof text);
 	font_draw(c, 4, y0 + 3, text, THEME_STATUS_FG, 1);
 	const char *hint = "h: help  right button: menu";
 	int hw = font_text_width(hint, 1);

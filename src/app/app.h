@@ -45,6 +45,9 @@ bool app_animating(const App *a);
 bool app_quit_requested(const App *a);
 /* app_take_dirty tells whether the picture changed since the last call. */
 bool app_take_dirty(App *a);
+/* app_status writes the status line's text (without the right-hand hint). */
+void app_status(const App *a, char *buf, size_t len);
+
 /* app_title is the window title for the current screen. */
 const char *app_title(const App *a);
 

@@ -75,6 +75,8 @@ typedef struct Lab {
 
 /* The labs that exist, in course order. */
 extern const Lab lab_primitives;
+extern const Lab lab_lines;
+extern const Lab lab_circles;
 
 size_t lab_count(void);
 const Lab *lab_at(size_t i);

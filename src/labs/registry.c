@@ -4,6 +4,8 @@
 
 static const Lab *const registry[] = {
 	&lab_primitives,
+	&lab_lines,
+	&lab_circles,
 };
 
 size_t lab_count(void)

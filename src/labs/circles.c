@@ -1,0 +1,290 @@
+/*
+ * Lab 3, Circles: the midpoint (Bresenham) circle and objects built of it.
+ *
+ * A left click sets the centre; dragging, or moving and clicking again, sets
+ * the radius, and the circle follows the pointer meanwhile.  The object
+ * (a circle, a triangle with its inscribed and circumscribed circles, or
+ * concentric circles) is drawn from that centre and radius, and, as the
+ * syllabus asks, in all four quadrants: at (+-x, +-y) of the clicked centre.
+ * Show octant marks the first octant's pixels, whose mirror images make the
+ * rest of each circle.
+ */
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cglab/circle.h"
+#include "cglab/font.h"
+#include "cglab/line.h"
+#include "lab.h"
+#include "plane.h"
+#include "theme.h"
+
+enum {
+	MAX_OBJECTS = 512,
+	ID_CIRCLE = 1, ID_TRIANGLE, ID_CONCENTRIC, ID_QUADRANTS, ID_OCTANT, ID_FILLED, ID_UNDO,
+};
+
+typedef enum { OBJ_CIRCLE, OBJ_TRIANGLE, OBJ_CONCENTRIC } ObjectKind;
+
+typedef struct {
+	ObjectKind kind;
+	Point centre; /* lab coordinates */
+	int r;
+	bool quadrants, filled;
+} Object;
+
+typedef struct {
+	Plane plane;
+	ObjectKind kind;
+	bool quadrants, octant, filled;
+	bool placing;    /* the centre is set, the radius follows the pointer */
+	bool dragging;   /* the button is still held since the centre click */
+	Point centre, pointer;
+	Object objects[MAX_OBJECTS];
+	size_t n;
+} Circles;
+
+static const MenuItem menu[] = {
+	{"Circle", '1', 0, ID_CIRCLE, "object"},
+	{"Triangle with circles", '2', 0, ID_TRIANGLE, "object"},
+	{"Concentric circles", '3', 0, ID_CONCENTRIC, "object"},
+	{NULL, 0, 0, 0, NULL},
+	{"All quadrants", 'a', 0, ID_QUADRANTS, NULL},
+	{"Show octant", 'o', 0, ID_OCTANT, NULL},
+	{"Filled", 'f', 0, ID_FILLED, NULL},
+	{"Remove last object", KEY_BACKSPACE, 0, ID_UNDO, NULL},
+};
+
+static const char *const kind_names[] = {"circle", "triangle with circles", "concentric circles"};
+
+static void *create(int width, int height)
+{
+	Circles *s = calloc(1, sizeof *s);
+	if (!s)
+		return NULL;
+	s->plane = plane_make(width, height);
+	s->kind = OBJ_CIRCLE;
+	s->quadrants = true;
+	return s;
+}
+
+static void destroy(void *self)
+{
+	free(self);
+}
+
+static int radius_to(Point c, Point p)
+{
+	double dx = p.x - c.x, dy = p.y - c.y;
+	double r = floor(sqrt(dx * dx + dy * dy) + 0.5);
+	return r > 1e9 ? 1000000000 : (int)r;
+}
+
+static void place(Circles *s)
+{
+	if (s->n < MAX_OBJECTS)
+		s->objects[s->n++] = (Object){s->kind, s->centre, radius_to(s->centre, s->pointer),
+		                              s->quadrants, s->filled};
+	s->placing = s->dragging = false;
+}
+
+static bool event(void *self, const Event *ev)
+{
+	Circles *s = self;
+	switch (ev->type) {
+	case EV_MOTION:
+		s->pointer = plane_to_lab(&s->plane, ev->x, ev->y);
+		return true;
+	case EV_PRESS:
+		if (ev->button != 1)
+			return false;
+		s->pointer = plane_to_lab(&s->plane, ev->x, ev->y);
+		if (!s->placing) {
+			s->centre = s->pointer;
+			s->placing = s->dragging = true;
+		} else {
+			place(s);
+		}
+		return true;
+	case EV_RELEASE:
+		if (ev->button != 1 || !s->dragging)
+			return false;
+		s->pointer = plane_to_lab(&s->plane, ev->x, ev->y);
+		s->dragging = false;
+		/* A release away from the centre ends a drag; at the centre it was a click. */
+		if (radius_to(s->centre, s->pointer) > 0)
+			place(s);
+		return true;
+	case EV_KEY:
+		if (ev->key == KEY_ESCAPE && s->placing) {
+			s->placing = s->dragging = false;
+			return true;
+		}
+		return false;
+	case EV_RESIZE:
+		s->plane = plane_make(ev->width, ev->height);
+		return true;
+	case EV_MENU:
+		switch (ev->id) {
+		case MENU_CLEAR: s->n = 0; s->placing = s->dragging = false; break;
+		case ID_CIRCLE: s->kind = OBJ_CIRCLE; break;
+		case ID_TRIANGLE: s->kind = OBJ_TRIANGLE; break;
+		case ID_CONCENTRIC: s->kind = OBJ_CONCENTRIC; break;
+		case ID_QUADRANTS: s->quadrants = !s->quadrants; break;
+		case ID_OCTANT: s->octant = !s->octant; break;
+		case ID_FILLED: s->filled = !s->filled; break;
+		case ID_UNDO:
+			if (s->placing)
+				s->placing = s->dragging = false;
+			else if (s->n > 0)
+				s->n--;
+			break;
+		default: return false;
+		}
+		return true;
+	default:
+		return false;
+	}
+}
+
+static void ring(Canvas *c, Point d, int r, bool filled, uint32_t color)
+{
+	if (filled)
+		circle_fill(c, d.x, d.y, r, color);
+	circle_draw(c, d.x, d.y, r, filled ? THEME_TEXT : color);
+}
+
+/* One object centred on lab point q. */
+static void draw_object(Canvas *c, const Plane *p, ObjectKind kind, Point q, int r, bool filled,
+                        uint32_t color)
+{
+	Point d = plane_to_device(p, q.x, q.y);
+	switch (kind) {
+	case OBJ_CIRCLE:
+		ring(c, d, r, filled, color);
+		break;
+	case OBJ_TRIANGLE: {
+		/* An equilateral triangle in the circle of radius r; its incircle has r/2. */
+		Point v[3];
+		for (int k = 0; k < 3; k++) {
+			double a = M_PI / 2 + k * 2 * M_PI / 3;
+			v[k] = (Point){d.x + (int)floor(r * cos(a) + 0.5), d.y - (int)floor(r * sin(a) + 0.5)};
+		}
+		ring(c, d, r, false, color);
+		ring(c, d, (r + 1) / 2, filled, color);
+		for (int k = 0; k < 3; k++)
+			line_draw(c, v[k].x, v[k].y, v[(k + 1) % 3].x, v[(k + 1) % 3].y, THEME_TEXT);
+		break;
+	}
+	case OBJ_CONCENTRIC:
+		for (int k = 4; k >= 1; k--)
+			ring(c, d, r * k / 4, filled && k % 2 == 0,
+			     theme_palette[(k + (int)(color & 7)) % THEME_PALETTE_LEN]);
+		break;
+	}
+	canvas_fill_rect(c, (Rect){d.x - 1, d.y - 1, d.x + 2, d.y + 2}, THEME_ACCENT);
+}
+
+/* The first octant of the circle of radius r about q, marked pixel by pixel. */
+static void draw_octant(Canvas *c, const Plane *p, Point q, int r)
+{
+	Point d = plane_to_device(p, q.x, q.y);
+	enum { CAP = 4096 };
+	Point pts[CAP];
+	size_t n = circle_octant(r, pts, CAP);
+	for (size_t i = 0; i < n && i < CAP; i++) {
+		/* (x, y) of the octant above the centre, y up: device (cx + x, cy - y). */
+		canvas_fill_rect(c, (Rect){d.x + pts[i].x - 1, d.y - pts[i].y - 1, d.x + pts[i].x + 2,
+		                           d.y - pts[i].y + 2}, THEME_ACCENT);
+	}
+}
+
+static void draw_all(Canvas *c, const Plane *p, const Object *o, bool octant, uint32_t color)
+{
+	int copies = o->quadrants ? 4 : 1;
+	for (int k = 0; k < copies; k++) {
+		Point q = {k & 1 ? -o->centre.x : o->centre.x, k & 2 ? -o->centre.y : o->centre.y};
+		draw_object(c, p, o->kind, q, o->r, o->filled, color);
+		if (octant)
+			draw_octant(c, p, q, o->r);
+	}
+}
+
+static void draw(void *self, Canvas *c)
+{
+	Circles *s = self;
+	plane_draw(c, &s->plane);
+	if (s->n == 0 && !s->placing) {
+		/* The demo: each object once, in all four quadrants. */
+		int u = (s->plane.width < s->plane.height ? s->plane.width : s->plane.height) / 10;
+		Object demo[3] = {{OBJ_TRIANGLE, {3 * u, 2 * u}, 3 * u / 2, true, false},
+		                  {OBJ_CONCENTRIC, {u, 4 * u}, u / 2 + 2, true, false},
+		                  {OBJ_CIRCLE, {4 * u + u / 2, u / 2 + 2}, u / 2, true, true}};
+		for (int i = 0; i < 3; i++)
+			draw_all(c, &s->plane, &demo[i], false, theme_palette[i]);
+		font_draw(c, 10, 8 + FONT_CELL_H,
+		          "Click a centre, then drag or click for the radius: the object appears in all "
+		          "four quadrants.", THEME_DIM, 1);
+	}
+	for (size_t i = 0; i < s->n; i++)
+		draw_all(c, &s->plane, &s->objects[i], s->octant,
+		         theme_palette[i % THEME_PALETTE_LEN]);
+	if (s->placing) {
+		Object o = {s->kind, s->centre, radius_to(s->centre, s->pointer), s->quadrants, s->filled};
+		draw_all(c, &s->plane, &o, s->octant, THEME_PREVIEW);
+		Point a = plane_to_device(&s->plane, s->centre.x, s->centre.y);
+		Point b = plane_to_device(&s->plane, s->pointer.x, s->pointer.y);
+		LinePen pen = {LINE_DOTTED, 0};
+		line_styled(c, &pen, a.x, a.y, b.x, b.y, THEME_PREVIEW);
+	}
+	char title[96];
+	snprintf(title, sizeof title, "Midpoint circle: %s%s", kind_names[s->kind],
+	         s->quadrants ? ", all quadrants" : "");
+	font_draw(c, 10, 8, title, THEME_ACCENT, 1);
+}
+
+static void status(const void *self, char *buf, size_t len)
+{
+	const Circles *s = self;
+	if (s->placing)
+		snprintf(buf, len, "%s | centre (%d, %d) r %d | (%d, %d) | drag or click the radius",
+		         kind_names[s->kind], s->centre.x, s->centre.y, radius_to(s->centre, s->pointer),
+		         s->pointer.x, s->pointer.y);
+	else
+		snprintf(buf, len, "%s | (%d, %d) | click a centre", kind_names[s->kind], s->pointer.x,
+		         s->pointer.y);
+}
+
+static bool checked(const void *self, int id)
+{
+	const Circles *s = self;
+	switch (id) {
+	case ID_CIRCLE: return s->kind == OBJ_CIRCLE;
+	case ID_TRIANGLE: return s->kind == OBJ_TRIANGLE;
+	case ID_CONCENTRIC: return s->kind == OBJ_CONCENTRIC;
+	case ID_QUADRANTS: return s->quadrants;
+	case ID_OCTANT: return s->octant;
+	case ID_FILLED: return s->filled;
+	default: return false;
+	}
+}
+
+const Lab lab_circles = {
+	.number = 3,
+	.name = "circles",
+	.title = "Circles",
+	.summary = "The midpoint circle with 8-way symmetry, and objects drawn in all quadrants.",
+	.menu = menu,
+	.menu_len = sizeof menu / sizeof menu[0],
+	.create = create,
+	.destroy = destroy,
+	.event = event,
+	.draw = draw,
+	.status = status,
+	.checked = checked,
+	.help = "Click the centre; drag, or click again, for the radius.  Escape cancels.\n"
+	        "With All quadrants the object is drawn at (x, y), (-x, y), (x, -y), (-x, -y).\n"
+	        "Show octant marks the pixels the algorithm computes; symmetry gives the rest.",
+};

@@ -1,0 +1,359 @@
+/*
+ * Lab 2, Lines: DDA and Bresenham in every octant and style.
+ *
+ * The screen is divided into four quadrants around (0, 0).  The first left
+ * click sets a line's start pixel, a rubber band follows the pointer, and
+ * the second click draws the line between exactly the two clicked pixels,
+ * with the algorithm, style and width current at that moment.  Compare draws
+ * the last line with both algorithms and marks and counts the pixels where
+ * they differ; Pattern draws the manual's figure (a rectangle, the diamond
+ * through its edge midpoints, and the rectangle through the diamond's).
+ */
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cglab/circle.h"
+#include "cglab/font.h"
+#include "cglab/line.h"
+#include "lab.h"
+#include "plane.h"
+#include "theme.h"
+
+enum {
+	MAX_LINES = 2048,
+	DEFAULT_SOLID_WIDTH = 5,
+	ID_DDA = 1, ID_BRESENHAM, ID_SIMPLE, ID_DOTTED, ID_DASHED, ID_SOLID,
+	ID_WIDER, ID_NARROWER, ID_COMPARE, ID_PATTERN, ID_UNDO,
+};
+
+typedef enum { STYLE_SIMPLE, STYLE_DOTTED, STYLE_DASHED, STYLE_SOLID } StyleKind;
+
+typedef struct {
+	Point a, b;    /* lab coordinates of the clicked pixels */
+	LineStyle style;
+	bool pattern;  /* part of the pattern figure */
+} Segment;
+
+typedef struct {
+	Plane plane;
+	LineAlgo algo;
+	StyleKind kind;
+	int width;
+	bool started;   /* the first click of a line has been made */
+	Point start;    /* its lab coordinates */
+	Point pointer;  /* lab coordinates */
+	bool compare;
+	Segment lines[MAX_LINES];
+	size_t n;
+	/* What the last Compare drawing found. */
+	long cmp_pixels, cmp_differ;
+} Lines;
+
+static const MenuItem menu[] = {
+	{"DDA", 'd', 0, ID_DDA, "algo"},
+	{"Bresenham", 'b', 0, ID_BRESENHAM, "algo"},
+	{NULL, 0, 0, 0, NULL},
+	{"Simple", '1', 0, ID_SIMPLE, "style"},
+	{"Dotted", '2', 0, ID_DOTTED, "style"},
+	{"Dashed", '3', 0, ID_DASHED, "style"},
+	{"Solid", '4', 0, ID_SOLID, "style"},
+	{"Wider", '+', 0, ID_WIDER, NULL},
+	{"Narrower", '-', 0, ID_NARROWER, NULL},
+	{NULL, 0, 0, 0, NULL},
+	{"Compare", 'c', 0, ID_COMPARE, NULL},
+	{"Pattern", 'p', 0, ID_PATTERN, NULL},
+	{"Remove last line", KEY_BACKSPACE, 0, ID_UNDO, NULL},
+};
+
+static const char *const kind_names[] = {"simple", "dotted", "dashed", "solid"};
+
+/* The style a new line gets from the current choices. */
+static LineStyle current_style(const Lines *s)
+{
+	LineStyle st = LINE_SIMPLE;
+	if (s->kind == STYLE_DOTTED)
+		st = LINE_DOTTED;
+	else if (s->kind == STYLE_DASHED)
+		st = LINE_DASHED;
+	st.algo = s->algo;
+	st.width = s->kind == STYLE_SIMPLE ? 1 : s->width;
+	return st;
+}
+
+static void *create(int width, int height)
+{
+	Lines *s = calloc(1, sizeof *s);
+	if (!s)
+		return NULL;
+	s->plane = plane_make(width, height);
+	s->algo = LINE_BRESENHAM;
+	s->kind = STYLE_SIMPLE;
+	s->width = 1;
+	return s;
+}
+
+static void destroy(void *self)
+{
+	free(self);
+}
+
+static void add_line(Lines *s, Point a, Point b, bool pattern)
+{
+	if (s->n < MAX_LINES)
+		s->lines[s->n++] = (Segment){a, b, current_style(s), pattern};
+}
+
+/*
+ * The manual's figure, centred on the origin: a rectangle 2w x 2h, the
+ * diamond through its edge midpoints, and the rectangle through the
+ * diamond's edge midpoints (half the size of the outer one).
+ */
+static void add_pattern(Lines *s)
+{
+	int w = s->plane.width * 3 / 8, h = s->plane.height * 3 / 8;
+	Point outer[4] = {{-w, h}, {w, h}, {w, -h}, {-w, -h}};
+	Point diamond[4] = {{0, h}, {w, 0}, {0, -h}, {-w, 0}};
+	Point inner[4] = {{-w / 2, h / 2}, {w / 2, h / 2}, {w / 2, -h / 2}, {-w / 2, -h / 2}};
+	const Point *shapes[3] = {outer, diamond, inner};
+	for (int k = 0; k < 3; k++)
+		for (int i = 0; i < 4; i++)
+			add_line(s, shapes[k][i], shapes[k][(i + 1) % 4], true);
+}
+
+static bool event(void *self, const Event *ev)
+{
+	Lines *s = self;
+	switch (ev->type) {
+	case EV_MOTION:
+		s->pointer = plane_to_lab(&s->plane, ev->x, ev->y);
+		return true;
+	case EV_PRESS:
+		if (ev->button != 1)
+			return false;
+		s->pointer = plane_to_lab(&s->plane, ev->x, ev->y);
+		if (!s->started) {
+			s->start = s->pointer;
+			s->started = true;
+		} else {
+			add_line(s, s->start, s->pointer, false);
+			s->started = false;
+		}
+		s->compare = false;
+		return true;
+	case EV_KEY:
+		if (ev->key == KEY_ESCAPE && s->started) {
+			s->started = false;
+			return true;
+		}
+		return false;
+	case EV_RESIZE:
+		s->plane = plane_make(ev->width, ev->height);
+		return true;
+	case EV_MENU:
+		switch (ev->id) {
+		case MENU_CLEAR:
+			s->n = 0;
+			s->started = false;
+			s->compare = false;
+			break;
+		case ID_DDA: s->algo = LINE_DDA; break;
+		case ID_BRESENHAM: s->algo = LINE_BRESENHAM; break;
+		case ID_SIMPLE: s->kind = STYLE_SIMPLE; break;
+		case ID_DOTTED: s->kind = STYLE_DOTTED; break;
+		case ID_DASHED: s->kind = STYLE_DASHED; break;
+		case ID_SOLID:
+			s->kind = STYLE_SOLID;
+			if (s->width < 2)
+				s->width = DEFAULT_SOLID_WIDTH;
+			break;
+		case ID_WIDER:
+			if (s->width < 15)
+				s->width++;
+			if (s->kind == STYLE_SIMPLE)
+				s->kind = STYLE_SOLID;
+			break;
+		case ID_NARROWER:
+			if (s->width > 1)
+				s->width--;
+			break;
+		case ID_COMPARE: s->compare = s->n > 0 && !s->compare; break;
+		case ID_PATTERN: add_pattern(s); break;
+		case ID_UNDO:
+			if (s->started)
+				s->started = false;
+			else if (s->n > 0)
+				s->n--;
+			s->compare = false;
+			break;
+		default: return false;
+		}
+		return true;
+	default:
+		return false;
+	}
+}
+
+static void draw_segment(Canvas *c, const Plane *p, Point a, Point b, LineStyle st,
+                         uint32_t color)
+{
+	Point da = plane_to_device(p, a.x, a.y), db = plane_to_device(p, b.x, b.y);
+	LinePen pen = {st, 0};
+	line_styled(c, &pen, da.x, da.y, db.x, db.y, color);
+}
+
+typedef struct {
+	Canvas *mask; /* bit 1: Bresenham, bit 2: DDA */
+	uint32_t bit;
+} MaskPlot;
+
+static void mark(void *ctx, int x, int y, int64_t i)
+{
+	MaskPlot *m = ctx;
+	(void)i;
+	m->mask->pixels[(size_t)y * (size_t)m->mask->stride + (size_t)x] |= m->bit;
+}
+
+/*
+ * Both algorithms on the last line: Bresenham's pixels in one colour, the
+ * DDA's in another, both in white; each differing pixel gets a ring.
+ */
+static void draw_compare(Lines *s, Canvas *c)
+{
+	const Segment *l = &s->lines[s->n - 1];
+	Point a = plane_to_device(&s->plane, l->a.x, l->a.y);
+	Point b = plane_to_device(&s->plane, l->b.x, l->b.y);
+	Canvas m;
+	s->cmp_pixels = s->cmp_differ = 0;
+	if (!canvas_new(&m, c->width, c->height))
+		return;
+	MaskPlot pb = {&m, 1}, pd = {&m, 2};
+	line_walk(m.clip, a.x, a.y, b.x, b.y, mark, &pb);
+	line_dda_walk(m.clip, a.x, a.y, b.x, b.y, mark, &pd);
+	for (int y = 0; y < m.height; y++)
+		for (int x = 0; x < m.width; x++) {
+			uint32_t v = m.pixels[y * m.stride + x];
+			if (!v)
+				continue;
+			s->cmp_pixels++;
+			canvas_put(c, x, y, v == 3 ? THEME_TEXT : v == 1 ? 0xff5555 : 0x55ff55);
+			if (v != 3) {
+				s->cmp_differ++;
+				circle_draw(c, x, y, 4, v == 1 ? 0xff5555 : 0x55ff55);
+			}
+		}
+	canvas_free(&m);
+	font_draw(c, 10, 8 + FONT_CELL_H, "Compare: white both, red Bresenham only, green DDA only",
+	          THEME_DIM, 1);
+}
+
+static void label_point(Canvas *c, const Plane *p, Point q)
+{
+	Point d = plane_to_device(p, q.x, q.y);
+	char text[32];
+	snprintf(text, sizeof text, "(%d, %d)", q.x, q.y);
+	canvas_fill_rect(c, (Rect){d.x - 1, d.y - 1, d.x + 2, d.y + 2}, THEME_ACCENT);
+	font_draw(c, d.x + 5, d.y + 3, text, THEME_ACCENT, 1);
+}
+
+/*
+ * What an empty lab shows: lines from the origin in all sixteen directions
+ * of the compass, one style per quadrant (simple, dotted, dashed, solid).
+ */
+static void draw_demo(Lines *s, Canvas *c)
+{
+	int r = (s->plane.width < s->plane.height ? s->plane.width : s->plane.height) * 2 / 5;
+	static const int dir[16][2] = {{4, 0}, {4, 1}, {4, 2}, {4, 4}, {2, 4}, {1, 4}, {0, 4},
+	                               {-1, 4}, {-2, 4}, {-4, 4}, {-4, 2}, {-4, 1}, {-4, 0},
+	                               {-4, -1}, {-4, -2}, {-4, -4}};
+	for (int k = 0; k < 16; k++) {
+		int dx = dir[k][0], dy = dir[k][1];
+		LineStyle st = dx > 0 && dy >= 0 ? LINE_SIMPLE : dx <= 0 && dy > 0 ? LINE_DOTTED
+		                                                                    : LINE_DASHED;
+		draw_segment(c, &s->plane, (Point){0, 0}, (Point){dx * r / 4, dy * r / 4}, st,
+		             theme_palette[k % THEME_PALETTE_LEN]);
+		/* The fourth quadrant: solid wide lines, mirrored from the first. */
+		if (dx > 0 && dy >= 0 && dy < 4) {
+			LineStyle wide = {LINE_BRESENHAM, 1, 1, 5};
+			draw_segment(c, &s->plane, (Point){0, 0}, (Point){dx * r / 4, -(dy + 1) * r / 5},
+			             wide, theme_palette[(k + 6) % THEME_PALETTE_LEN]);
+		}
+	}
+	font_draw(c, 10, 8 + FONT_CELL_H,
+	          "Click two points to draw a line; the menu picks DDA or Bresenham and the style.",
+	          THEME_DIM, 1);
+}
+
+static void draw(void *self, Canvas *c)
+{
+	Lines *s = self;
+	plane_draw(c, &s->plane);
+	if (s->n == 0 && !s->started)
+		draw_demo(s, c);
+	size_t upto = s->compare ? s->n - 1 : s->n;
+	for (size_t i = 0; i < upto; i++) {
+		const Segment *l = &s->lines[i];
+		draw_segment(c, &s->plane, l->a, l->b, l->style,
+		             l->pattern ? THEME_PREVIEW : theme_palette[i % THEME_PALETTE_LEN]);
+	}
+	if (s->compare && s->n > 0)
+		draw_compare(s, c);
+	if (s->n > 0 && !s->lines[s->n - 1].pattern) {
+		label_point(c, &s->plane, s->lines[s->n - 1].a);
+		label_point(c, &s->plane, s->lines[s->n - 1].b);
+	}
+	if (s->started) {
+		draw_segment(c, &s->plane, s->start, s->pointer, current_style(s), THEME_PREVIEW);
+		label_point(c, &s->plane, s->start);
+	}
+	char title[96];
+	LineStyle st = current_style(s);
+	snprintf(title, sizeof title, "%s, %s, width %d", s->algo == LINE_DDA ? "DDA" : "Bresenham",
+	         kind_names[s->kind], st.width);
+	font_draw(c, 10, 8, title, THEME_ACCENT, 1);
+}
+
+static void status(const void *self, char *buf, size_t len)
+{
+	const Lines *s = self;
+	char cmp[64] = "";
+	if (s->compare)
+		snprintf(cmp, sizeof cmp, " | compare: %ld px, %ld differ", s->cmp_pixels, s->cmp_differ);
+	snprintf(buf, len, "%s %s | (%d, %d)%s | %s", s->algo == LINE_DDA ? "DDA" : "Bresenham",
+	         kind_names[s->kind], s->pointer.x, s->pointer.y, cmp,
+	         s->started ? "click the end point" : "click the start point");
+}
+
+static bool checked(const void *self, int id)
+{
+	const Lines *s = self;
+	switch (id) {
+	case ID_DDA: return s->algo == LINE_DDA;
+	case ID_BRESENHAM: return s->algo == LINE_BRESENHAM;
+	case ID_SIMPLE: return s->kind == STYLE_SIMPLE;
+	case ID_DOTTED: return s->kind == STYLE_DOTTED;
+	case ID_DASHED: return s->kind == STYLE_DASHED;
+	case ID_SOLID: return s->kind == STYLE_SOLID;
+	case ID_COMPARE: return s->compare;
+	default: return false;
+	}
+}
+
+const Lab lab_lines = {
+	.number = 2,
+	.name = "lines",
+	.title = "Lines",
+	.summary = "DDA and Bresenham lines: simple, dotted, dashed and solid, in every octant.",
+	.menu = menu,
+	.menu_len = sizeof menu / sizeof menu[0],
+	.create = create,
+	.destroy = destroy,
+	.event = event,
+	.draw = draw,
+	.status = status,
+	.checked = checked,
+	.help = "Click the start pixel, then the end pixel; Escape cancels a started line.\n"
+	        "Width applies to dotted, dashed and solid lines (1..15); wide lines\n"
+	        "follow the X11 model: the pixels whose centres lie in the rectangle.",
+};

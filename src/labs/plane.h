@@ -1,0 +1,35 @@
+#ifndef CGLAB_PLANE_H
+#define CGLAB_PLANE_H
+
+/*
+ * The Cartesian plane of the labs that need one (lines, circles,
+ * transformations): the origin at the canvas centre, y up, the screen
+ * divided into four quadrants.  Lab coordinates are whole pixels, so a
+ * clicked pixel has exact lab coordinates and back.
+ */
+
+#include "cglab/canvas.h"
+#include "cglab/geom.h"
+
+typedef struct {
+	int ox, oy; /* the device pixel of the origin */
+	int width, height;
+} Plane;
+
+Plane plane_make(int width, int height);
+
+/* Device pixel to lab coordinates and back. */
+static inline Point plane_to_lab(const Plane *p, int x, int y)
+{
+	return (Point){x - p->ox, p->oy - y};
+}
+
+static inline Point plane_to_device(const Plane *p, int x, int y)
+{
+	return (Point){p->ox + x, p->oy - y};
+}
+
+/* plane_draw draws the grid, the axes with their scale, and the quadrant names. */
+void plane_draw(Canvas *c, const Plane *p);
+
+#endif
