@@ -112,6 +112,7 @@ int main(int argc, char **argv)
 		{"canvas", bench_canvas},
 		{"present", bench_present},
 		{"polyfill", bench_polyfill},
+		{"lines", bench_lines},
 	};
 	for (size_t i = 0; i < sizeof sections / sizeof sections[0]; i++)
 		if (!only || strcmp(only, sections[i].name) == 0)

@@ -39,5 +39,6 @@ void bench_heading(const char *title);
 void bench_canvas(BenchEnv *env);
 void bench_present(BenchEnv *env);
 void bench_polyfill(BenchEnv *env);
+void bench_lines(BenchEnv *env);
 
 #endif

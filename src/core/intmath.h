@@ -37,6 +37,9 @@ static inline int64_t ceil_div(int64_t a, int64_t b)
 static inline int64_t wide_floor_div(Wide n, int64_t b)
 {
 #if defined(__SIZEOF_INT128__)
+	/* 128-bit division is a library call: use it only when n needs it. */
+	if (n >= INT64_MIN && n <= INT64_MAX)
+		return floor_div((int64_t)n, b);
 	Wide q = n / b;
 	return (int64_t)((n % b != 0 && n < 0) ? q - 1 : q);
 #else

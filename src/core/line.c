@@ -107,8 +107,24 @@ void line_draw(Canvas *c, int x0, int y0, int x1, int y1, uint32_t color)
 	int64_t a = w.major0 + w.i0, b = w.minor0 + w.sy * w.k;
 	int64_t px = xmajor ? a : b, py = xmajor ? b : a;
 	uint32_t *p = c->pixels + py * c->stride + px;
+	int64_t count = w.i1 - w.i0 + 1;
+	if (w.two_dx < INT32_MAX) {
+		/* The common case: the same walk in 32-bit arithmetic (measurably faster;
+		 * see bench/bench_lines.c). */
+		int32_t r = (int32_t)w.r, two_dx = (int32_t)w.two_dx, two_ady = (int32_t)w.two_ady;
+		for (int64_t i = 0; i < count; i++) {
+			*p = color;
+			p += major_step;
+			r += two_ady;
+			if (r >= two_dx) {
+				r -= two_dx;
+				p += minor_step;
+			}
+		}
+		return;
+	}
 	int64_t r = w.r;
-	for (int64_t i = w.i0; i <= w.i1; i++) {
+	for (int64_t i = 0; i < count; i++) {
 		*p = color;
 		p += major_step;
 		r += w.two_ady;

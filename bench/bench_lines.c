@@ -1,0 +1,106 @@
+/* Benchmarks of lines and circles beside the X server's zero-width primitives. */
+
+#include <stdlib.h>
+#include <X11/Xlib.h>
+
+#include "cglab/circle.h"
+#include "cglab/line.h"
+#include "bench.h"
+
+enum { W = 1920, H = 1080, NLINES = 20000, NCIRCLES = 2000 };
+
+typedef struct {
+	Canvas c;
+	Display *dpy;
+	Pixmap pix;
+	GC gc;
+	XSegment *seg;
+	XArc *arcs;
+	int *r;
+} Ctx;
+
+static void do_bresenham(void *p)
+{
+	Ctx *x = p;
+	for (int i = 0; i < NLINES; i++)
+		line_draw(&x->c, x->seg[i].x1, x->seg[i].y1, x->seg[i].x2, x->seg[i].y2, 0xffffff);
+}
+
+static void do_dda(void *p)
+{
+	Ctx *x = p;
+	for (int i = 0; i < NLINES; i++)
+		line_dda_draw(&x->c, x->seg[i].x1, x->seg[i].y1, x->seg[i].x2, x->seg[i].y2, 0xffffff);
+}
+
+static void do_xsegments(void *p)
+{
+	Ctx *x = p;
+	XDrawSegments(x->dpy, x->pix, x->gc, x->seg, NLINES);
+	XSync(x->dpy, False);
+}
+
+static void do_circles(void *p)
+{
+	Ctx *x = p;
+	for (int i = 0; i < NCIRCLES; i++)
+		circle_draw(&x->c, x->arcs[i].x + x->r[i], x->arcs[i].y + x->r[i], x->r[i], 0xffffff);
+}
+
+static void do_xarcs(void *p)
+{
+	Ctx *x = p;
+	XDrawArcs(x->dpy, x->pix, x->gc, x->arcs, NCIRCLES);
+	XSync(x->dpy, False);
+}
+
+static unsigned long long seed = 42;
+
+static int rnd(int n)
+{
+	seed ^= seed >> 12;
+	seed ^= seed << 25;
+	seed ^= seed >> 27;
+	return (int)((seed * 2685821657736338717ULL) >> 33) % n;
+}
+
+void bench_lines(BenchEnv *env)
+{
+	Ctx x = {.dpy = env->dpy};
+	canvas_new(&x.c, W, H);
+	x.pix = XCreatePixmap(env->dpy, RootWindow(env->dpy, env->screen), W, H, 24);
+	x.gc = XCreateGC(env->dpy, x.pix, 0, NULL);
+	XSetForeground(env->dpy, x.gc, 0xffffff);
+	x.seg = malloc(NLINES * sizeof *x.seg);
+	double pixels = 0;
+	for (int i = 0; i < NLINES; i++) {
+		x.seg[i] = (XSegment){(short)rnd(W), (short)rnd(H), (short)rnd(W), (short)rnd(H)};
+		pixels += (double)line_steps(x.seg[i].x1, x.seg[i].y1, x.seg[i].x2, x.seg[i].y2) + 1;
+	}
+	bench_heading("Random lines on 1920x1080 (20,000 segments a run)");
+	double ours, ref;
+	bench_pair(do_bresenham, do_xsegments, &x, &ours, &ref);
+	bench_row("Bresenham", ours, "XDrawSegments", ref, pixels / 1e6, "Mpx/s");
+	bench_pair(do_dda, do_xsegments, &x, &ours, &ref);
+	bench_row("DDA", ours, "XDrawSegments", ref, pixels / 1e6, "Mpx/s");
+
+	x.arcs = malloc(NCIRCLES * sizeof *x.arcs);
+	x.r = malloc(NCIRCLES * sizeof *x.r);
+	double cpx = 0;
+	for (int i = 0; i < NCIRCLES; i++) {
+		int r = 2 + rnd(300), cx = rnd(W), cy = rnd(H);
+		x.r[i] = r;
+		x.arcs[i] = (XArc){(short)(cx - r), (short)(cy - r), (unsigned short)(2 * r),
+		                   (unsigned short)(2 * r), 0, 360 * 64};
+		cpx += 5.657 * r; /* about 8 r / sqrt 2 pixels */
+	}
+	bench_heading("Random circles, radius 2..301, on 1920x1080 (2,000 a run)");
+	bench_pair(do_circles, do_xarcs, &x, &ours, &ref);
+	bench_row("midpoint circle", ours, "XDrawArcs", ref, cpx / 1e6, "Mpx/s");
+	free(x.seg);
+	free(x.arcs);
+	free(x.r);
+	XFreeGC(env->dpy, x.gc);
+	XFreePixmap(env->dpy, x.pix);
+	canvas_free(&x.c);
+}
