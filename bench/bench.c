@@ -80,6 +80,15 @@ void bench_row(const char *what, double ours_s, const char *ref, double ref_s, d
 	printf("  %-44s %14s %14s %7.2fx  (vs %s)\n", what, a, b, ref_s / ours_s, ref);
 }
 
+void bench_row_rates(const char *what, double ours_rate, const char *ref, double ref_rate,
+                     const char *unit)
+{
+	char a[32], b[32];
+	snprintf(a, sizeof a, "%.4g %s", ours_rate / 1e6, unit);
+	snprintf(b, sizeof b, "%.4g %s", ref_rate / 1e6, unit);
+	printf("  %-44s %14s %14s %7.2fx  (vs %s)\n", what, a, b, ours_rate / ref_rate, ref);
+}
+
 int main(int argc, char **argv)
 {
 	const char *only = argc > 1 ? argv[1] : NULL;
@@ -113,6 +122,7 @@ int main(int argc, char **argv)
 		{"present", bench_present},
 		{"polyfill", bench_polyfill},
 		{"lines", bench_lines},
+		{"fill", bench_fill},
 	};
 	for (size_t i = 0; i < sizeof sections / sizeof sections[0]; i++)
 		if (!only || strcmp(only, sections[i].name) == 0)

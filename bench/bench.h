@@ -33,6 +33,10 @@ void bench_pair(BenchFn ours, BenchFn ref, void *ctx, double *ours_s, double *re
 void bench_row(const char *what, double ours_s, const char *ref, double ref_s, double work,
                const char *unit);
 
+/* bench_row_rates prints two rates directly; the ratio is ours / reference. */
+void bench_row_rates(const char *what, double ours_rate, const char *ref, double ref_rate,
+                     const char *unit);
+
 void bench_heading(const char *title);
 
 /* The sections. */
@@ -40,5 +44,6 @@ void bench_canvas(BenchEnv *env);
 void bench_present(BenchEnv *env);
 void bench_polyfill(BenchEnv *env);
 void bench_lines(BenchEnv *env);
+void bench_fill(BenchEnv *env);
 
 #endif

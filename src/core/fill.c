@@ -1,5 +1,8 @@
 #include <stdlib.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "cglab/fill.h"
 
@@ -14,6 +17,38 @@ typedef struct {
 	uint32_t old, boundary, color;
 	size_t reads;
 } Region;
+
+/* member tells whether a pixel value belongs to the region. */
+static inline bool member(const Region *g, uint32_t v)
+{
+	return g->boundary_mode ? v != g->boundary && v != g->color : v == g->old;
+}
+
+/*
+ * run_end returns the first x in [x, end) whose pixel is not in the region,
+ * or end: the right end of a run.  With SSE2 it tests four pixels a step.
+ */
+static int run_end(const Region *g, const uint32_t *row, int x, int end)
+{
+#if defined(__SSE2__)
+	const __m128i old = _mm_set1_epi32((int)g->old), bnd = _mm_set1_epi32((int)g->boundary),
+	              col = _mm_set1_epi32((int)g->color);
+	for (; x + 4 <= end; x += 4) {
+		__m128i v = _mm_loadu_si128((const __m128i *)(const void *)(row + x));
+		int out; /* bit k set: pixel x + k is outside the region */
+		if (g->boundary_mode)
+			out = _mm_movemask_ps(_mm_castsi128_ps(
+				_mm_or_si128(_mm_cmpeq_epi32(v, bnd), _mm_cmpeq_epi32(v, col))));
+		else
+			out = ~_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(v, old))) & 0xf;
+		if (out)
+			return x + __builtin_ctz((unsigned)out);
+	}
+#endif
+	while (x < end && member(g, row[x]))
+		x++;
+	return x;
+}
 
 static inline bool inside(Region *g, int x, int y)
 {
@@ -91,23 +126,26 @@ static FillStatus span_fill(Region *g, int x, int y, Connectivity conn, FillStat
 	Stack st = {0};
 	/* The seed's line, as if reached from an empty parent below it. */
 	push(&st, &clip, (Segment){y, x, x, x + 1, x, 1});
-	size_t filled = 0;
+	size_t filled = 0, reads = 0;
 	while (st.n > 0) {
 		Segment s = st.s[--st.n];
+		const uint32_t *row = g->c->pixels + (size_t)s.y * (size_t)g->c->stride;
 		int xx = s.lo;
 		while (xx <= s.hi) {
-			if (!inside(g, xx, s.y)) {
+			/* Skip pixels outside the region, then take the run that starts here. */
+			while (xx <= s.hi && !member(g, row[xx]))
 				xx++;
-				continue;
-			}
+			reads += (size_t)(xx - s.lo);
+			if (xx > s.hi)
+				break;
 			int a = xx, b = xx;
-			/* Only the first run can extend to the left of the range. */
-			while (a > clip.x0 && inside(g, a - 1, s.y))
-				a--;
-			while (b + 1 < clip.x1 && inside(g, b + 1, s.y))
-				b++;
-			for (int i = a; i <= b; i++)
-				set(g, i, s.y);
+			/* Only a run at the start of the range can reach further left. */
+			if (a == s.lo)
+				while (a > clip.x0 && member(g, row[a - 1]))
+					a--;
+			b = run_end(g, row, b + 1, clip.x1) - 1;
+			reads += (size_t)(b - a + 2);
+			canvas_span(g->c, s.y, a, b + 1, g->color);
 			filled += (size_t)(b - a + 1);
 			push(&st, &clip, (Segment){s.y + s.dy, a - e, b + e, a, b, s.dy});
 			if (a - e <= s.plo - 1)
@@ -115,8 +153,10 @@ static FillStatus span_fill(Region *g, int x, int y, Connectivity conn, FillStat
 			if (s.phi + 1 <= b + e)
 				push(&st, &clip, (Segment){s.y - s.dy, s.phi + 1, b + e, a, b, -s.dy});
 			xx = b + 2;
+			s.lo = xx; /* reads are counted from here on */
 		}
 	}
+	g->reads += reads;
 	free(st.s);
 	stats->pixels = filled;
 	stats->reads = g->reads;

@@ -77,6 +77,7 @@ typedef struct Lab {
 extern const Lab lab_primitives;
 extern const Lab lab_lines;
 extern const Lab lab_circles;
+extern const Lab lab_fill;
 
 size_t lab_count(void);
 const Lab *lab_at(size_t i);

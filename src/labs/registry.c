@@ -6,6 +6,7 @@ static const Lab *const registry[] = {
 	&lab_primitives,
 	&lab_lines,
 	&lab_circles,
+	&lab_fill,
 };
 
 size_t lab_count(void)
