@@ -1,0 +1,329 @@
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cglab/clip.h"
+#include "cglab/line.h"
+#include "testutil.h"
+
+static const ClipRect WIN = {-50, -30, 70, 40};
+
+static double rnd(unsigned long long *s, double lo, double hi)
+{
+	return lo + (hi - lo) * (double)(test_rand(s) >> 11) / 9007199254740992.0;
+}
+
+/* The manual's outcode table: TBRL bits, for the nine regions. */
+START_TEST(outcodes)
+{
+	char s[5];
+	static const struct {
+		PointF p;
+		const char *code;
+	} cases[] = {
+		{{0, 0}, "0000"},    {{-60, 50}, "1001"}, {{0, 50}, "1000"},  {{80, 50}, "1010"},
+		{{80, 0}, "0010"},   {{80, -40}, "0110"}, {{0, -40}, "0100"}, {{-60, -40}, "0101"},
+		{{-60, 0}, "0001"},  {{70, 40}, "0000"},  {{-50, -30}, "0000"},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		clip_outcode_string(clip_outcode(WIN, cases[i].p), s);
+		ck_assert_str_eq(s, cases[i].code);
+	}
+}
+END_TEST
+
+/* Trivial accept and reject come from the outcodes alone. */
+START_TEST(trivial_cases)
+{
+	CsTrace t;
+	PointF a = {-10, -10}, b = {20, 30};
+	ck_assert(cs_clip(WIN, &a, &b, &t));
+	ck_assert(t.trivial_accept && t.steps == 0);
+	a = (PointF){-100, 50}, b = (PointF){100, 60}; /* both above */
+	ck_assert(!cs_clip(WIN, &a, &b, &t));
+	ck_assert(t.trivial_reject && t.steps == 0);
+	/* Neither trivial: from left-above to right-above, missing the window's corner. */
+	a = (PointF){-100, 0}, b = (PointF){0, 100};
+	ck_assert(!cs_clip(WIN, &a, &b, &t));
+	ck_assert(!t.trivial_accept && !t.trivial_reject && t.steps > 0);
+}
+END_TEST
+
+/* Cohen-Sutherland and Liang-Barsky agree on 100,000 random segments. */
+START_TEST(cs_and_lb_agree)
+{
+	unsigned long long seed = 17;
+	for (int i = 0; i < 100000; i++) {
+		PointF a = {rnd(&seed, -200, 200), rnd(&seed, -200, 200)};
+		PointF b = {rnd(&seed, -200, 200), rnd(&seed, -200, 200)};
+		if (i % 10 == 0)
+			b.x = a.x; /* vertical */
+		if (i % 10 == 1)
+			b.y = a.y; /* horizontal */
+		PointF ca = a, cb = b;
+		double t0, t1;
+		bool cs = cs_clip(WIN, &ca, &cb, NULL), lb = lb_clip(WIN, a, b, &t0, &t1);
+		if (cs != lb) {
+			/* Only a segment touching the window at a single point may differ. */
+			ck_assert_msg(fabs(t1 - t0) < 1e-9 || (cs && hypot(cb.x - ca.x, cb.y - ca.y) < 1e-9),
+			              "segment %d: cs %d lb %d", i, cs, lb);
+			continue;
+		}
+		if (!cs)
+			continue;
+		PointF la = {a.x + t0 * (b.x - a.x), a.y + t0 * (b.y - a.y)};
+		PointF lbp = {a.x + t1 * (b.x - a.x), a.y + t1 * (b.y - a.y)};
+		ck_assert(hypot(ca.x - la.x, ca.y - la.y) < 1e-7);
+		ck_assert(hypot(cb.x - lbp.x, cb.y - lbp.y) < 1e-7);
+		/* On the original line, and inside the window. */
+		double cross = (b.x - a.x) * (ca.y - a.y) - (b.y - a.y) * (ca.x - a.x);
+		ck_assert(fabs(cross) < 1e-6 * (1 + hypot(b.x - a.x, b.y - a.y) * 400));
+		ck_assert(ca.x >= WIN.xmin - 1e-9 && ca.x <= WIN.xmax + 1e-9);
+		ck_assert(cb.y >= WIN.ymin - 1e-9 && cb.y <= WIN.ymax + 1e-9);
+	}
+}
+END_TEST
+
+/* Points, segments along the window's edges, and segments inside it. */
+START_TEST(edge_cases)
+{
+	PointF a = {5, 5}, b = {5, 5};
+	ck_assert(cs_clip(WIN, &a, &b, NULL)); /* a point inside */
+	a = b = (PointF){100, 5};
+	ck_assert(!cs_clip(WIN, &a, &b, NULL)); /* a point outside */
+	a = (PointF){-100, 40}, b = (PointF){100, 40}; /* along the top edge */
+	ck_assert(cs_clip(WIN, &a, &b, NULL));
+	ck_assert(a.x == -50 && b.x == 70 && a.y == 40);
+	a = (PointF){70, -100}, b = (PointF){70, 100}; /* along the right edge */
+	ck_assert(cs_clip(WIN, &a, &b, NULL));
+	ck_assert(a.y == -30 && b.y == 40);
+	double t0, t1;
+	ck_assert(lb_clip(WIN, (PointF){-50, -30}, (PointF){-50, -30}, &t0, &t1));
+}
+END_TEST
+
+/*
+ * Drawing with the canvas clip set to the window lights exactly the
+ * unclipped line's pixels that lie in the window: clipping moves nothing.
+ */
+START_TEST(pixels_are_a_subset)
+{
+	enum { N = 200 };
+	Canvas whole, clipped;
+	canvas_new(&whole, N, N);
+	canvas_new(&clipped, N, N);
+	unsigned long long seed = 23;
+	for (int i = 0; i < 3000; i++) {
+		int x0 = test_range(&seed, -100, 300), y0 = test_range(&seed, -100, 300);
+		int x1 = test_range(&seed, -100, 300), y1 = test_range(&seed, -100, 300);
+		Rect w = {test_range(&seed, 10, 90), test_range(&seed, 10, 90), test_range(&seed, 110, 190),
+		          test_range(&seed, 110, 190)};
+		canvas_clear(&whole, 0);
+		canvas_clear(&clipped, 0);
+		line_draw(&whole, x0, y0, x1, y1, 1);
+		canvas_set_clip(&clipped, w);
+		line_draw(&clipped, x0, y0, x1, y1, 1);
+		bool ok = true;
+		for (int y = 0; y < N; y++)
+			for (int x = 0; x < N; x++) {
+				uint32_t c = clipped.pixels[y * N + x], u = whole.pixels[y * N + x];
+				ok &= c <= u && (!rect_contains(w, x, y) || c == u);
+			}
+		ck_assert_msg(ok, "line (%d,%d)-(%d,%d)", x0, y0, x1, y1);
+	}
+	canvas_free(&whole);
+	canvas_free(&clipped);
+}
+END_TEST
+
+/* Convex hull (monotone chain) of up to n points, for the independent area. */
+static size_t hull(PointF *p, size_t n, PointF *out)
+{
+	for (size_t i = 1; i < n; i++)
+		for (size_t j = i; j > 0 && (p[j].x < p[j - 1].x ||
+		                             (p[j].x == p[j - 1].x && p[j].y < p[j - 1].y)); j--) {
+			PointF t = p[j]; p[j] = p[j - 1]; p[j - 1] = t;
+		}
+	size_t k = 0;
+	for (int pass = 0; pass < 2; pass++) {
+		size_t start = k;
+		for (size_t ii = 0; ii < n; ii++) {
+			PointF q = p[pass ? n - 1 - ii : ii];
+			while (k >= start + 2 && (out[k - 1].x - out[k - 2].x) * (q.y - out[k - 2].y) -
+			                                 (out[k - 1].y - out[k - 2].y) * (q.x - out[k - 2].x) <= 0)
+				k--;
+			out[k++] = q;
+		}
+		k--;
+	}
+	return k;
+}
+
+static bool in_rect(ClipRect w, PointF p)
+{
+	return p.x >= w.xmin && p.x <= w.xmax && p.y >= w.ymin && p.y <= w.ymax;
+}
+
+static bool in_triangle(const PointF *t, PointF p)
+{
+	double s[3];
+	for (int i = 0; i < 3; i++) {
+		PointF a = t[i], b = t[(i + 1) % 3];
+		s[i] = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+	}
+	return (s[0] >= 0 && s[1] >= 0 && s[2] >= 0) || (s[0] <= 0 && s[1] <= 0 && s[2] <= 0);
+}
+
+/* |triangle intersect rectangle|: the hull of the corners inside each other and the edge crossings. */
+static double triangle_rect_area(const PointF *t, ClipRect w)
+{
+	PointF pts[64], h[64];
+	size_t n = 0;
+	PointF r[4] = {{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}};
+	for (int i = 0; i < 3; i++)
+		if (in_rect(w, t[i]))
+			pts[n++] = t[i];
+	for (int i = 0; i < 4; i++)
+		if (in_triangle(t, r[i]))
+			pts[n++] = r[i];
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 4; j++) {
+			PointF a = t[i], b = t[(i + 1) % 3], c = r[j], d = r[(j + 1) % 4];
+			double den = (b.x - a.x) * (d.y - c.y) - (b.y - a.y) * (d.x - c.x);
+			if (den == 0)
+				continue;
+			double u = ((c.x - a.x) * (d.y - c.y) - (c.y - a.y) * (d.x - c.x)) / den;
+			double v = ((c.x - a.x) * (b.y - a.y) - (c.y - a.y) * (b.x - a.x)) / den;
+			if (u >= 0 && u <= 1 && v >= 0 && v <= 1)
+				pts[n++] = (PointF){a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)};
+		}
+	if (n < 3)
+		return 0;
+	size_t k = hull(pts, n, h);
+	return fabs(poly_area(h, k));
+}
+
+/*
+ * Sutherland-Hodgman's output lies in the window and has the area of the
+ * intersection, computed independently: a fan of signed triangles from
+ * vertex 0, each intersected with the window as a convex hull.
+ */
+START_TEST(sh_area_and_containment)
+{
+	unsigned long long seed = 31;
+	for (int iter = 0; iter < 3000; iter++) {
+		PointF p[12];
+		size_t n = (size_t)test_range(&seed, 3, 12);
+		int kind = iter % 3;
+		double cx = rnd(&seed, -100, 120), cy = rnd(&seed, -90, 100);
+		for (size_t i = 0; i < n; i++) {
+			double a = 2 * M_PI * (double)i / (double)n;
+			/* convex, star-shaped concave, or random (self-intersecting) */
+			double r = kind == 0 ? 60 : kind == 1 ? (i % 2 ? 25 : 90) : rnd(&seed, 5, 120);
+			if (kind == 2)
+				a = rnd(&seed, 0, 2 * M_PI);
+			p[i] = (PointF){cx + r * cos(a), cy + r * sin(a)};
+		}
+		ShResult r;
+		ck_assert(sh_clip_rect(p, n, WIN, &r));
+		ck_assert_uint_eq(r.nstages, 4);
+		PointF *out = r.stage[4];
+		size_t m = r.count[4];
+		for (size_t i = 0; i < m; i++)
+			ck_assert(out[i].x >= WIN.xmin - 1e-9 && out[i].x <= WIN.xmax + 1e-9 &&
+			          out[i].y >= WIN.ymin - 1e-9 && out[i].y <= WIN.ymax + 1e-9);
+		if (kind < 2) {
+			double want = 0;
+			for (size_t i = 1; i + 1 < n; i++) {
+				PointF t[3] = {p[0], p[i], p[i + 1]};
+				double sign = poly_area(t, 3) >= 0 ? 1 : -1;
+				want += sign * triangle_rect_area(t, WIN);
+			}
+			double got = poly_area(out, m);
+			ck_assert_msg(fabs(got - want) < 1e-6 * (1 + fabs(want)), "iter %d: %g vs %g", iter,
+			              got, want);
+		}
+		sh_free(&r);
+	}
+}
+END_TEST
+
+/* A polygon inside is unchanged; outside vanishes; one enclosing the window becomes it. */
+START_TEST(sh_inside_outside_enclosing)
+{
+	ShResult r;
+	PointF inside[] = {{0, 0}, {10, 0}, {10, 10}};
+	ck_assert(sh_clip_rect(inside, 3, WIN, &r));
+	ck_assert_uint_eq(r.count[4], 3);
+	ck_assert(fabs(poly_area(r.stage[4], 3) - 50) < 1e-12);
+	sh_free(&r);
+	PointF outside[] = {{100, 100}, {110, 100}, {110, 110}};
+	ck_assert(sh_clip_rect(outside, 3, WIN, &r));
+	ck_assert_uint_eq(r.count[4], 0);
+	sh_free(&r);
+	PointF around[] = {{-500, -500}, {500, -500}, {500, 500}, {-500, 500}};
+	ck_assert(sh_clip_rect(around, 4, WIN, &r));
+	ck_assert(fabs(poly_area(r.stage[4], r.count[4]) - 120.0 * 70.0) < 1e-9);
+	sh_free(&r);
+	/* A convex clipper given clockwise works as well; a degenerate one is refused. */
+	PointF cw[] = {{0, 0}, {0, 10}, {10, 10}, {10, 0}};
+	ck_assert(sh_clip(around, 4, cw, 4, &r));
+	ck_assert(fabs(fabs(poly_area(r.stage[4], r.count[4])) - 100) < 1e-9);
+	sh_free(&r);
+	PointF line[] = {{0, 0}, {1, 1}, {2, 2}};
+	ck_assert(!sh_clip(around, 4, line, 3, &r));
+}
+END_TEST
+
+/* A concave U clipped across its arms: two pieces joined along the window edge. */
+START_TEST(sh_concave_coincident_edges)
+{
+	PointF u[] = {{-40, -60}, {-20, -60}, {-20, 20}, {20, 20}, {20, -60}, {40, -60},
+	              {40, 60}, {-40, 60}};
+	ClipRect w = {-100, -100, 100, 0}; /* keeps the two legs below y = 0 */
+	ShResult r;
+	ck_assert(sh_clip_rect(u, 8, w, &r));
+	/* Both legs, 20 x 60 each, in one vertex list. */
+	ck_assert(fabs(poly_area(r.stage[4], r.count[4]) - 2 * 20 * 60) < 1e-9);
+	int on_edge = 0;
+	for (size_t i = 0; i < r.count[4]; i++)
+		on_edge += r.stage[4][i].y == 0;
+	ck_assert_int_ge(on_edge, 4); /* the joining edge runs along y = 0 */
+	sh_free(&r);
+}
+END_TEST
+
+/* Window to viewport and its inverse compose to the identity; corners map to corners. */
+START_TEST(window_viewport_identity)
+{
+	ClipRect w = {-50, -30, 70, 40}, v = {600, 20, 780, 140};
+	Mat3 m = clip_window_to_viewport(w, v), back = clip_window_to_viewport(v, w);
+	ck_assert(xf_near(xf_mul(m, back), xf_identity(), 1e-12));
+	PointF a = xf_apply(m, (PointF){-50, -30}), b = xf_apply(m, (PointF){70, 40});
+	ck_assert(fabs(a.x - 600) < 1e-12 && fabs(a.y - 20) < 1e-12);
+	ck_assert(fabs(b.x - 780) < 1e-12 && fabs(b.y - 140) < 1e-12);
+	ClipRect flat = {0, 0, 0, 10};
+	ck_assert(xf_near(clip_window_to_viewport(flat, v), xf_identity(), 0));
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("clip");
+	TCase *t = tcase_create("lines");
+	tcase_set_timeout(t, 60);
+	tcase_add_test(t, outcodes);
+	tcase_add_test(t, trivial_cases);
+	tcase_add_test(t, cs_and_lb_agree);
+	tcase_add_test(t, edge_cases);
+	tcase_add_test(t, pixels_are_a_subset);
+	suite_add_tcase(s, t);
+	t = tcase_create("polygons");
+	tcase_set_timeout(t, 60);
+	tcase_add_test(t, sh_area_and_containment);
+	tcase_add_test(t, sh_inside_outside_enclosing);
+	tcase_add_test(t, sh_concave_coincident_edges);
+	tcase_add_test(t, window_viewport_identity);
+	suite_add_tcase(s, t);
+	return s;
+}
