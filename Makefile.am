@@ -35,6 +35,7 @@ libcgapp_a_SOURCES = \
 	src/labs/lines.c \
 	src/labs/circles.c \
 	src/labs/fill.c \
+	src/labs/clipping.c \
 	src/app/app.h src/app/app.c \
 	src/app/menu.h src/app/menu.c \
 	src/app/options.h src/app/options.c \

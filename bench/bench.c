@@ -123,6 +123,7 @@ int main(int argc, char **argv)
 		{"polyfill", bench_polyfill},
 		{"lines", bench_lines},
 		{"fill", bench_fill},
+		{"clip", bench_clip},
 	};
 	for (size_t i = 0; i < sizeof sections / sizeof sections[0]; i++)
 		if (!only || strcmp(only, sections[i].name) == 0)

@@ -45,5 +45,6 @@ void bench_present(BenchEnv *env);
 void bench_polyfill(BenchEnv *env);
 void bench_lines(BenchEnv *env);
 void bench_fill(BenchEnv *env);
+void bench_clip(BenchEnv *env);
 
 #endif

@@ -78,6 +78,7 @@ extern const Lab lab_primitives;
 extern const Lab lab_lines;
 extern const Lab lab_circles;
 extern const Lab lab_fill;
+extern const Lab lab_clipping;
 
 size_t lab_count(void);
 const Lab *lab_at(size_t i);

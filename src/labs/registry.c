@@ -7,6 +7,7 @@ static const Lab *const registry[] = {
 	&lab_lines,
 	&lab_circles,
 	&lab_fill,
+	&lab_clipping,
 };
 
 size_t lab_count(void)

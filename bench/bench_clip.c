@@ -1,0 +1,71 @@
+/* Clipping throughput: segments and polygon vertices a second, per clipper. */
+
+#include <stdlib.h>
+
+#include "cglab/clip.h"
+#include "bench.h"
+
+enum { NSEG = 200000, NPOLY = 20000, PVERTS = 12 };
+
+typedef struct {
+	PointF *a, *b;
+	PointF *poly;
+	ClipRect w;
+	double sink;
+} Ctx;
+
+static void do_cs(void *p)
+{
+	Ctx *x = p;
+	for (int i = 0; i < NSEG; i++) {
+		PointF a = x->a[i], b = x->b[i];
+		if (cs_clip(x->w, &a, &b, NULL))
+			x->sink += a.x + b.y;
+	}
+}
+
+static void do_lb(void *p)
+{
+	Ctx *x = p;
+	for (int i = 0; i < NSEG; i++) {
+		double t0, t1;
+		if (lb_clip(x->w, x->a[i], x->b[i], &t0, &t1))
+			x->sink += t0 + t1;
+	}
+}
+
+static void do_sh(void *p)
+{
+	Ctx *x = p;
+	for (int i = 0; i < NPOLY; i++) {
+		ShResult r;
+		if (sh_clip_rect(x->poly + (size_t)i * PVERTS, PVERTS, x->w, &r)) {
+			x->sink += (double)r.count[4];
+			sh_free(&r);
+		}
+	}
+}
+
+void bench_clip(BenchEnv *env)
+{
+	(void)env;
+	Ctx x = {.w = {-100, -80, 100, 80}};
+	x.a = malloc(NSEG * sizeof *x.a);
+	x.b = malloc(NSEG * sizeof *x.b);
+	x.poly = malloc((size_t)NPOLY * PVERTS * sizeof *x.poly);
+	srand(7);
+	for (int i = 0; i < NSEG; i++) {
+		x.a[i] = (PointF){rand() % 600 - 300, rand() % 600 - 300};
+		x.b[i] = (PointF){rand() % 600 - 300, rand() % 600 - 300};
+	}
+	for (int i = 0; i < NPOLY * PVERTS; i++)
+		x.poly[i] = (PointF){rand() % 500 - 250, rand() % 500 - 250};
+	bench_heading("Clipping throughput, window 200x160 in a 600x600 field (no reference)");
+	double cs = bench_median(do_cs, &x), lb = bench_median(do_lb, &x), sh = bench_median(do_sh, &x);
+	bench_row_rates("Cohen-Sutherland segments", NSEG / cs, "Liang-Barsky", NSEG / lb, "M/s");
+	bench_row_rates("Sutherland-Hodgman vertices (12-gons)", (double)NPOLY * PVERTS / sh,
+	                "itself", (double)NPOLY * PVERTS / sh, "M/s");
+	free(x.a);
+	free(x.b);
+	free(x.poly);
+}

@@ -1,0 +1,522 @@
+/*
+ * Lab 5, Clipping, window and viewport.
+ *
+ * The left panel is the world, with a clip window; the right panel shows the
+ * clipped picture mapped from the window onto a viewport of another size and
+ * aspect ratio, with the mapping's numbers.  Lines are drawn with two clicks
+ * and clipped by Cohen-Sutherland or Liang-Barsky, each endpoint labelled
+ * with its outcode; polygons are drawn with clicks (Enter closes) and
+ * clipped by Sutherland-Hodgman, whose stages (one window edge at a time)
+ * can be stepped through.  The window is dragged out, moved or resized with
+ * the Window tool, and everything re-clips live.
+ *
+ * A clipped line is drawn as the whole line with the canvas clip set to the
+ * window, so its pixels are exactly the unclipped line's pixels inside it.
+ */
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cglab/circle.h"
+#include "cglab/clip.h"
+#include "cglab/font.h"
+#include "cglab/line.h"
+#include "cglab/polyfill.h"
+#include "lab.h"
+#include "plane.h"
+#include "theme.h"
+
+enum {
+	MAX_LINES = 512,
+	MAX_POLYS = 64,
+	MAX_VERTS = 64,
+	GRAB = 6, /* pixels from the window's corner that resize it */
+	ID_LINE = 1, ID_POLYGON, ID_WINDOW, ID_CS, ID_LB, ID_CLIP, ID_STEP, ID_CLOSE, ID_UNDO,
+};
+
+typedef enum { TOOL_LINE, TOOL_POLYGON, TOOL_WINDOW } Tool;
+typedef enum { DRAG_NONE, DRAG_NEW, DRAG_MOVE, DRAG_RESIZE } Drag;
+
+typedef struct {
+	PointF v[MAX_VERTS];
+	size_t n;
+} Poly;
+
+typedef struct {
+	int width, height;
+	int world_w;     /* the world panel's width; the viewport panel is to its right */
+	Plane plane;     /* of the world panel */
+	Rect viewport;   /* device rectangle of the viewport */
+	Tool tool;
+	bool liang_barsky, clip_on;
+	int stage;       /* Sutherland-Hodgman stage shown: 0..4, 4 the result */
+	ClipRect win;    /* lab coordinates, integral */
+	Drag drag;
+	Point drag_from;
+	ClipRect drag_win;
+	PointF lines[MAX_LINES][2];
+	size_t nlines;
+	bool started;
+	PointF start;
+	Poly polys[MAX_POLYS];
+	size_t npolys;
+	Poly current;
+	Point pointer; /* lab coordinates */
+} Clipping;
+
+static const MenuItem menu[] = {
+	{"Draw lines", 'l', 0, ID_LINE, "tool"},
+	{"Draw polygon", 'g', 0, ID_POLYGON, "tool"},
+	{"Set window", 'w', 0, ID_WINDOW, "tool"},
+	{NULL, 0, 0, 0, NULL},
+	{"Cohen-Sutherland", '1', 0, ID_CS, "clipper"},
+	{"Liang-Barsky", '2', 0, ID_LB, "clipper"},
+	{"Clip", 'c', 0, ID_CLIP, NULL},
+	{"Step Sutherland-Hodgman", 'n', 0, ID_STEP, NULL},
+	{NULL, 0, 0, 0, NULL},
+	{"Close polygon", KEY_RETURN, 0, ID_CLOSE, NULL},
+	{"Remove last item", KEY_BACKSPACE, 0, ID_UNDO, NULL},
+};
+
+static const char *const stage_names[5] = {"the input", "after the bottom edge",
+                                           "after the right edge", "after the top edge",
+                                           "after the left edge (the result)"};
+
+static void layout(Clipping *s, int w, int h)
+{
+	s->width = w;
+	s->height = h;
+	s->world_w = w * 5 / 8;
+	s->plane = plane_make(s->world_w, h);
+	/* The viewport: the right panel's width, a 4:3 box, below the title. */
+	int px0 = s->world_w + 12, px1 = w - 12;
+	int vw = px1 - px0 > 8 ? px1 - px0 : 8;
+	s->viewport = (Rect){px0, 60, px0 + vw, 60 + vw * 3 / 4};
+}
+
+static void *create(int width, int height)
+{
+	Clipping *s = calloc(1, sizeof *s);
+	if (!s)
+		return NULL;
+	layout(s, width, height);
+	s->clip_on = true;
+	s->stage = 4;
+	int u = s->world_w < height ? s->world_w : height;
+	s->win = (ClipRect){-u / 4, -u / 5, u / 4, u / 5};
+	/* The demo: lines in all the outcode regions and a concave polygon. */
+	static const double demo[][4] = {{-0.45, -0.1, 0.4, 0.35}, {-0.4, 0.4, 0.1, -0.45},
+	                                 {-0.2, 0.05, 0.15, -0.1}, {0.3, 0.45, 0.45, -0.2},
+	                                 {-0.45, 0.3, -0.1, 0.45}};
+	for (size_t i = 0; i < sizeof demo / sizeof demo[0]; i++) {
+		s->lines[i][0] = (PointF){round(demo[i][0] * u), round(demo[i][1] * u)};
+		s->lines[i][1] = (PointF){round(demo[i][2] * u), round(demo[i][3] * u)};
+	}
+	s->nlines = sizeof demo / sizeof demo[0];
+	static const double shape[][2] = {{-0.35, -0.35}, {0.05, -0.42}, {0.0, -0.05},
+	                                  {0.33, -0.3}, {0.3, 0.1}, {-0.1, 0.32}};
+	Poly *p = &s->polys[0];
+	for (size_t i = 0; i < sizeof shape / sizeof shape[0]; i++)
+		p->v[p->n++] = (PointF){round(shape[i][0] * u), round(shape[i][1] * u)};
+	s->npolys = 1;
+	return s;
+}
+
+static void destroy(void *self)
+{
+	free(self);
+}
+
+static bool in_world(const Clipping *s, int x)
+{
+	return x < s->world_w;
+}
+
+static void normalise(ClipRect *w)
+{
+	if (w->xmin > w->xmax) {
+		double t = w->xmin; w->xmin = w->xmax; w->xmax = t;
+	}
+	if (w->ymin > w->ymax) {
+		double t = w->ymin; w->ymin = w->ymax; w->ymax = t;
+	}
+}
+
+static void close_polygon(Clipping *s)
+{
+	if (s->current.n >= 3 && s->npolys < MAX_POLYS)
+		s->polys[s->npolys++] = s->current;
+	s->current.n = 0;
+}
+
+static void press(Clipping *s, Point p, int dx)
+{
+	if (!in_world(s, dx))
+		return;
+	PointF q = {p.x, p.y};
+	switch (s->tool) {
+	case TOOL_LINE:
+		if (!s->started) {
+			s->start = q;
+			s->started = true;
+		} else {
+			if (s->nlines < MAX_LINES) {
+				s->lines[s->nlines][0] = s->start;
+				s->lines[s->nlines][1] = q;
+				s->nlines++;
+			}
+			s->started = false;
+		}
+		break;
+	case TOOL_POLYGON:
+		if (s->current.n >= 3 && fabs(s->current.v[0].x - q.x) <= 4 &&
+		    fabs(s->current.v[0].y - q.y) <= 4)
+			close_polygon(s);
+		else if (s->current.n < MAX_VERTS)
+			s->current.v[s->current.n++] = q;
+		break;
+	case TOOL_WINDOW: {
+		ClipRect w = s->win;
+		s->drag_from = p;
+		s->drag_win = w;
+		if (fabs(p.x - w.xmax) <= GRAB && fabs(p.y - w.ymin) <= GRAB)
+			s->drag = DRAG_RESIZE; /* the bottom-right corner */
+		else if (p.x >= w.xmin && p.x <= w.xmax && p.y >= w.ymin && p.y <= w.ymax)
+			s->drag = DRAG_MOVE;
+		else {
+			s->drag = DRAG_NEW;
+			s->win = (ClipRect){p.x, p.y, p.x, p.y};
+		}
+		break;
+	}
+	}
+}
+
+static void drag_to(Clipping *s, Point p)
+{
+	double dx = p.x - s->drag_from.x, dy = p.y - s->drag_from.y;
+	ClipRect w = s->drag_win;
+	switch (s->drag) {
+	case DRAG_NEW:
+		s->win = (ClipRect){s->drag_from.x, s->drag_from.y, p.x, p.y};
+		break;
+	case DRAG_MOVE:
+		s->win = (ClipRect){w.xmin + dx, w.ymin + dy, w.xmax + dx, w.ymax + dy};
+		break;
+	case DRAG_RESIZE:
+		s->win = (ClipRect){w.xmin, w.ymin + dy, w.xmax + dx, w.ymax};
+		break;
+	case DRAG_NONE:
+		break;
+	}
+	normalise(&s->win);
+}
+
+static void release(Clipping *s)
+{
+	if (s->drag == DRAG_NONE)
+		return;
+	/* A window needs some area: a click without dragging keeps the old one. */
+	if (s->win.xmax - s->win.xmin < 2 || s->win.ymax - s->win.ymin < 2)
+		s->win = s->drag_win;
+	s->drag = DRAG_NONE;
+}
+
+static bool event(void *self, const Event *ev)
+{
+	Clipping *s = self;
+	switch (ev->type) {
+	case EV_MOTION:
+		s->pointer = plane_to_lab(&s->plane, ev->x, ev->y);
+		if (s->drag != DRAG_NONE)
+			drag_to(s, s->pointer);
+		return true;
+	case EV_PRESS:
+		if (ev->button != 1)
+			return false;
+		s->pointer = plane_to_lab(&s->plane, ev->x, ev->y);
+		press(s, s->pointer, ev->x);
+		return true;
+	case EV_RELEASE:
+		if (ev->button != 1)
+			return false;
+		release(s);
+		return true;
+	case EV_KEY:
+		if (ev->key == KEY_ESCAPE) {
+			s->started = false;
+			s->current.n = 0;
+			return true;
+		}
+		return false;
+	case EV_RESIZE:
+		layout(s, ev->width, ev->height);
+		return true;
+	case EV_MENU:
+		switch (ev->id) {
+		case MENU_CLEAR: s->nlines = s->npolys = s->current.n = 0; s->started = false; break;
+		case ID_LINE: s->tool = TOOL_LINE; break;
+		case ID_POLYGON: s->tool = TOOL_POLYGON; break;
+		case ID_WINDOW: s->tool = TOOL_WINDOW; break;
+		case ID_CS: s->liang_barsky = false; break;
+		case ID_LB: s->liang_barsky = true; break;
+		case ID_CLIP: s->clip_on = !s->clip_on; break;
+		case ID_STEP: s->stage = (s->stage + 1) % 5; s->clip_on = true; break;
+		case ID_CLOSE: close_polygon(s); break;
+		case ID_UNDO:
+			if (s->started)
+				s->started = false;
+			else if (s->current.n)
+				s->current.n--;
+			else if (s->tool == TOOL_POLYGON && s->npolys)
+				s->npolys--;
+			else if (s->nlines)
+				s->nlines--;
+			else if (s->npolys)
+				s->npolys--;
+			break;
+		default: return false;
+		}
+		return true;
+	default:
+		return false;
+	}
+}
+
+/* Lab point to device pixel (rounded). */
+static Point dev(const Clipping *s, PointF q)
+{
+	return plane_to_device(&s->plane, (int)floor(q.x + 0.5), (int)floor(q.y + 0.5));
+}
+
+/* The window's pixels, half-open: lab x in [xmin, xmax], y in [ymin, ymax]. */
+static Rect window_pixels(const Clipping *s)
+{
+	Point a = dev(s, (PointF){s->win.xmin, s->win.ymax});
+	Point b = dev(s, (PointF){s->win.xmax, s->win.ymin});
+	return (Rect){a.x, a.y, b.x + 1, b.y + 1};
+}
+
+/* Clips one line; returns visibility and the visible part (by the chosen clipper). */
+static bool clip_segment(const Clipping *s, PointF a, PointF b, PointF *ca, PointF *cb,
+                         CsTrace *trace)
+{
+	*ca = a;
+	*cb = b;
+	if (!s->liang_barsky)
+		return cs_clip(s->win, ca, cb, trace);
+	double t0, t1;
+	if (trace)
+		cs_clip(s->win, &(PointF){a.x, a.y}, &(PointF){b.x, b.y}, trace); /* for the outcodes */
+	if (!lb_clip(s->win, a, b, &t0, &t1))
+		return false;
+	*ca = (PointF){a.x + t0 * (b.x - a.x), a.y + t0 * (b.y - a.y)};
+	*cb = (PointF){a.x + t1 * (b.x - a.x), a.y + t1 * (b.y - a.y)};
+	return true;
+}
+
+static void outcode_label(Canvas *c, Point d, unsigned code)
+{
+	char text[5];
+	clip_outcode_string(code, text);
+	font_draw(c, d.x + 4, d.y + 2, text, code ? 0xff9955 : 0x77dd77, 1);
+}
+
+static void draw_world(Clipping *s, Canvas *c)
+{
+	Canvas w;
+	canvas_sub(c, (Rect){0, 0, s->world_w, s->height}, &w);
+	plane_draw(&w, &s->plane);
+	Rect wp = window_pixels(s);
+	canvas_frame(&w, (Rect){wp.x0 - 1, wp.y0 - 1, wp.x1 + 1, wp.y1 + 1}, THEME_ACCENT);
+	if (s->tool == TOOL_WINDOW)
+		canvas_fill_rect(&w, (Rect){wp.x1 - 3, wp.y1 - 3, wp.x1 + 3, wp.y1 + 3}, THEME_ACCENT);
+
+	/* Polygons: the input dim, the stage shown bright. */
+	for (size_t i = 0; i < s->npolys; i++) {
+		const Poly *p = &s->polys[i];
+		uint32_t col = theme_palette[(i + 3) % THEME_PALETTE_LEN];
+		for (size_t k = 0; k < p->n; k++) {
+			Point a = dev(s, p->v[k]), b = dev(s, p->v[(k + 1) % p->n]);
+			line_draw(&w, a.x, a.y, b.x, b.y, s->clip_on ? THEME_AXIS : col);
+		}
+		if (!s->clip_on)
+			continue;
+		ShResult r;
+		if (!sh_clip_rect(p->v, p->n, s->win, &r))
+			continue;
+		size_t m = r.count[s->stage];
+		PointF dv[2 * MAX_VERTS + 16];
+		for (size_t k = 0; k < m && k < sizeof dv / sizeof dv[0]; k++) {
+			Point d = dev(s, r.stage[s->stage][k]);
+			dv[k] = (PointF){d.x, d.y};
+		}
+		if (s->stage == 4)
+			poly_fill_f(&w, dv, m, FILL_EVEN_ODD, (col >> 1) & 0x7f7f7f);
+		for (size_t k = 0; k < m; k++) {
+			PointF a = dv[k], b = dv[(k + 1) % m];
+			line_draw(&w, (int)a.x, (int)a.y, (int)b.x, (int)b.y, col);
+			canvas_fill_rect(&w, (Rect){(int)a.x - 1, (int)a.y - 1, (int)a.x + 2, (int)a.y + 2},
+			                 THEME_TEXT);
+		}
+		sh_free(&r);
+	}
+	if (s->clip_on && s->stage < 4 && s->npolys) {
+		/* The edge the next stage clips against. */
+		Rect e = wp;
+		Rect edges[4] = {{e.x0 - 4, e.y1, e.x1 + 4, e.y1 + 1}, {e.x1, e.y0 - 4, e.x1 + 1, e.y1 + 4},
+		                 {e.x0 - 4, e.y0 - 1, e.x1 + 4, e.y0}, {e.x0 - 1, e.y0 - 4, e.x0, e.y1 + 4}};
+		canvas_fill_rect(&w, edges[s->stage], 0xff5555);
+	}
+
+	/* Lines: the whole line dim, the clipped part bright, exactly its pixels. */
+	for (size_t i = 0; i < s->nlines; i++) {
+		PointF a = s->lines[i][0], b = s->lines[i][1];
+		Point da = dev(s, a), db = dev(s, b);
+		uint32_t col = theme_palette[i % THEME_PALETTE_LEN];
+		line_draw(&w, da.x, da.y, db.x, db.y, s->clip_on ? THEME_AXIS : col);
+		CsTrace t;
+		PointF ca, cb;
+		bool vis = clip_segment(s, a, b, &ca, &cb, &t);
+		if (s->clip_on && vis) {
+			Canvas inside = w;
+			canvas_set_clip(&inside, wp);
+			line_draw(&inside, da.x, da.y, db.x, db.y, col);
+			if (!s->liang_barsky)
+				for (int k = 0; k < t.steps; k++) {
+					Point q = dev(s, t.point[k]);
+					circle_draw(&w, q.x, q.y, 3, THEME_TEXT);
+				}
+		}
+		outcode_label(&w, da, t.code0);
+		outcode_label(&w, db, t.code1);
+	}
+	if (s->started) {
+		Point a = dev(s, s->start), b = plane_to_device(&s->plane, s->pointer.x, s->pointer.y);
+		line_draw(&w, a.x, a.y, b.x, b.y, THEME_PREVIEW);
+		outcode_label(&w, a, clip_outcode(s->win, s->start));
+	}
+	for (size_t k = 0; k < s->current.n; k++) {
+		Point a = dev(s, s->current.v[k]);
+		Point b = k + 1 < s->current.n ? dev(s, s->current.v[k + 1])
+		                               : plane_to_device(&s->plane, s->pointer.x, s->pointer.y);
+		line_draw(&w, a.x, a.y, b.x, b.y, THEME_PREVIEW);
+	}
+	char title[128];
+	snprintf(title, sizeof title, "%s%s", s->liang_barsky ? "Liang-Barsky" : "Cohen-Sutherland",
+	         s->clip_on ? (s->stage < 4 ? ", stepping Sutherland-Hodgman" : ", clipped")
+	                    : ", not clipped");
+	font_draw(&w, 10, 8, title, THEME_ACCENT, 1);
+	if (s->clip_on && s->stage < 4) {
+		char st[96];
+		snprintf(st, sizeof st, "Sutherland-Hodgman: %s (n: next)", stage_names[s->stage]);
+		font_draw(&w, 10, 8 + FONT_CELL_H, st, THEME_DIM, 1);
+	} else {
+		font_draw(&w, 10, 8 + FONT_CELL_H, "Outcodes are TBRL: top, bottom, right, left.",
+		          THEME_DIM, 1);
+	}
+}
+
+static void draw_viewport(Clipping *s, Canvas *c)
+{
+	Rect v = s->viewport;
+	canvas_fill_rect(c, (Rect){s->world_w, 0, s->width, s->height}, THEME_HELP_BG);
+	canvas_fill_rect(c, (Rect){s->world_w, 0, s->world_w + 1, s->height}, THEME_AXIS);
+	font_draw(c, v.x0, 8, "Viewport", THEME_ACCENT, 1);
+	canvas_fill_rect(c, v, THEME_BG);
+	canvas_frame(c, (Rect){v.x0 - 1, v.y0 - 1, v.x1 + 1, v.y1 + 1}, THEME_ACCENT);
+	/* The viewport in a y-up frame: device y = -Y. */
+	ClipRect vp = {v.x0, -(double)(v.y1 - 1), v.x1 - 1, -(double)v.y0};
+	Mat3 m = clip_window_to_viewport(s->win, vp);
+	Canvas inside = *c;
+	canvas_set_clip(&inside, v);
+	for (size_t i = 0; i < s->npolys; i++) {
+		ShResult r;
+		if (!sh_clip_rect(s->polys[i].v, s->polys[i].n, s->win, &r))
+			continue;
+		PointF d[2 * MAX_VERTS + 16];
+		size_t n = r.count[4];
+		for (size_t k = 0; k < n && k < sizeof d / sizeof d[0]; k++) {
+			PointF q = xf_apply(m, r.stage[4][k]);
+			d[k] = (PointF){floor(q.x + 0.5), floor(-q.y + 0.5)};
+		}
+		uint32_t col = theme_palette[(i + 3) % THEME_PALETTE_LEN];
+		poly_fill_f(&inside, d, n, FILL_EVEN_ODD, (col >> 1) & 0x7f7f7f);
+		for (size_t k = 0; k < n; k++)
+			line_draw(&inside, (int)d[k].x, (int)d[k].y, (int)d[(k + 1) % n].x,
+			          (int)d[(k + 1) % n].y, col);
+		sh_free(&r);
+	}
+	for (size_t i = 0; i < s->nlines; i++) {
+		PointF ca, cb;
+		if (!clip_segment(s, s->lines[i][0], s->lines[i][1], &ca, &cb, NULL))
+			continue;
+		PointF a = xf_apply(m, ca), b = xf_apply(m, cb);
+		line_draw(&inside, (int)floor(a.x + 0.5), (int)floor(-a.y + 0.5), (int)floor(b.x + 0.5),
+		          (int)floor(-b.y + 0.5), theme_palette[i % THEME_PALETTE_LEN]);
+	}
+	double sx = m.m[0][0], sy = m.m[1][1];
+	char text[512];
+	snprintf(text, sizeof text,
+	         "window  (%g, %g) - (%g, %g)\n"
+	         "viewport %d x %d pixels\n\n"
+	         "xv = xvmin + (xw - xwmin) * sx\n"
+	         "yv = yvmin + (yw - ywmin) * sy\n\n"
+	         "sx = %.4f\nsy = %.4f",
+	         s->win.xmin, s->win.ymin, s->win.xmax, s->win.ymax, v.x1 - v.x0, v.y1 - v.y0, sx, sy);
+	font_draw(c, v.x0, v.y1 + 12, text, THEME_DIM, 1);
+}
+
+static void draw(void *self, Canvas *c)
+{
+	Clipping *s = self;
+	draw_world(s, c);
+	draw_viewport(s, c);
+}
+
+static void status(const void *self, char *buf, size_t len)
+{
+	const Clipping *s = self;
+	static const char *const hints[] = {"click two points for a line",
+	                                    "click vertices; Enter closes",
+	                                    "drag a window; drag inside to move, the corner to resize"};
+	char code[5];
+	clip_outcode_string(clip_outcode(s->win, (PointF){s->pointer.x, s->pointer.y}), code);
+	snprintf(buf, len, "%s | (%d, %d) outcode %s | %s",
+	         s->liang_barsky ? "Liang-Barsky" : "Cohen-Sutherland", s->pointer.x, s->pointer.y,
+	         code, hints[s->tool]);
+}
+
+static bool checked(const void *self, int id)
+{
+	const Clipping *s = self;
+	switch (id) {
+	case ID_LINE: return s->tool == TOOL_LINE;
+	case ID_POLYGON: return s->tool == TOOL_POLYGON;
+	case ID_WINDOW: return s->tool == TOOL_WINDOW;
+	case ID_CS: return !s->liang_barsky;
+	case ID_LB: return s->liang_barsky;
+	case ID_CLIP: return s->clip_on;
+	case ID_STEP: return s->stage < 4;
+	default: return false;
+	}
+}
+
+const Lab lab_clipping = {
+	.number = 5,
+	.name = "clipping",
+	.title = "Clipping",
+	.summary = "Cohen-Sutherland and Sutherland-Hodgman clipping, window to viewport.",
+	.menu = menu,
+	.menu_len = sizeof menu / sizeof menu[0],
+	.create = create,
+	.destroy = destroy,
+	.event = event,
+	.draw = draw,
+	.status = status,
+	.checked = checked,
+	.help = "Lines: two clicks.  Polygons: clicks, Enter closes.  Window tool: drag out a\n"
+	        "new window, drag inside it to move it, drag its bottom-right corner to\n"
+	        "resize.  Clipped lines keep exactly the pixels of the whole line.",
+};
