@@ -36,6 +36,8 @@ libcgapp_a_SOURCES = \
 	src/labs/circles.c \
 	src/labs/fill.c \
 	src/labs/clipping.c \
+	src/labs/transform.c \
+	src/labs/prompt.h src/labs/prompt.c \
 	src/app/app.h src/app/app.c \
 	src/app/menu.h src/app/menu.c \
 	src/app/options.h src/app/options.c \

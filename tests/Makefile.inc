@@ -8,7 +8,7 @@
 UNIT_SUITES = tests/test_canvas tests/test_circle tests/test_clip tests/test_fill tests/test_font tests/test_ppm tests/test_line \
 	tests/test_polyfill tests/test_xform tests/test_imm tests/test_pixfmt \
 	tests/test_script tests/test_menu tests/test_options tests/test_labs \
-	tests/test_lab_lines tests/test_lab_fill tests/test_lab_clipping
+	tests/test_lab_lines tests/test_lab_fill tests/test_lab_clipping tests/test_lab_transform
 
 X_SUITES = tests/test_xoracle
 if HAVE_XTST
@@ -58,6 +58,8 @@ tests_test_lab_fill_CFLAGS = $(TEST_CFLAGS)
 tests_test_lab_fill_LDADD = $(TEST_LIBS)
 tests_test_lab_clipping_CFLAGS = $(TEST_CFLAGS)
 tests_test_lab_clipping_LDADD = $(TEST_LIBS)
+tests_test_lab_transform_CFLAGS = $(TEST_CFLAGS)
+tests_test_lab_transform_LDADD = $(TEST_LIBS)
 tests_test_labs_CFLAGS = $(TEST_CFLAGS)
 tests_test_labs_LDADD = $(TEST_LIBS)
 

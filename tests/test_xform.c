@@ -80,6 +80,88 @@ START_TEST(determinants)
 }
 END_TEST
 
+static bool near_point(PointF a, double x, double y)
+{
+	return fabs(a.x - x) < EPS && fabs(a.y - y) < EPS;
+}
+
+/* Every reflection applied twice is the identity; mirrors have determinant -1. */
+START_TEST(reflections_are_involutions)
+{
+	Mat3 r[8] = {xf_reflect_x_axis(), xf_reflect_y_axis(), xf_reflect_origin(),
+	             xf_reflect_diagonal(), xf_reflect_antidiagonal()};
+	ck_assert(xf_reflect_line(3, -4, 12, &r[5]));
+	ck_assert(xf_reflect_through((PointF){-3, 7}, (PointF){10, 1}, &r[6]));
+	ck_assert(xf_reflect_line(0, 2, -5, &r[7]));
+	for (int i = 0; i < 8; i++) {
+		ck_assert(xf_near(xf_mul(r[i], r[i]), xf_identity(), EPS));
+		/* A mirror reverses orientation; the point reflection is a half turn. */
+		ck_assert(fabs(xf_det(r[i]) - (i == 2 ? 1 : -1)) < EPS);
+	}
+}
+END_TEST
+
+/* Each reflection sends a sample point where the textbook says. */
+START_TEST(reflection_images)
+{
+	PointF p = {3, 5};
+	ck_assert(near_point(xf_apply(xf_reflect_x_axis(), p), 3, -5));
+	ck_assert(near_point(xf_apply(xf_reflect_y_axis(), p), -3, 5));
+	ck_assert(near_point(xf_apply(xf_reflect_origin(), p), -3, -5));
+	ck_assert(near_point(xf_apply(xf_reflect_diagonal(), p), 5, 3));
+	ck_assert(near_point(xf_apply(xf_reflect_antidiagonal(), p), -5, -3));
+	Mat3 m;
+	ck_assert(xf_reflect_line(0, 1, -2, &m)); /* y = 2 */
+	ck_assert(near_point(xf_apply(m, p), 3, -1));
+	/* Points on the mirror line stay; the line through two points works. */
+	ck_assert(xf_reflect_through((PointF){0, 1}, (PointF){2, 5}, &m)); /* y = 2x + 1 */
+	ck_assert(near_point(xf_apply(m, (PointF){1, 3}), 1, 3));
+	ck_assert(!xf_reflect_line(0, 0, 1, &m));
+	ck_assert(!xf_reflect_through((PointF){1, 1}, (PointF){1, 1}, &m));
+}
+END_TEST
+
+/* Rotation about p leaves p fixed; scaling about a point leaves it fixed. */
+START_TEST(fixed_points)
+{
+	unsigned long long seed = 5;
+	for (int i = 0; i < 500; i++) {
+		double px = test_range(&seed, -300, 300), py = test_range(&seed, -300, 300);
+		double a = test_range(&seed, -720, 720);
+		ck_assert(near_point(xf_apply(xf_rotate_about(a, px, py), (PointF){px, py}), px, py));
+		ck_assert(near_point(xf_apply(xf_scale_about(2.5, -0.5, px, py), (PointF){px, py}), px,
+		                     py));
+		ck_assert(xf_near(xf_mul(xf_rotate_about(a, px, py), xf_rotate_about(-a, px, py)),
+		                  xf_identity(), 1e-9));
+	}
+	/* Clockwise 90 about (1, 1) takes (2, 1) to (1, 0). */
+	ck_assert(near_point(xf_apply(xf_rotate_about(-90, 1, 1), (PointF){2, 1}), 1, 0));
+}
+END_TEST
+
+/* Shears move points parallel to the axis, in proportion to the distance from the reference. */
+START_TEST(shears)
+{
+	ck_assert(near_point(xf_apply(xf_shear_x(2, 1), (PointF){3, 4}), 3 + 2 * 3, 4));
+	ck_assert(near_point(xf_apply(xf_shear_y(0.5, -2), (PointF){2, 1}), 2, 1 + 0.5 * 4));
+	ck_assert(near_point(xf_apply(xf_shear_x(7, 1), (PointF){5, 1}), 5, 1)); /* on the reference */
+	ck_assert(fabs(xf_det(xf_shear_x(3, 2)) - 1) < EPS);                   /* area kept */
+}
+END_TEST
+
+/* The manual's example: (100,150)-(200,250) translated by (45,30) is (145,180)-(245,280). */
+START_TEST(manual_translation)
+{
+	PointF seg[2] = {{100, 150}, {200, 250}};
+	xf_apply_points(xf_translate(45, 30), seg, 2, seg);
+	ck_assert(near_point(seg[0], 145, 180));
+	ck_assert(near_point(seg[1], 245, 280));
+	/* And scaling the segment by 2 about the origin doubles its coordinates. */
+	PointF s = xf_apply(xf_scale(2, 2), (PointF){100, 150});
+	ck_assert(near_point(s, 200, 300));
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("xform");
@@ -91,6 +173,11 @@ Suite *make_suite(void)
 	tcase_add_test(t, singular_refused);
 	tcase_add_test(t, composition_order);
 	tcase_add_test(t, determinants);
+	tcase_add_test(t, reflections_are_involutions);
+	tcase_add_test(t, reflection_images);
+	tcase_add_test(t, fixed_points);
+	tcase_add_test(t, shears);
+	tcase_add_test(t, manual_translation);
 	suite_add_tcase(s, t);
 	return s;
 }

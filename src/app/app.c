@@ -295,6 +295,10 @@ void app_event(App *a, const Event *ev)
 		lab_event(a, ev);
 		return;
 	case EV_KEY:
+		if (a->lab && a->lab->captures_keys && a->lab->captures_keys(a->state) && !a->help) {
+			lab_event(a, ev);
+			return;
+		}
 		if (shell_key(a, ev->key, ev->mods))
 			return;
 		for (size_t i = 0; i < a->lab->menu_len; i++) {

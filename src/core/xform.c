@@ -96,3 +96,54 @@ bool xf_near(Mat3 a, Mat3 b, double eps)
 				return false;
 	return true;
 }
+
+Mat3 xf_scale_about(double sx, double sy, double px, double py)
+{
+	return xf_mul(xf_translate(px, py), xf_mul(xf_scale(sx, sy), xf_translate(-px, -py)));
+}
+
+Mat3 xf_rotate_about(double degrees, double px, double py)
+{
+	return xf_mul(xf_translate(px, py), xf_mul(xf_rotate(degrees), xf_translate(-px, -py)));
+}
+
+Mat3 xf_reflect_x_axis(void) { return xf_scale(1, -1); }
+Mat3 xf_reflect_y_axis(void) { return xf_scale(-1, 1); }
+Mat3 xf_reflect_origin(void) { return xf_scale(-1, -1); }
+Mat3 xf_reflect_diagonal(void) { return (Mat3){{{0, 1, 0}, {1, 0, 0}, {0, 0, 1}}}; }
+Mat3 xf_reflect_antidiagonal(void) { return (Mat3){{{0, -1, 0}, {-1, 0, 0}, {0, 0, 1}}}; }
+
+bool xf_reflect_line(double a, double b, double c, Mat3 *out)
+{
+	double n = a * a + b * b;
+	if (n == 0)
+		return false;
+	/* x' = x - 2a(ax + by + c)/n, y' = y - 2b(ax + by + c)/n, as a matrix. */
+	*out = (Mat3){{{1 - 2 * a * a / n, -2 * a * b / n, -2 * a * c / n},
+	               {-2 * a * b / n, 1 - 2 * b * b / n, -2 * b * c / n},
+	               {0, 0, 1}}};
+	return true;
+}
+
+bool xf_reflect_through(PointF p, PointF q, Mat3 *out)
+{
+	/* The line through p and q: (q.y - p.y) x - (q.x - p.x) y + c = 0. */
+	double a = q.y - p.y, b = p.x - q.x;
+	return xf_reflect_line(a, b, -(a * p.x + b * p.y), out);
+}
+
+Mat3 xf_shear_x(double shx, double yref)
+{
+	return (Mat3){{{1, shx, -shx * yref}, {0, 1, 0}, {0, 0, 1}}};
+}
+
+Mat3 xf_shear_y(double shy, double xref)
+{
+	return (Mat3){{{1, 0, 0}, {shy, 1, -shy * xref}, {0, 0, 1}}};
+}
+
+void xf_apply_points(Mat3 m, const PointF *in, size_t n, PointF *out)
+{
+	for (size_t i = 0; i < n; i++)
+		out[i] = xf_apply(m, in[i]);
+}

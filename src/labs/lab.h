@@ -69,6 +69,11 @@ typedef struct Lab {
 	void (*status)(const void *self, char *buf, size_t len);
 	/* checked (may be NULL) tells whether item id is the current choice. */
 	bool (*checked)(const void *self, int id);
+	/*
+	 * captures_keys (may be NULL) tells whether the lab wants every key now,
+	 * before the shell and the menu accelerators see it (a text prompt).
+	 */
+	bool (*captures_keys)(const void *self);
 	/* help (may be NULL) is extra text for the help overlay. */
 	const char *help;
 } Lab;
@@ -79,6 +84,7 @@ extern const Lab lab_lines;
 extern const Lab lab_circles;
 extern const Lab lab_fill;
 extern const Lab lab_clipping;
+extern const Lab lab_transform;
 
 size_t lab_count(void);
 const Lab *lab_at(size_t i);

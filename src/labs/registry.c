@@ -8,6 +8,7 @@ static const Lab *const registry[] = {
 	&lab_circles,
 	&lab_fill,
 	&lab_clipping,
+	&lab_transform,
 };
 
 size_t lab_count(void)

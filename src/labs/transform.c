@@ -1,0 +1,487 @@
+/*
+ * Lab 6, 2D transformations in homogeneous coordinates.
+ *
+ * An object (a house, a polygon the user clicks, or vertices typed in) is
+ * transformed by menu or key choices; numbers are typed into an in-window
+ * prompt, points and lines are picked with the mouse.  The original stays,
+ * dimmed, under the result; the composed 3x3 matrix of everything applied so
+ * far is shown, with the list of steps; Undo removes the last step.  With
+ * Animate on, each step moves from the previous result to the new one: its
+ * parameter runs from the identity to its value (angle, offset, scale,
+ * shear), or, for a reflection, the matrix runs from I to the mirror.
+ */
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cglab/font.h"
+#include "cglab/line.h"
+#include "cglab/polyfill.h"
+#include "cglab/xform.h"
+#include "lab.h"
+#include "plane.h"
+#include "prompt.h"
+#include "theme.h"
+
+enum {
+	MAX_OPS = 64,
+	MAX_VERTS = 64,
+	ANIM_MS = 800,
+};
+
+typedef enum {
+	OP_TRANSLATE, OP_SCALE, OP_SCALE_ABOUT, OP_ROTATE, OP_ROTATE_CW, OP_ROTATE_ABOUT,
+	OP_REFLECT_X, OP_REFLECT_Y, OP_REFLECT_ORIGIN, OP_REFLECT_DIAG, OP_REFLECT_ANTI,
+	OP_REFLECT_LINE, OP_SHEAR_X, OP_SHEAR_Y, OP_COUNT,
+	/* Menu ids beyond the operations. */
+	ID_UNDO = 100, ID_ANIMATE, ID_DRAW, ID_TYPE,
+} OpKind;
+
+typedef struct {
+	OpKind kind;
+	double p[4];
+} Op;
+
+typedef enum { PICK_NONE, PICK_POINT, PICK_LINE } Pick;
+
+typedef struct {
+	Plane plane;
+	PointF base[MAX_VERTS];
+	size_t nbase;
+	Op ops[MAX_OPS];
+	size_t nops;
+	bool animate;
+	double anim_t; /* 0..1 through the last op; 1 when still */
+	Prompt prompt;
+	Pick pick;
+	Op pending;    /* waiting for its point(s) */
+	PointF picked[2];
+	int npicked;
+	bool drawing;  /* clicking a new polygon */
+	PointF draft[MAX_VERTS];
+	size_t ndraft;
+	Point pointer;
+	char message[96];
+} Transform;
+
+static const MenuItem menu[] = {
+	{"Translate", 't', 0, OP_TRANSLATE, NULL},
+	{"Scale", 's', 0, OP_SCALE, NULL},
+	{"Scale about a point", 'f', 0, OP_SCALE_ABOUT, NULL},
+	{"Rotate anticlockwise", 'r', 0, OP_ROTATE, NULL},
+	{"Rotate clockwise", 'e', 0, OP_ROTATE_CW, NULL},
+	{"Rotate about a point", 'p', 0, OP_ROTATE_ABOUT, NULL},
+	{NULL, 0, 0, 0, NULL},
+	{"Reflect about x axis", 'x', 0, OP_REFLECT_X, NULL},
+	{"Reflect about y axis", 'y', 0, OP_REFLECT_Y, NULL},
+	{"Reflect about origin", 'o', 0, OP_REFLECT_ORIGIN, NULL},
+	{"Reflect about y = x", 'd', 0, OP_REFLECT_DIAG, NULL},
+	{"Reflect about y = -x", 'D', 0, OP_REFLECT_ANTI, NULL},
+	{"Reflect about a line", 'l', 0, OP_REFLECT_LINE, NULL},
+	{"Shear x", 'k', 0, OP_SHEAR_X, NULL},
+	{"Shear y", 'j', 0, OP_SHEAR_Y, NULL},
+	{NULL, 0, 0, 0, NULL},
+	{"Undo", 'u', 0, ID_UNDO, NULL},
+	{"Animate", 'a', 0, ID_ANIMATE, NULL},
+	{"Draw a polygon", 'g', 0, ID_DRAW, NULL},
+	{"Type vertices", 'v', 0, ID_TYPE, NULL},
+};
+
+/* What each operation asks for: the prompt (NULL: none), numbers, then points to pick. */
+static const struct {
+	const char *name;
+	const char *question;
+	int numbers;
+	Pick pick;
+} op_info[OP_COUNT] = {
+	[OP_TRANSLATE] = {"translate", "Translate by tx ty:", 2, PICK_NONE},
+	[OP_SCALE] = {"scale", "Scale by sx sy:", 2, PICK_NONE},
+	[OP_SCALE_ABOUT] = {"scale about", "Scale by sx sy (then click the fixed point):", 2, PICK_POINT},
+	[OP_ROTATE] = {"rotate", "Rotate anticlockwise by degrees:", 1, PICK_NONE},
+	[OP_ROTATE_CW] = {"rotate cw", "Rotate clockwise by degrees:", 1, PICK_NONE},
+	[OP_ROTATE_ABOUT] = {"rotate about", "Rotate anticlockwise by degrees (then click the pivot):",
+	                     1, PICK_POINT},
+	[OP_REFLECT_X] = {"reflect x axis", NULL, 0, PICK_NONE},
+	[OP_REFLECT_Y] = {"reflect y axis", NULL, 0, PICK_NONE},
+	[OP_REFLECT_ORIGIN] = {"reflect origin", NULL, 0, PICK_NONE},
+	[OP_REFLECT_DIAG] = {"reflect y = x", NULL, 0, PICK_NONE},
+	[OP_REFLECT_ANTI] = {"reflect y = -x", NULL, 0, PICK_NONE},
+	[OP_REFLECT_LINE] = {"reflect line", NULL, 0, PICK_LINE},
+	[OP_SHEAR_X] = {"shear x", "Shear x: shx and the reference line y = yref (shx yref):", 2,
+	                PICK_NONE},
+	[OP_SHEAR_Y] = {"shear y", "Shear y: shy and the reference line x = xref (shy xref):", 2,
+	                PICK_NONE},
+};
+
+static const PointF house[] = {{-60, -50}, {60, -50}, {60, 30}, {35, 51}, {35, 75}, {20, 75},
+                               {20, 63},   {0, 80},   {-60, 30}};
+
+static Mat3 lerp(Mat3 a, Mat3 b, double t)
+{
+	Mat3 r;
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			r.m[i][j] = a.m[i][j] + t * (b.m[i][j] - a.m[i][j]);
+	return r;
+}
+
+/* The matrix of op at fraction t of its way (t = 1: the op itself). */
+static Mat3 op_matrix(const Op *o, double t)
+{
+	const double *p = o->p;
+	Mat3 m = xf_identity();
+	switch (o->kind) {
+	case OP_TRANSLATE: return xf_translate(t * p[0], t * p[1]);
+	case OP_SCALE: return xf_scale(1 + t * (p[0] - 1), 1 + t * (p[1] - 1));
+	case OP_SCALE_ABOUT: return xf_scale_about(1 + t * (p[0] - 1), 1 + t * (p[1] - 1), p[2], p[3]);
+	case OP_ROTATE: return xf_rotate(t * p[0]);
+	case OP_ROTATE_CW: return xf_rotate(-t * p[0]);
+	case OP_ROTATE_ABOUT: return xf_rotate_about(t * p[0], p[1], p[2]);
+	case OP_REFLECT_X: m = xf_reflect_x_axis(); break;
+	case OP_REFLECT_Y: m = xf_reflect_y_axis(); break;
+	case OP_REFLECT_ORIGIN: m = xf_reflect_origin(); break;
+	case OP_REFLECT_DIAG: m = xf_reflect_diagonal(); break;
+	case OP_REFLECT_ANTI: m = xf_reflect_antidiagonal(); break;
+	case OP_REFLECT_LINE:
+		if (!xf_reflect_through((PointF){p[0], p[1]}, (PointF){p[2], p[3]}, &m))
+			m = xf_identity();
+		break;
+	case OP_SHEAR_X: return xf_shear_x(t * p[0], p[1]);
+	case OP_SHEAR_Y: return xf_shear_y(t * p[0], p[1]);
+	default: break;
+	}
+	return lerp(xf_identity(), m, t);
+}
+
+/* The composed matrix: the last op applied last, at its animation fraction. */
+static Mat3 composed(const Transform *s, bool animated)
+{
+	Mat3 m = xf_identity();
+	for (size_t i = 0; i < s->nops; i++) {
+		double t = animated && i + 1 == s->nops ? s->anim_t : 1;
+		m = xf_mul(op_matrix(&s->ops[i], t), m);
+	}
+	return m;
+}
+
+static void reset_object(Transform *s, const PointF *v, size_t n)
+{
+	memcpy(s->base, v, n * sizeof *v);
+	s->nbase = n;
+	s->nops = 0;
+	s->anim_t = 1;
+}
+
+static void *create(int width, int height)
+{
+	Transform *s = calloc(1, sizeof *s);
+	if (!s)
+		return NULL;
+	s->plane = plane_make(width, height);
+	PointF h[sizeof house / sizeof house[0]];
+	for (size_t i = 0; i < sizeof house / sizeof house[0]; i++)
+		h[i] = (PointF){house[i].x + 100, house[i].y + 60};
+	reset_object(s, h, sizeof house / sizeof house[0]);
+	return s;
+}
+
+static void destroy(void *self)
+{
+	free(self);
+}
+
+static void apply(Transform *s, Op o)
+{
+	if (s->nops == MAX_OPS) {
+		snprintf(s->message, sizeof s->message, "at most %d steps: undo or clear first", MAX_OPS);
+		return;
+	}
+	s->ops[s->nops++] = o;
+	s->anim_t = s->animate ? 0 : 1;
+}
+
+/* Starts operation kind: a prompt, a pick, or at once. */
+static void begin(Transform *s, OpKind kind)
+{
+	s->pick = PICK_NONE;
+	s->message[0] = 0;
+	s->pending = (Op){kind, {0}};
+	if (op_info[kind].question) {
+		prompt_open(&s->prompt, op_info[kind].question, op_info[kind].numbers, (int)kind);
+		return;
+	}
+	if (op_info[kind].pick != PICK_NONE) {
+		s->pick = op_info[kind].pick;
+		s->npicked = 0;
+		return;
+	}
+	apply(s, s->pending);
+}
+
+static void prompt_done(Transform *s)
+{
+	if (s->prompt.tag == ID_TYPE) {
+		PointF v[MAX_VERTS];
+		size_t n = (size_t)s->prompt.count / 2;
+		if (n > MAX_VERTS)
+			n = MAX_VERTS;
+		for (size_t i = 0; i < n; i++)
+			v[i] = (PointF){s->prompt.values[2 * i], s->prompt.values[2 * i + 1]};
+		reset_object(s, v, n);
+		return;
+	}
+	for (int i = 0; i < s->prompt.count && i < 4; i++)
+		s->pending.p[i] = s->prompt.values[i];
+	if (op_info[s->pending.kind].pick == PICK_POINT) {
+		s->pick = PICK_POINT;
+		s->npicked = 0;
+	} else {
+		apply(s, s->pending);
+	}
+}
+
+static void picked(Transform *s, PointF q)
+{
+	s->picked[s->npicked++] = q;
+	Op *o = &s->pending;
+	if (s->pick == PICK_POINT) {
+		/* The pivot goes after the numbers: scale (sx, sy, px, py), rotate (a, px, py). */
+		int at = o->kind == OP_SCALE_ABOUT ? 2 : 1;
+		o->p[at] = q.x;
+		o->p[at + 1] = q.y;
+		s->pick = PICK_NONE;
+		apply(s, *o);
+	} else if (s->npicked == 2) {
+		s->pick = PICK_NONE;
+		if (s->picked[0].x == q.x && s->picked[0].y == q.y) {
+			snprintf(s->message, sizeof s->message, "the two points must differ");
+			return;
+		}
+		*o = (Op){OP_REFLECT_LINE, {s->picked[0].x, s->picked[0].y, q.x, q.y}};
+		apply(s, *o);
+	}
+}
+
+static void finish_draft(Transform *s)
+{
+	if (s->ndraft >= 3)
+		reset_object(s, s->draft, s->ndraft);
+	else
+		snprintf(s->message, sizeof s->message, "a polygon needs at least three vertices");
+	s->drawing = false;
+	s->ndraft = 0;
+}
+
+static bool on_key(Transform *s, unsigned key)
+{
+	if (s->prompt.active) {
+		if (prompt_key(&s->prompt, key) == PROMPT_ACCEPTED)
+			prompt_done(s);
+		return true;
+	}
+	if (key == KEY_RETURN && s->drawing) {
+		finish_draft(s);
+		return true;
+	}
+	if (key == KEY_ESCAPE) {
+		s->pick = PICK_NONE;
+		s->drawing = false;
+		s->ndraft = 0;
+		return true;
+	}
+	return false;
+}
+
+static bool event(void *self, const Event *ev)
+{
+	Transform *s = self;
+	switch (ev->type) {
+	case EV_MOTION:
+		s->pointer = plane_to_lab(&s->plane, ev->x, ev->y);
+		return true;
+	case EV_PRESS: {
+		if (ev->button != 1 || s->prompt.active)
+			return false;
+		s->pointer = plane_to_lab(&s->plane, ev->x, ev->y);
+		PointF q = {s->pointer.x, s->pointer.y};
+		if (s->pick != PICK_NONE)
+			picked(s, q);
+		else if (s->drawing && s->ndraft < MAX_VERTS)
+			s->draft[s->ndraft++] = q;
+		return true;
+	}
+	case EV_KEY:
+		return on_key(s, ev->key);
+	case EV_TICK:
+		if (s->anim_t >= 1)
+			return false;
+		s->anim_t += (double)ev->ms / ANIM_MS;
+		if (s->anim_t > 1)
+			s->anim_t = 1;
+		return true;
+	case EV_RESIZE:
+		s->plane = plane_make(ev->width, ev->height);
+		return true;
+	case EV_MENU:
+		s->message[0] = 0;
+		if (ev->id == MENU_CLEAR) {
+			Transform *fresh = create(s->plane.width, s->plane.height);
+			if (fresh) {
+				fresh->animate = s->animate;
+				*s = *fresh;
+				free(fresh);
+			}
+		} else if (ev->id >= 0 && ev->id < OP_COUNT) {
+			begin(s, (OpKind)ev->id);
+		} else if (ev->id == ID_UNDO) {
+			if (s->nops)
+				s->nops--;
+			s->anim_t = 1;
+		} else if (ev->id == ID_ANIMATE) {
+			s->animate = !s->animate;
+		} else if (ev->id == ID_DRAW) {
+			s->drawing = true;
+			s->ndraft = 0;
+		} else if (ev->id == ID_TYPE) {
+			prompt_open(&s->prompt, "Vertices x1 y1 x2 y2 ...:", 0, ID_TYPE);
+		} else {
+			return false;
+		}
+		return true;
+	default:
+		return false;
+	}
+}
+
+static bool animating(const void *self)
+{
+	return ((const Transform *)self)->anim_t < 1;
+}
+
+static bool captures_keys(const void *self)
+{
+	return ((const Transform *)self)->prompt.active;
+}
+
+static void draw_polygon(Canvas *c, const Plane *pl, const PointF *v, size_t n, uint32_t fill,
+                         uint32_t edge)
+{
+	PointF d[MAX_VERTS] = {{0, 0}};
+	if (n > MAX_VERTS)
+		n = MAX_VERTS;
+	for (size_t i = 0; i < n; i++)
+		d[i] = (PointF){pl->ox + v[i].x, pl->oy - v[i].y};
+	if (fill)
+		poly_fill_f(c, d, n, FILL_EVEN_ODD, fill);
+	for (size_t i = 0; i < n; i++) {
+		PointF a = d[i], b = d[(i + 1) % n];
+		line_draw(c, (int)floor(a.x + 0.5), (int)floor(a.y + 0.5), (int)floor(b.x + 0.5),
+		          (int)floor(b.y + 0.5), edge);
+	}
+}
+
+static void draw_matrix(Canvas *c, const Transform *s, Mat3 m)
+{
+	char text[1024];
+	size_t len = (size_t)snprintf(text, sizeof text, "Composed matrix\n");
+	for (int i = 0; i < 3; i++)
+		len += (size_t)snprintf(text + len, sizeof text - len, "[%8.3f %8.3f %9.2f]\n", m.m[i][0],
+		                        m.m[i][1], m.m[i][2]);
+	len += (size_t)snprintf(text + len, sizeof text - len, "\nSteps, in order:\n");
+	size_t first = s->nops > 10 ? s->nops - 10 : 0;
+	for (size_t i = first; i < s->nops && len < sizeof text - 64; i++) {
+		const Op *o = &s->ops[i];
+		len += (size_t)snprintf(text + len, sizeof text - len, "%zu. %s", i + 1,
+		                        op_info[o->kind].name);
+		int np = o->kind == OP_REFLECT_LINE || o->kind == OP_SCALE_ABOUT ? 4
+		         : o->kind == OP_ROTATE_ABOUT ? 3 : op_info[o->kind].numbers;
+		for (int k = 0; k < np; k++)
+			len += (size_t)snprintf(text + len, sizeof text - len, " %g", o->p[k]);
+		len += (size_t)snprintf(text + len, sizeof text - len, "\n");
+	}
+	if (s->nops == 0)
+		snprintf(text + len, sizeof text - len, "(none yet)\n");
+	int w = font_text_width(text, 1) + 16, h = font_text_height(text, 1) + 12;
+	int x0 = c->width - w - 8;
+	Rect box = {x0, 8, x0 + w, 8 + h};
+	canvas_blend_rect(c, box, THEME_HELP_BG, 200);
+	canvas_frame(c, box, THEME_AXIS);
+	font_draw(c, x0 + 8, 14, text, THEME_TEXT, 1);
+}
+
+static void draw(void *self, Canvas *c)
+{
+	Transform *s = self;
+	plane_draw(c, &s->plane);
+	draw_polygon(c, &s->plane, s->base, s->nbase, 0x2a3540, THEME_AXIS);
+	Mat3 m = composed(s, true);
+	PointF v[MAX_VERTS];
+	xf_apply_points(m, s->base, s->nbase, v);
+	draw_polygon(c, &s->plane, v, s->nbase, 0x3a5f8f, THEME_ACCENT);
+	/* A reflection line, or the picked points so far. */
+	if (s->nops && s->ops[s->nops - 1].kind == OP_REFLECT_LINE) {
+		const double *p = s->ops[s->nops - 1].p;
+		double dx = p[2] - p[0], dy = p[3] - p[1], k = 4000 / hypot(dx, dy);
+		Point a = plane_to_device(&s->plane, (int)(p[0] - dx * k), (int)(p[1] - dy * k));
+		Point b = plane_to_device(&s->plane, (int)(p[0] + dx * k), (int)(p[1] + dy * k));
+		LinePen pen = {LINE_DASHED, 0};
+		line_styled(c, &pen, a.x, a.y, b.x, b.y, THEME_PREVIEW);
+	}
+	for (int i = 0; i < s->npicked && s->pick != PICK_NONE; i++) {
+		Point d = plane_to_device(&s->plane, (int)s->picked[i].x, (int)s->picked[i].y);
+		canvas_fill_rect(c, (Rect){d.x - 2, d.y - 2, d.x + 3, d.y + 3}, THEME_PREVIEW);
+	}
+	for (size_t i = 0; i < s->ndraft; i++) {
+		Point a = plane_to_device(&s->plane, (int)s->draft[i].x, (int)s->draft[i].y);
+		Point b = i + 1 < s->ndraft ? plane_to_device(&s->plane, (int)s->draft[i + 1].x,
+		                                              (int)s->draft[i + 1].y)
+		                            : plane_to_device(&s->plane, s->pointer.x, s->pointer.y);
+		line_draw(c, a.x, a.y, b.x, b.y, THEME_PREVIEW);
+	}
+	draw_matrix(c, s, composed(s, false));
+	const char *hint = s->message[0] ? s->message
+	                   : s->pick == PICK_POINT ? "Click the point."
+	                   : s->pick == PICK_LINE ? (s->npicked ? "Click the line's second point."
+	                                                        : "Click two points on the mirror line.")
+	                   : s->drawing ? "Click the vertices; Enter finishes."
+	                                : "Choose a transformation from the menu or its key.";
+	font_draw(c, 10, 8, "2D transformations: original dimmed, result bright", THEME_ACCENT, 1);
+	font_draw(c, 10, 8 + FONT_CELL_H, hint, s->message[0] ? 0xff7777 : THEME_DIM, 1);
+	prompt_draw(&s->prompt, c);
+}
+
+static void status(const void *self, char *buf, size_t len)
+{
+	const Transform *s = self;
+	snprintf(buf, len, "%zu step%s%s | (%d, %d) | %s", s->nops, s->nops == 1 ? "" : "s",
+	         s->animate ? ", animated" : "", s->pointer.x, s->pointer.y,
+	         s->prompt.active ? "type the numbers" : s->pick ? "click to pick" : "choose a step");
+}
+
+static bool checked(const void *self, int id)
+{
+	const Transform *s = self;
+	return id == ID_ANIMATE ? s->animate : id == ID_DRAW ? s->drawing : false;
+}
+
+const Lab lab_transform = {
+	.number = 6,
+	.name = "transform",
+	.title = "Transformations",
+	.summary = "Translation, scaling, rotation, reflection and shear as 3x3 matrices.",
+	.menu = menu,
+	.menu_len = sizeof menu / sizeof menu[0],
+	.create = create,
+	.destroy = destroy,
+	.event = event,
+	.animating = animating,
+	.draw = draw,
+	.status = status,
+	.checked = checked,
+	.captures_keys = captures_keys,
+	.help = "Numbers go into the prompt at the bottom (Enter applies, Escape cancels);\n"
+	        "pivots and mirror lines are clicked.  Steps compose: the matrix shown is\n"
+	        "the product, the last step on the left.  Positive angles turn anticlockwise.",
+};
