@@ -14,6 +14,7 @@ libcgcore_a_SOURCES = \
 	include/cglab/canvas.h src/core/canvas.c \
 	include/cglab/circle.h src/core/circle.c \
 	include/cglab/clip.h src/core/clip.c \
+	include/cglab/curve.h src/core/curve.c \
 	include/cglab/fill.h src/core/fill.c \
 	include/cglab/font.h src/core/font.c src/core/font_glyphs.h \
 	include/cglab/geom.h \

@@ -5,7 +5,7 @@
 ## own rasterizer and test_xsuite drives the real window; both start a
 ## private Xvfb and skip (exit 77) when none is installed.
 
-UNIT_SUITES = tests/test_canvas tests/test_circle tests/test_clip tests/test_fill tests/test_font tests/test_ppm tests/test_line \
+UNIT_SUITES = tests/test_canvas tests/test_circle tests/test_clip tests/test_curve tests/test_fill tests/test_font tests/test_ppm tests/test_line \
 	tests/test_polyfill tests/test_xform tests/test_imm tests/test_pixfmt \
 	tests/test_script tests/test_menu tests/test_options tests/test_labs \
 	tests/test_lab_lines tests/test_lab_fill tests/test_lab_clipping tests/test_lab_transform
@@ -32,6 +32,8 @@ tests_test_fill_CFLAGS = $(TEST_CFLAGS)
 tests_test_fill_LDADD = $(TEST_LIBS)
 tests_test_clip_CFLAGS = $(TEST_CFLAGS)
 tests_test_clip_LDADD = $(TEST_LIBS)
+tests_test_curve_CFLAGS = $(TEST_CFLAGS)
+tests_test_curve_LDADD = $(TEST_LIBS)
 tests_test_font_CFLAGS = $(TEST_CFLAGS)
 tests_test_font_LDADD = $(TEST_LIBS)
 tests_test_ppm_CFLAGS = $(TEST_CFLAGS)

@@ -136,29 +136,6 @@ START_TEST(pixels_are_a_subset)
 }
 END_TEST
 
-/* Convex hull (monotone chain) of up to n points, for the independent area. */
-static size_t hull(PointF *p, size_t n, PointF *out)
-{
-	for (size_t i = 1; i < n; i++)
-		for (size_t j = i; j > 0 && (p[j].x < p[j - 1].x ||
-		                             (p[j].x == p[j - 1].x && p[j].y < p[j - 1].y)); j--) {
-			PointF t = p[j]; p[j] = p[j - 1]; p[j - 1] = t;
-		}
-	size_t k = 0;
-	for (int pass = 0; pass < 2; pass++) {
-		size_t start = k;
-		for (size_t ii = 0; ii < n; ii++) {
-			PointF q = p[pass ? n - 1 - ii : ii];
-			while (k >= start + 2 && (out[k - 1].x - out[k - 2].x) * (q.y - out[k - 2].y) -
-			                                 (out[k - 1].y - out[k - 2].y) * (q.x - out[k - 2].x) <= 0)
-				k--;
-			out[k++] = q;
-		}
-		k--;
-	}
-	return k;
-}
-
 static bool in_rect(ClipRect w, PointF p)
 {
 	return p.x >= w.xmin && p.x <= w.xmax && p.y >= w.ymin && p.y <= w.ymax;
@@ -199,7 +176,7 @@ static double triangle_rect_area(const PointF *t, ClipRect w)
 		}
 	if (n < 3)
 		return 0;
-	size_t k = hull(pts, n, h);
+	size_t k = test_convex_hull(pts, n, h);
 	return fabs(poly_area(h, k));
 }
 

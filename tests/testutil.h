@@ -7,6 +7,7 @@
 #include <stdio.h>
 
 #include "cglab/canvas.h"
+#include "cglab/geom.h"
 
 Suite *make_suite(void);
 
@@ -48,6 +49,35 @@ static inline unsigned long long test_rand(unsigned long long *s)
 static inline int test_range(unsigned long long *s, int lo, int hi)
 {
 	return lo + (int)(test_rand(s) % (unsigned long long)(hi - lo + 1));
+}
+
+/*
+ * test_convex_hull writes the convex hull of p[0..n-1] (sorted in place)
+ * anticlockwise into out (room for n + 1 points), by Andrew's monotone
+ * chain, and returns its size.  An oracle for clipping and curve tests.
+ */
+static inline size_t test_convex_hull(PointF *p, size_t n, PointF *out)
+{
+	for (size_t i = 1; i < n; i++)
+		for (size_t j = i; j > 0 && (p[j].x < p[j - 1].x ||
+		                             (p[j].x == p[j - 1].x && p[j].y < p[j - 1].y)); j--) {
+			PointF t = p[j];
+			p[j] = p[j - 1];
+			p[j - 1] = t;
+		}
+	size_t k = 0;
+	for (int pass = 0; pass < 2; pass++) {
+		size_t start = k;
+		for (size_t ii = 0; ii < n; ii++) {
+			PointF q = p[pass ? n - 1 - ii : ii];
+			while (k >= start + 2 && (out[k - 1].x - out[k - 2].x) * (q.y - out[k - 2].y) -
+			                                 (out[k - 1].y - out[k - 2].y) * (q.x - out[k - 2].x) <= 0)
+				k--;
+			out[k++] = q;
+		}
+		k--;
+	}
+	return k;
 }
 
 #endif
