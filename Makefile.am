@@ -38,6 +38,7 @@ libcgapp_a_SOURCES = \
 	src/labs/fill.c \
 	src/labs/clipping.c \
 	src/labs/transform.c \
+	src/labs/curves.c \
 	src/labs/prompt.h src/labs/prompt.c \
 	src/app/app.h src/app/app.c \
 	src/app/menu.h src/app/menu.c \

@@ -46,5 +46,6 @@ void bench_polyfill(BenchEnv *env);
 void bench_lines(BenchEnv *env);
 void bench_fill(BenchEnv *env);
 void bench_clip(BenchEnv *env);
+void bench_curves(BenchEnv *env);
 
 #endif

@@ -85,6 +85,7 @@ extern const Lab lab_circles;
 extern const Lab lab_fill;
 extern const Lab lab_clipping;
 extern const Lab lab_transform;
+extern const Lab lab_curves;
 
 size_t lab_count(void);
 const Lab *lab_at(size_t i);

@@ -9,6 +9,7 @@ static const Lab *const registry[] = {
 	&lab_fill,
 	&lab_clipping,
 	&lab_transform,
+	&lab_curves,
 };
 
 size_t lab_count(void)
