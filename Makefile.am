@@ -39,6 +39,7 @@ libcgapp_a_SOURCES = \
 	src/labs/clipping.c \
 	src/labs/transform.c \
 	src/labs/curves.c \
+	src/labs/anim.c \
 	src/labs/prompt.h src/labs/prompt.c \
 	src/app/app.h src/app/app.c \
 	src/app/menu.h src/app/menu.c \

@@ -15,12 +15,17 @@ const char options_usage[] =
 	"  -geometry GEOM     window size and position, WxH+X+Y\n"
 	"  --lab NAME         open lab NAME (or its number) instead of the home screen\n"
 	"  --no-shm           present with XPutImage, not the MIT-SHM extension\n"
+	"  --frame-log FILE   log the time of every presented frame (for benchmarks)\n"
 	"\n"
 	"Headless options:\n"
 	"  --render LAB       replay a script without a display and write the last frame\n"
 	"  --size WxH         canvas size for --render (default 800x600)\n"
-	"  --script FILE      event script to replay (default: none, the demo scene)\n"
+	"  --script FILE      event script to replay (default: none, the demo scene);\n"
+	"                     in the window it is replayed at start-up\n"
 	"  -o, --output FILE  binary PPM to write (required with --render)\n"
+	"  --frames N         write N frames, 1/fps s apart, to OUT (a pattern like\n"
+	"                     frame-%04d.ppm)\n"
+	"  --fps N            animation frames a second, 1..240 (default 60)\n"
 	"\n"
 	"  --list             list the labs and exit\n"
 	"  --help             show this help and exit\n"
@@ -70,6 +75,38 @@ bool parse_geometry(const char *s, Geometry *g)
 	return true;
 }
 
+bool frame_pattern_valid(const char *p)
+{
+	int conversions = 0;
+	for (; *p; p++) {
+		if (*p != '%')
+			continue;
+		if (p[1] == '%') {
+			p++;
+			continue;
+		}
+		p++;
+		while (*p >= '0' && *p <= '9')
+			p++;
+		if (*p != 'd')
+			return false;
+		conversions++;
+	}
+	return conversions == 1;
+}
+
+/* Reads a whole decimal number in [lo, hi]. */
+static bool whole_number(const char *s, long lo, long hi, int *out)
+{
+	char *end;
+	errno = 0;
+	long v = strtol(s, &end, 10);
+	if (errno || end == s || *end || v < lo || v > hi)
+		return false;
+	*out = (int)v;
+	return true;
+}
+
 bool parse_size(const char *s, int *w, int *h)
 {
 	Geometry g;
@@ -96,6 +133,7 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 	o->mode = MODE_WINDOW;
 	o->width = DEFAULT_WIDTH;
 	o->height = DEFAULT_HEIGHT;
+	o->fps = DEFAULT_FPS;
 	bool size_given = false, window_only = false;
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i], *v;
@@ -144,6 +182,26 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 		} else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
 			if (!(o->output = value(argc, argv, &i, err, errlen)))
 				return false;
+		} else if (!strcmp(a, "--fps")) {
+			if (!(v = value(argc, argv, &i, err, errlen)))
+				return false;
+			if (!whole_number(v, 1, MAX_FPS, &o->fps)) {
+				snprintf(err, errlen, "bad --fps '%s': expected a whole number from 1 to %d", v,
+				         MAX_FPS);
+				return false;
+			}
+		} else if (!strcmp(a, "--frames")) {
+			if (!(v = value(argc, argv, &i, err, errlen)))
+				return false;
+			if (!whole_number(v, 1, MAX_FRAMES, &o->frames)) {
+				snprintf(err, errlen, "bad --frames '%s': expected a whole number from 1 to %d", v,
+				         MAX_FRAMES);
+				return false;
+			}
+		} else if (!strcmp(a, "--frame-log")) {
+			if (!(o->frame_log = value(argc, argv, &i, err, errlen)))
+				return false;
+			window_only = true;
 		} else {
 			snprintf(err, errlen, "unknown option '%s' (try --help)", a);
 			return false;
@@ -155,11 +213,18 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 			return false;
 		}
 		if (window_only) {
-			snprintf(err, errlen, "-display, -geometry and --no-shm do not apply to --render");
+			snprintf(err, errlen,
+			         "-display, -geometry, --no-shm and --frame-log do not apply to --render");
 			return false;
 		}
-	} else if (o->mode == MODE_WINDOW && (size_given || o->script || o->output)) {
-		snprintf(err, errlen, "--size, --script and -o go with --render (use -geometry for the window)");
+		if (o->frames && !frame_pattern_valid(o->output)) {
+			snprintf(err, errlen,
+			         "--frames needs an output pattern with one %%d, like frame-%%04d.ppm");
+			return false;
+		}
+	} else if (o->mode == MODE_WINDOW && (size_given || o->output || o->frames)) {
+		snprintf(err, errlen,
+		         "--size, --frames and -o go with --render (use -geometry for the window)");
 		return false;
 	}
 	return true;

@@ -32,11 +32,21 @@ typedef struct {
 	const char *lab;      /* --lab NAME (window) or the --render argument */
 	bool no_shm;          /* --no-shm */
 	int width, height;    /* --size WxH for --render (default 800x600) */
-	const char *script;   /* --script FILE */
+	const char *script;   /* --script FILE: replayed headless, or at start-up in the window */
 	const char *output;   /* -o FILE */
+	int fps;              /* --fps N: animation frames a second (default 60) */
+	int frames;           /* --frames N for --render: a numbered sequence (0: one frame) */
+	const char *frame_log;/* --frame-log FILE: the window logs each presented frame's time */
 } Options;
 
-enum { DEFAULT_WIDTH = 800, DEFAULT_HEIGHT = 600, MAX_SIDE = 8192 };
+enum { DEFAULT_WIDTH = 800, DEFAULT_HEIGHT = 600, MAX_SIDE = 8192, DEFAULT_FPS = 60,
+       MAX_FPS = 240, MAX_FRAMES = 100000 };
+
+/*
+ * frame_pattern_valid tells whether pattern has exactly one integer
+ * conversion (%d, %05d, ...) and no other % except %%, as --frames needs.
+ */
+bool frame_pattern_valid(const char *pattern);
 
 /* options_parse returns false with a one-line message in err on bad usage. */
 bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen);

@@ -158,7 +158,7 @@ static const char *parse_line(char *line, int lineno, Script *s)
 		if (w.n != 2 || !parse_int(w.word[1], 0, MAX_TICK, &v[0]))
 			msg = "expected 'tick MS' with milliseconds from 0 to 3600000";
 		else
-			st.ev = (Event){.type = EV_TICK, .ms = (unsigned)v[0]};
+			st.ev = (Event){.type = EV_TICK, .ms = (unsigned)v[0], .wall = -1};
 	} else if (!strcmp(cmd, "resize")) {
 		if (w.n != 3 || !parse_int(w.word[1], 1, MAX_SIDE, &v[0]) ||
 		    !parse_int(w.word[2], 1, MAX_SIDE, &v[1]))

@@ -23,7 +23,7 @@ typedef enum {
 	EV_KEY,     /* key (keys.h) with mods, not claimed by the menu or shell */
 	EV_MENU,    /* a menu item was chosen: id, from the menu or its key */
 	EV_RESIZE,  /* the canvas is now width x height */
-	EV_TICK,    /* ms milliseconds of animation time passed */
+	EV_TICK,    /* ms milliseconds of animation time passed; wall: see below */
 } EventType;
 
 typedef struct {
@@ -34,6 +34,9 @@ typedef struct {
 	int id;
 	int width, height;
 	unsigned ms;
+	/* EV_TICK: the local time of day in seconds when a real clock is known
+	 * (the window), or -1 (headless: scenes then use their own time). */
+	double wall;
 } Event;
 
 /* Menu ids every lab receives from the shell's global part. */
@@ -86,6 +89,7 @@ extern const Lab lab_fill;
 extern const Lab lab_clipping;
 extern const Lab lab_transform;
 extern const Lab lab_curves;
+extern const Lab lab_anim;
 
 size_t lab_count(void);
 const Lab *lab_at(size_t i);

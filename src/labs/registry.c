@@ -10,6 +10,7 @@ static const Lab *const registry[] = {
 	&lab_clipping,
 	&lab_transform,
 	&lab_curves,
+	&lab_anim,
 };
 
 size_t lab_count(void)

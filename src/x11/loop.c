@@ -17,14 +17,17 @@
 #include <X11/Xutil.h>
 #include <X11/keysym.h>
 
+#include <stdlib.h>
+
 #include "../app/app.h"
+#include "../app/replay.h"
+#include "../headless/render.h"
 #include "backbuffer.h"
 #include "menuwin.h"
 #include "window.h"
 #include "x11.h"
 #include "xerror.h"
 
-enum { FRAME_NS = 1000000000 / 60 };
 
 typedef struct {
 	Display *dpy;
@@ -41,6 +44,8 @@ typedef struct {
 	int64_t anim_start;    /* when animation time started counting */
 	uint64_t ms_sent;      /* animation ms delivered since anim_start */
 	bool animating;
+	int64_t frame_ns;      /* the frame period, from --fps */
+	FILE *frame_log;       /* --frame-log: one line per presented frame */
 } X;
 
 static int64_t now_ns(void)
@@ -48,6 +53,18 @@ static int64_t now_ns(void)
 	struct timespec ts;
 	clock_gettime(CLOCK_MONOTONIC, &ts);
 	return (int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec;
+}
+
+/* The local time of day in seconds, for the labs' clocks. */
+static double wall_clock(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_REALTIME, &ts);
+	struct tm tm;
+	time_t secs = ts.tv_sec;
+	if (!localtime_r(&secs, &tm))
+		return -1;
+	return tm.tm_hour * 3600.0 + tm.tm_min * 60.0 + tm.tm_sec + ts.tv_nsec / 1e9;
 }
 
 /* Keysyms to the abstract key codes: mostly the identity. */
@@ -202,19 +219,20 @@ static void tick(X *x, int64_t now)
 	if (anim && !x->animating) {
 		x->anim_start = now;
 		x->ms_sent = 0;
-		x->next_frame = now + FRAME_NS;
+		x->next_frame = now + x->frame_ns;
 	}
 	x->animating = anim;
 	if (!anim || now < x->next_frame)
 		return;
 	uint64_t total_ms = (uint64_t)((now - x->anim_start) / 1000000);
 	if (total_ms > x->ms_sent) {
-		feed(x, (Event){.type = EV_TICK, .ms = (unsigned)(total_ms - x->ms_sent)});
+		feed(x, (Event){.type = EV_TICK, .ms = (unsigned)(total_ms - x->ms_sent),
+		                .wall = wall_clock()});
 		x->ms_sent = total_ms;
 	}
-	x->next_frame += FRAME_NS;
+	x->next_frame += x->frame_ns;
 	if (x->next_frame <= now) /* fell behind: skip, don't burst */
-		x->next_frame = now + FRAME_NS;
+		x->next_frame = now + x->frame_ns;
 }
 
 static void draw_if_needed(X *x)
@@ -232,6 +250,8 @@ static void draw_if_needed(X *x)
 	}
 	backbuffer_present(&x->bb);
 	x->need_present = false;
+	if (x->frame_log)
+		fprintf(x->frame_log, "%lld\n", (long long)now_ns());
 }
 
 static int wait_for_input(X *x)
@@ -283,6 +303,24 @@ static int run(X *x)
 	return 0;
 }
 
+/* Replays a script into the shell before the window appears; 0, or an exit status. */
+static int replay_file(App *app, const char *path)
+{
+	char *text = read_text_file(path, 64u << 20);
+	if (!text) {
+		fprintf(stderr, "cglab: %s: %s\n", path, strerror(errno));
+		return 1;
+	}
+	Script s;
+	char err[256];
+	bool ok = script_parse(text, &s, err, sizeof err) && replay_script(app, &s, err, sizeof err);
+	free(text);
+	if (!ok)
+		fprintf(stderr, "cglab: %s:%s\n", path, err);
+	script_free(&s);
+	return ok ? 0 : 2;
+}
+
 int x11_run(const Options *o)
 {
 	const char *name = o->display ? o->display : XDisplayName(NULL);
@@ -314,9 +352,19 @@ int x11_run(const Options *o)
 	}
 	x.pending_w = x.top.width;
 	x.pending_h = x.top.height;
+	x.frame_ns = 1000000000LL / o->fps;
+	if (o->script && (status = replay_file(x.app, o->script)) != 0)
+		goto out;
+	status = 1;
+	if (o->frame_log && !(x.frame_log = fopen(o->frame_log, "w"))) {
+		fprintf(stderr, "cglab: cannot write %s: %s\n", o->frame_log, strerror(errno));
+		goto out;
+	}
 	XMapWindow(dpy, x.top.win);
 	status = run(&x);
 out:
+	if (x.frame_log)
+		fclose(x.frame_log);
 	app_free(x.app);
 	menuwin_free(&x.menu);
 	backbuffer_free(&x.bb);
