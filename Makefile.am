@@ -64,4 +64,4 @@ cglab_LDADD = libcgx11.a libcgapp.a libcgcore.a $(X11_LIBS) $(LIBS)
 include tests/Makefile.inc
 include bench/Makefile.inc
 
-EXTRA_DIST = autogen.sh README.md LICENSE NEWS BENCHMARKS.md tools/debian-deps.sh doc/screenshots
+EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md tools/debian-deps.sh doc/screenshots

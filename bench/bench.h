@@ -47,5 +47,6 @@ void bench_lines(BenchEnv *env);
 void bench_fill(BenchEnv *env);
 void bench_clip(BenchEnv *env);
 void bench_curves(BenchEnv *env);
+void bench_anim(BenchEnv *env);
 
 #endif

@@ -16,7 +16,9 @@ if HAVE_XTST
 X_SUITES += tests/test_xsuite
 endif
 
-TESTS = $(UNIT_SUITES) $(X_SUITES)
+EXTRA_DIST =
+TESTS = $(UNIT_SUITES) $(X_SUITES) tests/test_cli.sh
+AM_TESTS_ENVIRONMENT = CGLAB=$(abs_top_builddir)/cglab$(EXEEXT); export CGLAB;
 check_PROGRAMS = $(UNIT_SUITES) $(X_SUITES)
 check_LIBRARIES = tests/libtestmain.a
 tests_libtestmain_a_SOURCES = tests/check_main.c tests/testutil.h tests/labutil.h tests/xvfb.c tests/xvfb.h
@@ -82,3 +84,5 @@ tests_test_xoracle_LDADD = $(X_TEST_LIBS)
 tests_test_xsuite_CPPFLAGS = $(AM_CPPFLAGS) -DCGLAB_BIN='"$(abs_top_builddir)/cglab$(EXEEXT)"'
 tests_test_xsuite_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
 tests_test_xsuite_LDADD = $(X_TEST_LIBS) $(XTST_LIBS)
+
+EXTRA_DIST += tests/test_cli.sh

@@ -109,8 +109,8 @@ static pid_t spawn(const char *const *argv, int *err_fd)
 	return pid;
 }
 
-/* Starts cglab on the test server and waits for its window to be mapped. */
-static void run_start(Run *r, const char *lab, const char *extra)
+/* Starts cglab on the test server with extra arguments (up to 4) and waits for its window. */
+static void run_start_args(Run *r, const char *lab, const char *const *extra)
 {
 	r->dpy = XOpenDisplay(server.display);
 	ck_assert_ptr_nonnull(r->dpy);
@@ -118,12 +118,20 @@ static void run_start(Run *r, const char *lab, const char *extra)
 	XSync(r->dpy, False);
 	char geometry[32];
 	snprintf(geometry, sizeof geometry, "%dx%d+0+0", WIN_W, WIN_H);
-	const char *argv[] = {CGLAB_BIN, "-display", server.display, "-geometry", geometry,
-	                      "--lab", lab, extra, NULL};
+	const char *argv[12] = {CGLAB_BIN, "-display", server.display, "-geometry", geometry,
+	                        "--lab", lab};
+	for (int i = 0; extra && extra[i] && i < 4; i++)
+		argv[7 + i] = extra[i];
 	r->pid = spawn(argv, &r->err_fd);
 	XEvent ev;
 	ck_assert_msg(wait_event(r->dpy, MapNotify, 0, 5000, &ev), "cglab's window never mapped");
 	r->win = ev.xmap.window;
+}
+
+static void run_start(Run *r, const char *lab, const char *extra)
+{
+	const char *args[2] = {extra, NULL};
+	run_start_args(r, lab, args);
 }
 
 /* Waits for cglab to exit and returns its wait status. */
@@ -669,6 +677,65 @@ START_TEST(extreme_resizes)
 }
 END_TEST
 
+static long count_lines(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	long n = 0;
+	int ch;
+	if (!f)
+		return -1;
+	while ((ch = fgetc(f)) != EOF)
+		n += ch == '\n';
+	fclose(f);
+	return n;
+}
+
+/*
+ * While a scene animates the window's frames advance (the frame log grows and
+ * the pixels change); paused, the process sleeps: no frames, no CPU time.
+ */
+START_TEST(animation_advances_then_sleeps)
+{
+	char dir[] = "/tmp/cglab-xanim-XXXXXX";
+	ck_assert_ptr_nonnull(mkdtemp(dir));
+	char script[64], log[64];
+	snprintf(script, sizeof script, "%s/boat.txt", dir);
+	snprintf(log, sizeof log, "%s/frames.log", dir);
+	FILE *f = fopen(script, "w");
+	fputs("key 3\n", f);
+	fclose(f);
+	Run r = {0};
+	const char *args[] = {"--script", script, "--frame-log", log, NULL};
+	run_start_args(&r, "anim", args);
+	Canvas a, b;
+	canvas_new(&a, WIN_W, WIN_H);
+	canvas_new(&b, WIN_W, WIN_H);
+	sleep_ms(300);
+	read_window(&r, &a);
+	sleep_ms(300);
+	read_window(&r, &b);
+	ck_assert_int_ne(memcmp(a.pixels, b.pixels, (size_t)WIN_W * WIN_H * 4), 0);
+	ck_assert_int_gt(count_lines(log), 10);
+	fake_key(r.dpy, ' ', 0);
+	XSync(r.dpy, False);
+	sleep_ms(300);
+	long frames = count_lines(log);
+	char state = '?';
+	long before = cpu_ticks(r.pid, &state);
+	sleep_ms(600);
+	long after = cpu_ticks(r.pid, &state);
+	ck_assert_int_eq(after, before);
+	ck_assert_msg(state == 'S', "state %c while paused", state);
+	ck_assert_int_le(count_lines(log), frames + 1);
+	canvas_free(&a);
+	canvas_free(&b);
+	run_stop(&r);
+	unlink(script);
+	unlink(log);
+	rmdir(dir);
+}
+END_TEST
+
 static TCase *server_case(const char *name, void (*start)(void))
 {
 	TCase *t = tcase_create(name);
@@ -697,6 +764,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, display_gone_exits_one);
 	tcase_add_test(t, no_display_exits_one);
 	tcase_add_test(t, extreme_resizes);
+	tcase_add_test(t, animation_advances_then_sleeps);
 	suite_add_tcase(s, t);
 	suite_add_tcase(s, server_case("no-mit-shm", start_no_shm));
 	suite_add_tcase(s, server_case("depth16", start_16));

@@ -360,6 +360,8 @@ int x11_run(const Options *o)
 		fprintf(stderr, "cglab: cannot write %s: %s\n", o->frame_log, strerror(errno));
 		goto out;
 	}
+	if (x.frame_log)
+		setvbuf(x.frame_log, NULL, _IOLBF, 0); /* readable while cglab runs */
 	XMapWindow(dpy, x.top.win);
 	status = run(&x);
 out:
