@@ -42,6 +42,7 @@ libcgapp_a_SOURCES = \
 	src/labs/anim.c \
 	src/labs/prompt.h src/labs/prompt.c \
 	src/app/app.h src/app/app.c \
+	src/app/icon.h src/app/icon.c \
 	src/app/menu.h src/app/menu.c \
 	src/app/options.h src/app/options.c \
 	src/app/replay.h src/app/replay.c \
@@ -61,7 +62,23 @@ cglab_SOURCES = src/main.c
 cglab_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
 cglab_LDADD = libcgx11.a libcgapp.a libcgcore.a $(X11_LIBS) $(LIBS)
 
+## Installed data: the man page, the desktop entry and the icon.
+man_MANS = cglab.1
+desktopdir = $(datadir)/applications
+dist_desktop_DATA = data/cglab.desktop
+iconsdir = $(datadir)/icons/hicolor/scalable/apps
+dist_icons_DATA = data/cglab.svg
+
+## The whole suite again in build-sanitizers/, built with ASan and UBSan.
+check-sanitizers:
+	rm -rf build-sanitizers
+	mkdir build-sanitizers
+	cd build-sanitizers && $(abs_top_srcdir)/configure -q --enable-sanitizers CC="$(CC)" && \
+		$(MAKE) check
+.PHONY: check-sanitizers
+
 include tests/Makefile.inc
 include bench/Makefile.inc
 
-EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md tools/debian-deps.sh doc/screenshots
+EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md cglab.1.in \
+	tools/debian-deps.sh tools/screenshots.sh doc/screenshots

@@ -50,5 +50,6 @@ dnl The X test suite runs its own Xvfb when one is installed.
 AC_PATH_PROG([XVFB], [Xvfb], [])
 AC_DEFINE_UNQUOTED([XVFB_PATH], ["$XVFB"], [Path of Xvfb for the X test suite, empty if absent])
 
-AC_CONFIG_FILES([Makefile])
+dnl The man page carries the version.
+AC_CONFIG_FILES([Makefile cglab.1])
 AC_OUTPUT

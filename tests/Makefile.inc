@@ -17,8 +17,10 @@ X_SUITES += tests/test_xsuite
 endif
 
 EXTRA_DIST =
-TESTS = $(UNIT_SUITES) $(X_SUITES) tests/test_cli.sh
-AM_TESTS_ENVIRONMENT = CGLAB=$(abs_top_builddir)/cglab$(EXEEXT); export CGLAB;
+TESTS = $(UNIT_SUITES) $(X_SUITES) tests/test_cli.sh tests/test_install.sh
+AM_TESTS_ENVIRONMENT = CGLAB=$(abs_top_builddir)/cglab$(EXEEXT); export CGLAB; \
+	top_srcdir=$(abs_top_srcdir); export top_srcdir; \
+	top_builddir=$(abs_top_builddir); export top_builddir; MAKE="$(MAKE)"; export MAKE;
 check_PROGRAMS = $(UNIT_SUITES) $(X_SUITES)
 check_LIBRARIES = tests/libtestmain.a
 tests_libtestmain_a_SOURCES = tests/check_main.c tests/testutil.h tests/labutil.h tests/xvfb.c tests/xvfb.h
@@ -85,4 +87,4 @@ tests_test_xsuite_CPPFLAGS = $(AM_CPPFLAGS) -DCGLAB_BIN='"$(abs_top_builddir)/cg
 tests_test_xsuite_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
 tests_test_xsuite_LDADD = $(X_TEST_LIBS) $(XTST_LIBS)
 
-EXTRA_DIST += tests/test_cli.sh
+EXTRA_DIST += tests/test_cli.sh tests/test_install.sh

@@ -1,5 +1,6 @@
 /* The shell and the Primitives lab, driven headless by scripts. */
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -191,6 +192,47 @@ START_TEST(resize_follows)
 }
 END_TEST
 
+/* Reads a file of the source tree into memory (NULL if it cannot). */
+static char *slurp(const char *name)
+{
+	const char *dir = getenv("top_srcdir");
+	char path[1024];
+	snprintf(path, sizeof path, "%s/%s", dir ? dir : ".", name);
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return NULL;
+	fseek(f, 0, SEEK_END);
+	long n = ftell(f);
+	fseek(f, 0, SEEK_SET);
+	char *buf = malloc((size_t)n + 1);
+	size_t got = fread(buf, 1, (size_t)n, f);
+	buf[got] = 0;
+	fclose(f);
+	return buf;
+}
+
+/* Every lab and every menu item is documented in the README and the man page. */
+START_TEST(documented)
+{
+	char *readme = slurp("README.md"), *man = slurp("cglab.1.in");
+	ck_assert_msg(readme && man, "README.md or cglab.1.in not found (top_srcdir)");
+	for (size_t i = 0; i < lab_count(); i++) {
+		const Lab *l = lab_at(i);
+		ck_assert_msg(strstr(readme, l->name) && strstr(man, l->name), "lab %s", l->name);
+		for (size_t k = 0; k < l->menu_len; k++) {
+			const char *label = l->menu[k].label;
+			if (!label)
+				continue;
+			ck_assert_msg(strstr(readme, label) != NULL, "README lacks '%s' (%s)", label, l->name);
+			ck_assert_msg(strstr(man, label) != NULL, "the man page lacks '%s' (%s)", label,
+			              l->name);
+		}
+	}
+	free(readme);
+	free(man);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("labs");
@@ -203,6 +245,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, clear_and_quit);
 	tcase_add_test(t, extreme_sizes_and_coordinates);
 	tcase_add_test(t, resize_follows);
+	tcase_add_test(t, documented);
 	suite_add_tcase(s, t);
 	t = tcase_create("primitives");
 	tcase_add_test(t, clicked_triangle_drawn);

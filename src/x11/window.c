@@ -1,9 +1,11 @@
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 #include <X11/Xatom.h>
 #include <X11/Xutil.h>
 
+#include "../app/icon.h"
 #include "window.h"
 
 /* Chooses the default visual if TrueColor, else a 24-bit TrueColor one. */
@@ -96,7 +98,33 @@ bool topwin_create(TopWindow *t, Display *dpy, const Geometry *g, char *err, siz
 	XChangeProperty(dpy, t->win, XInternAtom(dpy, "_NET_WM_PID", False), XA_CARDINAL, 32,
 	                PropModeReplace, (unsigned char *)&pid, 1);
 	topwin_set_title(t, "cglab");
+	topwin_set_icon(t);
 	return true;
+}
+
+void topwin_set_icon(TopWindow *t)
+{
+	static const int sizes[] = {16, 32, 48};
+	/* _NET_WM_ICON: for each size, width, height, then ARGB pixels, as longs. */
+	enum { TOTAL = 3 * 2 + 16 * 16 + 32 * 32 + 48 * 48 };
+	long *data = malloc(TOTAL * sizeof *data);
+	if (!data)
+		return;
+	size_t k = 0;
+	for (int i = 0; i < 3; i++) {
+		Canvas c;
+		if (!canvas_new(&c, sizes[i], sizes[i]))
+			break;
+		icon_draw(&c);
+		data[k++] = sizes[i];
+		data[k++] = sizes[i];
+		for (int p = 0; p < sizes[i] * sizes[i]; p++)
+			data[k++] = (long)(0xff000000u | c.pixels[p]);
+		canvas_free(&c);
+	}
+	XChangeProperty(t->dpy, t->win, XInternAtom(t->dpy, "_NET_WM_ICON", False), XA_CARDINAL, 32,
+	                PropModeReplace, (unsigned char *)data, (int)k);
+	free(data);
 }
 
 void topwin_set_title(TopWindow *t, const char *title)

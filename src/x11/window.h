@@ -29,6 +29,9 @@ enum { MIN_WIDTH = 160, MIN_HEIGHT = 120 };
 /* topwin_create makes (but does not map) the window; false with err on failure. */
 bool topwin_create(TopWindow *t, Display *dpy, const Geometry *g, char *err, size_t errlen);
 
+/* topwin_set_icon sets _NET_WM_ICON to cglab's icon at 16, 32 and 48 pixels. */
+void topwin_set_icon(TopWindow *t);
+
 /* topwin_set_title sets WM_NAME, _NET_WM_NAME and WM_ICON_NAME. */
 void topwin_set_title(TopWindow *t, const char *title);
 
