@@ -69,16 +69,26 @@ dist_desktop_DATA = data/cglab.desktop
 iconsdir = $(datadir)/icons/hicolor/scalable/apps
 dist_icons_DATA = data/cglab.svg
 
-## The whole suite again in build-sanitizers/, built with ASan and UBSan.
+## The whole suite again, built with ASan and UBSan, in a clean copy of the
+## distribution (build-sanitizers/), so it works beside an in-tree build.
 check-sanitizers:
 	rm -rf build-sanitizers
-	mkdir build-sanitizers
-	cd build-sanitizers && $(abs_top_srcdir)/configure -q --enable-sanitizers CC="$(CC)" && \
-		$(MAKE) check
+	$(MAKE) $(AM_MAKEFLAGS) distdir distdir=build-sanitizers
+	cd build-sanitizers && ./configure -q --enable-sanitizers CC="$(CC)" && $(MAKE) $(AM_MAKEFLAGS) check
 .PHONY: check-sanitizers
 
+## libFuzzer targets (clang): built and run for FUZZ_SECONDS each by
+## tools/fuzz.sh on a copy of their seed corpora in fuzz/corpus/.
+FUZZ_CC = clang
+FUZZ_SECONDS = 20
+fuzz:
+	$(SHELL) $(top_srcdir)/tools/fuzz.sh "$(FUZZ_CC)" "$(FUZZ_SECONDS)" "$(top_srcdir)" \
+		$(libcgcore_a_SOURCES) $(libcgapp_a_SOURCES)
+.PHONY: fuzz
+
 include tests/Makefile.inc
+EXTRA_DIST += fuzz
 include bench/Makefile.inc
 
 EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md cglab.1.in \
-	tools/debian-deps.sh tools/screenshots.sh doc/screenshots
+	tools/debian-deps.sh tools/screenshots.sh tools/fuzz.sh doc/screenshots

@@ -150,6 +150,17 @@ START_TEST(walk_counts)
 END_TEST
 
 typedef struct {
+	Canvas *c;
+} Visitor;
+
+static void visit_set(void *ctx, int x, int y, int64_t i)
+{
+	Visitor *v = ctx;
+	(void)i;
+	v->c->pixels[y * v->c->stride + x] = 1;
+}
+
+typedef struct {
 	int64_t minor[512]; /* minor coordinate at each step i */
 	bool xmajor;
 } Trace;
@@ -328,6 +339,53 @@ START_TEST(wide_dashes_inside_solid)
 }
 END_TEST
 
+/*
+ * Regression (fuzz_raster, regression-1): a zero-length wide line a few
+ * pixels from INT_MIN overflowed int while computing its square.
+ */
+START_TEST(regression_wide_point_near_int_min)
+{
+	Canvas c;
+	canvas_new(&c, 8, 8);
+	LinePen pen = {{LINE_BRESENHAM, 1, 1, 25}, 0};
+	line_styled(&c, &pen, INT_MIN + 6, INT_MIN + 6, INT_MIN + 6, INT_MIN + 6, 1);
+	line_styled(&c, &pen, INT_MAX - 3, INT_MAX - 3, INT_MAX - 3, INT_MAX - 3, 1);
+	for (int i = 0; i < 64; i++)
+		ck_assert_uint_eq(c.pixels[i], 0);
+	canvas_free(&c);
+}
+END_TEST
+
+/*
+ * Regression (fuzz_raster, regression-2): a line about 2^30 pixels long
+ * overflowed the 32-bit inner loop's error term; it must light the same
+ * pixels as the 64-bit walk.
+ */
+START_TEST(regression_long_line_error_term)
+{
+	Canvas a, b;
+	canvas_new(&a, 64, 64);
+	canvas_new(&b, 64, 64);
+	static const int lines[][4] = {{-1000000000, -900000000, 20, 20},
+	                               {1073741000, 30, -2, 40},
+	                               {-5, -1073741800, 40, 60}};
+	for (int k = 0; k < 3; k++) {
+		canvas_clear(&a, 0);
+		canvas_clear(&b, 0);
+		line_draw(&a, lines[k][0], lines[k][1], lines[k][2], lines[k][3], 1);
+		Visitor v = {&b};
+		line_walk(b.clip, lines[k][0], lines[k][1], lines[k][2], lines[k][3], visit_set, &v);
+		ck_assert_int_eq(memcmp(a.pixels, b.pixels, 64 * 64 * 4), 0);
+		long lit = 0;
+		for (int i = 0; i < 64 * 64; i++)
+			lit += a.pixels[i];
+		ck_assert_int_gt(lit, 10);
+	}
+	canvas_free(&a);
+	canvas_free(&b);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("line");
@@ -352,6 +410,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, style_phase_continues);
 	tcase_add_test(t, wide_line_rectangle);
 	tcase_add_test(t, wide_dashes_inside_solid);
+	tcase_add_test(t, regression_wide_point_near_int_min);
+	tcase_add_test(t, regression_long_line_error_term);
 	suite_add_tcase(s, t);
 	return s;
 }

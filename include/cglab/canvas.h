@@ -59,6 +59,13 @@ void canvas_sub(const Canvas *c, Rect r, Canvas *out);
 void canvas_set_clip(Canvas *c, Rect r);
 void canvas_reset_clip(Canvas *c);
 
+/*
+ * rect_square is the size x size square whose centre pixel is (x, y) (for
+ * even sizes, the pixel just below and right of the centre), with its
+ * corners clamped to int: safe for any x and y.
+ */
+Rect rect_square(int x, int y, int size);
+
 /* Rectangle helpers. */
 Rect rect_intersect(Rect a, Rect b);
 static inline bool rect_empty(Rect r) { return r.x0 >= r.x1 || r.y0 >= r.y1; }

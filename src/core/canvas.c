@@ -49,6 +49,18 @@ Rect rect_intersect(Rect a, Rect b)
 	return r;
 }
 
+static int clamp_int(int64_t v)
+{
+	return v < INT32_MIN ? INT32_MIN : v > INT32_MAX ? INT32_MAX : (int)v;
+}
+
+Rect rect_square(int x, int y, int size)
+{
+	int64_t lo = (size - 1) / 2;
+	return (Rect){clamp_int((int64_t)x - lo), clamp_int((int64_t)y - lo),
+	              clamp_int((int64_t)x - lo + size), clamp_int((int64_t)y - lo + size)};
+}
+
 void canvas_sub(const Canvas *c, Rect r, Canvas *out)
 {
 	Rect v = rect_intersect(r, c->clip);

@@ -211,11 +211,7 @@ void imm_vertex(Imm *g, double x, double y)
 
 static void draw_point(Imm *g, Point p, uint32_t color)
 {
-	int lo = (g->point_size - 1) / 2;
-	if (p.x == INT32_MIN || p.y == INT32_MIN)
-		return;
-	canvas_fill_rect(g->canvas, (Rect){p.x - lo, p.y - lo,
-	                                   p.x - lo + g->point_size, p.y - lo + g->point_size}, color);
+	canvas_fill_rect(g->canvas, rect_square(p.x, p.y, g->point_size), color);
 }
 
 static void draw_outline(Imm *g, const Point *v, size_t n, uint32_t color)

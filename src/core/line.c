@@ -108,7 +108,7 @@ void line_draw(Canvas *c, int x0, int y0, int x1, int y1, uint32_t color)
 	int64_t px = xmajor ? a : b, py = xmajor ? b : a;
 	uint32_t *p = c->pixels + py * c->stride + px;
 	int64_t count = w.i1 - w.i0 + 1;
-	if (w.two_dx < INT32_MAX) {
+	if (w.two_dx <= INT32_MAX / 2) { /* so r + two_ady < 2 two_dx fits */
 		/* The common case: the same walk in 32-bit arithmetic (measurably faster;
 		 * see bench/bench_lines.c). */
 		int32_t r = (int32_t)w.r, two_dx = (int32_t)w.two_dx, two_ady = (int32_t)w.two_ady;
@@ -297,10 +297,8 @@ static void wide_line(Canvas *c, const LinePen *pen, int x0, int y0, int x1, int
 	double half = s->width / 2.0;
 	int64_t n = line_steps(x0, y0, x1, y1);
 	if (n == 0) {
-		int lo = (s->width - 1) / 2;
 		if (lit(s->mask, s->period, pen->phase))
-			canvas_fill_rect(c, (Rect){x0 - lo, y0 - lo, x0 - lo + s->width, y0 - lo + s->width},
-			                 color);
+			canvas_fill_rect(c, rect_square(x0, y0, s->width), color);
 		return;
 	}
 	uint32_t full = s->period == 32 ? 0xffffffffu : ((1u << s->period) - 1);

@@ -1,0 +1,25 @@
+#!/bin/sh
+# Builds each libFuzzer target in fuzz/ with clang (ASan and UBSan on) and
+# runs it for a bounded time on a copy of its seed corpus.  A crash stops the
+# run with status 1 and leaves the input (crash-*) in fuzz-build/: fix the
+# bug and turn the input into a regression test named after it.
+# Usage: tools/fuzz.sh CC SECONDS SRCDIR SOURCES...
+set -e
+cc=$1 seconds=$2 srcdir=$3
+shift 3
+sources=
+for f in "$@"; do
+	case $f in *.c) sources="$sources $srcdir/$f" ;; esac
+done
+mkdir -p fuzz-build
+for target in script ppm raster; do
+	# shellcheck disable=SC2086
+	"$cc" -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+		-std=c99 -D_XOPEN_SOURCE=700 -I"$srcdir/include" -I"$srcdir/src" \
+		-o "fuzz-build/fuzz_$target" "$srcdir/fuzz/fuzz_$target.c" $sources -lm
+	rm -rf "fuzz-build/corpus-$target"
+	cp -r "$srcdir/fuzz/corpus/$target" "fuzz-build/corpus-$target"
+	(cd fuzz-build && "./fuzz_$target" -max_total_time="$seconds" -max_len=4096 \
+		-print_final_stats=1 "corpus-$target")
+	echo "fuzz_$target: no crash in $seconds s"
+done
