@@ -3,6 +3,7 @@
  * headless renderer.
  */
 
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -39,6 +40,9 @@ int main(int argc, char **argv)
 	case MODE_LIST:
 		return list_labs();
 	case MODE_RENDER:
+		/* A file-size limit reached (a full quota, ulimit -f) is a write error to
+		 * report, not a signal that kills us mid-file. */
+		signal(SIGXFSZ, SIG_IGN);
 		return render_run(&o);
 	case MODE_WINDOW:
 		if (o.lab && !lab_find(o.lab)) {

@@ -514,6 +514,8 @@ START_TEST(wm_delete_exits_cleanly)
 	int status = run_wait(&r, 5000);
 	ck_assert(WIFEXITED(status));
 	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	for (int tries = 0; tries < 100 && segments_of(r.pid) > 0; tries++)
+		sleep_ms(20);
 	ck_assert_int_eq(segments_of(r.pid), 0);
 	r.pid = 0;
 	run_stop(&r);
@@ -736,6 +738,93 @@ START_TEST(animation_advances_then_sleeps)
 }
 END_TEST
 
+/* SIGTERM and SIGINT end cglab without leaving its shared memory segment. */
+START_TEST(signals_leave_no_segment)
+{
+	static const int sigs[2] = {SIGTERM, SIGINT};
+	for (int k = 0; k < 2; k++) {
+		Run r = {0};
+		run_start(&r, "primitives", NULL);
+		Canvas want;
+		App *a = render("primitives", "", &want);
+		wait_for_picture(&r, &want, 5000);
+		ck_assert_int_eq(segments_of(r.pid), 1); /* MIT-SHM is in use: one segment */
+		kill(r.pid, sigs[k]);
+		int status;
+		waitpid(r.pid, &status, 0);
+		ck_assert(WIFSIGNALED(status) || WIFEXITED(status));
+		/* Marked for removal at attach time, the segment goes when the server
+		 * has noticed the client is gone and detached it. */
+		for (int tries = 0; tries < 100 && segments_of(r.pid) > 0; tries++)
+			sleep_ms(20);
+		ck_assert_msg(segments_of(r.pid) == 0, "signal %d left a segment", sigs[k]);
+		r.pid = 0;
+		canvas_free(&want);
+		app_free(a);
+		run_stop(&r);
+	}
+}
+END_TEST
+
+/*
+ * Abuse: the window resized rapidly for two seconds while animating, the
+ * menu opened and closed during the animation, a key held down (auto-repeat
+ * as 300 presses): cglab survives and then shows the right picture.
+ */
+START_TEST(abuse_survives)
+{
+	char dir[] = "/tmp/cglab-xabuse-XXXXXX";
+	ck_assert_ptr_nonnull(mkdtemp(dir));
+	char script[64];
+	snprintf(script, sizeof script, "%s/s.txt", dir);
+	FILE *f = fopen(script, "w");
+	fputs("key 5\n", f);
+	fclose(f);
+	Run r = {0};
+	const char *args[] = {"--script", script, NULL};
+	run_start_args(&r, "anim", args);
+	int64_t end = now_ms() + 2000;
+	for (int k = 0; now_ms() < end; k++) {
+		XResizeWindow(r.dpy, r.win, (unsigned)(1 + (k * 97) % 1500), (unsigned)(1 + (k * 61) % 1000));
+		XSync(r.dpy, False);
+		sleep_ms(5);
+	}
+	XResizeWindow(r.dpy, r.win, WIN_W, WIN_H);
+	XTestFakeMotionEvent(r.dpy, 0, 200, 150, 0);
+	for (int k = 0; k < 10; k++) {
+		XTestFakeButtonEvent(r.dpy, 3, True, 0);
+		XTestFakeButtonEvent(r.dpy, 3, False, 0);
+		XSync(r.dpy, False);
+		sleep_ms(30);
+		fake_key(r.dpy, XK_Escape, 0);
+		XSync(r.dpy, False);
+	}
+	for (int k = 0; k < 300; k++)
+		fake_key(r.dpy, '+', 0);
+	fake_key(r.dpy, ' ', 0); /* pause, so the picture stands still */
+	XSync(r.dpy, False);
+	sleep_ms(300);
+	ck_assert_int_eq(waitpid(r.pid, NULL, WNOHANG), 0); /* still running */
+	/* Paused, the window shows a steady frame, redrawn on Expose: read it twice. */
+	Canvas a, b;
+	canvas_new(&a, WIN_W, WIN_H);
+	canvas_new(&b, WIN_W, WIN_H);
+	read_window(&r, &a);
+	sleep_ms(200);
+	read_window(&r, &b);
+	ck_assert_int_eq(memcmp(a.pixels, b.pixels, (size_t)WIN_W * WIN_H * 4), 0);
+	long lit = 0;
+	for (int i = 0; i < WIN_W * WIN_H; i++)
+		lit += a.pixels[i] != 0x050505 && a.pixels[i] != 0;
+	ck_assert_int_gt(lit, 1000);
+	canvas_free(&a);
+	canvas_free(&b);
+	run_stop(&r);
+	unlink(script);
+	rmdir(dir);
+}
+END_TEST
+
 static TCase *server_case(const char *name, void (*start)(void))
 {
 	TCase *t = tcase_create(name);
@@ -765,6 +854,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, no_display_exits_one);
 	tcase_add_test(t, extreme_resizes);
 	tcase_add_test(t, animation_advances_then_sleeps);
+	tcase_add_test(t, signals_leave_no_segment);
+	tcase_add_test(t, abuse_survives);
 	suite_add_tcase(s, t);
 	suite_add_tcase(s, server_case("no-mit-shm", start_no_shm));
 	suite_add_tcase(s, server_case("depth16", start_16));

@@ -1,0 +1,103 @@
+#!/bin/sh
+# The command line as a user meets it: options, exit statuses, messages, and
+# output files that are never half-written.  Prints "N passed, N failed".
+set -u
+CGLAB=${CGLAB:-./cglab}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+
+ok() { passed=$((passed + 1)); echo "ok: $1"; }
+bad() { failed=$((failed + 1)); echo "FAILED: $1"; }
+
+# expect STATUS PATTERN DESCRIPTION -- COMMAND...: status and a stderr/stdout match.
+expect() {
+	want=$1 pattern=$2 what=$3
+	shift 4
+	"$@" >"$tmp/out" 2>"$tmp/err"
+	got=$?
+	if [ "$got" -ne "$want" ]; then
+		bad "$what: exit status $got, expected $want"
+		return
+	fi
+	if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/out" "$tmp/err"; then
+		bad "$what: no '$pattern' in the output: $(cat "$tmp/out" "$tmp/err")"
+		return
+	fi
+	ok "$what"
+}
+
+expect 0 "Usage: cglab" "--help prints the usage" -- "$CGLAB" --help
+expect 0 "^cglab [0-9]" "--version prints the version" -- "$CGLAB" --version
+expect 0 "transform" "--list lists the labs" -- "$CGLAB" --list
+expect 2 "unknown option '--bogus'" "an unknown option" -- "$CGLAB" --bogus
+expect 2 "unknown lab 'nolab'" "an unknown lab to render" -- "$CGLAB" --render nolab -o "$tmp/x.ppm"
+expect 2 "unknown lab 'nolab'" "an unknown lab for the window" -- "$CGLAB" --lab nolab
+expect 2 "bad size '0x5'" "a bad size" -- "$CGLAB" --render lines --size 0x5 -o "$tmp/x.ppm"
+expect 2 "bad size '99999x5'" "a huge size" -- "$CGLAB" --render lines --size 99999x5 -o "$tmp/x.ppm"
+expect 2 "bad geometry 'big'" "a bad geometry" -- "$CGLAB" -geometry big
+expect 2 "needs an output" "--render without -o" -- "$CGLAB" --render lines
+expect 2 "bad --fps 'fast'" "a bad --fps" -- "$CGLAB" --render anim --fps fast -o "$tmp/x.ppm"
+expect 2 "bad --frames '-3'" "negative --frames" -- "$CGLAB" --render anim --frames -3 -o "$tmp/f%d.ppm"
+expect 2 "one %d" "--frames without a pattern" -- "$CGLAB" --render anim --frames 3 -o "$tmp/f.ppm"
+expect 2 "one %d" "--frames with two conversions" -- "$CGLAB" --render anim --frames 3 -o "$tmp/%d-%d.ppm"
+
+# A bad script line: FILE:LINE and what was expected; nothing written.
+printf 'click 1 10 10\nclick 1 x 5\n' >"$tmp/bad.txt"
+expect 2 "bad.txt:2: expected integer coordinates" "a bad script line" -- \
+	"$CGLAB" --render lines --script "$tmp/bad.txt" -o "$tmp/bad.ppm"
+[ ! -e "$tmp/bad.ppm" ] && ok "nothing is written for a bad script" || bad "bad script left a file"
+printf 'menu No such item\n' >"$tmp/menu.txt"
+expect 2 "menu.txt:1: no menu item 'No such item'" "an unknown menu item" -- \
+	"$CGLAB" --render fill --script "$tmp/menu.txt" -o "$tmp/menu.ppm"
+expect 1 "missing.txt" "a missing script" -- "$CGLAB" --render lines --script "$tmp/missing.txt" -o "$tmp/x.ppm"
+
+# Output that cannot be written: a clear error, status 1, no file and no temporary left.
+expect 1 "cannot write" "an unwritable output" -- "$CGLAB" --render lines -o "$tmp/nodir/x.ppm"
+mkdir "$tmp/ro" && chmod 555 "$tmp/ro"
+if [ "$(id -u)" -ne 0 ]; then
+	expect 1 "cannot write" "a read-only directory" -- "$CGLAB" --render lines -o "$tmp/ro/x.ppm"
+fi
+[ -z "$(ls -A "$tmp/ro")" ] && ok "no temporary file is left behind" || bad "files left in ro/"
+
+# Rendering: a binary PPM of the requested size.
+expect 0 "" "a render" -- "$CGLAB" --render primitives --size 320x200 -o "$tmp/p.ppm"
+if [ "$(head -c 11 "$tmp/p.ppm" | tr '\n' ' ')" = "P6 320 200 " ]; then
+	ok "the render is a 320x200 P6 image"
+else
+	bad "the render's header is $(head -c 11 "$tmp/p.ppm" | od -c | head -2)"
+fi
+
+# --frames: N numbered frames, 1/fps s apart; frames 0 and 1 differ for an animation.
+expect 0 "" "--frames renders a sequence" -- \
+	"$CGLAB" --render anim --size 160x120 --frames 5 --fps 10 -o "$tmp/frame-%03d.ppm"
+n=$(ls "$tmp" | grep -c '^frame-00[0-4]\.ppm$')
+[ "$n" -eq 5 ] && ok "five frames were written" || bad "$n frames were written"
+cmp -s "$tmp/frame-000.ppm" "$tmp/frame-001.ppm" && bad "frames 0 and 1 are identical" \
+	|| ok "the animation moves between frames"
+
+# A full disk (here a file-size limit): a clear error naming the frame, status 1,
+# and no half-written frame left: every file present is a complete image.
+mkdir "$tmp/full"
+(ulimit -f 200; "$CGLAB" --render anim --size 320x240 --frames 5 -o "$tmp/full/f%d.ppm") \
+	>"$tmp/out" 2>"$tmp/err"
+status=$?
+if [ "$status" -eq 1 ] && grep -q "cannot write .*frame" "$tmp/err"; then
+	ok "a full disk stops --frames with a clear error"
+else
+	bad "a full disk: status $status, $(cat "$tmp/err")"
+fi
+complete=yes
+for f in "$tmp"/full/*; do
+	[ -e "$f" ] || continue
+	case $f in *.ppm) [ "$(wc -c <"$f")" -eq $((15 + 320 * 240 * 3)) ] || complete=no ;;
+	*) complete=no ;; esac
+done
+[ "$complete" = yes ] && ok "no half-written frame is left" || bad "partial files: $(ls -l "$tmp/full")"
+
+# No display: one line naming it, status 1 (only where no X server answers at :4095).
+expect 1 "cannot open display ':4095'" "no display" -- "$CGLAB" -display :4095
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
