@@ -86,6 +86,15 @@ fuzz:
 		$(libcgcore_a_SOURCES) $(libcgapp_a_SOURCES)
 .PHONY: fuzz
 
+## The X suite once more with cglab under valgrind's memcheck: any error or
+## definite leak makes cglab exit 99, which the suite's checks catch.
+VALGRIND = valgrind --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite \
+	--show-leak-kinds=definite --quiet
+check-valgrind: all tests/test_xsuite$(EXEEXT)
+	CGLAB_WRAPPER="$(VALGRIND)" CK_RUN_CASE=depth24 \
+		tests/test_xsuite$(EXEEXT)
+.PHONY: check-valgrind
+
 include tests/Makefile.inc
 EXTRA_DIST += fuzz
 include bench/Makefile.inc

@@ -101,7 +101,7 @@ static pid_t spawn(const char *const *argv, int *err_fd)
 	if (pid == 0) {
 		dup2(fds[1], 2);
 		close(fds[0]);
-		execv(argv[0], (char *const *)argv);
+		execvp(argv[0], (char *const *)argv);
 		_exit(127);
 	}
 	close(fds[1]);
@@ -118,10 +118,22 @@ static void run_start_args(Run *r, const char *lab, const char *const *extra)
 	XSync(r->dpy, False);
 	char geometry[32];
 	snprintf(geometry, sizeof geometry, "%dx%d+0+0", WIN_W, WIN_H);
-	const char *argv[12] = {CGLAB_BIN, "-display", server.display, "-geometry", geometry,
-	                        "--lab", lab};
+	/* CGLAB_WRAPPER (say "valgrind --error-exitcode=99") runs cglab under a tool. */
+	const char *argv[32] = {0};
+	int argc = 0;
+	static char wrapper[256];
+	const char *w = getenv("CGLAB_WRAPPER");
+	if (w && *w) {
+		snprintf(wrapper, sizeof wrapper, "%s", w);
+		for (char *tok = strtok(wrapper, " "); tok && argc < 16; tok = strtok(NULL, " "))
+			argv[argc++] = tok;
+	}
+	const char *base[] = {CGLAB_BIN, "-display", server.display, "-geometry", geometry, "--lab",
+	                      lab};
+	for (size_t i = 0; i < sizeof base / sizeof base[0]; i++)
+		argv[argc++] = base[i];
 	for (int i = 0; extra && extra[i] && i < 4; i++)
-		argv[7 + i] = extra[i];
+		argv[argc++] = extra[i];
 	r->pid = spawn(argv, &r->err_fd);
 	XEvent ev;
 	ck_assert_msg(wait_event(r->dpy, MapNotify, 0, 5000, &ev), "cglab's window never mapped");
@@ -842,6 +854,7 @@ Suite *make_suite(void)
 	}
 	signal(SIGPIPE, SIG_IGN);
 	Suite *s = suite_create("xsuite");
+	/* depth24: behaviour (also run under valgrind by make check-valgrind). */
 	TCase *t = server_case("depth24", start_24);
 	tcase_add_test(t, no_shm_option_equals_render);
 	tcase_add_test(t, right_click_opens_menu);
@@ -849,13 +862,18 @@ Suite *make_suite(void)
 	tcase_add_test(t, escape_closes_menu);
 	tcase_add_test(t, wm_delete_exits_cleanly);
 	tcase_add_test(t, wm_properties);
-	tcase_add_test(t, idle_uses_no_cpu);
-	tcase_add_test(t, display_gone_exits_one);
 	tcase_add_test(t, no_display_exits_one);
 	tcase_add_test(t, extreme_resizes);
-	tcase_add_test(t, animation_advances_then_sleeps);
 	tcase_add_test(t, signals_leave_no_segment);
+	suite_add_tcase(s, t);
+	/* timing: sleeping, pacing and abuse, which a slowing tool would distort. */
+	t = tcase_create("timing");
+	tcase_add_unchecked_fixture(t, start_24, stop_server);
+	tcase_set_timeout(t, 60);
+	tcase_add_test(t, idle_uses_no_cpu);
+	tcase_add_test(t, animation_advances_then_sleeps);
 	tcase_add_test(t, abuse_survives);
+	tcase_add_test(t, display_gone_exits_one);
 	suite_add_tcase(s, t);
 	suite_add_tcase(s, server_case("no-mit-shm", start_no_shm));
 	suite_add_tcase(s, server_case("depth16", start_16));

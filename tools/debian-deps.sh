@@ -12,4 +12,4 @@ apt-get install -y -q --no-install-recommends \
 	build-essential autoconf automake pkg-config \
 	libx11-dev libxext-dev libxtst-dev check \
 	xvfb xauth x11-apps xdotool imagemagick \
-	man-db groff-base desktop-file-utils clang
+	man-db groff-base desktop-file-utils clang valgrind
