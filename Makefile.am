@@ -96,7 +96,7 @@ check-valgrind: all tests/test_xsuite$(EXEEXT)
 .PHONY: check-valgrind
 
 include tests/Makefile.inc
-EXTRA_DIST += fuzz
+EXTRA_DIST += fuzz/fuzz_script.c fuzz/fuzz_ppm.c fuzz/fuzz_raster.c fuzz/corpus
 include bench/Makefile.inc
 
 EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md cglab.1.in \
