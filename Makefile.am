@@ -100,4 +100,4 @@ EXTRA_DIST += fuzz/fuzz_script.c fuzz/fuzz_ppm.c fuzz/fuzz_raster.c fuzz/corpus
 include bench/Makefile.inc
 
 EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md cglab.1.in \
-	tools/debian-deps.sh tools/screenshots.sh tools/fuzz.sh doc/screenshots
+	tools/debian-deps.sh tools/screenshots.sh tools/fuzz.sh tools/soak.sh doc/screenshots

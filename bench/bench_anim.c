@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <stdint.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -80,6 +81,61 @@ static void run_scene(const char *display, int scene, int w, int h, double secon
 	rmdir(dir);
 }
 
+static int64_t mono_ns(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec;
+}
+
+static int cmp_ll(const void *a, const void *b)
+{
+	long long x = *(const long long *)a, y = *(const long long *)b;
+	return (x > y) - (x < y);
+}
+
+/* From fork to the first presented frame (its --frame-log time), median of 7 starts. */
+static void first_frame(const char *display)
+{
+	long long t[7];
+	char dir[] = "/tmp/cgbench-first-XXXXXX";
+	if (!mkdtemp(dir))
+		return;
+	char log[64];
+	snprintf(log, sizeof log, "%s/frames.log", dir);
+	for (int k = 0; k < 7; k++) {
+		unlink(log);
+		int64_t start = mono_ns();
+		pid_t pid = fork();
+		if (pid == 0) {
+			execl(CGLAB_BIN, CGLAB_BIN, "-display", display, "--lab", "primitives", "--frame-log",
+			      log, (char *)NULL);
+			_exit(127);
+		}
+		long long first = -1;
+		for (int w = 0; w < 400 && first < 0; w++) {
+			FILE *f = fopen(log, "r");
+			if (f) {
+				if (fscanf(f, "%lld", &first) != 1)
+					first = -1;
+				fclose(f);
+			}
+			if (first < 0) {
+				struct timespec ts = {0, 5000000};
+				nanosleep(&ts, NULL);
+			}
+		}
+		kill(pid, SIGTERM);
+		waitpid(pid, NULL, 0);
+		t[k] = first < 0 ? -1 : first - start;
+	}
+	qsort(t, 7, sizeof t[0], cmp_ll);
+	printf("  first frame after start: %.1f ms (median of 7; fork to first present)\n",
+	       t[3] / 1e6);
+	unlink(log);
+	rmdir(dir);
+}
+
 void bench_anim(BenchEnv *env)
 {
 	const char *s = getenv("CGBENCH_ANIM_SECONDS");
@@ -91,6 +147,7 @@ void bench_anim(BenchEnv *env)
 	printf("  %-16s %9s %11s %11s %7s %8s\n", "scene", "size", "mean", "std dev", "dropped",
 	       "CPU");
 	const char *display = DisplayString(env->dpy);
+	first_frame(display);
 	for (int size = 0; size < 2; size++)
 		for (int scene = 0; scene < 5; scene++)
 			run_scene(display, scene, size ? 1920 : 800, size ? 1080 : 600, seconds);

@@ -1,5 +1,6 @@
 /* Clipping throughput: segments and polygon vertices a second, per clipper. */
 
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "cglab/clip.h"
@@ -63,8 +64,8 @@ void bench_clip(BenchEnv *env)
 	bench_heading("Clipping throughput, window 200x160 in a 600x600 field (no reference)");
 	double cs = bench_median(do_cs, &x), lb = bench_median(do_lb, &x), sh = bench_median(do_sh, &x);
 	bench_row_rates("Cohen-Sutherland segments", NSEG / cs, "Liang-Barsky", NSEG / lb, "M/s");
-	bench_row_rates("Sutherland-Hodgman vertices (12-gons)", (double)NPOLY * PVERTS / sh,
-	                "itself", (double)NPOLY * PVERTS / sh, "M/s");
+	printf("  %-44s %10.4g M/s\n", "Sutherland-Hodgman vertices (12-gons)",
+	       (double)NPOLY * PVERTS / sh / 1e6);
 	free(x.a);
 	free(x.b);
 	free(x.poly);

@@ -4,29 +4,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "app/replay.h"
+#include "labutil.h"
 #include "cglab/imm.h"
 #include "labs/theme.h"
 #include "testutil.h"
 
-enum { W = 640, H = 480 };
+enum { W = LAB_W, H = LAB_H };
 
 static App *run(const char *lab, const char *script, Canvas *c)
 {
-	App *a = app_new(W, H);
-	ck_assert_ptr_nonnull(a);
-	if (lab)
-		ck_assert(app_open(a, lab_find(lab)));
-	Script s;
-	char err[256];
-	ck_assert_msg(script_parse(script, &s, err, sizeof err), "%s", err);
-	ck_assert_msg(replay_script(a, &s, err, sizeof err), "%s", err);
-	script_free(&s);
-	int w, h;
-	app_size(a, &w, &h);
-	ck_assert(canvas_new(c, w, h));
-	app_draw(a, c);
-	return a;
+	return lab_run(lab, script, c);
 }
 
 /* The home screen lists the labs; a number key opens one. */
