@@ -176,6 +176,29 @@ START_TEST(contours_make_holes)
 }
 END_TEST
 
+/* A polygon of 20,000 vertices (a fine star) fills in bounded time, inside its circle. */
+START_TEST(thousands_of_vertices)
+{
+	enum { N = 20000, S = 400 };
+	Point *p = malloc(N * sizeof *p);
+	for (int i = 0; i < N; i++) {
+		double a = 2 * M_PI * i / N, r = i % 2 ? 120 : 190;
+		p[i] = (Point){S / 2 + (int)lround(r * cos(a)), S / 2 + (int)lround(r * sin(a))};
+	}
+	Canvas c;
+	canvas_new(&c, S, S);
+	ck_assert(poly_fill(&c, p, N, FILL_NONZERO, 1));
+	ck_assert_uint_eq(c.pixels[(S / 2) * S + S / 2], 1);
+	ck_assert_uint_eq(c.pixels[5 * S + 5], 0);
+	for (int y = 0; y < S; y++)
+		for (int x = 0; x < S; x++)
+			if ((x - S / 2) * (x - S / 2) + (y - S / 2) * (y - S / 2) > 192 * 192)
+				ck_assert_uint_eq(c.pixels[y * S + x], 0);
+	free(p);
+	canvas_free(&c);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("polyfill");
@@ -188,6 +211,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, clipped_fill_is_subset);
 	tcase_add_test(t, huge_vertices_safe);
 	tcase_add_test(t, contours_make_holes);
+	tcase_add_test(t, thousands_of_vertices);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -19,7 +19,13 @@ for target in script ppm raster; do
 		-o "fuzz-build/fuzz_$target" "$srcdir/fuzz/fuzz_$target.c" $sources -lm
 	rm -rf "fuzz-build/corpus-$target"
 	cp -r "$srcdir/fuzz/corpus/$target" "fuzz-build/corpus-$target"
-	(cd fuzz-build && "./fuzz_$target" -max_total_time="$seconds" -max_len=4096 \
-		-print_final_stats=1 "corpus-$target")
-	echo "fuzz_$target: no crash in $seconds s"
+	# The fuzzer's progress goes to fuzz-build/fuzz_TARGET.log; on a crash, its end is shown.
+	if ! (cd fuzz-build && "./fuzz_$target" -max_total_time="$seconds" -max_len=4096 \
+		-print_final_stats=1 "corpus-$target" >"fuzz_$target.log" 2>&1); then
+		tail -n 40 "fuzz-build/fuzz_$target.log"
+		echo "fuzz_$target: CRASH; the input is in fuzz-build/"
+		exit 1
+	fi
+	runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "fuzz-build/fuzz_$target.log")
+	echo "fuzz_$target: no crash in $seconds s ($runs runs)"
 done
