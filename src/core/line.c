@@ -1,6 +1,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "cglab/clip.h"
 #include "cglab/line.h"
 #include "cglab/polyfill.h"
 #include "intmath.h"
@@ -306,43 +307,22 @@ static void wide_line(Canvas *c, const LinePen *pen, int x0, int y0, int x1, int
 		wide_piece(c, x0, y0, x1, y1, 0, 1, half, color);
 		return;
 	}
-	/* Each run of lit steps a..b becomes one rectangle.  Only the runs that can
-	 * touch the clip rectangle matter; far off-canvas segments are bounded by
-	 * skipping to the steps near the visible part. */
-	int64_t i = 0;
-	int64_t limit = n;
+	/*
+	 * Each run of lit steps a..b becomes one rectangle.  A long line far
+	 * larger than the canvas walks only the steps whose centre line passes
+	 * near the clip rectangle: Liang-Barsky against the clip widened by the
+	 * half width gives that parameter range.
+	 */
+	int64_t i = 0, limit = n;
 	if (n > 4 * (int64_t)(c->width + c->height) + 4 * LINE_MAX_WIDTH) {
-		/* A very long dashed wide line: walk only steps whose centre line is near the canvas. */
-		double margin = half + 2;
-		double len = (double)n;
-		double lo = 1e300, hi = -1e300;
-		double xs[2] = {c->clip.x0 - margin, c->clip.x1 + margin};
-		double ys[2] = {c->clip.y0 - margin, c->clip.y1 + margin};
-		double dx = (double)x1 - x0, dy = (double)y1 - y0;
-		/* Parameter range where the segment is inside the widened clip box. */
-		double t0 = 0, t1 = 1;
-		double p[4] = {-dx, dx, -dy, dy};
-		double q[4] = {x0 - xs[0], xs[1] - x0, y0 - ys[0], ys[1] - y0};
-		for (int k = 0; k < 4; k++) {
-			if (p[k] == 0) {
-				if (q[k] < 0)
-					return;
-				continue;
-			}
-			double r = q[k] / p[k];
-			if (p[k] < 0) {
-				if (r > t0)
-					t0 = r;
-			} else if (r < t1) {
-				t1 = r;
-			}
-		}
-		if (t0 > t1)
+		double margin = half + 2, t0, t1;
+		ClipRect near = {c->clip.x0 - margin, c->clip.y0 - margin, c->clip.x1 + margin,
+		                 c->clip.y1 + margin};
+		if (!lb_clip(near, (PointF){x0, y0}, (PointF){x1, y1}, &t0, &t1))
 			return;
-		lo = floor(t0 * len) - 1;
-		hi = ceil(t1 * len) + 1;
+		double lo = floor(t0 * (double)n) - 1, hi = ceil(t1 * (double)n) + 1;
 		i = lo < 0 ? 0 : (int64_t)lo;
-		limit = hi > len ? n : (int64_t)hi;
+		limit = hi > (double)n ? n : (int64_t)hi;
 	}
 	while (i <= limit) {
 		if (!lit(s->mask, s->period, pen->phase + i)) {

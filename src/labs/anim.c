@@ -41,21 +41,21 @@ typedef struct {
 } Anim;
 
 static const MenuItem menu[] = {
-	{"Pendulum clock", '1', 0, ID_CLOCK, "scene"},
-	{"Flag hoisting", '2', 0, ID_FLAG, "scene"},
-	{"Boat and sun", '3', 0, ID_BOAT, "scene"},
-	{"Water drop", '4', 0, ID_DROP, "scene"},
-	{"Kaleidoscope", '5', 0, ID_KALEIDO, "scene"},
-	{"Next pattern", 'p', 0, ID_PATTERN, NULL},
-	{NULL, 0, 0, 0, NULL},
-	{"Pause", ' ', 0, ID_PAUSE, NULL},
-	{"Faster", '+', 0, ID_FASTER, NULL},
-	{"Slower", '-', 0, ID_SLOWER, NULL},
-	{"Step one frame", '.', 0, ID_STEP, NULL},
+	{"Pendulum clock", '1', 0, ID_CLOCK},
+	{"Flag hoisting", '2', 0, ID_FLAG},
+	{"Boat and sun", '3', 0, ID_BOAT},
+	{"Water drop", '4', 0, ID_DROP},
+	{"Kaleidoscope", '5', 0, ID_KALEIDO},
+	{"Next pattern", 'p', 0, ID_PATTERN},
+	{NULL, 0, 0, 0},
+	{"Pause", ' ', 0, ID_PAUSE},
+	{"Faster", '+', 0, ID_FASTER},
+	{"Slower", '-', 0, ID_SLOWER},
+	{"Step one frame", '.', 0, ID_STEP},
 };
 
 static const char *const scene_names[SCENE_COUNT] = {"pendulum clock", "flag hoisting",
-                                                     "boat and sun", "water drop", "kaleidoscope"};
+                                                     "boat and sun", "water drop"};
 
 static void *create(int width, int height)
 {

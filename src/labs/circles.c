@@ -47,14 +47,14 @@ typedef struct {
 } Circles;
 
 static const MenuItem menu[] = {
-	{"Circle", '1', 0, ID_CIRCLE, "object"},
-	{"Triangle with circles", '2', 0, ID_TRIANGLE, "object"},
-	{"Concentric circles", '3', 0, ID_CONCENTRIC, "object"},
-	{NULL, 0, 0, 0, NULL},
-	{"All quadrants", 'a', 0, ID_QUADRANTS, NULL},
-	{"Show octant", 'o', 0, ID_OCTANT, NULL},
-	{"Filled", 'f', 0, ID_FILLED, NULL},
-	{"Remove last object", KEY_BACKSPACE, 0, ID_UNDO, NULL},
+	{"Circle", '1', 0, ID_CIRCLE},
+	{"Triangle with circles", '2', 0, ID_TRIANGLE},
+	{"Concentric circles", '3', 0, ID_CONCENTRIC},
+	{NULL, 0, 0, 0},
+	{"All quadrants", 'a', 0, ID_QUADRANTS},
+	{"Show octant", 'o', 0, ID_OCTANT},
+	{"Filled", 'f', 0, ID_FILLED},
+	{"Remove last object", KEY_BACKSPACE, 0, ID_UNDO},
 };
 
 static const char *const kind_names[] = {"circle", "triangle with circles", "concentric circles"};

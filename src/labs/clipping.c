@@ -66,17 +66,17 @@ typedef struct {
 } Clipping;
 
 static const MenuItem menu[] = {
-	{"Draw lines", 'l', 0, ID_LINE, "tool"},
-	{"Draw polygon", 'g', 0, ID_POLYGON, "tool"},
-	{"Set window", 'w', 0, ID_WINDOW, "tool"},
-	{NULL, 0, 0, 0, NULL},
-	{"Cohen-Sutherland", '1', 0, ID_CS, "clipper"},
-	{"Liang-Barsky", '2', 0, ID_LB, "clipper"},
-	{"Clip", 'c', 0, ID_CLIP, NULL},
-	{"Step Sutherland-Hodgman", 'n', 0, ID_STEP, NULL},
-	{NULL, 0, 0, 0, NULL},
-	{"Close polygon", KEY_RETURN, 0, ID_CLOSE, NULL},
-	{"Remove last item", KEY_BACKSPACE, 0, ID_UNDO, NULL},
+	{"Draw lines", 'l', 0, ID_LINE},
+	{"Draw polygon", 'g', 0, ID_POLYGON},
+	{"Set window", 'w', 0, ID_WINDOW},
+	{NULL, 0, 0, 0},
+	{"Cohen-Sutherland", '1', 0, ID_CS},
+	{"Liang-Barsky", '2', 0, ID_LB},
+	{"Clip", 'c', 0, ID_CLIP},
+	{"Step Sutherland-Hodgman", 'n', 0, ID_STEP},
+	{NULL, 0, 0, 0},
+	{"Close polygon", KEY_RETURN, 0, ID_CLOSE},
+	{"Remove last item", KEY_BACKSPACE, 0, ID_UNDO},
 };
 
 static const char *const stage_names[5] = {"the input", "after the bottom edge",

@@ -54,32 +54,32 @@ typedef struct {
 } Curves;
 
 static const MenuItem menu[] = {
-	{"All (demo)", '0', 0, ID_ALL, "mode"},
-	{"Bezier", 'b', 0, ID_BEZIER, "mode"},
-	{"Koch", 'k', 0, ID_KOCH, "mode"},
-	{"Terrain", 't', 0, ID_TERRAIN, "mode"},
-	{"Fern", 'f', 0, ID_FERN, "mode"},
-	{NULL, 0, 0, 0, NULL},
-	{"More segments", '+', 0, ID_MORE, NULL},
-	{"Fewer segments", '-', 0, ID_FEWER, NULL},
-	{"t forward", ']', 0, ID_T_UP, NULL},
-	{"t back", '[', 0, ID_T_DOWN, NULL},
-	{"Construction at t", 'c', 0, ID_CONSTRUCTION, NULL},
-	{"Bernstein (else de Casteljau)", 'm', 0, ID_METHOD, NULL},
-	{"Delete last point", KEY_BACKSPACE, 0, ID_DELETE, NULL},
-	{NULL, 0, 0, 0, NULL},
-	{"Deeper", KEY_UP, 0, ID_DEEPER, NULL},
-	{"Shallower", KEY_DOWN, 0, ID_SHALLOWER, NULL},
-	{"Koch curve", '1', 0, ID_KOCH_CURVE, "koch"},
-	{"Snowflake", '2', 0, ID_SNOWFLAKE, "koch"},
-	{"Anti-snowflake", '3', 0, ID_ANTI, "koch"},
-	{NULL, 0, 0, 0, NULL},
-	{"Smoother", '>', 0, ID_SMOOTHER, NULL},
-	{"Rougher", '<', 0, ID_ROUGHER, NULL},
-	{"New seed", 'n', 0, ID_SEED, NULL},
+	{"All (demo)", '0', 0, ID_ALL},
+	{"Bezier", 'b', 0, ID_BEZIER},
+	{"Koch", 'k', 0, ID_KOCH},
+	{"Terrain", 't', 0, ID_TERRAIN},
+	{"Fern", 'f', 0, ID_FERN},
+	{NULL, 0, 0, 0},
+	{"More segments", '+', 0, ID_MORE},
+	{"Fewer segments", '-', 0, ID_FEWER},
+	{"t forward", ']', 0, ID_T_UP},
+	{"t back", '[', 0, ID_T_DOWN},
+	{"Construction at t", 'c', 0, ID_CONSTRUCTION},
+	{"Bernstein (else de Casteljau)", 'm', 0, ID_METHOD},
+	{"Delete last point", KEY_BACKSPACE, 0, ID_DELETE},
+	{NULL, 0, 0, 0},
+	{"Deeper", KEY_UP, 0, ID_DEEPER},
+	{"Shallower", KEY_DOWN, 0, ID_SHALLOWER},
+	{"Koch curve", '1', 0, ID_KOCH_CURVE},
+	{"Snowflake", '2', 0, ID_SNOWFLAKE},
+	{"Anti-snowflake", '3', 0, ID_ANTI},
+	{NULL, 0, 0, 0},
+	{"Smoother", '>', 0, ID_SMOOTHER},
+	{"Rougher", '<', 0, ID_ROUGHER},
+	{"New seed", 'n', 0, ID_SEED},
 };
 
-static const char *const mode_names[] = {"demo", "Bezier", "Koch", "terrain", "fern"};
+static const char *const mode_names[] = {"demo", "Bezier", "Koch", "terrain"};
 static const char *const shape_names[] = {"curve", "snowflake", "anti-snowflake"};
 
 static void *create(int width, int height)

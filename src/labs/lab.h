@@ -49,7 +49,6 @@ typedef struct {
 	const char *label;
 	unsigned key, mods;
 	int id;
-	const char *group; /* items of one group are exclusive choices, or NULL */
 } MenuItem;
 
 typedef struct Lab {

@@ -52,22 +52,22 @@ typedef struct {
 } Lines;
 
 static const MenuItem menu[] = {
-	{"DDA", 'd', 0, ID_DDA, "algo"},
-	{"Bresenham", 'b', 0, ID_BRESENHAM, "algo"},
-	{NULL, 0, 0, 0, NULL},
-	{"Simple", '1', 0, ID_SIMPLE, "style"},
-	{"Dotted", '2', 0, ID_DOTTED, "style"},
-	{"Dashed", '3', 0, ID_DASHED, "style"},
-	{"Solid", '4', 0, ID_SOLID, "style"},
-	{"Wider", '+', 0, ID_WIDER, NULL},
-	{"Narrower", '-', 0, ID_NARROWER, NULL},
-	{NULL, 0, 0, 0, NULL},
-	{"Compare", 'c', 0, ID_COMPARE, NULL},
-	{"Pattern", 'p', 0, ID_PATTERN, NULL},
-	{"Remove last line", KEY_BACKSPACE, 0, ID_UNDO, NULL},
+	{"DDA", 'd', 0, ID_DDA},
+	{"Bresenham", 'b', 0, ID_BRESENHAM},
+	{NULL, 0, 0, 0},
+	{"Simple", '1', 0, ID_SIMPLE},
+	{"Dotted", '2', 0, ID_DOTTED},
+	{"Dashed", '3', 0, ID_DASHED},
+	{"Solid", '4', 0, ID_SOLID},
+	{"Wider", '+', 0, ID_WIDER},
+	{"Narrower", '-', 0, ID_NARROWER},
+	{NULL, 0, 0, 0},
+	{"Compare", 'c', 0, ID_COMPARE},
+	{"Pattern", 'p', 0, ID_PATTERN},
+	{"Remove last line", KEY_BACKSPACE, 0, ID_UNDO},
 };
 
-static const char *const kind_names[] = {"simple", "dotted", "dashed", "solid"};
+static const char *const kind_names[] = {"simple", "dotted", "dashed"};
 
 /* The style a new line gets from the current choices. */
 static LineStyle current_style(const Lines *s)

@@ -39,21 +39,21 @@ typedef struct {
 } Primitives;
 
 static const MenuItem menu[] = {
-	{"Points", '1', 0, ID_TYPE0 + IMM_POINTS, "type"},
-	{"Lines", '2', 0, ID_TYPE0 + IMM_LINES, "type"},
-	{"Line strip", '3', 0, ID_TYPE0 + IMM_LINE_STRIP, "type"},
-	{"Line loop", '4', 0, ID_TYPE0 + IMM_LINE_LOOP, "type"},
-	{"Triangles", '5', 0, ID_TYPE0 + IMM_TRIANGLES, "type"},
-	{"Triangle strip", '6', 0, ID_TYPE0 + IMM_TRIANGLE_STRIP, "type"},
-	{"Triangle fan", '7', 0, ID_TYPE0 + IMM_TRIANGLE_FAN, "type"},
-	{"Quads", '8', 0, ID_TYPE0 + IMM_QUADS, "type"},
-	{"Quad strip", '9', 0, ID_TYPE0 + IMM_QUAD_STRIP, "type"},
-	{"Polygon", '0', 0, ID_TYPE0 + IMM_POLYGON, "type"},
-	{NULL, 0, 0, 0, NULL},
-	{"Next type", KEY_TAB, 0, ID_NEXT, NULL},
-	{"Gallery", 'g', 0, ID_GALLERY, NULL},
-	{"Outline only", 'w', 0, ID_OUTLINE, NULL},
-	{"Remove last vertex", KEY_BACKSPACE, 0, ID_UNDO, NULL},
+	{"Points", '1', 0, ID_TYPE0 + IMM_POINTS},
+	{"Lines", '2', 0, ID_TYPE0 + IMM_LINES},
+	{"Line strip", '3', 0, ID_TYPE0 + IMM_LINE_STRIP},
+	{"Line loop", '4', 0, ID_TYPE0 + IMM_LINE_LOOP},
+	{"Triangles", '5', 0, ID_TYPE0 + IMM_TRIANGLES},
+	{"Triangle strip", '6', 0, ID_TYPE0 + IMM_TRIANGLE_STRIP},
+	{"Triangle fan", '7', 0, ID_TYPE0 + IMM_TRIANGLE_FAN},
+	{"Quads", '8', 0, ID_TYPE0 + IMM_QUADS},
+	{"Quad strip", '9', 0, ID_TYPE0 + IMM_QUAD_STRIP},
+	{"Polygon", '0', 0, ID_TYPE0 + IMM_POLYGON},
+	{NULL, 0, 0, 0},
+	{"Next type", KEY_TAB, 0, ID_NEXT},
+	{"Gallery", 'g', 0, ID_GALLERY},
+	{"Outline only", 'w', 0, ID_OUTLINE},
+	{"Remove last vertex", KEY_BACKSPACE, 0, ID_UNDO},
 };
 
 /* Sample vertices for each type in a [-1,1] square, y up. */
