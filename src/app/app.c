@@ -167,12 +167,16 @@ int app_menu_find(const App *a, const char *label)
 	return -1;
 }
 
-/* Feeds the lab; its choices may have changed, so the menu's marks follow. */
+/*
+ * Feeds the lab.  Presses, keys and menu choices may change its choices, so
+ * the menu's marks follow; motion and time never do.
+ */
 static void lab_event(App *a, const Event *ev)
 {
 	if (a->lab->event(a->state, ev))
 		a->dirty = true;
-	build_menu(a);
+	if (ev->type != EV_MOTION && ev->type != EV_TICK)
+		build_menu(a);
 }
 
 static void perform(App *a, Action act)
