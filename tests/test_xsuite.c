@@ -837,6 +837,37 @@ START_TEST(abuse_survives)
 }
 END_TEST
 
+/*
+ * MIT-SHM attach refused: cglab in its own IPC namespace (as in a container)
+ * makes a segment the server cannot see, so XShmAttach fails.  It must fall
+ * back to XPutImage with one informative line and show the right picture.
+ * Needs unshare(1) and the right to use it; otherwise it checks nothing.
+ */
+START_TEST(shm_attach_refused_falls_back)
+{
+	if (system("unshare --ipc true >/dev/null 2>&1") != 0) {
+		fprintf(stderr, "shm_attach_refused_falls_back: unshare --ipc unavailable; not checked\n");
+		return;
+	}
+	setenv("CGLAB_WRAPPER", "unshare --ipc", 1);
+	Run r = {0};
+	run_start(&r, "primitives", NULL);
+	inject(&r, "primitives", scene);
+	Canvas want;
+	App *a = render("primitives", scene, &want);
+	ck_assert_int_eq(wait_for_picture(&r, &want, 5000), 0);
+	kill(r.pid, SIGTERM);
+	waitpid(r.pid, NULL, 0);
+	r.pid = 0;
+	char err[1024];
+	read_stderr(&r, err, sizeof err);
+	ck_assert_msg(strstr(err, "MIT-SHM unavailable") != NULL, "stderr: %s", err);
+	canvas_free(&want);
+	app_free(a);
+	run_stop(&r);
+}
+END_TEST
+
 static TCase *server_case(const char *name, void (*start)(void))
 {
 	TCase *t = tcase_create(name);
@@ -865,6 +896,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, no_display_exits_one);
 	tcase_add_test(t, extreme_resizes);
 	tcase_add_test(t, signals_leave_no_segment);
+	tcase_add_test(t, shm_attach_refused_falls_back);
 	suite_add_tcase(s, t);
 	/* timing: sleeping, pacing and abuse, which a slowing tool would distort. */
 	t = tcase_create("timing");
