@@ -10,14 +10,13 @@
 
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/select.h>
 #include <time.h>
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 #include <X11/keysym.h>
-
-#include <stdlib.h>
 
 #include "../app/app.h"
 #include "../app/replay.h"
@@ -27,7 +26,6 @@
 #include "window.h"
 #include "x11.h"
 #include "xerror.h"
-
 
 typedef struct {
 	Display *dpy;
