@@ -117,6 +117,9 @@ START_TEST(kaleidoscope_patterns)
 	a[1] = lab_run("anim", "key 5\nkey p\nkey space", &p[1]);
 	a[2] = lab_run("anim", "key 5\nkey p\nkey p\nkey space", &p[2]);
 	ck_assert(!same(&p[0], &p[1]) && !same(&p[1], &p[2]));
+	char st[256];
+	app_status(a[2], st, sizeof st);
+	ck_assert_msg(strncmp(st, "Animation | kaleidoscope", 24) == 0, "%s", st);
 	for (int i = 0; i < 3; i++) {
 		long lit = LAB_W * 400 - count_color(&p[i], (Rect){0, 40, LAB_W, 440}, 0x050505);
 		ck_assert_int_gt(lit, 500);

@@ -77,6 +77,13 @@ START_TEST(terrain_seed)
 	size_t off = (size_t)30 * LAB_W, len = (size_t)LAB_W * (LAB_H - 46) * 4;
 	ck_assert_int_eq(memcmp(a1.pixels + off, a2.pixels + off, len), 0);
 	ck_assert_int_ne(memcmp(a1.pixels + off, b.pixels + off, len), 0);
+	Canvas f;
+	App *w = lab_run("curves", "key f\nmotion 5 5", &f);
+	char st[256];
+	app_status(w, st, sizeof st);
+	ck_assert_msg(strncmp(st, "Curves and fractals | fern", 26) == 0, "%s", st);
+	canvas_free(&f);
+	app_free(w);
 	canvas_free(&a1);
 	canvas_free(&a2);
 	canvas_free(&b);

@@ -148,6 +148,9 @@ START_TEST(styles_in_lab)
 	a = lab_run("lines", "key 4\nclick 1 100 300\nclick 1 500 300\nmotion 5 5", &c);
 	/* Solid, width 5: rows 298..302 are lit along the middle. */
 	ck_assert_int_eq(count_color(&c, (Rect){200, 297, 201, 304}, theme_palette[0]), 5);
+	char st[256];
+	app_status(a, st, sizeof st);
+	ck_assert_msg(strstr(st, "Bresenham solid") != NULL, "%s", st);
 	canvas_free(&c);
 	app_free(a);
 }

@@ -55,7 +55,7 @@ static const MenuItem menu[] = {
 };
 
 static const char *const scene_names[SCENE_COUNT] = {"pendulum clock", "flag hoisting",
-                                                     "boat and sun", "water drop"};
+                                                     "boat and sun", "water drop", "kaleidoscope"};
 
 static void *create(int width, int height)
 {

@@ -79,7 +79,7 @@ static const MenuItem menu[] = {
 	{"New seed", 'n', 0, ID_SEED},
 };
 
-static const char *const mode_names[] = {"demo", "Bezier", "Koch", "terrain"};
+static const char *const mode_names[] = {"demo", "Bezier", "Koch", "terrain", "fern"};
 static const char *const shape_names[] = {"curve", "snowflake", "anti-snowflake"};
 
 static void *create(int width, int height)

@@ -76,7 +76,7 @@ static const uint32_t fill_colours[] = {0xe6194b, 0x3cb44b, 0x4363d8, 0xffe119, 
                                         0x911eb4, 0x46f0f0, 0xf032e6};
 enum { NCOLOURS = sizeof fill_colours / sizeof fill_colours[0] };
 static const char *const colour_names[NCOLOURS] = {"red", "green", "blue", "yellow",
-                                                   "orange", "purple", "cyan"};
+                                                   "orange", "purple", "cyan", "magenta"};
 
 static const MenuItem menu[] = {
 	{"Draw polygon", 'p', 0, ID_DRAW},

@@ -67,7 +67,7 @@ static const MenuItem menu[] = {
 	{"Remove last line", KEY_BACKSPACE, 0, ID_UNDO},
 };
 
-static const char *const kind_names[] = {"simple", "dotted", "dashed"};
+static const char *const kind_names[] = {"simple", "dotted", "dashed", "solid"};
 
 /* The style a new line gets from the current choices. */
 static LineStyle current_style(const Lines *s)
