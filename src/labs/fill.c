@@ -198,6 +198,7 @@ static void demo(Fill *s)
 	preset_concave(s, w / 4, 3 * h / 4, u);
 	preset_chess(s, 3 * w / 4, 3 * h / 4 - u / 2, u);
 	fill_flood(&s->paper, w / 4 - 2 * u, h / 4 + 2 * u, fill_colours[0], FILL_4, NULL);
+	/* The star is polygon 3, after the house's body, door and window. */
 	poly_fill(&s->paper, s->polys[3].v, s->polys[3].n, FILL_NONZERO, fill_colours[3]);
 	outline(s, &s->polys[3]);
 	/* Alternate cells of the board, each boundary-filled from its centre. */
