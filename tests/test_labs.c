@@ -167,6 +167,57 @@ START_TEST(extreme_sizes_and_coordinates)
 }
 END_TEST
 
+/*
+ * Every lab at degenerate and extreme window sizes, fed clicks far off the
+ * canvas, its keys and a resize: nothing crashes or writes out of bounds
+ * (the sanitizer build checks the latter).
+ */
+START_TEST(every_lab_extreme_sizes)
+{
+	static const int sizes[][2] = {{1, 1}, {2, 50}, {3, 3000}, {1500, 7}, {47, 49}};
+	for (size_t i = 0; i < lab_count(); i++)
+		for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+			int w = sizes[k][0], h = sizes[k][1];
+			App *a = app_new(w, h);
+			Canvas c;
+			ck_assert(canvas_new(&c, w, h));
+			ck_assert(app_open(a, lab_at(i)));
+			const Lab *l = lab_at(i);
+			static const Event clicks[] = {
+				{.type = EV_PRESS, .button = 1, .x = -1000000000, .y = 999999999},
+				{.type = EV_RELEASE, .button = 1, .x = -1000000000, .y = 999999999},
+				{.type = EV_PRESS, .button = 1, .x = 1000000000, .y = -5},
+				{.type = EV_MOTION, .x = 3, .y = 1000000000},
+				{.type = EV_RELEASE, .button = 1, .x = 3, .y = 2},
+				{.type = EV_PRESS, .button = 1, .x = 0, .y = 0},
+				{.type = EV_RELEASE, .button = 1, .x = 0, .y = 0},
+			};
+			for (size_t e = 0; e < sizeof clicks / sizeof clicks[0]; e++)
+				app_event(a, &clicks[e]);
+			/* Every menu item of the lab, answering any prompt with Escape. */
+			for (size_t m = 0; m < l->menu_len; m++) {
+				if (!l->menu[m].label)
+					continue;
+				app_event(a, &(Event){.type = EV_KEY, .key = l->menu[m].key, .mods = l->menu[m].mods});
+				app_event(a, &(Event){.type = EV_KEY, .key = '1'});
+				app_event(a, &(Event){.type = EV_KEY, .key = KEY_RETURN});
+				app_event(a, &(Event){.type = EV_PRESS, .button = 1, .x = w / 2, .y = h / 2});
+				app_event(a, &(Event){.type = EV_RELEASE, .button = 1, .x = w / 2, .y = h / 2});
+				app_event(a, &(Event){.type = EV_KEY, .key = KEY_ESCAPE});
+				app_event(a, &(Event){.type = EV_TICK, .ms = 250, .wall = -1});
+			}
+			app_draw(a, &c);
+			app_event(a, &(Event){.type = EV_RESIZE, .width = 1, .height = 1});
+			Canvas tiny;
+			canvas_new(&tiny, 1, 1);
+			app_draw(a, &tiny);
+			canvas_free(&tiny);
+			app_free(a);
+			canvas_free(&c);
+		}
+}
+END_TEST
+
 /* A resize in the script changes the frame and the lab follows it. */
 START_TEST(resize_follows)
 {
@@ -232,6 +283,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, clear_and_quit);
 	tcase_add_test(t, extreme_sizes_and_coordinates);
 	tcase_add_test(t, resize_follows);
+	tcase_add_test(t, every_lab_extreme_sizes);
 	tcase_add_test(t, documented);
 	suite_add_tcase(s, t);
 	t = tcase_create("primitives");
