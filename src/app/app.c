@@ -382,23 +382,47 @@ static void draw_status(App *a, Canvas *c)
 	}
 }
 
+/* Appends the menu entries [from, to) to text as "key  label" lines. */
+static size_t list_entries(const App *a, size_t from, size_t to, char *text, size_t len,
+                           size_t cap)
+{
+	for (size_t i = from; i < to && len + 80 < cap; i++)
+		len += a->entries[i].label
+		               ? (size_t)snprintf(text + len, cap - len, "%-8s %s\n", a->entries[i].accel,
+		                                  a->entries[i].label)
+		               : (size_t)snprintf(text + len, cap - len, "\n");
+	return len;
+}
+
+/*
+ * The help overlay: every menu entry with its key, then the lab's own notes.
+ * When one column would be taller than the window, the lab's items go on the
+ * left and the shell's part on the right, with the notes below both.
+ */
 static void draw_help(App *a, Canvas *c)
 {
-	char text[4096];
-	size_t len = 0;
-	len += (size_t)snprintf(text + len, sizeof text - len, "%s: keys and menu\n\n",
-	                        a->lab ? a->lab->title : "cglab");
-	for (size_t i = 0; i < a->nentries && len < sizeof text - 80; i++) {
-		if (!a->entries[i].label) {
-			len += (size_t)snprintf(text + len, sizeof text - len, "\n");
-			continue;
+	enum { CAP = 4096, GAP = 24 };
+	char left[CAP], right[CAP] = "", notes[1024] = "";
+	size_t split = a->nentries; /* the first entry of the shell's part */
+	for (size_t i = 0; i < a->nentries; i++)
+		if (a->actions[i].kind == ACT_HOME) {
+			split = i;
+			break;
 		}
-		len += (size_t)snprintf(text + len, sizeof text - len, "%-8s %s\n",
-		                        a->entries[i].accel, a->entries[i].label);
+	if (a->lab && a->lab->help)
+		snprintf(notes, sizeof notes, "\n%s", a->lab->help);
+	size_t head = (size_t)snprintf(left, CAP, "%s: keys and menu\n\n",
+	                               a->lab ? a->lab->title : "cglab");
+	list_entries(a, 0, a->nentries, left, head, CAP);
+	int nh = notes[0] ? font_text_height(notes, 1) : 0;
+	if (font_text_height(left, 1) + nh > lab_height(a) - 20 && split > 0) {
+		list_entries(a, 0, split, left, head, CAP);
+		list_entries(a, split, a->nentries, right, 0, CAP);
 	}
-	if (a->lab && a->lab->help && len < sizeof text)
-		snprintf(text + len, sizeof text - len, "\n%s\n", a->lab->help);
-	int tw = font_text_width(text, 1), th = font_text_height(text, 1);
+	int lw = font_text_width(left, 1), rw = right[0] ? font_text_width(right, 1) + GAP : 0;
+	int lh = font_text_height(left, 1), rh = right[0] ? font_text_height(right, 1) + 2 * FONT_CELL_H : 0;
+	int cols_h = lh > rh ? lh : rh, nw = notes[0] ? font_text_width(notes, 1) : 0;
+	int tw = lw + rw > nw ? lw + rw : nw, th = cols_h + nh;
 	int x0 = (a->width - tw) / 2 - 12, y0 = (lab_height(a) - th) / 2 - 10;
 	if (x0 < 0)
 		x0 = 0;
@@ -408,7 +432,11 @@ static void draw_help(App *a, Canvas *c)
 	canvas_blend_rect(c, (Rect){0, 0, a->width, lab_height(a)}, 0, 128);
 	canvas_fill_rect(c, box, THEME_HELP_BG);
 	canvas_frame(c, box, THEME_AXIS);
-	font_draw(c, x0 + 12, y0 + 10, text, THEME_TEXT, 1);
+	font_draw(c, x0 + 12, y0 + 10, left, THEME_TEXT, 1);
+	if (right[0])
+		font_draw(c, x0 + 12 + lw + GAP, y0 + 10 + 2 * FONT_CELL_H, right, THEME_TEXT, 1);
+	if (notes[0])
+		font_draw(c, x0 + 12, y0 + 10 + cols_h - FONT_CELL_H, notes, THEME_DIM, 1);
 }
 
 void app_draw(App *a, Canvas *c)
