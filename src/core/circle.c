@@ -24,6 +24,18 @@ static int64_t octant_y(int64_t r, int64_t x)
 	return y;
 }
 
+/* One step of the octant walk: x + 1, and y - 1 when the midpoint is outside. */
+static inline void octant_step(int64_t *x, int64_t *y, int64_t *p)
+{
+	if (*p < 0) {
+		*p += 2 * *x + 3;
+	} else {
+		*p += 2 * *x + 3 - 2 * (*y - 1);
+		(*y)--;
+	}
+	(*x)++;
+}
+
 static void plot8(Canvas *c, int64_t cx, int64_t cy, int64_t x, int64_t y, uint32_t color)
 {
 	const int64_t px[8] = {cx + x, cx - x, cx + x, cx - x, cx + y, cx - y, cx + y, cx - y};
@@ -41,13 +53,7 @@ static void walk(Canvas *c, int64_t cx, int64_t cy, int64_t r, int64_t xa, int64
 	int64_t p = (x + 1) * (x + 1) + y * (y - 1) - r * r;
 	while (x <= y && x <= xb) {
 		plot8(c, cx, cy, x, y, color);
-		if (p < 0) {
-			p += 2 * x + 3;
-		} else {
-			p += 2 * x + 3 - 2 * (y - 1);
-			y--;
-		}
-		x++;
+		octant_step(&x, &y, &p);
 	}
 }
 
@@ -92,13 +98,7 @@ size_t circle_octant(int r, Point *out, size_t cap)
 		if (n < cap)
 			out[n] = (Point){(int)x, (int)y};
 		n++;
-		if (p < 0) {
-			p += 2 * x + 3;
-		} else {
-			p += 2 * x + 3 - 2 * (y - 1);
-			y--;
-		}
-		x++;
+		octant_step(&x, &y, &p);
 	}
 	return n;
 }

@@ -164,17 +164,25 @@ static FillStatus span_fill(Region *g, int x, int y, Connectivity conn, FillStat
 	return st.failed ? FILL_ERR_NOMEM : FILL_OK;
 }
 
-FillStatus fill_flood(Canvas *c, int x, int y, uint32_t color, Connectivity conn,
-                      FillStats *stats)
+/*
+ * The flood region of the seed (x, y): false when there is nothing to fill
+ * (a seed outside the clip, or already the fill colour), stats cleared.
+ */
+static bool flood_region(Canvas *c, int x, int y, uint32_t color, FillStats *stats, Region *g)
 {
 	if (stats)
 		memset(stats, 0, sizeof *stats);
 	if (!rect_contains(c->clip, x, y))
-		return FILL_OK;
-	Region g = {c, false, canvas_get(c, x, y, 0), 0, color, 0};
-	if (g.old == color)
-		return FILL_OK;
-	return span_fill(&g, x, y, conn, stats);
+		return false;
+	*g = (Region){c, false, canvas_get(c, x, y, 0), 0, color, 0};
+	return g->old != color;
+}
+
+FillStatus fill_flood(Canvas *c, int x, int y, uint32_t color, Connectivity conn,
+                      FillStats *stats)
+{
+	Region g;
+	return flood_region(c, x, y, color, stats, &g) ? span_fill(&g, x, y, conn, stats) : FILL_OK;
 }
 
 FillStatus fill_boundary(Canvas *c, int x, int y, uint32_t color, uint32_t boundary,
@@ -251,14 +259,10 @@ static FillStatus teaching_fill(Region *g, int x, int y, Connectivity conn, Fill
 FillStatus fill_flood_teaching(Canvas *c, int x, int y, uint32_t color, Connectivity conn,
                                FillVisit visit, void *ctx, FillStats *stats)
 {
-	if (stats)
-		memset(stats, 0, sizeof *stats);
-	if (!rect_contains(c->clip, x, y))
-		return FILL_OK;
-	Region g = {c, false, canvas_get(c, x, y, 0), 0, color, 0};
-	if (g.old == color)
-		return FILL_OK;
-	return teaching_fill(&g, x, y, conn, visit, ctx, stats);
+	Region g;
+	return flood_region(c, x, y, color, stats, &g)
+	           ? teaching_fill(&g, x, y, conn, visit, ctx, stats)
+	           : FILL_OK;
 }
 
 FillStatus fill_boundary_teaching(Canvas *c, int x, int y, uint32_t color, uint32_t boundary,
