@@ -44,6 +44,7 @@ libcgapp_a_SOURCES = \
 	src/app/app.h src/app/app.c \
 	src/app/icon.h src/app/icon.c \
 	src/app/menu.h src/app/menu.c \
+	src/app/number.h \
 	src/app/options.h src/app/options.c \
 	src/app/replay.h src/app/replay.c \
 	src/app/script.h src/app/script.c

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "number.h"
 #include "options.h"
 
 const char options_usage[] =
@@ -95,13 +96,11 @@ bool frame_pattern_valid(const char *p)
 	return conversions == 1;
 }
 
-/* Reads a whole decimal number in [lo, hi]. */
+/* Reads all of s as a whole number in [lo, hi] into an int. */
 static bool whole_number(const char *s, long lo, long hi, int *out)
 {
-	char *end;
-	errno = 0;
-	long v = strtol(s, &end, 10);
-	if (errno || end == s || *end || v < lo || v > hi)
+	long v;
+	if (!parse_whole(s, lo, hi, &v))
 		return false;
 	*out = (int)v;
 	return true;

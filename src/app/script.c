@@ -5,6 +5,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "number.h"
 #include "script.h"
 
 enum { COORD_LIMIT = 1000000000, MAX_TICK = 3600000, MAX_SIDE = 8192, MAX_WORDS = 8 };
@@ -53,17 +54,6 @@ static bool split(char *line, Words *w, char **rest_copy)
 		while (isspace((unsigned char)*p))
 			p++;
 	}
-	return true;
-}
-
-static bool parse_int(const char *s, long lo, long hi, long *out)
-{
-	char *end;
-	errno = 0;
-	long v = strtol(s, &end, 10);
-	if (errno || end == s || *end || v < lo || v > hi)
-		return false;
-	*out = v;
 	return true;
 }
 
@@ -122,10 +112,10 @@ static const char *parse_line(char *line, int lineno, Script *s)
 	} else if (!strcmp(cmd, "click") || !strcmp(cmd, "press") || !strcmp(cmd, "release")) {
 		if (w.n != 4)
 			msg = "expected 'BUTTON X Y' after the command";
-		else if (!parse_int(w.word[1], 1, 5, &v[0]))
+		else if (!parse_whole(w.word[1], 1, 5, &v[0]))
 			msg = "expected a button number from 1 to 5";
-		else if (!parse_int(w.word[2], -COORD_LIMIT, COORD_LIMIT, &v[1]) ||
-		         !parse_int(w.word[3], -COORD_LIMIT, COORD_LIMIT, &v[2]))
+		else if (!parse_whole(w.word[2], -COORD_LIMIT, COORD_LIMIT, &v[1]) ||
+		         !parse_whole(w.word[3], -COORD_LIMIT, COORD_LIMIT, &v[2]))
 			msg = "expected integer coordinates X Y within +-1000000000";
 		else {
 			st.kind = !strcmp(cmd, "click") ? STEP_CLICK : STEP_EVENT;
@@ -135,8 +125,8 @@ static const char *parse_line(char *line, int lineno, Script *s)
 			st.ev.y = (int)v[2];
 		}
 	} else if (!strcmp(cmd, "motion")) {
-		if (w.n != 3 || !parse_int(w.word[1], -COORD_LIMIT, COORD_LIMIT, &v[0]) ||
-		    !parse_int(w.word[2], -COORD_LIMIT, COORD_LIMIT, &v[1]))
+		if (w.n != 3 || !parse_whole(w.word[1], -COORD_LIMIT, COORD_LIMIT, &v[0]) ||
+		    !parse_whole(w.word[2], -COORD_LIMIT, COORD_LIMIT, &v[1]))
 			msg = "expected 'motion X Y' with integer coordinates within +-1000000000";
 		else
 			st.ev = (Event){.type = EV_MOTION, .x = (int)v[0], .y = (int)v[1]};
@@ -155,13 +145,13 @@ static const char *parse_line(char *line, int lineno, Script *s)
 			rest = NULL;
 		}
 	} else if (!strcmp(cmd, "tick")) {
-		if (w.n != 2 || !parse_int(w.word[1], 0, MAX_TICK, &v[0]))
+		if (w.n != 2 || !parse_whole(w.word[1], 0, MAX_TICK, &v[0]))
 			msg = "expected 'tick MS' with milliseconds from 0 to 3600000";
 		else
 			st.ev = (Event){.type = EV_TICK, .ms = (unsigned)v[0], .wall = -1};
 	} else if (!strcmp(cmd, "resize")) {
-		if (w.n != 3 || !parse_int(w.word[1], 1, MAX_SIDE, &v[0]) ||
-		    !parse_int(w.word[2], 1, MAX_SIDE, &v[1]))
+		if (w.n != 3 || !parse_whole(w.word[1], 1, MAX_SIDE, &v[0]) ||
+		    !parse_whole(w.word[2], 1, MAX_SIDE, &v[1]))
 			msg = "expected 'resize W H' with sizes from 1 to 8192";
 		else
 			st.ev = (Event){.type = EV_RESIZE, .width = (int)v[0], .height = (int)v[1]};
