@@ -26,6 +26,11 @@ UNIT_SUITES += tests/test_lab_fill_leak tests/test_lab_fill_steps
 tests_test_lab_fill_steps_LDADD = libcgheadless.a $(TEST_LIBS)
 UNIT_SUITES += tests/test_clip_convex tests/test_lab_clipping_more
 UNIT_SUITES += tests/test_textlog tests/test_text_layout
+## The canvas suite again, on a canvas built without its run-time-chosen
+## AVX2 span fill, so that the baseline paths are tested on every processor.
+UNIT_SUITES += tests/test_canvas_baseline
+tests_test_canvas_baseline_SOURCES = tests/test_canvas.c src/core/canvas.c
+tests_test_canvas_baseline_CPPFLAGS = $(AM_CPPFLAGS) -DCANVAS_NO_AVX2
 X_WINDOW_SUITES = tests/test_xstart tests/test_xmenu tests/test_xinput tests/test_xfaults
 X_SUITES = tests/test_xoracle $(X_WINDOW_SUITES)
 SCRIPT_TESTS = tests/test_cli.sh tests/test_install.sh tests/test_trace.sh

@@ -46,6 +46,31 @@ START_TEST(fill_rect_half_open)
 }
 END_TEST
 
+/*
+ * A span lights exactly [x0, x1) of its row, for every start alignment and
+ * every length up to well past the vector fills' thresholds, heads and
+ * tails (and, in the baseline build of this suite, without AVX2).
+ */
+START_TEST(span_every_alignment_and_length)
+{
+	enum { W = 400, H = 3, BG = 0x111111, INK = 0xabcdef };
+	Canvas c;
+	ck_assert(canvas_new(&c, W, H));
+	for (int x0 = 0; x0 < 40; x0++)
+		for (int n = 0; n <= 300; n++) {
+			canvas_clear(&c, BG);
+			canvas_span(&c, 1, x0, x0 + n, INK);
+			for (int y = 0; y < H; y++)
+				for (int x = 0; x < W; x++) {
+					bool in = y == 1 && x >= x0 && x < x0 + n;
+					ck_assert_msg(c.pixels[y * W + x] == (in ? (uint32_t)INK : (uint32_t)BG),
+					              "span [%d, %d): pixel (%d, %d)", x0, x0 + n, x, y);
+				}
+		}
+	canvas_free(&c);
+}
+END_TEST
+
 /* Writes far outside the canvas, at INT_MIN/INT_MAX, are dropped safely. */
 START_TEST(huge_coordinates_are_clipped)
 {
@@ -192,6 +217,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, new_is_black_and_unclipped);
 	tcase_add_test(t, bad_sizes_refused);
 	tcase_add_test(t, fill_rect_half_open);
+	tcase_add_test(t, span_every_alignment_and_length);
 	tcase_add_test(t, huge_coordinates_are_clipped);
 	tcase_add_test(t, clip_rect_limits_writes);
 	tcase_add_test(t, sub_canvas_views_pixels);

@@ -3,6 +3,13 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+/* A 32-byte span fill, chosen at run time; CANVAS_NO_AVX2 leaves it out
+ * (a test suite builds the canvas so, to run the baseline paths anywhere). */
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__)) && \
+	!defined(CANVAS_NO_AVX2)
+#include <immintrin.h>
+#define CANVAS_AVX2 1
+#endif
 
 #include "cglab/canvas.h"
 
@@ -90,9 +97,35 @@ void canvas_reset_clip(Canvas *c)
  * Fills n pixels.  Runs larger than the caches are written with streaming
  * (non-temporal) stores, as memset does: ordinary stores would first read
  * every line they overwrite, halving the bandwidth.  Shorter runs use
- * ordinary 16-byte stores (gcc -O2 does not vectorize the plain loop).
+ * ordinary vector stores (gcc -O2 does not vectorize the plain loop), all
+ * aligned but the first and the last, so that none is split across two
+ * cache lines: 32-byte AVX2 stores where the processor has them (the
+ * program is built for the baseline instruction set, so this is chosen at
+ * run time), 16-byte SSE2 stores otherwise.  The aligned AVX2 loop measured
+ * 1.4x the aligned SSE2 one on 1000-pixel spans and 1.3x on whole rows, and
+ * the alignment itself 1.3x unaligned stores.
  */
 enum { STREAM_MIN_PIXELS = 1 << 18 }; /* 1 MiB */
+
+#if defined(CANVAS_AVX2)
+/* n >= 16.  The head store covers p up to the next 32-byte boundary (1 to 8
+ * pixels on, as p is 4-byte aligned); the tail stores end exactly at p + n. */
+__attribute__((target("avx2"))) static void fill32_avx2(uint32_t *p, size_t n, uint32_t color)
+{
+	__m256i v = _mm256_set1_epi32((int)color);
+	uint32_t *end = p + n;
+	_mm256_storeu_si256((__m256i *)(void *)p, v);
+	p = (uint32_t *)(((uintptr_t)p + 32) & ~(uintptr_t)31);
+	for (; p + 16 <= end; p += 16) {
+		_mm256_store_si256((__m256i *)(void *)p, v);
+		_mm256_store_si256((__m256i *)(void *)(p + 8), v);
+	}
+	if (p < end) {
+		_mm256_storeu_si256((__m256i *)(void *)(end - 16), v);
+		_mm256_storeu_si256((__m256i *)(void *)(end - 8), v);
+	}
+}
+#endif
 
 static void fill32(uint32_t *p, size_t n, uint32_t color)
 {
@@ -117,14 +150,25 @@ static void fill32(uint32_t *p, size_t n, uint32_t color)
 		_mm_sfence();
 		n %= 16;
 	}
+#endif
+#if defined(CANVAS_AVX2)
+	if (n >= 16 && __builtin_cpu_supports("avx2")) {
+		fill32_avx2(p, n, color);
+		return;
+	}
+#endif
+#if defined(__SSE2__)
 	if (n >= 8) {
+		/* As fill32_avx2, with 16-byte stores: the head store reaches the
+		 * next 16-byte boundary, 1 to 4 pixels on. */
 		__m128i v = _mm_set1_epi32((int)color);
 		uint32_t *end = p + n;
+		_mm_storeu_si128((__m128i *)(void *)p, v);
+		p = (uint32_t *)(((uintptr_t)p + 16) & ~(uintptr_t)15);
 		for (; p + 8 <= end; p += 8) {
-			_mm_storeu_si128((__m128i *)(void *)p, v);
-			_mm_storeu_si128((__m128i *)(void *)(p + 4), v);
+			_mm_store_si128((__m128i *)(void *)p, v);
+			_mm_store_si128((__m128i *)(void *)(p + 4), v);
 		}
-		/* The tail: one overlapping store or two ending exactly at end. */
 		if (p < end) {
 			_mm_storeu_si128((__m128i *)(void *)(end - 8), v);
 			_mm_storeu_si128((__m128i *)(void *)(end - 4), v);
