@@ -88,30 +88,74 @@ START_TEST(octant_count_past_cap)
 }
 END_TEST
 
-/* A clipped circle lights exactly the visible part of the whole circle. */
+/*
+ * A clipped circle lights exactly the visible part of the whole circle.  The
+ * whole circle is drawn on a canvas with a margin large enough to hold it
+ * (so by the unclipped walk, every image at every step) and cut out: the
+ * clipped walk, image by image over its own steps, must light the same
+ * pixels.
+ */
+static void assert_clipped_is_cut_out(Canvas *whole, Canvas *part, int cx, int cy, int r,
+                                      Rect clip)
+{
+	int margin = (whole->width - part->width) / 2;
+	canvas_clear(whole, 0);
+	canvas_clear(part, 0);
+	circle_draw(whole, cx + margin, cy + margin, r, 1);
+	canvas_set_clip(part, clip);
+	circle_draw(part, cx, cy, r, 1);
+	/* One assertion for the whole picture (check records every assertion). */
+	int bad = -1;
+	for (int y = 0; y < part->height && bad < 0; y++)
+		for (int x = 0; x < part->width; x++) {
+			uint32_t want = rect_contains(clip, x, y)
+			                        ? whole->pixels[(y + margin) * whole->stride + x + margin]
+			                        : 0;
+			if (part->pixels[y * part->stride + x] != want) {
+				bad = y * part->width + x;
+				break;
+			}
+		}
+	ck_assert_msg(bad < 0, "circle (%d, %d) r %d, clip [%d, %d) x [%d, %d): pixel (%d, %d)", cx,
+	              cy, r, clip.x0, clip.x1, clip.y0, clip.y1, bad % part->width,
+	              bad / part->width);
+}
+
 START_TEST(clip_is_subset)
 {
-	enum { S = 200 };
+	enum { S = 200, MARGIN = 260 };
 	Canvas whole, part;
-	canvas_new(&whole, S, S);
+	canvas_new(&whole, S + 2 * MARGIN, S + 2 * MARGIN);
 	canvas_new(&part, S, S);
 	unsigned long long seed = 3;
-	for (int k = 0; k < 300; k++) {
+	for (int k = 0; k < 1000; k++) {
 		int cx = test_range(&seed, -50, 250), cy = test_range(&seed, -50, 250);
 		int r = test_range(&seed, 0, 200);
 		Rect clip = {test_range(&seed, 0, 100), test_range(&seed, 0, 100),
 		             test_range(&seed, 100, 200), test_range(&seed, 100, 200)};
-		canvas_clear(&whole, 0);
-		canvas_clear(&part, 0);
-		circle_draw(&whole, cx, cy, r, 1);
-		canvas_set_clip(&part, clip);
-		circle_draw(&part, cx, cy, r, 1);
-		for (int y = 0; y < S; y++)
-			for (int x = 0; x < S; x++)
-				if (!rect_contains(clip, x, y))
-					whole.pixels[y * S + x] = 0;
-		ck_assert_msg(memcmp(whole.pixels, part.pixels, S * S * 4) == 0, "circle %d", k);
+		assert_clipped_is_cut_out(&whole, &part, cx, cy, r, clip);
 	}
+	canvas_free(&whole);
+	canvas_free(&part);
+}
+END_TEST
+
+/* Every radius to 40 with each clip edge crossing the circle at every height. */
+START_TEST(clip_edges_at_every_height)
+{
+	enum { S = 120, MARGIN = 50 };
+	Canvas whole, part;
+	canvas_new(&whole, S + 2 * MARGIN, S + 2 * MARGIN);
+	canvas_new(&part, S, S);
+	const Rect clip = {20, 20, 100, 100};
+	for (int r = 0; r <= 40; r++)
+		for (int d = -r - 1; d <= r + 1; d++) {
+			assert_clipped_is_cut_out(&whole, &part, 60, clip.y0 + d, r, clip);
+			assert_clipped_is_cut_out(&whole, &part, 60, clip.y1 - 1 + d, r, clip);
+			assert_clipped_is_cut_out(&whole, &part, clip.x0 + d, 60, r, clip);
+			assert_clipped_is_cut_out(&whole, &part, clip.x1 - 1 + d, 60, r, clip);
+			assert_clipped_is_cut_out(&whole, &part, clip.x0 + d, clip.y0 + d, r, clip);
+		}
 	canvas_free(&whole);
 	canvas_free(&part);
 }
@@ -171,6 +215,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, octant_points_near_circle);
 	tcase_add_test(t, octant_count_past_cap);
 	tcase_add_test(t, clip_is_subset);
+	tcase_add_test(t, clip_edges_at_every_height);
 	tcase_add_test(t, huge_circles_safe);
 	tcase_add_test(t, disc_inside_radius);
 	suite_add_tcase(s, t);

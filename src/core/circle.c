@@ -16,44 +16,128 @@ static inline void octant_step(int64_t *x, int64_t *y, int64_t *p)
 	(*x)++;
 }
 
-/* Walks x in [xa, xb] of the first octant, from the closed-form state at xa. */
-static void walk(Canvas *c, int64_t cx, int64_t cy, int64_t r, int64_t xa, int64_t xb,
-                 uint32_t color)
+/*
+ * The eight mirror images of first-octant point (x, y) about the centre, as
+ * the bits of an image mask: 0 (cx + x, cy + y), 1 (cx - x, cy + y),
+ * 2 (cx + x, cy - y), 3 (cx - x, cy - y), 4 (cx + y, cy + x),
+ * 5 (cx - y, cy + x), 6 (cx + y, cy - x), 7 (cx - y, cy - x).
+ */
+enum { ALL_IMAGES = 0xff };
+
+/*
+ * Walks x in [xa, xb] of the first octant (and no further than its end,
+ * x <= y), from the closed-form state at xa, lighting the images in mask.
+ * centre is the index of the centre pixel in the canvas's pixels, possibly
+ * outside them (it is only ever added to, never dereferenced): the caller
+ * passes only images that stay inside the clip over the whole range.  The offsets y * stride and x * stride follow the
+ * walk by additions.  Inlined with the constant ALL_IMAGES, the tests of
+ * the mask fold away; with another mask they are branches that go the
+ * same way at every step of one call.
+ */
+static inline __attribute__((always_inline)) void
+walk_images(uint32_t *pixels, ptrdiff_t centre, ptrdiff_t stride, int64_t r, int64_t xa,
+            int64_t xb, unsigned mask, uint32_t color)
 {
 	int64_t x = xa, y = octant_y_at(r, xa);
 	int64_t p = (x + 1) * (x + 1) + y * (y - 1) - r * r;
+	ptrdiff_t xs = (ptrdiff_t)x * stride, ys = (ptrdiff_t)y * stride;
 	while (x <= y && x <= xb) {
-		octant_plot8(c, cx, cy, x, y, color);
-		octant_step(&x, &y, &p);
-	}
-}
-
-/*
- * The whole outline of a circle inside the clip: the same octant walk
- * (octant_step, from x = 0, y = r, p = 1 - r), with the eight mirror
- * images written through pointers and no clipping.  The offsets y * stride
- * and x * stride follow the walk by additions.
- */
-static void walk_unclipped(Canvas *c, int cx, int cy, int r, uint32_t color)
-{
-	uint32_t *o = c->pixels + (ptrdiff_t)cy * c->stride + cx;
-	const ptrdiff_t stride = c->stride;
-	int64_t x = 0, y = r, p = 1 - (int64_t)r;
-	ptrdiff_t xs = 0, ys = (ptrdiff_t)r * stride;
-	while (x <= y) {
-		o[ys + x] = color;
-		o[ys - x] = color;
-		o[-ys + x] = color;
-		o[-ys - x] = color;
-		o[xs + y] = color;
-		o[xs - y] = color;
-		o[-xs + y] = color;
-		o[-xs - y] = color;
+		if (mask & 0x01) pixels[centre + ys + x] = color;
+		if (mask & 0x02) pixels[centre + ys - x] = color;
+		if (mask & 0x04) pixels[centre - ys + x] = color;
+		if (mask & 0x08) pixels[centre - ys - x] = color;
+		if (mask & 0x10) pixels[centre + xs + y] = color;
+		if (mask & 0x20) pixels[centre + xs - y] = color;
+		if (mask & 0x40) pixels[centre - xs + y] = color;
+		if (mask & 0x80) pixels[centre - xs - y] = color;
 		int64_t y_before = y;
 		octant_step(&x, &y, &p);
 		xs += stride;
 		if (y != y_before)
 			ys -= stride;
+	}
+}
+
+/* The largest s >= 0 with s * s < k, or -1 when k <= 0 (k < 2^62). */
+static int64_t isqrt_below(int64_t k)
+{
+	if (k <= 0)
+		return -1;
+	int64_t s = (int64_t)sqrt((double)k);
+	while (s > 0 && s * s >= k)
+		s--;
+	while ((s + 1) * (s + 1) < k)
+		s++;
+	return s;
+}
+
+/*
+ * The steps x in [0, r] at which the walk's y lies in [lo, hi]: [*a, *b],
+ * empty when *a > *b.  y(x) = octant_y_at(r, x) is the largest y with
+ * y^2 - y < r^2 - x^2, and y^2 - y does not decrease for y >= 0, so for
+ * lo >= 1:  y(x) >= lo  <=>  lo^2 - lo < r^2 - x^2  <=>  x^2 < r^2 - lo^2 + lo,
+ * a prefix of the steps; y(x) <= hi is the complement of y(x) >= hi + 1.
+ * As y(x) <= r, bounds past r are cut to r first (no product overflows).
+ */
+static void steps_with_y_in(int64_t r, int64_t lo, int64_t hi, int64_t *a, int64_t *b)
+{
+	*a = 0;
+	*b = r;
+	if (lo > r || hi < 0) {
+		*b = -1;
+		return;
+	}
+	if (lo >= 1)
+		*b = isqrt_below(r * r - lo * lo + lo);
+	if (hi < r)
+		*a = isqrt_below(r * r - (hi + 1) * (hi + 1) + (hi + 1)) + 1;
+}
+
+/*
+ * A circle that crosses the clip: each image is visible over one interval
+ * of steps (its coordinate along the walk's x moves monotonically, and so
+ * does the one along y), the intersection of the steps where each of its
+ * two coordinates lies in the clip.  The interval ends cut the octant into
+ * at most 16 pieces, over each of which the set of visible images is
+ * fixed; each piece is walked from its closed-form start with that set.
+ */
+static void walk_clipped(Canvas *c, int64_t cx, int64_t cy, int64_t r, uint32_t color)
+{
+	Rect k = c->clip;
+	/* Where cx + t, cx - t, cy + t and cy - t lie in the clip, for t >= 0. */
+	const int64_t lo[4] = {k.x0 - cx, cx - (k.x1 - 1), k.y0 - cy, cy - (k.y1 - 1)};
+	const int64_t hi[4] = {k.x1 - 1 - cx, cx - k.x0, k.y1 - 1 - cy, cy - k.y0};
+	/* For each image, the direction its x moves in and the one its y moves in. */
+	static const int along_x[8] = {0, 1, 0, 1, 2, 2, 3, 3};
+	static const int along_y[8] = {2, 2, 3, 3, 0, 1, 0, 1};
+	int64_t first[8], last[8], cuts[16];
+	int ncuts = 0;
+	for (int i = 0; i < 8; i++) {
+		int64_t ya, yb;
+		steps_with_y_in(r, lo[along_y[i]], hi[along_y[i]], &ya, &yb);
+		first[i] = imax64(imax64(lo[along_x[i]], ya), 0);
+		last[i] = imin64(imin64(hi[along_x[i]], yb), r);
+		if (first[i] <= last[i]) {
+			cuts[ncuts++] = first[i];
+			cuts[ncuts++] = last[i] + 1;
+		}
+	}
+	for (int i = 1; i < ncuts; i++)
+		for (int j = i; j > 0 && cuts[j] < cuts[j - 1]; j--) {
+			int64_t t = cuts[j]; cuts[j] = cuts[j - 1]; cuts[j - 1] = t;
+		}
+	/* Every visible image lies in the canvas, so its index does too. */
+	ptrdiff_t centre = (ptrdiff_t)cy * c->stride + (ptrdiff_t)cx;
+	for (int i = 0; i + 1 < ncuts; i++) {
+		int64_t xa = cuts[i], xb = cuts[i + 1] - 1;
+		if (xa > xb)
+			continue;
+		unsigned mask = 0;
+		for (int m = 0; m < 8; m++)
+			if (first[m] <= xa && xa <= last[m])
+				mask |= 1u << m;
+		if (mask)
+			walk_images(c->pixels, centre, c->stride, r, xa, xb, mask, color);
 	}
 }
 
@@ -65,12 +149,14 @@ void circle_draw(Canvas *c, int cx, int cy, int r, uint32_t color)
 	Rect k = c->clip;
 	if ((int64_t)cx - R >= k.x0 && (int64_t)cx + R < k.x1 && (int64_t)cy - R >= k.y0 &&
 	    (int64_t)cy + R < k.y1) {
-		walk_unclipped(c, cx, cy, r, color);
+		/* The whole outline inside the clip: every image at every step. */
+		walk_images(c->pixels, (ptrdiff_t)cy * c->stride + cx, c->stride, R, 0, R, ALL_IMAGES,
+		            color);
 		return;
 	}
-	OctantRuns runs = octant_visible_runs(k, cx, cy, R);
-	for (int i = 0; i < runs.n; i++)
-		walk(c, cx, cy, R, runs.a[i], runs.b[i], color);
+	if (cx + R < k.x0 || cx - R >= k.x1 || cy + R < k.y0 || cy - R >= k.y1)
+		return;
+	walk_clipped(c, cx, cy, R, color);
 }
 
 size_t circle_octant(int r, Point *out, size_t cap)
