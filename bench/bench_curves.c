@@ -47,7 +47,7 @@ void bench_curves(BenchEnv *env)
 {
 	(void)env;
 	Ctx x;
-	canvas_new(&x.c, 1920, 1080);
+	canvas_new_window(&x.c, 1920, 1080);
 	x.pts = malloc(3 * koch_points(KOCH_MAX_DEPTH) * sizeof *x.pts);
 	x.ctrl = malloc(200 * sizeof *x.ctrl);
 	x.scratch = malloc(200 * sizeof *x.scratch);

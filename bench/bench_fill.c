@@ -61,10 +61,11 @@ static void run_shape(Ctx *x, const char *what, bool with_memset)
 {
 	static const Connectivity conns[2] = {FILL_4, FILL_8};
 	Canvas saved;
-	canvas_new(&saved, W, H);
-	memcpy(saved.pixels, x->c.pixels, (size_t)W * H * 4);
+	canvas_new_window(&saved, W, H);
+	size_t bytes = (size_t)saved.stride * H * 4;
+	memcpy(saved.pixels, x->c.pixels, bytes);
 	for (int k = 0; k < 2; k++) {
-		memcpy(x->c.pixels, saved.pixels, (size_t)W * H * 4);
+		memcpy(x->c.pixels, saved.pixels, bytes);
 		x->conn = conns[k];
 		x->colour = x->cv_colour = 0;
 		do_flood(x);
@@ -73,7 +74,7 @@ static void run_shape(Ctx *x, const char *what, bool with_memset)
 		double ours = 0, ref = 0;
 		snprintf(label, sizeof label, "%s, %d-conn. (%zu px)", what, (int)x->conn, px);
 #ifdef CGBENCH_OPENCV
-		x->cv = cvfill_new(saved.pixels, W, H, W);
+		x->cv = cvfill_new(saved.pixels, W, H, saved.stride);
 		do_cv(x);
 		bench_pair(do_flood, do_cv, x, &ours, &ref);
 		bench_row(label, ours, "cv::floodFill", ref, (double)px / 1e6, "Mpx/s");
@@ -131,7 +132,7 @@ static void noise(Canvas *c)
 		s ^= s << 25;
 		s ^= s >> 27;
 		if ((s * 2685821657736338717ULL) >> 33 < (1ULL << 31) * 3 / 10)
-			c->pixels[i] = WALL;
+			c->pixels[(i / W) * c->stride + i % W] = WALL;
 	}
 	c->pixels[0] = 0;
 }
@@ -147,7 +148,7 @@ static void diagonal_checkerboard(Canvas *c)
 {
 	for (int y = 0; y < H; y++)
 		for (int x = 0; x < W; x++)
-			c->pixels[y * W + x] = ((x + y) / 9 + (x - y + 9 * H) / 9) % 2 ? WALL : 0;
+			c->pixels[y * c->stride + x] = ((x + y) / 9 + (x - y + 9 * H) / 9) % 2 ? WALL : 0;
 }
 
 /* A square spiral: a 3-pixel corridor between 1-pixel walls, from the top-left corner inwards. */
@@ -169,7 +170,7 @@ void bench_fill(BenchEnv *env)
 {
 	(void)env;
 	Ctx x = {.seed_x = 1, .seed_y = 1};
-	canvas_new(&x.c, W, H);
+	canvas_new_window(&x.c, W, H);
 #ifdef CGBENCH_OPENCV
 	bench_heading("Flood fill on 1920x1080 (ratio = cv::floodFill's time / ours, same image, 8UC3)");
 #else

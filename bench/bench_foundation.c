@@ -31,7 +31,7 @@ static void do_memset(void *p)
 {
 	ClearCtx *x = p;
 	x->color ^= 0x01;
-	memset(x->c.pixels, (int)(x->color & 0xff), (size_t)x->c.width * (size_t)x->c.height * 4);
+	memset(x->c.pixels, (int)(x->color & 0xff), (size_t)x->c.stride * (size_t)x->c.height * 4);
 }
 
 void bench_canvas(BenchEnv *env)
@@ -39,7 +39,7 @@ void bench_canvas(BenchEnv *env)
 	(void)env;
 	bench_heading("Canvas clear, 1920x1080 (memory bandwidth)");
 	ClearCtx x;
-	canvas_new(&x.c, 1920, 1080);
+	canvas_new_window(&x.c, 1920, 1080);
 	x.color = 0x123456;
 	double ours, ref;
 	bench_pair(do_clear, do_memset, &x, &ours, &ref);
@@ -199,7 +199,7 @@ void bench_polyfill(BenchEnv *env)
 {
 	bench_heading("Scan-line polygon fill, 1920x1080");
 	FillCtx *x = calloc(1, sizeof *x);
-	canvas_new(&x->c, 1920, 1080);
+	canvas_new_window(&x->c, 1920, 1080);
 	x->dpy = env->dpy;
 	x->pix = XCreatePixmap(env->dpy, RootWindow(env->dpy, env->screen), 1920, 1080, 24);
 	x->gc = XCreateGC(env->dpy, x->pix, 0, NULL);

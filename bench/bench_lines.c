@@ -109,7 +109,7 @@ static void line_rows(Ctx *x, LineSet set, const char *what)
 void bench_lines(BenchEnv *env)
 {
 	Ctx x = {.dpy = env->dpy};
-	canvas_new(&x.c, W, H);
+	canvas_new_window(&x.c, W, H);
 	x.pix = XCreatePixmap(env->dpy, RootWindow(env->dpy, env->screen), W, H, 24);
 	x.gc = XCreateGC(env->dpy, x.pix, 0, NULL);
 	XSetForeground(env->dpy, x.gc, 0xffffff);

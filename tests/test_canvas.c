@@ -54,20 +54,46 @@ END_TEST
 START_TEST(span_every_alignment_and_length)
 {
 	enum { W = 400, H = 3, BG = 0x111111, INK = 0xabcdef };
+	for (int window = 0; window < 2; window++) {
+		Canvas c;
+		ck_assert(window ? canvas_new_window(&c, W, H) : canvas_new(&c, W, H));
+		for (int x0 = 0; x0 < 40; x0++)
+			for (int n = 0; n <= 300; n++) {
+				canvas_clear(&c, BG);
+				canvas_span(&c, 1, x0, x0 + n, INK);
+				int bad = -1;
+				for (int y = 0; y < H && bad < 0; y++)
+					for (int x = 0; x < W; x++) {
+						bool in = y == 1 && x >= x0 && x < x0 + n;
+						if (c.pixels[y * c.stride + x] != (in ? (uint32_t)INK : (uint32_t)BG))
+							bad = y * W + x;
+					}
+				ck_assert_msg(bad < 0, "span [%d, %d): pixel (%d, %d)", x0, x0 + n, bad % W,
+				              bad / W);
+			}
+		canvas_free(&c);
+	}
+}
+END_TEST
+
+/* The window canvas's rows: whole cache lines, an odd number, at most 32 pixels of pad. */
+START_TEST(window_stride_is_an_odd_number_of_lines)
+{
+	for (int w = 1; w <= 32768; w++) {
+		int s = canvas_window_stride(w);
+		if (s < w || s % 16 != 0 || (s / 16) % 2 != 1 || s - w >= 32)
+			ck_abort_msg("width %d: stride %d", w, s);
+	}
+	ck_assert_int_eq(canvas_window_stride(1920), 1936);
+	ck_assert_int_eq(canvas_window_stride(640), 656);
+	ck_assert_int_eq(canvas_window_stride(800), 816);
 	Canvas c;
-	ck_assert(canvas_new(&c, W, H));
-	for (int x0 = 0; x0 < 40; x0++)
-		for (int n = 0; n <= 300; n++) {
-			canvas_clear(&c, BG);
-			canvas_span(&c, 1, x0, x0 + n, INK);
-			for (int y = 0; y < H; y++)
-				for (int x = 0; x < W; x++) {
-					bool in = y == 1 && x >= x0 && x < x0 + n;
-					ck_assert_msg(c.pixels[y * W + x] == (in ? (uint32_t)INK : (uint32_t)BG),
-					              "span [%d, %d): pixel (%d, %d)", x0, x0 + n, x, y);
-				}
-		}
+	ck_assert(canvas_new_window(&c, 1920, 2));
+	ck_assert_int_eq(c.stride, 1936);
+	ck_assert_int_eq(c.width, 1920);
 	canvas_free(&c);
+	ck_assert(!canvas_new_window(&c, 0, 2));
+	ck_assert_ptr_null(c.pixels);
 }
 END_TEST
 
@@ -218,6 +244,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, bad_sizes_refused);
 	tcase_add_test(t, fill_rect_half_open);
 	tcase_add_test(t, span_every_alignment_and_length);
+	tcase_add_test(t, window_stride_is_an_odd_number_of_lines);
 	tcase_add_test(t, huge_coordinates_are_clipped);
 	tcase_add_test(t, clip_rect_limits_writes);
 	tcase_add_test(t, sub_canvas_views_pixels);

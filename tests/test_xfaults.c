@@ -159,7 +159,8 @@ END_TEST
 
 /*
  * A 32767x32767 window: the picture is drawn at the screen's size (the
- * cap), in a segment no larger than the screen, shown in the window's
+ * cap), in a segment no larger than the screen (in rows of the window
+ * canvas's stride, canvas_window_stride), shown in the window's
  * top-left with black beyond it; shrunk back, the window is right again.
  */
 START_TEST(huge_window_draws_screen_size)
@@ -177,7 +178,7 @@ START_TEST(huge_window_draws_screen_size)
 	ck_assert_int_eq(wait_for_picture(&r, &want, 10000), 0);
 	long mode = 0;
 	long bytes = segment_bytes(r.pid, &mode);
-	ck_assert_msg(bytes > 0 && bytes <= (long)SCREEN_W * SCREEN_H * 4,
+	ck_assert_msg(bytes > 0 && bytes <= (long)canvas_window_stride(SCREEN_W) * SCREEN_H * 4,
 	              "a %ld-byte segment for a %dx%d screen", bytes, SCREEN_W, SCREEN_H);
 	canvas_free(&want);
 	app_free(a);

@@ -29,7 +29,7 @@ typedef struct {
 	int width, height;
 	int stride; /* in pixels */
 	Rect clip;
-	bool owns; /* pixels were allocated by canvas_new */
+	bool owns; /* pixels were allocated by canvas_new or canvas_new_window */
 	struct TextLog *texts; /* where text drawn here is recorded, or NULL (textlog.h) */
 	bool no_text; /* font_draw lays text out but draws no pixels (a picture without its text) */
 } Canvas;
@@ -46,6 +46,22 @@ static inline uint32_t rgb(unsigned r, unsigned g, unsigned b)
  * out of memory.
  */
 bool canvas_new(Canvas *c, int width, int height);
+
+/*
+ * canvas_window_stride is the row length, in pixels, of the canvas the
+ * program draws its window in (the backbuffer's image, and
+ * canvas_new_window): at least width, in whole 64-byte cache lines, and an
+ * odd number of them.  A row of an even number of lines (1920 pixels are
+ * 120) puts the pixels of a column into a few of the cache's sets, which
+ * then evict one another: a vertical line of 1080 pixels on such rows was
+ * stored at 12 cycles a pixel, against 1.2 on rows one line longer.  The
+ * pad costs at most 32 pixels a row.  canvas_new keeps rows packed
+ * (stride = width), as the file formats and the tests read them.
+ */
+int canvas_window_stride(int width);
+
+/* canvas_new_window is canvas_new with rows canvas_window_stride(width) apart. */
+bool canvas_new_window(Canvas *c, int width, int height);
 
 /* canvas_wrap describes caller-owned memory (recording no text); canvas_free will not free it. */
 void canvas_wrap(Canvas *c, uint32_t *pixels, int width, int height, int stride);

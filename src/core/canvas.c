@@ -15,17 +15,40 @@
 
 enum { CANVAS_MAX_SIDE = 32768 };
 
+static bool canvas_alloc(Canvas *c, int width, int height, int stride)
+{
+	uint32_t *px = calloc((size_t)stride * (size_t)height, sizeof *px);
+	if (!px)
+		return false;
+	canvas_wrap(c, px, width, height, stride);
+	c->owns = true;
+	return true;
+}
+
+static bool size_valid(int width, int height)
+{
+	return width >= 1 && height >= 1 && width <= CANVAS_MAX_SIDE && height <= CANVAS_MAX_SIDE;
+}
+
 bool canvas_new(Canvas *c, int width, int height)
 {
 	memset(c, 0, sizeof *c);
-	if (width < 1 || height < 1 || width > CANVAS_MAX_SIDE || height > CANVAS_MAX_SIDE)
-		return false;
-	uint32_t *px = calloc((size_t)width * (size_t)height, sizeof *px);
-	if (!px)
-		return false;
-	canvas_wrap(c, px, width, height, width);
-	c->owns = true;
-	return true;
+	return size_valid(width, height) && canvas_alloc(c, width, height, width);
+}
+
+enum { LINE_PIXELS = 16 }; /* 64-byte cache lines */
+
+int canvas_window_stride(int width)
+{
+	int lines = (width + LINE_PIXELS - 1) / LINE_PIXELS;
+	return (lines | 1) * LINE_PIXELS;
+}
+
+bool canvas_new_window(Canvas *c, int width, int height)
+{
+	memset(c, 0, sizeof *c);
+	return size_valid(width, height) &&
+	       canvas_alloc(c, width, height, canvas_window_stride(width));
 }
 
 void canvas_wrap(Canvas *c, uint32_t *pixels, int width, int height, int stride)

@@ -97,7 +97,7 @@ static bool memory_errno(int e)
 static SharedResult make_shared(Backbuffer *b, int w, int h)
 {
 	XImage *img = XShmCreateImage(b->dpy, b->visual, (unsigned)b->depth, ZPixmap, NULL, &b->seg,
-	                              (unsigned)w, (unsigned)h);
+	                              (unsigned)canvas_window_stride(w), (unsigned)h);
 	if (!img)
 		return SHARED_NO_MEMORY;
 	size_t size = (size_t)img->bytes_per_line * (size_t)img->height;
@@ -133,7 +133,7 @@ static SharedResult make_shared(Backbuffer *b, int w, int h)
 static bool make_plain(Backbuffer *b, int w, int h)
 {
 	XImage *img = XCreateImage(b->dpy, b->visual, (unsigned)b->depth, ZPixmap, 0, NULL,
-	                           (unsigned)w, (unsigned)h, 32, 0);
+	                           (unsigned)canvas_window_stride(w), (unsigned)h, 32, 0);
 	if (!img)
 		return false;
 	img->data = malloc((size_t)img->bytes_per_line * (size_t)h);
@@ -163,7 +163,7 @@ bool backbuffer_resize(Backbuffer *b, int w, int h)
 	if (next.direct) {
 		canvas_wrap(&next.canvas, (uint32_t *)(void *)next.image->data, w, h,
 		            next.image->bytes_per_line / 4);
-	} else if (!canvas_new(&next.canvas, w, h)) {
+	} else if (!canvas_new_window(&next.canvas, w, h)) {
 		release_image(&next);
 		return false;
 	}
