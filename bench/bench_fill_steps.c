@@ -60,7 +60,7 @@ void bench_steps_fill(void)
 {
 	bench_heading("Stepping a 1920x1080 teaching flood fill (target: under 16 ms a step)");
 	Ctx x = {app_new(W, H), {0}, false};
-	if (!x.app || !canvas_new(&x.c, W, H) || !app_open(x.app, lab_find("fill"))) {
+	if (!x.app || !canvas_new_window(&x.c, W, H) || !app_open(x.app, lab_find("fill"))) {
 		printf("  out of memory\n");
 		return;
 	}

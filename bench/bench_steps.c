@@ -81,7 +81,7 @@ void bench_steps(BenchEnv *env)
 	StepCtx s = {.app = app_new(W, H)};
 	Script script;
 	char err[256];
-	if (!s.app || !canvas_new(&s.c, W, H) ||
+	if (!s.app || !canvas_new_window(&s.c, W, H) ||
 	    !script_parse("click 1 400 300\nclick 1 1399 650\nkey z\nkey T\nkey Right\n", &script, err,
 	                  sizeof err)) {
 		fprintf(stderr, "cgbench: steps: out of memory\n");
@@ -104,7 +104,7 @@ void bench_steps(BenchEnv *env)
 	/* A Bresenham line of a million steps: its table has 1,000,000 rows. */
 	TableCtx t = {.trace = trace_bresenham(0, 0, 1000000, 377777),
 	              .cells = malloc(TRACE_MAX_COLS * sizeof(TraceCell)), .cached = -1};
-	if (!t.trace || !t.cells || !canvas_new(&t.c, W, H)) {
+	if (!t.trace || !t.cells || !canvas_new_window(&t.c, W, H)) {
 		fprintf(stderr, "cgbench: steps: out of memory\n");
 		return;
 	}
