@@ -29,10 +29,11 @@ enum { ALL_IMAGES = 0xff };
  * x <= y), from the closed-form state at xa, lighting the images in mask.
  * centre is the index of the centre pixel in the canvas's pixels, possibly
  * outside them (it is only ever added to, never dereferenced): the caller
- * passes only images that stay inside the clip over the whole range.  The offsets y * stride and x * stride follow the
- * walk by additions.  Inlined with the constant ALL_IMAGES, the tests of
- * the mask fold away; with another mask they are branches that go the
- * same way at every step of one call.
+ * passes only images that stay inside the clip over the whole range.  The
+ * offsets y * stride and x * stride follow the walk by additions.  Inlined
+ * with the constant ALL_IMAGES, the tests of the mask fold away; with
+ * another mask they are branches that go the same way at every step of
+ * one call.
  */
 static inline __attribute__((always_inline)) void
 walk_images(uint32_t *pixels, ptrdiff_t centre, ptrdiff_t stride, int64_t r, int64_t xa,

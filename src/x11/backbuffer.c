@@ -136,7 +136,7 @@ static bool make_plain(Backbuffer *b, int w, int h)
 	                           (unsigned)canvas_window_stride(w), (unsigned)h, 32, 0);
 	if (!img)
 		return false;
-	img->data = malloc((size_t)img->bytes_per_line * (size_t)h);
+	img->data = calloc((size_t)h, (size_t)img->bytes_per_line); /* the pad columns stay black */
 	if (!img->data) {
 		XDestroyImage(img);
 		return false;
@@ -194,13 +194,21 @@ void backbuffer_present(Backbuffer *b)
 	if (!b->direct)
 		pixfmt_convert(&b->format, &b->canvas, 0, b->height, (unsigned char *)b->image->data,
 		               b->image->bytes_per_line);
+	/*
+	 * Whole rows, the pad columns past the canvas's width included: they
+	 * are black (zeroed when made, and never drawn: every write is clipped
+	 * to the canvas's width) and land beyond the window's right edge or on
+	 * the border backbuffer_clear_beyond paints black anyway.  The X server
+	 * puts a shared image of whole rows straight from the segment; a
+	 * narrower part of it goes through a copy, measured 1.5x slower at
+	 * 1920x1080.
+	 */
+	unsigned w = (unsigned)b->image->width, h = (unsigned)b->height;
 	if (b->shm) {
-		XShmPutImage(b->dpy, b->win, b->gc, b->image, 0, 0, 0, 0, (unsigned)b->width,
-		             (unsigned)b->height, True);
+		XShmPutImage(b->dpy, b->win, b->gc, b->image, 0, 0, 0, 0, w, h, True);
 		b->busy = true;
 	} else {
-		XPutImage(b->dpy, b->win, b->gc, b->image, 0, 0, 0, 0, (unsigned)b->width,
-		          (unsigned)b->height);
+		XPutImage(b->dpy, b->win, b->gc, b->image, 0, 0, 0, 0, w, h);
 	}
 }
 

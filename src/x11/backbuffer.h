@@ -17,7 +17,7 @@
  * When the visual is the canvas's own layout the canvas is the image's
  * memory; otherwise the canvas is separate and converted when presented.
  * Either way its rows are canvas_window_stride(width) pixels apart: the
- * image is that wide, and only its first width columns are presented.
+ * image is that wide, its columns past width black.
  */
 
 #include <X11/Xlib.h>
