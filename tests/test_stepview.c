@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cglab/line.h"
+#include "cglab/textlog.h"
 #include "labs/keys.h"
 #include "labs/stepper.h"
 #include "labs/tablepanel.h"
@@ -305,6 +306,70 @@ START_TEST(table_on_demand)
 }
 END_TEST
 
+static void wide_cells(const void *ctx, int64_t row, size_t col, char *buf, size_t len)
+{
+	(void)ctx;
+	snprintf(buf, len, "%lld.%zu-wide", (long long)row, col);
+}
+
+/*
+ * The header's strings: the marker ("+N more") and how many column headers
+ * are drawn beside it; *overlap when any two strings drawn overlap.
+ */
+static void header_strings(Rect r, size_t *headers, long *more, bool *overlap)
+{
+	static const char *const names[] = {"column 0", "column 1", "column 2", "column 3",
+	                                    "column 4", "column 5", "column 6", "column 7"};
+	TableSource src = {"wide", 8, names, 20, wide_cells, NULL};
+	Canvas c;
+	canvas_new(&c, 1000, 300);
+	TextLog log = {0};
+	textlog_start(&log, &c);
+	TableView view = {0, false};
+	table_draw(&c, r, &src, 0, &view);
+	*headers = 0;
+	*more = -1;
+	/* The strings come in order: the title, then the header's. */
+	int header_y = -1, ink = 0;
+	for (size_t i = 0; i < log.n && header_y < 0; i++)
+		if (log.boxes[i].kind == TEXT_INK && ink++ == 1)
+			header_y = log.boxes[i].y;
+	for (size_t i = 0; i < log.n; i++) {
+		const TextBox *b = &log.boxes[i];
+		if (b->kind != TEXT_INK || b->y != header_y)
+			continue;
+		if (b->text[0] == '+')
+			ck_assert_int_eq(sscanf(b->text, "+%ld more", more), 1);
+		else
+			(*headers)++;
+	}
+	size_t i, j;
+	*overlap = textlog_overlap(&log, &i, &j);
+	textlog_free(&log);
+	canvas_free(&c);
+}
+
+/* Columns left out of a narrow panel are counted at the header's end. */
+START_TEST(table_counts_columns_left_out)
+{
+	size_t headers;
+	long more;
+	bool overlap;
+	header_strings((Rect){0, 0, 1000, 300}, &headers, &more, &overlap);
+	ck_assert_uint_eq(headers, 8);
+	ck_assert_int_eq(more, -1); /* all shown: no marker */
+	ck_assert(!overlap);
+	for (int w = 100; w <= 1000; w += 20) {
+		header_strings((Rect){0, 0, w, 300}, &headers, &more, &overlap);
+		/* Narrow panels leave columns out; every column is either drawn or counted. */
+		ck_assert_msg(w > 400 || more > 0, "panel %d wide: no marker", w);
+		ck_assert_msg(more > 0 ? headers + (size_t)more == 8 : headers == 8 && more == -1,
+		              "panel %d wide: %zu headers and +%ld more", w, headers, more);
+		ck_assert_msg(!overlap, "panel %d wide: strings overlap", w);
+	}
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("stepview");
@@ -321,6 +386,7 @@ Suite *make_suite(void)
 	suite_add_tcase(s, t);
 	t = tcase_create("table");
 	tcase_add_test(t, table_on_demand);
+	tcase_add_test(t, table_counts_columns_left_out);
 	suite_add_tcase(s, t);
 	return s;
 }

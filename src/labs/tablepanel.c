@@ -1,3 +1,4 @@
+#include <stdio.h>
 #include <string.h>
 
 #include "cglab/font.h"
@@ -44,6 +45,23 @@ static void clamp_top(TableView *view, const TableSource *src, Rect r)
 		view->top = 0;
 }
 
+/*
+ * How many of the ncols columns of the given widths are shown between x0
+ * and right: those that fit whole, then the next one narrowed to the room
+ * left (its texts shortened, label.h) if a few characters fit there, its
+ * width then set to that room.
+ */
+static size_t fit_columns(int *width, size_t ncols, int x0, int right)
+{
+	size_t fit = 0;
+	int x = x0;
+	for (; fit < ncols && x + width[fit] <= right; x += width[fit] + COL_GAP)
+		fit++;
+	if (fit < ncols && right - x >= 4 * FONT_CELL_W)
+		width[fit++] = right - x;
+	return fit;
+}
+
 void table_draw(Canvas *c, Rect r, const TableSource *src, int64_t current, TableView *view)
 {
 	int visible = table_rows_visible(r);
@@ -77,31 +95,39 @@ void table_draw(Canvas *c, Rect r, const TableSource *src, int64_t current, Tabl
 				width[j] = w;
 		}
 	/*
-	 * The columns that fit whole in the panel, then the next one narrowed to
-	 * the room left (its texts shortened, label.h) if a few characters fit;
-	 * those past the panel's right edge are left out.
+	 * When some columns do not fit, the header ends in a marker that says
+	 * how many are left out (the export, Ctrl+E, has them all), and the
+	 * columns fit in the room left of it.  Its width allows for the most
+	 * there can be, so the count is known only after the columns are fitted.
 	 */
-	size_t fit = 0;
-	int x = r.x0 + PAD;
-	for (; fit < ncols && x + width[fit] <= r.x1 - PAD; x += width[fit] + COL_GAP)
-		fit++;
-	if (fit < ncols && r.x1 - PAD - x >= 4 * FONT_CELL_W)
-		width[fit++] = r.x1 - PAD - x;
+	const int x0 = r.x0 + PAD, right = r.x1 - PAD;
+	size_t fit = fit_columns(width, ncols, x0, right);
+	char more[32] = "";
+	int more_x = right;
+	if (fit < src->ncols) {
+		snprintf(more, sizeof more, "+%zu more", src->ncols);
+		more_x = right - font_text_width(more, 1);
+		fit = fit_columns(width, ncols, x0, more_x - COL_GAP);
+		snprintf(more, sizeof more, "+%zu more", src->ncols - fit);
+		more_x = right - font_text_width(more, 1);
+	}
 	ncols = fit;
 
 	int hy = r.y0 + PAD + ROW_H;
 	canvas_fill_rect(c, (Rect){r.x0, hy - 1, r.x1, hy + ROW_H - 1}, THEME_TABLE_HEAD);
 	char fitted[TABLE_CELL_LEN];
-	x = r.x0 + PAD;
+	int x = x0;
 	for (size_t j = 0; j < ncols; x += width[j] + COL_GAP, j++) {
 		label_fit(fitted, sizeof fitted, src->headers[j], width[j]);
 		font_draw(c, x, hy, fitted, THEME_DIM, 1);
 	}
+	if (more[0])
+		font_draw(c, more_x, hy, more, THEME_DIM, 1);
 	for (int64_t row = view->top; row < end; row++) {
 		int y = rows_top(r) + (int)(row - view->top) * ROW_H;
 		if (row == current)
 			canvas_fill_rect(c, (Rect){r.x0, y - 1, r.x1, y + ROW_H - 1}, THEME_TABLE_ROW_HI);
-		x = r.x0 + PAD;
+		x = x0;
 		for (size_t j = 0; j < ncols; j++) {
 			src->cell(src->ctx, row, j, cell, sizeof cell);
 			label_fit(fitted, sizeof fitted, cell, width[j]);
