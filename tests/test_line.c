@@ -615,6 +615,61 @@ START_TEST(draw_matches_walk_and_rule)
 }
 END_TEST
 
+/* Walks a line drawn in colour 1, checking and erasing each pixel; *bad when one was not lit. */
+typedef struct {
+	Canvas *c;
+	bool bad;
+	int64_t n;
+} Eraser;
+
+static void visit_erase(void *ctx, int x, int y, int64_t i)
+{
+	Eraser *e = ctx;
+	(void)i;
+	uint32_t *p = &e->c->pixels[(size_t)y * (size_t)e->c->stride + (size_t)x];
+	e->bad |= *p != 1;
+	*p = 0;
+	e->n++;
+}
+
+/*
+ * Lines with long major axes inside tall, wide and square canvases (the
+ * fixed-point walk's rounding argument needs majors up to 32767): each
+ * lights exactly the walk's pixels, checked by walking it and erasing what
+ * it lit; the canvas is empty after each erase when nothing else was lit.
+ */
+START_TEST(lines_long_majors)
+{
+	static const int sizes[3][2] = {{40, 32768}, {32768, 40}, {2048, 2048}};
+	unsigned long long seed = 77;
+	for (int s = 0; s < 3; s++) {
+		int w = sizes[s][0], h = sizes[s][1];
+		Canvas c;
+		ck_assert(canvas_new(&c, w, h));
+		for (int k = 0; k < 400; k++) {
+			int x0 = test_range(&seed, 0, w - 1), x1 = test_range(&seed, 0, w - 1);
+			int y0 = test_range(&seed, 0, h - 1), y1 = test_range(&seed, 0, h - 1);
+			if (k % 8 == 0) { /* the longest: end to end */
+				if (h > w)
+					y0 = 0, y1 = h - 1;
+				else
+					x0 = 0, x1 = w - 1;
+			}
+			line_draw(&c, x0, y0, x1, y1, 1);
+			Eraser e = {&c, false, 0};
+			line_walk(c.clip, x0, y0, x1, y1, visit_erase, &e);
+			bool clean = true;
+			for (size_t i = 0; clean && i < (size_t)w * (size_t)h; i++)
+				clean = c.pixels[i] == 0;
+			ck_assert_msg(!e.bad && clean && e.n == line_steps(x0, y0, x1, y1) + 1,
+			              "(%d, %d)-(%d, %d) on %dx%d: %s", x0, y0, x1, y1, w, h,
+			              e.bad ? "a pixel of the walk not lit" : "a pixel off the walk lit");
+		}
+		canvas_free(&c);
+	}
+}
+END_TEST
+
 /* line_dda_draw against line_dda_walk, which evaluates the double expression at every step. */
 static void check_dda(Canvas *c[2], Rect clip, int x0, int y0, int x1, int y1)
 {
@@ -731,6 +786,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, four_connected_properties);
 #if defined(__SIZEOF_INT128__)
 	tcase_add_test(t, draw_matches_walk_and_rule);
+	tcase_add_test(t, lines_long_majors);
 #endif
 	suite_add_tcase(s, t);
 	t = tcase_create("dda");

@@ -178,8 +178,9 @@ static void steps_wide(uint32_t *p, int64_t r, int64_t two_dx, int64_t two_ady,
 
 /*
  * x-major lines whose runs average at least this many pixels are drawn by
- * run-slice; the rest by the double step, which measured faster for every
- * shorter run (and for all y-major lines, where a run is no span).
+ * run-slice; the rest by the double step (or, inside the clip, by
+ * fixed_walk), which measured faster for every shorter run (and for all
+ * y-major lines, where a run is no span).
  */
 enum { RUN_SLICE_MIN = 8 };
 
@@ -205,6 +206,42 @@ static void solid_walk(uint32_t *p, int64_t r, int64_t two_dx, int64_t two_ady,
 	}
 }
 
+/*
+ * Lines inside the clip, in fixed point: all steep lines, and shallow ones
+ * whose runs are too short for run-slice.  With n the major length
+ * (n >= 1) and m the minor one, pixel i (0 <= i <= n) lies at minor offset
+ * k(i) = floor((2m i + n) / 2n), the walk's rule, and that equals
+ * floor((i M + 2^31) / 2^32) for M = ceil(2^32 m / n).  Writing
+ * M = 2^32 m / n + e with 0 <= e < 1, (i M + 2^31) / 2^32 is
+ * (2m i + n) / 2n + i e / 2^32: too large by less than n / 2^32, which is
+ * under 1 / 2n while 2 n^2 < 2^32 (n <= 46340); and (2m i + n) / 2n, an
+ * integer over 2n, is at least 1 / 2n below the next integer, so the floor
+ * is the same.  Both ends inside the clip make n <= 32767; a clipped line
+ * can be any length, and keeps the exact walk above.  Two walkers, from
+ * the first pixel and from the middle, each add M a step.  Measured
+ * against the double step on the benchmark's random lines, whose stores
+ * mostly miss the cache (BENCHMARKS.md): 4-10 percent faster on steep
+ * lines, 3-5 percent on shallow ones.
+ */
+static void fixed_walk(uint32_t *p, int n, int m, ptrdiff_t major_step, ptrdiff_t minor_step,
+                       uint32_t color)
+{
+	const uint64_t M = (((uint64_t)m << 32) + (uint64_t)n - 1) / (uint64_t)n;
+	const int half = (n + 1) / 2; /* the first walker's pixels, and the second's */
+	uint64_t a = 1ull << 31, b = a + (uint64_t)half * M;
+	uint32_t *front = p, *middle = p + (ptrdiff_t)half * major_step;
+	for (int i = 0; i < half; i++) {
+		front[(ptrdiff_t)(a >> 32) * minor_step] = color;
+		middle[(ptrdiff_t)(b >> 32) * minor_step] = color;
+		front += major_step;
+		middle += major_step;
+		a += M;
+		b += M;
+	}
+	if ((n + 1) % 2) /* the last pixel, n, with an odd count */
+		middle[(ptrdiff_t)(b >> 32) * minor_step] = color;
+}
+
 void line_draw(Canvas *c, int x0, int y0, int x1, int y1, uint32_t color)
 {
 	Rect k = c->clip;
@@ -222,12 +259,14 @@ void line_draw(Canvas *c, int x0, int y0, int x1, int y1, uint32_t color)
 			x0 = x1, y0 = y1, dx = -dx, dy = -dy;
 		}
 		uint32_t *p = c->pixels + (ptrdiff_t)y0 * c->stride + x0;
-		if (xmajor)
-			solid_walk(p, adx, 2 * (int64_t)adx, 2 * (int64_t)ady, 1,
-			           dy < 0 ? -(ptrdiff_t)c->stride : c->stride, (int64_t)adx + 1, color);
+		ptrdiff_t down = dy < 0 ? -(ptrdiff_t)c->stride : c->stride;
+		if (xmajor && (ady == 0 || (int64_t)ady * RUN_SLICE_MIN <= adx))
+			solid_walk(p, adx, 2 * (int64_t)adx, 2 * (int64_t)ady, 1, down, (int64_t)adx + 1,
+			           color);
+		else if (xmajor)
+			fixed_walk(p, adx, ady, 1, down, color);
 		else
-			solid_walk(p, ady, 2 * (int64_t)ady, 2 * (int64_t)adx, c->stride, dx < 0 ? -1 : 1,
-			           (int64_t)ady + 1, color);
+			fixed_walk(p, ady, adx, c->stride, dx < 0 ? -1 : 1, color);
 		return;
 	}
 	Walk w;
