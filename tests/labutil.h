@@ -14,23 +14,34 @@
 
 enum { LAB_W = 640, LAB_H = 480 };
 
-/* Replays script in lab (NULL: the home screen) and draws the frame into c. */
-static inline App *lab_run(const char *lab, const char *script, Canvas *c)
+/* lab_replay replays script on a; the test fails on a script that does not parse or replay. */
+static inline void lab_replay(App *a, const char *script)
 {
-	App *a = app_new(LAB_W, LAB_H);
-	ck_assert_ptr_nonnull(a);
-	if (lab)
-		ck_assert(app_open(a, lab_find(lab)));
 	Script s;
 	char err[256];
 	ck_assert_msg(script_parse(script, &s, err, sizeof err), "%s", err);
 	ck_assert_msg(replay_script(a, &s, err, sizeof err), "%s", err);
 	script_free(&s);
-	int w, h;
+}
+
+/* Replays script in lab (NULL: the home screen) at w x h and draws the frame into c. */
+static inline App *lab_run_size(const char *lab, const char *script, int w, int h, Canvas *c)
+{
+	App *a = app_new(w, h);
+	ck_assert_ptr_nonnull(a);
+	if (lab)
+		ck_assert(app_open(a, lab_find(lab)));
+	lab_replay(a, script);
 	app_size(a, &w, &h);
 	ck_assert(canvas_new(c, w, h));
 	app_draw(a, c);
 	return a;
+}
+
+/* lab_run_size at LAB_W x LAB_H. */
+static inline App *lab_run(const char *lab, const char *script, Canvas *c)
+{
+	return lab_run_size(lab, script, LAB_W, LAB_H, c);
 }
 
 /* lab_status writes the status line's text after replaying script in lab. */

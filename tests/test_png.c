@@ -288,11 +288,7 @@ static App *run_with_clock(const char *lab, const char *script, Canvas *c)
 	App *a = app_new(LAB_W, LAB_H);
 	app_open(a, lab_find(lab));
 	app_set_clock(a, fixed_now, NULL);
-	Script s;
-	char err[256];
-	ck_assert_msg(script_parse(script, &s, err, sizeof err), "%s", err);
-	ck_assert_msg(replay_script(a, &s, err, sizeof err), "%s", err);
-	script_free(&s);
+	lab_replay(a, script);
 	if (c) {
 		canvas_new(c, LAB_W, LAB_H);
 		app_draw(a, c);

@@ -28,6 +28,7 @@
 #include "app/uiscale.h"
 #include "labs/keys.h"
 #include "labs/theme.h"
+#include "labutil.h"
 #include "testutil.h"
 #include "xdrive.h"
 #include "xvfb.h"
@@ -162,16 +163,8 @@ END_TEST
 /* The scale-1 picture of lab at w x h after script, magnified s times by hand. */
 static void magnified_after(const char *lab, const char *script, int w, int h, int s, Canvas *out)
 {
-	App *a = app_new(w, h);
-	ck_assert(app_open(a, lab_find(lab)));
-	Script sc;
-	char err[256];
-	ck_assert_msg(script_parse(script, &sc, err, sizeof err), "%s", err);
-	ck_assert_msg(replay_script(a, &sc, err, sizeof err), "%s", err);
-	script_free(&sc);
 	Canvas one;
-	ck_assert(canvas_new(&one, w, h));
-	app_draw(a, &one);
+	App *a = lab_run_size(lab, script, w, h, &one);
 	ck_assert(canvas_new(out, w * s, h * s));
 	for (int y = 0; y < h * s; y++)
 		for (int x = 0; x < w * s; x++)

@@ -12,6 +12,7 @@
 #include <X11/extensions/XTest.h>
 #include <X11/keysym.h>
 
+#include "labutil.h"
 #include "xrun.h"
 
 Xvfb xrun_server;
@@ -259,11 +260,7 @@ App *render_size(const char *lab, const char *script, int width, int height, Can
 	ck_assert_ptr_nonnull(a);
 	if (lab)
 		app_open(a, lab_find(lab));
-	Script s;
-	char err[256];
-	ck_assert_msg(script_parse(script, &s, err, sizeof err), "%s", err);
-	ck_assert_msg(replay_script(a, &s, err, sizeof err), "%s", err);
-	script_free(&s);
+	lab_replay(a, script);
 	if (c) {
 		ck_assert(canvas_new(c, width, height));
 		app_draw(a, c);

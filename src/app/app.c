@@ -557,9 +557,10 @@ static int help_pages(const App *a);
 /* Shell keys; returns true if the key was one. */
 static bool shell_key(App *a, unsigned key, unsigned mods)
 {
-	if (a->help && (key == KEY_PAGE_DOWN || key == KEY_PAGE_UP) && help_pages(a) > 1) {
+	int pages = a->help && (key == KEY_PAGE_DOWN || key == KEY_PAGE_UP) ? help_pages(a) : 0;
+	if (pages > 1) {
 		int page = a->help_page + (key == KEY_PAGE_DOWN ? 1 : -1);
-		if (page >= 0 && page < help_pages(a))
+		if (page >= 0 && page < pages)
 			a->help_page = page;
 		a->dirty = true;
 		return true;
