@@ -27,7 +27,8 @@ libcgcore_a_SOURCES = \
 	include/cglab/textlog.h src/core/textlog.c \
 	include/cglab/geom.h \
 	include/cglab/imm.h src/core/imm.c \
-	include/cglab/line.h src/core/line.c src/core/line4.c src/core/line_dda.c \
+	include/cglab/line.h src/core/line.c src/core/line_runs.h src/core/line_runs.c \
+	src/core/line4.c src/core/line_dda.c \
 	include/cglab/pixfmt.h src/core/pixfmt.c \
 	include/cglab/polyfill.h src/core/polyfill.c \
 	include/cglab/ppm.h src/core/ppm.c \

@@ -670,6 +670,54 @@ START_TEST(lines_long_majors)
 }
 END_TEST
 
+/*
+ * Draws (x0, y0)-(x1, y1) in colour 1, walks it erasing what it lit, and
+ * fails unless every pixel of the walk was lit and nothing else: the rows
+ * the line crosses are empty afterwards.
+ */
+static void expect_walk_exactly(Canvas *c, int x0, int y0, int x1, int y1)
+{
+	line_draw(c, x0, y0, x1, y1, 1);
+	Eraser e = {c, false, 0};
+	line_walk(c->clip, x0, y0, x1, y1, visit_erase, &e);
+	int top = y0 < y1 ? y0 : y1, bottom = y0 < y1 ? y1 : y0;
+	bool clean = true;
+	for (int y = top; clean && y <= bottom; y++)
+		for (int x = 0; clean && x < c->width; x++)
+			clean = c->pixels[(size_t)y * (size_t)c->stride + (size_t)x] == 0;
+	ck_assert_msg(!e.bad && clean, "(%d, %d)-(%d, %d) on %dx%d: %s", x0, y0, x1, y1, c->width,
+	              c->height, e.bad ? "a pixel of the walk not lit" : "a pixel off the walk lit");
+}
+
+/*
+ * The x-major lines that line_draw writes a run at a time with masked
+ * stores (runs of 2 to 16 pixels, majors from 64: core/line_runs.h), every
+ * minor length for each major length from 63 to 200 and some far longer,
+ * drawn both ways, rising and falling; placed in the canvas's corners, so
+ * that the last run ends at the last pixel of the buffer and a store's
+ * masked-off lanes lie past it.  The rows are packed (stride = width), so a
+ * run one pixel too long shows on the next row or beyond the line's end.
+ */
+START_TEST(masked_runs_every_slope)
+{
+	enum { W = 1200, H = 160 };
+	Canvas c;
+	ck_assert(canvas_new(&c, W, H));
+	static const int far[] = {255, 256, 511, 1000, 1199};
+	for (int k = 0; k < 138 + 5; k++) {
+		int n = k < 138 ? 63 + k : far[k - 138];
+		for (int m = n / 17; m <= n / 2 + 1 && m < H; m++) {
+			int x = W - 1 - n, y = H - 1 - m;
+			expect_walk_exactly(&c, x, y, W - 1, H - 1);   /* falling, to the last pixel */
+			expect_walk_exactly(&c, W - 1, H - 1, x, y);   /* the same, drawn back */
+			expect_walk_exactly(&c, 0, m, n, 0);           /* rising from the left edge */
+			expect_walk_exactly(&c, n, 0, 0, m);
+		}
+	}
+	canvas_free(&c);
+}
+END_TEST
+
 /* line_dda_draw against line_dda_walk, which evaluates the double expression at every step. */
 static void check_dda(Canvas *c[2], Rect clip, int x0, int y0, int x1, int y1)
 {
@@ -788,6 +836,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, draw_matches_walk_and_rule);
 	tcase_add_test(t, lines_long_majors);
 #endif
+	tcase_add_test(t, masked_runs_every_slope);
 	suite_add_tcase(s, t);
 	t = tcase_create("dda");
 	tcase_add_test(t, dda_within_one_of_bresenham);
