@@ -28,6 +28,7 @@ libcgcore_a_SOURCES = \
 	include/cglab/geom.h \
 	include/cglab/imm.h src/core/imm.c \
 	include/cglab/line.h src/core/line.c src/core/line_runs.h src/core/line_runs.c \
+	src/core/line_segments.c \
 	src/core/line4.c src/core/line_dda.c \
 	include/cglab/pixfmt.h src/core/pixfmt.c \
 	include/cglab/polyfill.h src/core/polyfill.c \

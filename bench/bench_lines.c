@@ -16,12 +16,20 @@ typedef struct {
 	Pixmap pix;
 	GC gc;
 	XSegment *seg;
+	LineSegment *segs; /* the same segments */
 	int nseg;
 	XArc *arcs;
 	int *r;
 } Ctx;
 
+/* The counterpart of XDrawSegments: the whole set in one call. */
 static void do_bresenham(void *p)
+{
+	Ctx *x = p;
+	line_draw_segments(&x->c, x->segs, (size_t)x->nseg, 0xffffff);
+}
+
+static void do_bresenham_each(void *p)
 {
 	Ctx *x = p;
 	for (int i = 0; i < x->nseg; i++)
@@ -93,13 +101,17 @@ static void line_rows(Ctx *x, LineSet set, const char *what)
 {
 	double pixels = 0;
 	for (int i = 0; i < x->nseg; i++) {
-		x->seg[i] = random_segment(set);
-		pixels += (double)line_steps(x->seg[i].x1, x->seg[i].y1, x->seg[i].x2, x->seg[i].y2) + 1;
+		XSegment s = x->seg[i] = random_segment(set);
+		x->segs[i] = (LineSegment){s.x1, s.y1, s.x2, s.y2};
+		pixels += (double)line_steps(s.x1, s.y1, s.x2, s.y2) + 1;
 	}
 	char label[80];
 	double ours, ref;
 	bench_pair(do_bresenham, do_xsegments, x, &ours, &ref);
 	snprintf(label, sizeof label, "Bresenham, %s", what);
+	bench_row(label, ours, "XDrawSegments", ref, pixels / 1e6, "Mpx/s");
+	bench_pair(do_bresenham_each, do_xsegments, x, &ours, &ref);
+	snprintf(label, sizeof label, "  the same, one line_draw a line");
 	bench_row(label, ours, "XDrawSegments", ref, pixels / 1e6, "Mpx/s");
 	bench_pair(do_dda, do_xsegments, x, &ours, &ref);
 	snprintf(label, sizeof label, "DDA, %s", what);
@@ -114,6 +126,7 @@ void bench_lines(BenchEnv *env)
 	x.gc = XCreateGC(env->dpy, x.pix, 0, NULL);
 	XSetForeground(env->dpy, x.gc, 0xffffff);
 	x.seg = malloc(NSHORT * sizeof *x.seg);
+	x.segs = malloc(NSHORT * sizeof *x.segs);
 	bench_heading("Lines on 1920x1080 (20,000 segments a run; 200,000 short ones)");
 	x.nseg = NLINES;
 	line_rows(&x, SET_RANDOM, "random lines");
@@ -137,6 +150,7 @@ void bench_lines(BenchEnv *env)
 	bench_pair(do_circles, do_xarcs, &x, &ours, &ref);
 	bench_row("midpoint circle", ours, "XDrawArcs", ref, cpx / 1e6, "Mpx/s");
 	free(x.seg);
+	free(x.segs);
 	free(x.arcs);
 	free(x.r);
 	XFreeGC(env->dpy, x.gc);

@@ -718,6 +718,68 @@ START_TEST(masked_runs_every_slope)
 }
 END_TEST
 
+/*
+ * line_draw_segments lights what line_draw lights, segment by segment:
+ * batches of random segments, most of them steep and long enough for the
+ * bands, with short, shallow, clipped and far ones among them, on canvases
+ * whose height is no multiple of the band (the last band is partial), with
+ * packed and padded rows and clip rectangles smaller than the canvas.
+ */
+START_TEST(segments_equal_line_draw)
+{
+	static const int sizes[3][2] = {{300, 203}, {97, 61}, {64, 1000}};
+	unsigned long long seed = 4242;
+	for (int k = 0; k < 6; k++) {
+		int w = sizes[k % 3][0], h = sizes[k % 3][1];
+		Canvas a, b;
+		ck_assert(k < 3 ? canvas_new(&a, w, h) : canvas_new_window(&a, w, h));
+		ck_assert(k < 3 ? canvas_new(&b, w, h) : canvas_new_window(&b, w, h));
+		size_t bytes = (size_t)a.stride * (size_t)h * sizeof *a.pixels;
+		for (int trial = 0; trial < 60; trial++) {
+			Rect clip = trial % 3 ? (Rect){0, 0, w, h}
+			                      : (Rect){test_range(&seed, 0, w / 4), test_range(&seed, 0, h / 4),
+			                               test_range(&seed, w / 2, w), test_range(&seed, h / 2, h)};
+			canvas_reset_clip(&a);
+			canvas_reset_clip(&b);
+			canvas_clear(&a, 0);
+			canvas_clear(&b, 0);
+			canvas_set_clip(&a, clip);
+			canvas_set_clip(&b, clip);
+			LineSegment segs[120];
+			int n = test_range(&seed, 0, 120);
+			for (int i = 0; i < n; i++) {
+				LineSegment *s = &segs[i];
+				int kind = test_range(&seed, 0, 9);
+				s->x0 = test_range(&seed, 0, w - 1), s->y0 = test_range(&seed, 0, h - 1);
+				if (kind < 6) { /* steep */
+					s->y1 = test_range(&seed, 0, h - 1);
+					int dy = abs(s->y1 - s->y0);
+					s->x1 = dy > 0 ? s->x0 + test_range(&seed, -dy + 1, dy - 1) : s->x0;
+					if (s->x1 < 0 || s->x1 >= w)
+						s->x1 = s->x0;
+				} else if (kind == 6) { /* short */
+					s->x1 = s->x0 + test_range(&seed, -16, 16), s->y1 = s->y0 + test_range(&seed, -16, 16);
+				} else if (kind == 7) { /* any slope */
+					s->x1 = test_range(&seed, 0, w - 1), s->y1 = test_range(&seed, 0, h - 1);
+				} else { /* ends far outside */
+					s->x0 = test_range(&seed, -3 * w, 4 * w), s->y0 = test_range(&seed, -3 * h, 4 * h);
+					s->x1 = test_range(&seed, -3 * w, 4 * w), s->y1 = test_range(&seed, -3 * h, 4 * h);
+				}
+			}
+			uint32_t color = 1 + (uint32_t)trial;
+			line_draw_segments(&a, segs, (size_t)n, color);
+			for (int i = 0; i < n; i++)
+				line_draw(&b, segs[i].x0, segs[i].y0, segs[i].x1, segs[i].y1, color);
+			ck_assert_msg(memcmp(a.pixels, b.pixels, bytes) == 0,
+			              "%dx%d (stride %d), trial %d: %d segments differ from line_draw's", w, h,
+			              a.stride, trial, n);
+		}
+		canvas_free(&a);
+		canvas_free(&b);
+	}
+}
+END_TEST
+
 /* line_dda_draw against line_dda_walk, which evaluates the double expression at every step. */
 static void check_dda(Canvas *c[2], Rect clip, int x0, int y0, int x1, int y1)
 {
@@ -837,6 +899,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, lines_long_majors);
 #endif
 	tcase_add_test(t, masked_runs_every_slope);
+	tcase_add_test(t, segments_equal_line_draw);
 	suite_add_tcase(s, t);
 	t = tcase_create("dda");
 	tcase_add_test(t, dda_within_one_of_bresenham);
