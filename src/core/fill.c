@@ -25,15 +25,24 @@ static inline bool member(const Region *g, uint32_t v)
 }
 
 #if defined(__SSE2__)
+/* The region's colours, each in the four lanes of a vector. */
+typedef struct {
+	__m128i old, boundary, color;
+} Colours4;
+
+static inline Colours4 colours4(const Region *g)
+{
+	return (Colours4){_mm_set1_epi32((int)g->old), _mm_set1_epi32((int)g->boundary),
+	                  _mm_set1_epi32((int)g->color)};
+}
+
 /* Bit k set: pixel k of the four in v is outside the region. */
-static inline int outside4(const Region *g, __m128i v, bool boundary_mode)
+static inline int outside4(const Colours4 *k, __m128i v, bool boundary_mode)
 {
 	if (boundary_mode)
 		return _mm_movemask_ps(_mm_castsi128_ps(
-			_mm_or_si128(_mm_cmpeq_epi32(v, _mm_set1_epi32((int)g->boundary)),
-		                     _mm_cmpeq_epi32(v, _mm_set1_epi32((int)g->color)))));
-	return ~_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(v, _mm_set1_epi32((int)g->old)))) &
-	       0xf;
+			_mm_or_si128(_mm_cmpeq_epi32(v, k->boundary), _mm_cmpeq_epi32(v, k->color))));
+	return ~_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(v, k->old))) & 0xf;
 }
 #endif
 
@@ -53,18 +62,19 @@ static inline int run_fill(const Region *g, uint32_t *row, int x, int end, bool 
 {
 	row[x++] = g->color;
 #if defined(__SSE2__)
-	const __m128i col = _mm_set1_epi32((int)g->color), lane = _mm_set_epi32(3, 2, 1, 0);
+	const Colours4 k4 = colours4(g);
+	const __m128i lane = _mm_set_epi32(3, 2, 1, 0);
 	for (; x + 4 <= end; x += 4) {
 		__m128i *at = (__m128i *)(void *)(row + x);
 		__m128i v = _mm_loadu_si128(at);
-		int out = outside4(g, v, boundary_mode);
+		int out = outside4(&k4, v, boundary_mode);
 		if (out) {
 			int k = __builtin_ctz((unsigned)out);
 			__m128i run = _mm_cmplt_epi32(lane, _mm_set1_epi32(k)); /* lanes 0 .. k - 1 */
-			_mm_storeu_si128(at, _mm_or_si128(_mm_andnot_si128(run, v), _mm_and_si128(run, col)));
+			_mm_storeu_si128(at, _mm_or_si128(_mm_andnot_si128(run, v), _mm_and_si128(run, k4.color)));
 			return x + k;
 		}
-		_mm_storeu_si128(at, col);
+		_mm_storeu_si128(at, k4.color);
 	}
 #endif
 	while (x < end && (boundary_mode ? row[x] != g->boundary && row[x] != g->color
@@ -139,8 +149,9 @@ static inline bool leak_in_region(const Region *g, const uint32_t *brow, int p0,
 		return true;
 #if defined(__SSE2__)
 	if (p0 + 4 <= g->c->width) {
+		const Colours4 k4 = colours4(g);
 		__m128i v = _mm_loadu_si128((const __m128i *)(const void *)(brow + p0));
-		return (~outside4(g, v, boundary_mode) & ((2 << (p1 - p0)) - 1)) != 0;
+		return (~outside4(&k4, v, boundary_mode) & ((2 << (p1 - p0)) - 1)) != 0;
 	}
 #endif
 	for (int k = p0; k <= p1; k++)
