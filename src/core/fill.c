@@ -140,7 +140,8 @@ enum { LEAK_PROBE = 4 };
  * unread when it is longer than LEAK_PROBE (its segment is explored when
  * popped), else whether it does.  With SSE2 the range is read as four
  * pixels at once (where they lie inside the line) and tested without a
- * loop: 4 percent faster on 30% noise, whose leaks are mostly a pixel or two.
+ * loop: on 30% noise, whose leaks are mostly a pixel or two, 3 percent
+ * faster 4-connected and 7 percent 8-connected; 5 on the checkerboard.
  */
 static inline bool leak_in_region(const Region *g, const uint32_t *brow, int p0, int p1,
                                   bool boundary_mode)

@@ -9,10 +9,11 @@
  * random steep lines ran at about 0.7 ns a pixel, bound by how many misses
  * the core keeps in flight.  Drawn all through one band of LINE_BAND_ROWS
  * rows (62 KB of that canvas) before the next, the stores of the band stay
- * in the near caches: on the benchmark's random steep lines 1.5x -> 2.1x
- * XDrawSegments, on random lines of every slope 7 percent (BENCHMARKS.md).  Bands
- * of 6 to 16 rows measured alike; at 4 rows the cost of taking up each line
- * again in each band outweighed the gain, at 32 and more the gain shrank.
+ * in the near caches: the benchmark's random steep lines went from 1.46x
+ * to 2.14x-2.28x XDrawSegments, and random lines of every slope from 1.5x
+ * to 1.7x (BENCHMARKS.md).  Bands of 6 to 16 rows measured alike; at 4 rows
+ * the cost of taking up each line again in each band outweighed the gain,
+ * at 32 and more the gain shrank.
  */
 
 /*
