@@ -31,12 +31,6 @@ UNIT_SUITES += tests/test_textlog tests/test_text_layout
 UNIT_SUITES += tests/test_canvas_baseline
 tests_test_canvas_baseline_SOURCES = tests/test_canvas.c src/core/canvas.c
 tests_test_canvas_baseline_CPPFLAGS = $(AM_CPPFLAGS) -DCANVAS_NO_AVX2
-## The line suite again without the masked-store runs chosen at run time on
-## AVX-512 processors (core/line_runs.h), for the same reason.
-UNIT_SUITES += tests/test_line_baseline
-tests_test_line_baseline_SOURCES = tests/test_line.c src/core/line.c src/core/line_runs.c \
-	src/core/line_segments.c
-tests_test_line_baseline_CPPFLAGS = $(AM_CPPFLAGS) -DLINE_NO_AVX512
 X_WINDOW_SUITES = tests/test_xstart tests/test_xmenu tests/test_xinput tests/test_xfaults
 X_SUITES = tests/test_xoracle $(X_WINDOW_SUITES)
 SCRIPT_TESTS = tests/test_cli.sh tests/test_install.sh tests/test_trace.sh

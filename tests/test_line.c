@@ -690,15 +690,16 @@ static void expect_walk_exactly(Canvas *c, int x0, int y0, int x1, int y1)
 }
 
 /*
- * The x-major lines that line_draw writes a run at a time with masked
+ * The x-major lines that line_draw writes a run at a time in fixed-width
  * stores (runs of 2 to 16 pixels, majors from 64: core/line_runs.h), every
  * minor length for each major length from 63 to 200 and some far longer,
  * drawn both ways, rising and falling; placed in the canvas's corners, so
- * that the last run ends at the last pixel of the buffer and a store's
- * masked-off lanes lie past it.  The rows are packed (stride = width), so a
- * run one pixel too long shows on the next row or beyond the line's end.
+ * that the last run ends at the last pixel of the buffer (a store past it
+ * would be caught by the sanitizers and valgrind).  The rows are packed
+ * (stride = width), so a run one pixel too long shows on the next row or
+ * beyond the line's end.
  */
-START_TEST(masked_runs_every_slope)
+START_TEST(runs_every_slope)
 {
 	enum { W = 1200, H = 160 };
 	Canvas c;
@@ -898,7 +899,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, draw_matches_walk_and_rule);
 	tcase_add_test(t, lines_long_majors);
 #endif
-	tcase_add_test(t, masked_runs_every_slope);
+	tcase_add_test(t, runs_every_slope);
 	tcase_add_test(t, segments_equal_line_draw);
 	suite_add_tcase(s, t);
 	t = tcase_create("dda");

@@ -180,7 +180,7 @@ static void steps_wide(uint32_t *p, int64_t r, int64_t two_dx, int64_t two_ady,
 /*
  * x-major lines whose runs average at least this many pixels are drawn by
  * run-slice; the rest by the double step (or, inside the clip, by
- * fixed_walk or line_runs_masked), which measured faster for every shorter
+ * fixed_walk or line_runs), which measured faster for every shorter
  * run (and for all y-major lines, where a run is no span).
  */
 enum { RUN_SLICE_MIN = 8 };
@@ -261,9 +261,9 @@ void line_draw(Canvas *c, int x0, int y0, int x1, int y1, uint32_t color)
 		}
 		uint32_t *p = c->pixels + (ptrdiff_t)y0 * c->stride + x0;
 		ptrdiff_t down = dy < 0 ? -(ptrdiff_t)c->stride : c->stride;
-		if (xmajor && line_runs_fit(adx, ady) && line_runs_masked(p, adx, ady, down, color))
-			return;
-		if (xmajor && (ady == 0 || (int64_t)ady * RUN_SLICE_MIN <= adx))
+		if (xmajor && line_runs_fit(adx, ady))
+			line_runs(p, adx, ady, down, color);
+		else if (xmajor && (ady == 0 || (int64_t)ady * RUN_SLICE_MIN <= adx))
 			solid_walk(p, adx, 2 * (int64_t)adx, 2 * (int64_t)ady, 1, down, (int64_t)adx + 1,
 			           color);
 		else if (xmajor)

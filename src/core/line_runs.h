@@ -1,9 +1,7 @@
 /*
- * Run-slice with masked vector stores: x-major lines whose runs are 2 to 16
- * pixels long, each run written by one store.  Internal to the core
- * (line.c).  Built where the compiler can target AVX-512 (LINE_NO_AVX512
- * leaves it out, so that a test suite can run the other paths anywhere) and
- * used where the processor has it.
+ * Run-slice in fixed-width stores: x-major lines whose runs are 2 to 16
+ * pixels long, each run written by two to four overlapping vector stores.
+ * Internal to the core (line.c).
  */
 #ifndef CGLAB_CORE_LINE_RUNS_H
 #define CGLAB_CORE_LINE_RUNS_H
@@ -13,10 +11,10 @@
 #include <stdint.h>
 
 /*
- * Whether line_runs_masked takes the x-major line of major length n and
- * minor length m: runs of 2 to 16 pixels (1 <= m, 2 m <= n < 16 m), and at
- * least LINE_RUNS_MIN_MAJOR steps, below which setting up its two walkers
- * (four divisions) cost more than it saved on the benchmark's short lines.
+ * Whether line_runs takes the x-major line of major length n and minor
+ * length m: runs of 2 to 16 pixels (1 <= m, 2 m <= n < 16 m), and at least
+ * LINE_RUNS_MIN_MAJOR steps, below which setting up its two walkers (four
+ * divisions) cost more than it saved on the benchmark's short lines.
  */
 enum { LINE_RUNS_MIN_MAJOR = 64 };
 
@@ -29,10 +27,9 @@ static inline bool line_runs_fit(int n, int m)
  * Lights the n + 1 pixels of the x-major line that starts at p, of major
  * length n and minor length m with line_runs_fit(n, m), in the walk's rule
  * (line.c): pixel i at minor offset floor((2 m i + n) / 2n), rows
- * minor_step apart; returns false, lighting nothing, when the processor
- * lacks the stores.  Requires n <= 32767 and every pixel of the line inside
- * the canvas.
+ * minor_step apart.  Requires n <= 32767 and every pixel of the line inside
+ * the canvas; writes no other pixel.
  */
-bool line_runs_masked(uint32_t *p, int n, int m, ptrdiff_t minor_step, uint32_t color);
+void line_runs(uint32_t *p, int n, int m, ptrdiff_t minor_step, uint32_t color);
 
 #endif
