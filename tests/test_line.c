@@ -691,7 +691,7 @@ static void expect_walk_exactly(Canvas *c, int x0, int y0, int x1, int y1)
 
 /*
  * The x-major lines that line_draw writes a run at a time in fixed-width
- * stores (runs of 2 to 16 pixels, majors from 64: core/line_runs.h), every
+ * stores (runs of 2 to 32 pixels, majors from 64: core/line_runs.h), every
  * minor length for each major length from 63 to 200 and some far longer,
  * drawn both ways, rising and falling; placed in the canvas's corners, so
  * that the last run ends at the last pixel of the buffer (a store past it
@@ -707,7 +707,7 @@ START_TEST(runs_every_slope)
 	static const int far[] = {255, 256, 511, 1000, 1199};
 	for (int k = 0; k < 138 + 5; k++) {
 		int n = k < 138 ? 63 + k : far[k - 138];
-		for (int m = n / 17; m <= n / 2 + 1 && m < H; m++) {
+		for (int m = n / 33; m <= n / 2 + 1 && m < H; m++) {
 			int x = W - 1 - n, y = H - 1 - m;
 			expect_walk_exactly(&c, x, y, W - 1, H - 1);   /* falling, to the last pixel */
 			expect_walk_exactly(&c, W - 1, H - 1, x, y);   /* the same, drawn back */

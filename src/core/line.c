@@ -178,10 +178,11 @@ static void steps_wide(uint32_t *p, int64_t r, int64_t two_dx, int64_t two_ady,
 }
 
 /*
- * x-major lines whose runs average at least this many pixels are drawn by
- * run-slice; the rest by the double step (or, inside the clip, by
- * fixed_walk or line_runs), which measured faster for every shorter
- * run (and for all y-major lines, where a run is no span).
+ * Clipped x-major lines whose runs average at least this many pixels are
+ * drawn by run-slice, the rest by the double step, which measured faster
+ * for every shorter run (and for all y-major lines, where a run is no
+ * span).  Inside the clip, line_runs takes runs of 2 to 32 pixels (on
+ * majors from 64), run-slice the longer runs, fixed_walk the rest.
  */
 enum { RUN_SLICE_MIN = 8 };
 

@@ -40,12 +40,11 @@ static Walker walker_at(uint32_t *p, int n, int m, int base, ptrdiff_t minor_ste
 
 /*
  * A run of s pixels, width <= s <= 2 width, in stores of a fixed width
- * (1, 2, 4 or 8 pixels):
- * one group of width pixels at its start and one ending at its end, which
- * overlap unless s = 2 width, and never reach past the run.  A fixed-size
- * memcpy is one vector store (8 or 16 bytes) on every compiler this is
- * built with; width 8 is two such stores a group.  color4 holds the colour
- * four times.
+ * (1, 2, 4, 8 or 16 pixels): one group of width pixels at its start and
+ * one ending at its end, which overlap unless s = 2 width, and never reach
+ * past the run.  A fixed-size memcpy is one vector store (8 or 16 bytes) on
+ * every compiler this is built with; widths 8 and 16 take two and four such
+ * stores a group.  color4 holds the colour four times.
  */
 static inline void store_run(uint32_t *p, int32_t s, const uint32_t *color4, int width)
 {
@@ -58,11 +57,11 @@ static inline void store_run(uint32_t *p, int32_t s, const uint32_t *color4, int
 	} else if (width == 4) {
 		memcpy(p, color4, 16);
 		memcpy(p + s - 4, color4, 16);
-	} else {
-		memcpy(p, color4, 16);
-		memcpy(p + 4, color4, 16);
-		memcpy(p + s - 8, color4, 16);
-		memcpy(p + s - 4, color4, 16);
+	} else { /* 8 or 16: that many pixels at each end, four at a time */
+		for (int q = 0; q < width; q += 4) {
+			memcpy(p + q, color4, 16);
+			memcpy(p + s - width + q, color4, 16);
+		}
 	}
 }
 
@@ -102,8 +101,8 @@ static inline void store_last(uint32_t *p, int32_t s, const uint32_t *color4, in
  * - The second walker starts at the middle pixel, inside a run that began
  *   `before` pixels earlier: it writes that whole run, the first walker's
  *   last pixels included.  The run is base or base + 1 pixels, neither the
- *   line's first nor its last, as runs are at most 16 pixels and the
- *   middle is at least 32 from either end (n >= 64).  So the first walker ends with its
+ *   line's first (at most 16 pixels) nor its last (at most 32), as the
+ *   middle is at least 32 pixels from either end (n >= 64).  So the first walker ends with its
  *   last whole run, and writes nothing when what it has left lies in the
  *   second walker's first run (before > 0).
  * - The line's last run, what the second walker has left, is 1 to
@@ -144,8 +143,9 @@ runs(uint32_t *p, int n, int m, ptrdiff_t minor_step, uint32_t color, int width)
 
 /*
  * The store width for runs of base to base + 1 pixels, a function each
- * (runs inlined into each) so that the width is a constant in its loops: 2 for runs of 2 to 4 pixels, 4
- * for 4 to 8, 8 for 8 to 16.
+ * (runs inlined into each) so that the width is a constant in its loops:
+ * 2 for runs of 2 to 4 pixels, 4 for 4 to 8, 8 for 8 to 16, 16 for 16 to
+ * 32.
  */
 static void runs2(uint32_t *p, int n, int m, ptrdiff_t minor_step, uint32_t color)
 {
@@ -162,6 +162,11 @@ static void runs8(uint32_t *p, int n, int m, ptrdiff_t minor_step, uint32_t colo
 	runs(p, n, m, minor_step, color, 8);
 }
 
+static void runs16(uint32_t *p, int n, int m, ptrdiff_t minor_step, uint32_t color)
+{
+	runs(p, n, m, minor_step, color, 16);
+}
+
 void line_runs(uint32_t *p, int n, int m, ptrdiff_t minor_step, uint32_t color)
 {
 	int base = n / m;
@@ -169,6 +174,8 @@ void line_runs(uint32_t *p, int n, int m, ptrdiff_t minor_step, uint32_t color)
 		runs2(p, n, m, minor_step, color);
 	else if (base < 8)
 		runs4(p, n, m, minor_step, color);
-	else
+	else if (base < 16)
 		runs8(p, n, m, minor_step, color);
+	else
+		runs16(p, n, m, minor_step, color);
 }

@@ -1,6 +1,6 @@
 /*
- * Run-slice in fixed-width stores: x-major lines whose runs are 2 to 16
- * pixels long, each run written by two to four overlapping vector stores.
+ * Run-slice in fixed-width stores: x-major lines whose runs are 2 to 32
+ * pixels long, each run written by two to eight overlapping vector stores.
  * Internal to the core (line.c).
  */
 #ifndef CGLAB_CORE_LINE_RUNS_H
@@ -12,7 +12,7 @@
 
 /*
  * Whether line_runs takes the x-major line of major length n and minor
- * length m: runs of 2 to 16 pixels (1 <= m, 2 m <= n < 16 m), and at least
+ * length m: runs of 2 to 32 pixels (1 <= m, 2 m <= n < 32 m), and at least
  * LINE_RUNS_MIN_MAJOR steps, below which setting up its two walkers (four
  * divisions) cost more than it saved on the benchmark's short lines.
  */
@@ -20,7 +20,7 @@ enum { LINE_RUNS_MIN_MAJOR = 64 };
 
 static inline bool line_runs_fit(int n, int m)
 {
-	return n >= LINE_RUNS_MIN_MAJOR && m >= 1 && 2 * m <= n && n < 16 * m;
+	return n >= LINE_RUNS_MIN_MAJOR && m >= 1 && 2 * m <= n && n < 32 * m;
 }
 
 /*
