@@ -102,9 +102,9 @@ static inline void store_last(uint32_t *p, int32_t s, const uint32_t *color4, in
  *   `before` pixels earlier: it writes that whole run, the first walker's
  *   last pixels included.  The run is base or base + 1 pixels, neither the
  *   line's first (at most 16 pixels) nor its last (at most 32), as the
- *   middle is at least 32 pixels from either end (n >= 64).  So the first walker ends with its
- *   last whole run, and writes nothing when what it has left lies in the
- *   second walker's first run (before > 0).
+ *   middle is at least 32 pixels from either end (n >= 64).  So the first
+ *   walker ends with its last whole run, and writes nothing when what it
+ *   has left lies in the second walker's first run (before > 0).
  * - The line's last run, what the second walker has left, is 1 to
  *   base + 1 pixels: store_last.
  */
@@ -114,7 +114,7 @@ runs(uint32_t *p, int n, int m, ptrdiff_t minor_step, uint32_t color, int width)
 	const uint32_t color4[4] = {color, color, color, color};
 	const int32_t two_ady = 2 * m, base = n / m, C = base * two_ady - 2 * n;
 	const int half = (n + 1) / 2;
-	int32_t unused, before;
+	int32_t unused, before; /* unused: the first run has no run before it */
 	Walker a = walker_at(p, n, m, base, minor_step, 0, &unused);
 	Walker b = walker_at(p, n, m, base, minor_step, half, &before);
 	a.count = half;
