@@ -778,6 +778,27 @@ START_TEST(segments_equal_line_draw)
 		canvas_free(&a);
 		canvas_free(&b);
 	}
+	/* More steep segments than one batch of walks holds (line_segments.c draws them 4096 at a time). */
+	Canvas a, b;
+	ck_assert(canvas_new_window(&a, 640, 480));
+	ck_assert(canvas_new_window(&b, 640, 480));
+	enum { MANY = 10000 };
+	LineSegment *many = malloc(MANY * sizeof *many);
+	ck_assert_ptr_nonnull(many);
+	for (int i = 0; i < MANY; i++) {
+		int y0 = test_range(&seed, 0, 479), y1 = test_range(&seed, 0, 479);
+		int dy = abs(y1 - y0), x0 = test_range(&seed, 0, 639);
+		int x1 = dy > 0 ? x0 + test_range(&seed, -dy + 1, dy - 1) : x0;
+		many[i] = (LineSegment){x0, y0, x1 < 0 || x1 > 639 ? x0 : x1, y1};
+	}
+	line_draw_segments(&a, many, MANY, 7);
+	for (int i = 0; i < MANY; i++)
+		line_draw(&b, many[i].x0, many[i].y0, many[i].x1, many[i].y1, 7);
+	ck_assert_msg(memcmp(a.pixels, b.pixels, (size_t)a.stride * 480 * sizeof *a.pixels) == 0,
+	              "%d steep segments differ from line_draw's", MANY);
+	free(many);
+	canvas_free(&a);
+	canvas_free(&b);
 }
 END_TEST
 
