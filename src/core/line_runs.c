@@ -84,7 +84,7 @@ static inline void store_last(uint32_t *p, int32_t s, const uint32_t *color4, in
 {
 	if (s >= width)
 		store_run(p, s, color4, width);
-	else if (width > 1 && s >= width / 2)
+	else if (s >= width / 2)
 		store_run(p, s, color4, width / 2);
 	else
 		for (int32_t j = 0; j < s; j++)
@@ -118,7 +118,7 @@ runs(uint32_t *p, int n, int m, ptrdiff_t minor_step, uint32_t color, int width)
 	Walker a = walker_at(p, n, m, base, minor_step, 0, &unused);
 	Walker b = walker_at(p, n, m, base, minor_step, half, &before);
 	a.count = half;
-	store_run(a.p, a.s, color4, width > 1 ? width / 2 : 1);
+	store_run(a.p, a.s, color4, width / 2);
 	next_run(&a, base, C, two_ady, minor_step);
 	store_run(b.p - before, before + b.s, color4, width);
 	next_run(&b, base, C, two_ady, minor_step);

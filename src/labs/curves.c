@@ -214,27 +214,13 @@ static bool clear(void *self)
 	return true;
 }
 
-/*
- * The polyline through p's points rounded to pixels, in one call of
- * line_draw_segments (a Koch snowflake of depth 8 has 196,608 sides); by
- * line_draw, side after side, when there is no memory for the list.
- */
 static void polyline(Canvas *c, const PointF *p, size_t n, bool closed, uint32_t color)
 {
-	size_t sides = n == 0 ? 0 : n - 1 + (closed ? 1 : 0);
-	LineSegment *segs = sides ? malloc(sides * sizeof *segs) : NULL;
-	for (size_t i = 0; i < sides; i++) {
+	for (size_t i = 0; i + 1 < n + (closed ? 1 : 0); i++) {
 		PointF a = p[i], b = p[(i + 1) % n];
-		LineSegment s = {(int)floor(a.x + 0.5), (int)floor(a.y + 0.5), (int)floor(b.x + 0.5),
-		                 (int)floor(b.y + 0.5)};
-		if (segs)
-			segs[i] = s;
-		else
-			line_draw(c, s.x0, s.y0, s.x1, s.y1, color);
+		line_draw(c, (int)floor(a.x + 0.5), (int)floor(a.y + 0.5), (int)floor(b.x + 0.5),
+		          (int)floor(b.y + 0.5), color);
 	}
-	if (segs)
-		line_draw_segments(c, segs, sides, color);
-	free(segs);
 }
 
 /*
