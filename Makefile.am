@@ -13,7 +13,7 @@ EXTRA_DIST =
 CLEANFILES =
 
 bin_PROGRAMS = cglab
-noinst_LIBRARIES = libcgcore.a libcgpng.a libcgapp.a libcgheadless.a libcgx11.a
+noinst_LIBRARIES = libcgcore.a libcgpng.a libcgpage.a libcgapp.a libcgheadless.a libcgx11.a
 
 ## The core: algorithms only, no X.
 libcgcore_a_SOURCES = \
@@ -53,6 +53,10 @@ libcgcore_a_SOURCES = \
 ## The core's PNG writer, apart: only the program and its tests need libpng.
 libcgpng_a_SOURCES = include/cglab/pngout.h src/core/pngout.c
 libcgpng_a_CFLAGS = $(AM_CFLAGS) $(PNG_CFLAGS)
+
+## Printable pages (src/app/page.h), apart: the one module that includes cairo.
+libcgpage_a_SOURCES = src/app/page.h src/app/page.c
+libcgpage_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 
 ## The shared widgets, the labs and the shell around them: pure C, shared
 ## by both frontends.  src/ui/ the widgets every lab may use, src/labs/ one
@@ -132,7 +136,7 @@ libcgx11_a_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
 
 cglab_SOURCES = src/main.c
 cglab_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
-cglab_LDADD = libcgx11.a libcgheadless.a libcgapp.a libcgpng.a libcgcore.a $(X11_LIBS) $(PNG_LIBS) $(LIBS)
+cglab_LDADD = libcgx11.a libcgheadless.a libcgapp.a libcgpage.a libcgpng.a libcgcore.a $(X11_LIBS) $(PNG_LIBS) $(CAIRO_LIBS) $(LIBS)
 
 ## Installed data: the man page, the desktop entry, the icon and the AppStream metadata.
 man_MANS = cglab.1

@@ -55,6 +55,11 @@ AC_DEFINE_UNQUOTED([BWRAP_PATH], ["$BWRAP"], [The bubblewrap --check's sandbox i
 dnl PNG output (--render -o out.png, Ctrl+S in the window) through libpng.
 PKG_CHECK_MODULES([PNG], [libpng])
 
+dnl The printable pages (the lab journal, Ctrl+P and --journal; exercise
+dnl sheets) are laid out and written as PDF with cairo.
+PKG_CHECK_MODULES([CAIRO], [cairo >= 1.16 cairo-pdf], [],
+  [AC_MSG_ERROR([cairo (>= 1.16, with its PDF surface) not found: the lab journal's pages are written with it (Debian: apt install libcairo2-dev)])])
+
 dnl The test suites use check; the window suites also inject input through XTest.
 dnl Both are optional so that a packager can build without them.
 PKG_CHECK_MODULES([CHECK], [check >= 0.10], [have_check=yes], [have_check=no])

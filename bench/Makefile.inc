@@ -8,7 +8,7 @@ bench_cgbench_SOURCES = bench/bench.c bench/bench.h bench/bench_foundation.c ben
 bench_cgbench_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS) -O2
 bench_cgbench_CPPFLAGS = $(AM_CPPFLAGS) -DCGLAB_BIN='"$(abs_top_builddir)/cglab$(EXEEXT)"' \
 	-DGFXBENCH='"$(abs_top_builddir)/bench/gfxbench$(EXEEXT)"'
-bench_cgbench_LDADD = libcgx11.a libcgapp.a libcgpng.a libcgcore.a $(X11_LIBS) $(PNG_LIBS) $(LIBS)
+bench_cgbench_LDADD = libcgx11.a libcgapp.a libcgpage.a libcgpng.a libcgcore.a $(X11_LIBS) $(PNG_LIBS) $(CAIRO_LIBS) $(LIBS)
 ## The comparison with OpenCV's flood fill: a C++ wrapper, linked by the C++
 ## compiler, only when configure found OpenCV.
 if HAVE_OPENCV

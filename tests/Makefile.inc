@@ -26,6 +26,8 @@ UNIT_SUITES += tests/test_lab_fill_leak tests/test_lab_fill_steps
 tests_test_lab_fill_steps_LDADD = libcgheadless.a $(TEST_LIBS)
 UNIT_SUITES += tests/test_clip_convex tests/test_lab_clipping_more
 UNIT_SUITES += tests/test_textlog tests/test_text_layout
+## Printable pages, read back with poppler's pdftotext and pdfinfo.
+UNIT_SUITES += tests/test_page
 ## The canvas suite again, on a canvas built without its run-time-chosen
 ## AVX2 span fill, so that the baseline paths are tested on every processor.
 UNIT_SUITES += tests/test_canvas_baseline
@@ -87,7 +89,7 @@ SH_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/private_tmp.sh $(SHELL)
 
 ## The default for every program without its own: the suites.  (cglab and
 ## the benchmarks set their own _LDADD.)
-TEST_LIBS = tests/libtestmain.a libcgapp.a libcgpng.a libcgcore.a $(CHECK_LIBS) $(PNG_LIBS) $(LIBS)
+TEST_LIBS = tests/libtestmain.a libcgapp.a libcgpage.a libcgpng.a libcgcore.a $(CHECK_LIBS) $(PNG_LIBS) $(CAIRO_LIBS) $(LIBS)
 LDADD = $(TEST_LIBS)
 tests_libtestmain_a_SOURCES = tests/check_main.c tests/testutil.h tests/testutil.c tests/labutil.h \
 	tests/xvfb.c tests/xvfb.h

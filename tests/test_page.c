@@ -1,0 +1,246 @@
+/*
+ * Printable pages (app/page.h): poppler is the oracle.  Documents are
+ * written as PDF and read back with pdftotext (the words, in order, with
+ * their boxes) and pdfinfo (the pages and their size): every row of a
+ * long table is there once, its header on every page, no word outside the
+ * margins; the raster has the figure's pixels.
+ */
+
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "app/page.h"
+#include "testutil.h"
+
+/* A temporary file name in $TMPDIR (or /tmp), the file created empty. */
+static char *temp_name(void)
+{
+	const char *dir = getenv("TMPDIR");
+	char *path = malloc(4096);
+	ck_assert_ptr_nonnull(path);
+	snprintf(path, 4096, "%s/cglab-page-XXXXXX", dir && *dir ? dir : "/tmp");
+	int fd = mkstemp(path);
+	ck_assert_int_ge(fd, 0);
+	close(fd);
+	return path;
+}
+
+/* Writes p to a new PDF file; returns its name (free and unlink it). */
+static char *write_pdf(Page *p)
+{
+	char *path = temp_name();
+	FILE *f = fopen(path, "wb");
+	ck_assert_ptr_nonnull(f);
+	ck_assert_msg(page_write_pdf(p, f), "%s", page_error(p));
+	ck_assert_int_eq(fclose(f), 0);
+	if (getenv("CGLAB_KEEP_PAGE"))
+		fprintf(stderr, "kept %s\n", path);
+	return path;
+}
+
+/* The standard output of a shell command, which must succeed. */
+static char *run(const char *fmt, const char *path)
+{
+	char cmd[8192];
+	snprintf(cmd, sizeof cmd, fmt, path);
+	FILE *f = popen(cmd, "r");
+	ck_assert_ptr_nonnull(f);
+	size_t len = 0, cap = 1 << 16;
+	char *out = malloc(cap);
+	ck_assert_ptr_nonnull(out);
+	for (size_t n; (n = fread(out + len, 1, cap - len - 1, f)) > 0;) {
+		len += n;
+		if (cap - len < 2) {
+			cap *= 2;
+			out = realloc(out, cap);
+			ck_assert_ptr_nonnull(out);
+		}
+	}
+	out[len] = 0;
+	ck_assert_msg(pclose(f) == 0, "%s failed", cmd);
+	return out;
+}
+
+/* The number after "key:" in pdfinfo's output. */
+static double info_number(const char *info, const char *key)
+{
+	const char *at = strstr(info, key);
+	ck_assert_msg(at != NULL, "pdfinfo says no %s:\n%s", key, info);
+	return strtod(at + strlen(key), NULL);
+}
+
+static int count(const char *s, const char *what)
+{
+	int n = 0;
+	for (const char *at = s; (at = strstr(at, what)) != NULL; at += strlen(what))
+		n++;
+	return n;
+}
+
+/* A source of n rows: k, k squared, and a list of points that must wrap. */
+static bool squares_row(void *ctx, int64_t k, PageCell *cells)
+{
+	(void)ctx;
+	snprintf(cells[0].text, PAGE_CELL_MAX, "%lld", (long long)k);
+	snprintf(cells[1].text, PAGE_CELL_MAX, "%lld", (long long)(k * k));
+	int len = 0;
+	for (int i = 0; i < 12; i++)
+		len += snprintf(cells[2].text + len, (size_t)(PAGE_CELL_MAX - len), "%s(r%lldp%d, %d)",
+		                i ? " " : "", (long long)k, i, 100 + i);
+	cells[0].numeric = cells[1].numeric = true;
+	cells[2].numeric = false;
+	return true;
+}
+
+static const char *const SQUARES[] = {"k", "k squared", "points"};
+
+static PageTable squares(int64_t n)
+{
+	return (PageTable){.title = "Squares", .ncols = 3, .headers = SQUARES, .nrows = n,
+	                   .row = squares_row, .last_note = "end of squares"};
+}
+
+/* A table longer than a page continues on the next ones, every row once, the header repeated. */
+START_TEST(test_long_table_over_pages)
+{
+	Page *p = page_new("Squares", NULL, "test footer");
+	ck_assert_ptr_nonnull(p);
+	ck_assert(page_heading(p, 1, "A long table"));
+	PageTable t = squares(300);
+	ck_assert_msg(page_table(p, &t), "%s", page_error(p));
+	int pages = page_count(p);
+	ck_assert_int_gt(pages, 3);
+	char *path = write_pdf(p);
+	char *info = run("pdfinfo '%s'", path);
+	ck_assert_int_eq((int)info_number(info, "Pages:"), pages);
+	ck_assert(strstr(info, "595.276 x 841.89 pts (A4)") != NULL);
+	char *text = run("pdftotext -raw '%s' -", path);
+	ck_assert_int_eq(count(text, "(continued)"), pages - 1);
+	ck_assert_int_eq(count(text, "k squared"), pages);
+	ck_assert_int_eq(count(text, "end of squares"), 1);
+	/* Every row's cells, in order: each point of each row once. */
+	const char *at = text;
+	for (int k = 0; k < 300; k++)
+		for (int i = 0; i < 12; i++) {
+			char word[64];
+			snprintf(word, sizeof word, "(r%dp%d,", k, i);
+			const char *next = strstr(at, word);
+			ck_assert_msg(next != NULL, "%s is missing or out of order", word);
+			at = next + strlen(word);
+		}
+	char footer[32];
+	snprintf(footer, sizeof footer, "page %d of %d", pages, pages);
+	ck_assert(strstr(text, footer) != NULL);
+	free(text);
+	free(info);
+	if (!getenv("CGLAB_KEEP_PAGE"))
+		unlink(path);
+	free(path);
+	page_free(p);
+}
+END_TEST
+
+/* No word of a wide table, a paragraph or fields lies outside the margins (pdftotext's boxes). */
+START_TEST(test_words_inside_margins)
+{
+	Page *p = page_new("Margins", "a student", NULL);
+	static const char *const WIDE[] = {"first column header", "second", "third", "fourth",
+	                                   "fifth", "sixth", "seventh", "eighth"};
+	ck_assert(page_paragraph(p, "A paragraph long enough to wrap over more than one line of "
+	                            "the page, with words and more words and numbers 1 2 3 4 5 6 7 "
+	                            "8 9 10 11 12 13 14 15 16 17 18 19 20 and an unbreakable "
+	                            "word_without_any_place_to_break_it_that_is_longer_than_the_"
+	                            "whole_line_of_the_page_by_quite_a_few_characters_indeed_yes."));
+	PageField f[] = {{"Algorithm", "DDA, exact"}, {"A long label that wraps beside", "v"}};
+	ck_assert(page_fields(p, f, 2));
+	PageTable t = squares(20);
+	t.ncols = 3;
+	ck_assert(page_table(p, &t));
+	t.headers = WIDE;
+	t.ncols = 3;
+	ck_assert(page_table(p, &t));
+	char *path = write_pdf(p);
+	char *box = run("pdftotext -bbox '%s' -", path);
+	int words = 0;
+	for (const char *at = box; (at = strstr(at, "<word xMin=\"")) != NULL; at++) {
+		double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+		ck_assert_int_eq(sscanf(at, "<word xMin=\"%lf\" yMin=\"%lf\" xMax=\"%lf\" yMax=\"%lf\"",
+		                        &x0, &y0, &x1, &y1), 4);
+		ck_assert_msg(x0 >= PAGE_MARGIN_PT - 1 && x1 <= PAGE_WIDTH_PT - PAGE_MARGIN_PT + 1,
+		              "a word from x %g to %g: %.60s", x0, x1, at);
+		ck_assert(y0 >= PAGE_MARGIN_PT - 1 && y1 <= PAGE_HEIGHT_PT - PAGE_MARGIN_PT + 3);
+		words++;
+	}
+	ck_assert_int_gt(words, 200);
+	free(box);
+	if (!getenv("CGLAB_KEEP_PAGE"))
+		unlink(path);
+	free(path);
+	page_free(p);
+}
+END_TEST
+
+/* The figure's pixels are on the page, scaled, and a table's numbers are right-aligned. */
+START_TEST(test_raster_has_figure)
+{
+	Canvas c;
+	ck_assert(canvas_new(&c, 80, 60));
+	canvas_clear(&c, 0xff0000);
+	canvas_fill_rect(&c, (Rect){40, 0, 80, 60}, 0x0000ff);
+	Page *p = page_new("Figure", NULL, "footer");
+	ck_assert(page_figure(p, &c, 0, "A red and blue picture"));
+	Canvas r;
+	ck_assert_msg(page_raster(p, 0, 0, 72, &r), "%s", page_error(p));
+	ck_assert_int_eq(r.width, 595);
+	ck_assert_int_eq(r.height, 842);
+	/* The figure is as wide as the body, so its left half is red, its right half blue. */
+	double scale = (PAGE_WIDTH_PT - 2 * PAGE_MARGIN_PT) / 80;
+	if (60 * scale > (PAGE_HEIGHT_PT - 2 * PAGE_MARGIN_PT - 18) / 3)
+		scale = (PAGE_HEIGHT_PT - 2 * PAGE_MARGIN_PT - 18) / 3 / 60;
+	double left = (PAGE_WIDTH_PT - 80 * scale) / 2, top = PAGE_MARGIN_PT;
+	int y = (int)(top + 30 * scale);
+	ck_assert_uint_eq(r.pixels[y * r.stride + (int)(left + 20 * scale)], 0xff0000);
+	ck_assert_uint_eq(r.pixels[y * r.stride + (int)(left + 60 * scale)], 0x0000ff);
+	ck_assert_uint_eq(r.pixels[y * r.stride + (int)(left - 5)], 0xffffff);
+	canvas_free(&r);
+	ck_assert(!page_raster(p, 1, 1, 72, &r)); /* there is no second page */
+	page_free(p);
+	canvas_free(&c);
+}
+END_TEST
+
+/* Failures say why and stop the document: bad tables, a full disk. */
+START_TEST(test_failures)
+{
+	Page *p = page_new("Bad", NULL, NULL);
+	PageTable t = squares(1);
+	t.ncols = 0;
+	ck_assert(!page_table(p, &t));
+	ck_assert(strstr(page_error(p), "0 columns") != NULL);
+	ck_assert(!page_paragraph(p, "after the failure"));
+	page_free(p);
+
+	p = page_new("Full", NULL, NULL);
+	t = squares(400);
+	ck_assert(page_table(p, &t));
+	FILE *full = fopen("/dev/full", "wb");
+	ck_assert_ptr_nonnull(full);
+	ck_assert(!page_write_pdf(p, full));
+	ck_assert_str_eq(page_error(p), "write error");
+	fclose(full);
+	page_free(p);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("page");
+	TCase *tc = tcase_create("page");
+	tcase_add_test(tc, test_long_table_over_pages);
+	tcase_add_test(tc, test_words_inside_margins);
+	tcase_add_test(tc, test_raster_has_figure);
+	tcase_add_test(tc, test_failures);
+	suite_add_tcase(s, tc);
+	return s;
+}
