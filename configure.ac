@@ -52,6 +52,25 @@ AS_IF([test -z "$BWRAP"],
        AC_MSG_WARN([bubblewrap (bwrap) not found: cglab --check will refuse to run student code until it is installed at $BWRAP (Debian: apt install bubblewrap)])])
 AC_DEFINE_UNQUOTED([BWRAP_PATH], ["$BWRAP"], [The bubblewrap --check's sandbox is built with])
 
+dnl graphics.h's stroked fonts (TRIPLEX_FONT, GOTHIC_FONT, ...) are the
+dnl public-domain Hershey fonts of Debian's hershey-fonts-data, read at run
+dnl time from where the package installs them.
+AC_ARG_WITH([hershey-fonts],
+  [AS_HELP_STRING([--with-hershey-fonts=DIR],
+    [the Hershey fonts' .jhf files, for graphics.h's stroked fonts @<:@/usr/share/hershey-fonts@:>@])],
+  [HERSHEY_FONTS_DIR=$withval], [HERSHEY_FONTS_DIR=/usr/share/hershey-fonts])
+AC_MSG_CHECKING([for the Hershey fonts in $HERSHEY_FONTS_DIR])
+hershey_missing=
+for f in rowmans rowmand rowmant futural futuram gothiceng scripts scriptc timesrb; do
+  test -r "$HERSHEY_FONTS_DIR/$f.jhf" || hershey_missing="$hershey_missing $f.jhf"
+done
+AS_IF([test -n "$hershey_missing"],
+  [AC_MSG_RESULT([no])
+   AC_MSG_ERROR([the Hershey fonts are missing from $HERSHEY_FONTS_DIR ($hershey_missing ): graphics.h draws its stroked fonts (TRIPLEX_FONT, SANS_SERIF_FONT, GOTHIC_FONT, SCRIPT_FONT, ...) with them (Debian: apt install hershey-fonts-data), or name their directory with --with-hershey-fonts=DIR])],
+  [AC_MSG_RESULT([yes])])
+AC_DEFINE_UNQUOTED([HERSHEY_FONTS_DIR], ["$HERSHEY_FONTS_DIR"], [Where graphics.h reads its stroked fonts])
+AC_SUBST([HERSHEY_FONTS_DIR])
+
 dnl PNG output (--render -o out.png, Ctrl+S in the window) through libpng.
 PKG_CHECK_MODULES([PNG], [libpng])
 

@@ -238,7 +238,8 @@ BGI_LDADD = libcglab-graphics.la
 if HAVE_CHECK
 check_PROGRAMS += $(BGI_CORPUS) tests/test_bgi
 TESTS += tests/test_bgi
-tests_test_bgi_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
+tests_test_bgi_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"' \
+	-DHERSHEY_FONTS_DIR='"$(HERSHEY_FONTS_DIR)"'
 tests_test_bgi_LDADD = $(TEST_LIBS)
 tests_bgi_ball_SOURCES = tests/bgi/ball.c
 tests_bgi_ball_CPPFLAGS = $(BGI_CPPFLAGS)

@@ -141,6 +141,54 @@ static bool same(const Canvas *got, const Canvas *want, bool report)
 	return true;
 }
 
+/*
+ * The Hershey fonts read again, independently of the library: glyph ch of
+ * NAME.jhf is line ch - 31 (one record a line in Debian's files), its count
+ * in columns 6-8, then its pairs, each coordinate a character minus 'R'.
+ */
+typedef struct {
+	int left, right, top, bottom; /* the edges, and the least and greatest y of its points */
+} JhfGlyph;
+
+static JhfGlyph jhf_glyph(const char *name, int ch)
+{
+	char path[512], line[4096];
+	snprintf(path, sizeof path, "%s/%s.jhf", HERSHEY_FONTS_DIR, name);
+	FILE *f = fopen(path, "r");
+	ck_assert_msg(f != NULL, "%s", path);
+	for (int i = 32; i <= ch; i++)
+		ck_assert_ptr_nonnull(fgets(line, sizeof line, f));
+	fclose(f);
+	int count = atoi((char[4]){line[5], line[6], line[7], 0});
+	ck_assert_int_ge((int)strlen(line), 8 + 2 * count);
+	JhfGlyph g = {line[8] - 'R', line[9] - 'R', 1000, -1000};
+	for (int i = 1; i < count; i++) {
+		char x = line[8 + 2 * i], y = line[9 + 2 * i];
+		if (x == ' ' && y == 'R')
+			continue;
+		g.top = y - 'R' < g.top ? y - 'R' : g.top;
+		g.bottom = y - 'R' > g.bottom ? y - 'R' : g.bottom;
+	}
+	return g;
+}
+
+/* round(v * n / d), v >= 0: the documented rounding of a stroked font's sizes. */
+static int rounded(int v, int n, int d)
+{
+	return (2 * v * n + d) / (2 * d);
+}
+
+/* The width of s in the stroked font NAME at the scale n/d across: its glyphs' advances, each rounded. */
+static int jhf_width(const char *name, const char *s, int n, int d)
+{
+	int w = 0;
+	for (; *s; s++) {
+		JhfGlyph g = jhf_glyph(name, (unsigned char)*s);
+		w += rounded(g.right - g.left, n, d);
+	}
+	return w;
+}
+
 /* The number of loop turns a program polling once and delaying d ms a turn makes before its poll is true at S ms. */
 static int turns_before_key(int poll_ms, int d, int s_ms)
 {
@@ -584,8 +632,13 @@ START_TEST(test_modes_and_settings)
 	Run r;
 	run("modes", &(RunOpts){0}, &r);
 	ck_assert_int_eq(r.status, 0);
-	ck_assert_str_eq(r.out, "9 2 EGAVGA|640 x 480 VGA|2 0 4 -1 -1 -4 -10 2 "
-	                        "3 3 7 1 5 1 3 3 36 15 639 0 10000 10000\n1\n");
+	/* BOLD_FONT is Times bold: "ab" at setusercharsize's 5/2 across. */
+	char want_out[200];
+	snprintf(want_out, sizeof want_out,
+	         "9 2 EGAVGA|640 x 480 VGA|2 0 4 -1 -1 -4 -10 2 3 3 7 1 5 1 3 0 %d 15 639 0 10000 "
+	         "10000\n1\n",
+	         jhf_width("timesrb", "ab", 5, 2));
+	ck_assert_str_eq(r.out, want_out);
 	ck_assert(r.have_pic);
 	/* setgraphmode cleared the screen: the circle of radius 20, and an aspect-ratio 1:2 ellipse. */
 	Canvas want;

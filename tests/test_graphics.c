@@ -237,6 +237,37 @@ static void xor_figure(Canvas *c, Rect clip, uint32_t color, const LineSegment *
 	canvas_free(&mask);
 }
 
+typedef struct {
+	Canvas *mask;
+	uint32_t bits; /* the style, step k lit when bit k % 16 is set */
+	bool x_major;
+} ThickWalk;
+
+/* Borland's THICK_WIDTH at one lit step: the pixel and its two neighbours across the major axis. */
+static void thick_step(void *ctx, int x, int y, int64_t i)
+{
+	ThickWalk *t = ctx;
+	if (!((t->bits >> (i % 16)) & 1u))
+		return;
+	for (int d = -1; d <= 1; d++)
+		canvas_put(t->mask, t->x_major ? x : x + d, t->x_major ? y + d : y, 1u);
+}
+
+/* xor_figure's one thick line, by that definition, from the thin line's steps. */
+static void xor_thick_line(Canvas *c, Rect clip, uint32_t color, LineSegment s, uint32_t bits)
+{
+	Canvas mask;
+	ck_assert(canvas_new(&mask, c->width, c->height));
+	canvas_set_clip(&mask, clip);
+	ThickWalk t = {&mask, bits, abs(s.x1 - s.x0) >= abs(s.y1 - s.y0)};
+	line_walk((Rect){-1000, -1000, 2000, 2000}, s.x0, s.y0, s.x1, s.y1, thick_step, &t);
+	for (int y = 0; y < c->height; y++)
+		for (int x = 0; x < c->width; x++)
+			if (canvas_get(&mask, x, y, 0))
+				c->pixels[(size_t)y * (size_t)c->stride + (size_t)x] ^= color;
+	canvas_free(&mask);
+}
+
 /*
  * Viewports and XOR_PUT (tests/graphics_view.c) on the pixel path and in
  * lines equal the core drawing the same into a canvas clipped to the
@@ -286,9 +317,7 @@ START_TEST(test_viewport_and_xor)
 	xor_figure(&want, half, 11, &to, 1, LINE_SIMPLE);
 	xor_figure(&want, half, 11, &rel, 1, LINE_SIMPLE);
 	/* Borland's DASHED_LINE, 0xF8F8 from bit 15: five on, three off (the core's mask bit 0 first). */
-	LineStyle thick_dashed = {LINE_BRESENHAM, 0x1f1fu, 16, 3};
-	LineSegment thick = {400, 260, 620, 330};
-	xor_figure(&want, half, 11, &thick, 1, thick_dashed);
+	xor_thick_line(&want, half, 11, (LineSegment){400, 260, 620, 330}, 0x1f1fu);
 	canvas_put(&want, 630, 470, 4);
 	canvas_set_clip(&want, half);
 	line_draw(&want, 0, 479, 639, 440, 12);

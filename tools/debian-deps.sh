@@ -11,7 +11,7 @@ apt-get update -q
 apt-get install -y -q --no-install-recommends \
 	build-essential autoconf automake libtool pkg-config \
 	libx11-dev libxext-dev libxtst-dev check \
-	libpng-dev libcairo2-dev poppler-utils \
+	libpng-dev libcairo2-dev poppler-utils hershey-fonts-data \
 	bubblewrap libseccomp-dev \
 	xvfb xauth x11-apps xdotool imagemagick \
 	x11-xserver-utils \

@@ -21,9 +21,11 @@ cglabinclude_HEADERS = src/graphics/graphics.h \
 GRAPHICS_SOURCES = \
 	src/graphics/gfx.h src/graphics/state.c \
 	src/graphics/pixel.c \
+	src/graphics/pages.c \
 	src/graphics/lines.c \
 	src/graphics/draw.c \
 	src/graphics/ellipse.h src/graphics/ellipse.c \
+	src/graphics/hershey.h src/graphics/hershey.c \
 	src/graphics/text.c \
 	src/graphics/input.c \
 	src/graphics/term.h src/graphics/term.c \

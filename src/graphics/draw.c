@@ -183,10 +183,9 @@ static Point *circle_quadrant(int r, size_t *n)
 	return q;
 }
 
-void gfx_ellipse_arc(int x, int y, int st, int end, int a, int b)
+/* One outline of gfx_ellipse_arc, thin. */
+static void thin_arc(int x, int y, int st, int end, int a, int b)
 {
-	a = a > GFX_MAX_RADIUS ? GFX_MAX_RADIUS : a;
-	b = b > GFX_MAX_RADIUS ? GFX_MAX_RADIUS : b;
 	size_t n = 0;
 	Point *q;
 	if (a == b) {
@@ -202,6 +201,19 @@ void gfx_ellipse_arc(int x, int y, int st, int end, int a, int b)
 	}
 	plot_quadrants(x, y, q, n, st, end, (uint32_t)gfx()->color);
 	free(q);
+}
+
+/* THICK_WIDTH outlines are three, the radii one less, equal and one more (as Borland's). */
+void gfx_ellipse_arc(int x, int y, int st, int end, int a, int b)
+{
+	a = a > GFX_MAX_RADIUS ? GFX_MAX_RADIUS : a;
+	b = b > GFX_MAX_RADIUS ? GFX_MAX_RADIUS : b;
+	thin_arc(x, y, st, end, a, b);
+	if (gfx()->thickness == THICK_WIDTH) {
+		thin_arc(x, y, st, end, a + 1, b + 1);
+		if (a > 0 && b > 0)
+			thin_arc(x, y, st, end, a - 1, b - 1);
+	}
 }
 
 void arc(int x, int y, int stangle, int endangle, int radius)

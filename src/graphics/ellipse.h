@@ -38,7 +38,8 @@ size_t ellipse_quadrant(int a, int b, Point *out);
  * anticlockwise from 3 o'clock in [0, 360), y down), lies on the arc from
  * st anticlockwise to end (gfx_on_arc; 360 degrees or more apart: all).
  * gfx_ellipse_arc draws one in the current colour, centre in screen
- * coordinates.
+ * coordinates, and with THICK_WIDTH the outlines of radii one less and one
+ * more too.
  */
 double gfx_angle_of(int dx, int dy);
 bool gfx_on_arc(double a, int st, int end);

@@ -37,6 +37,11 @@
  * core draws in device coordinates into `canvas`, whose clip rectangle is
  * the viewport (clipping on) or the whole screen; `pix` is the same clip
  * seen from the origin, for putpixel and getpixel.
+ *
+ * Pages (setactivepage, setvisualpage; pages.c): pages[0] and pages[1]
+ * own the pixels (page 1 allocated when first named); `canvas` is the
+ * active page's, which every drawing call writes, and the visual page is
+ * the one shown and written (gfx_to_rgb, gfx_visual_page).
  */
 
 #include <stdatomic.h>
@@ -73,7 +78,10 @@ typedef struct {
 	bool open;           /* between initgraph/initwindow and closegraph */
 	bool headless;       /* CGLAB_GRAPHICS_OUTPUT was set */
 	const char *output;  /* where the headless picture goes ("" or NULL: nowhere) */
-	Canvas canvas;       /* colour numbers; clip = the viewport or the screen */
+	Canvas canvas;       /* the active page (colour numbers); clip = the viewport or the screen */
+	Canvas pages[2];     /* own the pixels; page 1 empty until first named */
+	int active;          /* setactivepage's page */
+	atomic_int visual;   /* setvisualpage's page: read by the window thread */
 	int ox, oy;          /* the viewport's origin on the screen */
 	Rect view;           /* the viewport's rectangle (half-open) on the screen */
 	bool view_clip;      /* clipping to the viewport is on */
@@ -86,7 +94,8 @@ typedef struct {
 	int cpx, cpy;        /* the current position */
 	int font, direction, charsize, hjust, vjust;
 	unsigned char userpattern[8]; /* setfillpattern's 8x8 mask, row 0 first, bit 7 leftmost */
-	int usersize;        /* setusercharsize as an integer scale, for USER_CHAR_SIZE */
+	int usersize;        /* setusercharsize as an integer scale, for the bitmap font */
+	int user[4];         /* setusercharsize's multx, divx, multy, divy, for stroked fonts */
 	int xasp, yasp;      /* setaspectratio */
 	int graphmode;       /* getgraphmode */
 	int arc[6];          /* getarccoords: x, y, xstart, ystart, xend, yend */
@@ -170,7 +179,7 @@ int gfx_y(int y);
 /* gfx_add is a + b saturated to int: linerel's and moverel's position never wraps. */
 int gfx_add(int a, int b);
 
-/* gfx_pen is the current line style as a core pen at phase 0. */
+/* gfx_pen is the current line style as a core pen at phase 0, one pixel wide. */
 LinePen gfx_pen(void);
 
 /*
@@ -181,6 +190,7 @@ LinePen gfx_pen(void);
  */
 typedef struct {
 	LinePen pen;
+	bool thick; /* THICK_WIDTH: each segment three times, side by side */
 	bool xor;   /* collected in the mask, xored at the end */
 	bool skip;  /* no memory for the mask: nothing is drawn */
 	Rect box;   /* the mask pixels set so far lie in it */
@@ -188,6 +198,16 @@ typedef struct {
 void gfx_figure_begin(GfxFigure *f, bool use_writemode);
 void gfx_figure_segment(GfxFigure *f, int x0, int y0, int x1, int y1);
 void gfx_figure_end(GfxFigure *f);
+
+/* gfx_pixel_path sets the pixel path and the core's clip from the active page and the viewport. */
+void gfx_pixel_path(void);
+
+/* gfx_visual_page is the page shown (colour numbers). */
+const Canvas *gfx_visual_page(void);
+
+/* gfx_pages_open makes the active and visual page 0 of pages[0]; gfx_pages_free frees both. */
+void gfx_pages_open(void);
+void gfx_pages_free(void);
 
 /* gfx_shutdown ends the device: the window goes, a headless picture is written. */
 void gfx_shutdown(void);

@@ -156,6 +156,10 @@ int getmaxy(void);
 int getmaxcolor(void);
 void cleardevice(void);
 
+/* Two pages (0 and 1): drawing goes to the active one, the visual one is shown. */
+void setactivepage(int page);
+void setvisualpage(int page);
+
 /*
  * The viewport: every drawing call's coordinates are relative to its
  * top-left corner and, with clip non-zero, only its pixels are written.

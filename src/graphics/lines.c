@@ -11,8 +11,17 @@
  * (a rectangle's corner, a polyline's vertex, the overlap of a thick line)
  * is inverted once, so drawing a figure twice restores the picture
  * exactly.  That costs the figure's bounding box, not its length.
+ *
+ * THICK_WIDTH is Borland's: at every pixel of the thin line, and where the
+ * style lights it, the two pixels beside it across the major axis too,
+ * (x, y - 1) and (x, y + 1) when |dx| >= |dy|, (x - 1, y) and (x + 1, y)
+ * otherwise.  Bresenham's pixels move with their endpoints, so that is the
+ * thin line drawn three times, its endpoints moved by -1, 0 and +1 across
+ * the major axis, each copy starting at the same phase of the style.
  */
 
+#include <limits.h>
+#include <stdint.h>
 #include <stdlib.h>
 
 #include "graphics/gfx.h"
@@ -27,6 +36,7 @@ void gfx_figure_begin(GfxFigure *f, bool use_writemode)
 {
 	Gfx *g = gfx();
 	f->pen = gfx_pen();
+	f->thick = g->thickness == THICK_WIDTH;
 	f->xor = use_writemode && g->writemode == XOR_PUT;
 	f->box = (Rect){0, 0, 0, 0};
 	if (f->xor && !g->mask.pixels && !canvas_new(&g->mask, g->canvas.width, g->canvas.height)) {
@@ -63,11 +73,10 @@ static Rect rect_union(Rect a, Rect b)
 	              a.x1 > b.x1 ? a.x1 : b.x1, a.y1 > b.y1 ? a.y1 : b.y1};
 }
 
-void gfx_figure_segment(GfxFigure *f, int x0, int y0, int x1, int y1)
+/* One thin copy of a segment, advancing the pen's phase by its steps. */
+static void thin_segment(GfxFigure *f, int x0, int y0, int x1, int y1)
 {
 	Gfx *g = gfx();
-	if (f->skip)
-		return;
 	if (f->xor) {
 		f->box = rect_union(f->box, segment_box(&g->canvas, &f->pen, x0, y0, x1, y1));
 		line_styled(&g->mask, &f->pen, x0, y0, x1, y1, 1u);
@@ -76,6 +85,33 @@ void gfx_figure_segment(GfxFigure *f, int x0, int y0, int x1, int y1)
 		f->pen.phase += line_steps(x0, y0, x1, y1);
 	} else {
 		line_styled(&g->canvas, &f->pen, x0, y0, x1, y1, (uint32_t)g->color);
+	}
+}
+
+/* a + d, or a when that would leave int (the copy is then off every screen anyway). */
+static int nudge(int a, int d)
+{
+	int64_t v = (int64_t)a + d;
+	return v > INT_MAX || v < INT_MIN ? a : (int)v;
+}
+
+void gfx_figure_segment(GfxFigure *f, int x0, int y0, int x1, int y1)
+{
+	if (f->skip)
+		return;
+	if (!f->thick) {
+		thin_segment(f, x0, y0, x1, y1);
+		return;
+	}
+	int64_t adx = (int64_t)x1 - x0, ady = (int64_t)y1 - y0;
+	bool x_major = (adx < 0 ? -adx : adx) >= (ady < 0 ? -ady : ady);
+	int64_t phase = f->pen.phase;
+	for (int d = -1; d <= 1; d++) {
+		f->pen.phase = phase;
+		if (x_major)
+			thin_segment(f, x0, nudge(y0, d), x1, nudge(y1, d));
+		else
+			thin_segment(f, nudge(x0, d), y0, nudge(x1, d), y1);
 	}
 }
 

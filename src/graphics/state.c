@@ -33,7 +33,7 @@ void gfx_to_rgb(Canvas *dst)
 	uint32_t map[GFX_COLORS];
 	for (int k = 0; k < GFX_COLORS; k++)
 		map[k] = gfx_rgb(k);
-	const Canvas *src = &state.canvas;
+	const Canvas *src = gfx_visual_page();
 	for (int y = 0; y < src->height && y < dst->height; y++) {
 		const uint32_t *s = src->pixels + (size_t)y * (size_t)src->stride;
 		uint32_t *d = dst->pixels + (size_t)y * (size_t)dst->stride;
@@ -90,7 +90,7 @@ static GfxBox box_from_origin(Rect r)
  * device open) or to nothing at all (closed: putpixel then finds every
  * pixel outside and reports grNoInitGraph).
  */
-static void update_pixel_path(void)
+void gfx_pixel_path(void)
 {
 	Canvas *c = &state.canvas;
 	if (!state.open) {
@@ -130,10 +130,12 @@ void gfx_defaults(void)
 	memset(state.userpattern, 0xff, sizeof state.userpattern);
 	state.xasp = state.yasp = 10000;
 	state.usersize = 1;
+	for (int i = 0; i < 4; i++)
+		state.user[i] = 1;
 	memset(state.arc, 0, sizeof state.arc);
 	gfx_palette_defaults();
 	if (state.open)
-		update_pixel_path();
+		gfx_pixel_path();
 }
 
 void gfx_shutdown(void)
@@ -145,8 +147,8 @@ void gfx_shutdown(void)
 	else if (!xwin_close())
 		return;
 	state.open = false;
-	update_pixel_path();
-	canvas_free(&state.canvas);
+	gfx_pixel_path();
+	gfx_pages_free();
 	canvas_free(&state.mask);
 }
 
@@ -165,10 +167,11 @@ static int open_device(int width, int height, const char *title, int left, int t
 		atexit(at_exit);
 		registered = true;
 	}
-	if (!canvas_new_window(&state.canvas, width, height)) {
+	if (!canvas_new_window(&state.pages[0], width, height)) {
 		state.result = grNoLoadMem;
 		return -1;
 	}
+	gfx_pages_open();
 	gfx_defaults();
 	state.graphmode = VGAHI;
 	const char *out = getenv("CGLAB_GRAPHICS_OUTPUT");
@@ -177,7 +180,7 @@ static int open_device(int width, int height, const char *title, int left, int t
 	/* Headless the first frame is new to the virtual clock: the flag starts set. */
 	atomic_store(&state.dirty, state.headless);
 	if (state.headless && !vclock_start()) {
-		canvas_free(&state.canvas);
+		gfx_pages_free();
 		state.result = grError;
 		return -1;
 	}
@@ -185,13 +188,13 @@ static int open_device(int width, int height, const char *title, int left, int t
 		char err[256];
 		if (!xwin_open(width, height, title, left, top, err, sizeof err)) {
 			fprintf(stderr, "graphics: %s\n", err);
-			canvas_free(&state.canvas);
+			gfx_pages_free();
 			state.result = grNotDetected;
 			return -1;
 		}
 	}
 	state.open = true;
-	update_pixel_path();
+	gfx_pixel_path();
 	state.result = grOk;
 	return 0;
 }
@@ -285,7 +288,7 @@ void setviewport(int left, int top, int right, int bottom, int clip)
 	state.ox = left;
 	state.oy = top;
 	state.cpx = state.cpy = 0;
-	update_pixel_path();
+	gfx_pixel_path();
 }
 
 void getviewsettings(struct viewporttype *viewport)
@@ -400,7 +403,7 @@ LinePen gfx_pen(void)
 		/* A pattern of no bits draws nothing in BGI; the core needs one: the first pixel. */
 		s = (LineStyle){LINE_BRESENHAM, mask ? mask : 0x1u, 16, 1};
 	}
-	s.width = state.thickness;
+	/* THICK_WIDTH is three thin lines side by side (lines.c), not a wide pen. */
 	return (LinePen){s, 0};
 }
 

@@ -1,26 +1,215 @@
 /*
- * Text: every font is cglab's own 6x11 bitmap font (font.h) at the integer
- * scale charsize, drawn horizontally in the current colour.
+ * Text.  DEFAULT_FONT is cglab's own 6x11 bitmap font (font.h) at the
+ * integer scale charsize; every other font is a stroked Hershey font
+ * (hershey.h), chosen in `stroked` below, drawn in thin solid lines.
+ *
+ * The text's box.  A string occupies a box textwidth wide and textheight
+ * high, its top-left corner at the point outtextxy names when justified
+ * LEFT_TEXT and TOP_TEXT; CENTER_TEXT moves the box left (up) by half its
+ * width (height), rounded down, RIGHT_TEXT (BOTTOM_TEXT) by all of it.  A
+ * stroked font's sizes are exact in pixels:
+ *   - scale: Borland's factor for charsize 1..10 (3/5, 2/3, 3/4, 1, 4/3,
+ *     5/3, 2, 5/2, 3, 4: charsize 4 is the font's own size, one pixel a
+ *     Hershey unit) or, for USER_CHAR_SIZE, setusercharsize's multx/divx
+ *     across and multy/divy down; SMALL_FONT is a third of that;
+ *   - a glyph's advance in pixels is round(advance * scale across), and
+ *     textwidth is the sum of the string's advances, so text drawn where
+ *     the last ended continues it exactly;
+ *   - a point (u, v) of a glyph is drawn round((u - left) * across)
+ *     pixels right of the glyph's start and round((v - top) * down) below
+ *     the box's top, top being the font's highest point; textheight is
+ *     round((bottom - top) * down) + 1, so the ink of every string lies in
+ *     the box and a string that holds the font's highest and lowest points
+ *     ('|', brackets) fills its height.
+ * VERT_DIR turns the box a quarter turn anticlockwise: textheight wide,
+ * textwidth high, read from the bottom up; justification places that box
+ * as it does a horizontal one (horiz across, vert down).  The text is drawn
+ * horizontally into a mask of the box first and copied, turned or not, so
+ * both directions are the same pixels.
  */
 
+#include <limits.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "cglab/font.h"
+#include "cglab/line.h"
 #include "graphics/gfx.h"
 #include "graphics/graphics.h"
+#include "graphics/hershey.h"
 
-static int scale(void)
+/* The Hershey font of each BGI font name (DEFAULT_FONT is the bitmap font). */
+static const char *const stroked[] = {
+	[TRIPLEX_FONT] = "rowmant",     /* Roman triplex */
+	[SMALL_FONT] = "rowmans",       /* Roman simplex, a third of the size */
+	[SANS_SERIF_FONT] = "futural",  /* the sans-serif simplex */
+	[GOTHIC_FONT] = "gothiceng",    /* English Gothic */
+	[SCRIPT_FONT] = "scripts",      /* simplex script */
+	[SIMPLEX_FONT] = "rowmans",     /* Roman simplex */
+	[TRIPLEX_SCR_FONT] = "scriptc", /* complex script */
+	[COMPLEX_FONT] = "rowmand",     /* Roman duplex (complex) */
+	[EUROPEAN_FONT] = "futuram",    /* the sans-serif duplex */
+	[BOLD_FONT] = "timesrb",        /* Times bold */
+};
+
+/* A scale as two fractions. */
+typedef struct {
+	int64_t xn, xd, yn, yd;
+} Scale;
+
+static Scale stroke_scale(void)
 {
-	int s = gfx()->charsize;
+	static const int size[11][2] = {{1, 1}, {3, 5}, {2, 3}, {3, 4}, {1, 1}, {4, 3},
+	                                 {5, 3}, {2, 1}, {5, 2}, {3, 1}, {4, 1}};
+	Gfx *g = gfx();
+	Scale s;
+	if (g->charsize == USER_CHAR_SIZE)
+		s = (Scale){g->user[0], g->user[1], g->user[2], g->user[3]};
+	else
+		s = (Scale){size[g->charsize][0], size[g->charsize][1], size[g->charsize][0],
+		            size[g->charsize][1]};
+	if (g->font == SMALL_FONT) {
+		s.xd *= 3;
+		s.yd *= 3;
+	}
+	return s;
+}
+
+/* round(v * n / d) for d > 0, halves away from minus infinity. */
+static int64_t scaled(int64_t v, int64_t n, int64_t d)
+{
+	int64_t t = 2 * v * n + d, q = t / (2 * d);
+	return t % (2 * d) < 0 ? q - 1 : q;
+}
+
+/* The font selected, or NULL for the bitmap font. */
+static const HersheyFont *current_font(void)
+{
+	Gfx *g = gfx();
+	return g->font == DEFAULT_FONT ? NULL : hershey_font(stroked[g->font]);
+}
+
+/* The bitmap font's integer scale. */
+static int bitmap_scale(void)
+{
+	Gfx *g = gfx();
+	int s = g->charsize == USER_CHAR_SIZE ? g->usersize : g->charsize;
 	return s < 1 ? 1 : s;
 }
 
-int textheight(const char *textstring)
+/* A length in int, saturated. */
+static int clamp_int(int64_t v)
 {
-	return textstring ? font_text_height(textstring, scale()) : 0;
+	return v > INT_MAX ? INT_MAX : v < 0 ? 0 : (int)v;
 }
 
 int textwidth(const char *textstring)
 {
-	return textstring ? font_text_width(textstring, scale()) : 0;
+	if (!textstring)
+		return 0;
+	const HersheyFont *f = current_font();
+	if (!f)
+		return font_text_width(textstring, bitmap_scale());
+	Scale s = stroke_scale();
+	int64_t w = 0;
+	for (const unsigned char *p = (const unsigned char *)textstring; *p && w <= INT_MAX; p++) {
+		const HersheyGlyph *gl = hershey_glyph(f, *p);
+		w += scaled(gl->right - gl->left, s.xn, s.xd);
+	}
+	return clamp_int(w);
+}
+
+int textheight(const char *textstring)
+{
+	if (!textstring)
+		return 0;
+	const HersheyFont *f = current_font();
+	if (!f)
+		return font_text_height(textstring, bitmap_scale());
+	Scale s = stroke_scale();
+	return clamp_int(scaled(f->bottom - f->top, s.yn, s.yd) + 1);
+}
+
+/* Draws the string's strokes into mask (its box, colour 1), glyph after glyph. */
+static void stroke_into(Canvas *mask, const HersheyFont *f, const char *text)
+{
+	Scale s = stroke_scale();
+	int64_t x = 0;
+	for (const unsigned char *p = (const unsigned char *)text; *p; p++) {
+		const HersheyGlyph *gl = hershey_glyph(f, *p);
+		bool down = false;
+		int px = 0, py = 0;
+		for (int i = 0; i < gl->n; i++) {
+			if (gl->v[i][0] == HERSHEY_PEN_UP) {
+				down = false;
+				continue;
+			}
+			int qx = (int)(x + scaled(gl->v[i][0] - gl->left, s.xn, s.xd));
+			int qy = (int)scaled(gl->v[i][1] - f->top, s.yn, s.yd);
+			if (down)
+				line_draw(mask, px, py, qx, qy, 1u);
+			px = qx;
+			py = qy;
+			down = true;
+		}
+		x += scaled(gl->right - gl->left, s.xn, s.xd);
+	}
+}
+
+/* The limit on a text's box, w * h pixels: beyond it nothing is drawn (grNoLoadMem). */
+enum { MAX_TEXT_BOX = 1 << 26 };
+
+void outtextxy(int x, int y, const char *textstring)
+{
+	if (!textstring || !gfx_begin())
+		return;
+	Gfx *g = gfx();
+	int w = textwidth(textstring), h = textheight(textstring);
+	if (w == 0 || h == 0)
+		return;
+	if ((int64_t)w * h > MAX_TEXT_BOX) {
+		g->result = grNoLoadMem;
+		return;
+	}
+	Canvas mask;
+	if (!canvas_new(&mask, w, h)) {
+		g->result = grNoLoadMem;
+		return;
+	}
+	const HersheyFont *f = current_font();
+	if (f)
+		stroke_into(&mask, f, textstring);
+	else
+		font_draw(&mask, 0, 0, textstring, 1u, bitmap_scale());
+	bool vert = g->direction == VERT_DIR;
+	int bw = vert ? h : w, bh = vert ? w : h; /* the box on the screen */
+	int64_t bx = gfx_x(x), by = gfx_y(y);
+	bx -= g->hjust == CENTER_TEXT ? bw / 2 : g->hjust == RIGHT_TEXT ? bw : 0;
+	by -= g->vjust == CENTER_TEXT ? bh / 2 : g->vjust == BOTTOM_TEXT ? bh : 0;
+	uint32_t color = (uint32_t)g->color;
+	for (int v = 0; v < h; v++) {
+		const uint32_t *row = mask.pixels + (size_t)v * (size_t)mask.stride;
+		for (int u = 0; u < w; u++) {
+			if (!row[u])
+				continue;
+			/* Turned: the string's start at the box's bottom, the glyphs' tops to the left. */
+			int64_t sx = vert ? bx + v : bx + u, sy = vert ? by + (w - 1 - u) : by + v;
+			if (sx >= INT_MIN && sx <= INT_MAX && sy >= INT_MIN && sy <= INT_MAX)
+				canvas_put(&g->canvas, (int)sx, (int)sy, color);
+		}
+	}
+	canvas_free(&mask);
+	gfx_end();
+}
+
+void outtext(const char *textstring)
+{
+	Gfx *g = gfx();
+	outtextxy(g->cpx, g->cpy, textstring);
+	/* As in BGI, only left-justified horizontal text moves the current position. */
+	if (textstring && g->open && g->hjust == LEFT_TEXT && g->direction == HORIZ_DIR)
+		g->cpx = gfx_add(g->cpx, textwidth(textstring));
 }
 
 void settextstyle(int font, int direction, int charsize)
@@ -30,11 +219,14 @@ void settextstyle(int font, int direction, int charsize)
 		g->result = grInvalidFontNum;
 		return;
 	}
-	g->font = font;
 	g->direction = direction == VERT_DIR ? VERT_DIR : HORIZ_DIR;
-	if (charsize == USER_CHAR_SIZE)
-		charsize = g->usersize;
-	g->charsize = charsize < 1 ? 1 : charsize > 10 ? 10 : charsize;
+	g->charsize = charsize < USER_CHAR_SIZE ? 1 : charsize > 10 ? 10 : charsize;
+	if (font != DEFAULT_FONT && !hershey_font(stroked[font])) {
+		/* As Borland's: the font is not there, the default font stays. */
+		g->result = grFontNotFound;
+		font = DEFAULT_FONT;
+	}
+	g->font = font;
 }
 
 void settextjustify(int horiz, int vert)
@@ -48,39 +240,10 @@ void settextjustify(int horiz, int vert)
 	g->vjust = vert;
 }
 
-void outtextxy(int x, int y, const char *textstring)
-{
-	if (!textstring || !gfx_begin())
-		return;
-	Gfx *g = gfx();
-	int w = textwidth(textstring), h = textheight(textstring);
-	x = gfx_x(x);
-	y = gfx_y(y);
-	if (g->hjust == CENTER_TEXT)
-		x -= w / 2;
-	else if (g->hjust == RIGHT_TEXT)
-		x -= w;
-	if (g->vjust == CENTER_TEXT)
-		y -= h / 2;
-	else if (g->vjust == BOTTOM_TEXT)
-		y -= h;
-	font_draw(&g->canvas, x, y, textstring, (uint32_t)g->color, scale());
-	gfx_end();
-}
-
-void outtext(const char *textstring)
-{
-	Gfx *g = gfx();
-	outtextxy(g->cpx, g->cpy, textstring);
-	/* As in BGI, only left-justified horizontal text moves the current position. */
-	if (textstring && g->open && g->hjust == LEFT_TEXT)
-		g->cpx += textwidth(textstring);
-}
-
 /*
- * Every font is the bitmap font here, which has integer sizes only, so the
- * user's size (USER_CHAR_SIZE) is the nearest integer scale of the larger
- * of the two ratios, at least 1.
+ * The user's size, which settextstyle's USER_CHAR_SIZE selects: the stroked fonts take the two ratios
+ * as they are; the bitmap font, which has integer sizes only, the nearest
+ * integer scale of the larger ratio, 1 to 10.
  */
 void setusercharsize(int multx, int divx, int multy, int divy)
 {
@@ -89,9 +252,12 @@ void setusercharsize(int multx, int divx, int multy, int divy)
 		g->result = grError;
 		return;
 	}
+	g->user[0] = multx;
+	g->user[1] = divx;
+	g->user[2] = multy;
+	g->user[3] = divy;
 	double r = (double)multx / divx > (double)multy / divy ? (double)multx / divx
 	                                                       : (double)multy / divy;
 	int s = (int)(r + 0.5);
 	g->usersize = s < 1 ? 1 : s > 10 ? 10 : s;
-	g->charsize = g->usersize;
 }

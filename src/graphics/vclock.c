@@ -292,7 +292,7 @@ void vclock_finish(void)
 	Gfx *g = gfx();
 	pthread_mutex_lock(&vc.lock);
 	if (g->output && *g->output) {
-		bool use_shown = vc.any_shown && blank(&g->canvas);
+		bool use_shown = vc.any_shown && blank(gfx_visual_page());
 		if (!use_shown)
 			gfx_to_rgb(&vc.next);
 		write_picture(g->output, use_shown ? &vc.shown : &vc.next);
