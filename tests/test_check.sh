@@ -207,6 +207,26 @@ expect 2 "cglab: --check: --algo takes auto, bresenham, dda, dda-float or dda-do
 	line "$dir/line_ok.c" --algo midpoint
 expect 2 "cglab: --check: --conn applies to flood-fill and boundary-fill only, not line (cglab --check help lists the kinds)" \
 	line "$dir/line_ok.c" --conn 8
+# Options end at --: after it, files named like options are checked; before it,
+# such a file alone is not checked, its row saying how to name it, and the rest are.
+mkdir "$tmp/dash"
+cp "$dir/line_ok.c" "$tmp/dash/--show.c"
+cp "$dir/line_xonly.c" "$tmp/dash/-j2.c"
+checked="line --show.c -j2.c before --"
+(cd "$tmp/dash" && "$cglab" --check line "$dir/line_ok.c" --show.c -j2.c --seed 0) >"$tmp/out" 2>"$tmp/err"
+checked_status=$?
+status_is 2
+has "$dir/line_ok.c: PASS 48/48 cases"
+has "cglab: --check: --show.c: not checked: its name begins with - and came before --, where it is read as an option; name it after -- (cglab --check line ... -- --show.c) or as ./--show.c"
+has "cglab: --check: -j2.c: not checked: its name begins with - and came before --, where it is read as an option; name it after -- (cglab --check line ... -- -j2.c) or as ./-j2.c"
+checked="line -- --show.c -j2.c"
+(cd "$tmp/dash" && "$cglab" --check line --seed 0 -- --show.c -j2.c) >"$tmp/out" 2>"$tmp/err"
+checked_status=$?
+status_is 1
+has "--show.c: PASS 48/48 cases"
+has "-j2.c: 31 of 48 cases passed"
+expect 2 "cglab: --check: unknown option --nosuch (cglab --check help lists the kinds)" \
+	line "$dir/line_ok.c" --nosuch
 "$cglab" --check help >"$tmp/out" 2>&1 && grep -q "draw_line(int x0, int y0, int x1, int y1)" "$tmp/out" &&
 	grep -q "^  scanline-fill " "$tmp/out" && ok "--check help lists the kinds and functions" \
 	|| bad "--check help: $(cat "$tmp/out")"

@@ -51,6 +51,7 @@ typedef struct {
 	uint64_t seed;     /* the cases' instances (--seed, else drawn at random) */
 	bool seeded;       /* --seed given */
 	const char **files;
+	bool *dashed;      /* files[i] begins with - and came before --: not checked */
 	int nfiles;
 } CheckOptions;
 
@@ -90,7 +91,7 @@ static int help(void)
 {
 	printf("cglab --check KIND FILE... [--algo auto|bresenham|dda|dda-float|dda-double]\n"
 	       "             [--strict] [--conn 4|8] [--format text|csv|json] [-j N] [--show]\n"
-	       "             [--seed N] [--unsafe]\n\n"
+	       "             [--seed N] [--unsafe] [-- FILE...]\n\n"
 	       "Compiles each FILE against graphics.h (C with $CC, default cc; .cpp, .cc, .cxx\n"
 	       "and .C files as C++ with $CXX, default c++; graphics.h brings math.h, stdlib.h,\n"
 	       "stdio.h and string.h as Turbo C's headers did), runs the function below on\n"
@@ -109,7 +110,9 @@ static int help(void)
 	       "draws its cases from a seed it prints; --seed N draws the same again.  Files\n"
 	       "are checked N at a time (-j, default the number of processors); a file whose\n"
 	       "cases hang stops after %d s.  From a build tree, ./cglab uses the build's\n"
-	       "headers; installed, the installed ones (CGLAB_GRAPHICS_CFLAGS=-IDIR: DIR's).\n\n"
+	       "headers; installed, the installed ones (CGLAB_GRAPHICS_CFLAGS=-IDIR: DIR's).\n"
+	       "Options end at --: the FILEs after it may begin with -; before it such a\n"
+	       "file is not checked, and its row says so.\n\n"
 	       "Kinds and the function FILE must define:\n", FILE_BUDGET_S);
 	for (int i = 0; i < NKINDS; i++) {
 		printf("  %-14s %s;\n  %-14s   %d cases: %s\n", kinds[i]->name, kinds[i]->signature, "",
@@ -131,6 +134,21 @@ static int usage(const char *msg, const char *arg)
 	return 2;
 }
 
+/*
+ * An argument that is no option but names a file (a submission called
+ * --show.c): it gets a row of its own that says how to name it, and the
+ * other files are checked, instead of the whole class being refused.
+ */
+static bool add_dashed_file(CheckOptions *o, const char *a)
+{
+	if (access(a, F_OK) != 0)
+		return false;
+	o->dashed[o->nfiles] = true;
+	o->files[o->nfiles++] = a;
+	return true;
+}
+
+/* Options end at --: every argument after it is a file, whatever its first character. */
 static int parse(int argc, char **argv, CheckOptions *o)
 {
 	memset(o, 0, sizeof *o);
@@ -142,12 +160,18 @@ static int parse(int argc, char **argv, CheckOptions *o)
 	if (!o->kind)
 		return usage("unknown kind", argv[0]);
 	o->files = calloc((size_t)argc, sizeof *o->files);
-	if (!o->files)
+	o->dashed = calloc((size_t)argc, sizeof *o->dashed);
+	if (!o->files || !o->dashed)
 		return usage("out of memory", NULL);
+	bool options = true;
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i];
 		const char *v = i + 1 < argc ? argv[i + 1] : NULL;
-		if (!strcmp(a, "--algo")) {
+		if (!options || a[0] != '-' || !a[1]) {
+			o->files[o->nfiles++] = a;
+		} else if (!strcmp(a, "--")) {
+			options = false;
+		} else if (!strcmp(a, "--algo")) {
 			static const char *const names[CHECK_NALGOS] = {
 				"auto", "bresenham", "dda", "dda-float", "dda-double"};
 			int k = 0;
@@ -164,7 +188,10 @@ static int parse(int argc, char **argv, CheckOptions *o)
 			const char *num = a[2] ? a + 2 : v;
 			char *end = NULL;
 			long j = num ? strtol(num, &end, 10) : 0;
-			if (!num || !*num || *end || j < 1 || j > 256)
+			bool bad = !num || !*num || *end || j < 1 || j > 256;
+			if (bad && a[2] && add_dashed_file(o, a))
+				continue;
+			if (bad)
 				return usage("-j takes a number of files to check at once, 1 to 256, not",
 				             num ? num : "nothing");
 			o->jobs = (int)j;
@@ -195,10 +222,8 @@ static int parse(int argc, char **argv, CheckOptions *o)
 			o->seed = seed;
 			o->seeded = true;
 			i++;
-		} else if (a[0] == '-' && a[1]) {
+		} else if (!add_dashed_file(o, a)) {
 			return usage("unknown option", a);
-		} else {
-			o->files[o->nfiles++] = a;
 		}
 	}
 	if (o->nfiles == 0)
@@ -390,6 +415,12 @@ static void check_file(const CheckOptions *o, const char *root, int index, const
 		snprintf(fr->error, sizeof fr->error, "cannot make %s: %s", dir, strerror(errno));
 		return;
 	}
+	if (o->dashed[index - 1]) {
+		snprintf(fr->error, sizeof fr->error, "not checked: its name begins with - and came "
+		         "before --, where it is read as an option; name it after -- (cglab --check "
+		         "%s ... -- %s) or as ./%s", o->kind->name, file, file);
+		return;
+	}
 	if (access(file, R_OK) != 0) {
 		snprintf(fr->error, sizeof fr->error, "cannot read the file: %s", strerror(errno));
 		return;
@@ -471,6 +502,7 @@ int check_main(int argc, char **argv, StudentRun **show)
 	int bad = parse(argc, argv, &o);
 	if (bad) {
 		free(o.files);
+		free(o.dashed);
 		return bad;
 	}
 	/* No process of the teacher's uid, a student's included, may touch cglab's memory. */
@@ -480,6 +512,7 @@ int check_main(int argc, char **argv, StudentRun **show)
 		fprintf(stderr, "cglab: --check: cannot run students' code safely: %s; or, accepting "
 		        "that a submission can then do anything you can, use --unsafe\n", why);
 		free(o.files);
+		free(o.dashed);
 		return 2;
 	}
 	if (!o.seeded)
@@ -491,6 +524,7 @@ int check_main(int argc, char **argv, StudentRun **show)
 		fprintf(stderr, "cglab: --check: cannot make a temporary directory: %s\n",
 		        strerror(errno));
 		free(o.files);
+		free(o.dashed);
 		return 2;
 	}
 	char err[300];
@@ -498,6 +532,7 @@ int check_main(int argc, char **argv, StudentRun **show)
 		fprintf(stderr, "cglab: --check: %s\n", err);
 		remove_tree(root);
 		free(o.files);
+		free(o.dashed);
 		return 2;
 	}
 	CheckRun run = {&o, root, {o.kind, o.format, o.nfiles > 1, o.seed, o.unsafe}, show};
@@ -515,5 +550,6 @@ int check_main(int argc, char **argv, StudentRun **show)
 		fprintf(stderr, "cglab: --check --show: no failing case to show\n");
 	remove_tree(root);
 	free(o.files);
+	free(o.dashed);
 	return status;
 }
