@@ -55,7 +55,7 @@ libcgpng_a_SOURCES = include/cglab/pngout.h src/core/pngout.c
 libcgpng_a_CFLAGS = $(AM_CFLAGS) $(PNG_CFLAGS)
 
 ## Printable pages (src/app/page.h), apart: the one module that includes cairo.
-libcgpage_a_SOURCES = src/app/page.h src/app/page.c
+libcgpage_a_SOURCES = src/app/page.h src/app/page_impl.h src/app/page.c src/app/page_table.c
 libcgpage_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 
 ## The shared widgets, the labs and the shell around them: pure C, shared
@@ -94,6 +94,7 @@ libcgapp_a_SOURCES = \
 	src/app/stepper.h src/app/stepper.c \
 	src/app/app.h src/app/app.c \
 	src/app/history.h src/app/history.c \
+	src/app/journal.h src/app/journal.c \
 	src/app/icon.h src/app/icon.c \
 	src/app/imgformat.h src/app/imgformat.c \
 	src/app/menu.h src/app/menu.c \
@@ -168,7 +169,7 @@ FUZZ_CC = clang
 FUZZ_SECONDS = 20
 fuzz:
 	$(SHELL) $(top_srcdir)/tools/fuzz.sh "$(FUZZ_CC)" "$(FUZZ_SECONDS)" "$(top_srcdir)" \
-		$(libcgcore_a_SOURCES) $(libcgpng_a_SOURCES) $(libcgapp_a_SOURCES)
+		$(libcgcore_a_SOURCES) $(libcgpng_a_SOURCES) $(libcgpage_a_SOURCES) $(libcgapp_a_SOURCES)
 .PHONY: fuzz
 
 ## The window suites' depth24 cases once more with cglab under valgrind's

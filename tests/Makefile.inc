@@ -40,6 +40,8 @@ SCRIPT_TESTS += tests/test_records.sh tests/test_metainfo.sh
 ## The include graph follows the layers of the design.
 SCRIPT_TESTS += tests/test_layers.sh
 SCRIPT_TESTS += tests/test_outputs.sh
+## The journal page, read back with poppler (pdftotext, pdfinfo, pdfimages).
+SCRIPT_TESTS += tests/test_journal_cli.sh
 X_SUITES += tests/test_xrecord tests/test_xresources
 X_SUITES += tests/test_xsteps tests/test_xfill
 

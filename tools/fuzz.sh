@@ -17,7 +17,7 @@ for target in script ppm raster; do
 	"$cc" -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
 		-std=c99 -D_XOPEN_SOURCE=700 -I. -I"$srcdir/include" -I"$srcdir/src" \
 		-o "fuzz-build/fuzz_$target" "$srcdir/fuzz/fuzz_$target.c" $sources \
-		$(pkg-config --cflags --libs libpng) -lm
+		$(pkg-config --cflags --libs libpng cairo) -lm
 	rm -rf "fuzz-build/corpus-$target"
 	cp -r "$srcdir/fuzz/corpus/$target" "fuzz-build/corpus-$target"
 	# The fuzzer's progress goes to fuzz-build/fuzz_TARGET.log; on a crash, its end is shown.

@@ -12,6 +12,7 @@
 #include "app/helpview.h"
 #include "app/home.h"
 #include "app/history.h"
+#include "app/journal.h"
 #include "app/outfile.h"
 #include "app/stepping.h"
 #include "app/trace_export.h"
@@ -37,6 +38,7 @@ typedef enum {
 	ACT_ZOOM,
 	ACT_TABLE,
 	ACT_EXPORT,
+	ACT_JOURNAL,
 } ActionKind;
 
 typedef struct {
@@ -140,6 +142,8 @@ static void build_menu(App *a)
 		add_entry(a, "Export trace table", 'e', MOD_CTRL, false, ACT_EXPORT, 0);
 	}
 	add_entry(a, "Save picture", 's', MOD_CTRL, false, ACT_SAVE, 0);
+	if (a->lab)
+		add_entry(a, "Print journal page", 'p', MOD_CTRL, false, ACT_JOURNAL, 0);
 	if (a->lab)
 		add_entry(a, "Save picture and table", 'S', MOD_CTRL, false, ACT_SAVE_TABLE, 0);
 	add_entry(a, "Light theme", 't', MOD_CTRL, a->light, ACT_LIGHT, 0);
@@ -545,6 +549,95 @@ static void save_picture(App *a, bool with_table)
 	canvas_free(&pic);
 }
 
+static void draw_frame(App *a, Canvas *c, bool help);
+
+Page *app_journal(App *a, const char *inputs, char *err, size_t errlen)
+{
+	if (!a->lab) {
+		snprintf(err, errlen, "no lab is open: a journal page is an experiment's");
+		return NULL;
+	}
+	Canvas frame, pic;
+	if (!canvas_new(&frame, a->width, a->height)) {
+		snprintf(err, errlen, "out of memory");
+		return NULL;
+	}
+	/* The picture as printed: the print theme, nothing over it, the status line its caption. */
+	char notice[sizeof a->notice];
+	memcpy(notice, a->notice, sizeof notice);
+	bool light = a->light, help = a->help, table = a->steps.table, zoom = a->steps.zoom.on;
+	size_t recolours = a->recolour.n;
+	a->light = true;
+	a->help = a->steps.table = a->steps.zoom.on = false;
+	a->notice[0] = 0;
+	a->recolour.n = 0;
+	draw_frame(a, &frame, false);
+	char caption[256];
+	app_status(a, caption, sizeof caption);
+	memcpy(a->notice, notice, sizeof notice);
+	a->light = light;
+	a->help = help;
+	a->steps.table = table;
+	a->steps.zoom.on = zoom;
+	a->recolour.n = recolours;
+	canvas_sub(&frame, (Rect){0, 0, a->width, lab_height(a)}, &pic);
+
+	char choices[1024] = "";
+	size_t used = 0;
+	for (size_t i = 0; i < a->lab->menu_len; i++) {
+		const Choice *it = &a->lab->menu[i];
+		if (it->label && it->kind != CHOICE_ACTION && choice_checked(it, a->state) &&
+		    used < sizeof choices)
+			used += (size_t)snprintf(choices + used, sizeof choices - used, "%s%s",
+			                         used ? ", " : "", it->label);
+	}
+	char history[16384];
+	if (!inputs) {
+		journal_inputs(&kept_of(a, a->lab)->history, a->lab, history, sizeof history);
+		inputs = history;
+	}
+	struct tm now;
+	char when[64] = "";
+	if (a->clock && a->clock(a->clock_ctx, &now))
+		strftime(when, sizeof when, "%Y-%m-%d %H:%M", &now);
+	int64_t rows = a->max_rows < JOURNAL_MAX_ROWS ? a->max_rows : JOURNAL_MAX_ROWS;
+	JournalRun r = {a->lab, &pic, caption, choices, current_trace(a), rows, inputs,
+	                when[0] ? when : NULL};
+	Page *p = journal_page(&r, err, errlen);
+	canvas_free(&frame);
+	return p;
+}
+
+/*
+ * Ctrl+P: the journal page as PDF in the pictures directory, under the
+ * name a picture saved now would have, ending in -journal.pdf; its path in
+ * the status line.
+ */
+static void save_journal(App *a)
+{
+	struct tm now;
+	char dir[4096], path[4200], err[300];
+	if (!a->clock || !a->clock(a->clock_ctx, &now)) {
+		snprintf(a->notice, sizeof a->notice, "Cannot print: no clock to name the page by");
+		return;
+	}
+	if (!snapshot_dir(dir, sizeof dir)) {
+		snprintf(a->notice, sizeof a->notice, "Cannot print: no directory for pictures");
+		return;
+	}
+	Page *p = app_journal(a, NULL, err, sizeof err);
+	if (!p) {
+		snprintf(a->notice, sizeof a->notice, "Cannot print: %s", err);
+		return;
+	}
+	if (journal_save(p, dir, a->lab->name, &now, path, sizeof path, err, sizeof err))
+		snprintf(a->notice, sizeof a->notice, "Printed the journal (%d page%s) to %s",
+		         page_count(p), page_count(p) == 1 ? "" : "s", path);
+	else
+		snprintf(a->notice, sizeof a->notice, "Cannot print: %s", err);
+	page_free(p);
+}
+
 /* Opens lab (NULL: home) on the user's behalf; running out of memory is a failure. */
 static void switch_to(App *a, const Lab *lab)
 {
@@ -630,6 +723,9 @@ static void perform(App *a, Action act)
 	case ACT_EXPORT:
 		export_trace(a);
 		break;
+	case ACT_JOURNAL:
+		save_journal(a);
+		break;
 	}
 	a->dirty = true;
 	build_menu(a);
@@ -685,6 +781,10 @@ static bool shell_key(App *a, unsigned key, unsigned mods)
 	}
 	if (key == 't' && (mods & (MOD_CTRL | MOD_ALT)) == MOD_CTRL) {
 		perform(a, (Action){ACT_LIGHT, 0});
+		return true;
+	}
+	if (key == 'p' && (mods & (MOD_CTRL | MOD_ALT)) == MOD_CTRL && a->lab) {
+		perform(a, (Action){ACT_JOURNAL, 0});
 		return true;
 	}
 	if (key == KEY_HOME && !(mods & MOD_SHIFT)) { /* Shift+Home: the first step */

@@ -144,6 +144,17 @@ const char *app_title(const App *a);
 void app_draw(App *a, Canvas *c);
 
 /*
+ * app_journal lays out the journal page of the current lab's run
+ * (journal.h): the picture in the print theme, the run's tables (at most
+ * JOURNAL_MAX_ROWS rows a table, and no more than the max_rows set), and
+ * as its inputs the given text (a script), or with NULL the lab's input
+ * this session.  NULL with a one-line reason in err (no lab open, no
+ * memory).  page_free the result.
+ */
+struct Page;
+struct Page *app_journal(App *a, const char *inputs, char *err, size_t errlen);
+
+/*
  * app_draw_picture draws what Ctrl+S saves and --render writes: the window
  * without the help overlay.
  */

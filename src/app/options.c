@@ -42,6 +42,8 @@ const char options_usage[] =
 	"  --frames N         write N frames, 1/fps s apart, to OUT (a pattern like\n"
 	"                     frame-%04d.ppm)\n"
 	"  --fps N            animation frames a second, 1..240 (default 60)\n"
+	"  --journal FILE     also write the run's journal page: the picture, the trace\n"
+	"                     table whole and the inputs, as PDF (PNG for a .png name)\n"
 	"  --theme NAME       dark (the default) or light, the print theme\n"
 	"  --max-rows N       the rows a trace table written by Ctrl+E or Ctrl+Shift+S\n"
 	"                     may have (default 1000000); a longer one is cut, saying so\n"
@@ -140,7 +142,7 @@ bool parse_size(const char *s, int *w, int *h)
 typedef enum {
 	OPT_HELP, OPT_VERSION, OPT_LIST, OPT_DISPLAY, OPT_GEOMETRY, OPT_LAB, OPT_NO_SHM, OPT_RENDER,
 	OPT_SIZE, OPT_SCRIPT, OPT_OUTPUT, OPT_FPS, OPT_FRAMES, OPT_FRAME_LOG, OPT_FORMAT, OPT_RECORD,
-	OPT_NAME, OPT_FG, OPT_BG, OPT_XRM, OPT_THEME, OPT_SCALE, OPT_MAX_ROWS, OPT_COUNT
+	OPT_NAME, OPT_FG, OPT_BG, OPT_XRM, OPT_THEME, OPT_SCALE, OPT_MAX_ROWS, OPT_JOURNAL, OPT_COUNT
 } OptId;
 
 static const struct {
@@ -165,7 +167,7 @@ static const struct {
 	{"-bg", OPT_BG, true},              {"-background", OPT_BG, true},
 	{"-xrm", OPT_XRM, true},            {"--theme", OPT_THEME, true},
 	{"-scale", OPT_SCALE, true},        {"--scale", OPT_SCALE, true},
-	{"--max-rows", OPT_MAX_ROWS, true},
+	{"--max-rows", OPT_MAX_ROWS, true}, {"--journal", OPT_JOURNAL, true},
 };
 
 /*
@@ -203,7 +205,8 @@ static const struct {
 	{OPT_LIST, OPT_SCALE, true, "--list only lists the labs"},
 	{OPT_LIST, OPT_MAX_ROWS, true, "--list only lists the labs"},
 	{OPT_FORMAT, OPT_RENDER, false, "--format goes with --render"},
-	{OPT_RENDER, OPT_OUTPUT, false, "--render needs an output file: -o OUT.ppm"},
+	{OPT_JOURNAL, OPT_RENDER, false, "--journal goes with --render (Ctrl+P prints in the window)"},
+	{OPT_JOURNAL, OPT_FRAMES, true, "--journal prints one run, not a sequence of frames"},
 	{OPT_SIZE, OPT_RENDER, false, "--size, --frames and -o go with --render (use -geometry "
 	                              "for the window)"},
 	{OPT_FRAMES, OPT_RENDER, false, "--size, --frames and -o go with --render (use -geometry "
@@ -234,6 +237,10 @@ static bool consistent(const char *const given[OPT_COUNT], char *err, size_t err
 			         rules[r].why);
 		else
 			snprintf(err, errlen, "%s", rules[r].why);
+		return false;
+	}
+	if (given[OPT_RENDER] && !given[OPT_OUTPUT] && !given[OPT_JOURNAL]) {
+		snprintf(err, errlen, "--render needs an output file: -o OUT.ppm, or --journal OUT.pdf");
 		return false;
 	}
 	/* Only the window and --frames use a frame rate. */
@@ -333,6 +340,7 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 			break;
 		case OPT_SCRIPT: o->script = v; break;
 		case OPT_OUTPUT: o->output = v; break;
+		case OPT_JOURNAL: o->journal = v; break;
 		case OPT_FPS:
 			if (!whole_number(v, 1, MAX_FPS, &o->fps)) {
 				snprintf(err, errlen, "bad --fps '%s': expected a whole number from 1 to %d", v,
@@ -382,7 +390,7 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 		o->width = DEFAULT_WIDTH * o->scale;
 		o->height = DEFAULT_HEIGHT * o->scale;
 	}
-	if (o->frames && strcmp(o->output, "-") && !frame_pattern_valid(o->output)) {
+	if (o->frames && o->output && strcmp(o->output, "-") && !frame_pattern_valid(o->output)) {
 		snprintf(err, errlen, "--frames needs an output pattern with one %%d, like frame-%%04d.ppm");
 		return false;
 	}

@@ -37,7 +37,8 @@ typedef struct {
 	bool no_shm;          /* --no-shm */
 	int width, height;    /* --size WxH for --render (default 800x600) */
 	const char *script;   /* --script FILE: replayed headless, or at start-up in the window */
-	const char *output;   /* -o FILE */
+	const char *output;   /* -o FILE, or NULL (--render --journal without a picture) */
+	const char *journal;  /* --journal FILE: --render also writes the journal page */
 	ImageFormat format;   /* --format png|ppm, or IMAGE_AUTO: by the name of -o */
 	int fps;              /* --fps N: animation frames a second (default 60) */
 	int frames;           /* --frames N for --render: a numbered sequence (0: one frame) */

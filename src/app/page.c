@@ -9,49 +9,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cairo.h>
 #include <cairo-pdf.h>
 
-#include "app/page.h"
+#include "app/page_impl.h"
 
-/* The type: sizes in points, leading as a multiple of the size. */
-#define SANS "sans-serif"
-#define MONO "monospace"
-#define BODY_PT 10.0
-#define H1_PT 17.0
-#define H2_PT 12.0
-#define MONO_PT 8.5
-#define TABLE_PT 8.0
-#define CAPTION_PT 9.0
-#define FOOTER_PT 8.0
-#define LEADING 1.25
-#define CELL_PAD 3.0   /* inside a table cell, each side */
-#define BLOCK_GAP 6.0  /* below a block */
-#define FIELD_GAP 8.0  /* between a field's label and its value */
-#define FOOTER_GAP 18.0 /* the body ends this far above the bottom margin's top */
-
-enum { MEASURE_MAX = 4096 }; /* bytes of one line measured: no line is longer */
-
-struct Page {
-	cairo_surface_t **pages; /* one recording a page */
-	int npages, cap;
-	cairo_t *cr;             /* drawing on pages[npages - 1] */
-	double y;                /* where the next block starts */
-	bool empty;              /* nothing is on the current page yet */
-	char title[256], author[256], footer[256];
-	char error[256];
-};
-
-static const double LEFT = PAGE_MARGIN_PT, RIGHT = PAGE_WIDTH_PT - PAGE_MARGIN_PT,
-                    TOP = PAGE_MARGIN_PT, BOTTOM = PAGE_HEIGHT_PT - PAGE_MARGIN_PT - FOOTER_GAP;
-
-static bool fail(Page *p, const char *fmt, ...)
-#if defined(__GNUC__)
-	__attribute__((format(printf, 2, 3)))
-#endif
-	;
-
-static bool fail(Page *p, const char *fmt, ...)
+bool page_fail(Page *p, const char *fmt, ...)
 {
 	if (!p->error[0]) {
 		va_list ap;
@@ -63,10 +25,10 @@ static bool fail(Page *p, const char *fmt, ...)
 }
 
 /* The cairo context's state after a block: a failure there is the document's. */
-static bool check(Page *p)
+bool page_check(Page *p)
 {
 	cairo_status_t st = cairo_status(p->cr);
-	return st == CAIRO_STATUS_SUCCESS || fail(p, "cairo: %s", cairo_status_to_string(st));
+	return st == CAIRO_STATUS_SUCCESS || page_fail(p, "cairo: %s", cairo_status_to_string(st));
 }
 
 /* Text metrics the same whatever surface replays them: no hinting. */
@@ -79,13 +41,13 @@ static void set_font_options(cairo_t *cr)
 	cairo_font_options_destroy(fo);
 }
 
-static bool add_page(Page *p)
+bool page_add_page(Page *p)
 {
 	if (p->npages == p->cap) {
 		int cap = p->cap ? 2 * p->cap : 8;
 		cairo_surface_t **t = realloc(p->pages, (size_t)cap * sizeof *t);
 		if (!t)
-			return fail(p, "out of memory");
+			return page_fail(p, "out of memory");
 		p->pages = t;
 		p->cap = cap;
 	}
@@ -95,7 +57,7 @@ static bool add_page(Page *p)
 	if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
 		cairo_destroy(cr);
 		cairo_surface_destroy(s);
-		return fail(p, "out of memory");
+		return page_fail(p, "out of memory");
 	}
 	if (p->cr)
 		cairo_destroy(p->cr);
@@ -115,7 +77,7 @@ Page *page_new(const char *title, const char *author, const char *footer)
 	snprintf(p->title, sizeof p->title, "%s", title ? title : "");
 	snprintf(p->author, sizeof p->author, "%s", author ? author : "");
 	snprintf(p->footer, sizeof p->footer, "%s", footer ? footer : "");
-	if (!add_page(p)) {
+	if (!page_add_page(p)) {
 		page_free(p);
 		return NULL;
 	}
@@ -148,47 +110,33 @@ bool page_break(Page *p)
 {
 	if (p->error[0])
 		return false;
-	return p->empty || add_page(p);
+	return p->empty || page_add_page(p);
 }
 
 /* Makes room for h points: a new page unless they fit or the page is empty. */
-static bool room(Page *p, double h)
+bool page_room(Page *p, double h)
 {
 	if (p->y + h <= BOTTOM || p->empty)
 		return true;
-	return add_page(p);
+	return page_add_page(p);
 }
 
 /* ---- Text: fonts, measuring, wrapping ---- */
 
-typedef struct {
-	const char *family;
-	double size;
-	bool bold, italic;
-} Font;
-
-static const Font BODY = {SANS, BODY_PT, false, false};
-static const Font BOLD = {SANS, BODY_PT, true, false};
-static const Font PRE = {MONO, MONO_PT, false, false};
-static const Font CELL = {SANS, TABLE_PT, false, false};
-static const Font HEAD = {SANS, TABLE_PT, true, false};
-static const Font CAPTION = {SANS, CAPTION_PT, false, true};
-static const Font FOOTER = {SANS, FOOTER_PT, false, false};
-
-static void use_font(cairo_t *cr, Font f)
+void page_use_font(cairo_t *cr, Font f)
 {
 	cairo_select_font_face(cr, f.family, f.italic ? CAIRO_FONT_SLANT_ITALIC : CAIRO_FONT_SLANT_NORMAL,
 	                       f.bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
 	cairo_set_font_size(cr, f.size);
 }
 
-static double line_height(Font f)
+double page_line_height(Font f)
 {
 	return f.size * LEADING;
 }
 
 /* The advance of s[0..len) in cr's font (a longer line is measured by its first MEASURE_MAX - 1 bytes). */
-static double text_width(cairo_t *cr, const char *s, size_t len)
+double page_text_width(cairo_t *cr, const char *s, size_t len)
 {
 	char buf[MEASURE_MAX];
 	if (len >= sizeof buf)
@@ -201,7 +149,7 @@ static double text_width(cairo_t *cr, const char *s, size_t len)
 }
 
 /* Draws s[0..len) with its baseline at (x, y). */
-static void show_text(cairo_t *cr, double x, double y, const char *s, size_t len)
+void page_show_text(cairo_t *cr, double x, double y, const char *s, size_t len)
 {
 	char buf[MEASURE_MAX];
 	if (len >= sizeof buf)
@@ -226,7 +174,7 @@ static size_t utf8_len(const char *s, size_t left)
  * set, only breaks outside parentheses count, so that "(100, 450)" stays
  * whole when the line allows.
  */
-static size_t next_break(const char *s, size_t from, size_t n, bool outer)
+size_t page_next_break(const char *s, size_t from, size_t n, bool outer)
 {
 	int depth = 0;
 	for (size_t i = from; i < n; i++) {
@@ -247,20 +195,16 @@ static size_t fit_units(cairo_t *cr, const char *s, size_t from, size_t n, doubl
 {
 	size_t end = from;
 	while (end < n) {
-		size_t next = next_break(s, end, n, outer);
+		size_t next = page_next_break(s, end, n, outer);
 		size_t shown = next;
 		while (shown > from && s[shown - 1] == ' ')
 			shown--; /* a trailing space takes no room */
-		if (text_width(cr, s + from, shown - from) > width)
+		if (page_text_width(cr, s + from, shown - from) > width)
 			break;
 		end = next;
 	}
 	return end;
 }
-
-typedef struct {
-	size_t start, len;
-} Span;
 
 /*
  * wrap breaks the line s[0..n) (no '\n') into lines at most width wide in
@@ -269,7 +213,7 @@ typedef struct {
  * the most units that fit (breaks outside parentheses first, then inside,
  * then between characters); leading spaces of a continued line are dropped.
  */
-static size_t wrap(cairo_t *cr, const char *s, size_t n, double width, Span *out, size_t max)
+size_t page_wrap(cairo_t *cr, const char *s, size_t n, double width, Span *out, size_t max)
 {
 	size_t lines = 0, pos = 0;
 	do {
@@ -280,7 +224,7 @@ static size_t wrap(cairo_t *cr, const char *s, size_t n, double width, Span *out
 			end = pos + utf8_len(s + pos, n - pos);
 			while (end < n) {
 				size_t next = end + utf8_len(s + end, n - end);
-				if (text_width(cr, s + pos, next - pos) > width)
+				if (page_text_width(cr, s + pos, next - pos) > width)
 					break;
 				end = next;
 			}
@@ -312,23 +256,23 @@ static bool next_line(const char *text, size_t *pos, size_t *len)
  * Flows text (lines split at '\n', each wrapped to width) from x in font,
  * a line at a time, breaking pages between lines.
  */
-static bool flow_text(Page *p, const char *text, Font font, double x, double width)
+bool page_flow_text(Page *p, const char *text, Font font, double x, double width)
 {
-	double lh = line_height(font);
+	double lh = page_line_height(font);
 	Span spans[64];
 	size_t pos = 0, len;
 	while (next_line(text, &pos, &len)) {
-		use_font(p->cr, font);
+		page_use_font(p->cr, font);
 		const char *line = text + pos;
-		size_t total = len ? wrap(p->cr, line, len, width, spans, 64) : 1;
+		size_t total = len ? page_wrap(p->cr, line, len, width, spans, 64) : 1;
 		if (!len)
 			spans[0] = (Span){0, 0};
 		for (size_t i = 0; i < total && i < 64; i++) {
-			if (!room(p, lh))
+			if (!page_room(p, lh))
 				return false;
-			use_font(p->cr, font);
+			page_use_font(p->cr, font);
 			cairo_set_source_rgb(p->cr, 0, 0, 0);
-			show_text(p->cr, x, p->y + font.size, line + spans[i].start, spans[i].len);
+			page_show_text(p->cr, x, p->y + font.size, line + spans[i].start, spans[i].len);
 			p->y += lh;
 			p->empty = false;
 		}
@@ -338,20 +282,20 @@ static bool flow_text(Page *p, const char *text, Font font, double x, double wid
 		else
 			break;
 	}
-	return check(p);
+	return page_check(p);
 }
 
 bool page_heading(Page *p, int level, const char *text)
 {
 	if (p->error[0])
 		return false;
-	Font f = {SANS, level <= 1 ? H1_PT : H2_PT, true, false};
+	Font f = {PAGE_SANS, level <= 1 ? H1_PT : H2_PT, true, false};
 	/* A heading keeps a line of what follows with it. */
-	if (!room(p, 2 * line_height(f) + line_height(BODY)))
+	if (!page_room(p, 2 * page_line_height(f) + page_line_height(FONT_BODY)))
 		return false;
 	if (!p->empty)
 		p->y += level <= 1 ? 0 : 4;
-	if (!flow_text(p, text, f, LEFT, RIGHT - LEFT))
+	if (!page_flow_text(p, text, f, LEFT, RIGHT - LEFT))
 		return false;
 	if (level <= 1) { /* a rule under the title */
 		cairo_set_source_rgb(p->cr, 0.3, 0.3, 0.3);
@@ -362,14 +306,14 @@ bool page_heading(Page *p, int level, const char *text)
 		p->y += 4;
 	}
 	p->y += BLOCK_GAP / 2;
-	return check(p);
+	return page_check(p);
 }
 
 bool page_paragraph(Page *p, const char *text)
 {
 	if (p->error[0])
 		return false;
-	if (!flow_text(p, text, BODY, LEFT, RIGHT - LEFT))
+	if (!page_flow_text(p, text, FONT_BODY, LEFT, RIGHT - LEFT))
 		return false;
 	p->y += BLOCK_GAP;
 	return true;
@@ -379,7 +323,7 @@ bool page_preformatted(Page *p, const char *text)
 {
 	if (p->error[0])
 		return false;
-	if (!flow_text(p, text, PRE, LEFT, RIGHT - LEFT))
+	if (!page_flow_text(p, text, FONT_PRE, LEFT, RIGHT - LEFT))
 		return false;
 	p->y += BLOCK_GAP;
 	return true;
@@ -390,31 +334,31 @@ bool page_fields(Page *p, const PageField *fields, size_t n)
 	if (p->error[0])
 		return false;
 	double label_w = 0;
-	use_font(p->cr, BOLD);
+	page_use_font(p->cr, FONT_BOLD);
 	for (size_t i = 0; i < n; i++) {
-		double w = text_width(p->cr, fields[i].label, strlen(fields[i].label));
+		double w = page_text_width(p->cr, fields[i].label, strlen(fields[i].label));
 		if (w > label_w)
 			label_w = w;
 	}
 	double max_label = (RIGHT - LEFT) / 3;
 	if (label_w > max_label)
 		label_w = max_label;
-	double vx = LEFT + label_w + FIELD_GAP, lh = line_height(BODY);
+	double vx = LEFT + label_w + FIELD_GAP, lh = page_line_height(FONT_BODY);
 	for (size_t i = 0; i < n; i++) {
 		const char *label = fields[i].label;
 		Span spans[8];
-		use_font(p->cr, BOLD);
-		size_t label_lines = *label ? wrap(p->cr, label, strlen(label), label_w, spans, 8) : 1;
+		page_use_font(p->cr, FONT_BOLD);
+		size_t label_lines = *label ? page_wrap(p->cr, label, strlen(label), label_w, spans, 8) : 1;
 		/* The label whole on the page, then the value beside it from its first line. */
-		if (!room(p, (double)label_lines * lh))
+		if (!page_room(p, (double)label_lines * lh))
 			return false;
 		double y = p->y;
-		if (!flow_text(p, label, BOLD, LEFT, label_w))
+		if (!page_flow_text(p, label, FONT_BOLD, LEFT, label_w))
 			return false;
 		double below_label = p->y;
 		int page = p->npages;
 		p->y = y;
-		if (!flow_text(p, fields[i].value ? fields[i].value : "", BODY, vx, RIGHT - vx))
+		if (!page_flow_text(p, fields[i].value ? fields[i].value : "", FONT_BODY, vx, RIGHT - vx))
 			return false;
 		if (p->npages == page && p->y < below_label)
 			p->y = below_label;
@@ -446,7 +390,7 @@ bool page_figure(Page *p, const Canvas *c, double max_height, const char *captio
 	if (p->error[0])
 		return false;
 	if (c->width <= 0 || c->height <= 0)
-		return fail(p, "an empty figure");
+		return page_fail(p, "an empty figure");
 	if (max_height <= 0)
 		max_height = (BOTTOM - TOP) / 3;
 	double body = RIGHT - LEFT;
@@ -454,13 +398,13 @@ bool page_figure(Page *p, const Canvas *c, double max_height, const char *captio
 	if (c->height * scale > max_height)
 		scale = max_height / c->height;
 	double w = c->width * scale, h = c->height * scale;
-	double caption_h = caption ? 4 + line_height(CAPTION) * 2 : 0;
-	if (!room(p, h + caption_h))
+	double caption_h = caption ? 4 + page_line_height(FONT_CAPTION) * 2 : 0;
+	if (!page_room(p, h + caption_h))
 		return false;
 	cairo_surface_t *img = canvas_image(c);
 	if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) {
 		cairo_surface_destroy(img);
-		return fail(p, "out of memory for a %dx%d figure", c->width, c->height);
+		return page_fail(p, "out of memory for a %dx%d figure", c->width, c->height);
 	}
 	cairo_t *cr = p->cr;
 	double x = LEFT + (body - w) / 2, y = p->y;
@@ -479,251 +423,10 @@ bool page_figure(Page *p, const Canvas *c, double max_height, const char *captio
 	cairo_stroke(cr);
 	p->y += h + 4;
 	p->empty = false;
-	if (caption && !flow_text(p, caption, CAPTION, x, w))
+	if (caption && !page_flow_text(p, caption, FONT_CAPTION, x, w))
 		return false;
 	p->y += BLOCK_GAP;
-	return check(p);
-}
-
-/* ---- Tables ---- */
-
-typedef struct {
-	Page *p;
-	const PageTable *t;
-	PageCell *cells;
-	double width[PAGE_MAX_COLS];
-	double lh; /* a line of a cell */
-} TableLayout;
-
-static bool get_row(TableLayout *L, int64_t k)
-{
-	if (!L->t->row(L->t->ctx, k, L->cells))
-		return fail(L->p, "out of memory for row %lld of a table", (long long)k + 1);
-	for (size_t j = 0; j < L->t->ncols; j++)
-		L->cells[j].text[PAGE_CELL_MAX - 1] = 0;
-	return true;
-}
-
-/* The widest word of s (what a column cannot be narrower than without breaking it). */
-static double widest_word(cairo_t *cr, const char *s)
-{
-	double most = 0;
-	size_t n = strlen(s);
-	for (size_t i = 0; i < n;) {
-		size_t end = next_break(s, i, n, false), shown = end;
-		while (shown > i && s[shown - 1] == ' ')
-			shown--;
-		double w = text_width(cr, s + i, shown - i);
-		if (w > most)
-			most = w;
-		i = end;
-	}
-	return most;
-}
-
-/*
- * Column widths: each column's natural width is its widest cell's (header
- * included) on one line.  When they all fit, the room left is shared out
- * equally.  Else the columns narrower than an equal share keep their
- * width, again and again as the share grows, and the rest split what is
- * left in proportion to their natural widths, never below their header's
- * widest word.
- */
-static bool measure(TableLayout *L)
-{
-	const PageTable *t = L->t;
-	cairo_t *cr = L->p->cr;
-	size_t n = t->ncols;
-	double natural[PAGE_MAX_COLS], least[PAGE_MAX_COLS];
-	use_font(cr, HEAD);
-	for (size_t j = 0; j < n; j++) {
-		natural[j] = text_width(cr, t->headers[j], strlen(t->headers[j]));
-		least[j] = widest_word(cr, t->headers[j]);
-	}
-	use_font(cr, CELL);
-	for (int64_t k = 0; k < t->nrows; k++) {
-		if (!get_row(L, k))
-			return false;
-		for (size_t j = 0; j < n; j++) {
-			double w = text_width(cr, L->cells[j].text, strlen(L->cells[j].text));
-			if (w > natural[j])
-				natural[j] = w;
-		}
-	}
-	double room_w = RIGHT - LEFT, sum = 0;
-	for (size_t j = 0; j < n; j++) {
-		natural[j] += 2 * CELL_PAD;
-		least[j] += 2 * CELL_PAD;
-		sum += natural[j];
-	}
-	if (sum <= room_w) {
-		for (size_t j = 0; j < n; j++)
-			L->width[j] = natural[j] + (room_w - sum) / (double)n;
-		return true;
-	}
-	bool fixed[PAGE_MAX_COLS] = {false};
-	double left = room_w;
-	size_t open = n;
-	for (bool changed = true; changed && open > 0;) {
-		changed = false;
-		double share = left / (double)open;
-		for (size_t j = 0; j < n; j++)
-			if (!fixed[j] && natural[j] <= share) {
-				fixed[j] = true;
-				L->width[j] = natural[j];
-				left -= natural[j];
-				open--;
-				changed = true;
-			}
-	}
-	double open_sum = 0;
-	for (size_t j = 0; j < n; j++)
-		if (!fixed[j])
-			open_sum += natural[j];
-	for (size_t j = 0; j < n; j++)
-		if (!fixed[j]) {
-			double w = left * natural[j] / open_sum;
-			L->width[j] = w > least[j] ? w : least[j];
-		}
-	return true;
-}
-
-enum { CELL_LINES_MAX = 48 };
-
-/* The lines of every cell of a row and the row's height. */
-typedef struct {
-	Span spans[PAGE_MAX_COLS][CELL_LINES_MAX];
-	size_t lines[PAGE_MAX_COLS];
-	double height;
-} RowLines;
-
-static void lay_row(TableLayout *L, const PageCell *cells, const char *const *texts, Font f,
-                    RowLines *r)
-{
-	cairo_t *cr = L->p->cr;
-	use_font(cr, f);
-	size_t most = 1;
-	for (size_t j = 0; j < L->t->ncols; j++) {
-		const char *s = cells ? cells[j].text : texts[j];
-		size_t n = strlen(s);
-		r->lines[j] = n ? wrap(cr, s, n, L->width[j] - 2 * CELL_PAD, r->spans[j], CELL_LINES_MAX) : 0;
-		if (r->lines[j] > CELL_LINES_MAX)
-			r->lines[j] = CELL_LINES_MAX;
-		if (r->lines[j] > most)
-			most = r->lines[j];
-	}
-	r->height = (double)most * L->lh + 2 * CELL_PAD;
-}
-
-static void draw_row(TableLayout *L, const PageCell *cells, const char *const *texts, Font f,
-                     const RowLines *r, double shade)
-{
-	cairo_t *cr = L->p->cr;
-	double y = L->p->y;
-	if (shade < 1) {
-		cairo_set_source_rgb(cr, shade, shade, shade);
-		cairo_rectangle(cr, LEFT, y, RIGHT - LEFT, r->height);
-		cairo_fill(cr);
-	}
-	use_font(cr, f);
-	cairo_set_source_rgb(cr, 0, 0, 0);
-	double x = LEFT;
-	for (size_t j = 0; j < L->t->ncols; j++) {
-		const char *s = cells ? cells[j].text : texts[j];
-		bool right = cells && cells[j].numeric;
-		for (size_t i = 0; i < r->lines[j]; i++) {
-			const Span *sp = &r->spans[j][i];
-			double tx = x + CELL_PAD;
-			if (right)
-				tx = x + L->width[j] - CELL_PAD - text_width(cr, s + sp->start, sp->len);
-			show_text(cr, tx, y + CELL_PAD + (double)i * L->lh + f.size, s + sp->start, sp->len);
-		}
-		x += L->width[j];
-	}
-	L->p->y += r->height;
-	L->p->empty = false;
-}
-
-static void rule(Page *p, double width)
-{
-	cairo_set_source_rgb(p->cr, 0.2, 0.2, 0.2);
-	cairo_set_line_width(p->cr, width);
-	cairo_move_to(p->cr, LEFT, p->y);
-	cairo_line_to(p->cr, RIGHT, p->y);
-	cairo_stroke(p->cr);
-}
-
-/* The caption (with "(continued)" after the first page) and the header row. */
-static void draw_header(TableLayout *L, const RowLines *head, bool continued)
-{
-	Page *p = L->p;
-	if (L->t->title || continued) {
-		char caption[400];
-		snprintf(caption, sizeof caption, "%s%s", L->t->title ? L->t->title : "",
-		         continued ? " (continued)" : "");
-		flow_text(p, caption, BOLD, LEFT, RIGHT - LEFT);
-		p->y += 2;
-	}
-	rule(p, 0.8);
-	draw_row(L, NULL, L->t->headers, HEAD, head, 0.88);
-	rule(p, 0.5);
-}
-
-static bool table_rows(TableLayout *L)
-{
-	Page *p = L->p;
-	const PageTable *t = L->t;
-	RowLines *head = malloc(sizeof *head), *row = malloc(sizeof *row);
-	bool ok = head && row;
-	if (!ok) {
-		fail(p, "out of memory");
-		goto out;
-	}
-	lay_row(L, NULL, t->headers, HEAD, head);
-	double caption_h = t->title ? line_height(BOLD) + 2 : 0;
-	/* The caption, the header and the first row together. */
-	double first = t->nrows > 0 ? L->lh + 2 * CELL_PAD : 0;
-	if (!(ok = room(p, caption_h + head->height + first)))
-		goto out;
-	draw_header(L, head, false);
-	for (int64_t k = 0; k < t->nrows && ok; k++) {
-		if (!(ok = get_row(L, k)))
-			break;
-		lay_row(L, L->cells, NULL, CELL, row);
-		if (p->y + row->height > BOTTOM) {
-			rule(p, 0.8);
-			if (!(ok = add_page(p)))
-				break;
-			draw_header(L, head, true);
-		}
-		draw_row(L, L->cells, NULL, CELL, row, k % 2 ? 0.95 : 1);
-	}
-	if (ok) {
-		rule(p, 0.8);
-		p->y += 2;
-		if (t->last_note)
-			ok = flow_text(p, t->last_note, CAPTION, LEFT, RIGHT - LEFT);
-		p->y += BLOCK_GAP;
-	}
-out:
-	free(head);
-	free(row);
-	return ok && check(p);
-}
-
-bool page_table(Page *p, const PageTable *t)
-{
-	if (p->error[0])
-		return false;
-	if (t->ncols < 1 || t->ncols > PAGE_MAX_COLS)
-		return fail(p, "a table of %zu columns (1 to %d)", t->ncols, PAGE_MAX_COLS);
-	TableLayout L = {.p = p, .t = t, .lh = line_height(CELL)};
-	L.cells = calloc(t->ncols, sizeof *L.cells);
-	if (!L.cells)
-		return fail(p, "out of memory");
-	bool ok = measure(&L) && table_rows(&L);
-	free(L.cells);
-	return ok;
+	return page_check(p);
 }
 
 /* ---- Writing ---- */
@@ -740,12 +443,12 @@ static void replay(Page *p, cairo_t *cr, int i)
 	cairo_move_to(cr, LEFT, y - FOOTER_PT - 2);
 	cairo_line_to(cr, RIGHT, y - FOOTER_PT - 2);
 	cairo_stroke(cr);
-	use_font(cr, FOOTER);
+	page_use_font(cr, FONT_FOOTER);
 	cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-	show_text(cr, LEFT, y, p->footer, strlen(p->footer));
+	page_show_text(cr, LEFT, y, p->footer, strlen(p->footer));
 	char num[64];
 	snprintf(num, sizeof num, "page %d of %d", i + 1, p->npages);
-	show_text(cr, RIGHT - text_width(cr, num, strlen(num)), y, num, strlen(num));
+	page_show_text(cr, RIGHT - page_text_width(cr, num, strlen(num)), y, num, strlen(num));
 }
 
 static cairo_status_t write_stream(void *closure, const unsigned char *data, unsigned int len)
@@ -778,7 +481,7 @@ bool page_write_pdf(Page *p, FILE *f)
 	if (st == CAIRO_STATUS_SUCCESS && (fflush(f) != 0 || ferror(f)))
 		st = CAIRO_STATUS_WRITE_ERROR;
 	if (st != CAIRO_STATUS_SUCCESS)
-		return fail(p, "%s", st == CAIRO_STATUS_WRITE_ERROR ? "write error" : cairo_status_to_string(st));
+		return page_fail(p, "%s", st == CAIRO_STATUS_WRITE_ERROR ? "write error" : cairo_status_to_string(st));
 	return true;
 }
 
@@ -789,13 +492,13 @@ bool page_raster(Page *p, int first, int count, double dpi, Canvas *out)
 	if (count == 0)
 		count = p->npages - first;
 	if (first < 0 || count < 1 || first + count > p->npages || dpi <= 0 || dpi > 600)
-		return fail(p, "pages %d..%d of %d at %g dpi", first + 1, first + count, p->npages, dpi);
+		return page_fail(p, "pages %d..%d of %d at %g dpi", first + 1, first + count, p->npages, dpi);
 	double k = dpi / 72.0;
 	int pw = (int)(PAGE_WIDTH_PT * k + 0.5), ph = (int)(PAGE_HEIGHT_PT * k + 0.5);
 	int gap = (int)(12 * k + 0.5);
 	int64_t total = (int64_t)ph * count + (int64_t)gap * (count - 1);
 	if (total > 32767)
-		return fail(p, "%d pages at %g dpi make too tall a picture", count, dpi);
+		return page_fail(p, "%d pages at %g dpi make too tall a picture", count, dpi);
 	cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, pw, (int)total);
 	cairo_t *cr = cairo_create(s);
 	cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
@@ -828,5 +531,5 @@ bool page_raster(Page *p, int first, int count, double dpi, Canvas *out)
 		}
 	}
 	cairo_surface_destroy(s);
-	return ok || fail(p, "out of memory for a %dx%lld picture", pw, (long long)total);
+	return ok || page_fail(p, "out of memory for a %dx%lld picture", pw, (long long)total);
 }

@@ -1,10 +1,12 @@
 #include <stdio.h>
+#include <strings.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "config.h"
 #include "app/imgformat.h"
+#include "app/page.h"
 #include "app/outfile.h"
 #include "app/replay.h"
 #include "app/uiscale.h"
@@ -110,6 +112,68 @@ static bool save(const char *path, ImageFormat format, const Canvas *canvas,
 	}
 	if (!ok)
 		fprintf(stderr, "cglab: cannot write %s%s: %s\n", path, what, err);
+	return ok;
+}
+
+/*
+ * The pages of a PNG journal, one below the other in one picture, at
+ * JOURNAL_PNG_DPI, or at fewer dots an inch when so many pages would make
+ * it taller than PNG readers take (page_raster's limit).
+ */
+enum { JOURNAL_PNG_DPI = 150, JOURNAL_PNG_MIN_DPI = 24, RASTER_MAX_HEIGHT = 32767 };
+
+static bool write_page_png(Page *pg, FILE *f, const Provenance *p, char *err, size_t errlen)
+{
+	double per_page = (PAGE_HEIGHT_PT + 12) / 72.0 * page_count(pg);
+	double dpi = JOURNAL_PNG_DPI;
+	if (per_page * dpi > RASTER_MAX_HEIGHT - 1)
+		dpi = (double)(int)((RASTER_MAX_HEIGHT - 1) / per_page);
+	if (dpi < JOURNAL_PNG_MIN_DPI) {
+		snprintf(err, errlen, "%d pages are too many for one PNG (write the journal as PDF)",
+		         page_count(pg));
+		return false;
+	}
+	Canvas c;
+	if (!page_raster(pg, 0, 0, dpi, &c)) {
+		snprintf(err, errlen, "%s", page_error(pg));
+		return false;
+	}
+	bool ok = image_write(f, IMAGE_PNG, &c, p->texts, p->n, err, errlen);
+	canvas_free(&c);
+	return ok;
+}
+
+/*
+ * --journal: the run's journal page (journal.h) to path by -o's rules, as
+ * PNG for a name ending in .png (any case), else as PDF.  False with a
+ * message on stderr.
+ */
+static bool save_journal(App *app, const char *path, const Provenance *p)
+{
+	char err[512];
+	Page *pg = app_journal(app, p->script ? p->script : "", err, sizeof err);
+	if (!pg) {
+		fprintf(stderr, "cglab: cannot make the journal page %s: %s\n", path, err);
+		return false;
+	}
+	size_t n = strlen(path);
+	bool png = n >= 4 && !strcasecmp(path + n - 4, ".png");
+	OutFile out;
+	bool ok = outfile_open(path, &out, err, sizeof err);
+	if (ok) {
+		bool written = png ? write_page_png(pg, out.f, p, err, sizeof err) : page_write_pdf(pg, out.f);
+		if (!written && !png)
+			snprintf(err, sizeof err, "%s", page_error(pg));
+		if (written) {
+			ok = outfile_commit(&out, err, sizeof err);
+		} else {
+			outfile_abort(&out);
+			ok = false;
+		}
+	}
+	if (!ok)
+		fprintf(stderr, "cglab: cannot write %s: %s\n", path, err);
+	page_free(pg);
 	return ok;
 }
 
@@ -243,7 +307,11 @@ int render_run(const Options *o)
 			goto out;
 		}
 	}
-	if (o->frames == 0) {
+	if (o->journal && !save_journal(app, o->journal, &prov))
+		goto out;
+	if (!o->output) {
+		/* --journal alone: no picture asked for */
+	} else if (o->frames == 0) {
 		picture_draw(app, &pic);
 		if (!save(o->output, o->format, &pic.canvas, &prov, ""))
 			goto out;
