@@ -60,12 +60,45 @@ START_TEST(views_share_the_log)
 	ck_assert(log.boxes[0].clipped);
 	Canvas plain;
 	ck_assert(canvas_new(&plain, 10, 10));
-	ck_assert_ptr_null(plain.texts); /* recording is off unless asked for */
+	ck_assert(!textlog_recording(&plain)); /* recording is off unless asked for */
 	font_draw(&plain, 0, 0, "x", WHITE, 1);
 	ck_assert_uint_eq(log.n, 1);
 	canvas_free(&plain);
 	textlog_free(&log);
+	ck_assert(!textlog_recording(&c)); /* freeing the log detaches it */
+	font_draw(&c, 0, 0, "x", WHITE, 1);
+	ck_assert_uint_eq(log.n, 0);
 	canvas_free(&c);
+}
+END_TEST
+
+/* A log records only text drawn on the memory it is attached to; a second start detaches the first. */
+START_TEST(a_log_belongs_to_its_pixels)
+{
+	TextLog a, b = {0};
+	Canvas ca = canvas_with(&a), cb;
+	ck_assert(canvas_new(&cb, 40, 20));
+	textlog_start(&b, &cb);
+	font_draw(&ca, 0, 0, "a", WHITE, 1);
+	font_draw(&cb, 0, 0, "b", WHITE, 1);
+	ck_assert_uint_eq(a.n, 1);
+	ck_assert_uint_eq(b.n, 1);
+	ck_assert_str_eq(b.boxes[0].text, "b");
+	Canvas wrapped; /* another description of ca's memory records in ca's log */
+	canvas_wrap(&wrapped, ca.pixels + 3 * ca.stride, ca.width, 5, ca.stride);
+	font_draw(&wrapped, 1, 1, "w", WHITE, 1);
+	ck_assert_uint_eq(a.n, 2);
+	ck_assert_int_eq(a.boxes[1].y, 4);
+	TextLog again = {0};
+	textlog_start(&again, &ca);
+	font_draw(&ca, 9, 9, "x", WHITE, 1);
+	ck_assert_uint_eq(a.n, 2);
+	ck_assert_uint_eq(again.n, 1);
+	textlog_free(&again);
+	textlog_free(&a);
+	textlog_free(&b);
+	canvas_free(&ca);
+	canvas_free(&cb);
 }
 END_TEST
 
@@ -189,6 +222,7 @@ Suite *make_suite(void)
 	TCase *t = tcase_create("textlog");
 	tcase_add_test(t, one_box_a_line);
 	tcase_add_test(t, views_share_the_log);
+	tcase_add_test(t, a_log_belongs_to_its_pixels);
 	tcase_add_test(t, overlap_rules);
 	tcase_add_test(t, ink_and_contrast);
 	tcase_add_test(t, labels_beside_their_points);

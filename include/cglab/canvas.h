@@ -22,15 +22,12 @@ typedef struct {
 	int x0, y0, x1, y1; /* half-open */
 } Rect;
 
-struct TextLog; /* textlog.h */
-
 typedef struct {
 	uint32_t *pixels;
 	int width, height;
 	int stride; /* in pixels */
 	Rect clip;
 	bool owns; /* pixels were allocated by canvas_new or canvas_new_window */
-	struct TextLog *texts; /* where text drawn here is recorded, or NULL (textlog.h) */
 	bool no_text; /* font_draw lays text out but draws no pixels (a picture without its text) */
 } Canvas;
 
@@ -61,7 +58,7 @@ int canvas_window_stride(int width);
 /* canvas_new_window is canvas_new with rows canvas_window_stride(width) apart. */
 bool canvas_new_window(Canvas *c, int width, int height);
 
-/* canvas_wrap describes caller-owned memory (recording no text); canvas_free will not free it. */
+/* canvas_wrap describes caller-owned memory; canvas_free will not free it. */
 void canvas_wrap(Canvas *c, uint32_t *pixels, int width, int height, int stride);
 
 /* canvas_free releases pixels allocated by canvas_new; safe on zeroed canvases. */
@@ -69,8 +66,7 @@ void canvas_free(Canvas *c);
 
 /*
  * canvas_sub makes `out` a view of the rectangle r of `c` (intersected with
- * c's clip); out's origin is r's top-left corner.  The view shares pixels
- * and c's text log.
+ * c's clip); out's origin is r's top-left corner.  The view shares pixels.
  */
 void canvas_sub(const Canvas *c, Rect r, Canvas *out);
 

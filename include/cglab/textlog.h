@@ -8,13 +8,16 @@
  *
  * What is read from the log to check a picture (ink drawn over, contrast)
  * is in textcheck.h.  Recording is off unless a TextLog is attached to a
- * canvas (textlog_start);
- * then font_draw appends a box for every line of text it draws, and code that
- * draws an opaque backdrop for text of its own (a status line, a panel, a
- * prompt) declares it with textlog_panel.  Views made with canvas_sub share
- * the log and record in the attached canvas's coordinates.  With no log
- * attached each hook is one test of a NULL pointer.  The same string (or
- * panel) drawn again at the same place is recorded once.
+ * canvas's pixels (textlog_start): the log belongs to whoever checks the
+ * picture, not to the canvas, which stays plain pixels.  Then font_draw
+ * appends a box for every line of text it draws on those pixels, and code
+ * that draws an opaque backdrop for text of its own (a status line, a panel,
+ * a prompt) declares it with textlog_panel.  Every view of the attached
+ * canvas (canvas_sub, or canvas_wrap of the same memory) records in the
+ * attached canvas's coordinates.  With no log attached each hook is one test
+ * of a NULL pointer.  The same string (or panel) drawn again at the same
+ * place is recorded once.  Attaching is not thread-safe: it is for tests
+ * and tools that draw on one thread.
  */
 
 #include <stddef.h>
@@ -43,23 +46,27 @@ typedef struct TextLog {
 	TextBox *boxes;
 	size_t n, cap;
 	const uint32_t *base; /* the attached canvas's pixels: the origin of every box */
-	int stride;
+	int stride, rows;     /* the attached memory is rows rows of stride pixels */
+	struct TextLog *next; /* the next attached log (textlog.c's list) */
 	bool scenery;    /* the strings recorded now are scenery (textlog_scenery) */
 	bool incomplete; /* a box could not be recorded for lack of memory */
 } TextLog;
 
-/* textlog_start empties log and attaches it to c (and to views made from c). */
-void textlog_start(TextLog *log, Canvas *c);
 /*
- * textlog_free releases the boxes and leaves log empty.  It detaches no
- * canvas: one still attached must not draw text until textlog_start.
+ * textlog_start empties log (zeroed or freed before) and attaches it to c's pixels (and so to every
+ * view of them); a log attached before to the same pixels is detached.
  */
+void textlog_start(TextLog *log, const Canvas *c);
+/* textlog_free detaches log, releases its boxes and leaves it empty. */
 void textlog_free(TextLog *log);
+
+/* textlog_recording tells whether a log is attached to c's pixels. */
+bool textlog_recording(const Canvas *c);
 
 /*
  * textlog_line records the n characters at s, one line of text drawn with
  * its first cell's top-left corner at (x, y) in color at scale on c, whose
- * glyphs cover box (font_draw calls it for each line it draws; c has a log).
+ * glyphs cover box (font_draw calls it for each line it draws), if c has a log.
  */
 void textlog_line(const Canvas *c, Rect box, int x, int y, const char *s, size_t n,
                   uint32_t color, int scale);

@@ -58,7 +58,6 @@ void canvas_wrap(Canvas *c, uint32_t *pixels, int width, int height, int stride)
 	c->height = height;
 	c->stride = stride;
 	c->owns = false;
-	c->texts = NULL;
 	c->no_text = false;
 	canvas_reset_clip(c);
 }
@@ -97,7 +96,6 @@ void canvas_sub(const Canvas *c, Rect r, Canvas *out)
 {
 	Rect v = rect_intersect(r, c->clip);
 	out->owns = false;
-	out->texts = c->texts;
 	out->no_text = c->no_text;
 	out->stride = c->stride;
 	out->width = v.x1 - v.x0;

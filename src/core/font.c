@@ -70,30 +70,10 @@ static void record(const Canvas *c, int x, int y, const char *s, uint32_t color,
 	}
 }
 
-int font_draw_outlined(Canvas *c, int x, int y, const char *s, uint32_t color, uint32_t outline,
-                       int scale)
-{
-	struct TextLog *log = c->texts;
-	c->texts = NULL; /* the outline is recorded as one panel, below */
-	for (int dy = -1; dy <= 1; dy++)
-		for (int dx = -1; dx <= 1; dx++)
-			if (dx || dy)
-				font_draw(c, x + dx, y + dy, s, outline, scale);
-	c->texts = log;
-	/* The outline's extent: the glyphs' box (cells less their spacing) and a pixel. */
-	textlog_panel(c, (Rect){x - 1, y - 1,
-	                        x + font_text_width(s, scale) - (FONT_CELL_W - FONT_GLYPH_W) * scale + 1,
-	                        y + font_text_height(s, scale) - (FONT_CELL_H - FONT_GLYPH_H) * scale + 1});
-	return font_draw(c, x, y, s, color, scale);
-}
-
-int font_draw(Canvas *c, int x, int y, const char *s, uint32_t color, int scale)
+/* Draws s with its first cell's top-left corner at (x, y); returns font_draw's x. */
+static int draw_string(Canvas *c, int x, int y, const char *s, uint32_t color, int scale)
 {
 	int cx = x;
-	if (scale < 1)
-		scale = 1;
-	if (c->texts)
-		record(c, x, y, s, color, scale);
 	for (; *s; s++) {
 		if (*s == '\n') {
 			cx = x;
@@ -105,4 +85,30 @@ int font_draw(Canvas *c, int x, int y, const char *s, uint32_t color, int scale)
 		cx += FONT_CELL_W * scale;
 	}
 	return cx;
+}
+
+int font_draw_outlined(Canvas *c, int x, int y, const char *s, uint32_t color, uint32_t outline,
+                       int scale)
+{
+	if (scale < 1)
+		scale = 1;
+	/* The outline is not recorded as text, but as one panel, below. */
+	for (int dy = -1; dy <= 1; dy++)
+		for (int dx = -1; dx <= 1; dx++)
+			if (dx || dy)
+				draw_string(c, x + dx, y + dy, s, outline, scale);
+	/* The outline's extent: the glyphs' box (cells less their spacing) and a pixel. */
+	textlog_panel(c, (Rect){x - 1, y - 1,
+	                        x + font_text_width(s, scale) - (FONT_CELL_W - FONT_GLYPH_W) * scale + 1,
+	                        y + font_text_height(s, scale) - (FONT_CELL_H - FONT_GLYPH_H) * scale + 1});
+	return font_draw(c, x, y, s, color, scale);
+}
+
+int font_draw(Canvas *c, int x, int y, const char *s, uint32_t color, int scale)
+{
+	if (scale < 1)
+		scale = 1;
+	if (textlog_recording(c))
+		record(c, x, y, s, color, scale);
+	return draw_string(c, x, y, s, color, scale);
 }

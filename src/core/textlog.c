@@ -3,28 +3,54 @@
 
 #include "cglab/textlog.h"
 
-void textlog_start(TextLog *log, Canvas *c)
+/* The logs attached now, most recent first: usually none, in a test one. */
+static TextLog *attached;
+
+static void detach(const TextLog *log)
+{
+	for (TextLog **p = &attached; *p; p = &(*p)->next)
+		if (*p == log) {
+			*p = log->next;
+			return;
+		}
+}
+
+/* The log attached to the memory c's pixels lie in, or NULL. */
+static TextLog *log_of(const Canvas *c)
+{
+	for (TextLog *log = attached; log; log = log->next)
+		if (c->pixels >= log->base && c->pixels < log->base + (size_t)log->stride * (size_t)log->rows)
+			return log;
+	return NULL;
+}
+
+void textlog_start(TextLog *log, const Canvas *c)
 {
 	textlog_free(log);
+	for (TextLog *old; (old = log_of(c));)
+		detach(old);
 	log->base = c->pixels;
 	log->stride = c->stride;
-	c->texts = log;
+	log->rows = c->height;
+	log->next = attached;
+	attached = log;
 }
 
 void textlog_free(TextLog *log)
 {
+	detach(log);
 	for (size_t i = 0; i < log->n; i++)
 		free(log->boxes[i].text);
 	free(log->boxes);
 	*log = (TextLog){0};
 }
 
-/* The offset of view c's origin in its log's coordinates (views share the stride). */
-static void origin(const Canvas *c, int *dx, int *dy)
+/* The offset of view c's origin in log's coordinates (views share the stride). */
+static void origin(const TextLog *log, const Canvas *c, int *dx, int *dy)
 {
-	ptrdiff_t off = c->pixels - c->texts->base;
-	*dx = (int)(off % c->texts->stride);
-	*dy = (int)(off / c->texts->stride);
+	ptrdiff_t off = c->pixels - log->base;
+	*dx = (int)(off % log->stride);
+	*dy = (int)(off / log->stride);
 }
 
 static Rect moved(Rect r, int dx, int dy)
@@ -51,12 +77,11 @@ static bool same(const TextBox *a, const TextBox *b)
 	       (a->text == b->text || (a->text && b->text && !strcmp(a->text, b->text)));
 }
 
-/* Appends b, drawn on c, unless the same box is there already (drawn again on top). */
-static void add(const Canvas *c, TextBox b)
+/* Appends b, drawn on c, to log unless the same box is there already (drawn again on top). */
+static void add(TextLog *log, const Canvas *c, TextBox b)
 {
-	TextLog *log = c->texts;
 	int dx, dy;
-	origin(c, &dx, &dy);
+	origin(log, c, &dx, &dy);
 	b.clipped = !inside(b.box, c->clip);
 	b.box = moved(b.box, dx, dy);
 	b.x += dx;
@@ -80,35 +105,46 @@ static void add(const Canvas *c, TextBox b)
 	log->boxes[log->n++] = b;
 }
 
+bool textlog_recording(const Canvas *c)
+{
+	return attached && log_of(c);
+}
+
 void textlog_line(const Canvas *c, Rect box, int x, int y, const char *s, size_t n,
                   uint32_t color, int scale)
 {
+	TextLog *log = attached ? log_of(c) : NULL;
+	if (!log)
+		return;
 	char *copy = malloc(n + 1);
 	if (!copy) {
-		c->texts->incomplete = true;
+		log->incomplete = true;
 		return;
 	}
 	memcpy(copy, s, n);
 	copy[n] = 0;
-	add(c, (TextBox){TEXT_INK, box, false, x, y, scale, color, c->texts->scenery, copy});
+	add(log, c, (TextBox){TEXT_INK, box, false, x, y, scale, color, log->scenery, copy});
 }
 
 void textlog_panel(const Canvas *c, Rect r)
 {
-	if (c->texts)
-		add(c, (TextBox){.kind = TEXT_PANEL, .box = r});
+	TextLog *log = attached ? log_of(c) : NULL;
+	if (log)
+		add(log, c, (TextBox){.kind = TEXT_PANEL, .box = r});
 }
 
 void textlog_cover(const Canvas *c, Rect r)
 {
-	if (c->texts)
-		add(c, (TextBox){.kind = TEXT_COVER, .box = r});
+	TextLog *log = attached ? log_of(c) : NULL;
+	if (log)
+		add(log, c, (TextBox){.kind = TEXT_COVER, .box = r});
 }
 
 void textlog_scenery(const Canvas *c, bool on)
 {
-	if (c->texts)
-		c->texts->scenery = on;
+	TextLog *log = attached ? log_of(c) : NULL;
+	if (log)
+		log->scenery = on;
 }
 
 bool textlog_live(const TextLog *log, size_t i)
