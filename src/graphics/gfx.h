@@ -169,6 +169,12 @@ static inline int gfx_color(int k) { return k & (GFX_COLORS - 1); }
  */
 void gfx_to_rgb(Canvas *dst);
 
+/* gfx_palette_map is the RGB of every colour number under the palette of the moment. */
+void gfx_palette_map(uint32_t map[GFX_COLORS]);
+
+/* gfx_numbers_to_rgb converts a canvas of colour numbers into dst through map. */
+void gfx_numbers_to_rgb(const Canvas *src, const uint32_t map[GFX_COLORS], Canvas *dst);
+
 /*
  * gfx_x and gfx_y turn viewport coordinates into screen coordinates,
  * saturated to int (a coordinate beyond INT_MAX is off every screen).

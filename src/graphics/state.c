@@ -28,18 +28,27 @@ uint32_t gfx_rgb(int k)
 	return state.dac[(unsigned char)state.pal[entry]];
 }
 
-void gfx_to_rgb(Canvas *dst)
+void gfx_palette_map(uint32_t map[GFX_COLORS])
 {
-	uint32_t map[GFX_COLORS];
 	for (int k = 0; k < GFX_COLORS; k++)
 		map[k] = gfx_rgb(k);
-	const Canvas *src = gfx_visual_page();
+}
+
+void gfx_numbers_to_rgb(const Canvas *src, const uint32_t map[GFX_COLORS], Canvas *dst)
+{
 	for (int y = 0; y < src->height && y < dst->height; y++) {
 		const uint32_t *s = src->pixels + (size_t)y * (size_t)src->stride;
 		uint32_t *d = dst->pixels + (size_t)y * (size_t)dst->stride;
 		for (int x = 0; x < src->width && x < dst->width; x++)
 			d[x] = map[s[x] & (GFX_COLORS - 1)];
 	}
+}
+
+void gfx_to_rgb(Canvas *dst)
+{
+	uint32_t map[GFX_COLORS];
+	gfx_palette_map(map);
+	gfx_numbers_to_rgb(gfx_visual_page(), map, dst);
 }
 
 bool gfx_begin(void)

@@ -3,9 +3,13 @@
  * the program showed and the picture written at the end (vclock.h states
  * the rules).
  *
- * The last shown frame is kept in RGB (the palette of the moment it was
- * shown), guarded by its own lock so that the signal thread can write it
- * while the program's thread draws.
+ * The last shown frame is kept as the program drew it, colour numbers and
+ * the palette of the moment it was shown, and turned into RGB only when it
+ * is written: a show is then a comparison and a copy of the canvas, not a
+ * table look-up a pixel (a frame of an animation shown at every delay cost
+ * twice the drawing when it was converted each time).  It is guarded by
+ * its own lock so that the signal thread can write it while the program's
+ * thread draws.
  */
 
 #include <errno.h>
@@ -33,9 +37,10 @@ typedef struct {
 	const char *frames;   /* CGLAB_GRAPHICS_FRAMES, or NULL */
 	unsigned frame_no;    /* frames written so far */
 	struct timespec wall; /* the real time when the clock started */
-	Canvas next;          /* scratch: the picture being shown, in RGB */
-	pthread_mutex_t lock; /* guards shown and any_shown */
-	Canvas shown;         /* the last frame shown, in RGB */
+	Canvas rgb;           /* scratch: a picture being written, in RGB */
+	pthread_mutex_t lock; /* guards shown, shown_map, rgb and any_shown */
+	Canvas shown;         /* the last frame shown, colour numbers, the canvas's stride */
+	uint32_t shown_map[GFX_COLORS]; /* and the RGB of its colour numbers */
 	bool any_shown;
 	bool signals_watched;
 	sigset_t signals;
@@ -65,14 +70,17 @@ static bool write_picture(const char *path, const Canvas *rgb)
 	return s == PPM_OK;
 }
 
-static bool same_pixels(const Canvas *a, const Canvas *b)
+/* The bytes of a canvas's rows, their padding included (shown has the canvas's stride). */
+static size_t canvas_bytes(const Canvas *c)
 {
-	for (int y = 0; y < a->height; y++)
-		if (memcmp(a->pixels + (size_t)y * (size_t)a->stride,
-		           b->pixels + (size_t)y * (size_t)b->stride,
-		           (size_t)a->width * sizeof *a->pixels) != 0)
-			return false;
-	return true;
+	return (size_t)c->stride * (size_t)c->height * sizeof *c->pixels;
+}
+
+/* Writes the last frame shown to path, in the palette it was shown in (the lock held). */
+static bool write_shown(const char *path)
+{
+	gfx_numbers_to_rgb(&vc.shown, vc.shown_map, &vc.rgb);
+	return write_picture(path, &vc.rgb);
 }
 
 static void write_frame(void)
@@ -81,29 +89,36 @@ static void write_frame(void)
 	vc.frame_no++;
 	if (snprintf(path, sizeof path, "%s/frame-%06u.png", vc.frames, vc.frame_no) >=
 	        (int)sizeof path ||
-	    !write_picture(path, &vc.shown)) {
+	    !write_shown(path)) {
 		fprintf(stderr, "graphics: no more frames are written to %s\n", vc.frames);
 		vc.frames = NULL;
 	}
 }
 
-/* Shows the picture: it becomes the last frame shown if it changed since. */
+/*
+ * Shows the picture: it becomes the last frame shown if it changed since.
+ * Two frames are the same when their colour numbers and the RGB of those
+ * numbers are (a palette change alone is a new frame, as on the screen).
+ */
 static void show(void)
 {
 	/* Headless no other thread presents, so the flag is this file's to clear. */
 	bool changed = atomic_exchange(&gfx()->dirty, false) || !vc.any_shown;
-	if (changed)
-		gfx_to_rgb(&vc.next);
-	if (!changed || (vc.any_shown && same_pixels(&vc.next, &vc.shown)))
+	if (!changed)
+		return;
+	const Canvas *c = gfx_visual_page();
+	uint32_t map[GFX_COLORS];
+	gfx_palette_map(map);
+	if (vc.any_shown && memcmp(map, vc.shown_map, sizeof map) == 0 &&
+	    memcmp(c->pixels, vc.shown.pixels, canvas_bytes(c)) == 0)
 		return;
 	pthread_mutex_lock(&vc.lock);
-	Canvas t = vc.shown;
-	vc.shown = vc.next;
-	vc.next = t;
+	memcpy(vc.shown.pixels, c->pixels, canvas_bytes(c));
+	memcpy(vc.shown_map, map, sizeof map);
 	vc.any_shown = true;
-	pthread_mutex_unlock(&vc.lock);
 	if (vc.frames)
 		write_frame();
+	pthread_mutex_unlock(&vc.lock);
 }
 
 static _Noreturn void stop(void)
@@ -124,11 +139,11 @@ static void *watch_signals(void *arg)
 	pthread_mutex_lock(&vc.lock);
 	if (g->open && g->headless && g->output && *g->output) {
 		if (vc.any_shown) {
-			write_picture(g->output, &vc.shown);
+			write_shown(g->output);
 		} else {
 			/* Read while the program may draw, as a periodic present reads (gfx.h). */
-			gfx_to_rgb(&vc.next);
-			write_picture(g->output, &vc.next);
+			gfx_to_rgb(&vc.rgb);
+			write_picture(g->output, &vc.rgb);
 		}
 	}
 	signal(sig, SIG_DFL);
@@ -194,9 +209,10 @@ bool vclock_start(void)
 	const Canvas *c = &gfx()->canvas;
 	pthread_mutex_lock(&vc.lock);
 	canvas_free(&vc.shown);
-	canvas_free(&vc.next);
-	bool ok = canvas_new(&vc.shown, c->width, c->height) &&
-	          canvas_new(&vc.next, c->width, c->height);
+	canvas_free(&vc.rgb);
+	/* The canvas's own geometry (canvas_new_window), so that a show copies one run. */
+	bool ok = canvas_new_window(&vc.shown, c->width, c->height) &&
+	          vc.shown.stride == c->stride && canvas_new(&vc.rgb, c->width, c->height);
 	vc.any_shown = false;
 	pthread_mutex_unlock(&vc.lock);
 	if (!ok) {
@@ -292,13 +308,15 @@ void vclock_finish(void)
 	Gfx *g = gfx();
 	pthread_mutex_lock(&vc.lock);
 	if (g->output && *g->output) {
-		bool use_shown = vc.any_shown && blank(gfx_visual_page());
-		if (!use_shown)
-			gfx_to_rgb(&vc.next);
-		write_picture(g->output, use_shown ? &vc.shown : &vc.next);
+		if (vc.any_shown && blank(gfx_visual_page())) {
+			write_shown(g->output);
+		} else {
+			gfx_to_rgb(&vc.rgb);
+			write_picture(g->output, &vc.rgb);
+		}
 	}
 	vc.any_shown = false;
 	canvas_free(&vc.shown);
-	canvas_free(&vc.next);
+	canvas_free(&vc.rgb);
 	pthread_mutex_unlock(&vc.lock);
 }
