@@ -121,16 +121,20 @@ static void assert_clipped_is_cut_out(Canvas *whole, Canvas *part, int cx, int c
 	              bad / part->width);
 }
 
+/*
+ * Radii to 400: circle.c walks a clipped circle of radius up to 256 whole,
+ * testing every image, and a larger one piece by piece; both are here.
+ */
 START_TEST(clip_is_subset)
 {
-	enum { S = 200, MARGIN = 260 };
+	enum { S = 200, MARGIN = 460 };
 	Canvas whole, part;
 	canvas_new(&whole, S + 2 * MARGIN, S + 2 * MARGIN);
 	canvas_new(&part, S, S);
 	unsigned long long seed = 3;
 	for (int k = 0; k < 1000; k++) {
 		int cx = test_range(&seed, -50, 250), cy = test_range(&seed, -50, 250);
-		int r = test_range(&seed, 0, 200);
+		int r = test_range(&seed, 0, 400);
 		Rect clip = {test_range(&seed, 0, 100), test_range(&seed, 0, 100),
 		             test_range(&seed, 100, 200), test_range(&seed, 100, 200)};
 		assert_clipped_is_cut_out(&whole, &part, cx, cy, r, clip);

@@ -17,9 +17,10 @@
  * neighbours (at x = 1 the midpoint (1, 1/2) is outside, so y drops to 0 and
  * the octant ends before the diagonal).  A negative radius draws nothing.
  *
- * Only the x ranges whose mirror images can meet the clip rectangle are
- * walked, starting from the closed form of y, so huge circles that graze
- * the canvas cost only their visible part.
+ * A circle crossing the clip edge with a radius up to 256 is walked whole,
+ * each mirror image tested; a larger one walks only the x ranges whose
+ * mirror images can meet the clip rectangle, starting from the closed form
+ * of y, so huge circles that graze the canvas cost only their visible part.
  */
 
 #include <stddef.h>

@@ -59,6 +59,48 @@ walk_images(uint32_t *pixels, ptrdiff_t centre, ptrdiff_t stride, int64_t r, int
 	}
 }
 
+/*
+ * Light the image at (u, v), relative to the clip's corner base, when it
+ * lies in the clip's w x h: one unsigned comparison a coordinate (a
+ * negative one wraps above any width).
+ */
+static inline void plot_tested(uint32_t *base, ptrdiff_t stride, uint64_t w, uint64_t h, int64_t u,
+                               int64_t v, uint32_t color)
+{
+	if ((uint64_t)u < w && (uint64_t)v < h)
+		base[(ptrdiff_t)v * stride + (ptrdiff_t)u] = color;
+}
+
+/*
+ * A small circle that crosses the clip: the whole octant walked, each image
+ * tested against the clip at each step.  For radii up to TESTED_MAX_R this
+ * costs less than walk_clipped's set-up (up to 16 square roots for the
+ * interval ends and one for each piece's start), which a circle of the
+ * size students draw at the edge of a window would spend mostly there.
+ * The walk is walk_images's from x = 0, so the points are the same.
+ */
+enum { TESTED_MAX_R = 256 };
+static void walk_tested(Canvas *c, int64_t cx, int64_t cy, int64_t r, uint32_t color)
+{
+	Rect k = c->clip;
+	uint64_t w = (uint64_t)((int64_t)k.x1 - k.x0), h = (uint64_t)((int64_t)k.y1 - k.y0);
+	uint32_t *base = c->pixels + (ptrdiff_t)k.y0 * c->stride + k.x0;
+	ptrdiff_t stride = c->stride;
+	int64_t u = cx - k.x0, v = cy - k.y0; /* the centre, relative to the corner */
+	int64_t x = 0, y = r, p = 1 - r;
+	while (x <= y) {
+		plot_tested(base, stride, w, h, u + x, v + y, color);
+		plot_tested(base, stride, w, h, u - x, v + y, color);
+		plot_tested(base, stride, w, h, u + x, v - y, color);
+		plot_tested(base, stride, w, h, u - x, v - y, color);
+		plot_tested(base, stride, w, h, u + y, v + x, color);
+		plot_tested(base, stride, w, h, u - y, v + x, color);
+		plot_tested(base, stride, w, h, u + y, v - x, color);
+		plot_tested(base, stride, w, h, u - y, v - x, color);
+		octant_step(&x, &y, &p);
+	}
+}
+
 /* The largest s >= 0 with s * s < k, or -1 when k <= 0 (k < 2^62). */
 static int64_t isqrt_below(int64_t k)
 {
@@ -157,7 +199,10 @@ void circle_draw(Canvas *c, int cx, int cy, int r, uint32_t color)
 	}
 	if (cx + R < k.x0 || cx - R >= k.x1 || cy + R < k.y0 || cy - R >= k.y1)
 		return;
-	walk_clipped(c, cx, cy, R, color);
+	if (R <= TESTED_MAX_R)
+		walk_tested(c, cx, cy, R, color);
+	else
+		walk_clipped(c, cx, cy, R, color);
 }
 
 size_t circle_octant(int r, Point *out, size_t cap)
