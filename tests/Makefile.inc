@@ -233,7 +233,8 @@ endif
 ## void main's silenced, linked with the library.  tests/test_bgi runs each
 ## one headless and asserts its picture and output.
 BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput tests/bgi/winbgim tests/bgi/clock tests/bgi/randoms tests/bgi/flipbook \
-	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles
+	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles \
+	tests/bgi/fonts tests/bgi/pages tests/bgi/thick
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) -Wno-main
 BGI_LDADD = libcglab-graphics.la
@@ -283,6 +284,21 @@ tests_bgi_flipbook_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_flipbook_CFLAGS = $(BGI_CFLAGS)
 tests_bgi_flipbook_LDFLAGS = $(GFX_PROG_LINK)
 tests_bgi_flipbook_LDADD = $(BGI_LDADD)
+tests_bgi_fonts_SOURCES = tests/bgi/fonts.c
+tests_bgi_fonts_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_fonts_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_fonts_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_fonts_LDADD = $(BGI_LDADD)
+tests_bgi_pages_SOURCES = tests/bgi/pages.c
+tests_bgi_pages_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_pages_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_pages_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_pages_LDADD = $(BGI_LDADD)
+tests_bgi_thick_SOURCES = tests/bgi/thick.c
+tests_bgi_thick_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_thick_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_thick_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_thick_LDADD = $(BGI_LDADD)
 tests_bgi_patterns_SOURCES = tests/bgi/patterns.c
 tests_bgi_patterns_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_patterns_CFLAGS = $(BGI_CFLAGS)

@@ -7,6 +7,7 @@
  */
 
 #include <errno.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,6 +23,8 @@
 #include "cglab/polyfill.h"
 #include "cglab/line.h"
 #include "cglab/ppm.h"
+#include "graphics/graphics.h" /* the constants only: nothing of the library is linked */
+#undef random /* glibc's, for the oracle of randoms.c */
 #include "testutil.h"
 
 /* The EGA/VGA default palette, BGI colour numbers 0..15 (the IBM EGA's 64-colour rule). */
@@ -36,12 +39,14 @@ typedef struct {
 	const char *keys;    /* CGLAB_GRAPHICS_KEYS, or NULL */
 	bool frames;         /* CGLAB_GRAPHICS_FRAMES into dir/frames */
 	int kill_after;      /* > 0: SIGTERM once this many frames were written */
+	const char *fonts;   /* CGLAB_GRAPHICS_FONTS, or NULL */
 } RunOpts;
 
 typedef struct {
 	char dir[256];
 	int status;       /* the exit status, or 128 + the signal */
 	char out[8192];   /* standard output */
+	char err[8192];   /* standard error */
 	Canvas pic;       /* the picture written, if have_pic */
 	bool have_pic;
 } Run;
@@ -68,9 +73,10 @@ static void run(const char *name, const RunOpts *opts, Run *r)
 	const char *tmp = getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp";
 	snprintf(r->dir, sizeof r->dir, "%s/bgi-XXXXXX", tmp);
 	ck_assert_ptr_nonnull(mkdtemp(r->dir));
-	char in[300], out[300], pic[300], frames[300], prog[1024];
+	char in[300], out[300], err[300], pic[300], frames[300], prog[1024];
 	snprintf(in, sizeof in, "%s/in", r->dir);
 	snprintf(out, sizeof out, "%s/out", r->dir);
+	snprintf(err, sizeof err, "%s/err", r->dir);
 	snprintf(pic, sizeof pic, "%s/pic.ppm", r->dir);
 	snprintf(frames, sizeof frames, "%s/frames", r->dir);
 	snprintf(prog, sizeof prog, "%s/%s", BGI_CORPUS_DIR, name);
@@ -80,13 +86,16 @@ static void run(const char *name, const RunOpts *opts, Run *r)
 	pid_t pid = fork();
 	ck_assert_int_ge(pid, 0);
 	if (pid == 0) {
-		if (!freopen(in, "r", stdin) || !freopen(out, "w", stdout))
+		if (!freopen(in, "r", stdin) || !freopen(out, "w", stdout) || !freopen(err, "w", stderr))
 			_exit(126);
 		setenv("CGLAB_GRAPHICS_OUTPUT", pic, 1);
 		unsetenv("DISPLAY");
 		unsetenv("CGLAB_GRAPHICS_KEYS");
 		unsetenv("CGLAB_GRAPHICS_SECONDS");
 		unsetenv("CGLAB_GRAPHICS_FRAMES");
+		unsetenv("CGLAB_GRAPHICS_FONTS");
+		if (opts->fonts)
+			setenv("CGLAB_GRAPHICS_FONTS", opts->fonts, 1);
 		if (opts->seconds)
 			setenv("CGLAB_GRAPHICS_SECONDS", opts->seconds, 1);
 		if (opts->keys)
@@ -109,6 +118,11 @@ static void run(const char *name, const RunOpts *opts, Run *r)
 	ck_assert_ptr_nonnull(f);
 	size_t n = fread(r->out, 1, sizeof r->out - 1, f);
 	r->out[n] = '\0';
+	fclose(f);
+	f = fopen(err, "r");
+	ck_assert_ptr_nonnull(f);
+	n = fread(r->err, 1, sizeof r->err - 1, f);
+	r->err[n] = '\0';
 	fclose(f);
 	r->have_pic = ppm_load(pic, &r->pic) == PPM_OK;
 }
@@ -147,7 +161,9 @@ static bool same(const Canvas *got, const Canvas *want, bool report)
  * in columns 6-8, then its pairs, each coordinate a character minus 'R'.
  */
 typedef struct {
-	int left, right, top, bottom; /* the edges, and the least and greatest y of its points */
+	int left, right;        /* the edges */
+	int top, bottom;        /* the least and greatest y of its points */
+	int min_x, max_x;       /* the least and greatest x */
 } JhfGlyph;
 
 static JhfGlyph jhf_glyph(const char *name, int ch)
@@ -161,21 +177,39 @@ static JhfGlyph jhf_glyph(const char *name, int ch)
 	fclose(f);
 	int count = atoi((char[4]){line[5], line[6], line[7], 0});
 	ck_assert_int_ge((int)strlen(line), 8 + 2 * count);
-	JhfGlyph g = {line[8] - 'R', line[9] - 'R', 1000, -1000};
+	JhfGlyph g = {line[8] - 'R', line[9] - 'R', 1000, -1000, 1000, -1000};
 	for (int i = 1; i < count; i++) {
 		char x = line[8 + 2 * i], y = line[9 + 2 * i];
 		if (x == ' ' && y == 'R')
 			continue;
+		g.min_x = x - 'R' < g.min_x ? x - 'R' : g.min_x;
+		g.max_x = x - 'R' > g.max_x ? x - 'R' : g.max_x;
 		g.top = y - 'R' < g.top ? y - 'R' : g.top;
 		g.bottom = y - 'R' > g.bottom ? y - 'R' : g.bottom;
 	}
 	return g;
 }
 
-/* round(v * n / d), v >= 0: the documented rounding of a stroked font's sizes. */
+/* round(v * n / d), halves up: the documented rounding of a stroked font's sizes. */
 static int rounded(int v, int n, int d)
 {
-	return (2 * v * n + d) / (2 * d);
+	int t = 2 * v * n + d;
+	return t >= 0 ? t / (2 * d) : -((-t + 2 * d - 1) / (2 * d));
+}
+
+/* The columns s's ink covers (half-open, from the text's left edge) at n/d across. */
+static void jhf_ink_columns(const char *name, const char *s, int n, int d, int *x0, int *x1)
+{
+	int origin = 0;
+	*x0 = INT_MAX;
+	*x1 = INT_MIN;
+	for (; *s; s++) {
+		JhfGlyph g = jhf_glyph(name, (unsigned char)*s);
+		int lo = origin + rounded(g.min_x - g.left, n, d), hi = origin + rounded(g.max_x - g.left, n, d) + 1;
+		*x0 = lo < *x0 ? lo : *x0;
+		*x1 = hi > *x1 ? hi : *x1;
+		origin += rounded(g.right - g.left, n, d);
+	}
 }
 
 /* The width of s in the stroked font NAME at the scale n/d across: its glyphs' advances, each rounded. */
@@ -676,6 +710,288 @@ START_TEST(test_line_styles)
 }
 END_TEST
 
+/* The Hershey file of each font name, as the man page maps them (NULL: the bitmap font). */
+static const char *const jhf_of[11] = {NULL,      "rowmant", "rowmans", "futural",
+                                       "gothiceng", "scripts", "rowmans", "scriptc",
+                                       "rowmand", "futuram", "timesrb"};
+
+/* The font's highest and lowest points over all its glyphs, and a printable glyph reaching each. */
+static void jhf_extremes(const char *name, int *top, int *bottom, char *top_ch, char *bottom_ch)
+{
+	*top = 1000;
+	*bottom = -1000;
+	for (int ch = 32; ch < 128; ch++) {
+		JhfGlyph g = jhf_glyph(name, ch);
+		bool printable = ch > 32 && ch < 127;
+		if (g.top < *top || (printable && g.top == *top && !*top_ch)) {
+			*top = g.top;
+			*top_ch = printable ? (char)ch : 0;
+		}
+		if (g.bottom > *bottom || (printable && g.bottom == *bottom && !*bottom_ch)) {
+			*bottom = g.bottom;
+			*bottom_ch = printable ? (char)ch : 0;
+		}
+	}
+}
+
+typedef struct {
+	int font, dir, size, mx, dx, my, dy, hj, vj, x, y, piecewise;
+	const char *text;
+} TextRun;
+
+/* Runs tests/bgi/fonts with t; *w and *h are its textwidth and textheight, and graphresult its result. */
+static int run_text(const TextRun *t, const char *fonts, Run *r, int *w, int *h)
+{
+	char in[256];
+	snprintf(in, sizeof in, "%d %d %d %d %d %d %d %d %d %d %d %d %s\n", t->font, t->dir, t->size,
+	         t->mx, t->dx, t->my, t->dy, t->hj, t->vj, t->x, t->y, t->piecewise, t->text);
+	run("fonts", &(RunOpts){.input = in, .fonts = fonts}, r);
+	ck_assert(r->have_pic);
+	int result;
+	ck_assert_msg(sscanf(r->out, "%d %d %d", &result, w, h) == 3, "output '%s'", r->out);
+	return result;
+}
+
+/* The ink's bounding box (half-open), every ink pixel LIGHTGREEN; the number of ink pixels. */
+static int ink_box(const Canvas *c, Rect *box)
+{
+	*box = (Rect){INT_MAX, INT_MAX, INT_MIN, INT_MIN};
+	int n = 0;
+	for (int y = 0; y < c->height; y++)
+		for (int x = 0; x < c->width; x++) {
+			uint32_t p = c->pixels[(size_t)y * (size_t)c->stride + (size_t)x];
+			if (!p)
+				continue;
+			ck_assert_uint_eq(p, ega[10]);
+			n++;
+			box->x0 = x < box->x0 ? x : box->x0;
+			box->y0 = y < box->y0 ? y : box->y0;
+			box->x1 = x + 1 > box->x1 ? x + 1 : box->x1;
+			box->y1 = y + 1 > box->y1 ? y + 1 : box->y1;
+		}
+	return n;
+}
+
+/*
+ * Every stroked font, at Borland's sizes and the user's: textwidth is the
+ * sum of the glyphs' advances read from the font file, each rounded at the
+ * size's factor, textheight the font's whole height at it plus one; a
+ * string holding the font's highest and lowest glyphs fills that height
+ * from y, and its ink spans, across, the glyphs' own points placed at
+ * their rounded advances from x.
+ */
+START_TEST(test_stroked_fonts_measure_their_ink)
+{
+	static const int factor[11][2] = {{0, 0}, {3, 5}, {2, 3}, {3, 4}, {1, 1}, {4, 3},
+	                                  {5, 3}, {2, 1}, {5, 2}, {3, 1}, {4, 1}};
+	/* Font, charsize, and for USER_CHAR_SIZE setusercharsize's ratios (1 otherwise). */
+	static const int cases[][6] = {
+		{TRIPLEX_FONT, 4, 1, 1, 1, 1},      {SMALL_FONT, 4, 1, 1, 1, 1},
+		{SANS_SERIF_FONT, 4, 1, 1, 1, 1},   {GOTHIC_FONT, 4, 1, 1, 1, 1},
+		{SCRIPT_FONT, 4, 1, 1, 1, 1},       {SIMPLEX_FONT, 4, 1, 1, 1, 1},
+		{TRIPLEX_SCR_FONT, 4, 1, 1, 1, 1},  {COMPLEX_FONT, 4, 1, 1, 1, 1},
+		{EUROPEAN_FONT, 4, 1, 1, 1, 1},     {BOLD_FONT, 4, 1, 1, 1, 1},
+		{TRIPLEX_FONT, 1, 1, 1, 1, 1},      {GOTHIC_FONT, 10, 1, 1, 1, 1},
+		{SMALL_FONT, 7, 1, 1, 1, 1},        {SCRIPT_FONT, 8, 1, 1, 1, 1},
+		{SANS_SERIF_FONT, USER_CHAR_SIZE, 3, 2, 1, 2},
+		{BOLD_FONT, USER_CHAR_SIZE, 2, 3, 7, 4},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		const int *c = cases[i];
+		const char *name = jhf_of[c[0]];
+		int top, bottom;
+		char tc = 0, bc = 0;
+		jhf_extremes(name, &top, &bottom, &tc, &bc);
+		ck_assert(tc && bc);
+		char text[8] = {'H', tc, bc, 'g', 0};
+		int xn = c[2], xd = c[3], yn = c[4], yd = c[5];
+		if (c[1] != USER_CHAR_SIZE) {
+			xn = yn = factor[c[1]][0];
+			xd = yd = factor[c[1]][1];
+		}
+		if (c[0] == SMALL_FONT) {
+			xd *= 3;
+			yd *= 3;
+		}
+		Run r;
+		int w, h;
+		TextRun t = {c[0], HORIZ_DIR, c[1], c[2], c[3], c[4], c[5], LEFT_TEXT, TOP_TEXT, 20, 40, 0,
+		             text};
+		ck_assert_int_eq(run_text(&t, NULL, &r, &w, &h), grOk);
+		ck_assert_int_eq(w, jhf_width(name, text, xn, xd));
+		ck_assert_int_eq(h, rounded(bottom - top, yn, yd) + 1);
+		Rect ink;
+		ck_assert_int_gt(ink_box(&r.pic, &ink), 0);
+		/* Across, the glyphs' own extents (scripts join past their edges). */
+		int x0, x1;
+		jhf_ink_columns(name, text, xn, xd, &x0, &x1);
+		ck_assert_msg(ink.x0 == 20 + x0 && ink.x1 == 20 + x1, "font %d: ink x %d..%d, glyphs %d..%d",
+		              c[0], ink.x0, ink.x1, 20 + x0, 20 + x1);
+		ck_assert_msg(ink.y0 == 40 && ink.y1 == 40 + h, "font %d: ink y %d..%d, box 40..%d", c[0],
+		              ink.y0, ink.y1, 40 + h);
+		run_done(&r);
+	}
+}
+END_TEST
+
+/* Whether two runs' pictures are the same. */
+static void assert_same_runs(const Run *a, const Run *b, const char *what)
+{
+	ck_assert_msg(same(&a->pic, &b->pic, true), "%s", what);
+}
+
+/*
+ * settextjustify moves the box by its whole or half size, outtext a
+ * character at a time continues the text exactly (textwidth is the
+ * advance), and VERT_DIR is the horizontal text turned a quarter turn
+ * anticlockwise, read from the bottom up: the bitmap font and two stroked.
+ */
+START_TEST(test_text_justified_continued_and_turned)
+{
+	static const int fonts[] = {DEFAULT_FONT, TRIPLEX_FONT, SCRIPT_FONT};
+	for (size_t i = 0; i < sizeof fonts / sizeof fonts[0]; i++) {
+		TextRun t = {fonts[i], HORIZ_DIR, 2, 1, 1, 1, 1, LEFT_TEXT, TOP_TEXT, 100, 120, 0, "Lab#7"};
+		Run base, other;
+		int w, h, w2, h2;
+		ck_assert_int_eq(run_text(&t, NULL, &base, &w, &h), grOk);
+		Rect ink;
+		int count = ink_box(&base.pic, &ink);
+		ck_assert_int_gt(count, 0);
+
+		TextRun right = t;
+		right.hj = RIGHT_TEXT, right.vj = BOTTOM_TEXT, right.x = 100 + w, right.y = 120 + h;
+		run_text(&right, NULL, &other, &w2, &h2);
+		assert_same_runs(&base, &other, "right and bottom");
+		run_done(&other);
+
+		TextRun centre = t;
+		centre.hj = CENTER_TEXT, centre.vj = CENTER_TEXT;
+		centre.x = 100 + w / 2, centre.y = 120 + h / 2;
+		run_text(&centre, NULL, &other, &w2, &h2);
+		assert_same_runs(&base, &other, "centred");
+		run_done(&other);
+
+		TextRun piecewise = t;
+		piecewise.piecewise = 1;
+		run_text(&piecewise, NULL, &other, &w2, &h2);
+		assert_same_runs(&base, &other, "a character at a time");
+		run_done(&other);
+
+		/* Turned: the box is h wide and w high at (100, 120); (u, v) goes to (v, w - 1 - u). */
+		TextRun vert = t;
+		vert.dir = VERT_DIR;
+		run_text(&vert, NULL, &other, &w2, &h2);
+		ck_assert_int_eq(w2, w);
+		ck_assert_int_eq(h2, h);
+		Rect vink;
+		ck_assert_int_eq(ink_box(&other.pic, &vink), count);
+		for (int v = 0; v < h; v++)
+			for (int u = 0; u < w; u++)
+				ck_assert_msg(base.pic.pixels[(size_t)(120 + v) * (size_t)base.pic.stride +
+				                              (size_t)(100 + u)] ==
+				                  other.pic.pixels[(size_t)(120 + w - 1 - u) *
+				                                       (size_t)other.pic.stride +
+				                                   (size_t)(100 + v)],
+				              "font %d, text pixel (%d,%d) turned", fonts[i], u, v);
+		run_done(&other);
+		run_done(&base);
+	}
+}
+END_TEST
+
+/*
+ * A stroked font that cannot be read: graphresult is grFontNotFound, the
+ * bitmap font draws at the size asked (6x11 a unit), and stderr names the
+ * file, with the line and what was expected when it is malformed.
+ */
+START_TEST(test_missing_and_malformed_fonts)
+{
+	TextRun t = {TRIPLEX_FONT, HORIZ_DIR, 4, 1, 1, 1, 1, LEFT_TEXT, TOP_TEXT, 10, 10, 0, "Abc"};
+	Run r;
+	int w, h;
+	ck_assert_int_eq(run_text(&t, "/nonexistent-fonts", &r, &w, &h), grFontNotFound);
+	ck_assert_int_eq(w, 3 * 6 * 4);
+	ck_assert_int_eq(h, 11 * 4);
+	ck_assert_msg(strstr(r.err, "/nonexistent-fonts/rowmant.jhf") != NULL, "stderr: %s", r.err);
+	run_done(&r);
+
+	/* Two good records, then a count that is no number. */
+	char dir[256], path[300], src[512], line[4096];
+	snprintf(dir, sizeof dir, "%s/jhf-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+	ck_assert_ptr_nonnull(mkdtemp(dir));
+	snprintf(path, sizeof path, "%s/rowmant.jhf", dir);
+	snprintf(src, sizeof src, "%s/rowmant.jhf", HERSHEY_FONTS_DIR);
+	FILE *in = fopen(src, "r"), *out = fopen(path, "w");
+	ck_assert(in && out);
+	for (int i = 0; i < 2; i++) {
+		ck_assert_ptr_nonnull(fgets(line, sizeof line, in));
+		fputs(line, out);
+	}
+	fputs("  502 x9I[RFJ[ RRFZ[ RMTWT\n", out);
+	fclose(in);
+	ck_assert_int_eq(fclose(out), 0);
+	ck_assert_int_eq(run_text(&t, dir, &r, &w, &h), grFontNotFound);
+	char want[400];
+	snprintf(want, sizeof want, "%s, line 3: expected a count of coordinate pairs in columns 6-8",
+	         path);
+	ck_assert_msg(strstr(r.err, want) != NULL, "stderr: %s", r.err);
+	run_done(&r);
+	ck_assert_int_eq(unlink(path), 0);
+	ck_assert_int_eq(rmdir(dir), 0);
+}
+END_TEST
+
+/*
+ * setactivepage and setvisualpage: the picture is the visual page (the
+ * circle drawn the turn before the last), getpixel reads the active one
+ * (the last circle), and a third page is grError.
+ */
+START_TEST(test_two_pages)
+{
+	Run r;
+	run("pages", &(RunOpts){0}, &r);
+	ck_assert_str_eq(r.out, "14 0 Graphics error\n");
+	ck_assert(r.have_pic);
+	Canvas want;
+	ck_assert(canvas_new(&want, 640, 480));
+	circle_draw(&want, 330, 200, 30, ega[14]);
+	ck_assert(same(&r.pic, &want, true));
+	canvas_free(&want);
+	run_done(&r);
+}
+END_TEST
+
+/* THICK_WIDTH by Borland's definition (test_thick_line); thick circles are radii r - 1, r, r + 1. */
+START_TEST(test_thick_lines)
+{
+	Run r;
+	run("thick", &(RunOpts){0}, &r);
+	ck_assert_int_eq(r.status, 0);
+	ck_assert(r.have_pic);
+	Canvas want;
+	ck_assert(canvas_new(&want, 640, 480));
+	uint32_t white = ega[15];
+	static const int lines[][4] = {{20, 20, 200, 60},   {60, 240, 20, 80},   {250, 20, 400, 20},
+	                               {450, 150, 450, 30}, {300, 100, 350, 150}};
+	for (size_t i = 0; i < sizeof lines / sizeof lines[0]; i++)
+		test_thick_line(&want, lines[i][0], lines[i][1], lines[i][2], lines[i][3], 0xffffu, 0,
+		                white);
+	/* DASHED_LINE (0xF8F8 from bit 15, the core's bit order 0x1F1F), the phase going round. */
+	static const int corners[5][2] = {{100, 300}, {263, 300}, {263, 417}, {100, 417}, {100, 300}};
+	int64_t phase = 0;
+	for (int i = 0; i < 4; i++) {
+		const int *a = corners[i], *b = corners[i + 1];
+		test_thick_line(&want, a[0], a[1], b[0], b[1], 0x1f1fu, phase, white);
+		phase += abs(b[0] - a[0]) > abs(b[1] - a[1]) ? abs(b[0] - a[0]) : abs(b[1] - a[1]);
+	}
+	for (int rad = 59; rad <= 61; rad++)
+		circle_draw(&want, 480, 350, rad, white);
+	ck_assert(same(&r.pic, &want, true));
+	canvas_free(&want);
+	run_done(&r);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("bgi");
@@ -700,6 +1016,11 @@ Suite *make_suite(void)
 	tcase_add_test(borland, test_palette);
 	tcase_add_test(borland, test_modes_and_settings);
 	tcase_add_test(borland, test_line_styles);
+	tcase_add_test(borland, test_thick_lines);
+	tcase_add_test(borland, test_two_pages);
+	tcase_add_test(borland, test_stroked_fonts_measure_their_ink);
+	tcase_add_test(borland, test_text_justified_continued_and_turned);
+	tcase_add_test(borland, test_missing_and_malformed_fonts);
 	suite_add_tcase(s, borland);
 	return s;
 }

@@ -237,30 +237,13 @@ static void xor_figure(Canvas *c, Rect clip, uint32_t color, const LineSegment *
 	canvas_free(&mask);
 }
 
-typedef struct {
-	Canvas *mask;
-	uint32_t bits; /* the style, step k lit when bit k % 16 is set */
-	bool x_major;
-} ThickWalk;
-
-/* Borland's THICK_WIDTH at one lit step: the pixel and its two neighbours across the major axis. */
-static void thick_step(void *ctx, int x, int y, int64_t i)
-{
-	ThickWalk *t = ctx;
-	if (!((t->bits >> (i % 16)) & 1u))
-		return;
-	for (int d = -1; d <= 1; d++)
-		canvas_put(t->mask, t->x_major ? x : x + d, t->x_major ? y + d : y, 1u);
-}
-
-/* xor_figure's one thick line, by that definition, from the thin line's steps. */
+/* xor_figure's one thick line, by Borland's definition (test_thick_line). */
 static void xor_thick_line(Canvas *c, Rect clip, uint32_t color, LineSegment s, uint32_t bits)
 {
 	Canvas mask;
 	ck_assert(canvas_new(&mask, c->width, c->height));
 	canvas_set_clip(&mask, clip);
-	ThickWalk t = {&mask, bits, abs(s.x1 - s.x0) >= abs(s.y1 - s.y0)};
-	line_walk((Rect){-1000, -1000, 2000, 2000}, s.x0, s.y0, s.x1, s.y1, thick_step, &t);
+	test_thick_line(&mask, s.x0, s.y0, s.x1, s.y1, bits, 0, 1u);
 	for (int y = 0; y < c->height; y++)
 		for (int x = 0; x < c->width; x++)
 			if (canvas_get(&mask, x, y, 0))

@@ -22,6 +22,16 @@ char *test_read_file(const char *path, size_t *len);
 char *test_read_source(const char *name);
 
 /*
+ * test_thick_line draws Borland's THICK_WIDTH line (x0, y0)-(x1, y1) into c
+ * by its definition: at each step i of the core's thin line whose bit
+ * i % 16 of bits is set, the pixel and its two neighbours across the major
+ * axis (above and below when |dx| >= |dy|, else left and right); phase is
+ * the style's step at the first pixel (a figure's segments continue it).
+ */
+void test_thick_line(Canvas *c, int x0, int y0, int x1, int y1, uint32_t bits, int64_t phase,
+                     uint32_t color);
+
+/*
  * canvas_from_grid fills c from rows of characters: '.' is 0 (black), any
  * other character is the colour legend[ch] (legend indexes by character).
  */

@@ -19,13 +19,15 @@
  *     pixels right of the glyph's start and round((v - top) * down) below
  *     the box's top, top being the font's highest point; textheight is
  *     round((bottom - top) * down) + 1, so the ink of every string lies in
- *     the box and a string that holds the font's highest and lowest points
- *     ('|', brackets) fills its height.
+ *     the box's rows and a string that holds the font's highest and lowest
+ *     points ('#', brackets) fills them; across, the ink lies in the box
+ *     but where a glyph's strokes reach past its edges (the script fonts
+ *     join their letters so), drawn unclipped as Borland drew them.
  * VERT_DIR turns the box a quarter turn anticlockwise: textheight wide,
  * textwidth high, read from the bottom up; justification places that box
  * as it does a horizontal one (horiz across, vert down).  The text is drawn
- * horizontally into a mask of the box first and copied, turned or not, so
- * both directions are the same pixels.
+ * horizontally into a mask of the box (widened to the strokes) first and
+ * copied, turned or not, so both directions are the same pixels.
  */
 
 #include <limits.h>
@@ -131,8 +133,14 @@ int textheight(const char *textstring)
 	return clamp_int(scaled(f->bottom - f->top, s.yn, s.yd) + 1);
 }
 
-/* Draws the string's strokes into mask (its box, colour 1), glyph after glyph. */
-static void stroke_into(Canvas *mask, const HersheyFont *f, const char *text)
+/*
+ * Calls f for each stroke of the string, in pixels from the box's top-left
+ * corner, glyph after glyph.  Hershey's glyphs may reach past their edges
+ * (the script fonts' joins, '_'), so a stroke may lie left or right of the
+ * box.
+ */
+typedef void (*StrokeFn)(void *ctx, int x0, int y0, int x1, int y1);
+static void strokes(const HersheyFont *f, const char *text, StrokeFn fn, void *ctx)
 {
 	Scale s = stroke_scale();
 	int64_t x = 0;
@@ -148,13 +156,36 @@ static void stroke_into(Canvas *mask, const HersheyFont *f, const char *text)
 			int qx = (int)(x + scaled(gl->v[i][0] - gl->left, s.xn, s.xd));
 			int qy = (int)scaled(gl->v[i][1] - f->top, s.yn, s.yd);
 			if (down)
-				line_draw(mask, px, py, qx, qy, 1u);
+				fn(ctx, px, py, qx, qy);
 			px = qx;
 			py = qy;
 			down = true;
 		}
 		x += scaled(gl->right - gl->left, s.xn, s.xd);
 	}
+}
+
+/* The strokes' extent across, half-open. */
+static void extend(void *ctx, int x0, int y0, int x1, int y1)
+{
+	(void)y0;
+	(void)y1;
+	int *range = ctx;
+	int lo = x0 < x1 ? x0 : x1, hi = x0 < x1 ? x1 : x0;
+	range[0] = lo < range[0] ? lo : range[0];
+	range[1] = hi + 1 > range[1] ? hi + 1 : range[1];
+}
+
+/* A mask whose column 0 is `left` pixels from the box's left edge. */
+typedef struct {
+	Canvas *mask;
+	int left;
+} MaskPen;
+
+static void stroke_mask(void *ctx, int x0, int y0, int x1, int y1)
+{
+	MaskPen *m = ctx;
+	line_draw(m->mask, x0 - m->left, y0, x1 - m->left, y1, 1u);
 }
 
 /* The limit on a text's box, w * h pixels: beyond it nothing is drawn (grNoLoadMem). */
@@ -172,14 +203,19 @@ void outtextxy(int x, int y, const char *textstring)
 		g->result = grNoLoadMem;
 		return;
 	}
+	/* The mask covers the box and whatever strokes reach past it across: [left, right). */
+	const HersheyFont *f = current_font();
+	int range[2] = {0, w};
+	if (f)
+		strokes(f, textstring, extend, range);
+	int left = range[0], mw = range[1] - range[0];
 	Canvas mask;
-	if (!canvas_new(&mask, w, h)) {
+	if ((int64_t)mw * h > MAX_TEXT_BOX || !canvas_new(&mask, mw, h)) {
 		g->result = grNoLoadMem;
 		return;
 	}
-	const HersheyFont *f = current_font();
 	if (f)
-		stroke_into(&mask, f, textstring);
+		strokes(f, textstring, stroke_mask, &(MaskPen){&mask, left});
 	else
 		font_draw(&mask, 0, 0, textstring, 1u, bitmap_scale());
 	bool vert = g->direction == VERT_DIR;
@@ -190,9 +226,10 @@ void outtextxy(int x, int y, const char *textstring)
 	uint32_t color = (uint32_t)g->color;
 	for (int v = 0; v < h; v++) {
 		const uint32_t *row = mask.pixels + (size_t)v * (size_t)mask.stride;
-		for (int u = 0; u < w; u++) {
-			if (!row[u])
+		for (int mu = 0; mu < mw; mu++) {
+			if (!row[mu])
 				continue;
+			int64_t u = (int64_t)mu + left;
 			/* Turned: the string's start at the box's bottom, the glyphs' tops to the left. */
 			int64_t sx = vert ? bx + v : bx + u, sy = vert ? by + (w - 1 - u) : by + v;
 			if (sx >= INT_MIN && sx <= INT_MAX && sy >= INT_MIN && sy <= INT_MAX)
