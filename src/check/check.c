@@ -10,7 +10,6 @@
 
 #include <errno.h>
 #include <ftw.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <stdint.h>
@@ -24,8 +23,11 @@
 #include "check/compile.h"
 #include "check/jobs.h"
 #include "check/kinds.h"
+#include "check/outcome.h"
+#include "check/records.h"
 #include "check/report.h"
 #include "check/sandbox.h"
+#include "check/verdict.h"
 
 static const CheckKind *const kinds[] = {
 	&check_line_kind, &check_circle_kind, &check_flood_kind, &check_boundary_kind,
@@ -54,30 +56,6 @@ typedef struct {
 	bool *dashed;      /* files[i] begins with - and came before --: not checked */
 	int nfiles;
 } CheckOptions;
-
-void case_arg_str(CheckCase *c, const char *s)
-{
-	if (c->argc >= CASE_ARGS)
-		return;
-	snprintf(c->store[c->argc], CASE_ARG_LEN, "%s", s);
-	c->argv[c->argc + 1] = c->store[c->argc];
-	c->argc++;
-	c->argv[c->argc + 1] = NULL;
-}
-
-void case_arg(CheckCase *c, long v)
-{
-	char buf[CASE_ARG_LEN];
-	snprintf(buf, sizeof buf, "%ld", v);
-	case_arg_str(c, buf);
-}
-
-void case_call(CheckCase *c, const char *call, const int *v, int n)
-{
-	case_arg_str(c, call);
-	for (int i = 0; i < n; i++)
-		case_arg(c, v[i]);
-}
 
 static const CheckKind *find_kind(const char *name)
 {
@@ -257,39 +235,6 @@ static void remove_tree(const char *dir)
 	nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
 }
 
-static const char *signal_name(int sig)
-{
-	switch (sig) {
-	case SIGSEGV: return "SIGSEGV";
-	case SIGBUS: return "SIGBUS";
-	case SIGFPE: return "SIGFPE";
-	case SIGILL: return "SIGILL";
-	case SIGABRT: return "SIGABRT";
-	case SIGKILL: return "SIGKILL";
-	case SIGXFSZ: return "SIGXFSZ, a file over the size limit";
-	default: return "a signal";
-	}
-}
-
-/* Why a case did not run to the end, or "" when it did (then the judge decides). */
-static void run_failure(const CheckKind *kind, const RunResult *r, char *what, size_t len)
-{
-	what[0] = 0;
-	if (r->timed_out) {
-		snprintf(what, len, "no result after %d s", RUN_TIMEOUT_S);
-	} else if (r->garbled) {
-		snprintf(what, len, "your program wrote on cglab's record channel (fd 3) itself");
-	} else if (r->signal) {
-		snprintf(what, len, "your program crashed (%s)", signal_name(r->signal));
-		if (kind->plots)
-			snprintf(what + strlen(what), len - strlen(what), " at step %zu", r->n);
-	} else if (!r->returned && !r->truncated) {
-		snprintf(what, len, "your program exited (status %d)", r->exit_status);
-		if (kind->plots)
-			snprintf(what + strlen(what), len - strlen(what), " at step %zu", r->n);
-	}
-}
-
 static int64_t now_ms(void)
 {
 	struct timespec ts;
@@ -364,31 +309,12 @@ static bool run_battery(const CheckOptions *o, const char *root, const char *dir
 		}
 		remove_tree(casedir);
 	}
-	if (ok && kind->choose)
-		kind->choose(ran, n, &st);
-	for (int k = 0; k < n && ok; k++) {
-		CaseResult *cr = &fr->cases[k];
-		if (ran[k]) {
-			st.fault = NULL;
-			cr->pass = kind->judge(k, ran[k], &st, cr->what, sizeof cr->what);
-			cr->fault = cr->pass ? NULL : st.fault;
-		}
-		fr->passed += cr->pass;
-		if (!cr->pass && o->show && !*shown && ran[k] && (*shown = kind->show(k, ran[k], &st))) {
-			snprintf((*shown)->title, sizeof (*shown)->title, "case %d of %d: %s", k + 1, n,
-			         cr->desc);
-			snprintf((*shown)->verdict, sizeof (*shown)->verdict, "%s", cr->what);
-		}
-	}
+	if (ok)
+		verdicts(kind, &st, ran, fr, o->show ? shown : NULL);
 	for (int k = 0; k < n; k++)
 		run_result_free(&runs[k]);
 	free(runs);
 	free(ran);
-	fr->checked_as = kind->algo_name ? kind->algo_name(&st) : NULL;
-	fr->ties = st.ties;
-	snprintf(fr->tie_first, sizeof fr->tie_first, "%s", st.tie_first);
-	snprintf(fr->note, sizeof fr->note, "%s", st.note);
-	fr->status = fr->passed == n ? 0 : 1;
 	return ok;
 }
 

@@ -140,3 +140,9 @@ void record_finish(RecordParser *p, RunResult *r)
 		r->garbled = true;
 	p->len = 0;
 }
+
+void run_result_free(RunResult *r)
+{
+	free(r->plots);
+	memset(r, 0, sizeof *r);
+}

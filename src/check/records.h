@@ -41,4 +41,7 @@ bool record_feed(RecordParser *p, RunResult *r, const char *bytes, size_t n);
 /* record_finish ends the stream: an unfinished last line garbles the run. */
 void record_finish(RecordParser *p, RunResult *r);
 
+/* run_result_free frees the plots the parser gathered and clears r. */
+void run_result_free(RunResult *r);
+
 #endif

@@ -1,13 +1,12 @@
 #include <dirent.h>
 #include <errno.h>
 #include <poll.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include "check/outcome.h"
 #include "check/records.h"
 #include "check/run.h"
 #include "check/sandbox.h"
@@ -106,30 +105,6 @@ bool run_case(const RunJob *job, char *const *argv, RunResult *r, char *err, siz
 	close(fds[0]);
 	bool killed;
 	int status = sandbox_wait(pid, sandbox_now_ms() + 1000, &killed);
-	if (killed)
-		r->timed_out = !r->returned;
-	/*
-	 * bwrap exits with its command's status, or 128 + the signal that
-	 * killed it; a command killed by cglab is not the program's crash.
-	 */
-	int sig = 0;
-	if (WIFSIGNALED(status))
-		sig = WTERMSIG(status);
-	else if (WIFEXITED(status) && !unsafe && WEXITSTATUS(status) > 128)
-		sig = WEXITSTATUS(status) - 128;
-	else if (WIFEXITED(status))
-		r->exit_status = WEXITSTATUS(status);
-	if (sig == SIGXCPU)
-		r->timed_out = true;
-	else if (sig && sig != SIGKILL)
-		r->signal = sig;
-	else if (sig == SIGKILL && !r->timed_out && !r->truncated && !r->garbled)
-		r->signal = sig;
+	run_outcome(r, status, killed, unsafe);
 	return true;
-}
-
-void run_result_free(RunResult *r)
-{
-	free(r->plots);
-	memset(r, 0, sizeof *r);
 }

@@ -49,6 +49,4 @@ typedef struct {
  */
 bool run_case(const RunJob *job, char *const *argv, RunResult *r, char *err, size_t errlen);
 
-void run_result_free(RunResult *r);
-
 #endif

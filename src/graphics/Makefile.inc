@@ -127,17 +127,23 @@ EXTRA_DIST += cglab-graphics.3.in
 ## sandbox, never linked with the core) are embedded as strings generated
 ## from driver.c and recordlib.c; the installed header path comes from this
 ## Makefile.  bwrap and libseccomp build the sandbox.
+## The parent's part that neither runs nor reads anything itself -- the
+## record parser, the exit paths, the judges and the report -- is also
+## linked into fuzz/fuzz_check.c by make fuzz.
+CHECK_JUDGE_SOURCES = src/check/records.h src/check/records.c \
+	src/check/outcome.h src/check/outcome.c \
+	src/check/verdict.h src/check/verdict.c \
+	src/check/case.c src/check/seed.c \
+	src/check/report.h src/check/report.c \
+	src/check/kinds.h src/check/line.c src/check/circle.c src/check/fill.c \
+	src/check/values.c
 cglab_SOURCES += src/check/check.h src/check/check.c \
 	src/check/compile.h src/check/compile.c \
 	src/check/sandbox.h src/check/sandbox.c \
 	src/check/filter.h src/check/filter.c \
-	src/check/records.h src/check/records.c \
 	src/check/run.h src/check/run.c \
-	src/check/seed.c \
-	src/check/report.h src/check/report.c \
 	src/check/jobs.h src/check/jobs.c \
-	src/check/kinds.h src/check/line.c src/check/circle.c src/check/fill.c \
-	src/check/values.c
+	$(CHECK_JUDGE_SOURCES)
 cglab_CFLAGS += $(SECCOMP_CFLAGS)
 cglab_LDADD += $(SECCOMP_LIBS)
 EXTRA_DIST += src/check/driver.c src/check/recordlib.c
