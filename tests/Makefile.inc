@@ -28,6 +28,8 @@ UNIT_SUITES += tests/test_clip_convex tests/test_lab_clipping_more
 UNIT_SUITES += tests/test_textlog tests/test_text_layout
 ## Printable pages, read back with poppler's pdftotext and pdfinfo.
 UNIT_SUITES += tests/test_page tests/test_journal
+## Every lab's trace table in the window at three sizes: every column reachable.
+UNIT_SUITES += tests/test_tableview
 ## The canvas suite again, on a canvas built without its run-time-chosen
 ## AVX2 span fill, so that the baseline paths are tested on every processor.
 UNIT_SUITES += tests/test_canvas_baseline

@@ -107,6 +107,56 @@ START_TEST(clear_and_quit)
 }
 END_TEST
 
+/* Quitting with unsaved work asks once: Ctrl+Q twice in a row quits, anything between goes on. */
+START_TEST(quit_asks_with_unsaved_work)
+{
+	Canvas c;
+	App *a = run("lines", "click 1 10 10\nclick 1 50 50", &c);
+	Event ctrl_q = {.type = EV_KEY, .key = 'q', .mods = MOD_CTRL};
+	app_event(a, &ctrl_q);
+	ck_assert(!app_quit_requested(a));
+	char st[300];
+	app_status(a, st, sizeof st);
+	ck_assert_str_eq(st, "Work in 1 lab not saved: Ctrl+Q again quits, Ctrl+P prints, other keys go on");
+	app_event(a, &(Event){.type = EV_KEY, .key = KEY_F(2)}); /* another key: the question lapses */
+	app_event(a, &ctrl_q);
+	ck_assert(!app_quit_requested(a));
+	app_event(a, &(Event){.type = EV_MOTION, .x = 5, .y = 5}); /* motion is no answer */
+	app_event(a, &ctrl_q);
+	ck_assert(app_quit_requested(a));
+	app_free(a);
+	canvas_free(&c);
+	/* The menu's Quit and q on the home screen ask the same. */
+	a = run("lines", "click 1 10 10\nclick 1 50 50\nkey Home\nkey q", &c);
+	ck_assert(!app_quit_requested(a));
+	app_event(a, &(Event){.type = EV_MENU, .id = app_menu_find(a, "Quit")});
+	ck_assert(app_quit_requested(a));
+	app_free(a);
+	canvas_free(&c);
+	/* A line half drawn is no work to lose. */
+	a = run("lines", "click 1 10 10\nkey ctrl+q", &c);
+	ck_assert(app_quit_requested(a));
+	app_free(a);
+	canvas_free(&c);
+}
+END_TEST
+
+/* Home then Escape never quits, with work or without. */
+START_TEST(home_escape_never_quits)
+{
+	Canvas c;
+	App *a = run("lines", "click 1 10 10\nclick 1 50 50\nkey Home\nkey Escape\nkey Escape", &c);
+	ck_assert(!app_quit_requested(a));
+	ck_assert_ptr_null(app_lab(a));
+	app_free(a);
+	canvas_free(&c);
+	a = run(NULL, "key Escape", &c);
+	ck_assert(!app_quit_requested(a));
+	app_free(a);
+	canvas_free(&c);
+}
+END_TEST
+
 /* Tiny and huge windows, and clicks far outside, draw without harm. */
 START_TEST(extreme_sizes_and_coordinates)
 {
@@ -225,6 +275,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, unknown_menu_label);
 	tcase_add_test(t, help_overlay_toggles);
 	tcase_add_test(t, clear_and_quit);
+	tcase_add_test(t, quit_asks_with_unsaved_work);
+	tcase_add_test(t, home_escape_never_quits);
 	tcase_add_test(t, extreme_sizes_and_coordinates);
 	tcase_add_test(t, resize_follows);
 	tcase_add_test(t, every_lab_extreme_sizes);

@@ -273,7 +273,7 @@ static void numbers(const void *ctx, int64_t row, size_t col, char *buf, size_t 
 START_TEST(table_on_demand)
 {
 	static const char *const headers[] = {"a", "b", "c"};
-	TableSource src = {"numbers", 3, headers, 1000000, numbers, NULL};
+	TableSource src = {"numbers", 3, headers, 1000000, numbers, NULL, NULL};
 	Canvas c;
 	canvas_new(&c, 400, 300);
 	Rect r = {0, 0, 400, 300};
@@ -320,7 +320,7 @@ static void header_strings(Rect r, size_t *headers, long *more, bool *overlap)
 {
 	static const char *const names[] = {"column 0", "column 1", "column 2", "column 3",
 	                                    "column 4", "column 5", "column 6", "column 7"};
-	TableSource src = {"wide", 8, names, 20, wide_cells, NULL};
+	TableSource src = {"wide", 8, names, 20, wide_cells, NULL, NULL};
 	Canvas c;
 	canvas_new(&c, 1000, 300);
 	TextLog log = {0};

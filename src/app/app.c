@@ -87,7 +87,13 @@ struct App {
 	char refusal[96];  /* why the lab refused the last press, shown until the next */
 	bool refusal_new;  /* not yet taken by app_take_refusal */
 	Stepping steps;    /* zoom, stepper and trace table (stepping.h) */
+	/* Quitting with unsaved work asks once: the next quit, right after, quits. */
+	bool quit_asked;   /* the last input was a quit that asked */
+	bool quit_armed;   /* quit_asked before this input */
+	size_t saved_at;   /* the labs' inputs (history lengths, summed) when last saved or printed */
 };
+
+static size_t inputs_total(const App *a);
 
 /* The status line takes the bottom rows unless the window is tiny. */
 static int status_height(const App *a)
@@ -544,12 +550,62 @@ static void save_picture(App *a, bool with_table)
 		snprintf(a->notice, sizeof a->notice, "Saved %s (no trace table shown: T shows it)", path);
 	else
 		snprintf(a->notice, sizeof a->notice, "Saved %s", path);
+	if (!strncmp(a->notice, "Saved ", 6))
+		a->saved_at = inputs_total(a);
 	if (shown.pixels != pic.pixels)
 		canvas_free(&shown);
 	canvas_free(&pic);
 }
 
 static void draw_frame(App *a, Canvas *c, bool help);
+
+/* The inputs every lab has had (their histories' lengths), the stamp of a save. */
+static size_t inputs_total(const App *a)
+{
+	size_t n = 0;
+	for (size_t i = 0; i < lab_count() && i < MAX_LABS; i++)
+		n += a->kept[i].history.n;
+	return n;
+}
+
+/*
+ * The labs whose work a quit would lose: an action completed since their
+ * last Clear, when anything was input since the last save or print.
+ */
+static int unsaved_labs(const App *a)
+{
+	if (inputs_total(a) == a->saved_at)
+		return 0;
+	int labs = 0;
+	for (size_t i = 0; i < lab_count() && i < MAX_LABS; i++) {
+		const History *h = &a->kept[i].history;
+		for (size_t k = h->n; k-- > 0 && h->log[k].kind != INPUT_CLEAR;)
+			if (h->log[k].progress == LAB_COMPLETED) {
+				labs++;
+				break;
+			}
+	}
+	return labs;
+}
+
+/* Quit: at once without unsaved work, else only when asked twice in a row. */
+static void quit(App *a)
+{
+	int labs = unsaved_labs(a);
+	if (labs == 0 || a->quit_armed) {
+		a->quit = true;
+		return;
+	}
+	a->quit_asked = true;
+	snprintf(a->notice, sizeof a->notice,
+	         "Work in %d lab%s not saved: Ctrl+Q again quits, Ctrl+P prints, other keys go on",
+	         labs, labs == 1 ? "" : "s");
+}
+
+Trace *app_trace(App *a)
+{
+	return current_trace(a);
+}
 
 Page *app_journal(App *a, const char *inputs, char *err, size_t errlen)
 {
@@ -630,10 +686,11 @@ static void save_journal(App *a)
 		snprintf(a->notice, sizeof a->notice, "Cannot print: %s", err);
 		return;
 	}
-	if (journal_save(p, dir, a->lab->name, &now, path, sizeof path, err, sizeof err))
+	if (journal_save(p, dir, a->lab->name, &now, path, sizeof path, err, sizeof err)) {
+		a->saved_at = inputs_total(a);
 		snprintf(a->notice, sizeof a->notice, "Printed the journal (%d page%s) to %s",
 		         page_count(p), page_count(p) == 1 ? "" : "s", path);
-	else
+	} else
 		snprintf(a->notice, sizeof a->notice, "Cannot print: %s", err);
 	page_free(p);
 }
@@ -712,7 +769,7 @@ static void perform(App *a, Action act)
 		a->help_page = 0;
 		break;
 	case ACT_QUIT:
-		a->quit = true;
+		quit(a);
 		break;
 	case ACT_ZOOM:
 		stepping_toggle_zoom(&a->steps, a->pointer_x, a->pointer_y);
@@ -798,7 +855,7 @@ static bool shell_key(App *a, unsigned key, unsigned mods)
 		return true;
 	}
 	if (!a->lab) {
-		if (key == 'q' || key == KEY_ESCAPE)
+		if (key == 'q') /* not Escape: Home then Escape must never quit */
 			perform(a, (Action){ACT_QUIT, 0});
 		else if (key >= '1' && key <= '9' && lab_numbered((int)(key - '0')))
 			switch_to(a, lab_numbered((int)(key - '0')));
@@ -827,6 +884,10 @@ void app_notice(App *a, const char *text)
 
 void app_event(App *a, const Event *ev)
 {
+	if (ev->type == EV_KEY || ev->type == EV_PRESS || ev->type == EV_MENU) {
+		a->quit_armed = a->quit_asked; /* only the input right after the question confirms */
+		a->quit_asked = false;
+	}
 	if (a->notice[0] && ev->type != EV_MOTION && ev->type != EV_TICK) {
 		a->notice[0] = 0; /* the user has read it, or the resize it was about took */
 		a->dirty = true;

@@ -9,8 +9,9 @@
  *
  * Shell keys: h or F1 help, Home the home screen, F2..F9 labs 1..8, Delete
  * clear, BackSpace or Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo (history.h),
- * Ctrl+S save the picture (Ctrl+Shift+S with the trace table shown), Ctrl+T the print theme, Ctrl+Q quit (and q or
- * Escape on the home screen); on the home
+ * Ctrl+S save the picture (Ctrl+Shift+S with the trace table shown), Ctrl+P
+ * print the journal page, Ctrl+T the print theme, Ctrl+Q quit (and q on the
+ * home screen; with unsaved work only a second Quit in a row quits); on the home
  * screen, 1..8 or a click open a lab.  Any other key that is a lab menu
  * item's accelerator chooses that item; the rest go to the lab.
  */
@@ -152,6 +153,10 @@ void app_draw(App *a, Canvas *c);
  * memory).  page_free the result.
  */
 struct Page;
+
+/* app_trace is the current run's trace table (the app's: do not free it), or NULL. */
+Trace *app_trace(App *a);
+
 struct Page *app_journal(App *a, const char *inputs, char *err, size_t errlen);
 
 /*

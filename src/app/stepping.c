@@ -9,7 +9,8 @@ static const struct {
 	const char *keys, *what;
 } key_help[] = {
 	{"z", "zoom"},
-	{"T", "trace table (click a row: that step)"},
+	{"T", "trace table, T again the whole window (click a row: that step)"},
+	{"Ctrl+Left/Right", "the table's columns sideways"},
 	{"Ctrl+E", "export it as CSV"},
 	{"Right", "start stepping / next step"},
 	{"Left", "previous"},
@@ -92,8 +93,20 @@ void stepping_toggle_zoom(Stepping *s, int x, int y)
 
 void stepping_toggle_table(Stepping *s)
 {
-	s->table = !s->table;
+	/* Off, the panel beside the picture, the whole canvas, off again. */
+	if (!s->table)
+		s->table = true;
+	else if (!s->full)
+		s->full = true;
+	else
+		s->table = s->full = false;
 	table_follow(&s->view);
+}
+
+/* Where the table is drawn on a lab canvas of width x height. */
+static Rect table_area(const Stepping *s, int width, int height)
+{
+	return s->full ? table_full(width, height) : table_panel(width, height);
 }
 
 Trace *stepping_trace(Stepping *s, const Lab *lab, void *state)
@@ -111,6 +124,8 @@ Trace *stepping_trace(Stepping *s, const Lab *lab, void *state)
 	return s->trace;
 }
 
+static TableSource table_source(Stepping *s, const Trace *t);
+
 bool stepping_key(Stepping *s, const Lab *lab, void *state, unsigned key, unsigned mods, int x,
                   int y)
 {
@@ -120,6 +135,14 @@ bool stepping_key(Stepping *s, const Lab *lab, void *state, unsigned key, unsign
 	}
 	if (key == 'T' && !(mods & (MOD_CTRL | MOD_ALT))) {
 		stepping_toggle_table(s);
+		return true;
+	}
+	if (s->table && (key == KEY_LEFT || key == KEY_RIGHT) && (mods & MOD_CTRL)) {
+		Trace *t = stepping_trace(s, lab, state);
+		if (t) {
+			TableSource src = table_source(s, t);
+			table_scroll_cols(&s->view, &src, key == KEY_LEFT ? -1 : 1);
+		}
 		return true;
 	}
 	if (zoom_event(&s->zoom, &(Event){.type = EV_KEY, .key = key, .mods = mods}))
@@ -173,7 +196,9 @@ static TableSource table_source(Stepping *s, const Trace *t)
 		s->headers[j] = trace_header(t, j);
 	snprintf(s->title, sizeof s->title, "%s", t->title);
 	s->shown = t;
-	return (TableSource){s->title, ncols, s->headers, trace_rows(t), table_cell, s};
+	/* The full-window table shows the run's notes above it (the panel has no room). */
+	return (TableSource){s->title, ncols, s->headers, trace_rows(t), table_cell, s,
+	                     s->full ? t->notes : NULL};
 }
 
 /*
@@ -193,7 +218,7 @@ static Rect table_rect(const Trace *t, Rect r)
 bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev, int width,
                       int height)
 {
-	Rect panel = table_panel(width, height);
+	Rect panel = table_area(s, width, height);
 	bool in_table = s->table && ev->x >= panel.x0 && ev->x < panel.x1 && ev->y >= panel.y0 &&
 	                ev->y < panel.y1;
 	if (in_table && (ev->type == EV_PRESS || ev->type == EV_RELEASE)) {
@@ -203,6 +228,8 @@ bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev,
 			TableSource src = table_source(s, t);
 			if (ev->button == 4 || ev->button == 5) {
 				table_scroll(&s->view, &src, tr, ev->button == 4 ? -3 : 3);
+			} else if (ev->button == 6 || ev->button == 7) { /* the wheel sideways */
+				table_scroll_cols(&s->view, &src, ev->button == 6 ? -1 : 1);
 			} else if (ev->button == 1) {
 				int64_t row = table_row_at(tr, &s->view, &src, ev->x, ev->y);
 				if (row >= 0) {
@@ -289,10 +316,10 @@ void stepping_draw(Stepping *s, const Lab *lab, void *state, Canvas *c)
 		lab->steps->draw(state, c, s->stepper.k);
 	else
 		lab->draw(state, c);
-	if (s->zoom.on)
+	if (s->zoom.on && !(s->table && s->full))
 		draw_zoom(s, lab, state, c, n);
 	if (s->table) {
-		Rect r = table_panel(c->width, c->height);
+		Rect r = table_area(s, c->width, c->height);
 		Trace *t = stepping_trace(s, lab, state);
 		if (t) {
 			Rect here = table_rect(t, r);
@@ -311,7 +338,7 @@ void stepping_draw(Stepping *s, const Lab *lab, void *state, Canvas *c)
 		} else {
 			static const char *const none[] = {"-"};
 			TableSource src = {lab->steps ? "No run to trace yet." : "This lab has no trace table yet.",
-			                   1, none, 0, NULL, NULL};
+			                   1, none, 0, NULL, NULL, NULL};
 			table_draw(c, r, &src, -1, &s->view);
 		}
 	}

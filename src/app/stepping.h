@@ -8,7 +8,9 @@
  *
  * Keys (stepping_keys lists them for the help overlay), tried after the
  * lab's own accelerators, so no lab key changes meaning:
- *   z zoom, T trace table, Ctrl+E export the table as CSV,
+ *   z zoom, T trace table (T again: over the whole canvas, with the run's
+ *   notes; T a third time hides it), Ctrl+Left and Ctrl+Right (or the
+ *   wheel sideways over it) scroll its columns, Ctrl+E export the table as CSV,
  *   Right starts stepping at step 1 (and then takes the next step), Left
  *   the previous one, Shift+Home first, Shift+End last, space play or
  *   pause, Page Up / Page Down faster / slower, Escape stops stepping;
@@ -33,6 +35,7 @@ typedef struct {
 	Stepper stepper;
 	TableView view;
 	bool table;              /* the table panel is shown */
+	bool full;               /* with table: over the whole canvas, with the run's notes */
 	uint32_t *scratch;       /* the magnifier's copy of its region */
 	size_t scratch_len;
 	Canvas picture;          /* the lab's picture without text, for the magnifier */

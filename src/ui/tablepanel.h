@@ -17,7 +17,7 @@
 
 #include "cglab/canvas.h"
 
-enum { TABLE_MAX_COLS = 12, TABLE_CELL_LEN = 96 }; /* a cell shows at most TABLE_CELL_LEN - 1 bytes */
+enum { TABLE_MAX_COLS = 12, TABLE_CELL_LEN = 512 }; /* a cell shows at most TABLE_CELL_LEN - 1 bytes */
 
 typedef struct {
 	const char *title;           /* shown above the header, e.g. "Bresenham: p0 = 2dy - dx" */
@@ -27,11 +27,14 @@ typedef struct {
 	/* cell writes row's column col (0 <= row < nrows) into buf. */
 	void (*cell)(const void *ctx, int64_t row, size_t col, char *buf, size_t len);
 	const void *ctx;
+	/* notes (may be NULL): lines ('\n' between) shown between the title and the header */
+	const char *notes;
 } TableSource;
 
 typedef struct {
 	int64_t top;     /* the first row shown */
 	bool pinned;     /* scrolled by hand: stop following the current row */
+	size_t col;      /* the first column shown: the ones before it are scrolled off to the left */
 } TableView;
 
 /*
@@ -41,10 +44,16 @@ typedef struct {
  */
 Rect table_panel(int width, int height);
 
-/* table_height is the height that shows the title, the header and nrows rows. */
+/*
+ * table_full is where the table goes when it takes the whole canvas below
+ * the caption (T twice): the magnifier and the picture are hidden under it.
+ */
+Rect table_full(int width, int height);
+
+/* table_height is the height that shows the title, the header and nrows rows (no notes). */
 int table_height(int64_t nrows);
 
-/* table_rows_visible is how many rows fit in r under the title and header. */
+/* table_rows_visible is how many rows fit in r under the title and header (no notes). */
 int table_rows_visible(Rect r);
 
 /*
@@ -52,12 +61,17 @@ int table_rows_visible(Rect r);
  * the view is pinned, it first scrolls so that current is on screen.  Text
  * is never cut at r's edge: a title too wide is shortened after a word, and
  * a column that does not fit whole is narrowed, its texts shortened, when
- * a few characters fit, and left out when not (a wider window shows it).
+ * a few characters fit, and left out when not.  Columns from view->col on
+ * are shown; the header says how many are off to the right ("+N more")
+ * and, when the view is scrolled sideways, to the left ("<N"), and
+ * table_scroll_cols reaches them all.
  */
 void table_draw(Canvas *c, Rect r, const TableSource *src, int64_t current, TableView *view);
 
 /* table_scroll moves the view by delta rows (pinning it); table_follow unpins. */
 void table_scroll(TableView *view, const TableSource *src, Rect r, int64_t delta);
+/* table_scroll_cols moves the first column shown by delta, within 0 .. ncols - 1. */
+void table_scroll_cols(TableView *view, const TableSource *src, int delta);
 void table_follow(TableView *view);
 
 /* table_row_at is the row under (x, y), or -1. */

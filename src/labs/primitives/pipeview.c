@@ -142,7 +142,7 @@ static bool draw_table(Canvas *c, Rect r, Trace *t)
 	size_t ncols = trace_cols(t) > TABLE_MAX_COLS ? TABLE_MAX_COLS : trace_cols(t);
 	for (size_t j = 0; j < ncols; j++)
 		tc.headers[j] = trace_header(t, j);
-	TableSource src = {t->title, ncols, tc.headers, trace_rows(t), table_cell, &tc};
+	TableSource src = {t->title, ncols, tc.headers, trace_rows(t), table_cell, &tc, NULL};
 	TableView view = {0};
 	table_draw(c, r, &src, -1, &view);
 	free(tc.cells);

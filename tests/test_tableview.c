@@ -1,0 +1,118 @@
+/*
+ * The trace table in the window, every lab's run at 640x480, 800x600 and
+ * 1920x1080: T twice shows it over the whole canvas with the run's notes,
+ * and every column's header is drawn whole at some sideways scroll
+ * (Ctrl+Right), none left without a way to reach it.  What is drawn is
+ * read from the text log (textlog.h).
+ */
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "cglab/textlog.h"
+#include "labutil.h"
+#include "testutil.h"
+
+static const struct {
+	const char *lab, *script;
+} RUNS[] = {
+	{"lines", "click 1 100 100\nclick 1 300 200\n"},
+	{"lines", "key d\nclick 1 300 100\nclick 1 100 200\n"},
+	{"circles", "click 1 300 200\nclick 1 340 200\n"},
+	{"clipping", ""},   /* the demo: Sutherland-Hodgman's stages */
+	{"curves", ""},     /* the demo: de Casteljau's levels */
+};
+
+static const int SIZES[][2] = {{640, 480}, {800, 600}, {1920, 1080}};
+
+/* Draws a's window with a text log; seen[j] set for each of t's headers drawn whole. */
+static void headers_drawn(App *a, const Trace *t, int w, int h, bool *seen, bool *notes)
+{
+	Canvas c;
+	ck_assert(canvas_new(&c, w, h));
+	TextLog log = {0};
+	textlog_start(&log, &c);
+	app_draw(a, &c);
+	for (size_t i = 0; i < log.n; i++) {
+		const TextBox *b = &log.boxes[i];
+		if (b->kind != TEXT_INK)
+			continue;
+		for (size_t j = 0; j < trace_cols(t); j++)
+			if (!strcmp(b->text, trace_header(t, j)) && !b->clipped)
+				seen[j] = true;
+		/* The notes' first line, shortened or not, is above the header. */
+		size_t first = strcspn(t->notes, "\n");
+		if (first > 8 && !strncmp(b->text, t->notes, 8))
+			*notes = true;
+	}
+	textlog_free(&log);
+	canvas_free(&c);
+}
+
+/* Every column of every lab's table can be brought on screen at every size. */
+START_TEST(every_column_reachable)
+{
+	for (size_t r = 0; r < sizeof RUNS / sizeof RUNS[0]; r++)
+		for (size_t z = 0; z < 3; z++) {
+			int w = SIZES[z][0], h = SIZES[z][1];
+			char script[512];
+			snprintf(script, sizeof script, "%skey T\nkey T\n", RUNS[r].script);
+			App *a = app_new(w, h);
+			ck_assert(app_open(a, lab_find(RUNS[r].lab)));
+			lab_replay(a, script);
+			Trace *t = app_trace(a);
+			ck_assert_msg(t != NULL, "%s: no run to trace", RUNS[r].lab);
+			bool seen[TRACE_MAX_COLS] = {false}, notes = false;
+			size_t n = trace_cols(t);
+			for (size_t k = 0; k < n; k++) {
+				headers_drawn(a, t, w, h, seen, &notes);
+				app_event(a, &(Event){.type = EV_KEY, .key = KEY_RIGHT, .mods = MOD_CTRL});
+			}
+			for (size_t j = 0; j < n; j++)
+				ck_assert_msg(seen[j], "%s at %dx%d: column '%s' never drawn whole", RUNS[r].lab,
+				              w, h, trace_header(t, j));
+			ck_assert_msg(notes || !t->notes[0], "%s at %dx%d: the notes are not shown",
+			              RUNS[r].lab, w, h);
+			app_free(a);
+		}
+}
+END_TEST
+
+/* T cycles: the panel, the whole canvas, hidden; the panel leaves the right half to the picture. */
+START_TEST(t_cycles_the_views)
+{
+	App *a = app_new(800, 600);
+	ck_assert(app_open(a, lab_find("lines")));
+	lab_replay(a, "click 1 100 100\nclick 1 300 200\n");
+	Canvas none, panel, full, again;
+	ck_assert(canvas_new(&none, 800, 600) && canvas_new(&panel, 800, 600) &&
+	          canvas_new(&full, 800, 600) && canvas_new(&again, 800, 600));
+	app_draw(a, &none);
+	lab_replay(a, "key T\n");
+	app_draw(a, &panel);
+	lab_replay(a, "key T\n");
+	app_draw(a, &full);
+	lab_replay(a, "key T\n");
+	app_draw(a, &again);
+	int y = 300;
+	/* The panel covers the left half only; the full table covers the right half too. */
+	ck_assert(memcmp(none.pixels + y * 800 + 600, panel.pixels + y * 800 + 600, 100 * 4) == 0);
+	ck_assert(memcmp(none.pixels + y * 800 + 600, full.pixels + y * 800 + 600, 100 * 4) != 0);
+	ck_assert(memcmp(none.pixels, again.pixels, (size_t)800 * 560 * 4) == 0);
+	canvas_free(&none);
+	canvas_free(&panel);
+	canvas_free(&full);
+	canvas_free(&again);
+	app_free(a);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("tableview");
+	TCase *tc = tcase_create("tableview");
+	tcase_add_test(tc, every_column_reachable);
+	tcase_add_test(tc, t_cycles_the_views);
+	suite_add_tcase(s, tc);
+	return s;
+}
