@@ -1,4 +1,5 @@
 #include <limits.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -439,6 +440,80 @@ START_TEST(export_text)
 }
 END_TEST
 
+/*
+ * Oracles for the line rules at the ends of the int range, in 64-bit
+ * arithmetic only (independent of the trace's 128-bit numerators, and
+ * runnable on 32-bit targets): with P = a b = q d + r (a, b < 2^32, so P
+ * fits), floor((2P + d) / 2d), the exact P / d rounded half up, is q, or
+ * q + 1 when 2r >= d; and floor((-2P + d) / 2d) is -q, or -q - 1 when
+ * 2r > d.
+ */
+static int64_t round_half_up_signed(uint64_t a, uint64_t b, uint64_t d, bool negative)
+{
+	uint64_t p = a * b, q = p / d, r = p % d;
+	if (!negative)
+		return (int64_t)q + (2 * r >= d);
+	return -(int64_t)q - (2 * r > d);
+}
+
+/*
+ * Bresenham and DDA rows of lines across the whole int range (numerators
+ * to 2^65): each row's minor offset against the oracle, at both ends, on
+ * both sides of the middle and at random steps; the decision parameter
+ * p_k = r_k + 2dy - 2dx with r_k the oracle's remainder.  The DDA's first
+ * accumulating step drifts by what the exact difference says.
+ */
+START_TEST(line_rows_exact_across_the_int_range)
+{
+	static const int lines[][4] = {
+		{INT_MIN, INT_MIN, INT_MAX, INT_MAX - 1},     /* dy = dx - 1: p near 0 throughout */
+		{INT_MAX, INT_MIN + 5, INT_MIN, INT_MAX},     /* reversed ends */
+		{INT_MIN, INT_MAX, INT_MAX - 2, INT_MIN + 1}, /* falling */
+		{INT_MIN + 3, INT_MIN, INT_MAX, INT_MAX},     /* steep */
+		{-7, INT_MAX, 5, INT_MIN},                    /* steep and narrow */
+	};
+	unsigned long long seed = 31;
+	for (size_t l = 0; l < sizeof lines / sizeof lines[0]; l++) {
+		const int *e = lines[l];
+		BresenhamTrace b;
+		bresenham_trace_init(&b, e[0], e[1], e[2], e[3]);
+		DdaTrace d;
+		dda_trace_init(&d, e[0], e[1], e[2], e[3], LINE_DDA);
+		int64_t n = b.dx, ks[64] = {0, 1, 2, n / 2 - 1, n / 2, n / 2 + 1, n - 2, n - 1};
+		for (int j = 8; j < 64; j++)
+			ks[j] = (int64_t)(test_rand(&seed) % (unsigned long long)n);
+		for (int j = 0; j < 64; j++) {
+			int64_t k = ks[j];
+			BresenhamStep s = bresenham_trace_step(&b, k);
+			uint64_t dx = (uint64_t)b.dx, dy = (uint64_t)b.dy;
+			/* Pixel k+1's minor offset, and r_k from 2dy k + dx = m_k 2dx + r_k. */
+			int64_t next = round_half_up_signed(dy, (uint64_t)k + 1, dx, false);
+			uint64_t p = dy * (uint64_t)k, r = p % dx;
+			int64_t r_k = 2 * r >= dx ? (int64_t)(2 * r - dx) : (int64_t)(2 * r + dx);
+			REQUIRE_EQ(s.p, r_k + 2 * b.dy - 2 * b.dx);
+			REQUIRE_EQ(b.xmajor ? s.pixel.y : s.pixel.x, b.b0 + b.sy * next);
+			REQUIRE_EQ(b.xmajor ? s.pixel.x : s.pixel.y, b.a0 + k + 1);
+			DdaStep t = dda_trace_step(&d, k);
+			int64_t off = round_half_up_signed((uint64_t)llabs((long long)d.db), (uint64_t)k,
+			                                   (uint64_t)d.n, d.db < 0);
+			REQUIRE_EQ(d.xmajor ? t.pixel.y : t.pixel.x, d.b0 + off);
+			REQUIRE_EQ(d.xmajor ? t.pixel.x : t.pixel.y, d.a0 + d.sa * k);
+		}
+		/*
+		 * Step 1 of the double accumulating DDA holds v = b0 + inc (rounded),
+		 * and v - b0 is exact (Sterbenz: both within a factor of 2 of b0 when
+		 * |b0| is large); its drift is (v - b0) - db / n.
+		 */
+		DdaTrace acc;
+		dda_trace_init(&acc, e[0], e[1], e[2], e[3], LINE_DDA_ACCUMULATING_DOUBLE);
+		DdaStep one = dda_trace_step(&acc, 1);
+		double v = acc.xmajor ? one.y : one.x;
+		long double want = (long double)(v - (double)acc.b0) - (long double)acc.db / acc.n;
+		REQUIRE(fabsl((long double)one.drift - want) <= 1e-18L); /* long double roundings */
+	}
+}
+END_TEST
+
 /* --trace hands everything after it to the trace, negative numbers and --help included. */
 START_TEST(options_trace)
 {
@@ -465,6 +540,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, bresenham_pixels_are_line_draw);
 	tcase_add_test(t, dda_pixels_are_the_walks);
 	tcase_add_test(t, dda_textbook_drifts);
+	tcase_add_test(t, line_rows_exact_across_the_int_range);
 	tcase_add_test(t, circle_hearn_baker);
 	tcase_add_test(t, circle_pixels_are_circle_draw);
 	tcase_add_test(t, circle_rows_are_the_octant);

@@ -3,7 +3,7 @@
 #include <stdlib.h>
 
 #include "cglab/trace_line.h"
-#include "core/intmath.h"
+#include "core/int128.h"
 #include "core/trace_fmt.h"
 
 void bresenham_trace_init(BresenhamTrace *t, int x0, int y0, int x1, int y1)
@@ -49,8 +49,7 @@ Point bresenham_trace_start(const BresenhamTrace *t)
 BresenhamStep bresenham_trace_step(const BresenhamTrace *t, int64_t k)
 {
 	int64_t two_dx = 2 * t->dx, two_dy = 2 * t->dy;
-	Wide num = (Wide)two_dy * k + t->dx;
-	int64_t m = wide_floor_div(num, two_dx), r = wide_mod(num, two_dx);
+	int64_t r, m = i128_floor_divmod(i128_add(i128_mul(two_dy, k), i128_of(t->dx)), two_dx, &r);
 	BresenhamStep s;
 	s.k = k;
 	s.p = r + two_dy - two_dx;
@@ -83,16 +82,16 @@ void dda_trace_init(DdaTrace *t, int x0, int y0, int x1, int y1, LineAlgo algo)
 }
 
 /* The exact minor value at step k is b0 + num / n, num = k db. */
-static Wide exact_num(const DdaTrace *t, int64_t k)
+static Int128 exact_num(const DdaTrace *t, int64_t k)
 {
-	return (Wide)k * t->db;
+	return i128_mul(k, t->db);
 }
 
 /*
  * held minus the exact minor value at step k, from their exact difference:
  * held = M 2^e (M an integer), so held - (b0 + k db / n) is
  * (M n - (b0 n + k db) 2^-e) / (n 2^-e), whose numerator is an exact
- * integer while 2^-e stays within the wide type; one division then rounds
+ * integer while 2^-e stays within 128 bits; one division then rounds
  * the quotient, not the difference, so the drift's digits are right.
  */
 static long double drift_of(const DdaTrace *t, int64_t k, double held)
@@ -107,11 +106,11 @@ static long double drift_of(const DdaTrace *t, int64_t k, double held)
 		m /= 2;
 		e++;
 	}
-	Wide exact = (Wide)t->b0 * t->n + exact_num(t, k);
+	Int128 exact = i128_add(i128_mul(t->b0, t->n), exact_num(t, k));
 	if (e >= 0 || e < -60)
-		return (long double)held - (long double)exact / (long double)t->n;
-	Wide num = (Wide)m * t->n - exact * ((Wide)1 << -e);
-	return ldexpl((long double)num / (long double)t->n, e);
+		return (long double)held - i128_to_ld(exact) / (long double)t->n;
+	Int128 num = i128_sub(i128_mul(m, t->n), i128_shl(exact, -e));
+	return ldexpl(i128_to_ld(num) / (long double)t->n, e);
 }
 
 DdaStep dda_trace_step(DdaTrace *t, int64_t k)
@@ -134,8 +133,11 @@ DdaStep dda_trace_step(DdaTrace *t, int64_t k)
 	} else {
 		/* line_dda_walk's exact rounding; the double value only for display. */
 		int64_t a = t->a0 + t->sa * k;
-		int64_t b = t->n ? t->b0 + wide_floor_div(2 * exact_num(t, k) + t->n, 2 * t->n) : t->b0;
-		double v = (double)t->b0 + (t->n ? (double)((long double)exact_num(t, k) / t->n) : 0);
+		int64_t rem, b = t->b0;
+		if (t->n)
+			b += i128_floor_divmod(i128_add(i128_shl(exact_num(t, k), 1), i128_of(t->n)),
+			                       2 * t->n, &rem);
+		double v = (double)t->b0 + (t->n ? (double)(i128_to_ld(exact_num(t, k)) / t->n) : 0);
 		s.x = t->xmajor ? (double)a : v;
 		s.y = t->xmajor ? v : (double)a;
 		s.pixel = t->xmajor ? (Point){(int)a, (int)b} : (Point){(int)b, (int)a};
@@ -148,20 +150,19 @@ DdaStep dda_trace_step(DdaTrace *t, int64_t k)
  * expansion ends within 12 places, else 12 places rounded half up from
  * the exact remainder (a tie, exactly .5, is always printed as one).
  */
-static void exact_text(char *buf, size_t len, int64_t b0, Wide num, int64_t n)
+static void exact_text(char *buf, size_t len, int64_t b0, Int128 num, int64_t n)
 {
-	Wide whole = (Wide)b0 * n + num;
-	bool neg = whole < 0;
-	Wide a = neg ? -whole : whole;
-	Wide ip = a / n, rem = a % n;
+	Int128 whole = i128_add(i128_mul(b0, n), num);
+	bool neg = i128_negative(whole);
+	uint64_t un = (uint64_t)n, rem, ip = u128_divmod(neg ? i128_neg(whole) : whole, un, &rem);
 	char frac[16];
 	int nd = 0;
 	for (; nd < 12 && rem; nd++) {
 		rem *= 10;
-		frac[nd] = (char)('0' + (int)(rem / n));
-		rem %= n;
+		frac[nd] = (char)('0' + (int)(rem / un));
+		rem %= un;
 	}
-	if (rem && 2 * rem >= n) { /* round the 12th place up, carrying */
+	if (rem && 2 * rem >= un) { /* round the 12th place up, carrying */
 		int i = nd - 1;
 		while (i >= 0 && frac[i] == '9')
 			frac[i--] = '0';
