@@ -37,6 +37,7 @@ libcgcore_a_SOURCES = \
 	include/cglab/raster.h src/core/raster.c \
 	include/cglab/pipeline.h src/core/pipeline.c \
 	include/cglab/xform.h src/core/xform.c \
+	src/core/int128.h \
 	src/core/intmath.h \
 	include/cglab/line_dda_acc.h src/core/line_dda_acc.c \
 	include/cglab/trace.h src/core/trace.c src/core/trace_fmt.h \
@@ -146,7 +147,7 @@ dist_desktop_DATA = data/cglab.desktop
 iconsdir = $(datadir)/icons/hicolor/scalable/apps
 dist_icons_DATA = data/cglab.svg
 metainfodir = $(datadir)/metainfo
-dist_metainfo_DATA = data/cglab.metainfo.xml
+dist_metainfo_DATA = data/io.github.cglab.cglab.metainfo.xml
 
 ## The whole suite again, built with ASan and UBSan, in a clean copy of the
 ## distribution (build-sanitizers/), so it works beside an in-tree build.
@@ -162,6 +163,13 @@ check-sanitizers:
 check-reproducible: dist
 	$(SHELL) $(top_srcdir)/tools/check-reproducible.sh "$(abs_top_builddir)/$(distdir).tar.gz" "$(MAKE)"
 .PHONY: check-reproducible
+
+## The builds distributions make (tools/ci-variants.sh): clang -Werror with
+## --disable-static and its own --docdir, --disable-shared --without-check,
+## and i386 (gcc -m32), each from make dist's tarball with make check.
+check-variants: dist
+	$(SHELL) $(top_srcdir)/tools/ci-variants.sh "$(abs_top_builddir)/$(distdir).tar.gz"
+.PHONY: check-variants
 
 ## libFuzzer targets (clang): built and run for FUZZ_SECONDS each by
 ## tools/fuzz.sh on a copy of their seed corpora in fuzz/corpus/.
@@ -201,4 +209,4 @@ include bench/Makefile.inc
 
 EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md cglab.1.in \
 	tools/debian-deps.sh tools/screenshots.sh tools/fuzz.sh tools/soak.sh doc/screenshots \
-	tools/check-reproducible.sh tools/same-pixels.sh doc/HACKING.md
+	tools/check-reproducible.sh tools/ci-variants.sh tools/same-pixels.sh doc/HACKING.md

@@ -1,6 +1,6 @@
 dnl cglab: a computer graphics laboratory for X11 desktops.
 AC_PREREQ([2.69])
-AC_INIT([cglab], [0.1.0], [], [cglab])
+AC_INIT([cglab], [0.2.0], [], [cglab])
 AC_CONFIG_SRCDIR([src/main.c])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_HEADERS([config.h])
@@ -81,7 +81,16 @@ PKG_CHECK_MODULES([CAIRO], [cairo >= 1.16 cairo-pdf], [],
 
 dnl The test suites use check; the window suites also inject input through XTest.
 dnl Both are optional so that a packager can build without them.
-PKG_CHECK_MODULES([CHECK], [check >= 0.10], [have_check=yes], [have_check=no])
+dnl --without-check builds as a machine without check would, even where it is
+dnl installed (tools/ci-variants.sh tests that build).
+AC_ARG_WITH([check],
+  [AS_HELP_STRING([--without-check], [build no check suites: make check runs the script tests and reports the suites skipped])],
+  [], [with_check=auto])
+AS_IF([test "x$with_check" = xno], [have_check=no],
+      [PKG_CHECK_MODULES([CHECK], [check >= 0.10], [have_check=yes],
+         [AS_IF([test "x$with_check" = xyes],
+                [AC_MSG_ERROR([--with-check: check (>= 0.10) not found (Debian: apt install check)])])
+          have_check=no])])
 PKG_CHECK_MODULES([XTST], [xtst], [have_xtst=yes], [have_xtst=no])
 AM_CONDITIONAL([HAVE_CHECK], [test "x$have_check" = xyes])
 AM_CONDITIONAL([HAVE_XTST], [test "x$have_xtst" = xyes])
@@ -112,7 +121,7 @@ LIBS=$cglab_save_LIBS
 AC_LANG_POP([C++])
 AM_CONDITIONAL([HAVE_OPENCV], [test "x$have_opencv" = xyes])
 AS_IF([test "x$have_check" != xyes],
-      [AC_MSG_WARN([check (>= 0.10) not found: 'make check' runs the script tests and reports every check suite skipped])])
+      [AC_MSG_WARN([check (>= 0.10) not found or --without-check: 'make check' runs the script tests and reports every check suite skipped])])
 AS_IF([test "x$have_osmesa" != xyes],
       [AC_MSG_WARN([OSMesa (osmesa.pc, Debian's libosmesa6-dev) not found: 'make check' reports tests/test_gloracle skipped])])
 AS_IF([test "x$have_check" = xyes && test "x$have_xtst" != xyes],
@@ -125,6 +134,17 @@ AC_ARG_ENABLE([werror],
 WARN_CFLAGS="-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wpointer-arith -Wvla"
 AS_IF([test "x$enable_werror" = xyes], [WARN_CFLAGS="$WARN_CFLAGS -Werror"])
 AC_SUBST([WARN_CFLAGS])
+
+dnl The Turbo C programs of tests/bgi have void main, as students write it:
+dnl gcc's -Wno-main silences that; clang reports it as -Wmain-return-type.
+AC_MSG_CHECKING([whether $CC has -Wmain-return-type])
+save_CFLAGS=$CFLAGS
+CFLAGS="$CFLAGS -Werror -Wmain-return-type"
+AC_COMPILE_IFELSE([AC_LANG_PROGRAM([], [])],
+  [AC_MSG_RESULT([yes]); VOID_MAIN_CFLAGS="-Wno-main -Wno-main-return-type"],
+  [AC_MSG_RESULT([no]); VOID_MAIN_CFLAGS="-Wno-main"])
+CFLAGS=$save_CFLAGS
+AC_SUBST([VOID_MAIN_CFLAGS])
 
 dnl AddressSanitizer and UndefinedBehaviorSanitizer for the whole build.
 AC_ARG_ENABLE([sanitizers],
@@ -162,14 +182,30 @@ AS_IF([test "x$have_prefix_map" = xyes],
       [REPRO_CFLAGS='-ffile-prefix-map=$(abs_top_builddir)=. -ffile-prefix-map=$(abs_top_srcdir)=.'])
 AC_SUBST([REPRO_CFLAGS])
 
-dnl The man page's date: the month of SOURCE_DATE_EPOCH when it is set (as
+dnl The man pages' date: the month of SOURCE_DATE_EPOCH when it is set (as
 dnl reproducible builds set it), else the month of this release.
+RELEASE_DATE=2026-12-24
 MAN_DATE="December 2026"
 AS_IF([test -n "$SOURCE_DATE_EPOCH"],
       [MAN_DATE=`LC_ALL=C date -u -d "@$SOURCE_DATE_EPOCH" '+%B %Y' 2>/dev/null ||
                  LC_ALL=C date -u -r "$SOURCE_DATE_EPOCH" '+%B %Y' 2>/dev/null ||
                  echo "$MAN_DATE"`])
 AC_SUBST([MAN_DATE])
+
+dnl make dist writes the same tarball every time: names sorted, owners 0,
+dnl modes without the umask's group write, every mtime SOURCE_DATE_EPOCH
+dnl (else the release date); gzip, reading the tar from a pipe, stores no
+dnl name and a zero time stamp of its own.  That needs GNU
+dnl tar's --sort; another tar makes automake's own (unsorted) tarball.
+AS_IF([test -n "$SOURCE_DATE_EPOCH"], [DIST_MTIME="@$SOURCE_DATE_EPOCH"],
+      [DIST_MTIME="$RELEASE_DATE 00:00:00Z"])
+AC_MSG_CHECKING([whether tar can make a reproducible tarball])
+AS_IF([${TAR-tar} --format=ustar --sort=name --owner=0 --group=0 --numeric-owner \
+        --mtime="$DIST_MTIME" --mode=u+rwX,go+rX,go-w -cf - "$srcdir/configure.ac" >/dev/null 2>&1],
+      [AC_MSG_RESULT([yes])
+       am__tar='$${TAR-tar} --format=ustar --sort=name --owner=0 --group=0 --numeric-owner --mtime="$(DIST_MTIME)" --mode=u+rwX,go+rX,go-w -chf - "$$tardir"'],
+      [AC_MSG_RESULT([no (make dist will not be reproducible)])])
+AC_SUBST([DIST_MTIME])
 
 dnl The man page carries the version and the date.
 AC_CONFIG_FILES([Makefile cglab.1])

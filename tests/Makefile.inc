@@ -232,13 +232,13 @@ endif
 ## conio.h and dos.h, initgraph with a DOS path, scanf, while (!kbhit()), C++),
 ## built as a student builds them: only the include directory that
 ## `pkg-config --cflags cglab-graphics` names, no warnings asked for but
-## void main's silenced, linked with the library.  tests/test_bgi runs each
+## void main's silenced (VOID_MAIN_CFLAGS), linked with the library.  tests/test_bgi runs each
 ## one headless and asserts its picture and output.
 BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput tests/bgi/winbgim tests/bgi/clock tests/bgi/randoms tests/bgi/flipbook \
 	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles \
 	tests/bgi/fonts tests/bgi/pages tests/bgi/thick
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
-BGI_CFLAGS = $(SAN_CFLAGS) -Wno-main
+BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
 if HAVE_CHECK
 check_PROGRAMS += $(BGI_CORPUS) tests/test_bgi

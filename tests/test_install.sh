@@ -1,7 +1,8 @@
 #!/bin/sh
 # make install into a temporary DESTDIR: every file where it belongs, the
 # installed program runs, the man page renders without warnings and the
-# desktop entry validates (where desktop-file-validate is installed); a C
+# desktop entry validates (where desktop-file-validate is installed), so
+# does the installed tree's AppStream metadata (appstreamcli); a C
 # and a C++ graphics.h program build against the installed library with
 # pkg-config and draw headless.
 # Prints "N passed, N failed".
@@ -25,7 +26,7 @@ la="$builddir/libcglab-graphics.la"
 shared=$(sed -n "s/^library_names='\([^']\)/\1/p" "$la")
 static=$(sed -n "s/^old_library='\([^']\)/\1/p" "$la")
 for f in bin/cglab share/man/man1/cglab.1 share/applications/cglab.desktop \
-	share/icons/hicolor/scalable/apps/cglab.svg share/metainfo/cglab.metainfo.xml; do
+	share/icons/hicolor/scalable/apps/cglab.svg share/metainfo/io.github.cglab.cglab.metainfo.xml; do
 	[ -f "$root/$f" ] && ok "installed $f" || bad "missing $f"
 done
 "$root/bin/cglab" --version | grep -q '^cglab [0-9]' && ok "the installed cglab runs" \
@@ -48,6 +49,17 @@ if command -v desktop-file-validate >/dev/null 2>&1; then
 	fi
 else
 	echo "skip: desktop-file-validate is not installed"
+fi
+# The installed tree as software centres read it: the metadata named by its
+# component ID, its launchable desktop entry found beside it.
+if command -v appstreamcli >/dev/null 2>&1; then
+	if out=$(appstreamcli validate-tree --no-net "$root" 2>&1); then
+		ok "appstreamcli validate-tree passes on the installed tree"
+	else
+		bad "appstreamcli validate-tree: $out"
+	fi
+else
+	echo "skip: appstreamcli is not installed"
 fi
 
 # graphics.h: the header, the library (shared and static) and the

@@ -6,7 +6,7 @@
 set -u
 srcdir=${top_srcdir:-.}
 CGLAB=${CGLAB:-./cglab}
-xml=$srcdir/data/cglab.metainfo.xml
+xml=$srcdir/data/io.github.cglab.cglab.metainfo.xml
 if ! command -v appstreamcli >/dev/null 2>&1; then
 	echo "SKIP: appstreamcli is not installed"
 	exit 77

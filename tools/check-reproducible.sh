@@ -40,7 +40,7 @@ done
 }
 root=$work/root/opt/cglab
 for f in bin/cglab share/man/man1/cglab.1 share/applications/cglab.desktop \
-	share/metainfo/cglab.metainfo.xml share/icons/hicolor/scalable/apps/cglab.svg; do
+	share/metainfo/io.github.cglab.cglab.metainfo.xml share/icons/hicolor/scalable/apps/cglab.svg; do
 	[ -f "$root/$f" ] || { echo "FAILED: $f is not under /opt/cglab"; status=1; }
 done
 # Moved away from its build, the installed program still renders.

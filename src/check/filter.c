@@ -50,6 +50,18 @@ static int add(scmp_filter_ctx ctx, uint32_t action, const char *name)
 	return seccomp_rule_add(ctx, action, nr, 0);
 }
 
+/*
+ * action for ioctl(fd, request, ...) with this one request.  The argument
+ * is spelled out whole: SCMP_A1's compound literal leaves datum_b to the
+ * default, which clang's -Wmissing-field-initializers reports.
+ */
+static int ioctl_rule(scmp_filter_ctx ctx, uint32_t action, unsigned long request)
+{
+	const struct scmp_arg_cmp request_is = {.arg = 1, .op = SCMP_CMP_EQ, .datum_a = request,
+	                                        .datum_b = 0};
+	return seccomp_rule_add_array(ctx, action, SCMP_SYS(ioctl), 1, &request_is);
+}
+
 static scmp_filter_ctx build(FilterKind kind)
 {
 	uint32_t deny = SCMP_ACT_ERRNO(EPERM);
@@ -61,14 +73,12 @@ static scmp_filter_ctx build(FilterKind kind)
 		for (size_t i = 0; rc == 0 && i < sizeof run_allowed / sizeof *run_allowed; i++)
 			rc = add(ctx, SCMP_ACT_ALLOW, run_allowed[i]);
 		if (rc == 0)
-			rc = seccomp_rule_add(ctx, SCMP_ACT_ALLOW, SCMP_SYS(ioctl), 1,
-			                      SCMP_A1(SCMP_CMP_EQ, TCGETS));
+			rc = ioctl_rule(ctx, SCMP_ACT_ALLOW, TCGETS);
 	} else {
 		for (size_t i = 0; rc == 0 && i < sizeof compile_refused / sizeof *compile_refused; i++)
 			rc = add(ctx, deny, compile_refused[i]);
 		if (rc == 0)
-			rc = seccomp_rule_add(ctx, deny, SCMP_SYS(ioctl), 1,
-			                      SCMP_A1(SCMP_CMP_EQ, TIOCSTI));
+			rc = ioctl_rule(ctx, deny, TIOCSTI);
 	}
 	if (rc != 0) {
 		seccomp_release(ctx);

@@ -59,13 +59,19 @@ EXTRA_DIST += tools/api-symbols.sh
 ## The static library's internal names made local: its objects joined by a
 ## partial link into one, whose every global but the API is localized
 ## (objcopy), so that a student's program linked statically may define its
-## own line_draw.  libtool installs this archive as it is.
+## own line_draw.  libtool installs this archive as it is.  The compiler
+## drives the partial link, so that it is for the compiler's target (-m32);
+## i386's PIC thunks stay global (hidden, in COMDAT groups the final link
+## merges), or the link discards the groups and loses them.
 all-local: src/graphics/localized.stamp
 src/graphics/localized.stamp: libcglab-graphics.la src/graphics/api.sym
 	$(AM_V_GEN)if test -f .libs/libcglab-graphics.a; then \
 	  rm -f .libs/cglab-graphics-api.o && \
-	  $(LD) -r -o .libs/cglab-graphics-all.o --whole-archive .libs/libcglab-graphics.a --no-whole-archive && \
-	  $(OBJCOPY) --keep-global-symbols=src/graphics/api.sym .libs/cglab-graphics-all.o .libs/cglab-graphics-api.o && \
+	  $(CC) $(CFLAGS) -r -nostdlib -o .libs/cglab-graphics-all.o \
+	    -Wl,--whole-archive .libs/libcglab-graphics.a -Wl,--no-whole-archive && \
+	  $(OBJCOPY) --keep-global-symbols=src/graphics/api.sym --wildcard \
+	    --keep-global-symbol='__x86.get_pc_thunk.*' \
+	    .libs/cglab-graphics-all.o .libs/cglab-graphics-api.o && \
 	  rm -f .libs/libcglab-graphics.a .libs/cglab-graphics-all.o && \
 	  $(AR) cr .libs/libcglab-graphics.a .libs/cglab-graphics-api.o && \
 	  $(RANLIB) .libs/libcglab-graphics.a && rm -f .libs/cglab-graphics-api.o; \

@@ -57,6 +57,11 @@
     <binary>cglab</binary>
   </provides>
   <releases>
+    <release version="0.2.0" type="development" date="2026-12-24">
+      <description>
+        <p>Trace tables, stepping in every lab, graphics.h for students' programs, cglab --check, the OpenGL pipeline in the Primitives lab, HiDPI screens, and builds for i386, clang and every library variant.</p>
+      </description>
+    </release>
     <release version="0.1.0" type="development" date="2026-12-13">
       <description>
         <p>The first release: all eight labs, the X11 frontend with MIT-SHM, headless replay, a man page and a desktop entry.</p>
