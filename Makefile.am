@@ -172,12 +172,14 @@ check-variants: dist
 .PHONY: check-variants
 
 ## libFuzzer targets (clang): built and run for FUZZ_SECONDS each by
-## tools/fuzz.sh on a copy of their seed corpora in fuzz/corpus/.
+## tools/fuzz.sh on a copy of their seed corpora in fuzz/corpus/ (fuzz_check's
+## made from the fixtures of tests/check/).
 FUZZ_CC = clang
 FUZZ_SECONDS = 20
 fuzz:
 	$(SHELL) $(top_srcdir)/tools/fuzz.sh "$(FUZZ_CC)" "$(FUZZ_SECONDS)" "$(top_srcdir)" \
-		$(libcgcore_a_SOURCES) $(libcgpng_a_SOURCES) $(libcgpage_a_SOURCES) $(libcgapp_a_SOURCES)
+		$(libcgcore_a_SOURCES) $(libcgpng_a_SOURCES) $(libcgpage_a_SOURCES) $(libcgapp_a_SOURCES) \
+		$(CHECK_JUDGE_SOURCES)
 .PHONY: fuzz
 
 ## The window suites' depth24 cases once more with cglab under valgrind's
@@ -187,26 +189,48 @@ fuzz:
 ## it.  Then the net is proven on every run: the menu suite again with an
 ## invalid read planted by the test-only tests/libxfault.so must fail, and
 ## fail for that reason.
+##
+## Then --check's suite (tests/test_check.sh) with cglab under memcheck
+## through the wrapper tests/cglab-valgrind: the parent -- compiling and
+## starting the sandboxes, the record parser, the judges, the report, and
+## the -j jobs it forks -- but not the sandboxes it starts (bwrap and what
+## runs in them).  Valgrind writes to valgrind-check.PID.log, so that the
+## suite's assertions on cglab's output hold, and its status 99 fails them;
+## tests/valgrind.supp names its false reports.
 VALGRIND = valgrind --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite \
 	--show-leak-kinds=definite --quiet
+VALGRIND_CHECK = $(VALGRIND) --suppressions=$(abs_top_srcdir)/tests/valgrind.supp \
+	--log-file=$(abs_top_builddir)/valgrind-check.%p.log
 check-valgrind: all $(X_WINDOW_SUITES:=$(EXEEXT)) tests/libxfault.so
 	@test -n "$(X_WINDOW_SUITES)" || { echo "check-valgrind: the X suites need libXtst" >&2; exit 1; }
 	for t in $(X_WINDOW_SUITES); do \
 		CGLAB_WRAPPER="$(VALGRIND)" CK_RUN_CASE=depth24 $$t$(EXEEXT) || exit 1; \
 	done
+	@echo "check-valgrind: --check's suite with cglab under valgrind"
+	rm -f valgrind-check.*.log
+	printf '#!/bin/sh\nexec %s "%s" "$$@"\n' '$(VALGRIND_CHECK)' '$(abs_top_builddir)/cglab$(EXEEXT)' \
+		>tests/cglab-valgrind && chmod +x tests/cglab-valgrind
+	@CGLAB=$(abs_top_builddir)/tests/cglab-valgrind top_srcdir=$(abs_top_srcdir) \
+		top_builddir=$(abs_top_builddir) $(SHELL) $(top_srcdir)/tests/private_tmp.sh \
+		$(SHELL) $(top_srcdir)/tests/test_check.sh >test_check-valgrind.log 2>&1 || { \
+		grep FAILED test_check-valgrind.log; cat valgrind-check.*.log; \
+		echo "check-valgrind: --check under valgrind failed (test_check-valgrind.log)" >&2; exit 1; }
+	@tail -n 1 test_check-valgrind.log
 	@echo "check-valgrind: a planted invalid read must turn it red"
 	@out=`CGLAB_WRAPPER="$(VALGRIND)" CGLAB_PLANT=invalid-read CK_RUN_CASE=depth24 \
 		tests/test_xmenu$(EXEEXT) 2>&1`; status=$$?; \
 	if test $$status -eq 0 || ! echo "$$out" | grep -q "99: valgrind found a memory error"; then \
 		echo "$$out"; echo "check-valgrind: the planted invalid read went unnoticed" >&2; exit 1; \
 	fi; echo "check-valgrind: the planted invalid read was caught"
+CLEANFILES += tests/cglab-valgrind test_check-valgrind.log valgrind-check.*.log
 .PHONY: check-valgrind
 
 include tests/Makefile.inc
 include src/graphics/Makefile.inc
-EXTRA_DIST += fuzz/fuzz_script.c fuzz/fuzz_ppm.c fuzz/fuzz_raster.c fuzz/corpus
+EXTRA_DIST += fuzz/fuzz_script.c fuzz/fuzz_ppm.c fuzz/fuzz_raster.c fuzz/fuzz_check.c fuzz/check.dict fuzz/corpus
 include bench/Makefile.inc
 
 EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md cglab.1.in \
 	tools/debian-deps.sh tools/screenshots.sh tools/fuzz.sh tools/soak.sh doc/screenshots \
-	tools/check-reproducible.sh tools/ci-variants.sh tools/same-pixels.sh doc/HACKING.md
+	tools/check-reproducible.sh tools/ci-variants.sh tools/same-pixels.sh doc/HACKING.md \
+	tests/valgrind.supp

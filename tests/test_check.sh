@@ -17,12 +17,10 @@ else
 	CGLAB_GRAPHICS_LIBS="$libs/libcglab-graphics.a $(pkg-config --libs x11 xext) -pthread -lm"
 fi
 export CGLAB_GRAPHICS_CFLAGS CGLAB_GRAPHICS_LIBS
-# A library built with AddressSanitizer (--enable-sanitizers) cannot run in
-# the checker's child: ASan's shadow memory exceeds its address-space limit.
-if grep -q __asan_init "$libs"/libcglab-graphics.* 2>/dev/null; then
-	echo "SKIP: the library is built with sanitizers"
-	exit 77
-fi
+# Built with the sanitizers (make check-sanitizers), cglab -- the judges, the
+# record parser, the report -- runs sanitized here, on every case below; the
+# programs it checks are compiled with $CC alone (compile.c), never with the
+# build's flags, so the sandbox's address-space limit holds for them as ever.
 
 # expect STATUS "LINE" ARGS...: cglab --check ARGS exits with STATUS and prints LINE.
 # Seed 0: the battery's cases as listed, so that the verdicts can be written out.

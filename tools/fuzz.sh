@@ -3,25 +3,88 @@
 # runs it for a bounded time on a copy of its seed corpus.  A crash stops the
 # run with status 1 and leaves the input (crash-*) in fuzz-build/: fix the
 # bug and turn the input into a regression test named after it.
+#
+# The sources are compiled once, with the fuzzer's coverage but not its
+# main, into fuzz-build/libfuzzed.a, which every target links.  fuzz_check's
+# seeds are made here from the test fixtures (tests/check/*.c): each is
+# compiled with --check's driver and recording library, as --check does but
+# outside the sandbox, and run on its kind's battery by fuzz_check_seeds
+# (fuzz_check.c's seed maker), which writes what it wrote and how it ended.
 # Usage: tools/fuzz.sh CC SECONDS SRCDIR SOURCES...
 set -e
 cc=$1 seconds=$2 srcdir=$3
 shift 3
-sources=
+san="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
+# Word-split where used: the source directory's path must have no blanks.
+cflags="-g -O1 $san -std=c99 -D_XOPEN_SOURCE=700 -I. -I$srcdir/include -I$srcdir/src \
+	$(pkg-config --cflags libpng cairo)"
+libs="$(pkg-config --libs libpng cairo) -lm"
+rm -rf fuzz-build/obj
+mkdir -p fuzz-build/obj
+objs=
 for f in "$@"; do
-	case $f in *.c) sources="$sources $srcdir/$f" ;; esac
-done
-mkdir -p fuzz-build
-for target in script ppm raster; do
+	case $f in *.c) ;; *) continue ;; esac
+	o=fuzz-build/obj/$(echo "$f" | tr / _ | sed 's/\.c$/.o/')
 	# shellcheck disable=SC2086
-	"$cc" -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-		-std=c99 -D_XOPEN_SOURCE=700 -I. -I"$srcdir/include" -I"$srcdir/src" \
-		-o "fuzz-build/fuzz_$target" "$srcdir/fuzz/fuzz_$target.c" $sources \
-		$(pkg-config --cflags --libs libpng cairo) -lm
-	rm -rf "fuzz-build/corpus-$target"
-	cp -r "$srcdir/fuzz/corpus/$target" "fuzz-build/corpus-$target"
+	"$cc" $cflags -fsanitize=fuzzer-no-link -c -o "$o" "$srcdir/$f"
+	objs="$objs $o"
+done
+rm -f fuzz-build/libfuzzed.a
+# shellcheck disable=SC2086
+ar rcs fuzz-build/libfuzzed.a $objs
+
+# fuzz_check's corpus: the runs of the fixtures that end (not the loops), one
+# kind each by the name's first word; flood8_ok.c is 8-connected.
+seeds=fuzz-build/corpus-check
+rm -rf "$seeds" fuzz-build/seedwork
+mkdir -p "$seeds" fuzz-build/seedwork
+# shellcheck disable=SC2086
+"$cc" $cflags -fsanitize=fuzzer-no-link -DFUZZ_CHECK_SEEDS -o fuzz-build/fuzz_check_seeds \
+	"$srcdir/fuzz/fuzz_check.c" fuzz-build/libfuzzed.a $libs
+for fixture in "$srcdir"/tests/check/*.c; do
+	name=$(basename "$fixture" .c)
+	conn=4
+	case $name in
+	*_loop | line_bigfile | line_fork | line_syntax | line_missing) continue ;;
+	line_*) kind=line ;;
+	circle_*) kind=circle ;;
+	flood8_*) kind=flood-fill conn=8 ;;
+	flood_*) kind=flood-fill ;;
+	boundary_*) kind=boundary-fill ;;
+	scanline_*) kind=scanline-fill ;;
+	clip_*) kind=cohen-sutherland ;;
+	transform_*) kind=transform ;;
+	bezier_*) kind=bezier ;;
+	*) continue ;;
+	esac
+	define=$(fuzz-build/fuzz_check_seeds define "$kind")
+	work=fuzz-build/seedwork/$name
+	"$cc" -w -I"$srcdir/src/graphics" -Dmain=cglab_student_main -c -o "$work.o" "$fixture"
+	"$cc" -w -I"$srcdir/src/graphics" -D"$define" -o "$work" "$srcdir/src/check/driver.c" \
+		"$srcdir/src/check/recordlib.c" "$work.o" -lm
+	fuzz-build/fuzz_check_seeds make "$kind" "$conn" "$PWD/$work" "$seeds/$name"
+done
+rm -rf fuzz-build/seedwork
+echo "fuzz_check: $(ls "$seeds" | wc -l) seeds from the fixtures of tests/check/"
+
+for target in script ppm raster check; do
+	# shellcheck disable=SC2086
+	"$cc" $cflags -fsanitize=fuzzer -o "fuzz-build/fuzz_$target" "$srcdir/fuzz/fuzz_$target.c" \
+		fuzz-build/libfuzzed.a $libs
+	if [ "$target" != check ]; then
+		rm -rf "fuzz-build/corpus-$target"
+		cp -r "$srcdir/fuzz/corpus/$target" "fuzz-build/corpus-$target"
+	elif [ -d "$srcdir/fuzz/corpus/check" ]; then
+		cp "$srcdir/fuzz/corpus/check/"* "$seeds/"
+	fi
+	# A target's dictionary (fuzz/TARGET.dict), if it has one: tokens worth inserting.
+	dict=
+	if [ -f "$srcdir/fuzz/$target.dict" ]; then
+		dict=-dict=$(cd "$srcdir/fuzz" && pwd)/$target.dict
+	fi
 	# The fuzzer's progress goes to fuzz-build/fuzz_TARGET.log; on a crash, its end is shown.
-	if ! (cd fuzz-build && "./fuzz_$target" -max_total_time="$seconds" -max_len=4096 \
+	# shellcheck disable=SC2086
+	if ! (cd fuzz-build && "./fuzz_$target" -max_total_time="$seconds" -max_len=4096 $dict \
 		-print_final_stats=1 "corpus-$target" >"fuzz_$target.log" 2>&1); then
 		tail -n 40 "fuzz-build/fuzz_$target.log"
 		echo "fuzz_$target: CRASH; the input is in fuzz-build/"

@@ -89,6 +89,14 @@ static scmp_filter_ctx build(FilterKind kind)
 
 int filter_bpf_fd(FilterKind kind, char *err, size_t errlen)
 {
+	/*
+	 * Where libseccomp cannot probe the kernel's API (cglab under valgrind,
+	 * which does not know seccomp(2)), it is taken as level 3, the one of
+	 * SCMP_ACT_KILL_PROCESS (Linux 4.14): the filter is only exported
+	 * here, and bwrap, which loads it, refuses it on an older kernel.
+	 */
+	if (seccomp_api_get() < 3)
+		seccomp_api_set(3);
 	scmp_filter_ctx ctx = build(kind);
 	if (!ctx) {
 		snprintf(err, errlen, "cannot build the seccomp filter (libseccomp)");
