@@ -42,6 +42,8 @@ SCRIPT_TESTS += tests/test_records.sh tests/test_metainfo.sh
 ## The include graph follows the layers of the design.
 SCRIPT_TESTS += tests/test_layers.sh
 SCRIPT_TESTS += tests/test_outputs.sh
+## graphics.h's headers, its manual page and the lab-program corpus agree.
+SCRIPT_TESTS += tests/test_api_docs.sh
 ## The journal page, read back with poppler (pdftotext, pdfinfo, pdfimages).
 SCRIPT_TESTS += tests/test_journal_cli.sh
 X_SUITES += tests/test_xrecord tests/test_xresources
@@ -236,7 +238,7 @@ endif
 ## one headless and asserts its picture and output.
 BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput tests/bgi/winbgim tests/bgi/clock tests/bgi/randoms tests/bgi/flipbook \
 	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles \
-	tests/bgi/fonts tests/bgi/pages tests/bgi/thick
+	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -301,6 +303,16 @@ tests_bgi_thick_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_thick_CFLAGS = $(BGI_CFLAGS)
 tests_bgi_thick_LDFLAGS = $(GFX_PROG_LINK)
 tests_bgi_thick_LDADD = $(BGI_LDADD)
+tests_bgi_leftovers_SOURCES = tests/bgi/leftovers.c
+tests_bgi_leftovers_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_leftovers_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_leftovers_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_leftovers_LDADD = $(BGI_LDADD)
+tests_bgi_textscreen_SOURCES = tests/bgi/textscreen.c
+tests_bgi_textscreen_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_textscreen_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_textscreen_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_textscreen_LDADD = $(BGI_LDADD)
 tests_bgi_patterns_SOURCES = tests/bgi/patterns.c
 tests_bgi_patterns_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_patterns_CFLAGS = $(BGI_CFLAGS)

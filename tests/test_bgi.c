@@ -992,6 +992,58 @@ START_TEST(test_thick_lines)
 }
 END_TEST
 
+/*
+ * getfillpattern returns setfillpattern's mask, getdefaultpalette Borland's
+ * EGA defaults (colour 6 is register 20, 15 is 63), headless there is no
+ * mouse (no click, the pointer at -1), and clearviewport clears only the
+ * viewport to colour 0 and moves the CP to its origin, from which moverel
+ * goes on.
+ */
+START_TEST(test_leftover_calls)
+{
+	Run r;
+	run("leftovers", &(RunOpts){0}, &r);
+	ck_assert_int_eq(r.status, 0);
+	ck_assert_str_eq(r.out, "8142241818244281 16 1 20 63 0 -1 -1 30 15\n");
+	ck_assert(r.have_pic);
+	Canvas want;
+	ck_assert(canvas_new(&want, 640, 480));
+	canvas_clear(&want, ega[1]);
+	canvas_fill_rect(&want, (Rect){100, 100, 200, 150}, 0);
+	canvas_put(&want, 130, 115, ega[15]);
+	ck_assert(same(&r.pic, &want, true));
+	canvas_free(&want);
+	run_done(&r);
+}
+END_TEST
+
+/*
+ * conio's remaining calls on the terminal, by ECMA-48: textmode(C40) clears
+ * (CSI 2J) a 40-column screen, clreol writes blanks to the window's edge
+ * (40 - 7 + 1 from column 7) and puts the cursor back, highvideo is the
+ * bright colour (SGR 97), lowvideo and normvideo light grey again,
+ * insline and delline are CSI L and CSI M inside the window's scrolling
+ * region, getche echoes its key, ungetch's key comes back first, and
+ * gettextinfo reports the mode, the screen and the cursor.
+ */
+START_TEST(test_conio_text_screen)
+{
+	Run r;
+	run("textscreen", &(RunOpts){.input = "q"}, &r);
+	ck_assert_int_eq(r.status, 0);
+	char want[400];
+	snprintf(want, sizeof want,
+	         "\033[0;37;40m\033[2J\033[1;1H\033[2;3HName%34s\033[2;7H"
+	         "\033[0;97;40mA\033[0;37;40mb\033[4;1H"
+	         "\033[1;25r\033[4;1H\033[L\033[r\033[4;1H"
+	         "\033[1;25r\033[4;1H\033[M\033[r\033[4;1H"
+	         "q|qz 40 25 2 4 1|\n",
+	         "");
+	ck_assert_str_eq(r.out, want);
+	run_done(&r);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("bgi");
@@ -1021,6 +1073,8 @@ Suite *make_suite(void)
 	tcase_add_test(borland, test_stroked_fonts_measure_their_ink);
 	tcase_add_test(borland, test_text_justified_continued_and_turned);
 	tcase_add_test(borland, test_missing_and_malformed_fonts);
+	tcase_add_test(borland, test_leftover_calls);
+	tcase_add_test(borland, test_conio_text_screen);
 	suite_add_tcase(s, borland);
 	return s;
 }

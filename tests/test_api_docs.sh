@@ -1,0 +1,94 @@
+#!/bin/sh
+# The installed headers, the manual page and the lab-program corpus agree:
+#   - every function the headers declare (tools/api-symbols.sh; a cglab_X
+#     behind a `#define X(` macro counts as X) has its declaration in
+#     cglab-graphics.3.in's FUNCTIONS section, and every function declared
+#     there is in a header;
+#   - every one is called by a program of the corpus that a test runs and
+#     asserts (tests/bgi/, tests/graphics_*.c, examples/, and --check's
+#     driver for its cglab_putpixel_hook), so a function
+#     removed from the library breaks the build of that test.
+# The checker proves itself first: a manual page missing setactivepage and
+# a header declaring an undocumented function must both be reported.
+set -u
+: "${top_srcdir:=.}"
+s=$top_srcdir
+HEADERS="$s/src/graphics/graphics.h $s/src/graphics/conio.h $s/src/graphics/dos.h \
+$s/src/graphics/process.h $s/src/graphics/windows.h"
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/api-docs.XXXXXX") || exit 99
+trap 'rm -rf "$tmp"' EXIT
+status=0
+
+# The headers' functions, a name a line, macros' names for their cglab_ functions.
+header_functions() {
+	sh "$s/tools/api-symbols.sh" "$@" | while read -r f; do
+		case $f in
+		cglab_*)
+			m=${f#cglab_}
+			if cat "$@" | grep -q "^#define $m(.*$f"; then echo "$m"; else echo "$f"; fi ;;
+		*) echo "$f" ;;
+		esac
+	done | LC_ALL=C sort -u
+}
+
+# The functions a manual page declares in FUNCTIONS: on a .B, .BI or .BR
+# line, a return type then the name and its parenthesis.
+man_functions() {
+	sed -n '/^\.SH FUNCTIONS/,/^\.SH /p' "$1" | grep '^\.\(B\|BI\|BR\) ' | tr -d '"' |
+		grep -oE '(^|[^A-Za-z0-9_])(void|int|unsigned|long|char|SHORT|struct [a-z_]+) *\**[A-Za-z_][A-Za-z0-9_]*\(' |
+		sed -E 's/.*[ *]([A-Za-z_][A-Za-z0-9_]*)\($/\1/' | LC_ALL=C sort -u
+}
+
+# compare HEADER_LIST MAN_LIST: prints each difference, false if there is one.
+compare() {
+	ok=0
+	for f in $(LC_ALL=C comm -23 "$1" "$2"); do
+		echo "$f: declared in a header, not in cglab-graphics(3)'s FUNCTIONS"; ok=1
+	done
+	for f in $(LC_ALL=C comm -13 "$1" "$2"); do
+		echo "$f: in cglab-graphics(3)'s FUNCTIONS, declared in no header"; ok=1
+	done
+	return $ok
+}
+
+# The checker first, on planted faults.
+header_functions $HEADERS >"$tmp/h"
+grep -v 'setactivepage' "$s/cglab-graphics.3.in" >"$tmp/man"
+man_functions "$tmp/man" >"$tmp/m"
+if compare "$tmp/h" "$tmp/m" | grep -q '^setactivepage: declared in a header'; then
+	echo "ok - the checker finds an undocumented function"
+else
+	echo "not ok - the checker missed setactivepage taken out of the page"; status=1
+fi
+cp "$s/src/graphics/graphics.h" "$tmp/extra.h"
+echo 'void undocumented_call(int x);' >>"$tmp/extra.h"
+header_functions "$tmp/extra.h" >"$tmp/h2"
+man_functions "$s/cglab-graphics.3.in" >"$tmp/m2"
+if compare "$tmp/h2" "$tmp/m2" | grep -q '^undocumented_call: declared in a header'; then
+	echo "ok - the checker finds a function missing from the page"
+else
+	echo "not ok - the checker missed a planted declaration"; status=1
+fi
+
+# The real headers and page.
+man_functions "$s/cglab-graphics.3.in" >"$tmp/m"
+n=$(wc -l <"$tmp/h")
+if compare "$tmp/h" "$tmp/m"; then
+	echo "ok - the $n functions of the headers are the manual page's"
+else
+	echo "not ok - the headers and the manual page differ"; status=1
+fi
+
+# Every function called by a program of the corpus.
+CORPUS=$(ls "$s"/tests/bgi/*.c "$s"/tests/bgi/*.cc "$s"/tests/graphics_*.c "$s"/examples/*.c \
+	"$s"/src/check/driver.c)
+missing=
+for f in $(cat "$tmp/h"); do
+	grep -q "\\b$f *(" $CORPUS || missing="$missing $f"
+done
+if [ -z "$missing" ]; then
+	echo "ok - every one is called by a lab program a test runs"
+else
+	echo "not ok - called by no program of the corpus:$missing"; status=1
+fi
+exit $status
