@@ -29,3 +29,7 @@ done
 "$cglab" --render lines --size 800x600 --script "$dir/lines.txt" --theme light \
 	-o "$dir/lines-light.png"
 echo "$dir/lines-light.png"
+# The journal page of a short DDA line (Ctrl+P in the window), as PNG.
+"$cglab" --render lines --size 800x600 --script "$dir/lines-journal.txt" \
+	--journal "$dir/journal-page.png"
+echo "$dir/journal-page.png"

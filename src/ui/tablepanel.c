@@ -77,8 +77,8 @@ static size_t fit_columns(int *width, size_t ncols, int x0, int right)
 {
 	size_t fit = 0;
 	int x = x0;
-	for (; fit < ncols && x + width[fit] <= right; x += width[fit] + COL_GAP)
-		fit++;
+	for (; fit < ncols && x + width[fit] <= right; fit++)
+		x += width[fit] + COL_GAP;
 	if (fit < ncols && right - x >= 4 * FONT_CELL_W)
 		width[fit++] = right - x;
 	return fit;
