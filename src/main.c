@@ -4,6 +4,7 @@
  * programs.
  */
 
+#include <errno.h>
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
@@ -51,6 +52,20 @@ static int list_labs(void)
 	return 0;
 }
 
+/*
+ * What was written to standard output must have reached it: a full disk or
+ * a closed pipe behind --help, --version, --list or a trace is a failure
+ * (status 1, said on stderr), not a silent success.
+ */
+static int flushed(int status)
+{
+	if ((fflush(stdout) != 0 || ferror(stdout)) && status == 0) {
+		fprintf(stderr, "cglab: cannot write the standard output: %s\n", strerror(errno));
+		return 1;
+	}
+	return status; /* a failure already reported stands */
+}
+
 int main(int argc, char **argv)
 {
 	/* --check takes its own arguments (src/check/check.h). */
@@ -69,14 +84,14 @@ int main(int argc, char **argv)
 	switch (o.mode) {
 	case MODE_HELP:
 		fputs(options_usage, stdout);
-		return 0;
+		return flushed(0);
 	case MODE_VERSION:
 		printf("%s %s\n", PACKAGE_NAME, PACKAGE_VERSION);
-		return 0;
+		return flushed(0);
 	case MODE_LIST:
-		return list_labs();
+		return flushed(list_labs());
 	case MODE_TRACE:
-		return trace_run(o.trace_argc, o.trace_argv);
+		return flushed(trace_run(o.trace_argc, o.trace_argv));
 	case MODE_RENDER:
 		/* A file-size limit reached (a full quota, ulimit -f) is a write error to
 		 * report, not a signal that kills us mid-file. */

@@ -299,4 +299,17 @@ fi
 # No display: one line naming it, status 1 (only where no X server answers at :4095).
 expect 1 "cannot open display ':4095'" "no display" -- "$CGLAB" -display :4095
 
+# Output that cannot be written is a failure, as in every GNU tool.
+if [ -w /dev/full ]; then
+	for opt in --help --version --list "--trace dda 0 0 3 2"; do
+		# shellcheck disable=SC2086 # the trace's words
+		"$CGLAB" $opt >/dev/full 2>"$tmp/err"
+		got=$?
+		[ "$got" -eq 1 ] && grep -q 'standard output' "$tmp/err" &&
+			ok "$opt >/dev/full fails with a message" ||
+			bad "$opt >/dev/full: status $got, stderr '$(cat "$tmp/err")'"
+	done
+else
+	bad "/dev/full is not writable here"
+fi
 summary
