@@ -79,13 +79,15 @@ endif
 ## timeout for every check test (generous, for loaded build machines; no
 ## suite sets its own), and a sanitizer exit status (86) that no tested path
 ## expects, so a memory error or undefined behaviour can never pass as an
-## expected failure.
+## expected failure; LeakSanitizer skips only fontconfig's own allocations
+## (tests/lsan.supp), which cairo's text for the journal pages makes.
 AM_TESTS_ENVIRONMENT = CGLAB=$(abs_top_builddir)/cglab$(EXEEXT); export CGLAB; \
 	top_srcdir=$(abs_top_srcdir); export top_srcdir; \
 	top_builddir=$(abs_top_builddir); export top_builddir; MAKE="$(MAKE)"; export MAKE; \
 	CK_DEFAULT_TIMEOUT=300; export CK_DEFAULT_TIMEOUT; \
 	ASAN_OPTIONS="$${ASAN_OPTIONS:+$$ASAN_OPTIONS:}exitcode=86"; export ASAN_OPTIONS; \
-	UBSAN_OPTIONS="$${UBSAN_OPTIONS:+$$UBSAN_OPTIONS:}halt_on_error=1:exitcode=86"; export UBSAN_OPTIONS;
+	UBSAN_OPTIONS="$${UBSAN_OPTIONS:+$$UBSAN_OPTIONS:}halt_on_error=1:exitcode=86"; export UBSAN_OPTIONS; \
+	LSAN_OPTIONS="$${LSAN_OPTIONS:+$$LSAN_OPTIONS:}suppressions=$(abs_top_srcdir)/tests/lsan.supp:print_suppressions=0"; export LSAN_OPTIONS;
 
 ## Every test runs with a private, empty TMPDIR and fails if it leaves
 ## anything there (tests/private_tmp.sh).
@@ -133,7 +135,7 @@ tests/libxfault.so: tests/xfault.c
 	$(CC) -std=c99 $(WARN_CFLAGS) $(X11_CFLAGS) $(CPPFLAGS) $(CFLAGS) -fPIC -shared $(LDFLAGS) \
 		-o $@ $(srcdir)/tests/xfault.c $(X11_LIBS) $(DL_LIBS)
 CLEANFILES += tests/libxfault.so
-EXTRA_DIST += tests/xfault.c
+EXTRA_DIST += tests/xfault.c tests/lsan.supp
 
 if HAVE_XTST
 X_RUN_LIBS = tests/libxrun.a tests/libxdrive.a $(X_TEST_LIBS) $(XTST_LIBS)
