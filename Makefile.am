@@ -111,6 +111,7 @@ libcgapp_a_SOURCES = \
 	src/app/replay.h src/app/replay.c \
 	src/app/script.h src/app/script.c src/app/script_load.c \
 	src/app/stepping.h src/app/stepping.c \
+	src/app/shellkeys.h src/app/shellkeys.c \
 	src/app/snapshot.h src/app/snapshot.c \
 	src/app/trace_export.h src/app/trace_export.c \
 	src/app/uiscale.h src/app/uiscale.c \

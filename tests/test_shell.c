@@ -3,12 +3,15 @@
  * the menu, help, Clear and Quit, resizes, and every lab at extreme sizes.
  */
 
+#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "labutil.h"
 #include "cglab/imm.h"
+#include "app/shellkeys.h"
+#include "ui/keys.h"
 #include "ui/theme.h"
 #include "testutil.h"
 
@@ -266,6 +269,80 @@ START_TEST(documented)
 }
 END_TEST
 
+/* The key line of the man page's .TP entry whose text starts with label, or NULL. */
+static char *man_key_line(const char *man, const char *label, char *line, size_t len)
+{
+	size_t n = strlen(label);
+	for (const char *p = strstr(man, "\n.TP\n"); p; p = strstr(p + 1, "\n.TP\n")) {
+		const char *key = p + 5, *text = strchr(key, '\n');
+		if (!text || strncmp(text + 1, label, n) || isalpha((unsigned char)text[1 + n]))
+			continue;
+		snprintf(line, len, "%.*s", (int)(text - key), key);
+		return line;
+	}
+	return NULL;
+}
+
+static bool contains_folded(const char *hay, const char *needle)
+{
+	for (; *hay; hay++) {
+		size_t i = 0;
+		while (needle[i] && tolower((unsigned char)hay[i]) == tolower((unsigned char)needle[i]))
+			i++;
+		if (!needle[i])
+			return true;
+	}
+	return false;
+}
+
+/*
+ * The man page documents every entry of the shell's key table: a .TP entry
+ * whose text starts with the menu label and whose tag names its key, as
+ * the menu shows it (Ctrl+S) or by its keysym's name (BackSpace).
+ */
+START_TEST(shell_keys_documented)
+{
+	char *man = test_read_source("cglab.1.in");
+	ck_assert_msg(man, "cglab.1.in not found (top_srcdir)");
+	for (size_t i = 0; i < shell_keys_len; i++) {
+		const ShellKey *row = &shell_keys[i];
+		if (!row->label)
+			continue;
+		char line[256], key[32], name[32] = "";
+		ck_assert_msg(man_key_line(man, row->label, line, sizeof line),
+		              "the man page has no entry starting with '%s'", row->label);
+		key_label(row->key, row->mods, key, sizeof key); /* as the menu shows it, or */
+		if (!row->mods)
+			key_name(row->key, name, sizeof name); /* by its keysym's name */
+		ck_assert_msg(contains_folded(line, key) || (name[0] && contains_folded(line, name)),
+		              "the man page's '%s' is under '%s', not %s", row->label, line, key);
+	}
+	free(man);
+}
+END_TEST
+
+/* No key is taken by two rows with different actions where both apply. */
+START_TEST(shell_keys_unambiguous)
+{
+	const unsigned all = MOD_CTRL | MOD_ALT | MOD_SHIFT;
+	for (size_t i = 0; i < shell_keys_len; i++)
+		for (size_t j = i + 1; j < shell_keys_len; j++) {
+			const ShellKey *a = &shell_keys[i], *b = &shell_keys[j];
+			if (a->order != b->order || a->key != b->key || a->action == b->action)
+				continue;
+			for (unsigned mods = 0; mods <= all; mods++)
+				for (int ctx = 0; ctx < 4; ctx++) {
+					bool lab = ctx & 1, history = ctx & 2;
+					ck_assert_msg(!((mods & a->care) == a->mods && (mods & b->care) == b->mods &&
+					                shell_key_applies(a, lab, history) &&
+					                shell_key_applies(b, lab, history)),
+					              "rows %zu and %zu both take key 0x%x with mods %u", i, j, a->key,
+					              mods);
+				}
+		}
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("shell");
@@ -281,6 +358,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, resize_follows);
 	tcase_add_test(t, every_lab_extreme_sizes);
 	tcase_add_test(t, documented);
+	tcase_add_test(t, shell_keys_documented);
+	tcase_add_test(t, shell_keys_unambiguous);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -14,6 +14,7 @@
 #include "app/history.h"
 #include "app/journal.h"
 #include "app/outfile.h"
+#include "app/shellkeys.h"
 #include "app/stepping.h"
 #include "app/trace_export.h"
 #include "app/textboxes.h"
@@ -22,24 +23,6 @@
 #include "app/snapshot.h"
 #include "app/tempfiles.h"
 #include "ui/runview.h"
-
-typedef enum {
-	ACT_LAB_ITEM, /* arg: the index of the lab's choice (lab.h, choice.h) */
-	ACT_HOME,
-	ACT_OPEN_LAB, /* arg: index into the lab registry */
-	ACT_CLEAR,
-	ACT_SAVE,
-	ACT_SAVE_TABLE, /* the picture, and the trace table shown beside it */
-	ACT_LIGHT,
-	ACT_UNDO,
-	ACT_REDO,
-	ACT_HELP,
-	ACT_QUIT,
-	ACT_ZOOM,
-	ACT_TABLE,
-	ACT_EXPORT,
-	ACT_JOURNAL,
-} ActionKind;
 
 typedef struct {
 	ActionKind kind;
@@ -123,7 +106,30 @@ static void add_entry(App *a, const char *label, unsigned key, unsigned mods, bo
 	a->nentries++;
 }
 
-/* Rebuilds the menu: lab items, separator, labs, separator, global items. */
+/* Whether the menu marks the entry of action kind (a mode that is on, the page shown). */
+static bool action_checked(const App *a, ActionKind kind)
+{
+	switch (kind) {
+	case ACT_HOME:
+		return a->lab == NULL;
+	case ACT_ZOOM:
+		return a->steps.zoom.on;
+	case ACT_TABLE:
+		return a->steps.table;
+	case ACT_LIGHT:
+		return a->light;
+	case ACT_HELP:
+		return a->help;
+	default:
+		return false;
+	}
+}
+
+/*
+ * Rebuilds the menu: lab items, separator, then the global entries of
+ * shell_keys that apply, with the labs and a separator after the home
+ * screen's.
+ */
 static void build_menu(App *a)
 {
 	a->nentries = 0;
@@ -135,30 +141,20 @@ static void build_menu(App *a)
 		}
 		add_entry(a, NULL, 0, 0, false, ACT_LAB_ITEM, 0);
 	}
-	add_entry(a, "Home screen", KEY_HOME, 0, a->lab == NULL, ACT_HOME, 0);
-	for (size_t i = 0; i < lab_count(); i++) {
-		const Lab *l = lab_at(i);
-		add_entry(a, l->title, KEY_F(l->number + 1), 0, l == a->lab, ACT_OPEN_LAB, (int)i);
+	bool history = a->lab && a->lab->progress;
+	for (size_t k = 0; k < shell_keys_len; k++) {
+		const ShellKey *row = &shell_keys[k];
+		if (!row->label || !shell_key_applies(row, a->lab != NULL, history))
+			continue;
+		add_entry(a, row->label, row->key, row->mods, action_checked(a, row->action), row->action, 0);
+		if (row->action != ACT_HOME)
+			continue;
+		for (size_t i = 0; i < lab_count(); i++) {
+			const Lab *l = lab_at(i);
+			add_entry(a, l->title, KEY_F(l->number + 1), 0, l == a->lab, ACT_OPEN_LAB, (int)i);
+		}
+		add_entry(a, NULL, 0, 0, false, ACT_LAB_ITEM, 0);
 	}
-	add_entry(a, NULL, 0, 0, false, ACT_LAB_ITEM, 0);
-	if (a->lab) {
-		add_entry(a, "Clear", KEY_DELETE, 0, false, ACT_CLEAR, 0);
-		add_entry(a, "Zoom", 'z', 0, a->steps.zoom.on, ACT_ZOOM, 0);
-		add_entry(a, "Trace table", 'T', 0, a->steps.table, ACT_TABLE, 0);
-		add_entry(a, "Export trace table", 'e', MOD_CTRL, false, ACT_EXPORT, 0);
-	}
-	add_entry(a, "Save picture", 's', MOD_CTRL, false, ACT_SAVE, 0);
-	if (a->lab)
-		add_entry(a, "Print journal page", 'p', MOD_CTRL, false, ACT_JOURNAL, 0);
-	if (a->lab)
-		add_entry(a, "Save picture and table", 'S', MOD_CTRL, false, ACT_SAVE_TABLE, 0);
-	add_entry(a, "Light theme", 't', MOD_CTRL, a->light, ACT_LIGHT, 0);
-	if (a->lab && a->lab->progress) {
-		add_entry(a, "Undo", KEY_BACKSPACE, 0, false, ACT_UNDO, 0);
-		add_entry(a, "Redo", 'y', MOD_CTRL, false, ACT_REDO, 0);
-	}
-	add_entry(a, "Help", 'h', 0, a->help, ACT_HELP, 0);
-	add_entry(a, "Quit", 'q', MOD_CTRL, false, ACT_QUIT, 0);
 	snprintf(a->title, sizeof a->title, "cglab%s%s", a->lab ? ": " : "",
 	         a->lab ? a->lab->title : "");
 }
@@ -268,7 +264,7 @@ static bool view_key(App *a, const Event *ev)
 {
 	void *self;
 	const Lab *v = viewed(a, &self, NULL);
-	return stepping_key(&a->steps, v, self, ev->key, ev->mods, a->pointer_x, a->pointer_y);
+	return stepping_key(&a->steps, v, self, ev->key, ev->mods);
 }
 
 bool app_show_run(App *a, const StudentRun *run)
@@ -822,30 +818,10 @@ static bool shell_key(App *a, unsigned key, unsigned mods)
 		build_menu(a);
 		return true;
 	}
-	if (key == KEY_F1 || (key == 'h' && !(mods & (MOD_CTRL | MOD_ALT)))) {
-		perform(a, (Action){ACT_HELP, 0});
-		return true;
-	}
-	if ((key == 'q' || key == 'Q') && (mods & MOD_CTRL)) {
-		perform(a, (Action){ACT_QUIT, 0});
-		return true;
-	}
-	if ((key == 's' || key == 'S') && (mods & (MOD_CTRL | MOD_ALT)) == MOD_CTRL) {
-		/* Shift+s arrives as 'S' (a keysym of its own) or as 's' with Shift. */
-		bool table = key == 'S' || (mods & MOD_SHIFT);
-		perform(a, (Action){table ? ACT_SAVE_TABLE : ACT_SAVE, 0});
-		return true;
-	}
-	if (key == 't' && (mods & (MOD_CTRL | MOD_ALT)) == MOD_CTRL) {
-		perform(a, (Action){ACT_LIGHT, 0});
-		return true;
-	}
-	if (key == 'p' && (mods & (MOD_CTRL | MOD_ALT)) == MOD_CTRL && a->lab) {
-		perform(a, (Action){ACT_JOURNAL, 0});
-		return true;
-	}
-	if (key == KEY_HOME && !(mods & MOD_SHIFT)) { /* Shift+Home: the first step */
-		perform(a, (Action){ACT_HOME, 0});
+	const ShellKey *row = shell_key_find(KEYS_BEFORE_LAB, key, mods, a->lab != NULL,
+	                                     a->lab && a->lab->progress);
+	if (row) {
+		perform(a, (Action){row->action, 0});
 		return true;
 	}
 	if (key >= KEY_F(2) && key <= KEY_F(9)) {
@@ -854,23 +830,9 @@ static bool shell_key(App *a, unsigned key, unsigned mods)
 			switch_to(a, l);
 		return true;
 	}
-	if (!a->lab) {
-		if (key == 'q') /* not Escape: Home then Escape must never quit */
-			perform(a, (Action){ACT_QUIT, 0});
-		else if (key >= '1' && key <= '9' && lab_numbered((int)(key - '0')))
+	if (!a->lab) { /* the home screen: 1 .. 8 open a lab, other keys do nothing */
+		if (key >= '1' && key <= '9' && lab_numbered((int)(key - '0')))
 			switch_to(a, lab_numbered((int)(key - '0')));
-		return true;
-	}
-	if (key == KEY_DELETE) {
-		perform(a, (Action){ACT_CLEAR, 0});
-		return true;
-	}
-	bool ctrl = mods & MOD_CTRL, shift = mods & MOD_SHIFT;
-	if (a->lab->progress && (key == KEY_BACKSPACE || (ctrl && (key == 'z' || key == 'Z')) ||
-	                          (ctrl && (key == 'y' || key == 'Y')))) {
-		/* Shift+z arrives as 'Z' (a keysym of its own) or as 'z' with Shift. */
-		bool redo = key == 'y' || key == 'Y' || key == 'Z' || (key == 'z' && shift);
-		perform(a, (Action){redo ? ACT_REDO : ACT_UNDO, 0});
 		return true;
 	}
 	return false;
@@ -935,10 +897,13 @@ void app_event(App *a, const Event *ev)
 		if (shell_key(a, ev->key, ev->mods))
 			return;
 		int item = choice_for_key(a->lab->menu, a->lab->menu_len, ev->key, ev->mods);
+		const ShellKey *row = item >= 0 ? NULL
+		                                : shell_key_find(KEYS_AFTER_LAB, ev->key, ev->mods, true,
+		                                                 a->lab->progress);
 		if (item >= 0) {
 			perform(a, (Action){ACT_LAB_ITEM, item});
-		} else if ((ev->key == 'e' || ev->key == 'E') && (ev->mods & MOD_CTRL)) {
-			perform(a, (Action){ACT_EXPORT, 0});
+		} else if (row) {
+			perform(a, (Action){row->action, 0});
 		} else if (view_key(a, ev)) {
 			a->dirty = true;
 			build_menu(a);

@@ -4,14 +4,15 @@
 
 #include "app/stepping.h"
 
-/* The keys of the fittings, for the help overlay, packed a few to a line. */
+/*
+ * The stepper's and the magnifier's keys, for the help overlay, packed a few
+ * to a line (z, T and Ctrl+E are menu entries: shellkeys.c).
+ */
 static const struct {
 	const char *keys, *what;
 } key_help[] = {
-	{"z", "zoom"},
-	{"T", "trace table, T again the whole window (click a row: that step)"},
+	{"T twice", "the table over the whole window (click a row: that step)"},
 	{"Ctrl+Left/Right", "the table's columns sideways"},
-	{"Ctrl+E", "export it as CSV"},
 	{"Right", "start stepping / next step"},
 	{"Left", "previous"},
 	{"Shift+Home/End", "first / last"},
@@ -126,17 +127,8 @@ Trace *stepping_trace(Stepping *s, const Lab *lab, void *state)
 
 static TableSource table_source(Stepping *s, const Trace *t);
 
-bool stepping_key(Stepping *s, const Lab *lab, void *state, unsigned key, unsigned mods, int x,
-                  int y)
+bool stepping_key(Stepping *s, const Lab *lab, void *state, unsigned key, unsigned mods)
 {
-	if (key == 'z' && !(mods & (MOD_CTRL | MOD_ALT))) {
-		stepping_toggle_zoom(s, x, y);
-		return true;
-	}
-	if (key == 'T' && !(mods & (MOD_CTRL | MOD_ALT))) {
-		stepping_toggle_table(s);
-		return true;
-	}
 	if (s->table && (key == KEY_LEFT || key == KEY_RIGHT) && (mods & MOD_CTRL)) {
 		Trace *t = stepping_trace(s, lab, state);
 		if (t) {

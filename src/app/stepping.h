@@ -7,10 +7,12 @@
  * (tablepanel.h) over the lab's current run (LabSteps in lab.h).
  *
  * Keys (stepping_keys lists them for the help overlay), tried after the
- * lab's own accelerators, so no lab key changes meaning:
- *   z zoom, T trace table (T again: over the whole canvas, with the run's
- *   notes; T a third time hides it), Ctrl+Left and Ctrl+Right (or the
- *   wheel sideways over it) scroll its columns, Ctrl+E export the table as CSV,
+ * lab's own accelerators, so no lab key changes meaning (z, T and Ctrl+E,
+ * which toggle the fittings, are the shell's: shellkeys.c; T twice shows
+ * the table over the whole canvas with the run's notes, a third time hides
+ * it):
+ *   Ctrl+Left and Ctrl+Right (or the wheel sideways over the table) scroll
+ *   its columns,
  *   Right starts stepping at step 1 (and then takes the next step), Left
  *   the previous one, Shift+Home first, Shift+End last, space play or
  *   pause, Page Up / Page Down faster / slower, Escape stops stepping;
@@ -74,10 +76,9 @@ void stepping_toggle_table(Stepping *s);
 
 /*
  * stepping_key handles a key not claimed by the lab's accelerators; true
- * when it used it.  (x, y) is the pointer, where a new magnifier opens.
+ * when it used it.
  */
-bool stepping_key(Stepping *s, const Lab *lab, void *state, unsigned key, unsigned mods, int x,
-                  int y);
+bool stepping_key(Stepping *s, const Lab *lab, void *state, unsigned key, unsigned mods);
 
 /* stepping_pointer handles a press, release or motion over the fittings; true if used. */
 bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev, int width,
