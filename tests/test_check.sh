@@ -52,6 +52,15 @@ has() {
 		echo "  it printed: $(cat "$tmp/out" "$tmp/err")"
 	fi
 }
+# has_re RE: a line of the output matches the extended regular expression RE whole.
+has_re() {
+	if grep -qEx -- "$1" "$tmp/out" "$tmp/err"; then
+		ok "$checked -> /$1/"
+	else
+		bad "$checked (status $checked_status) printed no line matching: $1"
+		echo "  it printed: $(cat "$tmp/out" "$tmp/err")"
+	fi
+}
 status_is() {
 	[ "$checked_status" -eq "$1" ] && ok "$checked exits $1" || bad "$checked exited $checked_status, not $1"
 }
@@ -89,7 +98,17 @@ has "checked as: accumulating DDA (double)"
 check line "$dir/line_cpp.cpp"
 has "PASS 48/48 cases"
 has "checked as: Bresenham"
+# A Turbo C lab program (its headers, void main, initgraph) with a float DDA that
+# draws a reversed line from its other end.
+check line "$dir/line_turboc.c"
+has "PASS 48/48 cases"
+has "checked as: accumulating DDA (float)"
 # Every failing case, grouped: the classes, their first wrong step, a diagnosis.
+check line "$dir/line_twooct.c"
+status_is 1
+has "  pass one point     1/1 "
+has "  FAIL steep         0/17  first: case 3, line (10,10)-(17,30), step 1: you plotted (11,11), Bresenham plots (10,11) (p_0 = -6)"
+has "diagnosis: fails every steep line (|dy| > |dx|): y is never the driving axis; fails every line whose major coordinate decreases: swap the endpoints, or step by -1"
 check line "$dir/line_lastpixel.c"
 status_is 1
 has "FAIL case 1 of 48: line (10,10)-(30,17), you did not plot the last pixel (30,17): both endpoints are pixels of the line"
@@ -117,35 +136,79 @@ has "FAIL case 5 of 24: circle centre (100,100) radius 4, step 2: you plotted (1
 has "checked as: midpoint circle (p0 = 1 - r; 5/4 - r and Bresenham's d0 = 3 - 2r light the same pixels)"
 expect 1 "FAIL case 3 of 24: circle centre (100,100) radius 2, step 1: you did not plot (98,99), one of the eight symmetric points of (101,102)" \
 	circle "$dir/circle_seven.c"
+# Radius 0 taken for nothing: that class fails, and every other is still checked.
+check circle "$dir/circle_r0.c"
+has "FAIL case 1 of 24: circle centre (100,100) radius 0, step 0: you plotted nothing, the midpoint circle plots (100,100)"
+has "  pass large radii  15/15"
+has "diagnosis: fails only radius 0: a circle of radius 0 is its centre pixel"
+expect 0 "PASS 24/24 cases" circle "$dir/circle_cpp.cpp"
 expect 1 "FAIL case 1 of 24: circle centre (100,100) radius 0, your program crashed (SIGFPE) at step 0" \
 	circle "$dir/circle_crash.c"
 expect 1 "FAIL case 2 of 24: circle centre (100,100) radius 1, no result after 5 s" circle "$dir/circle_loop.c"
 
-# Flood fills, 4- and 8-connected.
-expect 0 "PASS 8/8 cases" flood-fill "$dir/flood_ok.c"
-expect 0 "PASS 8/8 cases" flood-fill "$dir/flood8_ok.c" --conn 8
-expect 1 "FAIL case 4 of 8: flood-fill, 4-connected, seed (12,15) inside a diamond of diagonal lines, pixel (1,1) is colour 14 after your fill, the 4-connected flood fill makes it 0" \
-	flood-fill "$dir/flood8_ok.c"
-expect 1 "FAIL case 1 of 8: flood-fill, 4-connected, seed (8,8) inside a rectangle, your program crashed (SIGABRT) at step 5" \
-	flood-fill "$dir/flood_crash.c"
-expect 1 "FAIL case 1 of 8: flood-fill, 4-connected, seed (8,8) inside a rectangle, no result after 5 s" \
-	flood-fill "$dir/flood_loop.c"
+# Ellipses: the midpoint variant the student's pixels follow, the regions, the radii.
+check ellipse "$dir/ellipse_ok.c"
+has "PASS 24/24 cases"
+has "checked as: midpoint ellipse (p exact: float, double, or 4p in integers)"
+check ellipse "$dir/ellipse_round.cpp"
+has "PASS 24/24 cases"
+has "checked as: midpoint ellipse, each region's p0 rounded as Hearn and Baker's ROUND, (int)(p0 + 0.5)"
+check ellipse "$dir/ellipse_region1.c"
+status_is 1
+has "FAIL case 2 of 24: ellipse centre (100,100) rx 0 ry 5, step 1 (region 2): you did not plot (100,104), the midpoint ellipse plots it (p_0 = 6.25)"
+has "  FAIL tall          0/6   first: case 5, ellipse centre (100,100) rx 1 ry 2, step 2 (region 2): you did not plot (101,100), the midpoint ellipse plots it (p_1 = 5)"
+has "diagnosis: stops after region 1: region 2, from where the slope passes -1 down to y = 0, is never drawn"
+check ellipse "$dir/ellipse_swapped.c"
+has "  pass circles       3/3 "
+has "diagnosis: swaps rx and ry: rx is the half-width (along x), ry the half-height"
 
-# The stack-depth warning: for the recursive fill, not for one with its own stack.
-"$cglab" --check flood-fill "$dir/flood_ok.c" --seed 0 >"$tmp/out" 2>&1
-grep -q "^warning: your fill went [0-9]* KiB deep into the stack for [0-9]* pixels; a 640x480 region would need about [0-9]* MiB, more than an 8 MiB stack$" "$tmp/out" &&
-	ok "a recursive fill is warned about its stack depth" || bad "no stack warning: $(cat "$tmp/out")"
+# Flood fills, 4- and 8-connected, both neighbour orders; the last case a whole
+# 640x480 screen with an 8 MiB stack, where the depth is measured.
+stack_re="stack: on the 640x480 screen your fill went ([0-9.]+) MiB deep, ([0-9]+) calls of ([0-9]+) bytes, within the 8 MiB stack"
+# stack_figures: the line's MiB agree with calls x bytes, and the calls are at
+# most the screen's pixels and more than a few rows of them (a recursion).
+stack_figures() {
+	sed -nE "s/^$stack_re\$/\1 \2 \3/p" "$tmp/out" | awk '
+		{ mib = $2 * $3 / 1048576; d = mib - $1; if (d < 0) d = -d
+		  if (d < 0.06 && $2 > 5000 && $2 <= 638 * 478 && $3 >= 16) good = 1 }
+		END { exit !good }'
+}
+for f in flood_ok.c flood_yfirst.c; do
+	check flood-fill "$dir/$f"
+	has "PASS 9/9 cases"
+	has_re "$stack_re"
+	stack_figures && ok "$f: the stack line's figures agree" || bad "$f: stack figures: $(cat "$tmp/out")"
+done
+# The 8-connected recursion's calls are larger: on the screen it overflows 8 MiB.
+check flood-fill "$dir/flood8_ok.c" --conn 8
+status_is 1
+has_re "FAIL case 9 of 9: flood-fill, 8-connected, seed \(270,200\) on a whole empty 640x480 screen, your recursion overflowed the 8 MiB stack \(SIGSEGV\) at step [0-9]+, [78]\.[0-9] MiB deep, [0-9]+ calls of [0-9]+ bytes"
+has "  pass diagonals     1/1 "
+has "diagnosis: fails only the whole 640x480 screen: a recursion that deep needs more than an 8 MiB stack (keep a stack of pixels, or fill spans of a row at a time)"
+expect 1 "FAIL case 4 of 9: flood-fill, 4-connected, seed (12,15) inside a diamond of diagonal lines, pixel (1,1) is colour 14 after your fill, the 4-connected flood fill makes it 0" \
+	flood-fill "$dir/flood8_ok.c"
+expect 1 "FAIL case 1 of 9: flood-fill, 4-connected, seed (8,8) inside a rectangle, your program crashed (SIGABRT) at step 5" \
+	flood-fill "$dir/flood_crash.c"
+expect 1 "FAIL case 1 of 9: flood-fill, 4-connected, seed (8,8) inside a rectangle, no result after 5 s" \
+	flood-fill "$dir/flood_loop.c"
+# An 8-connected fill checked as 4-connected is told so.
+check flood-fill "$dir/flood8_stack.c"
+has "diagnosis: fills 8-connected, through diagonal gaps: --conn 8 checks it so, or take the four neighbours only"
+expect 0 "PASS 9/9 cases" flood-fill "$dir/flood8_stack.c" --conn 8
+# A fill with its own stack of pixels: no recursion, no stack line.
 "$cglab" --check flood-fill "$dir/flood_stack.c" --seed 0 >"$tmp/out" 2>/dev/null
-[ "$(sed 1d "$tmp/out")" = "PASS 8/8 cases" ] && ok "a fill with its own stack passes without a warning" \
+[ "$(sed 1d "$tmp/out")" = "PASS 9/9 cases" ] && ok "a fill with its own stack passes without a stack line" \
 	|| bad "flood_stack.c: $(cat "$tmp/out")"
 
 # Boundary fills.
-expect 0 "PASS 8/8 cases" boundary-fill "$dir/boundary_ok.c"
-expect 1 "FAIL case 5 of 8: boundary-fill, 4-connected, seed (36,16) inside a region with other colours and a fill-coloured bar, pixel (39,14) is colour 14 after your fill, the 4-connected boundary fill makes it 0" \
+check boundary-fill "$dir/boundary_ok.c"
+has "8 of 9 cases passed"
+has_re "  FAIL screen        0/1   first: case 9, .*your recursion overflowed the 8 MiB stack \(SIGSEGV\) at step [0-9]+, .*"
+expect 1 "FAIL case 5 of 9: boundary-fill, 4-connected, seed (36,16) inside a region with other colours and a fill-coloured bar, pixel (39,14) is colour 14 after your fill, the 4-connected boundary fill makes it 0" \
 	boundary-fill "$dir/boundary_nofill.c"
-expect 1 "FAIL case 1 of 8: boundary-fill, 4-connected, seed (8,8) inside a rectangle, your program crashed (SIGSEGV) at step 3" \
+expect 1 "FAIL case 1 of 9: boundary-fill, 4-connected, seed (8,8) inside a rectangle, your program crashed (SIGSEGV) at step 3" \
 	boundary-fill "$dir/boundary_crash.c"
-expect 1 "FAIL case 1 of 8: boundary-fill, 4-connected, seed (8,8) inside a rectangle, no result after 5 s" \
+expect 1 "FAIL case 1 of 9: boundary-fill, 4-connected, seed (8,8) inside a rectangle, no result after 5 s" \
 	boundary-fill "$dir/boundary_loop.c"
 
 # Scan-line fills.
@@ -159,21 +222,28 @@ expect 1 "FAIL case 1 of 8: scan-line fill of a triangle, no result after 5 s" \
 
 # Clipping, transformations and Bezier points: numbers within 1e-6.
 expect 0 "PASS 16/16 cases" cohen-sutherland "$dir/clip_ok.c"
-expect 1 "FAIL case 5 of 16: clip (-5,5)-(5,5) to [0,10]x[0,10], crossing the left edge, you clipped it to (-5,5)-(5,5), Cohen-Sutherland to (0,5)-(5,5)" \
-	cohen-sutherland "$dir/clip_trivial.c"
+check cohen-sutherland "$dir/clip_trivial.c"
+has "FAIL case 5 of 16: clip (-5,5)-(5,5) to [0,10]x[0,10], crossing the left edge, you clipped it to (-5,5)-(5,5), Cohen-Sutherland to (0,5)-(5,5)"
+has "  pass reject        4/4 "
+has "  FAIL corner        0/1   first: case 9, clip (-3,8)-(3,14) to [0,10]x[0,10], through a corner region, missing (not trivial), you accepted the line, Cohen-Sutherland rejects it"
+has "diagnosis: accepts every line it cannot trivially reject, uncut: a line that crosses an edge is cut there and its new outcode tested again"
 expect 1 "FAIL case 10 of 16: clip (4,-5)-(4,15) to [0,10]x[0,10], vertical through the window, your program crashed (SIGSEGV)" \
 	cohen-sutherland "$dir/clip_crash.c"
 expect 1 "FAIL case 5 of 16: clip (-5,5)-(5,5) to [0,10]x[0,10], crossing the left edge, no result after 5 s" \
 	cohen-sutherland "$dir/clip_loop.c"
 expect 0 "PASS 14/14 cases" transform "$dir/transform_ok.c"
-expect 1 "FAIL case 2 of 14: transform (3,4) by a translation by (5,-2), you computed (3,4), the matrix gives (8,2)" \
-	transform "$dir/transform_transposed.c"
+check transform "$dir/transform_transposed.c"
+has "FAIL case 2 of 14: transform (3,4) by a translation by (5,-2), you computed (3,4), the matrix gives (8,2)"
+has "  pass reflection    4/4 "
+has "diagnosis: reads the matrix transposed, m[col][row]: x' = m[0][0] x + m[0][1] y + m[0][2]"
 expect 1 "FAIL case 4 of 14: transform (3,4) by a rotation by 90 degrees, your program crashed (SIGABRT)" \
 	transform "$dir/transform_crash.c"
 expect 1 "FAIL case 1 of 14: transform (3,4) by the identity, no result after 5 s" transform "$dir/transform_loop.c"
 expect 0 "PASS 10/10 cases" bezier "$dir/bezier_ok.c"
-expect 1 "FAIL case 1 of 10: Bezier point of a single point, n = 1, you computed (1.372,1.715), the curve passes through (4,5)" \
-	bezier "$dir/bezier_cubic.c"
+check bezier "$dir/bezier_cubic.c"
+has "FAIL case 1 of 10: Bezier point of a single point, n = 1, you computed (1.372,1.715), the curve passes through (4,5)"
+has "  pass cubic         4/4 "
+has "  FAIL degree 5      0/1   first: case 9, Bezier point of a quintic at t = 0.37, n = 6, you computed (29.4009,29.4538), the curve passes through (56.1236,28.6526)"
 expect 1 "FAIL case 1 of 10: Bezier point of a single point, n = 1, your program crashed (SIGSEGV)" \
 	bezier "$dir/bezier_crash.c"
 expect 1 "FAIL case 2 of 10: Bezier point of a line at t = 0.25, n = 2, no result after 5 s" bezier "$dir/bezier_loop.c"

@@ -30,8 +30,9 @@
 #include "check/verdict.h"
 
 static const CheckKind *const kinds[] = {
-	&check_line_kind, &check_circle_kind, &check_flood_kind, &check_boundary_kind,
-	&check_scanline_kind, &check_clip_kind, &check_transform_kind, &check_bezier_kind,
+	&check_line_kind, &check_circle_kind, &check_ellipse_kind, &check_flood_kind,
+	&check_boundary_kind, &check_scanline_kind, &check_clip_kind, &check_transform_kind,
+	&check_bezier_kind,
 };
 
 enum {

@@ -3,7 +3,7 @@
  * cglab writes this source into the child's temporary directory and
  * compiles it there, so it uses only graphics.h and the C library.
  *
- * It is compiled with one of CHECK_LINE, CHECK_CIRCLE, CHECK_FLOOD,
+ * It is compiled with one of CHECK_LINE, CHECK_CIRCLE, CHECK_ELLIPSE, CHECK_FLOOD,
  * CHECK_BOUNDARY, CHECK_SCANLINE, CHECK_CLIP, CHECK_TRANSFORM or
  * CHECK_BEZIER defined, so that it calls (and needs) only the function of
  * the kind being checked.
@@ -11,6 +11,7 @@
  * Usage: driver KIND ARGS...  (one case a run)
  *   line X0 Y0 X1 Y1          calls draw_line
  *   circle XC YC R            calls draw_circle
+ *   ellipse XC YC RX RY       calls draw_ellipse
  *   flood-fill CANVAS X Y FILL OLD       calls flood_fill after loading CANVAS
  *   boundary-fill CANVAS X Y FILL BORDER calls boundary_fill likewise
  *   scanline-fill N X0 Y0 X1 Y1 ...      calls fill_polygon
@@ -21,9 +22,11 @@
  *
  * Every putpixel call the student makes is recorded as "P x y color\n";
  * the kinds that compute numbers record them as "R v1 v2 ...\n";
- * a normal return adds "E depth\n", with depth the deepest stack (bytes
- * below the driver's frame) seen at a putpixel.  Records go to fd 3 in
- * blocks; a crash signal flushes the pending block (and "X depth\n")
+ * a normal return adds "E depth frame\n", with depth the deepest stack
+ * (bytes below the driver's frame) seen at a putpixel and frame the
+ * commonest step down between two putpixels (one call of a recursion).
+ * Records go to fd 3 in blocks; a crash signal flushes the pending block
+ * (and "X depth frame\n")
  * before the signal kills the process, so cglab knows the last step.
  */
 
@@ -38,6 +41,8 @@
 void draw_line(int x0, int y0, int x1, int y1);
 #elif defined(CHECK_CIRCLE)
 void draw_circle(int xc, int yc, int r);
+#elif defined(CHECK_ELLIPSE)
+void draw_ellipse(int xc, int yc, int rx, int ry);
 #elif defined(CHECK_FLOOD)
 void flood_fill(int x, int y, int fill_color, int old_color);
 #elif defined(CHECK_BOUNDARY)
@@ -57,6 +62,14 @@ static char block[1 << 16];
 static size_t used;
 static char *stack_base;
 static long max_depth;
+/*
+ * The stack's steps down between two putpixel calls, counted by size: a
+ * recursive fill plots, then calls itself, so its commonest step is the
+ * bytes of one of its calls.
+ */
+enum { MAX_FRAME = 4096 };
+static long last_depth = -1;
+static unsigned frame_steps[MAX_FRAME];
 
 static void flush_block(void)
 {
@@ -101,6 +114,9 @@ static void record(void *ctx, int x, int y, int color)
 	long depth = (long)(stack_base - &here);
 	if (depth > max_depth)
 		max_depth = depth;
+	if (last_depth >= 0 && depth > last_depth && depth - last_depth < MAX_FRAME)
+		frame_steps[depth - last_depth]++;
+	last_depth = depth;
 	char line[80];
 	size_t k = 0;
 	line[k++] = 'P';
@@ -114,13 +130,25 @@ static void record(void *ctx, int x, int y, int color)
 	append(line, k);
 }
 
+/* The commonest step down (0: none seen), for the end record; safe in a signal handler. */
+static long frame_size(void)
+{
+	long best = 0;
+	for (long i = 1; i < MAX_FRAME; i++)
+		if (frame_steps[i] > frame_steps[best])
+			best = i;
+	return best;
+}
+
 static void end_record(char tag)
 {
-	char line[40];
+	char line[64];
 	size_t k = 0;
 	line[k++] = tag;
 	line[k++] = ' ';
 	k += put_long(line + k, max_depth);
+	line[k++] = ' ';
+	k += put_long(line + k, frame_size());
 	line[k++] = '\n';
 	append(line, k);
 	flush_block();
@@ -215,6 +243,10 @@ int main(int argc, char **argv)
 	if (strcmp(kind, "circle") || argc != 5)
 		return 64;
 	draw_circle(a[0], a[1], a[2]);
+#elif defined(CHECK_ELLIPSE)
+	if (strcmp(kind, "ellipse") || argc != 6)
+		return 64;
+	draw_ellipse(a[0], a[1], a[2], a[3]);
 #elif defined(CHECK_FLOOD)
 	if (strcmp(kind, "flood-fill"))
 		return 64;

@@ -6,9 +6,11 @@
  * boundary colour so that no fill can leave the canvas; the student's
  * putpixel calls are replayed on the same canvas and compared with the
  * core's fill_flood or fill_boundary (--conn 4 or 8).  The order of the
- * pixels is the student's own (recursion orders differ); the stack depth
- * driver.c saw is turned into a warning when a full-screen region would
- * overflow an 8 MiB stack.
+ * pixels is the student's own (recursion orders differ).  The last case is
+ * the largest region there is, a whole 640x480 screen, run with an 8 MiB
+ * stack (RUN_STACK_BYTES): the depth driver.c measured there is reported
+ * (bytes, and calls of the commonest step down), and a recursion that
+ * overflows it fails that case with its depth said (check.c).
  *
  * scanline-fill compares the set of plotted pixels with the core's
  * poly_fill (even-odd, the X11 rule: left and top edges in, right and
@@ -29,23 +31,26 @@ enum {
 	FW = 160, FH = 120,         /* the prepared canvases: the shapes sit top-left */
 	C_BOUNDARY = 15, C_FILL = 14, C_OTHER = 9,
 	SCREEN_W = 640, SCREEN_H = 480,
-	STACK_LIMIT = 8 << 20,
+	/* The plots a fill may make: room for each of the screen's pixels twice. */
+	SCREEN_PLOTS = 2 * SCREEN_W * SCREEN_H,
 };
 
 typedef struct {
 	const char *what;
 	int sx, sy;        /* the seed */
+	bool screen;       /* the canvas is a whole empty screen, not the shapes */
 } SeedCase;
 
 static const SeedCase seed_cases[] = {
-	{"inside a rectangle", 8, 8},
-	{"inside a U shape (concave)", 6, 20},
-	{"in a ring around a hole", 30, 3},
-	{"inside a diamond of diagonal lines", 12, 15},
-	{"inside a region with other colours and a fill-coloured bar", 36, 16},
-	{"outside every shape (a large region)", 2, 2},
-	{"on a boundary pixel", 4, 4},
-	{"inside a one-pixel-wide corridor", 45, 16},
+	{"inside a rectangle", 8, 8, false},
+	{"inside a U shape (concave)", 6, 20, false},
+	{"in a ring around a hole", 30, 3, false},
+	{"inside a diamond of diagonal lines", 12, 15, false},
+	{"inside a region with other colours and a fill-coloured bar", 36, 16, false},
+	{"outside every shape (a large region)", 2, 2, false},
+	{"on a boundary pixel", 4, 4, false},
+	{"inside a one-pixel-wide corridor", 45, 16, false},
+	{"on a whole empty 640x480 screen", SCREEN_W / 2, SCREEN_H / 2, true},
 };
 
 enum { NSEED = sizeof seed_cases / sizeof seed_cases[0] };
@@ -58,7 +63,8 @@ static void polyline(Canvas *c, const int *xy, int n, uint32_t color)
 
 /*
  * Case k's instance: the shapes and the seed moved by the same offset,
- * 0..100 right and 0..80 down (they fit in 47x30 of the 160x120 frame).
+ * 0..100 right and 0..80 down (they fit in 47x30 of the 160x120 frame);
+ * on the screen, the seed by that offset less 50 and 40.
  */
 typedef struct {
 	SeedCase s;
@@ -71,9 +77,15 @@ static SeedInstance seed_instance(int k, const CheckState *st)
 	CheckRng g = check_rng(st, k);
 	in.ox = (int)check_vary(&g, 0, 0, 100);
 	in.oy = (int)check_vary(&g, 0, 0, 80);
-	in.s.sx += in.ox;
-	in.s.sy += in.oy;
+	in.s.sx += in.ox - (in.s.screen ? 50 : 0);
+	in.s.sy += in.oy - (in.s.screen ? 40 : 0);
 	return in;
+}
+
+/* The instance's canvas: FW x FH for the shapes, the screen's size for the screen. */
+static bool canvas_for(Canvas *c, const SeedInstance *in)
+{
+	return in->s.screen ? canvas_new(c, SCREEN_W, SCREEN_H) : canvas_new(c, FW, FH);
 }
 
 static void shapes(Canvas *c);
@@ -83,6 +95,10 @@ static void prepared(Canvas *c, const SeedInstance *in)
 {
 	Canvas base;
 	canvas_clear(c, 0);
+	if (in->s.screen) {
+		canvas_frame(c, (Rect){0, 0, c->width, c->height}, C_BOUNDARY);
+		return;
+	}
 	if (canvas_new(&base, FW, FH)) {
 		shapes(&base);
 		for (int y = 1; y < FH - 1 - in->oy; y++)
@@ -131,7 +147,7 @@ static bool prepare_seed(const char *kind, int k, const CheckState *st, const ch
 	SeedInstance in = seed_instance(k, st);
 	const SeedCase *s = &in.s;
 	Canvas cv;
-	if (!canvas_new(&cv, FW, FH))
+	if (!canvas_for(&cv, &in))
 		return false;
 	prepared(&cv, &in);
 	char path[512];
@@ -182,19 +198,49 @@ static bool same_image(const Canvas *got, const Canvas *want, const char *rule, 
 	return true;
 }
 
-/* The warning for a recursion that a full-screen region would overflow. */
+/*
+ * The stack the fill used on the screen, as measured (a fill that overflowed
+ * it crashed, and check.c said so): said when it recursed, 64 KiB and more.
+ */
 static void depth_note(const RunResult *r, CheckState *st)
 {
-	if (r->n == 0 || r->depth < (16 << 10))
+	if (r->depth < (64 << 10))
 		return;
-	double per_pixel = (double)r->depth / (double)r->n;
-	double screen = per_pixel * SCREEN_W * SCREEN_H;
-	if (screen <= STACK_LIMIT || st->note[0])
-		return;
-	snprintf(st->note, sizeof st->note,
-	         "warning: your fill went %ld KiB deep into the stack for %zu pixels; a %dx%d "
-	         "region would need about %.0f MiB, more than an 8 MiB stack",
-	         r->depth >> 10, r->n, SCREEN_W, SCREEN_H, screen / (1 << 20));
+	int n = snprintf(st->note, sizeof st->note, "stack: on the %dx%d screen your fill went %.1f "
+	                 "MiB deep", SCREEN_W, SCREEN_H, (double)r->depth / (1 << 20));
+	if (r->frame > 0 && n > 0 && (size_t)n < sizeof st->note)
+		n += snprintf(st->note + n, sizeof st->note - (size_t)n, ", %ld calls of %ld bytes",
+		              r->depth / r->frame, r->frame);
+	if (n > 0 && (size_t)n < sizeof st->note)
+		snprintf(st->note + n, sizeof st->note - (size_t)n, ", within the %d MiB stack",
+		         RUN_STACK_BYTES >> 20);
+}
+
+/* The fault of a wrong image: the other connectivity's fill, or no fill at all. */
+static const char *seed_fault(bool flood, const SeedInstance *in, const Canvas *got,
+                              const CheckState *st)
+{
+	Canvas other;
+	if (!canvas_for(&other, in))
+		return NULL;
+	prepared(&other, in);
+	char msg[8];
+	const char *fault = NULL;
+	if (same_image(got, &other, "", false, msg, sizeof msg))
+		fault = "fills nothing: the first getpixel test returns at once (compare with the "
+		        "colour given, and fill before recursing)";
+	Connectivity conn = st->conn == 8 ? FILL_4 : FILL_8;
+	if (flood)
+		fill_flood(&other, in->s.sx, in->s.sy, C_FILL, conn, NULL);
+	else
+		fill_boundary(&other, in->s.sx, in->s.sy, C_FILL, C_BOUNDARY, conn, NULL);
+	if (!fault && same_image(got, &other, "", false, msg, sizeof msg))
+		fault = st->conn == 4 ? "fills 8-connected, through diagonal gaps: --conn 8 checks "
+		                        "it so, or take the four neighbours only"
+		                      : "fills 4-connected, never through a diagonal gap: --conn 4 "
+		                        "checks it so, or take all eight neighbours";
+	canvas_free(&other);
+	return fault;
 }
 
 static bool judge_seed(bool flood, int k, const RunResult *r, CheckState *st, char *msg,
@@ -203,7 +249,7 @@ static bool judge_seed(bool flood, int k, const RunResult *r, CheckState *st, ch
 	SeedInstance in = seed_instance(k, st);
 	const SeedCase *s = &in.s;
 	Canvas want, got;
-	if (!canvas_new(&want, FW, FH) || !canvas_new(&got, FW, FH)) {
+	if (!canvas_for(&want, &in) || !canvas_for(&got, &in)) {
 		canvas_free(&want);
 		snprintf(msg, len, "out of memory");
 		return false;
@@ -220,7 +266,10 @@ static bool judge_seed(bool flood, int k, const RunResult *r, CheckState *st, ch
 	char rule[48];
 	snprintf(rule, sizeof rule, "the %d-connected %s fill", st->conn, flood ? "flood" : "boundary");
 	bool ok = same_image(&got, &want, rule, false, msg, len);
-	depth_note(r, st);
+	if (!ok)
+		st->fault = seed_fault(flood, &in, &got, st);
+	if (s->screen)
+		depth_note(r, st);
 	canvas_free(&want);
 	canvas_free(&got);
 	return ok;
@@ -236,19 +285,51 @@ static bool judge_boundary(int k, const RunResult *r, CheckState *st, char *msg,
 	return judge_seed(false, k, r, st, msg, len);
 }
 
+enum { SC_RECT, SC_CONCAVE, SC_HOLE, SC_DIAGONAL, SC_COLOURS, SC_LARGE, SC_BOUNDARY,
+       SC_CORRIDOR, SC_SCREEN, SC_COUNT };
+
+/* One class a case, in seed_cases' order. */
+static const CaseClass seed_classes[SC_COUNT] = {
+	[SC_RECT] = {"rectangle", "fails only the rectangle, the simplest region"},
+	[SC_CONCAVE] = {"concave", "fails only the concave U: a fill must turn corners back "
+	                "(recurse to every neighbour, not only onwards)"},
+	[SC_HOLE] = {"hole", "fails only the ring around a hole: a fill must go round the hole "
+	             "both ways"},
+	[SC_DIAGONAL] = {"diagonals", "fails only the diamond of diagonal lines: its walls "
+	                 "have diagonal gaps, closed 4-connected and open 8-connected"},
+	[SC_COLOURS] = {"colours", "fails only the region with other colours and a "
+	                "fill-coloured bar: flood fill replaces only the old colour; boundary fill "
+	                "stops at the boundary colour and at the fill colour"},
+	[SC_LARGE] = {"large", "fails only the large region around the shapes"},
+	[SC_BOUNDARY] = {"on boundary", "fails only the seed on a boundary pixel: return "
+	                 "at once when the seed is not to be filled"},
+	[SC_CORRIDOR] = {"corridor", "fails only the one-pixel corridor"},
+	[SC_SCREEN] = {"screen", "fails only the whole 640x480 screen: a recursion that "
+	               "deep needs more than an 8 MiB stack (keep a stack of pixels, or fill "
+	               "spans of a row at a time)"},
+};
+
+static unsigned seed_classes_of(int k, const CheckState *st)
+{
+	(void)st;
+	return 1u << k;
+}
+
 const CheckKind check_flood_kind = {
 	"flood-fill", "CHECK_FLOOD", "void flood_fill(int x, int y, int fill_color, int old_color)",
-	"flood fill (--conn 4 or 8) on prepared canvases: the final image, and the stack depth",
-	NSEED, prepare_flood, judge_flood, 200000, true, NULL,
-	NULL, 0, NULL, NULL, NULL,
+	"flood fill (--conn 4 or 8) on prepared canvases and a whole screen: the final image, "
+	"and the stack depth measured",
+	NSEED, prepare_flood, judge_flood, SCREEN_PLOTS, true, NULL,
+	seed_classes, SC_COUNT, seed_classes_of, NULL, NULL,
 };
 
 const CheckKind check_boundary_kind = {
 	"boundary-fill", "CHECK_BOUNDARY",
 	"void boundary_fill(int x, int y, int fill_color, int boundary_color)",
-	"boundary fill (--conn 4 or 8) on prepared canvases: the final image, and the stack depth",
-	NSEED, prepare_boundary, judge_boundary, 200000, true, NULL,
-	NULL, 0, NULL, NULL, NULL,
+	"boundary fill (--conn 4 or 8) on prepared canvases and a whole screen: the final image, "
+	"and the stack depth measured",
+	NSEED, prepare_boundary, judge_boundary, SCREEN_PLOTS, true, NULL,
+	seed_classes, SC_COUNT, seed_classes_of, NULL, NULL,
 };
 
 /* Scan-line polygons: convex, concave, self-intersecting, horizontal edges, peaks. */
@@ -326,10 +407,41 @@ static bool judge_poly(int k, const RunResult *r, CheckState *st, char *msg, siz
 	return ok;
 }
 
+enum { PC_CONVEX, PC_HORIZONTAL, PC_CONCAVE, PC_CROSSING, PC_PEAKS, PC_THIN, PC_OFF,
+       PC_COUNT };
+
+static const CaseClass poly_classes[PC_COUNT] = {
+	[PC_CONVEX] = {"convex", "fails only convex polygons"},
+	[PC_HORIZONTAL] = {"horizontal", "fails only the rectangle's horizontal edges: leave "
+	                   "them out of the edge table (the top one is in, the bottom one out)"},
+	[PC_CONCAVE] = {"concave", "fails only concave polygons: a row can cross four edges or "
+	                "more; fill between crossings 1-2, 3-4, ..."},
+	[PC_CROSSING] = {"crossing", "fails only the star: even-odd, so its centre is "
+	                 "outside; pair the sorted crossings 1-2, 3-4"},
+	[PC_PEAKS] = {"vertices", "fails only the polygons with peaks and valleys: a vertex is "
+	              "one crossing where the edges go on, two (or none) where both turn back"},
+	[PC_THIN] = {"thin", "fails only the thin sliver: a span may be one pixel or none"},
+	[PC_OFF] = {"off-canvas", "fails only the polygon partly off the canvas: plot every pixel, "
+	            "putpixel clips"},
+};
+
+/* The classes of poly_cases, in its order. */
+static const unsigned poly_class_of[] = {
+	1u << PC_CONVEX, 1u << PC_CONVEX | 1u << PC_HORIZONTAL, 1u << PC_CONCAVE,
+	1u << PC_CROSSING, 1u << PC_CONCAVE | 1u << PC_PEAKS, 1u << PC_THIN,
+	1u << PC_CONVEX | 1u << PC_PEAKS, 1u << PC_OFF,
+};
+
+static unsigned poly_classes_of(int k, const CheckState *st)
+{
+	(void)st;
+	return poly_class_of[k];
+}
+
 const CheckKind check_scanline_kind = {
 	"scanline-fill", "CHECK_SCANLINE", "void fill_polygon(int n, int *points)",
 	"scan-line polygon fill, even-odd, left/top edges in and right/bottom out (points: x0, y0, "
 	"x1, y1, ...)",
 	NPOLY, prepare_poly, judge_poly, 1000000, true, NULL,
-	NULL, 0, NULL, NULL, NULL,
+	poly_classes, PC_COUNT, poly_classes_of, NULL, NULL,
 };

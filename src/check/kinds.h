@@ -39,6 +39,7 @@ enum { CHECK_NALGOS = 5 };
 typedef struct {
 	CheckAlgo algo;    /* for lines: as asked, then as chosen (choose) */
 	int conn;          /* for the seed fills: 4 or 8 */
+	int variant;       /* for ellipses: the midpoint variant chosen (choose) */
 	char note[200];    /* a warning to print after the verdict, or "" */
 	uint64_t seed;     /* the run's seed: the cases' instances (check_rng) */
 	bool strict;       /* --strict: a tie is the reference's pixel only */
@@ -106,6 +107,7 @@ typedef struct {
 
 extern const CheckKind check_line_kind;
 extern const CheckKind check_circle_kind;
+extern const CheckKind check_ellipse_kind;
 extern const CheckKind check_flood_kind;
 extern const CheckKind check_boundary_kind;
 extern const CheckKind check_scanline_kind;

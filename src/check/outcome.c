@@ -38,6 +38,9 @@ static const char *signal_name(int sig)
 	}
 }
 
+/* A SIGSEGV with a putpixel this near the stack's limit is the stack's overflow. */
+enum { STACK_SLACK = 512 << 10 };
+
 void run_failure(const CheckKind *kind, const RunResult *r, char *what, size_t len)
 {
 	what[0] = 0;
@@ -45,6 +48,14 @@ void run_failure(const CheckKind *kind, const RunResult *r, char *what, size_t l
 		snprintf(what, len, "no result after %d s", RUN_TIMEOUT_S);
 	} else if (r->garbled) {
 		snprintf(what, len, "your program wrote on cglab's record channel (fd 3) itself");
+	} else if (r->signal == SIGSEGV && r->depth >= RUN_STACK_BYTES - STACK_SLACK) {
+		/* The deepest putpixel was within STACK_SLACK of the limit: the stack ran out. */
+		int n = snprintf(what, len, "your recursion overflowed the %d MiB stack (SIGSEGV) at "
+		                 "step %zu, %.1f MiB deep", RUN_STACK_BYTES >> 20, r->n,
+		                 (double)r->depth / (1 << 20));
+		if (r->frame > 0 && n > 0 && (size_t)n < len)
+			snprintf(what + n, len - (size_t)n, ", %ld calls of %ld bytes", r->depth / r->frame,
+			         r->frame);
 	} else if (r->signal) {
 		snprintf(what, len, "your program crashed (%s)", signal_name(r->signal));
 		if (kind->plots)

@@ -69,7 +69,7 @@ static bool add_plot(RunResult *r, Plot p, size_t max_plots)
 /* One complete line (without its newline); false when the cap is reached. */
 static bool parse_line(RecordParser *p, RunResult *r, const char *s)
 {
-	long x, y, c, depth;
+	long x, y, c, depth, frame = 0;
 	if (p->ended || p->overlong || !s[0]) {
 		r->garbled = true;
 		return true;
@@ -99,8 +99,10 @@ static bool parse_line(RecordParser *p, RunResult *r, const char *s)
 		break;
 	case 'E':
 	case 'X':
-		if (read_int(&rest, 0, LONG_MAX, &depth) && !*rest) {
+		if (read_int(&rest, 0, LONG_MAX, &depth) &&
+		    (!*rest || read_int(&rest, 0, LONG_MAX, &frame)) && !*rest) {
 			r->depth = depth;
+			r->frame = frame;
 			r->returned = tag == 'E';
 			p->ended = true;
 			return true;

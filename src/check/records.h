@@ -6,8 +6,9 @@
  * protocol), one per line:
  *   P x y color      a putpixel call (ints)
  *   R v1 ... vn      the numbers a computing kind returned (1 to 8 doubles)
- *   E depth          the student's function returned (depth: bytes of stack)
- *   X depth          the program is being killed by a crash signal
+ *   E depth [frame]  the student's function returned (depth: bytes of
+ *                    stack; frame: bytes of one call of a recursion)
+ *   X depth [frame]  the program is being killed by a crash signal
  * A pure function of the bytes: no I/O, no allocation but the plot list,
  * so that it can be fuzzed.  Anything else -- an unknown or malformed
  * line, a line over RECORD_LINE_MAX bytes, a second R, anything after E

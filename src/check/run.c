@@ -81,7 +81,8 @@ bool run_case(const RunJob *job, char *const *argv, RunResult *r, char *err, siz
 	SandboxSpec s = {
 		.unsafe = unsafe, .scratch = job->scratch, .filter = FILTER_RUN, .tmpfs = "/case", .tmpfs_bytes = 4u << 20,
 		.cwd = unsafe ? dir : "/case", .argv = args, .cpu_s = RUN_TIMEOUT_S,
-		.as_bytes = 512LL << 20, .fsize_bytes = 1LL << 20, .out_fd = -1,
+		.as_bytes = 512LL << 20, .fsize_bytes = 1LL << 20, .stack_bytes = RUN_STACK_BYTES,
+		.out_fd = -1,
 	};
 	static char host[CASE_FILES_MAX][NAME_LEN], inside[CASE_FILES_MAX][NAME_LEN];
 	sandbox_bind(&s, program, "/program");

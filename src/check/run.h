@@ -8,13 +8,14 @@
  * directory and vanishes with it; limits on CPU time, address space and
  * file size, no core dump; stdin, stdout and stderr on /dev/null; its
  * records (records.h) read through a pipe on its fd 3 within a wall-clock
- * limit, after which its namespace is killed.
+ * limit, after which its namespace is killed.  The stack is RUN_STACK_BYTES.
  */
 
 #include <stdbool.h>
 #include <stddef.h>
 
-enum { RUN_TIMEOUT_S = 5 };
+/* The stack a case runs with (RLIMIT_STACK), whatever the teacher's shell has: Linux's default. */
+enum { RUN_TIMEOUT_S = 5, RUN_STACK_BYTES = 8 << 20 };
 
 typedef struct {
 	int x, y, color;
@@ -27,6 +28,7 @@ typedef struct {
 	int nvalues;
 	bool returned;    /* the student's function returned ("E") */
 	long depth;       /* the deepest stack seen at a putpixel, bytes */
+	long frame;       /* the commonest step down between putpixels (a call), or 0 */
 	int signal;       /* the signal that killed it (crash), or 0 */
 	int exit_status;  /* when it exited: its status */
 	bool timed_out;   /* no result within RUN_TIMEOUT_S */

@@ -217,6 +217,7 @@ static void child(const SandboxSpec *s, int seccomp_fd)
 		setrlimit(RLIMIT_CPU, &cpu);
 	limit(RLIMIT_AS, s->as_bytes);
 	limit(RLIMIT_FSIZE, s->fsize_bytes);
+	limit(RLIMIT_STACK, s->stack_bytes);
 	struct rlimit zero = {0, 0};
 	setrlimit(RLIMIT_CORE, &zero);
 	if (s->unsafe) {

@@ -48,6 +48,7 @@ typedef struct {
 	long cpu_s;             /* RLIMIT_CPU */
 	long long as_bytes;     /* RLIMIT_AS */
 	long long fsize_bytes;  /* RLIMIT_FSIZE */
+	long long stack_bytes;  /* RLIMIT_STACK (0: inherited) */
 	int out_fd;             /* the command's stdout and stderr (-1: /dev/null) */
 	int record_fd;          /* the command's fd 3 (-1: none) */
 } SandboxSpec;

@@ -111,6 +111,13 @@ static bool judge_clip(int k, const RunResult *r, CheckState *st, char *msg, siz
 	bool accept = clip_cs(cc->w, &a, &b, NULL);
 	bool yours = r->value[0] != 0;
 	const double *v = r->value;
+	bool uncut = near(v[1], cc->a.x) && near(v[2], cc->a.y) && near(v[3], cc->b.x) &&
+	             near(v[4], cc->b.y);
+	if (!accept || !(near(v[1], a.x) && near(v[2], a.y) && near(v[3], b.x) && near(v[4], b.y)))
+		st->fault = yours && uncut ? "accepts every line it cannot trivially reject, uncut: "
+		                             "a line that crosses an edge is cut there and its new "
+		                             "outcode tested again"
+		                           : NULL;
 	if (yours != accept) {
 		snprintf(msg, len, "you %s the line, Cohen-Sutherland %s it",
 		         yours ? "accepted" : "rejected", accept ? "accepts" : "rejects");
@@ -124,6 +131,41 @@ static bool judge_clip(int k, const RunResult *r, CheckState *st, char *msg, siz
 	return true;
 }
 
+enum { CL_INSIDE, CL_REJECT, CL_ONE, CL_TWO, CL_CORNER, CL_AXIS, CL_POINT, CL_REVERSED,
+       CL_COUNT };
+
+static const CaseClass clip_classes[CL_COUNT] = {
+	[CL_INSIDE] = {"inside", "fails only lines wholly inside: accept when both outcodes are 0, "
+	               "endpoints unchanged"},
+	[CL_REJECT] = {"reject", "fails only trivial rejects: reject when the outcodes "
+	               "share a bit (code0 & code1)"},
+	[CL_ONE] = {"one edge", "fails the lines that cross one edge: cut the outside "
+	            "endpoint at the edge its outcode names, then test again"},
+	[CL_TWO] = {"two edges", "fails the lines that cross two edges: repeat until both "
+	            "outcodes are 0 or share a bit (one cut is not enough)"},
+	[CL_CORNER] = {"corner", "fails only the line through a corner region that misses "
+	               "the window: not a trivial reject at first, it is one after a cut"},
+	[CL_AXIS] = {"axis-aligned", "fails only vertical and horizontal lines: guard the "
+	             "slope's division (x1 == x0 or y1 == y0)"},
+	[CL_POINT] = {"points", "fails only one-point lines (both endpoints equal)"},
+	[CL_REVERSED] = {"reversed", "fails only the line from right to left: keep each "
+	                 "clipped endpoint in its own argument"},
+};
+
+/* The classes of clip_cases, in its order. */
+static const unsigned clip_class_of[] = {
+	1u << CL_INSIDE, 1u << CL_REJECT, 1u << CL_REJECT, 1u << CL_REJECT, 1u << CL_ONE,
+	1u << CL_ONE, 1u << CL_TWO, 1u << CL_TWO, 1u << CL_CORNER, 1u << CL_AXIS | 1u << CL_TWO,
+	1u << CL_AXIS | 1u << CL_TWO, 1u << CL_ONE, 1u << CL_POINT | 1u << CL_INSIDE,
+	1u << CL_POINT | 1u << CL_REJECT, 1u << CL_REVERSED | 1u << CL_ONE, 1u << CL_TWO,
+};
+
+static unsigned clip_classes_of(int k, const CheckState *st)
+{
+	(void)st;
+	return clip_class_of[k];
+}
+
 const CheckKind check_clip_kind = {
 	"cohen-sutherland", "CHECK_CLIP",
 	"int clip_line(double xmin, double ymin, double xmax, double ymax, double *x0, double *y0, "
@@ -131,7 +173,7 @@ const CheckKind check_clip_kind = {
 	"returns 1 (accept, endpoints clipped in place) or 0 (reject), compared with the core "
 	"within 1e-6",
 	NCLIP, prepare_clip, judge_clip, 1000, false, NULL,
-	NULL, 0, NULL, NULL, NULL,
+	clip_classes, CL_COUNT, clip_classes_of, NULL, NULL,
 };
 
 /* Transformations: a matrix (row by row, acting on columns (x, y, 1)) and a point. */
@@ -215,12 +257,48 @@ static bool judge_xf(int k, const RunResult *r, CheckState *st, char *msg, size_
 	const XfCase *x = &inst;
 	if (!returned_values(r, 2, msg, len))
 		return false;
-	PointF want = xf_apply(xf_matrix(x), x->p);
+	Mat3 m = xf_matrix(x);
+	PointF want = xf_apply(m, x->p);
 	if (near(r->value[0], want.x) && near(r->value[1], want.y))
 		return true;
+	/* m[col][row], as a student who multiplies (x, y, 1) as a row vector has it. */
+	double tx = m.m[0][0] * x->p.x + m.m[1][0] * x->p.y + m.m[2][0];
+	double ty = m.m[0][1] * x->p.x + m.m[1][1] * x->p.y + m.m[2][1];
+	if (near(r->value[0], tx) && near(r->value[1], ty))
+		st->fault = "reads the matrix transposed, m[col][row]: x' = m[0][0] x + m[0][1] y + "
+		            "m[0][2]";
 	snprintf(msg, len, "you computed (%.6g,%.6g), the matrix gives (%.6g,%.6g)", r->value[0],
 	         r->value[1], want.x, want.y);
 	return false;
+}
+
+enum { XC_MOVE, XC_SCALE, XC_ROTATE, XC_ABOUT, XC_REFLECT, XC_SHEAR, XC_COMPOSITE, XC_COUNT };
+
+static const CaseClass xf_classes[XC_COUNT] = {
+	[XC_MOVE] = {"translation", "fails only the identity and translations"},
+	[XC_SCALE] = {"scaling", "fails only scalings: x' = sx x, y' = sy y"},
+	[XC_ROTATE] = {"rotation", "fails only rotations: x' = x cos t - y sin t, y' = x sin t + "
+	               "y cos t, t in radians (degrees * pi / 180)"},
+	[XC_ABOUT] = {"about point", "fails only transformations about a point: translate it to "
+	              "the origin, transform, translate back"},
+	[XC_REFLECT] = {"reflection", "fails only reflections"},
+	[XC_SHEAR] = {"shear", "fails only the shear: x' = x + shx y"},
+	[XC_COMPOSITE] = {"composite", "fails only the composite: the matrix is the product, "
+	                  "the first transformation rightmost"},
+};
+
+static unsigned xf_classes_of(int k, const CheckState *st)
+{
+	(void)st;
+	switch (xf_cases[k].op) {
+	case XF_ID: case XF_TRANSLATE: return 1u << XC_MOVE;
+	case XF_SCALE: return 1u << XC_SCALE;
+	case XF_ROTATE: return 1u << XC_ROTATE;
+	case XF_ROTATE_ABOUT: case XF_SCALE_ABOUT: return 1u << XC_ABOUT;
+	case XF_SHEAR_X: return 1u << XC_SHEAR;
+	case XF_COMPOSITE: return 1u << XC_COMPOSITE;
+	default: return 1u << XC_REFLECT;
+	}
 }
 
 const CheckKind check_transform_kind = {
@@ -229,7 +307,7 @@ const CheckKind check_transform_kind = {
 	"(x', y', w) = m (x, y, 1), m[row][col]: translation, scaling, rotations, reflections, "
 	"shear and a composite, within 1e-6",
 	NXF, prepare_xf, judge_xf, 1000, false, NULL,
-	NULL, 0, NULL, NULL, NULL,
+	xf_classes, XC_COUNT, xf_classes_of, NULL, NULL,
 };
 
 /* Bezier curves: t and the control points. */
@@ -296,10 +374,32 @@ static bool judge_bezier(int k, const RunResult *r, CheckState *st, char *msg, s
 	return false;
 }
 
+enum { BC_LOW, BC_QUADRATIC, BC_CUBIC, BC_HIGHER, BC_ENDS, BC_COUNT };
+
+static const CaseClass bezier_classes[BC_COUNT] = {
+	[BC_LOW] = {"n = 1, 2", "fails only a single point and a line: n control points make a "
+	            "curve of degree n - 1"},
+	[BC_QUADRATIC] = {"quadratic", "fails only quadratics (n = 3)"},
+	[BC_CUBIC] = {"cubic", "fails only cubics (n = 4)"},
+	[BC_HIGHER] = {"degree 5", "fails only the quintic (n = 6): sum C(n-1, i) t^i "
+	               "(1-t)^(n-1-i) P_i for every i"},
+	[BC_ENDS] = {"t = 0, 1", "fails only the ends: the curve starts at P_0 and ends at "
+	             "P_(n-1)"},
+};
+
+static unsigned bezier_classes_of(int k, const CheckState *st)
+{
+	(void)st;
+	const BezierCase *b = &bezier_cases[k];
+	unsigned m = b->n <= 2 ? 1u << BC_LOW : b->n == 3 ? 1u << BC_QUADRATIC
+	           : b->n == 4 ? 1u << BC_CUBIC : 1u << BC_HIGHER;
+	return m | (b->t == 0 || b->t == 1 ? 1u << BC_ENDS : 0);
+}
+
 const CheckKind check_bezier_kind = {
 	"bezier", "CHECK_BEZIER",
 	"void bezier_point(double t, int n, const double *points, double *x, double *y)",
 	"the point at t of the curve with n control points (x0, y0, x1, y1, ...), within 1e-6",
 	NBEZIER, prepare_bezier, judge_bezier, 1000, false, NULL,
-	NULL, 0, NULL, NULL, NULL,
+	bezier_classes, BC_COUNT, bezier_classes_of, NULL, NULL,
 };

@@ -141,8 +141,8 @@ CHECK_JUDGE_SOURCES = src/check/records.h src/check/records.c \
 	src/check/verdict.h src/check/verdict.c \
 	src/check/case.c src/check/seed.c \
 	src/check/report.h src/check/report.c \
-	src/check/kinds.h src/check/line.c src/check/circle.c src/check/fill.c \
-	src/check/values.c
+	src/check/kinds.h src/check/line.c src/check/circle.c src/check/ellipse.c \
+	src/check/fill.c src/check/values.c
 cglab_SOURCES += src/check/check.h src/check/check.c \
 	src/check/compile.h src/check/compile.c \
 	src/check/sandbox.h src/check/sandbox.c \
