@@ -56,6 +56,8 @@ static double check_class(char **files, int jobs)
 	argv[n++] = "1";
 	argv[n++] = j;
 	argv[n] = NULL;
+	/* The child's freopen would write out a copy of what stdout holds. */
+	fflush(stdout);
 	double t0 = seconds();
 	pid_t pid = fork();
 	if (pid == 0) {
