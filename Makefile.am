@@ -49,7 +49,9 @@ libcgcore_a_SOURCES = \
 	src/core/fill_run.c \
 	include/cglab/trace_xform.h src/core/trace_xform.c \
 	include/cglab/trace_curve.h src/core/trace_curve.c \
-	include/cglab/trace_pipeline.h src/core/trace_pipeline.c
+	include/cglab/trace_pipeline.h src/core/trace_pipeline.c \
+	include/cglab/prng.h src/core/prng.c \
+	include/cglab/exercise.h src/core/exercise.c src/core/exercise_mark.c
 
 ## The core's PNG writer, apart: only the program and its tests need libpng.
 libcgpng_a_SOURCES = include/cglab/pngout.h src/core/pngout.c
@@ -114,6 +116,7 @@ libcgapp_a_SOURCES = \
 	src/app/shellkeys.h src/app/shellkeys.c \
 	src/app/snapshot.h src/app/snapshot.c \
 	src/app/trace_export.h src/app/trace_export.c \
+	src/app/csvread.h src/app/csvread.c \
 	src/app/uiscale.h src/app/uiscale.c \
 	src/app/helpview.h src/app/helpview.c \
 	src/app/home.h src/app/home.c \
@@ -127,7 +130,8 @@ XLIB_HELPERS = \
 	src/xlib/xerror.h src/xlib/xerror.c \
 	src/xlib/wmwindow.h src/xlib/wmwindow.c
 libcgheadless_a_SOURCES = src/headless/render.h src/headless/render.c \
-	src/headless/trace.h src/headless/trace.c
+	src/headless/trace.h src/headless/trace.c \
+	src/headless/exercise.h src/headless/exercise.c
 
 libcgx11_a_SOURCES = \
 	src/x11/x11.h src/x11/loop.c \

@@ -13,6 +13,7 @@
 #include "app/options.h"
 #include "check/check.h"
 #include "config.h"
+#include "headless/exercise.h"
 #include "headless/render.h"
 #include "headless/trace.h"
 #include "ui/runview.h"
@@ -71,6 +72,9 @@ int main(int argc, char **argv)
 	/* --check takes its own arguments (src/check/check.h). */
 	if (argc >= 2 && !strcmp(argv[1], "--check"))
 		return check(argv[0], argc - 2, argv + 2);
+	/* So does --exercise (src/headless/exercise.h). */
+	if (argc >= 2 && !strcmp(argv[1], "--exercise"))
+		return exercise_run(argc - 2, argv + 2);
 	Options o;
 	char err[256];
 	if (!options_parse(argc, argv, &o, err, sizeof err)) {

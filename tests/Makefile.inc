@@ -30,6 +30,7 @@ UNIT_SUITES += tests/test_textlog tests/test_text_layout
 UNIT_SUITES += tests/test_page tests/test_journal
 ## Every lab's trace table in the window at three sizes: every column reachable.
 UNIT_SUITES += tests/test_tableview
+UNIT_SUITES += tests/test_exercise
 ## The canvas suite again, on a canvas built without its run-time-chosen
 ## AVX2 span fill, so that the baseline paths are tested on every processor.
 UNIT_SUITES += tests/test_canvas_baseline
@@ -46,6 +47,7 @@ SCRIPT_TESTS += tests/test_outputs.sh
 SCRIPT_TESTS += tests/test_api_docs.sh
 ## The journal page, read back with poppler (pdftotext, pdfinfo, pdfimages).
 SCRIPT_TESTS += tests/test_journal_cli.sh
+SCRIPT_TESTS += tests/test_exercise_cli.sh
 X_SUITES += tests/test_xrecord tests/test_xresources
 X_SUITES += tests/test_xsteps tests/test_xfill
 

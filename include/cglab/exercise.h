@@ -1,0 +1,109 @@
+#ifndef CGLAB_EXERCISE_H
+#define CGLAB_EXERCISE_H
+
+/*
+ * Predict-then-reveal exercises: a task for an algorithm that steps,
+ * generated from a seed (a student's roll number), and the marking of a
+ * student's answer table against the task's trace table (cglab/trace.h).
+ *
+ * Generation.  A task is drawn with SplitMix64 (prng.h) from the seed
+ * alone, so the same seed gives the same task on every machine.  Every
+ * task's table has 10 to 20 rows, and the draws aim at the cases an exam
+ * asks about:
+ *   lines (bresenham, dda): 10-20 rows; a steep (y-major) line, endpoints
+ *     given against the walk's direction (the walk exchanges them), a
+ *     falling minor coordinate, each drawn with probability 1/2; and with
+ *     probability 1/2 a line with a tie (Bresenham: p_k = 0 at some step;
+ *     DDA: a minor value exactly half way, .5), where the line's lengths
+ *     allow one;
+ *   circles (circle, bresenham-circle): a radius whose first octant takes
+ *     10-20 rows.
+ * The drawing order of the draws is part of the contract (the test pins a
+ * table of seed -> task): change it and every student's task changes.
+ *
+ * Marking.  A student's row k is compared cell by cell with the key's row
+ * k: each cell is read as words and numbers; the words must match (case
+ * and spaces aside), integers of the key exactly, the key's other numbers
+ * within EXERCISE_TOLERANCE.  A tie accepts either pixel: Bresenham's
+ * p_k = 0 either candidate (and the rows after follow the student's
+ * choice: a walk that takes ties the other way, "p > 0 steps
+ * diagonally", is right throughout), the DDA's .5 either rounding.
+ */
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "cglab/trace.h"
+
+typedef enum {
+	EXERCISE_BRESENHAM,
+	EXERCISE_DDA,
+	EXERCISE_CIRCLE,
+	EXERCISE_BRESENHAM_CIRCLE,
+	EXERCISE_ALGO_COUNT,
+} ExerciseAlgo;
+
+enum { EXERCISE_MIN_ROWS = 10, EXERCISE_MAX_ROWS = 20 };
+
+/* Reals of the key are accepted this close (two decimals, rounded or cut). */
+#define EXERCISE_TOLERANCE 0.01
+
+typedef struct {
+	ExerciseAlgo algo;
+	uint64_t seed;
+	int x0, y0, x1, y1; /* lines */
+	int r;              /* circles */
+} ExerciseTask;
+
+/* exercise_name is the algorithm's --trace name ("bresenham", ...). */
+const char *exercise_name(ExerciseAlgo a);
+/* exercise_lookup finds an algorithm by its --trace name. */
+bool exercise_lookup(const char *name, ExerciseAlgo *out);
+
+/* exercise_generate draws the task of seed for algorithm a. */
+void exercise_generate(ExerciseAlgo a, uint64_t seed, ExerciseTask *t);
+
+/* exercise_args writes the task as `cglab --trace ALGO`'s arguments ("20 10 30 18"). */
+void exercise_args(const ExerciseTask *t, char *buf, size_t len);
+
+/* exercise_statement writes the task in one sentence, as a sheet asks it. */
+void exercise_statement(const ExerciseTask *t, char *buf, size_t len);
+
+/* exercise_key is the task's trace table (NULL when memory runs out). */
+Trace *exercise_key(const ExerciseTask *t);
+
+/* The marking of one answer table, row by row. */
+typedef enum {
+	MARK_RIGHT,
+	MARK_RIGHT_TIE, /* right, the tie taken the other way */
+	MARK_WRONG,
+} MarkVerdict;
+
+typedef struct {
+	MarkVerdict verdict;
+	size_t col;                       /* MARK_WRONG: the first wrong cell */
+	TraceCell expected[TRACE_MAX_COLS]; /* the row the rule gives here */
+	bool tie;                         /* the step is a tie ... */
+	TraceCell other[TRACE_MAX_COLS];  /* ... and this row is right too */
+} Mark;
+
+typedef struct ExerciseMarker ExerciseMarker;
+
+/* exercise_marker_new marks answers to t's key (NULL when memory runs out). */
+ExerciseMarker *exercise_marker_new(const ExerciseTask *t);
+void exercise_marker_free(ExerciseMarker *m);
+/* The key's table, owned by the marker: its columns, rows and notes. */
+Trace *exercise_marker_key(ExerciseMarker *m);
+
+/*
+ * exercise_mark marks row k = 0, 1, ... in turn: cells are the student's
+ * ncols texts, or NULL for a missing row (the walk then goes on as the
+ * key does).  false only when memory ran out.
+ */
+bool exercise_mark(ExerciseMarker *m, const char *const *cells, Mark *out);
+
+/* exercise_cell_matches tells whether a student's text is right for the key's cell. */
+bool exercise_cell_matches(const TraceCell *key, const char *answer);
+
+#endif

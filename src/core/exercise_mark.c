@@ -1,0 +1,220 @@
+/*
+ * Marking a student's answer table (cglab/exercise.h): the rows in turn
+ * against the key, a tie accepting either pixel.
+ */
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cglab/exercise.h"
+#include "cglab/trace_line.h"
+
+/*
+ * Bresenham's walk as the student took it: the normalised line (the
+ * key's), the pixel (a, b) on the major and minor axes and p_k.  A tie
+ * taken the other way goes on from the other candidate with the p < 0
+ * update, so the rows after it are marked against that walk.
+ */
+typedef struct {
+	BresenhamTrace line;
+	int64_t a, b, p;
+} Walk;
+
+struct ExerciseMarker {
+	ExerciseTask task;
+	Trace *key;
+	int64_t k; /* the next row to mark */
+	Walk walk;
+};
+
+ExerciseMarker *exercise_marker_new(const ExerciseTask *t)
+{
+	ExerciseMarker *m = calloc(1, sizeof *m);
+	if (!m)
+		return NULL;
+	m->task = *t;
+	m->key = exercise_key(t);
+	if (!m->key) {
+		free(m);
+		return NULL;
+	}
+	if (t->algo == EXERCISE_BRESENHAM) {
+		Walk *w = &m->walk;
+		bresenham_trace_init(&w->line, t->x0, t->y0, t->x1, t->y1);
+		w->a = w->line.a0;
+		w->b = w->line.b0;
+		w->p = 2 * w->line.dy - w->line.dx;
+	}
+	return m;
+}
+
+void exercise_marker_free(ExerciseMarker *m)
+{
+	if (!m)
+		return;
+	trace_free(m->key);
+	free(m);
+}
+
+Trace *exercise_marker_key(ExerciseMarker *m)
+{
+	return m->key;
+}
+
+/* A cell's next token: a number (sign, digits, a point, an exponent) or one other character. */
+typedef struct {
+	bool number;
+	double value;
+	bool integer; /* a number without a point or an exponent */
+	char c;       /* not a number: the character, lower case */
+} Token;
+
+static const char *next_token(const char *s, Token *t)
+{
+	while (isspace((unsigned char)*s))
+		s++;
+	if (!*s)
+		return NULL;
+	const char *p = s;
+	if (*p == '+' || *p == '-')
+		p++;
+	size_t ndigits = 0;
+	for (; isdigit((unsigned char)*p); p++)
+		ndigits++;
+	bool integer = true;
+	if (*p == '.') {
+		integer = false;
+		for (p++; isdigit((unsigned char)*p); p++)
+			ndigits++;
+	}
+	if (!ndigits) { /* not a number: one character */
+		*t = (Token){.number = false, .c = (char)tolower((unsigned char)*s)};
+		return s + 1;
+	}
+	if (*p == 'e' || *p == 'E') {
+		const char *e = p + 1;
+		if (*e == '+' || *e == '-')
+			e++;
+		if (isdigit((unsigned char)*e)) {
+			integer = false;
+			while (isdigit((unsigned char)*e))
+				e++;
+			p = e;
+		}
+	}
+	char num[64];
+	size_t len = (size_t)(p - s) < sizeof num - 1 ? (size_t)(p - s) : sizeof num - 1;
+	memcpy(num, s, len);
+	num[len] = 0;
+	*t = (Token){.number = true, .value = strtod(num, NULL), .integer = integer};
+	return p;
+}
+
+bool exercise_cell_matches(const TraceCell *key, const char *answer)
+{
+	const char *k = key->text, *a = answer;
+	for (;;) {
+		Token tk, ta;
+		k = next_token(k, &tk);
+		a = next_token(a, &ta);
+		if (!k || !a)
+			return !k && !a;
+		if (tk.number != ta.number)
+			return false;
+		if (!tk.number && tk.c != ta.c)
+			return false;
+		/* The slack covers the decimal reading of a tolerance's edge (2.51 for 2.5). */
+		if (tk.number && (tk.integer ? ta.value != tk.value
+		                             : !(fabs(ta.value - tk.value) <= EXERCISE_TOLERANCE + 1e-9)))
+			return false;
+	}
+}
+
+static void cell_int(TraceCell *c, int64_t v)
+{
+	snprintf(c->text, sizeof c->text, "%lld", (long long)v);
+	c->numeric = true;
+}
+
+/* Bresenham's row k from the walk: p_k and the rule's pixel; at p_k = 0 the other one too. */
+static void walk_rows(const Walk *w, int64_t k, Mark *out)
+{
+	int64_t a = w->a + 1, diag = w->b + w->line.sy;
+	int64_t chosen = w->p >= 0 ? diag : w->b, other = w->p >= 0 ? w->b : diag;
+	TraceCell *rows[2] = {out->expected, out->other};
+	int64_t minor[2] = {chosen, other};
+	for (int i = 0; i < 2; i++) {
+		cell_int(&rows[i][0], k);
+		cell_int(&rows[i][1], w->p);
+		cell_int(&rows[i][2], w->line.xmajor ? a : minor[i]);
+		cell_int(&rows[i][3], w->line.xmajor ? minor[i] : a);
+	}
+	out->tie = w->p == 0;
+}
+
+/* The step the student took (diagonal or not): the rule's, unless a tie went the other way. */
+static void walk_advance(Walk *w, bool diagonal)
+{
+	w->a++;
+	if (diagonal) {
+		w->b += w->line.sy;
+		w->p += 2 * w->line.dy - 2 * w->line.dx;
+	} else {
+		w->p += 2 * w->line.dy;
+	}
+}
+
+/*
+ * The DDA's row k is a tie when the exact minor value b0 + k db / n is
+ * half way between two pixels: 2 k |db| = n (mod 2n).  floor(v + 1/2)
+ * took the upper; the other row has the lower.
+ */
+static void dda_other(const ExerciseTask *t, int64_t k, Mark *out, size_t ncols)
+{
+	DdaTrace d;
+	dda_trace_init(&d, t->x0, t->y0, t->x1, t->y1, LINE_DDA);
+	int64_t adb = d.db < 0 ? -d.db : d.db;
+	out->tie = d.n > 0 && (2 * k * adb) % (2 * d.n) == d.n;
+	if (!out->tie)
+		return;
+	memcpy(out->other, out->expected, ncols * sizeof out->other[0]);
+	TraceCell *minor = &out->other[d.xmajor ? 4 : 3];
+	cell_int(minor, strtoll(minor->text, NULL, 10) - 1);
+}
+
+static bool row_matches(const TraceCell *key, const char *const *cells, size_t ncols,
+                        size_t *first_wrong)
+{
+	for (size_t i = 0; i < ncols; i++)
+		if (!exercise_cell_matches(&key[i], cells[i])) {
+			if (first_wrong)
+				*first_wrong = i;
+			return false;
+		}
+	return true;
+}
+
+bool exercise_mark(ExerciseMarker *m, const char *const *cells, Mark *out)
+{
+	size_t ncols = trace_cols(m->key);
+	memset(out, 0, sizeof *out);
+	if (m->task.algo == EXERCISE_BRESENHAM) {
+		walk_rows(&m->walk, m->k, out);
+	} else {
+		if (!trace_row(m->key, m->k, out->expected))
+			return false;
+		if (m->task.algo == EXERCISE_DDA)
+			dda_other(&m->task, m->k, out, ncols);
+	}
+	out->verdict = MARK_WRONG;
+	if (cells && row_matches(out->expected, cells, ncols, &out->col))
+		out->verdict = MARK_RIGHT;
+	else if (cells && out->tie && row_matches(out->other, cells, ncols, NULL))
+		out->verdict = MARK_RIGHT_TIE;
+	if (m->task.algo == EXERCISE_BRESENHAM)
+		walk_advance(&m->walk, (m->walk.p >= 0) != (out->verdict == MARK_RIGHT_TIE));
+	m->k++;
+	return true;
+}

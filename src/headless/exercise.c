@@ -1,0 +1,345 @@
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "cglab/exercise.h"
+#include "app/csvread.h"
+#include "app/number.h"
+#include "app/trace_export.h"
+#include "headless/exercise.h"
+
+enum { SEED_MAX = 2147483647, LINE_MAX_BYTES = 4096 };
+
+static void list_algos(FILE *f)
+{
+	fputs("Usage: cglab --exercise ALGO --seed N --task|--key|--answers FILE\n"
+	      "A task for each seed (a student's roll number), 10 to 20 rows of the\n"
+	      "algorithm's trace table.  ALGO is one of:\n", f);
+	for (int a = 0; a < EXERCISE_ALGO_COUNT; a++)
+		fprintf(f, "  %s\n", exercise_name((ExerciseAlgo)a));
+}
+
+/* The student's answer table as read: the cells of each row by k, and where. */
+typedef struct {
+	char *text;              /* the line's cells, split in place */
+	char *cells[TRACE_MAX_COLS];
+	long line;               /* the first line with row k, 0 when none */
+	bool bad;                /* malformed or given twice: not marked */
+} Answer;
+
+typedef struct {
+	const char *path;        /* as named in messages */
+	int64_t right, ties, wrong, missing, malformed;
+} Tally;
+
+/* A numeric column of the key needs a number: one token that strtod reads whole. */
+static bool is_number(const char *s)
+{
+	char *end;
+	if (!*s)
+		return false;
+	errno = 0;
+	(void)strtod(s, &end);
+	return !*end && (*s == '-' || *s == '+' || *s == '.' || (*s >= '0' && *s <= '9'));
+}
+
+static bool header_matches(char **cells, size_t n, const Trace *key)
+{
+	if (n != trace_cols(key))
+		return false;
+	for (size_t i = 0; i < n; i++)
+		if (strcasecmp(csv_trim(cells[i]), trace_header(key, i)))
+			return false;
+	return true;
+}
+
+static void write_header(FILE *f, const Trace *key)
+{
+	for (size_t i = 0; i < trace_cols(key); i++)
+		fprintf(f, "%s%s", i ? "," : "", trace_header(key, i));
+}
+
+/*
+ * Reads one data line into answers (by its k); a malformed line is named
+ * on stdout and counted.  numeric[i] tells whether the key's column i is
+ * a number.  line (allocated) is kept in answers[k].text, or freed.
+ */
+static void read_row(char *line, long lineno, Trace *key, const bool *numeric, Answer *answers,
+                     Tally *tally)
+{
+	size_t ncols = trace_cols(key), n;
+	char *cells[TRACE_MAX_COLS], why[128];
+	const char *path = tally->path;
+	if (!csv_split(line, cells, ncols, &n, why, sizeof why)) {
+		printf("%s:%ld: malformed: %s\n", path, lineno, why);
+		tally->malformed++;
+		free(line);
+		return;
+	}
+	if (n != ncols) {
+		printf("%s:%ld: malformed: expected %zu cells (", path, lineno, ncols);
+		write_header(stdout, key);
+		printf("), got %zu\n", n);
+		tally->malformed++;
+		free(line);
+		return;
+	}
+	long k;
+	char *kt = csv_trim(cells[0]);
+	int64_t rows = trace_rows(key);
+	if (!parse_whole(kt, 0, (long)rows - 1, &k)) {
+		printf("%s:%ld: malformed: %s '%s' is not a row of this task (0 to %lld)\n", path, lineno,
+		       trace_header(key, 0), kt, (long long)rows - 1);
+		tally->malformed++;
+		free(line);
+		return;
+	}
+	if (answers[k].line) {
+		printf("%s:%ld: malformed: row %s = %ld again (first on line %ld)\n", path, lineno,
+		       trace_header(key, 0), k, answers[k].line);
+		tally->malformed++;
+		answers[k].bad = true; /* neither copy is marked */
+		free(line);
+		return;
+	}
+	answers[k].text = line;
+	answers[k].line = lineno;
+	for (size_t i = 1; i < ncols; i++) {
+		char *c = csv_trim(cells[i]);
+		if (!*c || (numeric[i] && !is_number(c))) {
+			printf("%s:%ld: malformed: row %s = %ld: %s %s%s%s\n", path, lineno,
+			       trace_header(key, 0), k, trace_header(key, i), *c ? "'" : "is empty", c,
+			       *c ? "' is not a number" : "");
+			tally->malformed++;
+			answers[k].bad = true;
+			return;
+		}
+		cells[i] = c;
+	}
+	memcpy(answers[k].cells, cells, sizeof cells);
+}
+
+/* Marks the rows in order of k: wrong and tie rows and missing ones named. */
+static bool mark_rows(ExerciseMarker *m, Answer *answers, Tally *tally)
+{
+	Trace *key = exercise_marker_key(m);
+	const char *k_name = trace_header(key, 0);
+	for (int64_t k = 0; k < trace_rows(key); k++) {
+		Answer *a = &answers[k];
+		Mark mk;
+		bool given = a->line && !a->bad;
+		if (!exercise_mark(m, given ? (const char *const *)a->cells : NULL, &mk))
+			return false;
+		if (a->bad)
+			continue; /* malformed, named already */
+		if (!a->line) {
+			printf("%s: row %s = %lld is missing\n", tally->path, k_name, (long long)k);
+			tally->missing++;
+		} else if (mk.verdict == MARK_RIGHT) {
+			tally->right++;
+		} else if (mk.verdict == MARK_RIGHT_TIE) {
+			printf("%s:%ld: row %s = %lld: right, the tie taken the other way\n", tally->path,
+			       a->line, k_name, (long long)k);
+			tally->right++;
+			tally->ties++;
+		} else {
+			printf("%s:%ld: row %s = %lld: wrong: %s is %s, the key has %s%s%s", tally->path,
+			       a->line, k_name, (long long)k, trace_header(key, mk.col), a->cells[mk.col],
+			       mk.expected[mk.col].text, mk.tie ? " (a tie: or " : "",
+			       mk.tie ? mk.other[mk.col].text : "");
+			if (mk.tie)
+				fputs(")", stdout);
+			fputs("\n", stdout);
+			tally->wrong++;
+		}
+	}
+	return true;
+}
+
+/* Marks the file at path (- for standard input); the exit status. */
+static int mark_file(const ExerciseTask *task, const char *path)
+{
+	FILE *f = strcmp(path, "-") ? fopen(path, "r") : stdin;
+	const char *name = strcmp(path, "-") ? path : "standard input";
+	if (!f) {
+		fprintf(stderr, "cglab: --exercise: %s: %s\n", name, strerror(errno));
+		return 2;
+	}
+	ExerciseMarker *m = exercise_marker_new(task);
+	Trace *key = m ? exercise_marker_key(m) : NULL;
+	int64_t rows = key ? trace_rows(key) : 0;
+	Answer *answers = key ? calloc((size_t)rows, sizeof *answers) : NULL;
+	TraceCell first[TRACE_MAX_COLS];
+	bool numeric[TRACE_MAX_COLS] = {false};
+	if (!answers || !trace_row(key, 0, first)) {
+		fprintf(stderr, "cglab: --exercise: out of memory\n");
+		free(answers);
+		exercise_marker_free(m);
+		if (f != stdin)
+			fclose(f);
+		return 2;
+	}
+	for (size_t i = 0; i < trace_cols(key); i++)
+		numeric[i] = first[i].numeric;
+	Tally tally = {name, 0, 0, 0, 0, 0};
+	char *line = NULL;
+	size_t cap = 0;
+	ssize_t got;
+	long lineno = 0;
+	bool header = false, nomem = false;
+	while (!nomem && (got = getline(&line, &cap, f)) >= 0) {
+		lineno++;
+		if (got && line[got - 1] == '\n')
+			line[--got] = 0;
+		/* A spreadsheet's UTF-8 byte order mark before the header. */
+		char *text = lineno == 1 && !strncmp(line, "\xef\xbb\xbf", 3) ? line + 3 : line;
+		if (!*csv_trim(text))
+			continue; /* a blank line */
+		if (!header) {
+			char *cells[TRACE_MAX_COLS], why[128];
+			size_t n;
+			if (!csv_split(text, cells, TRACE_MAX_COLS, &n, why, sizeof why) ||
+			    !header_matches(cells, n > TRACE_MAX_COLS ? 0 : n, key)) {
+				printf("%s:%ld: malformed: expected the header ", name, lineno);
+				write_header(stdout, key);
+				puts(", the key's columns");
+				tally.malformed++;
+				break;
+			}
+			header = true;
+			continue;
+		}
+		char *copy = strdup(text);
+		if (!copy)
+			nomem = true;
+		else
+			read_row(copy, lineno, key, numeric, answers, &tally);
+	}
+	int status = 2;
+	if (ferror(f)) {
+		fprintf(stderr, "cglab: --exercise: %s: %s\n", name, strerror(errno));
+	} else if (nomem || (header && !mark_rows(m, answers, &tally))) {
+		fprintf(stderr, "cglab: --exercise: out of memory\n");
+	} else {
+		if (!header && !tally.malformed) {
+			printf("%s: malformed: empty, expected the header ", name);
+			write_header(stdout, key);
+			puts("");
+			tally.malformed++;
+		}
+		printf("%s: %lld of %lld rows right", name, (long long)tally.right, (long long)rows);
+		if (tally.ties)
+			printf(" (%lld with a tie taken the other way)", (long long)tally.ties);
+		printf(", %lld wrong, %lld missing, %lld malformed\n", (long long)tally.wrong,
+		       (long long)tally.missing, (long long)tally.malformed);
+		status = tally.missing || tally.malformed ? 2 : tally.wrong ? 1 : 0;
+	}
+	free(line);
+	for (int64_t k = 0; k < rows; k++)
+		free(answers[k].text);
+	free(answers);
+	exercise_marker_free(m);
+	if (f != stdin)
+		fclose(f);
+	return status;
+}
+
+/* Reads --seed's value: a whole number from 0 to SEED_MAX. */
+static bool seed_parse(const char *s, uint64_t *out)
+{
+	long v;
+	if (!parse_whole(s, 0, SEED_MAX, &v))
+		return false;
+	*out = (uint64_t)v;
+	return true;
+}
+
+static int usage_error(const char *fmt, const char *what)
+{
+	fputs("cglab: --exercise: ", stderr);
+	fprintf(stderr, fmt, what);
+	fputs(" (cglab --exercise help)\n", stderr);
+	return 2;
+}
+
+static int print_task(const ExerciseTask *t)
+{
+	char statement[256], args[128];
+	exercise_statement(t, statement, sizeof statement);
+	exercise_args(t, args, sizeof args);
+	Trace *key = exercise_key(t);
+	if (!key) {
+		fprintf(stderr, "cglab: --exercise: out of memory\n");
+		return 1;
+	}
+	printf("%s\n%lld rows: ", statement, (long long)trace_rows(key));
+	write_header(stdout, key);
+	printf("\n(cglab --trace %s %s)\n", exercise_name(t->algo), args);
+	trace_free(key);
+	return fflush(stdout) ? 1 : 0;
+}
+
+static int print_key(const ExerciseTask *t)
+{
+	Trace *key = exercise_key(t);
+	if (!key) {
+		fprintf(stderr, "cglab: --exercise: out of memory\n");
+		return 1;
+	}
+	TraceLimits lim = trace_limits_default();
+	TraceWriteStatus st = trace_write(stdout, key, TRACE_CSV, &lim, NULL);
+	trace_free(key);
+	if (st != TRACE_WRITTEN || fflush(stdout)) {
+		fprintf(stderr, "cglab: --exercise: standard output: %s\n",
+		        st == TRACE_NO_MEMORY ? "out of memory" : strerror(errno));
+		return 1;
+	}
+	return 0;
+}
+
+int exercise_run(int argc, char **argv)
+{
+	if (argc < 1)
+		return usage_error("%sneeds an algorithm", "");
+	if (!strcmp(argv[0], "help") || !strcmp(argv[0], "--help")) {
+		list_algos(stdout);
+		return 0;
+	}
+	ExerciseAlgo algo;
+	if (!exercise_lookup(argv[0], &algo))
+		return usage_error("unknown algorithm '%s'", argv[0]);
+	const char *seed = NULL, *answers = NULL, *action = NULL;
+	for (int i = 1; i < argc; i++) {
+		const char *a = argv[i];
+		bool takes = !strcmp(a, "--seed") || !strcmp(a, "--answers");
+		if (takes && i + 1 >= argc)
+			return usage_error("option '%s' needs a value", a);
+		if (!strcmp(a, "--seed")) {
+			seed = argv[++i];
+			continue;
+		}
+		if (strcmp(a, "--task") && strcmp(a, "--key") && strcmp(a, "--answers"))
+			return usage_error("unknown option '%s'", a);
+		if (action)
+			return usage_error("%s: one of --task, --key and --answers at a time", a);
+		action = a;
+		if (takes)
+			answers = argv[++i];
+	}
+	uint64_t n;
+	if (!seed)
+		return usage_error("%sneeds --seed N", "");
+	if (!seed_parse(seed, &n))
+		return usage_error("bad --seed '%s': expected a whole number from 0 to 2147483647", seed);
+	if (!action)
+		return usage_error("%sneeds --task, --key or --answers FILE", "");
+	ExerciseTask t;
+	exercise_generate(algo, n, &t);
+	if (!strcmp(action, "--task"))
+		return print_task(&t);
+	if (!strcmp(action, "--key"))
+		return print_key(&t);
+	return mark_file(&t, answers);
+}

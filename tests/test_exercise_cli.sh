@@ -1,0 +1,145 @@
+#!/bin/sh
+# cglab --exercise as a teacher's script meets it: every task's key is the
+# --trace table of that task, and answer tables are marked with exit status
+# 0 (all right), 1 (some wrong) or 2 (a malformed or missing row, each named
+# with the file and its line).  Prints "N passed, N failed".
+. "$(dirname "$0")/harness.sh"
+
+# task_args ALGO SEED: the task's --trace arguments, from the last line of --task.
+task_args() {
+	"$CGLAB" --exercise "$1" --seed "$2" --task | sed -n 's/^(cglab --trace [a-z-]* \(.*\))$/\1/p'
+}
+
+# The key of each task of a class of 60 equals cglab --trace's CSV of that task.
+for algo in bresenham dda circle bresenham-circle; do
+	differ=""
+	for seed in $(seq 1 60); do
+		args=$(task_args "$algo" "$seed")
+		# shellcheck disable=SC2086 # the arguments are words
+		"$CGLAB" --trace "$algo" $args --format csv >"$tmp/trace.csv" 2>&1
+		"$CGLAB" --exercise "$algo" --seed "$seed" --key >"$tmp/key.csv" 2>&1
+		if [ -z "$args" ] || ! cmp -s "$tmp/trace.csv" "$tmp/key.csv"; then
+			differ="$differ $seed"
+		fi
+	done
+	check "$algo: the key of seeds 1-60 is --trace's table${differ:+ (not for seeds$differ)}" \
+		'[ -z "$differ" ]'
+done
+
+# marks WANT FILE ALGO SEED DESCRIPTION: marks FILE, expecting exit status WANT.
+marks() {
+	exits "$1" "$5" "$CGLAB" --exercise "$3" --seed "$4" --answers "$2"
+}
+# has PATTERN DESCRIPTION: the last marking's output holds a line matching PATTERN.
+has() {
+	if grep -q -- "$1" "$tmp/out"; then ok "$2"; else bad "$2: no '$1' in: $(cat "$tmp/out")"; fi
+}
+
+# Bresenham, seed 2: (35, 11) to (19, 23), a tie (p = 0) at k = 1 and k = 5.
+"$CGLAB" --exercise bresenham --seed 2 --key >"$tmp/b.csv"
+if marks 0 "$tmp/b.csv" bresenham 2 "the key itself"; then
+	has "^$tmp/b.csv: 16 of 16 rows right, 0 wrong, 0 missing, 0 malformed$" "the key: all right"
+fi
+
+# A student's slip at k = 2 (y 22 for 21), saved by a spreadsheet (CRLF, a
+# byte order mark, a cell in quotes).
+sed -e '1s/^/\xef\xbb\xbf/' -e '4s/,21$/,22/' -e '3s/,\([0-9]*\)$/,"\1"/' -e 's/$/\r/' \
+	"$tmp/b.csv" >"$tmp/wrong.csv"
+if marks 1 "$tmp/wrong.csv" bresenham 2 "a wrong row"; then
+	has "^$tmp/wrong.csv:4: row k = 2: wrong: y is 22, the key has 21$" "the wrong row named"
+	has "15 of 16 rows right, 1 wrong" "the wrong row counted"
+fi
+
+# The tie at k = 1 taken the other way, p > 0 stepping diagonally: (21, 22),
+# and the rows after it on that walk (p = 24, 16, 8, 0, 24, ...).
+awk -F, 'BEGIN { OFS = "," }
+	NR == 1 { print; next }
+	NR == 2 { x = 19; y = 23; dx = 16; dy = 12; p = 2 * dy - dx }
+	{ x++; if (p > 0) y--; print NR - 2, p, x, y; p += p > 0 ? 2 * dy - 2 * dx : 2 * dy }' \
+	"$tmp/b.csv" >"$tmp/tie.csv"
+check "the other tie rule's table differs from the key" '! cmp -s "$tmp/tie.csv" "$tmp/b.csv"'
+if marks 0 "$tmp/tie.csv" bresenham 2 "ties taken the other way"; then
+	has "^$tmp/tie.csv:3: row k = 1: right, the tie taken the other way$" "the tie named"
+	has "16 of 16 rows right (" "every row of the other tie rule right"
+fi
+
+# The DDA's .5 rounded down: seed 3's k = 6, x = 39.5, px 39 for 40; and two decimals.
+"$CGLAB" --exercise dda --seed 3 --key >"$tmp/d.csv"
+sed -e '8s/^6,39.5,28,40,28$/6,39.5,28,39,28/' -e '3s/37.416666666667/37.42/' "$tmp/d.csv" >"$tmp/dtie.csv"
+if marks 0 "$tmp/dtie.csv" dda 3 "a DDA tie rounded down, two decimals"; then
+	has "^$tmp/dtie.csv:8: row k = 6: right, the tie taken the other way$" "the DDA tie named"
+fi
+sed -e '8s/^6,39.5,28,40,28$/6,39.5,28,38,28/' -e '3s/37.416666666667/37.4/' "$tmp/d.csv" >"$tmp/dbad.csv"
+if marks 1 "$tmp/dbad.csv" dda 3 "a DDA pixel two off, a real one decimal"; then
+	has "^$tmp/dbad.csv:8: row k = 6: wrong: px is 38, the key has 40 (a tie: or 39)$" "the pixel named"
+	has "^$tmp/dbad.csv:3: row k = 1: wrong: x is 37.4, the key has 37.416666666667$" "the real named"
+fi
+
+# Malformed rows, each named with its line, and missing rows named; nothing scored silently.
+{
+	echo "k,p,x,y"
+	echo "0,8,20,22"          # right
+	echo "1,0,21"             # 3 cells
+	echo "2,-8,22,x"          # not a number
+	echo "3,16,23,"           # empty
+	echo "4,8,24,19"          # right
+	echo "4,8,24,19"          # again
+	echo "99,0,0,0"           # no such row
+	echo '6,"-8,26,18'        # a quote not closed
+	echo "7,-16,27,18"        # wrong
+} >"$tmp/bad.csv"
+if marks 2 "$tmp/bad.csv" bresenham 2 "malformed and missing rows"; then
+	has "^$tmp/bad.csv:3: malformed: expected 4 cells (k,p,x,y), got 3$" "too few cells"
+	has "^$tmp/bad.csv:4: malformed: row k = 2: y 'x' is not a number$" "not a number"
+	has "^$tmp/bad.csv:5: malformed: row k = 3: y is empty$" "an empty cell"
+	has "^$tmp/bad.csv:7: malformed: row k = 4 again (first on line 6)$" "a row twice"
+	has "^$tmp/bad.csv:8: malformed: k '99' is not a row of this task (0 to 15)$" "no such row"
+	has "^$tmp/bad.csv:9: malformed: cell 2: a quote is not closed$" "an open quote"
+	has "^$tmp/bad.csv:10: row k = 7: wrong: p is -16, the key has 16$" "a wrong row among them"
+	has "^$tmp/bad.csv: row k = 1 is missing$" "a row with too few cells is missing"
+	has "^$tmp/bad.csv: row k = 15 is missing$" "the last row missing"
+	has "^$tmp/bad.csv: 1 of 16 rows right, 1 wrong, 11 missing, 6 malformed$" "the summary"
+fi
+
+# Only the header, or not even that.
+head -1 "$tmp/b.csv" >"$tmp/header.csv"
+if marks 2 "$tmp/header.csv" bresenham 2 "no rows"; then
+	has "^$tmp/header.csv: row k = 0 is missing$" "an empty table's rows missing"
+fi
+echo "x,y" >"$tmp/nohead.csv"
+if marks 2 "$tmp/nohead.csv" bresenham 2 "another table's header"; then
+	has "^$tmp/nohead.csv:1: malformed: expected the header k,p,x,y, the key's columns$" "the header named"
+fi
+: >"$tmp/empty.csv"
+if marks 2 "$tmp/empty.csv" bresenham 2 "an empty file"; then
+	has "^$tmp/empty.csv: malformed: empty, expected the header k,p,x,y$" "an empty file named"
+fi
+if marks 2 "$tmp/none.csv" bresenham 2 "a file that is not there"; then
+	check "the missing file named on stderr" \
+		'grep -q "^cglab: --exercise: $tmp/none.csv: No such file or directory$" "$tmp/err"'
+fi
+if exits 0 "answers from standard input" sh -c '"$CGLAB" --exercise bresenham --seed 2 --answers - <"$1"' sh "$tmp/b.csv"; then
+	has "^standard input: 16 of 16 rows right" "standard input named"
+fi
+
+# Bad usage: one line on stderr and status 2.
+usage() {
+	what=$1 pattern=$2
+	shift 2
+	if exits 2 "$what" "$CGLAB" --exercise "$@"; then
+		check "$what: one line with '$pattern'" \
+			'[ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q -- "$pattern" "$tmp/err" && [ ! -s "$tmp/out" ]'
+	fi
+}
+usage "no algorithm" "needs an algorithm"
+usage "an unknown algorithm" "unknown algorithm 'bresenhma'" bresenhma --seed 1 --key
+usage "no seed" "needs --seed N" bresenham --key
+usage "a negative seed" "bad --seed '-1'" bresenham --seed -1 --key
+usage "a seed too large" "bad --seed '2147483648'" bresenham --seed 2147483648 --key
+usage "no action" "needs --task, --key or --answers FILE" bresenham --seed 1
+usage "two actions" "one of --task, --key and --answers at a time" bresenham --seed 1 --key --task
+usage "--answers without a file" "option '--answers' needs a value" bresenham --seed 1 --answers
+check "cglab --exercise help lists the algorithms" \
+	'"$CGLAB" --exercise help | grep -q "^  bresenham-circle$"'
+
+summary
