@@ -277,7 +277,7 @@ START_TEST(table_on_demand)
 	Canvas c;
 	canvas_new(&c, 400, 300);
 	Rect r = {0, 0, 400, 300};
-	TableView view = {0, false};
+	TableView view = {0}; /* every field zero: no row scrolled, none chosen */
 	int visible = table_rows_visible(r);
 	ck_assert_int_gt(visible, 10);
 	cells_made = 0;
@@ -325,7 +325,7 @@ static void header_strings(Rect r, size_t *headers, long *more, bool *overlap)
 	canvas_new(&c, 1000, 300);
 	TextLog log = {0};
 	textlog_start(&log, &c);
-	TableView view = {0, false};
+	TableView view = {0}; /* every field zero: no row scrolled, none chosen */
 	table_draw(&c, r, &src, 0, &view);
 	*headers = 0;
 	*more = -1;
