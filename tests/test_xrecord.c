@@ -235,6 +235,8 @@ static long wait_for_picture(Run *r, const Canvas *want, int ms, Canvas *got)
 static void quit_and_replay(Run *r, const char *lab, bool ctrl_q, Canvas *c)
 {
 	if (ctrl_q) {
+		/* With work not saved the first Ctrl+Q asks (not recorded), the second quits. */
+		fake_key(r->dpy, XK_q, true);
 		fake_key(r->dpy, XK_q, true);
 	} else {
 		XEvent ev = {0};

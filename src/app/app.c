@@ -323,6 +323,7 @@ void app_size(const App *a, int *width, int *height)
 	*height = a->height;
 }
 bool app_quit_requested(const App *a) { return a->quit; }
+bool app_quit_asked(const App *a) { return a->quit_asked; }
 const char *app_title(const App *a) { return a->title; }
 const char *app_failure(const App *a) { return a->failure[0] ? a->failure : NULL; }
 
@@ -846,7 +847,9 @@ void app_notice(App *a, const char *text)
 
 void app_event(App *a, const Event *ev)
 {
-	if (ev->type == EV_KEY || ev->type == EV_PRESS || ev->type == EV_MENU) {
+	/* A modifier alone (X's Shift_L .. Hyper_R, as Ctrl before the q) answers nothing. */
+	bool modifier = ev->type == EV_KEY && ev->key >= 0xffe1 && ev->key <= 0xffee;
+	if ((ev->type == EV_KEY || ev->type == EV_PRESS || ev->type == EV_MENU) && !modifier) {
 		a->quit_armed = a->quit_asked; /* only the input right after the question confirms */
 		a->quit_asked = false;
 	}

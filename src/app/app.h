@@ -108,6 +108,12 @@ void app_size(const App *a, int *width, int *height);
 bool app_animating(const App *a);
 bool app_quit_requested(const App *a);
 /*
+ * app_quit_asked tells whether the last input was a Quit that only asked
+ * (unsaved work): it changed nothing but the status line, and a recording
+ * leaves it out as it leaves out the Quit that quits.
+ */
+bool app_quit_asked(const App *a);
+/*
  * app_take_refusal says why the lab refused a press since the last call (a
  * vertex past a limit, or no memory for it), or returns NULL.
  */

@@ -151,8 +151,8 @@ static void feed(X *x, Event ev)
 		recorder_event(&x->recorder, x->app, &ev, lines, sizeof lines, &own);
 	app_event(x->app, &ev);
 	if (x->record) {
-		if (app_quit_requested(x->app))
-			lines[own] = 0;
+		if (app_quit_requested(x->app) || app_quit_asked(x->app))
+			lines[own] = 0; /* the Quit that quits, or that only asked */
 		record_write(x, lines);
 	}
 }
