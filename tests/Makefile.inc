@@ -21,6 +21,9 @@ UNIT_SUITES = tests/test_canvas tests/test_circle tests/test_clip tests/test_cur
 	tests/test_pipeline tests/test_lab_pipeline
 UNIT_SUITES += tests/test_png tests/test_recorder tests/test_resources
 UNIT_SUITES += tests/test_lab_runview
+## --check's report escaping and its scratch files (no cglab process, no sandbox).
+UNIT_SUITES += tests/test_check_safety
+tests_test_check_safety_SOURCES = tests/test_check_safety.c src/check/escape.c src/check/scratch.c
 UNIT_SUITES += tests/test_lab_fill_leak tests/test_lab_fill_steps
 ## The Fill lab's table is compared with the headless --trace frontend itself.
 tests_test_lab_fill_steps_LDADD = libcgheadless.a $(TEST_LIBS)

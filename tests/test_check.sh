@@ -10,13 +10,7 @@ builddir=${top_builddir:-.}
 dir="$srcdir/tests/check"
 
 CGLAB_GRAPHICS_CFLAGS="-I$srcdir/src/graphics"
-libs="$builddir/.libs"
-if [ -f "$libs/libcglab-graphics.so" ]; then
-	CGLAB_GRAPHICS_LIBS="$libs/libcglab-graphics.so -Wl,-rpath,$libs -lm"
-else
-	CGLAB_GRAPHICS_LIBS="$libs/libcglab-graphics.a $(pkg-config --libs x11 xext) -pthread -lm"
-fi
-export CGLAB_GRAPHICS_CFLAGS CGLAB_GRAPHICS_LIBS
+export CGLAB_GRAPHICS_CFLAGS
 # Built with the sanitizers (make check-sanitizers), cglab -- the judges, the
 # record parser, the report -- runs sanitized here, on every case below; the
 # programs it checks are compiled with $CC alone (compile.c), never with the

@@ -118,20 +118,14 @@ START_TEST(clipping_keys_wheel_table)
 }
 END_TEST
 
-/* The build tree's graphics.h and library for the checker, as tests/test_check.sh sets them. */
+/* The build tree's graphics.h for the checker, as tests/test_check.sh sets it. */
 static void checker_environment(void)
 {
-	const char *src = getenv("top_srcdir"), *build = getenv("top_builddir");
-	ck_assert_msg(src && build, "top_srcdir and top_builddir are set by make check");
-	static char cflags[1024], libs[2048], so[1024];
+	const char *src = getenv("top_srcdir");
+	ck_assert_msg(src, "top_srcdir is set by make check");
+	static char cflags[1024];
 	snprintf(cflags, sizeof cflags, "-I%s/src/graphics", src);
-	snprintf(so, sizeof so, "%s/.libs/libcglab-graphics.so", build);
-	if (access(so, R_OK) == 0)
-		snprintf(libs, sizeof libs, "%s -Wl,-rpath,%s/.libs -lm", so, build);
-	else
-		snprintf(libs, sizeof libs, "%s/.libs/libcglab-graphics.a -lX11 -lXext -pthread -lm", build);
 	setenv("CGLAB_GRAPHICS_CFLAGS", cflags, 1);
-	setenv("CGLAB_GRAPHICS_LIBS", libs, 1);
 }
 
 /*

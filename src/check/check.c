@@ -9,7 +9,7 @@
  */
 
 #include <errno.h>
-#include <ftw.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <stdint.h>
@@ -27,6 +27,7 @@
 #include "check/records.h"
 #include "check/report.h"
 #include "check/sandbox.h"
+#include "check/scratch.h"
 #include "check/verdict.h"
 
 static const CheckKind *const kinds[] = {
@@ -222,20 +223,6 @@ static int parse(int argc, char **argv, CheckOptions *o)
 	return 0;
 }
 
-static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
-{
-	(void)sb;
-	(void)flag;
-	(void)ftw;
-	remove(path);
-	return 0;
-}
-
-static void remove_tree(const char *dir)
-{
-	nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
-}
-
 static int64_t now_ms(void)
 {
 	struct timespec ts;
@@ -308,7 +295,7 @@ static bool run_battery(const CheckOptions *o, const char *root, const char *dir
 			if (ok && !cr->what[0])
 				ran[k] = &runs[k];
 		}
-		remove_tree(casedir);
+		scratch_remove(casedir);
 	}
 	if (ok)
 		verdicts(kind, &st, ran, fr, o->show ? shown : NULL);
@@ -338,7 +325,8 @@ static void check_file(const CheckOptions *o, const char *root, int index, const
 	fr->status = 2;
 	fr->total = o->kind->ncases;
 	snprintf(dir, sizeof dir, "%s/file%d", root, index);
-	if (mkdir(dir, 0700) != 0) {
+	/* cglab's own (the compile writes only in dir/build), searchable by the sandbox's uid. */
+	if (mkdir(dir, 0711) != 0) {
 		snprintf(fr->error, sizeof fr->error, "cannot make %s: %s", dir, strerror(errno));
 		return;
 	}
@@ -364,7 +352,7 @@ static void check_file(const CheckOptions *o, const char *root, int index, const
 		snprintf(fr->error, sizeof fr->error, "%s", err);
 		fr->status = 2;
 	}
-	remove_tree(dir);
+	scratch_remove(dir);
 }
 
 typedef struct {
@@ -395,6 +383,23 @@ static int check_job(void *ctx, int index, FILE *out, FILE *err)
 	free(fr->cases);
 	free(fr);
 	return status;
+}
+
+/* jobs.h's JobLostFn: a file whose check ended without a report is reported as not checked. */
+static void check_lost(void *ctx, int index, FILE *out, FILE *err, const char *why)
+{
+	CheckRun *run = ctx;
+	FileResult *fr = calloc(1, sizeof *fr);
+	if (!fr) {
+		fprintf(err, "cglab: --check: out of memory\n");
+		return;
+	}
+	fr->file = run->o->files[index];
+	fr->status = 2;
+	fr->total = run->o->kind->ncases;
+	snprintf(fr->error, sizeof fr->error, "%s", why);
+	report_file(out, err, &run->style, fr);
+	free(fr);
 }
 
 /* json's array: a comma before every file but the first. */
@@ -432,6 +437,8 @@ int check_main(int argc, char **argv, StudentRun **show)
 		free(o.dashed);
 		return bad;
 	}
+	/* Inherited ignored, SIGCHLD would reap the sandboxes and the file jobs unwaited. */
+	signal(SIGCHLD, SIG_DFL);
 	/* No process of the teacher's uid, a student's included, may touch cglab's memory. */
 	prctl(PR_SET_DUMPABLE, 0, 0, 0, 0);
 	char why[600];
@@ -457,7 +464,7 @@ int check_main(int argc, char **argv, StudentRun **show)
 	char err[300];
 	if (!compile_setup(root, err, sizeof err)) {
 		fprintf(stderr, "cglab: --check: %s\n", err);
-		remove_tree(root);
+		scratch_remove(root);
 		free(o.files);
 		free(o.dashed);
 		return 2;
@@ -468,14 +475,15 @@ int check_main(int argc, char **argv, StudentRun **show)
 		fputs("[\n", stdout);
 	fflush(stdout);
 	/* --show keeps a run for this process's window: one file at a time, here. */
-	int status = jobs_run(o.nfiles, o.show ? 1 : o.jobs, root, check_job, json_separator, &run);
+	int status = jobs_run(o.nfiles, o.show ? 1 : o.jobs, root, check_job, check_lost,
+	                      json_separator, &run);
 	if (o.format == FORMAT_JSON)
 		fputs("\n]\n", stdout);
 	if (o.show && !*show && status == 0)
 		printf("Every case passed: nothing to show.\n");
 	else if (o.show && !*show)
 		fprintf(stderr, "cglab: --check --show: no failing case to show\n");
-	remove_tree(root);
+	scratch_remove(root);
 	free(o.files);
 	free(o.dashed);
 	return status;

@@ -11,8 +11,9 @@
 
 #include "check/compile.h"
 #include "check/sandbox.h"
+#include "check/scratch.h"
 
-/* CHECK_INCLUDEDIR and CHECK_LIBDIR, from the build's $(includedir) and $(libdir). */
+/* CHECK_INCLUDEDIR, from the build's $(includedir). */
 #include "check/paths.inc"
 
 /* driver.c and recordlib.c as strings. */
@@ -31,23 +32,10 @@ enum { MAX_WORDS = 48, PATH_LEN = 512 };
 
 static bool write_file(const char *path, const char *data, size_t n, char *err, size_t errlen)
 {
-	int fd = open(path, O_WRONLY | O_CREAT | O_EXCL, 0644);
-	size_t off = 0;
-	while (fd >= 0 && off < n) {
-		ssize_t k = write(fd, data + off, n - off);
-		if (k < 0 && errno == EINTR)
-			continue;
-		if (k <= 0)
-			break;
-		off += (size_t)k;
-	}
-	if (fd < 0 || off < n || close(fd) != 0) {
-		snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
-		if (fd >= 0)
-			close(fd);
-		return false;
-	}
-	return true;
+	if (scratch_write(path, data, n, 0644))
+		return true;
+	snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
+	return false;
 }
 
 /* Reads at most max bytes of path into a new buffer; NULL with errno (EFBIG: larger). */
@@ -348,8 +336,9 @@ void compile_filter(const char *out, const char *name, const char *shown, char *
 	}
 }
 
-bool compile_submission(const CompileJob *job, const char *file, const char *dir, char *msg,
-                        size_t msglen)
+/* compile_submission's work in dir, the compile's own directory. */
+static bool compile_in(const CompileJob *job, const char *file, const char *dir, char *msg,
+                       size_t msglen)
 {
 	char name[128], path[PATH_LEN];
 	size_t n;
@@ -363,7 +352,8 @@ bool compile_submission(const CompileJob *job, const char *file, const char *dir
 	snprintf(path, sizeof path, "%s/%s", dir, name);
 	bool ok = write_file(path, source, n, msg, msglen);
 	free(source);
-	if (!ok)
+	bool cxx = is_cplusplus(file);
+	if (!ok || (cxx && !write_linkage(job, dir, msg, msglen)))
 		return false;
 	/* As root, the compile runs as the sandbox's uid: its directory must be its own. */
 	if (geteuid() == 0 && !job->unsafe && chown(dir, SANDBOX_UID, SANDBOX_GID) != 0) {
@@ -371,9 +361,6 @@ bool compile_submission(const CompileJob *job, const char *file, const char *dir
 		return false;
 	}
 
-	bool cxx = is_cplusplus(file);
-	if (cxx && !write_linkage(job, dir, msg, msglen))
-		return false;
 	char cc[2][256], define[80], inc[PATH_LEN], drv[PATH_LEN], lib[PATH_LEN];
 	compiler_for(cxx, cc[0], sizeof cc[0]);
 	memcpy(cc[1], cc[0], sizeof cc[0]);
@@ -423,4 +410,25 @@ bool compile_submission(const CompileJob *job, const char *file, const char *dir
 		         status, file);
 	}
 	return false;
+}
+
+bool compile_submission(const CompileJob *job, const char *file, const char *dir, char *msg,
+                        size_t msglen)
+{
+	char build[PATH_LEN / 2], built[PATH_LEN], program[PATH_LEN];
+	snprintf(build, sizeof build, "%s/build", dir);
+	if (mkdir(build, 0700) != 0) {
+		snprintf(msg, msglen, "cannot make %s: %s\n", build, strerror(errno));
+		return false;
+	}
+	bool ok = compile_in(job, file, build, msg, msglen);
+	snprintf(built, sizeof built, "%s/program", build);
+	snprintf(program, sizeof program, "%s/program", dir);
+	if (ok && !scratch_copy(built, program, 0755, COMPILE_FSIZE)) {
+		snprintf(msg, msglen, "cannot take the compiled program from %s: %s\n", build,
+		         strerror(errno));
+		ok = false;
+	}
+	scratch_remove(build);
+	return ok;
 }

@@ -7,11 +7,13 @@
  * compile_setup writes the run's shared files into root: include/ (a copy
  * of cglab's public graphics headers), driver.c and recordlib.c.
  *
- * compile_submission copies a student's file into dir (its own directory,
- * the one writable place of its compile) and compiles it there with $CC
- * (default cc): the file alone, its main renamed out of the way, then
- * linked statically with the driver and the recording library into
- * dir/program.  The compiler sees the system's compiler paths, the copy
+ * compile_submission copies a student's file into dir/build (made for it,
+ * the one writable place of its compile; run as root, handed to the
+ * sandbox's uid) and compiles it there with $CC (default cc): the file
+ * alone, its main renamed out of the way, then linked statically with the
+ * driver and the recording library.  The program is copied out to
+ * dir/program (scratch.h: never through a link) and dir/build removed, so
+ * dir itself stays cglab's alone.  The compiler sees the system's compiler paths, the copy
  * and the headers only, so `#include` of any other file (another
  * submission, /etc/shadow, /dev/stdin) is not found; it gets
  * COMPILE_CPU_S of CPU, COMPILE_WALL_S of wall-clock time, COMPILE_AS of

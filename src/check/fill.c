@@ -26,6 +26,7 @@
 #include "cglab/line.h"
 #include "cglab/polyfill.h"
 #include "check/kinds.h"
+#include "check/scratch.h"
 
 enum {
 	FW = 160, FH = 120,         /* the prepared canvases: the shapes sit top-left */
@@ -131,7 +132,7 @@ static void shapes(Canvas *c)
 
 static bool write_canvas(const char *path, const Canvas *c)
 {
-	FILE *f = fopen(path, "wb");
+	FILE *f = scratch_create(path);
 	if (!f)
 		return false;
 	fprintf(f, "%d %d\n", c->width, c->height);

@@ -12,7 +12,9 @@
  * What a student's program may call.  Names, not numbers, so that a call
  * the architecture lacks (open on aarch64) is skipped, not an error.
  * ioctl is allowed for TCGETS only (stdio asks whether fd 1 is a
- * terminal); kill and tgkill reach only the sandbox's own PID namespace.
+ * terminal).  kill, tgkill and tkill (raise, abort) are added by build:
+ * in the sandbox they reach only its own PID namespace; under --unsafe,
+ * which has none, only the program itself.
  */
 static const char *const run_allowed[] = {
 	"execve", "brk", "arch_prctl", "set_tid_address", "set_robust_list", "rseq",
@@ -22,7 +24,7 @@ static const char *const run_allowed[] = {
 	"fstat", "newfstatat", "stat", "lstat", "statx", "open", "openat", "access", "faccessat",
 	"faccessat2", "fcntl", "dup", "dup2", "dup3", "getcwd",
 	"exit", "exit_group", "rt_sigaction", "rt_sigprocmask", "rt_sigreturn", "sigaltstack",
-	"kill", "tgkill", "tkill", "getpid", "gettid", "getppid",
+	"getpid", "gettid", "getppid",
 	"getuid", "geteuid", "getgid", "getegid",
 	"clock_gettime", "clock_getres", "clock_nanosleep", "nanosleep", "gettimeofday", "time",
 	"times", "getrusage", "sched_yield", "futex", "sysinfo",
@@ -62,7 +64,33 @@ static int ioctl_rule(scmp_filter_ctx ctx, uint32_t action, unsigned long reques
 	return seccomp_rule_add_array(ctx, action, SCMP_SYS(ioctl), 1, &request_is);
 }
 
-static scmp_filter_ctx build(FilterKind kind)
+/* Allows call when its first argument is first (spelled out as ioctl_rule's). */
+static int allow_first_arg(scmp_filter_ctx ctx, int call, scmp_datum_t first)
+{
+	const struct scmp_arg_cmp first_is = {.arg = 0, .op = SCMP_CMP_EQ, .datum_a = first,
+	                                      .datum_b = 0};
+	return seccomp_rule_add_array(ctx, SCMP_ACT_ALLOW, call, 1, &first_is);
+}
+
+/*
+ * The signals a program may send: any within its PID namespace (self 0),
+ * else only to itself (the single process self; pid 0 is its own process
+ * group, which holds it alone).
+ */
+static int add_signals(scmp_filter_ctx ctx, pid_t self)
+{
+	uint32_t allow = SCMP_ACT_ALLOW;
+	if (self == 0)
+		return seccomp_rule_add(ctx, allow, SCMP_SYS(kill), 0) ||
+		       seccomp_rule_add(ctx, allow, SCMP_SYS(tgkill), 0) ||
+		       seccomp_rule_add(ctx, allow, SCMP_SYS(tkill), 0);
+	return allow_first_arg(ctx, SCMP_SYS(kill), (scmp_datum_t)self) ||
+	       allow_first_arg(ctx, SCMP_SYS(kill), 0) ||
+	       allow_first_arg(ctx, SCMP_SYS(tgkill), (scmp_datum_t)self) ||
+	       allow_first_arg(ctx, SCMP_SYS(tkill), (scmp_datum_t)self);
+}
+
+static scmp_filter_ctx build(FilterKind kind, pid_t self)
 {
 	uint32_t deny = SCMP_ACT_ERRNO(EPERM);
 	scmp_filter_ctx ctx = seccomp_init(kind == FILTER_RUN ? deny : SCMP_ACT_ALLOW);
@@ -74,6 +102,8 @@ static scmp_filter_ctx build(FilterKind kind)
 			rc = add(ctx, SCMP_ACT_ALLOW, run_allowed[i]);
 		if (rc == 0)
 			rc = ioctl_rule(ctx, SCMP_ACT_ALLOW, TCGETS);
+		if (rc == 0)
+			rc = add_signals(ctx, self);
 	} else {
 		for (size_t i = 0; rc == 0 && i < sizeof compile_refused / sizeof *compile_refused; i++)
 			rc = add(ctx, deny, compile_refused[i]);
@@ -97,7 +127,7 @@ int filter_bpf_fd(FilterKind kind, char *err, size_t errlen)
 	 */
 	if (seccomp_api_get() < 3)
 		seccomp_api_set(3);
-	scmp_filter_ctx ctx = build(kind);
+	scmp_filter_ctx ctx = build(kind, 0);
 	if (!ctx) {
 		snprintf(err, errlen, "cannot build the seccomp filter (libseccomp)");
 		return -1;
@@ -122,7 +152,7 @@ int filter_bpf_fd(FilterKind kind, char *err, size_t errlen)
 
 bool filter_install(FilterKind kind)
 {
-	scmp_filter_ctx ctx = build(kind);
+	scmp_filter_ctx ctx = build(kind, getpid());
 	if (!ctx)
 		return false;
 	/* libseccomp sets NO_NEW_PRIVS itself (SCMP_FLTATR_CTL_NNP defaults on). */

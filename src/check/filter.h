@@ -10,6 +10,8 @@
  * it.  New processes and threads, sockets, ptrace, other processes'
  * memory, terminal ioctls (TIOCSTI), namespaces, mounts and keyrings are
  * refused with EPERM; a call of another architecture's numbering kills.
+ * Signals reach the sandbox's PID namespace (filter_bpf_fd), or, loaded
+ * by filter_install (--unsafe: no namespace), the program alone.
  *
  * FILTER_COMPILE is a denylist for the compiler, which must start cc1, as
  * and ld: sockets, ptrace, process_vm_*, TIOCSTI, namespaces and mounts,
@@ -27,7 +29,10 @@ typedef enum { FILTER_RUN, FILTER_COMPILE } FilterKind;
  */
 int filter_bpf_fd(FilterKind kind, char *err, size_t errlen);
 
-/* filter_install sets NO_NEW_PRIVS and loads kind's filter into the calling process. */
+/*
+ * filter_install sets NO_NEW_PRIVS and loads kind's filter into the
+ * calling process, its signals limited to that process (see above).
+ */
 bool filter_install(FilterKind kind);
 
 #endif

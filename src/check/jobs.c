@@ -1,4 +1,6 @@
 #include <errno.h>
+#include <stdbool.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
@@ -23,8 +25,8 @@ static void progress(int done, int n)
 	fflush(stderr);
 }
 
-/* Copies the file at path to out, then removes it. */
-static void emit(const char *path, FILE *out)
+/* Copies the file at path to out, then removes it; false when there is none. */
+static bool emit(const char *path, FILE *out)
 {
 	FILE *f = fopen(path, "rb");
 	char buf[8192];
@@ -35,6 +37,7 @@ static void emit(const char *path, FILE *out)
 		fclose(f);
 	remove(path);
 	fflush(out);
+	return f != NULL;
 }
 
 static void report_paths(const char *scratch, int i, char *out, char *err, size_t len)
@@ -43,8 +46,40 @@ static void report_paths(const char *scratch, int i, char *out, char *err, size_
 	snprintf(err, len, "%s/report%d.err", scratch, i);
 }
 
-int jobs_run(int n, int jobs, const char *scratch, JobFn fn, void (*sep)(void *ctx, int index),
-             void *ctx)
+/* Job statuses past 0..2: it could not write its report; cglab could not wait for it. */
+enum { REPORT_UNWRITABLE = 3, REPORT_UNWAITED = 4 };
+
+/* Runs fn for index into the report files; its status, or REPORT_UNWRITABLE. */
+static int run_to_files(JobFn fn, void *ctx, int i, const char *out, const char *err)
+{
+	FILE *fo = fopen(out, "w"), *fe = fopen(err, "w");
+	int s = fo && fe ? fn(ctx, i, fo, fe) : REPORT_UNWRITABLE;
+	if (fo && fclose(fo) != 0)
+		s = REPORT_UNWRITABLE;
+	if (fe && fclose(fe) != 0)
+		s = REPORT_UNWRITABLE;
+	return s;
+}
+
+/* Why a job's wait status means its report is lost, or NULL when it is not. */
+static const char *lost_reason(int st, char *buf, size_t len)
+{
+	if (WIFEXITED(st) && WEXITSTATUS(st) <= 2)
+		return NULL;
+	if (WIFSIGNALED(st))
+		snprintf(buf, len, "its check was killed by signal %d before its report", WTERMSIG(st));
+	else if (WIFEXITED(st) && WEXITSTATUS(st) == REPORT_UNWRITABLE)
+		snprintf(buf, len, "its report could not be written in the scratch directory");
+	else if (WIFEXITED(st) && WEXITSTATUS(st) == REPORT_UNWAITED)
+		snprintf(buf, len, "its check could not be waited for (is SIGCHLD ignored?)");
+	else
+		snprintf(buf, len, "its check ended (status %d) without a report",
+		         WIFEXITED(st) ? WEXITSTATUS(st) : -1);
+	return buf;
+}
+
+int jobs_run(int n, int jobs, const char *scratch, JobFn fn, JobLostFn lost,
+             void (*sep)(void *ctx, int index), void *ctx)
 {
 	int worst = 0;
 	if (jobs <= 1 || n <= 1) {
@@ -61,14 +96,14 @@ int jobs_run(int n, int jobs, const char *scratch, JobFn fn, void (*sep)(void *c
 		return worst;
 	}
 	pid_t *pid = calloc((size_t)n, sizeof *pid);
-	int *status = calloc((size_t)n, sizeof *status);
+	int *status = calloc((size_t)n, sizeof *status); /* wait statuses */
 	if (!pid || !status) {
 		free(pid);
 		free(status);
-		return jobs_run(n, 1, scratch, fn, sep, ctx);
+		return jobs_run(n, 1, scratch, fn, lost, sep, ctx);
 	}
 	int started = 0, running = 0, done = 0, emitted = 0;
-	char out[600], err[600];
+	char out[600], err[600], why[200];
 	fflush(stdout);
 	fflush(stderr);
 	while (emitted < n) {
@@ -76,22 +111,10 @@ int jobs_run(int n, int jobs, const char *scratch, JobFn fn, void (*sep)(void *c
 			int i = started++;
 			report_paths(scratch, i, out, err, sizeof out);
 			pid_t p = fork();
-			if (p == 0) {
-				FILE *fo = fopen(out, "w"), *fe = fopen(err, "w");
-				int s = fo && fe ? fn(ctx, i, fo, fe) : 2;
-				if (fo)
-					fclose(fo);
-				if (fe)
-					fclose(fe);
-				_exit(s);
-			}
+			if (p == 0)
+				_exit(run_to_files(fn, ctx, i, out, err));
 			if (p < 0) { /* no process: this one does it */
-				FILE *fo = fopen(out, "w"), *fe = fopen(err, "w");
-				status[i] = fo && fe ? fn(ctx, i, fo, fe) : 2;
-				if (fo)
-					fclose(fo);
-				if (fe)
-					fclose(fe);
+				status[i] = run_to_files(fn, ctx, i, out, err) << 8;
 				pid[i] = -1;
 				done++;
 				continue;
@@ -101,30 +124,43 @@ int jobs_run(int n, int jobs, const char *scratch, JobFn fn, void (*sep)(void *c
 		}
 		/* The files done, in order. */
 		while (emitted < started && pid[emitted] == -1) {
-			report_paths(scratch, emitted, out, err, sizeof out);
+			int i = emitted++;
+			report_paths(scratch, i, out, err, sizeof out);
 			if (sep)
-				sep(ctx, emitted);
+				sep(ctx, i);
 			if (isatty(2))
 				fputs("\r\033[K", stderr);
-			emit(out, stdout);
-			emit(err, stderr);
-			worst = status[emitted] > worst ? status[emitted] : worst;
-			emitted++;
+			const char *gone = lost_reason(status[i], why, sizeof why);
+			int s = 2;
+			if (!gone) {
+				s = WEXITSTATUS(status[i]);
+				if (!emit(out, stdout))
+					gone = "its report is missing from the scratch directory";
+				emit(err, stderr);
+			} else {
+				remove(out);
+				remove(err);
+			}
+			if (gone) {
+				s = 2;
+				lost(ctx, i, stdout, stderr, gone);
+				fflush(stdout);
+				fflush(stderr);
+			}
+			worst = s > worst ? s : worst;
 			progress(done, n);
 		}
 		if (emitted >= n || running == 0)
 			continue;
 		int st;
 		pid_t w = waitpid(-1, &st, 0);
-		if (w < 0) {
-			if (errno == EINTR)
-				continue;
-			break;
-		}
+		if (w < 0 && errno == EINTR)
+			continue;
 		for (int i = 0; i < started; i++)
-			if (pid[i] == w) {
+			if (pid[i] > 0 && (w < 0 || pid[i] == w)) {
+				/* No child to wait for (ECHILD): every one running is lost, never dropped. */
 				pid[i] = -1;
-				status[i] = WIFEXITED(st) ? WEXITSTATUS(st) : 2;
+				status[i] = w < 0 ? REPORT_UNWAITED << 8 : st;
 				running--;
 				done++;
 			}

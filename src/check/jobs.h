@@ -15,13 +15,22 @@
 typedef int (*JobFn)(void *ctx, int index, FILE *out, FILE *err);
 
 /*
+ * A file whose process ended without its report (killed, or its report
+ * could not be written): writes a report of status 2 saying why.
+ */
+typedef void (*JobLostFn)(void *ctx, int index, FILE *out, FILE *err, const char *why);
+
+/*
  * jobs_run runs fn for index 0 .. n - 1 (in processes when jobs > 1, in
  * order in this one otherwise) and returns the largest status; between
  * files' output it calls sep(ctx, index) when sep is not NULL (json's
- * commas).  scratch is a directory for the reports.
+ * commas).  scratch is a directory for the reports.  Every file is
+ * reported: one whose process was lost (lost's why) with status 2.  The
+ * caller must not have SIGCHLD ignored (its children would not be waited
+ * for).
  */
-int jobs_run(int n, int jobs, const char *scratch, JobFn fn, void (*sep)(void *ctx, int index),
-             void *ctx);
+int jobs_run(int n, int jobs, const char *scratch, JobFn fn, JobLostFn lost,
+             void (*sep)(void *ctx, int index), void *ctx);
 
 /* jobs_default is the number of processors online (at least 1). */
 int jobs_default(void);

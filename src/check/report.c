@@ -1,5 +1,6 @@
 #include <string.h>
 
+#include "check/escape.h"
 #include "check/report.h"
 
 /* Each class's verdict: the number of its cases and of those that passed. */
@@ -100,35 +101,22 @@ void report_first_error(const char *msg, char *line, size_t len)
 	snprintf(line, len, "%.*s", (int)strcspn(at, "\n"), at);
 }
 
-/* A CSV field, quoted when it needs to be. */
+/* A CSV field, quoted when it needs to be; its bytes as escape.h's ESCAPE_CSV. */
 static void csv_field(FILE *out, const char *s)
 {
-	if (!strpbrk(s, ",\"\n")) {
-		fputs(s, out);
-		return;
-	}
-	fputc('"', out);
-	for (; *s; s++) {
-		if (*s == '"')
-			fputc('"', out);
-		fputc(*s == '\n' ? ' ' : *s, out);
-	}
-	fputc('"', out);
+	bool quote = strpbrk(s, ",\"\n\r") != NULL;
+	if (quote)
+		fputc('"', out);
+	escape_put(out, s, ESCAPE_CSV);
+	if (quote)
+		fputc('"', out);
 }
 
 /* A JSON string. */
 static void json_string(FILE *out, const char *s)
 {
 	fputc('"', out);
-	for (; s && *s; s++) {
-		unsigned char ch = (unsigned char)*s;
-		if (ch == '"' || ch == '\\')
-			fprintf(out, "\\%c", ch);
-		else if (ch < 0x20)
-			fprintf(out, "\\u%04x", ch);
-		else
-			fputc(ch, out);
-	}
+	escape_put(out, s, ESCAPE_JSON);
 	fputc('"', out);
 }
 
@@ -236,16 +224,26 @@ static void json_file(FILE *out, const ReportStyle *s, const FileResult *fr, con
 	fputc('}', out);
 }
 
+/* A file not checked, on err: its name and what stopped it, escaped. */
+static void report_error(FILE *err, const FileResult *fr)
+{
+	fputs("cglab: --check: ", err);
+	escape_put(err, fr->file, ESCAPE_LINE);
+	fputs(fr->compile_error ? " does not compile:\n" : ": ", err);
+	escape_put(err, fr->error, ESCAPE_LINES);
+	if (!fr->compile_error)
+		fputc('\n', err);
+}
+
 static void text_file(FILE *out, FILE *err, const ReportStyle *s, const FileResult *fr,
                       const char *diag)
 {
-	const char *p = s->prefix ? fr->file : "", *sep = s->prefix ? ": " : "";
+	char name[1024];
+	escape_str(fr->file, ESCAPE_LINE, name, sizeof name);
+	const char *p = s->prefix ? name : "", *sep = s->prefix ? ": " : "";
 	const char *unsafe = s->unsafe ? " [UNSAFE: no sandbox]" : "";
 	if (fr->status == 2) {
-		if (fr->compile_error)
-			fprintf(err, "cglab: --check: %s does not compile:\n%s", fr->file, fr->error);
-		else
-			fprintf(err, "cglab: --check: %s: %s\n", fr->file, fr->error);
+		report_error(err, fr);
 		return;
 	}
 	char first[700];
@@ -295,5 +293,5 @@ void report_file(FILE *out, FILE *err, const ReportStyle *s, const FileResult *f
 	else
 		text_file(out, err, s, fr, diag);
 	if (s->format != FORMAT_TEXT && fr->status == 2 && !fr->compile_error)
-		fprintf(err, "cglab: --check: %s: %s\n", fr->file, fr->error);
+		report_error(err, fr);
 }

@@ -196,8 +196,19 @@ static bool move_scratch(const SandboxSpec *s)
 	       mount(s->scratch, MOVED_SCRATCH, NULL, MS_BIND, NULL) == 0;
 }
 
+/*
+ * Whatever happens to cglab, the sandbox does not outlive it: called after
+ * the uid is dropped, since a change of credentials clears the death
+ * signal, and cglab may have died before it was set.
+ */
+static void die_with_parent(pid_t parent)
+{
+	if (prctl(PR_SET_PDEATHSIG, SIGKILL, 0, 0, 0) != 0 || getppid() != parent)
+		_exit(126);
+}
+
 /* In the child: descriptors, limits, the uid, then exec.  Never returns. */
-static void child(const SandboxSpec *s, int seccomp_fd)
+static void child(const SandboxSpec *s, int seccomp_fd, pid_t parent)
 {
 	/* Every source descriptor first out of the way of 0 to 4, then into place. */
 	int null = fcntl(open("/dev/null", O_RDWR), F_DUPFD, 10);
@@ -210,8 +221,6 @@ static void child(const SandboxSpec *s, int seccomp_fd)
 	for (int fd = seccomp_fd >= 0 ? 5 : 4; fd < 1024; fd++)
 		close(fd);
 	setpgid(0, 0);
-	/* Whatever happens to cglab, the sandbox does not outlive it. */
-	prctl(PR_SET_PDEATHSIG, SIGKILL, 0, 0, 0);
 	struct rlimit cpu = {(rlim_t)s->cpu_s, (rlim_t)s->cpu_s + 1};
 	if (s->cpu_s > 0)
 		setrlimit(RLIMIT_CPU, &cpu);
@@ -221,6 +230,7 @@ static void child(const SandboxSpec *s, int seccomp_fd)
 	struct rlimit zero = {0, 0};
 	setrlimit(RLIMIT_CORE, &zero);
 	if (s->unsafe) {
+		die_with_parent(parent);
 		if (chdir(s->cwd) != 0 || !filter_install(s->filter))
 			_exit(126);
 		execvp(s->argv[0], s->argv);
@@ -231,6 +241,7 @@ static void child(const SandboxSpec *s, int seccomp_fd)
 	                                                              SANDBOX_GID) != 0 ||
 	                       setresuid(SANDBOX_UID, SANDBOX_UID, SANDBOX_UID) != 0))
 		_exit(126);
+	die_with_parent(parent);
 	static Args a;
 	bwrap_args(&a, s, 4, moved);
 	execv(a.argv[0], a.argv);
@@ -242,11 +253,12 @@ pid_t sandbox_spawn(const SandboxSpec *s, char *err, size_t errlen)
 	int seccomp_fd = -1;
 	if (!s->unsafe && (seccomp_fd = filter_bpf_fd(s->filter, err, errlen)) < 0)
 		return -1;
+	pid_t parent = getpid();
 	pid_t pid = fork();
 	if (pid < 0)
 		snprintf(err, errlen, "cannot start a process: %s", strerror(errno));
 	if (pid == 0)
-		child(s, seccomp_fd);
+		child(s, seccomp_fd, parent);
 	if (seccomp_fd >= 0)
 		close(seccomp_fd);
 	return pid;

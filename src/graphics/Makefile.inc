@@ -140,7 +140,8 @@ CHECK_JUDGE_SOURCES = src/check/records.h src/check/records.c \
 	src/check/outcome.h src/check/outcome.c \
 	src/check/verdict.h src/check/verdict.c \
 	src/check/case.c src/check/seed.c \
-	src/check/report.h src/check/report.c \
+	src/check/report.h src/check/report.c src/check/escape.h src/check/escape.c \
+	src/check/scratch.h src/check/scratch.c \
 	src/check/kinds.h src/check/line.c src/check/circle.c src/check/ellipse.c \
 	src/check/fill.c src/check/values.c
 cglab_SOURCES += src/check/check.h src/check/check.c \
@@ -182,10 +183,9 @@ clean-check-include:
 .PHONY: clean-check-include
 src/check/paths.inc: Makefile
 	$(AM_V_GEN)$(MKDIR_P) src/check && \
-	{ echo '#define CHECK_INCLUDEDIR "$(includedir)"'; \
-	  echo '#define CHECK_LIBDIR "$(libdir)"'; } >$@-t && mv $@-t $@
+	echo '#define CHECK_INCLUDEDIR "$(includedir)"' >$@-t && mv $@-t $@
 
 ## --check on correct, wrong, crashing and looping student files, and on
 ## hostile ones (tests/check/attacks/) against the sandbox.
-TESTS += tests/test_check.sh tests/test_check_attacks.sh
-EXTRA_DIST += tests/test_check.sh tests/test_check_attacks.sh tests/check
+TESTS += tests/test_check.sh tests/test_check_attacks.sh tests/test_check_report.sh
+EXTRA_DIST += tests/test_check.sh tests/test_check_attacks.sh tests/test_check_report.sh tests/check

@@ -1,0 +1,190 @@
+/*
+ * What --check writes of a submission and where (src/check/escape.c,
+ * src/check/scratch.c): the report's bytes cannot act on the teacher's
+ * terminal or break CSV and JSON, and the scratch directory's files are
+ * made, copied and removed without following a link another process
+ * planted there.
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "check/escape.h"
+#include "check/scratch.h"
+#include "testutil.h"
+
+static char buf[512];
+
+static const char *esc(const char *s, EscapeMode mode)
+{
+	escape_str(s, mode, buf, sizeof buf);
+	return buf;
+}
+
+/* Terminal controls (ESC, BEL, CSI as C1, DEL), a bidi override and bad UTF-8 become \xHH. */
+START_TEST(line_escapes_controls)
+{
+	ck_assert_str_eq(esc("a\033]0;t\007b", ESCAPE_LINE), "a\\x1b]0;t\\x07b");
+	ck_assert_str_eq(esc("x\302\233y\177", ESCAPE_LINE), "x\\xc2\\x9by\\x7f");
+	ck_assert_str_eq(esc("\342\200\256evil", ESCAPE_LINE), "\\xe2\\x80\\xaeevil");
+	ck_assert_str_eq(esc("\377\300\257\355\240\200", ESCAPE_LINE),
+	                 "\\xff\\xc0\\xaf\\xed\\xa0\\x80"); /* stray, overlong, surrogate */
+	ck_assert_str_eq(esc("r\rn\n", ESCAPE_LINE), "r\\x0dn\\x0a");
+	ck_assert_str_eq(esc("cut \303", ESCAPE_LINE), "cut \\xc3");
+}
+END_TEST
+
+/* Printable text, UTF-8 included, passes unchanged; messages keep their newlines and tabs. */
+START_TEST(printable_passes)
+{
+	ck_assert_str_eq(esc("línea_ok.c: 12 | x\ty", ESCAPE_LINE), "línea_ok.c: 12 | x\ty");
+	ck_assert_str_eq(esc("€ 𝄞 \\n", ESCAPE_LINE), "€ 𝄞 \\n");
+	ck_assert_str_eq(esc("a.c:1: error\n  1 | \033x\n", ESCAPE_LINES),
+	                 "a.c:1: error\n  1 | \\x1bx\n");
+}
+END_TEST
+
+/* A CSV field's inside: quotes doubled, CR and LF spaces, controls escaped. */
+START_TEST(csv_field_inside)
+{
+	ck_assert_str_eq(esc("a \"b\"\r\nc\033", ESCAPE_CSV), "a \"\"b\"\"  c\\x1b");
+}
+END_TEST
+
+/* A JSON string's inside is valid UTF-8 and valid JSON whatever the bytes. */
+START_TEST(json_string_inside)
+{
+	ck_assert_str_eq(esc("q\"b\\\n\033\302\233\342\200\256é", ESCAPE_JSON),
+	                 "q\\\"b\\\\\\u000a\\u001b\\u009b\\u202eé");
+	ck_assert_str_eq(esc("\377x\303", ESCAPE_JSON), "\\ufffdx\\ufffd");
+}
+END_TEST
+
+/* escape_str cuts to its buffer and always terminates. */
+START_TEST(str_cut)
+{
+	char small[6];
+	escape_str("\033\033", ESCAPE_LINE, small, sizeof small);
+	ck_assert_str_eq(small, "\\x1b\\");
+	escape_str("\303\251\303\251\303\251", ESCAPE_LINE, small, sizeof small);
+	ck_assert_str_eq(small, "\303\251\303\251");
+	escape_str("abcdefgh", ESCAPE_LINE, small, sizeof small);
+	ck_assert_str_eq(small, "abcde");
+}
+END_TEST
+
+static char dir[1024], path[1200], target[1100];
+
+static void make_dir(void)
+{
+	const char *tmp = getenv("TMPDIR");
+	snprintf(dir, sizeof dir, "%s/cglab-scratch-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+	ck_assert_ptr_nonnull(mkdtemp(dir));
+	snprintf(target, sizeof target, "%s/target", dir);
+	FILE *f = fopen(target, "w");
+	ck_assert_ptr_nonnull(f);
+	fputs("the teacher's file\n", f);
+	fclose(f);
+}
+
+static void target_untouched(void)
+{
+	char *text = test_read_file(target, NULL);
+	ck_assert_ptr_nonnull(text);
+	ck_assert_str_eq(text, "the teacher's file\n");
+	free(text);
+}
+
+/* A link planted where a case file is to be made is refused, its target untouched. */
+START_TEST(write_refuses_link)
+{
+	make_dir();
+	snprintf(path, sizeof path, "%s/canvas", dir);
+	ck_assert_int_eq(symlink(target, path), 0);
+	ck_assert(!scratch_write(path, "x", 1, 0644));
+	ck_assert_ptr_null(scratch_create(path));
+	target_untouched();
+	unlink(path);
+	ck_assert(scratch_write(path, "abc", 3, 0600));
+	struct stat st;
+	ck_assert_int_eq(stat(path, &st), 0);
+	ck_assert_int_eq(st.st_size, 3);
+	ck_assert_int_eq(st.st_mode & 0777, 0600);
+	ck_assert(!scratch_write(path, "x", 1, 0644)); /* never replaces */
+	scratch_remove(dir);
+	ck_assert_int_eq(access(dir, F_OK), -1);
+}
+END_TEST
+
+/* The compiled program is copied only when it is a regular file, not a link or a FIFO. */
+START_TEST(copy_refuses_link_and_fifo)
+{
+	make_dir();
+	char to[1100];
+	snprintf(path, sizeof path, "%s/program", dir);
+	snprintf(to, sizeof to, "%s/copy", dir);
+	ck_assert_int_eq(symlink(target, path), 0);
+	ck_assert(!scratch_copy(path, to, 0755, 1 << 20));
+	ck_assert_int_eq(access(to, F_OK), -1);
+	unlink(path);
+	ck_assert_int_eq(mkfifo(path, 0600), 0);
+	ck_assert(!scratch_copy(path, to, 0755, 1 << 20));
+	ck_assert_int_eq(errno, EINVAL);
+	unlink(path);
+	ck_assert(scratch_copy(target, to, 0755, 1 << 20));
+	char *text = test_read_file(to, NULL);
+	ck_assert_str_eq(text, "the teacher's file\n");
+	free(text);
+	unlink(to);
+	ck_assert(!scratch_copy(target, to, 0755, 5));
+	ck_assert_int_eq(errno, EFBIG);
+	ck_assert_int_eq(access(to, F_OK), -1);
+	scratch_remove(dir);
+}
+END_TEST
+
+/* Removing a tree removes a planted link to a directory, never what it points to. */
+START_TEST(remove_does_not_follow)
+{
+	make_dir();
+	char outside[1100], sub[1200];
+	snprintf(outside, sizeof outside, "%s-outside", dir);
+	ck_assert_int_eq(mkdir(outside, 0700), 0);
+	snprintf(path, sizeof path, "%s/keep", outside);
+	ck_assert(scratch_write(path, "k", 1, 0644));
+	snprintf(sub, sizeof sub, "%s/case1", dir);
+	ck_assert_int_eq(mkdir(sub, 0700), 0);
+	snprintf(path, sizeof path, "%s/case1/link", dir);
+	ck_assert_int_eq(symlink(outside, path), 0);
+	snprintf(path, sizeof path, "%s/case2", dir);
+	ck_assert_int_eq(symlink(outside, path), 0);
+	scratch_remove(dir);
+	ck_assert_int_eq(access(dir, F_OK), -1);
+	snprintf(path, sizeof path, "%s/keep", outside);
+	ck_assert_int_eq(access(path, F_OK), 0);
+	scratch_remove(outside);
+	ck_assert_int_eq(access(outside, F_OK), -1);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("check_safety");
+	TCase *t = tcase_create("escape");
+	tcase_add_test(t, line_escapes_controls);
+	tcase_add_test(t, printable_passes);
+	tcase_add_test(t, csv_field_inside);
+	tcase_add_test(t, json_string_inside);
+	tcase_add_test(t, str_cut);
+	suite_add_tcase(s, t);
+	t = tcase_create("scratch");
+	tcase_add_test(t, write_refuses_link);
+	tcase_add_test(t, copy_refuses_link_and_fifo);
+	tcase_add_test(t, remove_does_not_follow);
+	suite_add_tcase(s, t);
+	return s;
+}
