@@ -122,6 +122,8 @@ expect 0 "PASS 48/48 cases" line "$dir/line_fork.c"
 expect 1 "FAIL case 1 of 48: line (10,10)-(30,17), your program crashed (SIGXFSZ, a file over the size limit) at step 0" \
 	line "$dir/line_bigfile.c"
 expect 0 "PASS 48/48 cases" line "$dir/line_main.c"
+# Turbo C's conio.h, dos.h and random link and run in the checker's child.
+expect 0 "PASS 48/48 cases" line "$dir/line_conio.c"
 
 # Circles.
 expect 0 "PASS 24/24 cases" circle "$dir/circle_ok.c"

@@ -77,8 +77,10 @@ fi
 # The install goes to a DESTDIR, which a mount namespace (root only) shows at $(includedir).
 mkdir "$tmp/bin"
 cp "$CGLAB" "$tmp/bin/cglab"
-includedir=$(cd "$builddir" && printf 'p:\n\t@echo $(includedir)\n' |
-	MAKEFLAGS= MAKELEVEL= ${MAKE:-make} -s -f Makefile -f - p)
+# The configured $(includedir), ${prefix} and all, as the shell expands it.
+prefix=$(sed -n 's/^prefix = //p' "$builddir/Makefile")
+includedir=$(sed -n 's/^includedir = //p' "$builddir/Makefile")
+eval "includedir=$includedir"
 if [ ! -e "$includedir/cglab/graphics.h" ]; then
 	"$tmp/bin/cglab" --check line "$dir/line_ok.c" --seed 0 >"$tmp/installed" 2>&1
 	grep -qF "cannot find graphics.h: not installed ($includedir/cglab)" "$tmp/installed" &&

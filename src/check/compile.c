@@ -16,12 +16,15 @@
 /* CHECK_INCLUDEDIR, from the build's $(includedir). */
 #include "check/paths.inc"
 
-/* driver.c and recordlib.c as strings. */
+/* driver.c, recordlib.c and recordcon.c as strings. */
 static const char driver_source[] =
 #include "check/driver.inc"
 	;
 static const char recordlib_source[] =
 #include "check/recordlib.inc"
+	;
+static const char recordcon_source[] =
+#include "check/recordcon.inc"
 	;
 
 /* The public graphics headers a submission may include (those present are copied). */
@@ -134,7 +137,10 @@ bool compile_setup(const char *root, char *err, size_t errlen)
 	if (!write_file(path, driver_source, sizeof driver_source - 1, err, errlen))
 		return false;
 	snprintf(path, sizeof path, "%s/recordlib.c", root);
-	return write_file(path, recordlib_source, sizeof recordlib_source - 1, err, errlen);
+	if (!write_file(path, recordlib_source, sizeof recordlib_source - 1, err, errlen))
+		return false;
+	snprintf(path, sizeof path, "%s/recordcon.c", root);
+	return write_file(path, recordcon_source, sizeof recordcon_source - 1, err, errlen);
 }
 
 /*
@@ -200,10 +206,11 @@ static void split(char *s, char **argv, int *argc)
 static int run_compiler(const CompileJob *job, const char *dir, char **argv, char *out,
                         size_t outlen, char *why, size_t whylen)
 {
-	char include[PATH_LEN], driver[PATH_LEN], recordlib[PATH_LEN];
+	char include[PATH_LEN], driver[PATH_LEN], recordlib[PATH_LEN], recordcon[PATH_LEN];
 	snprintf(include, sizeof include, "%s/include", job->root);
 	snprintf(driver, sizeof driver, "%s/driver.c", job->root);
 	snprintf(recordlib, sizeof recordlib, "%s/recordlib.c", job->root);
+	snprintf(recordcon, sizeof recordcon, "%s/recordcon.c", job->root);
 	SandboxSpec s = {
 		.unsafe = job->unsafe, .scratch = job->root, .filter = FILTER_COMPILE, .system = true,
 		.rw = {dir, "/check"}, .tmpfs = "/tmp", .tmpfs_bytes = 64u << 20,
@@ -213,6 +220,7 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 	sandbox_bind(&s, include, "/cglab/include");
 	sandbox_bind(&s, driver, "/cglab/src/driver.c");
 	sandbox_bind(&s, recordlib, "/cglab/src/recordlib.c");
+	sandbox_bind(&s, recordcon, "/cglab/src/recordcon.c");
 	int fds[2];
 	if (pipe(fds) != 0) {
 		snprintf(why, whylen, "cannot make a pipe: %s", strerror(errno));
@@ -361,7 +369,7 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 		return false;
 	}
 
-	char cc[2][256], define[80], inc[PATH_LEN], drv[PATH_LEN], lib[PATH_LEN];
+	char cc[2][256], define[80], inc[PATH_LEN], drv[PATH_LEN], lib[PATH_LEN], con[PATH_LEN];
 	compiler_for(cxx, cc[0], sizeof cc[0]);
 	memcpy(cc[1], cc[0], sizeof cc[0]);
 	snprintf(define, sizeof define, "-D%s", job->define);
@@ -371,9 +379,11 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 		snprintf(inc, sizeof inc, "-I%s/include", job->root);
 	snprintf(drv, sizeof drv, "%s", "/cglab/src/driver.c");
 	snprintf(lib, sizeof lib, "%s", "/cglab/src/recordlib.c");
+	snprintf(con, sizeof con, "%s", "/cglab/src/recordcon.c");
 	if (u) {
 		snprintf(drv, sizeof drv, "%s/driver.c", job->root);
 		snprintf(lib, sizeof lib, "%s/recordlib.c", job->root);
+		snprintf(con, sizeof con, "%s/recordcon.c", job->root);
 	}
 
 	/* The student's file alone, its main renamed out of the way; then the link. */
@@ -392,7 +402,7 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 		argc = 0;
 		split(cc[1], argv, &argc);
 		/* The driver and the library are C, whichever compiler links. */
-		char *tail2[] = {inc, define, "-static", "-x", "c", drv, "-x", "c", lib, "-x", "none",
+		char *tail2[] = {inc, define, "-static", "-x", "c", drv, "-x", "c", lib, "-x", "c", con, "-x", "none",
 		                 "student.o", "-o", "program", "-lm"};
 		for (size_t i = 0; i < sizeof tail2 / sizeof *tail2 && argc < MAX_WORDS - 1; i++)
 			argv[argc++] = tail2[i];

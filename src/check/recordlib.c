@@ -10,11 +10,13 @@
  * the fills see their own pixels.  The BGI's own drawing primitives (line,
  * circle, bar, floodfill, text...) draw nothing here: a checked function
  * plots with putpixel.  Starting, colours, the current position and the
- * sizes behave as in cglab-graphics(3); delay, getch and the mouse return
- * at once (getch: Escape, 27).
+ * sizes behave as in cglab-graphics(3); the mouse reports no click.
+ * conio.h, dos.h, windows.h and random are recordcon.c's.
  */
 
 #include <graphics.h>
+#include <limits.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,6 +28,16 @@ static int color = WHITE, bkcolor = BLACK, cur_x, cur_y, result = grOk;
 static void (*putpixel_hook)(void *ctx, int x, int y, int color);
 static void *hook_ctx;
 static struct viewporttype viewport = {0, 0, DEFAULT_W - 1, DEFAULT_H - 1, 1};
+/* What the set... calls set, for the get... calls (they draw nothing). */
+static struct linesettingstype lines = {SOLID_LINE, 0xffff, NORM_WIDTH};
+static struct fillsettingstype fills = {SOLID_FILL, WHITE};
+static struct textsettingstype text = {DEFAULT_FONT, HORIZ_DIR, 1, LEFT_TEXT, TOP_TEXT};
+static char fill_pattern[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
+static int xaspect = 10000, yaspect = 10000, mode = VGAHI;
+/* The EGA's colours in the VGA's DAC, as cglab-graphics(3) starts with. */
+#define DEFAULT_PALETTE {0, 1, 2, 3, 4, 5, 20, 7, 56, 57, 58, 59, 60, 61, 62, 63}
+static const signed char default_palette[MAXCOLORS + 1] = DEFAULT_PALETTE;
+static struct palettetype palette = {MAXCOLORS + 1, DEFAULT_PALETTE};
 
 void cglab_putpixel_hook(void (*hook)(void *ctx, int x, int y, int color), void *ctx)
 {
@@ -131,7 +143,7 @@ void lineto(int x, int y) { moveto(x, y); }
 void linerel(int dx, int dy) { moverel(dx, dy); }
 void rectangle(int l, int t, int r, int b) { (void)l; (void)t; (void)r; (void)b; }
 void drawpoly(int n, const int *p) { (void)n; (void)p; }
-void setlinestyle(int s, unsigned u, int t) { (void)s; (void)u; (void)t; }
+void setlinestyle(int s, unsigned u, int t) { lines = (struct linesettingstype){s, u, t}; }
 void circle(int x, int y, int r) { (void)x; (void)y; (void)r; }
 void arc(int x, int y, int s, int e, int r) { (void)x; (void)y; (void)s; (void)e; (void)r; }
 void ellipse(int x, int y, int s, int e, int rx, int ry)
@@ -139,20 +151,26 @@ void ellipse(int x, int y, int s, int e, int rx, int ry)
 	(void)x; (void)y; (void)s; (void)e; (void)rx; (void)ry;
 }
 void fillellipse(int x, int y, int rx, int ry) { (void)x; (void)y; (void)rx; (void)ry; }
-void setfillstyle(int pattern, int c) { (void)pattern; (void)c; }
+void setfillstyle(int pattern, int c) { fills = (struct fillsettingstype){pattern, c}; }
 void bar(int l, int t, int r, int b) { (void)l; (void)t; (void)r; (void)b; }
 void fillpoly(int n, const int *p) { (void)n; (void)p; }
 void floodfill(int x, int y, int border) { (void)x; (void)y; (void)border; }
 void outtext(const char *s) { (void)s; }
 void outtextxy(int x, int y, const char *s) { (void)x; (void)y; (void)s; }
-void settextstyle(int f, int d, int s) { (void)f; (void)d; (void)s; }
-void settextjustify(int h, int v) { (void)h; (void)v; }
+void settextstyle(int f, int d, int s)
+{
+	text.font = f;
+	text.direction = d;
+	text.charsize = s;
+}
+void settextjustify(int h, int v)
+{
+	text.horiz = h;
+	text.vert = v;
+}
 int textheight(const char *s) { (void)s; return 8; }
 int textwidth(const char *s) { return 8 * (int)strlen(s); }
 
-void delay(unsigned ms) { (void)ms; }
-int getch(void) { return 27; }
-int kbhit(void) { return 0; }
 int ismouseclick(int kind) { (void)kind; return 0; }
 void getmouseclick(int kind, int *x, int *y)
 {
@@ -165,3 +183,149 @@ void getmouseclick(int kind, int *x, int *y)
 void clearmouseclick(int kind) { (void)kind; }
 int mousex(void) { return 0; }
 int mousey(void) { return 0; }
+
+/* The rest of graphics.h: the shapes draw nothing, the settings are kept and reported. */
+void bar3d(int l, int t, int r, int b, int depth, int top)
+{
+	(void)l; (void)t; (void)r; (void)b; (void)depth; (void)top;
+}
+void pieslice(int x, int y, int s, int e, int r) { (void)x; (void)y; (void)s; (void)e; (void)r; }
+void sector(int x, int y, int s, int e, int rx, int ry)
+{
+	(void)x; (void)y; (void)s; (void)e; (void)rx; (void)ry;
+}
+void getarccoords(struct arccoordstype *a)
+{
+	if (a)
+		*a = (struct arccoordstype){0, 0, 0, 0, 0, 0};
+}
+void setaspectratio(int x, int y) { xaspect = x; yaspect = y; }
+void getaspectratio(int *x, int *y)
+{
+	if (x)
+		*x = xaspect;
+	if (y)
+		*y = yaspect;
+}
+void getlinesettings(struct linesettingstype *l)
+{
+	if (l)
+		*l = lines;
+}
+void getfillsettings(struct fillsettingstype *f)
+{
+	if (f)
+		*f = fills;
+}
+void setfillpattern(const char *p, int c)
+{
+	if (p)
+		memcpy(fill_pattern, p, sizeof fill_pattern);
+	fills = (struct fillsettingstype){USER_FILL, c};
+}
+void getfillpattern(char *p)
+{
+	if (p)
+		memcpy(p, fill_pattern, sizeof fill_pattern);
+}
+void gettextsettings(struct textsettingstype *t)
+{
+	if (t)
+		*t = text;
+}
+void setusercharsize(int mx, int dx, int my, int dy) { (void)mx; (void)dx; (void)my; (void)dy; }
+void graphdefaults(void)
+{
+	lines = (struct linesettingstype){SOLID_LINE, 0xffff, NORM_WIDTH};
+	fills = (struct fillsettingstype){SOLID_FILL, WHITE};
+	text = (struct textsettingstype){DEFAULT_FONT, HORIZ_DIR, 1, LEFT_TEXT, TOP_TEXT};
+	color = WHITE;
+	bkcolor = BLACK;
+	cur_x = cur_y = 0;
+	viewport = (struct viewporttype){0, 0, width - 1, height - 1, 1};
+}
+
+void detectgraph(int *driver, int *m)
+{
+	if (driver)
+		*driver = VGA;
+	if (m)
+		*m = VGAHI;
+}
+int getgraphmode(void) { return mode; }
+void setgraphmode(int m)
+{
+	mode = m;
+	graphdefaults();
+	cleardevice();
+}
+void restorecrtmode(void) {}
+int getmaxmode(void) { return VGAHI; }
+const char *getdrivername(void) { return "EGAVGA"; }
+const char *getmodename(int m)
+{
+	return m == VGALO ? "640 x 200 VGA" : m == VGAMED ? "640 x 350 VGA"
+	       : m == VGAHI ? "640 x 480 VGA" : "Invalid mode";
+}
+void getmoderange(int driver, int *lo, int *hi)
+{
+	(void)driver;
+	if (lo)
+		*lo = VGALO;
+	if (hi)
+		*hi = VGAHI;
+}
+void setactivepage(int page) { (void)page; }
+void setvisualpage(int page) { (void)page; }
+
+void setpalette(int n, int c)
+{
+	if (n >= 0 && n <= MAXCOLORS)
+		palette.colors[n] = (signed char)c;
+}
+void setallpalette(const struct palettetype *p)
+{
+	for (int i = 0; p && i <= MAXCOLORS && i < p->size; i++)
+		if (p->colors[i] >= 0)
+			palette.colors[i] = p->colors[i];
+}
+void getpalette(struct palettetype *p)
+{
+	if (p)
+		*p = palette;
+}
+struct palettetype *getdefaultpalette(void)
+{
+	static struct palettetype def;
+	def.size = MAXCOLORS + 1;
+	memcpy(def.colors, default_palette, sizeof def.colors);
+	return &def;
+}
+int getpalettesize(void) { return MAXCOLORS + 1; }
+void setrgbpalette(int n, int r, int g, int b) { (void)n; (void)r; (void)g; (void)b; }
+
+/*
+ * Images in cglab-graphics(3)'s layout: two 16-bit words, width - 1 and
+ * height - 1, then a byte a pixel.  getimage reads the canvas (pixels
+ * outside it as 0); putimage, a drawing, draws nothing.
+ */
+unsigned imagesize(int l, int t, int r, int b)
+{
+	long long w = (long long)(r > l ? r - l : l - r) + 1, h = (long long)(b > t ? b - t : t - b) + 1;
+	if (w > 65536 || h > 65536 || w * h > (long long)UINT_MAX - 4)
+		return 0;
+	return (unsigned)(4 + w * h);
+}
+void getimage(int l, int t, int r, int b, void *bitmap)
+{
+	unsigned char *p = bitmap;
+	if (!p || imagesize(l, t, r, b) == 0)
+		return;
+	int x0 = l < r ? l : r, y0 = t < b ? t : b, w = abs(r - l) + 1, h = abs(b - t) + 1;
+	uint16_t side[2] = {(uint16_t)(w - 1), (uint16_t)(h - 1)};
+	memcpy(p, side, sizeof side);
+	for (int y = 0; y < h; y++)
+		for (int x = 0; x < w; x++)
+			p[4 + (size_t)y * (size_t)w + (size_t)x] = (unsigned char)getpixel(x0 + x, y0 + y);
+}
+void putimage(int l, int t, const void *bitmap, int op) { (void)l; (void)t; (void)bitmap; (void)op; }

@@ -153,13 +153,15 @@ cglab_SOURCES += src/check/check.h src/check/check.c \
 	$(CHECK_JUDGE_SOURCES)
 cglab_CFLAGS += $(SECCOMP_CFLAGS)
 cglab_LDADD += $(SECCOMP_LIBS)
-EXTRA_DIST += src/check/driver.c src/check/recordlib.c
+EXTRA_DIST += src/check/driver.c src/check/recordlib.c src/check/recordcon.c
 AM_CPPFLAGS += -I$(top_builddir)/src
-BUILT_SOURCES = src/check/driver.inc src/check/recordlib.inc src/check/paths.inc
+BUILT_SOURCES = src/check/driver.inc src/check/recordlib.inc src/check/recordcon.inc src/check/paths.inc
 ## BUILT_SOURCES serve only all, check and install: `make cglab` (as
 ## tools/check-reproducible.sh runs it) needs the object's own prerequisites.
-src/check/cglab-compile.$(OBJEXT): src/check/driver.inc src/check/recordlib.inc src/check/paths.inc
-MOSTLYCLEANFILES = src/check/driver.inc src/check/recordlib.inc src/check/paths.inc
+src/check/cglab-compile.$(OBJEXT): src/check/driver.inc src/check/recordlib.inc src/check/recordcon.inc \
+	src/check/paths.inc
+MOSTLYCLEANFILES = src/check/driver.inc src/check/recordlib.inc src/check/recordcon.inc \
+	src/check/paths.inc
 ## A C source as one string literal, line by line.
 SOURCE_AS_STRING = sed -e 's/\\/\\\\/g' -e 's/"/\\"/g' -e 's/^/"/' -e 's/$$/\\n"/'
 src/check/driver.inc: src/check/driver.c
@@ -168,6 +170,9 @@ src/check/driver.inc: src/check/driver.c
 src/check/recordlib.inc: src/check/recordlib.c
 	$(AM_V_GEN)$(MKDIR_P) src/check && \
 	$(SOURCE_AS_STRING) $(srcdir)/src/check/recordlib.c >$@-t && mv $@-t $@
+src/check/recordcon.inc: src/check/recordcon.c
+	$(AM_V_GEN)$(MKDIR_P) src/check && \
+	$(SOURCE_AS_STRING) $(srcdir)/src/check/recordcon.c >$@-t && mv $@-t $@
 ## The graphics headers beside the build tree's ./cglab, so that --check run
 ## from the build tree, before `make install`, compiles against them
 ## (compile.c finds check-include/ beside /proc/self/exe).
