@@ -245,7 +245,7 @@ endif
 ## one headless and asserts its picture and output.
 BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput tests/bgi/winbgim tests/bgi/clock tests/bgi/randoms tests/bgi/flipbook \
 	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles \
-	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen
+	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen tests/bgi/walker
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -320,6 +320,11 @@ tests_bgi_textscreen_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_textscreen_CFLAGS = $(BGI_CFLAGS)
 tests_bgi_textscreen_LDFLAGS = $(GFX_PROG_LINK)
 tests_bgi_textscreen_LDADD = $(BGI_LDADD)
+tests_bgi_walker_SOURCES = tests/bgi/walker.c
+tests_bgi_walker_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_walker_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_walker_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_walker_LDADD = $(BGI_LDADD)
 tests_bgi_patterns_SOURCES = tests/bgi/patterns.c
 tests_bgi_patterns_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_patterns_CFLAGS = $(BGI_CFLAGS)

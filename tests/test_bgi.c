@@ -1044,6 +1044,29 @@ START_TEST(test_conio_text_screen)
 }
 END_TEST
 
+/*
+ * A loop that clears the screen after its delay and before its kbhit
+ * shows a blank frame at every poll: the picture is still the last drawn
+ * one, the circle at the x of the last turn.
+ */
+START_TEST(test_blank_poll_keeps_the_last_frame)
+{
+	Run r;
+	run("walker", &(RunOpts){.seconds = "1"}, &r);
+	int frames, x;
+	ck_assert_int_eq(sscanf(r.out, "%d %d", &frames, &x), 2);
+	ck_assert_int_eq(frames, turns_before_key(1, 20, 1000));
+	ck_assert_int_eq(x, 20 + 2 * (frames - 1));
+	ck_assert(r.have_pic);
+	Canvas want;
+	ck_assert(canvas_new(&want, 640, 480));
+	circle_draw(&want, x, 300, 10, ega[15]);
+	ck_assert(same(&r.pic, &want, true));
+	canvas_free(&want);
+	run_done(&r);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("bgi");
@@ -1053,6 +1076,7 @@ Suite *make_suite(void)
 	tcase_add_test(clock, test_sigterm_writes_the_last_frame);
 	tcase_add_test(clock, test_frames_are_written);
 	tcase_add_test(clock, test_last_frame_not_the_cleared_buffer);
+	tcase_add_test(clock, test_blank_poll_keeps_the_last_frame);
 	tcase_add_test(clock, test_dos_time);
 	suite_add_tcase(s, clock);
 	TCase *habits = tcase_create("lab program habits");

@@ -95,10 +95,24 @@ static void write_frame(void)
 	}
 }
 
+/* Whether every pixel of the canvas (colour numbers) is colour 0. */
+static bool blank(const Canvas *c)
+{
+	for (int y = 0; y < c->height; y++) {
+		const uint32_t *row = c->pixels + (size_t)y * (size_t)c->stride;
+		for (int x = 0; x < c->width; x++)
+			if (row[x] & (GFX_COLORS - 1))
+				return false;
+	}
+	return true;
+}
+
 /*
  * Shows the picture: it becomes the last frame shown if it changed since.
  * Two frames are the same when their colour numbers and the RGB of those
  * numbers are (a palette change alone is a new frame, as on the screen).
+ * A blank picture (a cleardevice just before the poll, as in
+ * `draw; delay; cleardevice; while (!kbhit())`) never replaces a frame.
  */
 static void show(void)
 {
@@ -107,6 +121,8 @@ static void show(void)
 	if (!changed)
 		return;
 	const Canvas *c = gfx_visual_page();
+	if (vc.any_shown && blank(c))
+		return;
 	uint32_t map[GFX_COLORS];
 	gfx_palette_map(map);
 	if (vc.any_shown && memcmp(map, vc.shown_map, sizeof map) == 0 &&
@@ -291,17 +307,6 @@ void vclock_realtime(struct timespec *ts)
 	}
 }
 
-/* Whether every pixel of the canvas (colour numbers) is colour 0. */
-static bool blank(const Canvas *c)
-{
-	for (int y = 0; y < c->height; y++) {
-		const uint32_t *row = c->pixels + (size_t)y * (size_t)c->stride;
-		for (int x = 0; x < c->width; x++)
-			if (row[x] & (GFX_COLORS - 1))
-				return false;
-	}
-	return true;
-}
 
 void vclock_finish(void)
 {

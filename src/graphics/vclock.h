@@ -19,7 +19,9 @@
  * once the Escape has been taken (the next key would come only then).
  *
  * Frames: every delay, getch and kbhit shows the picture, as the window
- * would.  The picture written at the end is the current one, unless it is
+ * would, except a blank one (every pixel colour 0) once a frame was shown,
+ * so that `draw; delay; cleardevice; while (!kbhit())` keeps its drawn
+ * frames (as CGLAB_GRAPHICS_FRAMES does).  The picture written at the end is the current one, unless it is
  * blank (every pixel colour 0: the program had just cleared it) and a frame
  * was shown: then the last frame shown.  SIGTERM, SIGINT and SIGHUP (while
  * the program keeps their default action) write the last frame shown and
