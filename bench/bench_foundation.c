@@ -195,6 +195,41 @@ static void fill_case(BenchEnv *env, FillCtx *x, const char *what)
 	bench_row(what, ours, "XFillPolygon on a pixmap", ref, px / 1e6, "Mpx/s");
 }
 
+/*
+ * A star of many vertices (radii alternating 500 and 300 about the centre):
+ * thousands of edges active on a scan line, crossing each other, where
+ * sorting the crossings by insertion alone was quadratic.  Ours only: the
+ * X server takes no request of that size.
+ */
+typedef struct {
+	Canvas *c;
+	Point *pts;
+	size_t n;
+} StarCtx;
+
+static void do_star(void *p)
+{
+	StarCtx *x = p;
+	poly_fill(x->c, x->pts, x->n, POLY_EVEN_ODD, 0xffffff);
+}
+
+static void star_case(Canvas *c, size_t n)
+{
+	StarCtx x = {c, malloc(n * sizeof(Point)), n};
+	if (!x.pts)
+		return;
+	for (size_t i = 0; i < n; i++) {
+		double a = 2 * M_PI * (double)i / (double)n, r = i % 2 ? 300 : 500;
+		x.pts[i] = (Point){960 + (int)lround(r * cos(a)), 540 + (int)lround(r * sin(a))};
+	}
+	double median, fastest, slowest;
+	bench_spread(do_star, &x, &median, &fastest, &slowest);
+	char label[64];
+	snprintf(label, sizeof label, "star of %zu vertices, even-odd", n);
+	printf("  %-52s %10.4g ms (%.4g..%.4g)\n", label, median * 1e3, fastest * 1e3, slowest * 1e3);
+	free(x.pts);
+}
+
 void bench_polyfill(BenchEnv *env)
 {
 	bench_heading("Scan-line polygon fill, 1920x1080");
@@ -235,6 +270,7 @@ void bench_polyfill(BenchEnv *env)
 	fill_case(env, x, "16 large stars, non-zero");
 	x->rule = POLY_EVEN_ODD;
 	fill_case(env, x, "16 large stars, even-odd");
+	star_case(&x->c, 30000);
 
 	XFreeGC(env->dpy, x->gc);
 	XFreePixmap(env->dpy, x->pix);

@@ -51,7 +51,10 @@ static int make_polygon(unsigned long long *seed, Shape shape, Point *p, int max
 	return n;
 }
 
-static void check_polygons(Shape shape, FillRule rule, int count, const char *tag)
+enum { MAX_VERTICES = 600 };
+
+/* count polygons of up to max vertices (<= MAX_VERTICES) against XFillPolygon. */
+static void check_polygons_of(Shape shape, FillRule rule, int count, int max, const char *tag)
 {
 	Oracle o;
 	oracle_open(&o, server.display, W, H);
@@ -62,9 +65,9 @@ static void check_polygons(Shape shape, FillRule rule, int count, const char *ta
 	unsigned long long seed = 1234 + (unsigned)shape * 17 + (unsigned)rule;
 	long total = 0;
 	for (int i = 0; i < count; i++) {
-		Point p[40];
-		XPoint xp[40];
-		int n = make_polygon(&seed, shape, p, 40);
+		Point p[MAX_VERTICES];
+		XPoint xp[MAX_VERTICES];
+		int n = make_polygon(&seed, shape, p, max);
 		for (int k = 0; k < n; k++)
 			xp[k] = (XPoint){(short)p[k].x, (short)p[k].y};
 		canvas_clear(&ours, 0);
@@ -80,6 +83,11 @@ static void check_polygons(Shape shape, FillRule rule, int count, const char *ta
 	canvas_free(&ours);
 	canvas_free(&theirs);
 	oracle_close(&o);
+}
+
+static void check_polygons(Shape shape, FillRule rule, int count, const char *tag)
+{
+	check_polygons_of(shape, rule, count, 40, tag);
 }
 
 /* Convex polygons fill exactly as XFillPolygon fills them. */
@@ -102,6 +110,18 @@ START_TEST(self_intersecting_equals_xfillpolygon)
 {
 	check_polygons(RANDOM, POLY_EVEN_ODD, 200, "random-evenodd");
 	check_polygons(RANDOM, POLY_NONZERO, 200, "random-winding");
+}
+END_TEST
+
+/*
+ * Random polygons of hundreds of vertices: on most scan lines the edges
+ * cross each other so much that polyfill.c sorts the crossings by qsort
+ * rather than by insertion; the pixels are still the server's.
+ */
+START_TEST(many_crossings_equals_xfillpolygon)
+{
+	check_polygons_of(RANDOM, POLY_EVEN_ODD, 20, MAX_VERTICES, "many-evenodd");
+	check_polygons_of(RANDOM, POLY_NONZERO, 20, MAX_VERTICES, "many-winding");
 }
 END_TEST
 
@@ -341,6 +361,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, convex_equals_xfillpolygon);
 	tcase_add_test(t, star_equals_xfillpolygon);
 	tcase_add_test(t, self_intersecting_equals_xfillpolygon);
+	tcase_add_test(t, many_crossings_equals_xfillpolygon);
 	suite_add_tcase(s, t);
 	t = tcase_create("lines and circles");
 	tcase_add_unchecked_fixture(t, start_server, stop_server);

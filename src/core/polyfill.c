@@ -60,6 +60,45 @@ static void edge_step(Edge *e)
 	}
 }
 
+static int cmp_crossing(const void *a, const void *b)
+{
+	const Edge *ea = *(Edge *const *)a, *eb = *(Edge *const *)b;
+	return (ea->xc > eb->xc) - (ea->xc < eb->xc);
+}
+
+/*
+ * Sets every active edge's crossing xc and sorts the edges by it.  From
+ * one scan line to the next the order rarely changes, so an insertion sort
+ * is about one pass; but where many edges cross each other (a polygon of
+ * thousands of random vertices) it is quadratic in the active edges, so
+ * after SORT_MOVES moves a crossing the line is sorted by qsort instead:
+ * O(A log A) a scan line at worst.  Edges with equal crossings may end in
+ * either order: the spans between them are empty, and the winding after
+ * the tie is the same, so the pixels are too.
+ */
+enum { SORT_MOVES = 4 };
+static void sort_crossings(Edge **active, size_t nactive)
+{
+	size_t budget = SORT_MOVES * nactive, moves = 0;
+	for (size_t i = 0; i < nactive; i++) {
+		Edge *e = active[i];
+		e->xc = e->x + (e->e > 0);
+		size_t j = i;
+		while (j > 0 && active[j - 1]->xc > e->xc && moves < budget) {
+			active[j] = active[j - 1];
+			j--;
+			moves++;
+		}
+		active[j] = e;
+		if (moves >= budget) {
+			for (size_t k = i + 1; k < nactive; k++)
+				active[k]->xc = active[k]->x + (active[k]->e > 0);
+			qsort(active, nactive, sizeof *active, cmp_crossing);
+			return;
+		}
+	}
+}
+
 static void span(Canvas *c, int64_t y, int64_t xa, int64_t xb, uint32_t color)
 {
 	if (xa < c->clip.x0)
@@ -112,17 +151,7 @@ bool poly_fill_contours(Canvas *c, const Point *pts, const size_t *counts,
 		while (next < nedges && table[next]->y_first == y)
 			active[nactive++] = table[next++];
 
-		/* Crossings, kept sorted by insertion (they rarely change order). */
-		for (size_t i = 0; i < nactive; i++) {
-			Edge *e = active[i];
-			e->xc = e->x + (e->e > 0);
-			size_t j = i;
-			while (j > 0 && active[j - 1]->xc > e->xc) {
-				active[j] = active[j - 1];
-				j--;
-			}
-			active[j] = e;
-		}
+		sort_crossings(active, nactive);
 
 		if (rule == POLY_EVEN_ODD) {
 			for (size_t i = 0; i + 1 < nactive; i += 2)
