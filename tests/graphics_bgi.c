@@ -5,6 +5,7 @@
  */
 
 #include <graphics.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -67,6 +68,31 @@ static void check_arc(void)
 	expect((int)getpixel(95, 96), BLACK, "no arc at 270 degrees");
 }
 
+/*
+ * Arguments at the ends of int (regressions: each overflowed once, which
+ * the sanitizer build stops on): an arc from INT_MIN to INT_MAX degrees is
+ * wider than a turn, so the whole circle; linerel and moverel past INT_MAX
+ * or INT_MIN leave the current position at the end of the range rather
+ * than wrapped to the other side.
+ */
+static void check_extremes(void)
+{
+	setcolor(WHITE);
+	arc(60, 50, INT_MIN, INT_MAX, 5);
+	expect((int)getpixel(65, 50), WHITE, "the arc from INT_MIN to INT_MAX at 0 degrees");
+	expect((int)getpixel(60, 45), WHITE, "the arc from INT_MIN to INT_MAX at 90 degrees");
+	expect((int)getpixel(55, 50), WHITE, "the arc from INT_MIN to INT_MAX at 180 degrees");
+	expect((int)getpixel(60, 55), WHITE, "the arc from INT_MIN to INT_MAX at 270 degrees");
+	moveto(INT_MAX, INT_MAX);
+	linerel(INT_MAX, INT_MAX);
+	expect(getx(), INT_MAX, "getx after linerel(INT_MAX, INT_MAX) from INT_MAX");
+	expect(gety(), INT_MAX, "gety after linerel(INT_MAX, INT_MAX) from INT_MAX");
+	moveto(INT_MIN, INT_MIN);
+	moverel(INT_MIN, -1);
+	expect(getx(), INT_MIN, "getx after moverel(INT_MIN, -1) from INT_MIN");
+	expect(gety(), INT_MIN, "gety after moverel(INT_MIN, -1) from INT_MIN");
+}
+
 int main(void)
 {
 	initwindow(200, 100, "bgi", 0, 0);
@@ -98,6 +124,7 @@ int main(void)
 	check_ellipse(40, 88, 30, 8);  /* wide: mostly region 1 */
 	check_ellipse(190, 50, 8, 30); /* tall: mostly region 2 */
 	check_arc();
+	check_extremes();
 	expect(getch(), 'a', "first headless key");
 	expect(kbhit(), 1, "kbhit headless");
 	expect(getch(), 'b', "second headless key");
