@@ -144,6 +144,21 @@ START_TEST(quit_asks_with_unsaved_work)
 }
 END_TEST
 
+/* A lab just opened has no work: after a key it ignores, Quit quits at once in every lab. */
+START_TEST(fresh_lab_quits_at_once)
+{
+	for (size_t i = 0; i < lab_count(); i++) {
+		Canvas c;
+		App *a = run(lab_at(i)->name, "key F12", &c);
+		app_event(a, &(Event){.type = EV_KEY, .key = 'q', .mods = MOD_CTRL});
+		ck_assert_msg(app_quit_requested(a), "%s asks before quitting with nothing done",
+		              lab_at(i)->name);
+		app_free(a);
+		canvas_free(&c);
+	}
+}
+END_TEST
+
 /* Home then Escape never quits, with work or without. */
 START_TEST(home_escape_never_quits)
 {
@@ -353,6 +368,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, help_overlay_toggles);
 	tcase_add_test(t, clear_and_quit);
 	tcase_add_test(t, quit_asks_with_unsaved_work);
+	tcase_add_test(t, fresh_lab_quits_at_once);
 	tcase_add_test(t, home_escape_never_quits);
 	tcase_add_test(t, extreme_sizes_and_coordinates);
 	tcase_add_test(t, resize_follows);

@@ -69,8 +69,8 @@ typedef enum {
 
 static const char *const variant_names[EV_COUNT] = {
 	[EV_EXACT] = "midpoint ellipse (p exact: float, double, or 4p in integers)",
-	[EV_ROUND] = "midpoint ellipse, each region's p0 rounded as Hearn and Baker's "
-	             "ROUND, (int)(p0 + 0.5)",
+	[EV_ROUND] = ("midpoint ellipse, each region's p0 rounded as Hearn and Baker's "
+	              "ROUND, (int)(p0 + 0.5)"),
 	[EV_FLOOR] = "midpoint ellipse, p0 in integer arithmetic (rx * rx / 4 rounds down)",
 	[EV_TRUNC] = "midpoint ellipse, each region's p0 cast to int (towards zero)",
 };

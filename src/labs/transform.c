@@ -222,6 +222,7 @@ static void *create(int width, int height)
 		free(s);
 		return NULL;
 	}
+	s->done = false; /* the house is where a new lab starts, not an action to undo or save */
 	return s;
 }
 
