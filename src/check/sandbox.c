@@ -207,6 +207,19 @@ static void die_with_parent(pid_t parent)
 		_exit(126);
 }
 
+/* The spec's CPU, memory, file and stack limits, and no core file. */
+static void set_limits(const SandboxSpec *s)
+{
+	struct rlimit cpu = {(rlim_t)s->cpu_s, (rlim_t)s->cpu_s + 1};
+	if (s->cpu_s > 0)
+		setrlimit(RLIMIT_CPU, &cpu);
+	limit(RLIMIT_AS, s->as_bytes);
+	limit(RLIMIT_FSIZE, s->fsize_bytes);
+	limit(RLIMIT_STACK, s->stack_bytes);
+	struct rlimit zero = {0, 0};
+	setrlimit(RLIMIT_CORE, &zero);
+}
+
 /* In the child: descriptors, limits, the uid, then exec.  Never returns. */
 static void child(const SandboxSpec *s, int seccomp_fd, pid_t parent)
 {
@@ -221,21 +234,20 @@ static void child(const SandboxSpec *s, int seccomp_fd, pid_t parent)
 	for (int fd = seccomp_fd >= 0 ? 5 : 4; fd < 1024; fd++)
 		close(fd);
 	setpgid(0, 0);
-	struct rlimit cpu = {(rlim_t)s->cpu_s, (rlim_t)s->cpu_s + 1};
-	if (s->cpu_s > 0)
-		setrlimit(RLIMIT_CPU, &cpu);
-	limit(RLIMIT_AS, s->as_bytes);
-	limit(RLIMIT_FSIZE, s->fsize_bytes);
-	limit(RLIMIT_STACK, s->stack_bytes);
-	struct rlimit zero = {0, 0};
-	setrlimit(RLIMIT_CORE, &zero);
 	if (s->unsafe) {
+		/*
+		 * The filter is built and loaded here, which allocates: before the
+		 * address-space limit, which leaves a sanitized cglab no room for
+		 * its allocator (both filters allow prlimit64, which sets the limits).
+		 */
 		die_with_parent(parent);
 		if (chdir(s->cwd) != 0 || !filter_install(s->filter))
 			_exit(126);
+		set_limits(s);
 		execvp(s->argv[0], s->argv);
 		_exit(127);
 	}
+	set_limits(s);
 	bool moved = geteuid() == 0 && move_scratch(s);
 	if (geteuid() == 0 && (setgroups(0, NULL) != 0 || setresgid(SANDBOX_GID, SANDBOX_GID,
 	                                                              SANDBOX_GID) != 0 ||
