@@ -15,7 +15,7 @@ static void detach(const TextLog *log)
 		}
 }
 
-/* The log attached to the memory c's pixels lie in, or NULL. */
+/* The log attached to the memory c's pixels lie in, or NULL (at once when none is attached). */
 static TextLog *log_of(const Canvas *c)
 {
 	for (TextLog *log = attached; log; log = log->next)
@@ -107,13 +107,13 @@ static void add(TextLog *log, const Canvas *c, TextBox b)
 
 bool textlog_recording(const Canvas *c)
 {
-	return attached && log_of(c);
+	return log_of(c) != NULL;
 }
 
 void textlog_line(const Canvas *c, Rect box, int x, int y, const char *s, size_t n,
                   uint32_t color, int scale)
 {
-	TextLog *log = attached ? log_of(c) : NULL;
+	TextLog *log = log_of(c);
 	if (!log)
 		return;
 	char *copy = malloc(n + 1);
@@ -128,21 +128,21 @@ void textlog_line(const Canvas *c, Rect box, int x, int y, const char *s, size_t
 
 void textlog_panel(const Canvas *c, Rect r)
 {
-	TextLog *log = attached ? log_of(c) : NULL;
+	TextLog *log = log_of(c);
 	if (log)
 		add(log, c, (TextBox){.kind = TEXT_PANEL, .box = r});
 }
 
 void textlog_cover(const Canvas *c, Rect r)
 {
-	TextLog *log = attached ? log_of(c) : NULL;
+	TextLog *log = log_of(c);
 	if (log)
 		add(log, c, (TextBox){.kind = TEXT_COVER, .box = r});
 }
 
 void textlog_scenery(const Canvas *c, bool on)
 {
-	TextLog *log = attached ? log_of(c) : NULL;
+	TextLog *log = log_of(c);
 	if (log)
 		log->scenery = on;
 }
