@@ -198,8 +198,9 @@ static void fill_case(BenchEnv *env, FillCtx *x, const char *what)
 /*
  * A star of many vertices (radii alternating 500 and 300 about the centre):
  * thousands of edges active on a scan line, crossing each other, where
- * sorting the crossings by insertion alone was quadratic.  Ours only: the
- * X server takes no request of that size.
+ * sorting the crossings by insertion alone was quadratic; at a million
+ * vertices, 10^8 crossings, which polyfill.c counts instead of sorting.
+ * Ours only: the X server takes no request of that size.
  */
 typedef struct {
 	Canvas *c;
@@ -271,6 +272,7 @@ void bench_polyfill(BenchEnv *env)
 	x->rule = POLY_EVEN_ODD;
 	fill_case(env, x, "16 large stars, even-odd");
 	star_case(&x->c, 30000);
+	star_case(&x->c, 1000000);
 
 	XFreeGC(env->dpy, x->gc);
 	XFreePixmap(env->dpy, x->pix);

@@ -202,6 +202,44 @@ START_TEST(thousands_of_vertices)
 }
 END_TEST
 
+/*
+ * A polygon of 600 random vertices over a 256x1200 canvas has so many
+ * crossings that polyfill.c counts them, in bands of 256 lines: the whole
+ * fill equals the fills clipped to strips of 97 lines, each of which fits
+ * one band (test_xoracle proves that one band's pixels are the X server's).
+ * Edges that go on from one band to the next must resume at the band's
+ * first line, in both rules.
+ */
+START_TEST(counted_bands_join)
+{
+	enum { CW = 256, CH = 1200, N = 600, STRIP = 97 };
+	Point p[N];
+	unsigned long long seed = 99;
+	for (int i = 0; i < N; i++)
+		p[i] = (Point){test_range(&seed, -30, CW + 30), test_range(&seed, -30, CH + 30)};
+	for (int r = 0; r < 2; r++) {
+		FillRule rule = r ? POLY_NONZERO : POLY_EVEN_ODD;
+		Canvas whole, strips;
+		canvas_new(&whole, CW, CH);
+		canvas_new(&strips, CW, CH);
+		ck_assert(poly_fill(&whole, p, N, rule, 1));
+		for (int y = 0; y < CH; y += STRIP) {
+			canvas_set_clip(&strips, (Rect){0, y, CW, y + STRIP});
+			ck_assert(poly_fill(&strips, p, N, rule, 1));
+		}
+		long lit = 0, differ = 0;
+		for (int i = 0; i < CW * CH; i++) {
+			lit += whole.pixels[i] != 0;
+			differ += whole.pixels[i] != strips.pixels[i];
+		}
+		ck_assert_msg(differ == 0, "rule %d: %ld pixels differ", r, differ);
+		ck_assert(lit > CW * CH / 10 && lit < CW * CH);
+		canvas_free(&whole);
+		canvas_free(&strips);
+	}
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("polyfill");
@@ -215,6 +253,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, huge_vertices_safe);
 	tcase_add_test(t, contours_make_holes);
 	tcase_add_test(t, thousands_of_vertices);
+	tcase_add_test(t, counted_bands_join);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -53,8 +53,13 @@ static int make_polygon(unsigned long long *seed, Shape shape, Point *p, int max
 
 enum { MAX_VERTICES = 600 };
 
-/* count polygons of up to max vertices (<= MAX_VERTICES) against XFillPolygon. */
-static void check_polygons_of(Shape shape, FillRule rule, int count, int max, const char *tag)
+/*
+ * count polygons of up to max vertices (<= MAX_VERTICES) against
+ * XFillPolygon, ours drawn with the canvas clipped to clip and the server's
+ * picture cut to it.
+ */
+static void check_polygons_clipped(Shape shape, FillRule rule, int count, int max, Rect clip,
+                                   const char *tag)
 {
 	Oracle o;
 	oracle_open(&o, server.display, W, H);
@@ -70,11 +75,17 @@ static void check_polygons_of(Shape shape, FillRule rule, int count, int max, co
 		int n = make_polygon(&seed, shape, p, max);
 		for (int k = 0; k < n; k++)
 			xp[k] = (XPoint){(short)p[k].x, (short)p[k].y};
+		canvas_reset_clip(&ours);
 		canvas_clear(&ours, 0);
+		canvas_set_clip(&ours, clip);
 		poly_fill(&ours, p, (size_t)n, rule, 0xffffff);
 		oracle_clear(&o);
 		XFillPolygon(o.dpy, o.pix, o.gc, xp, n, Complex, CoordModeOrigin);
 		oracle_read(&o, &theirs);
+		for (int y = 0; y < H; y++)
+			for (int x = 0; x < W; x++)
+				if (!rect_contains(clip, x, y))
+					theirs.pixels[(size_t)y * (size_t)theirs.stride + (size_t)x] = 0;
 		long d = oracle_diff(&ours, &theirs, tag, 0);
 		ck_assert_msg(d == 0, "%s polygon %d (%d vertices): %ld pixels differ", tag, i, n, d);
 		total += d;
@@ -83,6 +94,11 @@ static void check_polygons_of(Shape shape, FillRule rule, int count, int max, co
 	canvas_free(&ours);
 	canvas_free(&theirs);
 	oracle_close(&o);
+}
+
+static void check_polygons_of(Shape shape, FillRule rule, int count, int max, const char *tag)
+{
+	check_polygons_clipped(shape, rule, count, max, (Rect){0, 0, W, H}, tag);
 }
 
 static void check_polygons(Shape shape, FillRule rule, int count, const char *tag)
@@ -114,14 +130,20 @@ START_TEST(self_intersecting_equals_xfillpolygon)
 END_TEST
 
 /*
- * Random polygons of hundreds of vertices: on most scan lines the edges
- * cross each other so much that polyfill.c sorts the crossings by qsort
- * rather than by insertion; the pixels are still the server's.
+ * Random polygons of hundreds of vertices: from about a hundred on, their
+ * crossings are so many (one in fewer than 8 pixels) that polyfill.c counts
+ * them in cells rather than sorting them, and below, the edges cross each
+ * other so much that it sorts them by qsort rather than by insertion; the
+ * pixels are still the server's.  Clipped, the counted crossings left of
+ * the clip's first pixel and right of its last are there too.
  */
 START_TEST(many_crossings_equals_xfillpolygon)
 {
 	check_polygons_of(RANDOM, POLY_EVEN_ODD, 20, MAX_VERTICES, "many-evenodd");
 	check_polygons_of(RANDOM, POLY_NONZERO, 20, MAX_VERTICES, "many-winding");
+	Rect clip = {37, 23, 601, 452};
+	check_polygons_clipped(RANDOM, POLY_EVEN_ODD, 10, MAX_VERTICES, clip, "many-evenodd-clip");
+	check_polygons_clipped(RANDOM, POLY_NONZERO, 10, MAX_VERTICES, clip, "many-winding-clip");
 }
 END_TEST
 

@@ -2,7 +2,10 @@
 #define CGLAB_POLYFILL_H
 
 /*
- * Scan-line polygon fill with an edge table and an active edge list.
+ * Scan-line polygon fill with an edge table and an active edge list; a
+ * polygon with more crossings than an eighth of its lines' pixels (a
+ * million vertices) counts them in cells per pixel instead of sorting them:
+ * O(E log E + crossings + pixels) either way.
  *
  * Pixel rule (the X11 rule, equal to XFillPolygon): on each scan line y,
  * the edges with ymin <= y < ymax are active (top in, bottom out; horizontal

@@ -99,6 +99,113 @@ static void sort_crossings(Edge **active, size_t nactive)
 	}
 }
 
+/*
+ * A polygon whose crossings are many for its area is filled by counting
+ * instead of sorting them.  Each crossing adds its winding (even-odd: 1) to
+ * the cell of its pixel, cell ceil(x) - clip.x0 of its scan line, where a
+ * crossing left of the clip counts at its first pixel and one at or right
+ * of its end nowhere.  Pixel x is inside where the sum of its line's cells
+ * up to x is odd (even-odd) or not zero (non-zero): the sorted walk's
+ * pixels exactly, since its span [a, b) holds x where a <= x < b, ties
+ * included.  So the work is O(C + H W) for C crossings on H lines W pixels
+ * wide, with no sort: a polygon of a million vertices has C near 10^8,
+ * hundreds of thousands of crossings a line, which even sorted once a line
+ * cost seconds.  Below one crossing in COUNT_RATIO pixels the sort (about
+ * one pass for a polygon's usual few coherent edges) costs less than the
+ * cells' pass.
+ *
+ * The lines are counted in bands of BAND_CELLS cells, and each edge walks
+ * all its lines in a band at once: its state stays in registers and the
+ * band's cells in the cache, where stepping every edge a line at a time
+ * fetched every edge's state from memory once a line.
+ */
+enum { COUNT_RATIO = 8, BAND_CELLS = 1 << 16 };
+
+static bool count_instead(Edge *const *table, size_t nedges, Rect clip)
+{
+	if (nedges == 0 || nedges > INT32_MAX)
+		return false; /* a cell's sum must fit in int32_t */
+	uint64_t crossings = 0;
+	int64_t top = table[0]->y_first, bottom = top;
+	for (size_t i = 0; i < nedges; i++) {
+		crossings += (uint64_t)(table[i]->y_end - table[i]->y_first);
+		bottom = imax64(bottom, table[i]->y_end);
+	}
+	return crossings * COUNT_RATIO > (uint64_t)(bottom - top) * (uint64_t)(clip.x1 - clip.x0);
+}
+
+/* Walks edge e down the lines [from, to) of the band at band_y, adding its crossings. */
+static void edge_count(Edge *e, int64_t from, int64_t to, int32_t *cells, int64_t band_y,
+                       int64_t x0, int64_t width, int32_t weight)
+{
+	for (int64_t y = from; y < to; y++) {
+		int64_t cell = e->x + (e->e > 0) - x0;
+		if (cell < width)
+			cells[(y - band_y) * width + (cell < 0 ? 0 : cell)] += weight;
+		edge_step(e);
+	}
+}
+
+/* Lights the inside runs of the band's lines [band_y, band_end) and zeroes their cells. */
+static void band_fill(Canvas *c, int32_t *cells, int64_t band_y, int64_t band_end,
+                      FillRule rule, uint32_t color)
+{
+	int64_t x0 = c->clip.x0, width = c->clip.x1 - x0;
+	int32_t inside_mask = rule == POLY_EVEN_ODD ? 1 : -1;
+	for (int64_t y = band_y; y < band_end; y++) {
+		int32_t *row = cells + (y - band_y) * width, sum = 0;
+		int64_t start = 0;
+		bool inside = false;
+		for (int64_t x = 0; x < width; x++) {
+			sum += row[x];
+			row[x] = 0;
+			if (((sum & inside_mask) != 0) != inside) {
+				inside = !inside;
+				if (inside)
+					start = x;
+				else
+					canvas_span(c, (int)y, (int)(x0 + start), (int)(x0 + x), color);
+			}
+		}
+		if (inside)
+			canvas_span(c, (int)y, (int)(x0 + start), (int)(x0 + width), color);
+	}
+}
+
+/* Fills by counting (above) the edges of table, sorted by first line; false without memory. */
+static bool fill_counted(Canvas *c, Edge **table, size_t nedges, Edge **active, FillRule rule,
+                         uint32_t color)
+{
+	int64_t x0 = c->clip.x0, width = c->clip.x1 - x0;
+	int64_t band = imax64(1, BAND_CELLS / width);
+	int32_t *cells = calloc((size_t)(band * width), sizeof *cells);
+	if (!cells)
+		return false;
+	size_t nactive = 0, next = 0;
+	int64_t band_y = table[0]->y_first;
+	while (next < nedges || nactive > 0) {
+		if (nactive == 0 && table[next]->y_first > band_y)
+			band_y = table[next]->y_first;
+		int64_t band_end = band_y + band;
+		while (next < nedges && table[next]->y_first < band_end)
+			active[nactive++] = table[next++];
+		size_t kept = 0;
+		for (size_t i = 0; i < nactive; i++) {
+			Edge *e = active[i];
+			int32_t weight = rule == POLY_EVEN_ODD ? 1 : e->winding;
+			edge_count(e, imax64(e->y_first, band_y), imin64(e->y_end, band_end), cells,
+			           band_y, x0, width, weight);
+			if (e->y_end > band_end)
+				active[kept++] = e;
+		}
+		nactive = kept;
+		band_fill(c, cells, band_y, imin64(band_end, c->clip.y1), rule, color);
+		band_y = band_end;
+	}
+	free(cells);
+	return true;
+}
+
 static void span(Canvas *c, int64_t y, int64_t xa, int64_t xb, uint32_t color)
 {
 	if (xa < c->clip.x0)
@@ -107,6 +214,28 @@ static void span(Canvas *c, int64_t y, int64_t xa, int64_t xb, uint32_t color)
 		xb = c->clip.x1;
 	if (xa < xb)
 		canvas_span(c, (int)y, (int)xa, (int)xb, color);
+}
+
+/* Fills scan line y by sorting the crossings and walking them in order. */
+static void fill_sorted(Canvas *c, int64_t y, Edge **active, size_t nactive, FillRule rule,
+                        uint32_t color)
+{
+	sort_crossings(active, nactive);
+	if (rule == POLY_EVEN_ODD) {
+		for (size_t i = 0; i + 1 < nactive; i += 2)
+			span(c, y, active[i]->xc, active[i + 1]->xc, color);
+		return;
+	}
+	int wind = 0;
+	int64_t start = 0;
+	for (size_t i = 0; i < nactive; i++) {
+		int before = wind;
+		wind += active[i]->winding;
+		if (before == 0 && wind != 0)
+			start = active[i]->xc;
+		else if (before != 0 && wind == 0)
+			span(c, y, start, active[i]->xc, color);
+	}
 }
 
 bool poly_fill_contours(Canvas *c, const Point *pts, const size_t *counts,
@@ -143,6 +272,11 @@ bool poly_fill_contours(Canvas *c, const Point *pts, const size_t *counts,
 		}
 	qsort(table, nedges, sizeof *table, cmp_edge_start);
 
+	if (count_instead(table, nedges, c->clip) && fill_counted(c, table, nedges, active, rule, color)) {
+		free(heap);
+		return true;
+	}
+
 	size_t nactive = 0, next = 0;
 	int64_t y = nedges ? table[0]->y_first : 0;
 	while (next < nedges || nactive > 0) {
@@ -151,23 +285,7 @@ bool poly_fill_contours(Canvas *c, const Point *pts, const size_t *counts,
 		while (next < nedges && table[next]->y_first == y)
 			active[nactive++] = table[next++];
 
-		sort_crossings(active, nactive);
-
-		if (rule == POLY_EVEN_ODD) {
-			for (size_t i = 0; i + 1 < nactive; i += 2)
-				span(c, y, active[i]->xc, active[i + 1]->xc, color);
-		} else {
-			int wind = 0;
-			int64_t start = 0;
-			for (size_t i = 0; i < nactive; i++) {
-				int before = wind;
-				wind += active[i]->winding;
-				if (before == 0 && wind != 0)
-					start = active[i]->xc;
-				else if (before != 0 && wind == 0)
-					span(c, y, start, active[i]->xc, color);
-			}
-		}
+		fill_sorted(c, y, active, nactive, rule, color);
 
 		/* Next scan line: drop finished edges, step the rest. */
 		y++;
