@@ -13,12 +13,18 @@
  *           (x + 3y + k) mod 16; after each frame delay(0), then prints
  *           "frame N" and waits for a line on stdin; then draws one more
  *           frame the same way with no wait at all, prints "drawn" and
- *           blocks in fgets until stdin closes.
+ *           blocks in fgets until stdin closes;
+ *   late    makes the window's thread, in the first complete present once
+ *           it has read the canvas, draw one more pixel (LATE_X, LATE_Y) in
+ *           LIGHTMAGENTA: a store that raced the present's read.  Then
+ *           delay(0) once more, prints "shown" and waits for stdin to close.
  */
 
 #include <graphics.h>
 #include <stdio.h>
 #include <string.h>
+
+#include "xwin.h"
 
 static void scene(void)
 {
@@ -64,6 +70,29 @@ static void frames(void)
 		;
 }
 
+enum { LATE_X = 300, LATE_Y = 190 };
+
+static void draw_late_pixel(bool complete)
+{
+	static bool drawn;
+	if (complete && !drawn) {
+		drawn = true;
+		putpixel(LATE_X, LATE_Y, LIGHTMAGENTA);
+	}
+}
+
+static void late(void)
+{
+	xwin_after_read_hook = draw_late_pixel;
+	delay(0);
+	delay(0);
+	printf("shown\n");
+	fflush(stdout);
+	char line[64];
+	while (fgets(line, sizeof line, stdin))
+		;
+}
+
 int main(int argc, char **argv)
 {
 	const char *mode = argc > 1 ? argv[1] : "nowait";
@@ -95,6 +124,11 @@ int main(int argc, char **argv)
 	}
 	if (strcmp(mode, "frames") == 0) {
 		frames();
+		closegraph();
+		return 0;
+	}
+	if (strcmp(mode, "late") == 0) {
+		late();
 		closegraph();
 		return 0;
 	}

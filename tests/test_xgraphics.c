@@ -431,6 +431,36 @@ START_TEST(frames_drawn_while_presenting)
 }
 END_TEST
 
+/*
+ * A pixel drawn while a present reads the canvas, after the read (the
+ * program's graphics_win late: the window's thread draws it from
+ * xwin_after_read_hook, which orders the race the same way every run): the
+ * present must leave the canvas dirty, so the next delay(0) shows it.  A
+ * present that cleared the flag after its read would wipe that pixel's
+ * mark and show it never.
+ */
+START_TEST(store_racing_a_present_is_shown)
+{
+	Canvas want;
+	headless_picture(&want);
+	want.pixels[190 * (size_t)want.stride + 300] = ega[13]; /* the late pixel, LIGHTMAGENTA */
+	Prog p = {0};
+	start(&p, "late");
+	char line[64];
+	ck_assert_msg(read_line(&p, line, sizeof line, 30000), "no line from the program");
+	ck_assert_str_eq(line, "shown");
+	long diff = differences(&p, &want);
+	ck_assert_msg(diff == 0, "the window after delay(0): %ld pixels differ", diff);
+	close(p.in_fd);
+	p.in_fd = -1;
+	int status = finish(&p, 10000);
+	ck_assert(WIFEXITED(status));
+	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	stop(&p);
+	canvas_free(&want);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	if (!xvfb_available()) {
@@ -449,6 +479,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, destroyed_by_another_client);
 	tcase_add_test(t, no_wait_exits_normally);
 	tcase_add_test(t, frames_drawn_while_presenting);
+	tcase_add_test(t, store_racing_a_present_is_shown);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -24,7 +24,8 @@
  * `dirty` is how the two meet.  A drawing call that finds it false sets it
  * and wakes the window thread (at most once a frame); a present clears it
  * before reading the canvas, so a store made after that read began sets it
- * again and is shown a frame later.  A store made just before the clear
+ * again and is shown a frame later (test_xgraphics makes that store, every
+ * run, from xwin_after_read_hook).  A store made just before the clear
  * may still sit in its core's store buffer while the present reads that
  * pixel; xwin.c therefore follows every periodic present that cleared a
  * set flag with one more present a frame later, and a complete present is

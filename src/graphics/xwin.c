@@ -209,6 +209,8 @@ static int button_kind(unsigned button, bool press)
 	}
 }
 
+void (*xwin_after_read_hook)(bool complete);
+
 /*
  * Presents the canvas.  Clearing `dirty` and deciding whether the present
  * is complete happen together under qlock, so that xwin_flush sees either
@@ -224,6 +226,8 @@ static void present(void)
 	xw.torn = !complete && was_dirty;
 	pthread_mutex_unlock(&xw.qlock);
 	gfx_to_rgb(&xw.bb.canvas);
+	if (xwin_after_read_hook)
+		xwin_after_read_hook(complete);
 	backbuffer_present(&xw.bb);
 	XSync(xw.dpy, False);
 	xw.last_present = now_ns();

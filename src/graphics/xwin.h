@@ -17,6 +17,15 @@
 bool xwin_open(int width, int height, const char *title, int left, int top, char *err,
                size_t errlen);
 
+/*
+ * For tests/graphics_win.c only: when not NULL, the window's thread calls
+ * it in every present right after the present has read the canvas, with
+ * complete true when the program waits for that present.  A drawing call
+ * made there is one that raced the read; gfx.h, Threads, says why it is
+ * shown all the same.
+ */
+extern void (*xwin_after_read_hook)(bool complete);
+
 /* xwin_changed tells the thread the canvas changed (call after gfx_end's unlock). */
 void xwin_changed(void);
 
