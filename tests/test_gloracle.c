@@ -17,7 +17,11 @@
  *     included); points are drawn only where they lie at least TIE from the
  *     boundaries that decide their square, and a line's fragment is not
  *     compared where any of the diamond-exit rule's decisions is within TIE
- *     of its threshold.  Everything else must be equal.
+ *     of its threshold, nor where an end is within TIE of its column's
+ *     centre (Mesa's own threshold, tie_segment).  Everything else must be
+ *     equal.  A fixed case (regression_cases) comes before the random ones,
+ *     which are drawn one random number a statement, so that every compiler
+ *     draws the same.
  *   - Flat colours must be equal.  A smooth colour is cglab's exact
  *     interpolation rounded once; Mesa evaluates the same plane equations
  *     in float: for triangles at least MIN_ALT pixels high (so a colour
@@ -161,6 +165,17 @@ static void tie_area(const Case *c)
  * boundary between two rows) and, at the two ends, by whether the segment
  * reaches the diamond |x - x_f| + |y - y_f| < 1/2 and whether its end is in
  * one.  Columns near those thresholds are not compared.
+ *
+ * And one threshold that is Mesa's, not the rule's: an end's column whose
+ * centre is within TIE of the end along the major axis.  llvmpipe decides
+ * whether to draw an end's column from the end's unsnapped coordinate
+ * against the centre, then draws a parallelogram from the coordinate
+ * snapped to 1/256, so an end in (u_c, u_c + 1/512) of a segment running
+ * toward -u gets the other answer: a segment ending there lights the
+ * fragment whose diamond holds its end, one starting there leaves out the
+ * fragment it leaves (measured: x_b = 22.5 + 0.0013 lit, + 0 and + 0.002
+ * not; rows the same).  OpenGL 1.x (3.4.1) allows it: a line algorithm may
+ * differ from the diamond-exit rule by one fragment at its ends.
  */
 static void tie_segment(const Case *c, size_t a, size_t b)
 {
@@ -177,6 +192,8 @@ static void tie_segment(const Case *c, size_t a, size_t b)
 		bool tie = f < TIE || f > 1 - TIE;
 		/* Near an end: the diamond's reach along the line, and the end's distance to centres. */
 		double near_end = fmin(fabs(uc - ua), fabs(uc - ub));
+		if (near_end < TIE)
+			tie = true;
 		if (near_end < 1.5) {
 			for (int j = (int)floor(vs) - 1; j <= (int)floor(vs) + 1; j++) {
 				double vc = j + 0.5, d = vs - vc;
@@ -355,8 +372,10 @@ static void random_state(Case *c, RasterShade shade)
 	c->s.top = c->s.bottom + uniform(1, 4);
 	if (pick(2))
 		c->s.top = 2 * c->s.bottom - c->s.top; /* y flipped, as glOrtho(0, w, h, 0) */
-	c->s.modelview = xf_mul(xf_translate(uniform(-0.5, 0.5), uniform(-0.5, 0.5)),
-	                        xf_mul(xf_rotate(uniform(0, 360)), xf_scale(uniform(0.5, 1.5), uniform(0.5, 1.5))));
+	/* One draw a statement: the order of a call's arguments is the compiler's. */
+	double sy = uniform(0.5, 1.5), sx = uniform(0.5, 1.5), angle = uniform(0, 360);
+	double ty = uniform(-0.5, 0.5), tx = uniform(-0.5, 0.5);
+	c->s.modelview = xf_mul(xf_translate(tx, ty), xf_mul(xf_rotate(angle), xf_scale(sx, sy)));
 	c->s.raster.shade = shade;
 }
 
@@ -378,8 +397,9 @@ static void object_at(const Case *c, double wx, double wy, double out[2])
 static void vertex(Case *c, size_t i, bool clip)
 {
 	double mx = clip ? c->s.vw / 3.0 : 1, my = clip ? c->s.vh / 3.0 : 1;
-	object_at(c, uniform(c->s.vx - mx + 1, c->s.vx + c->s.vw + mx - 1),
-	          uniform(c->s.vy - my + 1, c->s.vy + c->s.vh + my - 1), c->xy[i]);
+	double wy = uniform(c->s.vy - my + 1, c->s.vy + c->s.vh + my - 1);
+	double wx = uniform(c->s.vx - mx + 1, c->s.vx + c->s.vw + mx - 1);
+	object_at(c, wx, wy, c->xy[i]);
 	c->colors[i] = color();
 }
 
@@ -475,6 +495,51 @@ static void make_case(Case *c, ImmPrim prim, RasterShade shade)
 }
 
 /*
+ * A case drawn once, not at random: the one that found Mesa's threshold at
+ * an end's column centre (tie_segment): a smooth GL_LINES whose second
+ * segment runs leftward into the viewport and ends at window (22.5013,
+ * 42.1482), 0.0013 right of column 22's centre.  Mesa lights fragment
+ * (22, 42), whose diamond holds the end; the diamond-exit rule leaves it
+ * out, and so must cglab (checked from the end's window position, whatever
+ * the comparison skips).
+ */
+static bool regression_cases(Tally *t)
+{
+	static const double xy[4][2] = {{4.938698449822601, 1.6149400360226296},
+	                                {4.4965533879500308, 1.6420533451583255},
+	                                {-2.248493669339422, 1.1803321014590686},
+	                                {2.2328516615946836, 1.4514844118582082}};
+	static const uint32_t colors[4] = {0xB36993, 0xD7C32B, 0x7E72C9, 0xEB720D};
+	Case c = {.prim = IMM_LINES, .n = 4, .what = "GL_LINES smooth, an end by a column centre"};
+	pipe_state_init(&c.s, 46, 39);
+	c.s.vx = 10;
+	c.s.vy = 5;
+	c.s.left = -1.9773710467677323;
+	c.s.right = 0.82723276223009878;
+	c.s.bottom = -0.44485777164624274;
+	c.s.top = -1.4757691066121934;
+	c.s.modelview = (Mat3){{{-0.56783705327131273, -0.26850058273023114, 0.44244740566894736},
+	                        {0.1190619185979052, -1.2805486548059646, 0.16602823573058234},
+	                        {0, 0, 1}}};
+	c.s.raster.shade = RASTER_SMOOTH;
+	memcpy(c.xy, xy, sizeof xy);
+	memcpy(c.colors, colors, sizeof colors);
+	if (!compare(&c, t))
+		return false;
+	double bx, by;
+	window_of(&c, 3, &bx, &by);
+	int fx = (int)floor(bx), fy = (int)floor(by);
+	bool in_diamond = fabs(bx - (fx + 0.5)) + fabs(by - (fy + 0.5)) < 0.5;
+	if (!in_diamond || ours_set[fy * W + fx]) {
+		fprintf(stderr, "%s: the end (%.9g, %.9g) %s the diamond of (%d, %d), which cglab %s\n",
+		        c.what, bx, by, in_diamond ? "lies in" : "is no longer in", fx, fy,
+		        ours_set[fy * W + fx] ? "lit" : "left out");
+		return false;
+	}
+	return true;
+}
+
+/*
  * Under LeakSanitizer: Mesa keeps a few hundred bytes it allocates in
  * OSMesaMakeCurrent past OSMesaDestroyContext; those are Mesa's, not
  * cglab's, so they alone are not reported (LeakSanitizer asks for this
@@ -501,11 +566,11 @@ int main(void)
 		const char *what;
 	} plan[] = {
 		{IMM_POINTS, RASTER_FLAT, 500, "GL_POINTS"},
-		{IMM_LINES, RASTER_FLAT, 150, "GL_LINES flat"},
-		{IMM_LINES, RASTER_SMOOTH, 100, "GL_LINES smooth"},
-		{IMM_LINE_STRIP, RASTER_FLAT, 100, "GL_LINE_STRIP flat"},
-		{IMM_LINE_LOOP, RASTER_FLAT, 150, "GL_LINE_LOOP flat"},
-		{IMM_LINE_LOOP, RASTER_SMOOTH, 100, "GL_LINE_LOOP smooth"},
+		{IMM_LINES, RASTER_FLAT, 600, "GL_LINES flat"},
+		{IMM_LINES, RASTER_SMOOTH, 400, "GL_LINES smooth"},
+		{IMM_LINE_STRIP, RASTER_FLAT, 300, "GL_LINE_STRIP flat"},
+		{IMM_LINE_LOOP, RASTER_FLAT, 400, "GL_LINE_LOOP flat"},
+		{IMM_LINE_LOOP, RASTER_SMOOTH, 300, "GL_LINE_LOOP smooth"},
 		{IMM_TRIANGLES, RASTER_FLAT, 300, "GL_TRIANGLES flat"},
 		{IMM_TRIANGLES, RASTER_SMOOTH, 200, "GL_TRIANGLES smooth"},
 		{IMM_TRIANGLE_STRIP, RASTER_FLAT, 100, "GL_TRIANGLE_STRIP flat"},
@@ -519,7 +584,10 @@ int main(void)
 		{IMM_POLYGON, RASTER_FLAT, 100, "GL_POLYGON flat"},
 		{IMM_POLYGON, RASTER_SMOOTH, 100, "GL_POLYGON smooth"},
 	};
-	bool ok = true;
+	Tally fixed = {0};
+	bool ok = regression_cases(&fixed);
+	printf("%-26s %4ld cases, %7ld pixels equal, %6ld ties not compared\n", "fixed", fixed.cases,
+	       fixed.compared, fixed.skipped);
 	for (size_t p = 0; p < sizeof plan / sizeof plan[0] && ok; p++) {
 		Tally t = {0};
 		for (int k = 0; k < plan[p].cases && ok; k++) {
