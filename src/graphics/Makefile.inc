@@ -111,11 +111,13 @@ tests_graphics_view_LDFLAGS = $(GFX_PROG_LINK)
 tests_graphics_view_LDADD = libcglab-graphics.la $(LIBS)
 tests_test_graphics_LDADD = $(TEST_LIBS)
 
-## The window itself under Xvfb (with XTest for keys and clicks).
+## The window itself under Xvfb (with XTest for keys and clicks).  Its
+## program sets xwin_after_read_hook, which the installed library keeps
+## local, so it links the library's objects themselves.
 check_PROGRAMS += tests/graphics_win
 tests_graphics_win_CPPFLAGS = $(GFX_PROG_INCLUDES)
-tests_graphics_win_LDFLAGS = $(GFX_PROG_LINK)
-tests_graphics_win_LDADD = libcglab-graphics.la
+tests_graphics_win_LDFLAGS = $(GFX_PROG_LINK) -pthread
+tests_graphics_win_LDADD = $(libcglab_graphics_la_OBJECTS) $(libcglab_graphics_la_LIBADD)
 if HAVE_XTST
 check_PROGRAMS += tests/test_xgraphics
 TESTS += tests/test_xgraphics
