@@ -29,7 +29,7 @@ libcgcore_a_SOURCES = \
 	include/cglab/geom.h \
 	include/cglab/imm.h src/core/imm.c \
 	include/cglab/line.h src/core/line.c src/core/line_runs.h src/core/line_runs.c \
-	src/core/line_segments.c \
+	src/core/line_segments.h src/core/line_segments.c \
 	src/core/line4.c src/core/line_dda.c \
 	include/cglab/pixfmt.h src/core/pixfmt.c \
 	include/cglab/polyfill.h src/core/polyfill.c \
@@ -46,7 +46,7 @@ libcgcore_a_SOURCES = \
 	include/cglab/trace_clip.h src/core/trace_clip.c \
 	include/cglab/trace_scan.h src/core/trace_scan.c \
 	include/cglab/trace_fill.h src/core/trace_fill.c src/core/trace_span.c \
-	src/core/fill_run.c \
+	src/core/fill_run.h src/core/fill_run.c \
 	include/cglab/trace_xform.h src/core/trace_xform.c \
 	include/cglab/trace_curve.h src/core/trace_curve.c \
 	include/cglab/trace_pipeline.h src/core/trace_pipeline.c \

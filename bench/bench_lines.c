@@ -6,6 +6,7 @@
 
 #include "cglab/circle.h"
 #include "cglab/line.h"
+#include "core/line_segments.h"
 #include "bench.h"
 
 enum { W = 1920, H = 1080, NLINES = 20000, NSHORT = 200000, NCIRCLES = 2000 };

@@ -14,7 +14,7 @@ set -u
 : "${top_srcdir:=.}"
 s=$top_srcdir
 HEADERS="$s/src/graphics/graphics.h $s/src/graphics/conio.h $s/src/graphics/dos.h \
-$s/src/graphics/process.h $s/src/graphics/windows.h"
+$s/src/graphics/process.h $s/src/graphics/windows.h $s/src/graphics/bgicolors.h"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/api-docs.XXXXXX") || exit 99
 trap 'rm -rf "$tmp"' EXIT
 status=0

@@ -65,7 +65,7 @@ fi
 # graphics.h: the header, the library (shared and static) and the
 # pkg-config file, then a C and a C++ program built the way a student would.
 for f in include/cglab/graphics.h include/cglab/conio.h include/cglab/dos.h \
-	include/cglab/process.h include/cglab/windows.h share/man/man3/cglab-graphics.3; do
+	include/cglab/process.h include/cglab/windows.h include/cglab/bgicolors.h share/man/man3/cglab-graphics.3; do
 	[ -f "$root/$f" ] && ok "installed $f" || bad "missing $f"
 done
 [ -f "$tmp/root$docdir/examples/lines.c" ] && ok "installed $docdir/examples/lines.c" \

@@ -87,6 +87,14 @@ check_tree() {
 		}
 		read[from]++
 		if (target == "config.h") next
+		# A bare name is the neighbour of the including file (a quoted
+		# include looks there first in C), as the installed headers name
+		# each other.
+		if (target !~ /\//) {
+			d = FILENAME; sub(/\/[^\/]*$/, "", d)
+			sub(/^include\//, "", d); sub(/^src\//, "", d)
+			target = d "/" target
+		}
 		mf = module(FILENAME); mt = module(target)
 		# Between the core modules implementations: X.c using Y while
 		# Y.c uses X is a cycle, which the core must not have.
@@ -143,6 +151,8 @@ printf '#include "ui/plane.h"\n#include "labs/fill/lastfill.h"\n' >"$work/src/la
 printf '#include "labs/fill/lastfill.h"\n' >"$work/src/labs/fill.c"
 printf '#include "labs/lab.h"\n#include <X11/Xlib.h>\n' >"$work/src/ui/zoom.c"
 printf '#include "ui/zoom.h"\n#include "labs/lab.h"\n' >"$work/src/app/app.c"
+mkdir -p "$work/src/graphics" # a bare name is its neighbour: no fault
+printf '#include "bgicolors.h"\n' >"$work/src/graphics/conio.h"
 out=$(check_tree "$work")
 status=$?
 for want in 'src/core/canvas.c:2: core includes "app/app.h"' \

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cglab/line.h"
+#include "core/line_segments.h"
 #include "cglab/line_dda_acc.h"
 #include "testutil.h"
 

@@ -61,7 +61,8 @@ for fixture in "$srcdir"/tests/check/*.c; do
 	work=fuzz-build/seedwork/$name
 	"$cc" -w -I"$srcdir/src/graphics" -Dmain=cglab_student_main -c -o "$work.o" "$fixture"
 	"$cc" -w -I"$srcdir/src/graphics" -D"$define" -o "$work" "$srcdir/src/check/driver.c" \
-		"$srcdir/src/check/recordlib.c" "$srcdir/src/check/recordcon.c" "$work.o" -lm
+		"$srcdir/src/check/recordlib.c" "$srcdir/src/check/recordcon.c" \
+		"$srcdir/src/graphics/random.c" "$work.o" -lm
 	fuzz-build/fuzz_check_seeds make "$kind" "$conn" "$PWD/$work" "$seeds/$name"
 done
 rm -rf fuzz-build/seedwork

@@ -23,30 +23,7 @@
 #include "cglab/fill.h"
 #include "cglab/geom.h"
 #include "cglab/trace.h"
-
-/*
- * What the seed and the span steppers share: the canvas as it was, the
- * working copy the fill runs on, and the fill itself.  Its region is
- * fill.c's: flood fill takes the pixels of the seed's colour old (none when
- * that is the fill colour already), boundary fill the pixels neither the
- * boundary colour nor the fill colour.
- */
-typedef struct {
-	Canvas original, work;
-	int sx, sy;
-	uint32_t color, boundary, old;
-	bool boundary_mode;
-	Connectivity conn;
-} FillRun;
-
-/* fill_run_init copies c for the fill from (x, y); false if memory runs out. */
-bool fill_run_init(FillRun *r, const Canvas *c, int x, int y, uint32_t color, bool boundary_mode,
-                   uint32_t boundary, Connectivity conn);
-void fill_run_free(FillRun *r);
-/* fill_run_rewind makes the working copy the canvas as it was again. */
-void fill_run_rewind(FillRun *r);
-/* fill_run_member tells whether a pixel of colour v belongs to the region. */
-bool fill_run_member(const FillRun *r, uint32_t v);
+#include "core/fill_run.h"
 
 typedef struct {
 	int x, y, next; /* a pixel and the next neighbour to try */

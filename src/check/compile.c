@@ -13,7 +13,10 @@
 #include "check/sandbox.h"
 #include "check/scratch.h"
 
-/* CHECK_INCLUDEDIR, from the build's $(includedir). */
+/*
+ * CHECK_INCLUDEDIR, from the build's $(includedir), and CHECK_HEADERS, the
+ * names of the installed graphics headers (cglabinclude_HEADERS).
+ */
 #include "check/paths.inc"
 
 /* driver.c, recordlib.c and recordcon.c as strings. */
@@ -28,8 +31,7 @@ static const char recordcon_source[] =
 	;
 
 /* The public graphics headers a submission may include (those present are copied). */
-static const char *const headers[] = {"graphics.h", "conio.h", "dos.h", "process.h",
-                                      "windows.h"};
+static const char *const headers[] = {CHECK_HEADERS};
 
 enum { MAX_WORDS = 48, PATH_LEN = 512 };
 

@@ -9,8 +9,10 @@
  * gettextinfo answer as cglab-graphics(3) says), keys read Escape (27,
  * or what ungetch pushed back), cgets an empty line, and the clock calls
  * return at once (delay, sleep) or tell the real time (gettime, getdate).
- * Compiled in the sandbox from this source; it uses only the installed
- * headers and the C library.
+ * Compiled in the sandbox from this source followed by the graphics
+ * library's own src/graphics/random.c (Turbo C's random and randomize,
+ * one definition for both libraries); it uses only the installed headers
+ * and the C library.
  */
 
 #include <conio.h>
@@ -165,15 +167,3 @@ SHORT GetAsyncKeyState(int key)
 	(void)key;
 	return 0;
 }
-
-/* Turbo C's random(num), rand() % num, and randomize, as cglab-graphics(3) says. */
-long cglab_random(long num)
-{
-	if (num <= 0)
-		return random();
-	if (num <= (long)RAND_MAX)
-		return rand() % num;
-	unsigned long wide = (unsigned long)rand() * ((unsigned long)RAND_MAX + 1) + (unsigned long)rand();
-	return (long)(wide % (unsigned long)num);
-}
-void randomize(void) { srand((unsigned)time(NULL)); }

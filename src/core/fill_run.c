@@ -1,6 +1,6 @@
 #include <string.h>
 
-#include "cglab/trace_fill.h"
+#include "core/fill_run.h"
 
 bool fill_run_init(FillRun *r, const Canvas *c, int x, int y, uint32_t color, bool boundary_mode,
                    uint32_t boundary, Connectivity conn)

@@ -1,6 +1,7 @@
 #include <stdlib.h>
 
 #include "cglab/line.h"
+#include "core/line_segments.h"
 
 /*
  * Steep segments band by band.  A steep line writes one pixel a row, each

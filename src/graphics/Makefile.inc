@@ -13,9 +13,9 @@
 
 lib_LTLIBRARIES = libcglab-graphics.la
 cglabincludedir = $(includedir)/cglab
-## conio.h, dos.h, process.h and windows.h are installed beside graphics.h,
+## bgicolors.h, conio.h, dos.h, process.h and windows.h are installed beside graphics.h,
 ## in the directory that only pkg-config's --cflags adds.
-cglabinclude_HEADERS = src/graphics/graphics.h \
+cglabinclude_HEADERS = src/graphics/graphics.h src/graphics/bgicolors.h \
 	src/graphics/conio.h src/graphics/dos.h src/graphics/process.h \
 	src/graphics/windows.h
 GRAPHICS_SOURCES = \
@@ -172,9 +172,10 @@ src/check/driver.inc: src/check/driver.c
 src/check/recordlib.inc: src/check/recordlib.c
 	$(AM_V_GEN)$(MKDIR_P) src/check && \
 	$(SOURCE_AS_STRING) $(srcdir)/src/check/recordlib.c >$@-t && mv $@-t $@
-src/check/recordcon.inc: src/check/recordcon.c
+src/check/recordcon.inc: src/check/recordcon.c src/graphics/random.c
 	$(AM_V_GEN)$(MKDIR_P) src/check && \
-	$(SOURCE_AS_STRING) $(srcdir)/src/check/recordcon.c >$@-t && mv $@-t $@
+	$(SOURCE_AS_STRING) $(srcdir)/src/check/recordcon.c $(srcdir)/src/graphics/random.c >$@-t && \
+	mv $@-t $@
 ## The graphics headers beside the build tree's ./cglab, so that --check run
 ## from the build tree, before `make install`, compiles against them
 ## (compile.c finds check-include/ beside /proc/self/exe).
@@ -190,7 +191,10 @@ clean-check-include:
 .PHONY: clean-check-include
 src/check/paths.inc: Makefile
 	$(AM_V_GEN)$(MKDIR_P) src/check && \
-	echo '#define CHECK_INCLUDEDIR "$(includedir)"' >$@-t && mv $@-t $@
+	{ echo '#define CHECK_INCLUDEDIR "$(includedir)"'; \
+	  printf '#define CHECK_HEADERS'; \
+	  for h in $(cglabinclude_HEADERS); do printf ' "%s",' "$${h##*/}"; done; \
+	  echo; } >$@-t && mv $@-t $@
 
 ## --check on correct, wrong, crashing and looping student files, and on
 ## hostile ones (tests/check/attacks/) against the sandbox.

@@ -21,18 +21,10 @@
 
 #include <stdio.h>
 
+#include "bgicolors.h" /* the sixteen colours, shared with graphics.h */
 
 #ifdef __cplusplus
 extern "C" {
-#endif
-
-/* The sixteen colours, shared with graphics.h: whichever comes first defines them. */
-#ifndef CGLAB_BGI_COLORS
-#define CGLAB_BGI_COLORS
-enum colors {
-	BLACK, BLUE, GREEN, CYAN, RED, MAGENTA, BROWN, LIGHTGRAY,
-	DARKGRAY, LIGHTBLUE, LIGHTGREEN, LIGHTCYAN, LIGHTRED, LIGHTMAGENTA, YELLOW, WHITE
-};
 #endif
 
 /* textcolor(c + BLINK) blinks. */

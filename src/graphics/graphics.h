@@ -34,19 +34,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bgicolors.h" /* the sixteen colours, shared with conio.h */
+
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* The sixteen colours, shared with conio.h: whichever comes first defines them. */
-#ifndef CGLAB_BGI_COLORS
-#define CGLAB_BGI_COLORS
-enum colors {
-	BLACK, BLUE, GREEN, CYAN, RED, MAGENTA, BROWN, LIGHTGRAY,
-	DARKGRAY, LIGHTBLUE, LIGHTGREEN, LIGHTCYAN, LIGHTRED, LIGHTMAGENTA, YELLOW, WHITE
-};
-#endif
 
 /* Drivers and modes are accepted and ignored: every mode is 640x480, 16 colours. */
 enum graphics_drivers {

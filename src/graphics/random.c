@@ -1,12 +1,15 @@
 /*
  * Turbo C's random(num) and randomize() (graphics.h explains the macro
- * that tells random(num) from glibc's random()).
+ * that tells random(num) from glibc's random()).  Part of the graphics
+ * library and, appended to src/check/recordcon.c, of the recording library
+ * that `cglab --check` compiles in its sandbox: so it includes graphics.h
+ * by a name both builds resolve (this folder, or the installed headers).
  */
 
 #include <stdlib.h>
 #include <time.h>
 
-#include "graphics/graphics.h"
+#include "graphics.h"
 
 #undef random
 
