@@ -5,7 +5,6 @@
  * it.  The pages are read back with poppler's pdfinfo and pdftotext.
  */
 
-#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,48 +16,26 @@
 #include "labutil.h"
 #include "testutil.h"
 
-/* A fixed clock: 2026-12-13 09:45:01. */
-static bool fixed_now(void *ctx, struct tm *now)
-{
-	(void)ctx;
-	*now = (struct tm){.tm_year = 126, .tm_mon = 11, .tm_mday = 13, .tm_hour = 9, .tm_min = 45,
-	                   .tm_sec = 1};
-	return true;
-}
-
 static char workdir[256];
 
 /* Runs the test in a fresh directory under $TMPDIR, where the pages go. */
 static void enter_workdir(void)
 {
-	const char *tmp = getenv("TMPDIR");
-	snprintf(workdir, sizeof workdir, "%s/cglab-journal-XXXXXX", tmp && *tmp ? tmp : "/tmp");
-	ck_assert_ptr_nonnull(mkdtemp(workdir));
+	test_make_tmpdir(workdir, sizeof workdir, "cglab-journal");
 	ck_assert_int_eq(chdir(workdir), 0);
 	unsetenv("XDG_PICTURES_DIR");
 }
 
 static void leave_workdir(void)
 {
-	DIR *d = opendir(workdir);
-	if (!d)
-		return;
-	struct dirent *e;
-	char path[512];
-	while ((e = readdir(d)) != NULL)
-		if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
-			snprintf(path, sizeof path, "%s/%s", workdir, e->d_name);
-			unlink(path);
-		}
-	closedir(d);
-	rmdir(workdir);
+	test_remove_tree(workdir);
 }
 
 static App *run_with_clock(const char *lab, const char *script)
 {
 	App *a = app_new(LAB_W, LAB_H);
 	ck_assert(app_open(a, lab_find(lab)));
-	app_set_clock(a, fixed_now, NULL);
+	app_set_clock(a, test_fixed_now, NULL);
 	lab_replay(a, script);
 	return a;
 }
@@ -155,7 +132,7 @@ START_TEST(no_journal_at_home)
 {
 	enter_workdir();
 	App *a = app_new(LAB_W, LAB_H);
-	app_set_clock(a, fixed_now, NULL);
+	app_set_clock(a, test_fixed_now, NULL);
 	lab_replay(a, "key ctrl+p\n");
 	ck_assert_int_eq(app_menu_find(a, "Print journal page"), -1);
 	ck_assert_int_ne(access("cglab-home-2026-12-13-094501-journal.pdf", F_OK), 0);

@@ -231,52 +231,20 @@ static Buf slurp(const char *path)
 	return b;
 }
 
-/* A fixed clock: 2026-12-13 09:45:01. */
-static bool fixed_now(void *ctx, struct tm *now)
-{
-	(void)ctx;
-	*now = (struct tm){.tm_year = 126, .tm_mon = 11, .tm_mday = 13, .tm_hour = 9, .tm_min = 45,
-	                   .tm_sec = 1};
-	return true;
-}
-
 static char workdir[256];
 
 /* Runs the test in a fresh directory under $TMPDIR (the working directory: where pictures go). */
 static void enter_workdir(void)
 {
-	const char *tmp = getenv("TMPDIR");
-	snprintf(workdir, sizeof workdir, "%s/cglab-snap-XXXXXX", tmp && *tmp ? tmp : "/tmp");
-	ck_assert_ptr_nonnull(mkdtemp(workdir));
+	test_make_tmpdir(workdir, sizeof workdir, "cglab-snap");
 	ck_assert_int_eq(chdir(workdir), 0);
 	unsetenv("XDG_PICTURES_DIR");
 }
 
-/* Removes what a test left in its directory (files, and one level of subdirectories). */
-static void remove_tree(const char *dir)
-{
-	DIR *d = opendir(dir);
-	if (!d)
-		return;
-	struct dirent *e;
-	char path[512];
-	while ((e = readdir(d)) != NULL) {
-		if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
-			continue;
-		snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-		if (unlink(path) != 0)
-			remove_tree(path);
-	}
-	closedir(d);
-	rmdir(dir);
-}
-
 static void leave_workdir(void)
 {
-	if (workdir[0]) {
-		chmod(workdir, 0755);
-		remove_tree(workdir);
-	}
+	if (workdir[0])
+		test_remove_tree(workdir);
 }
 
 /* Replays script with the fixed clock, then draws the window into c. */
@@ -284,7 +252,7 @@ static App *run_with_clock(const char *lab, const char *script, Canvas *c)
 {
 	App *a = app_new(LAB_W, LAB_H);
 	app_open(a, lab_find(lab));
-	app_set_clock(a, fixed_now, NULL);
+	app_set_clock(a, test_fixed_now, NULL);
 	lab_replay(a, script);
 	if (c) {
 		canvas_new(c, LAB_W, LAB_H);

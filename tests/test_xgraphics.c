@@ -463,10 +463,7 @@ END_TEST
 
 Suite *make_suite(void)
 {
-	if (!xvfb_available()) {
-		printf("SKIP: no Xvfb installed\n");
-		exit(77);
-	}
+	xvfb_require();
 	signal(SIGPIPE, SIG_IGN);
 	Suite *s = suite_create("xgraphics");
 	TCase *t = tcase_create("window");

@@ -373,10 +373,7 @@ END_TEST
 
 Suite *make_suite(void)
 {
-	if (!xvfb_available()) {
-		printf("SKIP: no Xvfb installed\n");
-		exit(77);
-	}
+	xvfb_require();
 	Suite *s = suite_create("xoracle");
 	TCase *t = tcase_create("polyfill");
 	tcase_add_unchecked_fixture(t, start_server, stop_server);

@@ -45,25 +45,12 @@ static void stop_server(void) { xvfb_stop(&server); }
 
 static void make_dir(void)
 {
-	const char *tmp = getenv("TMPDIR");
-	snprintf(dir, sizeof dir, "%s/cglab-xrec-XXXXXX", tmp && *tmp ? tmp : "/tmp");
-	ck_assert_ptr_nonnull(mkdtemp(dir));
+	test_make_tmpdir(dir, sizeof dir, "cglab-xrec");
 }
 
 static void remove_dir(void)
 {
-	DIR *d = opendir(dir);
-	if (!d)
-		return;
-	struct dirent *e;
-	char path[512];
-	while ((e = readdir(d)) != NULL)
-		if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
-			snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-			unlink(path);
-		}
-	closedir(d);
-	rmdir(dir);
+	test_remove_tree(dir);
 }
 
 typedef struct {
@@ -471,10 +458,7 @@ END_TEST
 
 Suite *make_suite(void)
 {
-	if (!xvfb_available()) {
-		printf("SKIP: no Xvfb installed\n");
-		exit(77);
-	}
+	xvfb_require();
 	signal(SIGPIPE, SIG_IGN);
 	Suite *s = suite_create("xrecord");
 	TCase *t = tcase_create("record");

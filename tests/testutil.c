@@ -2,6 +2,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cglab/line.h"
 #include "testutil.h"
@@ -54,6 +57,40 @@ typedef struct {
 	int64_t phase;
 	bool x_major;
 } ThickWalk;
+
+void test_make_tmpdir(char *dir, size_t n, const char *prefix)
+{
+	const char *tmp = getenv("TMPDIR");
+	snprintf(dir, n, "%s/%s-XXXXXX", tmp && *tmp ? tmp : "/tmp", prefix);
+	ck_assert_ptr_nonnull(mkdtemp(dir));
+}
+
+void test_remove_tree(const char *dir)
+{
+	chmod(dir, 0755);
+	DIR *d = opendir(dir);
+	if (!d)
+		return;
+	struct dirent *e;
+	char path[4096];
+	while ((e = readdir(d)) != NULL) {
+		if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
+			continue;
+		snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+		if (unlink(path) != 0)
+			test_remove_tree(path);
+	}
+	closedir(d);
+	rmdir(dir);
+}
+
+bool test_fixed_now(void *ctx, struct tm *now)
+{
+	(void)ctx;
+	*now = (struct tm){.tm_year = 126, .tm_mon = 11, .tm_mday = 13, .tm_hour = 9, .tm_min = 45,
+	                   .tm_sec = 1};
+	return true;
+}
 
 static void thick_step(void *ctx, int x, int y, int64_t i)
 {

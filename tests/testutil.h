@@ -4,7 +4,9 @@
 /* Shared by the check suites: each defines make_suite(); grid helpers. */
 
 #include <check.h>
+#include <stdbool.h>
 #include <stdio.h>
+#include <time.h>
 
 #include "cglab/canvas.h"
 #include "cglab/geom.h"
@@ -20,6 +22,18 @@ Suite *make_suite(void);
 char *test_read_stream(FILE *f, size_t *len);
 char *test_read_file(const char *path, size_t *len);
 char *test_read_source(const char *name);
+
+/*
+ * test_make_tmpdir creates a fresh directory $TMPDIR/PREFIX-XXXXXX (under
+ * /tmp without TMPDIR), its name in dir (n bytes), or fails the test;
+ * test_remove_tree removes dir, its files and its folders, making each
+ * writable first (a test may have made one read-only).
+ */
+void test_make_tmpdir(char *dir, size_t n, const char *prefix);
+void test_remove_tree(const char *dir);
+
+/* test_fixed_now is an app clock (app_set_clock) stopped at 2026-12-13 09:45:01. */
+bool test_fixed_now(void *ctx, struct tm *now);
 
 /*
  * test_thick_line draws Borland's THICK_WIDTH line (x0, y0)-(x1, y1) into c
