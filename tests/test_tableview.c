@@ -12,6 +12,7 @@
 #include "cglab/textlog.h"
 #include "labutil.h"
 #include "testutil.h"
+#include "ui/tablepanel.h"
 
 static const struct {
 	const char *lab, *script;
@@ -21,11 +22,30 @@ static const struct {
 	{"circles", "click 1 300 200\nclick 1 340 200\n"},
 	{"clipping", ""},   /* the demo: Sutherland-Hodgman's stages */
 	{"curves", ""},     /* the demo: de Casteljau's levels */
+	{"primitives", "key v\n"}, /* the pipeline view: its vertices and fragments */
+	{"fill", "key H\nkey o\nkey a\nkey b\nkey 8\nclick 1 400 110\ntick 60000\n"},
+	{"transform", "key r\nkey 3\nkey 0\nkey Return\n"},
 };
 
 static const int SIZES[][2] = {{640, 480}, {800, 600}, {1920, 1080}};
 
-/* Draws a's window with a text log; seen[j] set for each of t's headers drawn whole. */
+/* Whether text, shortened with "...", is the start of whole (a line of it, when lines). */
+static bool shortened_from(const char *text, const char *whole)
+{
+	size_t n = strlen(text);
+	if (n < 3 || strcmp(text + n - 3, "..."))
+		return false;
+	for (const char *line = whole; line && *line; line = strchr(line, '\n') ? strchr(line, '\n') + 1 : NULL)
+		if (!strncmp(line, text, n - 3))
+			return true;
+	return false;
+}
+
+/*
+ * Draws a's window with a text log; seen[j] set for each of t's headers
+ * drawn whole.  No text is cut at the table's edge, and only the title, a
+ * note or a header is ever shortened ("..."): a cell too wide wraps.
+ */
 static void headers_drawn(App *a, const Trace *t, int w, int h, bool *seen, bool *notes)
 {
 	Canvas c;
@@ -37,6 +57,19 @@ static void headers_drawn(App *a, const Trace *t, int w, int h, bool *seen, bool
 		const TextBox *b = &log.boxes[i];
 		if (b->kind != TEXT_INK)
 			continue;
+		size_t n = strlen(b->text);
+		Rect full = table_full(w, h);
+		bool in_table = b->box.x0 >= full.x0 && b->box.x1 <= full.x1 && b->box.y0 >= full.y0 &&
+		                b->box.y1 <= full.y1;
+		if (in_table && n >= 3 && !strcmp(b->text + n - 3, "...")) {
+			bool allowed = false;
+			for (const Trace *u = t; u && !allowed; u = u->next) { /* the tables after it too */
+				allowed = shortened_from(b->text, u->title) || shortened_from(b->text, u->notes);
+				for (size_t j = 0; j < trace_cols(u) && !allowed; j++)
+					allowed = shortened_from(b->text, trace_header(u, j));
+			}
+			ck_assert_msg(allowed, "%s at %dx%d: a cell is cut: '%s'", t->title, w, h, b->text);
+		}
 		for (size_t j = 0; j < trace_cols(t); j++)
 			if (!strcmp(b->text, trace_header(t, j)) && !b->clipped)
 				seen[j] = true;

@@ -198,11 +198,11 @@ static TableSource table_source(Stepping *s, const Trace *t)
  * else as much as its rows need, up to two thirds of r, leaving the rest
  * below for the tables after it.
  */
-static Rect table_rect(const Trace *t, Rect r)
+static Rect table_rect(const Trace *t, const TableSource *src, Rect r)
 {
 	if (!t->next)
 		return r;
-	int need = table_height(trace_rows(t)), most = (r.y1 - r.y0) * 2 / 3;
+	int need = table_source_height(src), most = (r.y1 - r.y0) * 2 / 3;
 	r.y1 = r.y0 + (need < most ? need : most);
 	return r;
 }
@@ -216,8 +216,8 @@ bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev,
 	if (in_table && (ev->type == EV_PRESS || ev->type == EV_RELEASE)) {
 		Trace *t = ev->type == EV_PRESS ? stepping_trace(s, lab, state) : NULL;
 		if (t) {
-			Rect tr = table_rect(t, panel); /* the steps' table, where rows are steps */
 			TableSource src = table_source(s, t);
+			Rect tr = table_rect(t, &src, panel); /* the steps' table, where rows are steps */
 			if (ev->button == 4 || ev->button == 5) {
 				table_scroll(&s->view, &src, tr, ev->button == 4 ? -3 : 3);
 			} else if (ev->button == 6 || ev->button == 7) { /* the wheel sideways */
@@ -314,17 +314,17 @@ void stepping_draw(Stepping *s, const Lab *lab, void *state, Canvas *c)
 		Rect r = table_area(s, c->width, c->height);
 		Trace *t = stepping_trace(s, lab, state);
 		if (t) {
-			Rect here = table_rect(t, r);
 			TableSource src = table_source(s, t);
+			Rect here = table_rect(t, &src, r);
 			table_draw(c, here, &src, s->stepper.active ? s->stepper.k - 1 : -1, &s->view);
 			/* The tables after it, each from its first row, while there is room. */
 			for (const Trace *more = t->next; more; more = more->next) {
 				Rect rest = {r.x0, here.y1 + 4, r.x1, r.y1};
 				if (rest.y1 - rest.y0 < table_height(1))
 					break;
-				here = table_rect(more, rest);
 				TableView top = {0};
 				src = table_source(s, more);
+				here = table_rect(more, &src, rest);
 				table_draw(c, here, &src, -1, &top);
 			}
 		} else {
