@@ -156,6 +156,20 @@ AS_IF([test "x$enable_sanitizers" = xyes],
        AC_DEFINE([CGLAB_SANITIZERS], [1], [Built with ASan and UBSan (the test suites check they report)])])
 AC_SUBST([SAN_CFLAGS])
 
+dnl The shared library binds its own calls of its API (lineto's line, bar3d's
+dnl bar, getche's getch) to its own definitions, not through the PLT, where
+dnl the linker can (GNU ld, gold, lld; BENCHMARKS.md, "The PLT").  A program
+dnl cannot then interpose those functions for the library's own calls,
+dnl which no graphics.h program needs.
+AC_MSG_CHECKING([whether the linker takes -Bsymbolic-functions])
+save_LDFLAGS=$LDFLAGS
+LDFLAGS="$LDFLAGS -Wl,-Bsymbolic-functions"
+AC_LINK_IFELSE([AC_LANG_PROGRAM([], [])],
+               [GFX_SYMBOLIC_LDFLAGS=-Wl,-Bsymbolic-functions; AC_MSG_RESULT([yes])],
+               [GFX_SYMBOLIC_LDFLAGS=; AC_MSG_RESULT([no])])
+LDFLAGS=$save_LDFLAGS
+AC_SUBST([GFX_SYMBOLIC_LDFLAGS])
+
 dnl The X suites' fault library finds the functions it interposes with dlsym.
 save_LIBS=$LIBS
 AC_SEARCH_LIBS([dlsym], [dl])

@@ -48,6 +48,8 @@ SCRIPT_TESTS += tests/test_layers.sh
 SCRIPT_TESTS += tests/test_outputs.sh
 ## graphics.h's headers, its manual page and the lab-program corpus agree.
 SCRIPT_TESTS += tests/test_api_docs.sh
+## The shared library's own calls of its API bypass the PLT (-Bsymbolic-functions).
+SCRIPT_TESTS += tests/test_graphics_plt.sh
 ## The journal page, read back with poppler (pdftotext, pdfinfo, pdfimages).
 SCRIPT_TESTS += tests/test_journal_cli.sh
 SCRIPT_TESTS += tests/test_exercise_cli.sh

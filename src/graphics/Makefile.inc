@@ -47,7 +47,7 @@ libcglab_graphics_la_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS) $(PNG_CFLAGS) -pthread
 libcglab_graphics_la_LIBADD = $(X11_LIBS) $(PNG_LIBS) $(LIBS)
 ## Interface 0 (current:revision:age); bump per the libtool rules on change.
 libcglab_graphics_la_LDFLAGS = $(AM_LDFLAGS) -version-info 0:0:0 -pthread \
-	-export-symbols src/graphics/api.sym
+	-export-symbols src/graphics/api.sym $(GFX_SYMBOLIC_LDFLAGS)
 EXTRA_libcglab_graphics_la_DEPENDENCIES = src/graphics/api.sym
 src/graphics/api.sym: $(cglabinclude_HEADERS) $(srcdir)/tools/api-symbols.sh
 	$(AM_V_GEN)$(MKDIR_P) src/graphics && \

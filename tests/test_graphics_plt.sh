@@ -1,0 +1,31 @@
+#!/bin/sh
+# The shared graphics library calls its own API functions directly, not
+# through its PLT: configure links it with -Bsymbolic-functions where the
+# linker takes it, since an interposable call (lineto's line, bar3d's bar
+# or getche's getch) costs a PLT jump each (BENCHMARKS.md, "The PLT").  No
+# instruction of .libs/libcglab-graphics.so may jump or call to the PLT entry
+# of a function the installed headers declare.
+set -u
+: "${top_srcdir:=.}" "${top_builddir:=.}"
+so=$top_builddir/.libs/libcglab-graphics.so
+if test ! -f "$so"; then
+	echo "no shared library $so (configured --disable-shared?)" >&2
+	exit 1
+fi
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/graphics-plt.XXXXXX") || exit 99
+trap 'rm -rf "$tmp"' EXIT
+s=$top_srcdir
+sh "$s/tools/api-symbols.sh" "$s/src/graphics/graphics.h" "$s/src/graphics/conio.h" \
+	"$s/src/graphics/dos.h" "$s/src/graphics/process.h" "$s/src/graphics/windows.h" |
+	sort -u >"$tmp/api"
+test -s "$tmp/api" || { echo "no API functions found" >&2; exit 1; }
+${OBJDUMP:-objdump} -d "$so" >"$tmp/dis" || exit 99
+grep -oE '(call|jmp)[a-z]* +[0-9a-f]+ <[^>]+@plt>' "$tmp/dis" |
+	sed 's/.*<//; s/@plt>//' | sort -u >"$tmp/plt"
+test -s "$tmp/plt" || { echo "no PLT calls at all in $so: is the disassembly read right?" >&2; exit 1; }
+comm -12 "$tmp/api" "$tmp/plt" >"$tmp/bad"
+if test -s "$tmp/bad"; then
+	echo "$so calls its own API through the PLT:" $(cat "$tmp/bad") >&2
+	exit 1
+fi
+echo "no API function of $(wc -l <"$tmp/api") is called through the PLT"
