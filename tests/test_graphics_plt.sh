@@ -16,7 +16,8 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/graphics-plt.XXXXXX") || exit 99
 trap 'rm -rf "$tmp"' EXIT
 s=$top_srcdir
 sh "$s/tools/api-symbols.sh" "$s/src/graphics/graphics.h" "$s/src/graphics/conio.h" \
-	"$s/src/graphics/dos.h" "$s/src/graphics/process.h" "$s/src/graphics/windows.h" |
+	"$s/src/graphics/dos.h" "$s/src/graphics/process.h" "$s/src/graphics/windows.h" \
+	"$s/src/graphics/bgicolors.h" |
 	sort -u >"$tmp/api"
 test -s "$tmp/api" || { echo "no API functions found" >&2; exit 1; }
 ${OBJDUMP:-objdump} -d "$so" >"$tmp/dis" || exit 99
