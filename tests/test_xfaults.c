@@ -321,7 +321,7 @@ START_TEST(kill_before_attach_leaves_no_segment)
 	run_spawn(&r, argv);
 	char state = '?';
 	for (int tries = 0; tries < 3000 && state != 'T'; tries++, xd_sleep_ms(20))
-		if (cpu_ticks(r.pid, &state) < 0)
+		if (test_cpu_ticks(r.pid, &state) < 0)
 			break;
 	ck_assert_msg(state == 'T', "cglab never reached XShmAttach (state %c)", state);
 	long mode = 0;

@@ -297,26 +297,6 @@ START_TEST(close_while_in_getch)
 }
 END_TEST
 
-/* The CPU time (user + system, clock ticks) a process has used, from /proc. */
-static long cpu_ticks(pid_t pid)
-{
-	char path[64], buf[1024];
-	snprintf(path, sizeof path, "/proc/%d/stat", (int)pid);
-	FILE *f = fopen(path, "r");
-	if (!f)
-		return -1;
-	size_t n = fread(buf, 1, sizeof buf - 1, f);
-	fclose(f);
-	buf[n] = 0;
-	char *p = strrchr(buf, ')');
-	long ut = 0, st = 0;
-	/* After the name: state ppid pgrp session tty tpgid flags minflt cminflt majflt
-	 * cmajflt utime stime. */
-	if (!p || sscanf(p + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %ld %ld", &ut, &st) != 2)
-		return -1;
-	return ut + st;
-}
-
 /* A program waiting in getch, picture shown, uses no CPU: the window thread sleeps in poll. */
 START_TEST(idle_uses_no_cpu)
 {
@@ -325,9 +305,10 @@ START_TEST(idle_uses_no_cpu)
 	Prog p = {0};
 	start(&p, "getch");
 	ck_assert_int_eq(wait_for_picture(&p, &want, 10000), 0);
-	long before = cpu_ticks(p.pid);
+	char state;
+	long before = test_cpu_ticks(p.pid, &state);
 	sleep_ms(1000);
-	long after = cpu_ticks(p.pid);
+	long after = test_cpu_ticks(p.pid, &state);
 	ck_assert_int_ge(before, 0);
 	ck_assert_int_eq(after, before);
 	stop(&p);

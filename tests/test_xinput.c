@@ -41,9 +41,9 @@ START_TEST(idle_uses_no_cpu)
 	App *a = render("primitives", "", &want);
 	ck_assert_int_eq(wait_for_picture(&r, &want, 30000), 0);
 	char state = '?';
-	long before = cpu_ticks(r.pid, &state), woke = wakeups(r.pid);
+	long before = test_cpu_ticks(r.pid, &state), woke = wakeups(r.pid);
 	xd_sleep_ms(500);
-	long after = cpu_ticks(r.pid, &state);
+	long after = test_cpu_ticks(r.pid, &state);
 	ck_assert_int_ge(before, 0);
 	ck_assert_int_eq(after, before);
 	ck_assert_int_eq(wakeups(r.pid), woke);
@@ -97,9 +97,9 @@ START_TEST(animation_advances_then_sleeps)
 	xd_sleep_ms(300);
 	long frames = count_lines(log);
 	char state = '?';
-	long before = cpu_ticks(r.pid, &state);
+	long before = test_cpu_ticks(r.pid, &state);
 	xd_sleep_ms(600);
-	long after = cpu_ticks(r.pid, &state);
+	long after = test_cpu_ticks(r.pid, &state);
 	ck_assert_int_eq(after, before);
 	ck_assert_msg(state == 'S', "state %c while paused", state);
 	ck_assert_int_le(count_lines(log), frames + 1);

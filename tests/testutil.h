@@ -6,6 +6,7 @@
 #include <check.h>
 #include <stdbool.h>
 #include <stdio.h>
+#include <sys/types.h>
 #include <time.h>
 
 #include "cglab/canvas.h"
@@ -31,6 +32,12 @@ char *test_read_source(const char *name);
  */
 void test_make_tmpdir(char *dir, size_t n, const char *prefix);
 void test_remove_tree(const char *dir);
+
+/*
+ * test_cpu_ticks reads the CPU time pid has used (utime + stime, in clock
+ * ticks) and its state letter (into *state) from /proc; -1 if it cannot.
+ */
+long test_cpu_ticks(pid_t pid, char *state);
 
 /* test_fixed_now is an app clock (app_set_clock) stopped at 2026-12-13 09:45:01. */
 bool test_fixed_now(void *ctx, struct tm *now);

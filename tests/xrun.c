@@ -452,26 +452,6 @@ int segments_of(pid_t pid)
 	return n;
 }
 
-long cpu_ticks(pid_t pid, char *state)
-{
-	char path[64], buf[1024];
-	snprintf(path, sizeof path, "/proc/%d/stat", (int)pid);
-	FILE *f = fopen(path, "r");
-	if (!f)
-		return -1;
-	size_t n = fread(buf, 1, sizeof buf - 1, f);
-	fclose(f);
-	buf[n] = 0;
-	char *p = strrchr(buf, ')');
-	long ut = 0, st = 0;
-	/* Fields after the name: state ppid pgrp session tty tpgid flags minflt cminflt
-	 * majflt cmajflt utime stime. */
-	if (!p || sscanf(p + 2, "%c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %ld %ld", state, &ut,
-	                 &st) != 3)
-		return -1;
-	return ut + st;
-}
-
 long wakeups(pid_t pid)
 {
 	char path[64], line[256];

@@ -127,8 +127,6 @@ Window find_menu(Run *r);
 /* segments_of counts System V shared memory segments created by pid. */
 int segments_of(pid_t pid);
 
-/* cpu_ticks reads utime + stime of pid (clock ticks) and its state letter. */
-long cpu_ticks(pid_t pid, char *state);
 
 /* wakeups reads pid's voluntary context switches: one per sleep that ended. */
 long wakeups(pid_t pid);
