@@ -21,6 +21,10 @@ UNIT_SUITES = tests/test_canvas tests/test_circle tests/test_clip tests/test_cur
 	tests/test_pipeline tests/test_lab_pipeline
 UNIT_SUITES += tests/test_png tests/test_recorder tests/test_resources
 UNIT_SUITES += tests/test_lab_runview
+## SIGTERM at each point of a snapshot's writing leaves no file (open and
+## fclose interposed by the test itself, the real ones found with dlsym).
+UNIT_SUITES += tests/test_snapshot_signals
+tests_test_snapshot_signals_LDADD = $(TEST_LIBS) $(DL_LIBS)
 ## --check's report escaping and its scratch files (no cglab process, no sandbox).
 UNIT_SUITES += tests/test_check_safety
 tests_test_check_safety_SOURCES = tests/test_check_safety.c src/check/escape.c src/check/scratch.c

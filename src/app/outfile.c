@@ -14,7 +14,6 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
-#include <pthread.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -111,17 +110,13 @@ static bool open_atomic(char *final, mode_t mode, OutFile *out, char *err, size_
 	free(dir);
 	/* A SIGTERM, SIGINT or SIGHUP between mkstemp and tempfiles_track
 	 * would leave the temporary behind: they wait until it is tracked. */
-	sigset_t block, old;
-	sigemptyset(&block);
-	sigaddset(&block, SIGTERM);
-	sigaddset(&block, SIGINT);
-	sigaddset(&block, SIGHUP);
-	pthread_sigmask(SIG_BLOCK, &block, &old);
+	sigset_t old;
+	tempfiles_block(&old);
 	int fd = mkstemp(tmp);
 	if (fd >= 0)
 		out->tracked = tempfiles_track(tmp) + 1;
 	int mkstemp_errno = errno;
-	pthread_sigmask(SIG_SETMASK, &old, NULL);
+	tempfiles_unblock(&old);
 	errno = mkstemp_errno;
 	if (fd < 0) {
 		int e = errno;

@@ -44,29 +44,45 @@ bool snapshot_save_beside(const char *dir, const char *lab, const struct tm *whe
                           char *path, size_t pathlen, char *companion, size_t companionlen,
                           char *err, size_t errlen)
 {
-	int fd = -1;
+	int fd = -1, tracked = -1, tracked_companion = -1;
 	for (int n = 0; fd < 0 && n < SNAPSHOT_MAX_TRIES; n++) {
 		if (!snapshot_name(path, pathlen, dir, lab, when, n) ||
 		    (ext && !companion_name(path, ext, companion, companionlen))) {
 			snprintf(err, errlen, "the picture's name in %s is too long", dir);
 			return false;
 		}
+		/* Each name is tracked as soon as it is ours, signals held off meanwhile. */
+		sigset_t old;
+		tempfiles_block(&old);
+		const char *failed = NULL;
+		int why = 0;
 		if (ext) {
 			int cfd = open(companion, O_WRONLY | O_CREAT | O_EXCL, 0666);
-			if (cfd < 0 && errno == EEXIST)
-				continue;
 			if (cfd < 0) {
-				snprintf(err, errlen, "cannot write %s: %s", companion, strerror(errno));
-				return false;
+				failed = companion;
+				why = errno;
+			} else {
+				tracked_companion = tempfiles_track(companion);
+				close(cfd);
 			}
-			close(cfd);
 		}
-		fd = open(path, O_WRONLY | O_CREAT | O_EXCL, 0666);
-		int why = errno;
-		if (fd < 0 && ext)
-			unlink(companion);
-		if (fd < 0 && why != EEXIST) {
-			snprintf(err, errlen, "cannot write %s: %s", path, strerror(why));
+		if (!failed) {
+			fd = open(path, O_WRONLY | O_CREAT | O_EXCL, 0666);
+			if (fd >= 0) {
+				tracked = tempfiles_track(path);
+			} else {
+				failed = path;
+				why = errno;
+				if (ext) {
+					unlink(companion);
+					tempfiles_forget(tracked_companion);
+					tracked_companion = -1;
+				}
+			}
+		}
+		tempfiles_unblock(&old);
+		if (failed && why != EEXIST) {
+			snprintf(err, errlen, "cannot write %s: %s", failed, strerror(why));
 			return false;
 		}
 	}
@@ -76,7 +92,6 @@ bool snapshot_save_beside(const char *dir, const char *lab, const struct tm *whe
 		return false;
 	}
 	/* Both names are ours now, and half-written until image_write is done. */
-	int tracked = tempfiles_track(path), tracked_companion = ext ? tempfiles_track(companion) : -1;
 	FILE *f = fdopen(fd, "wb");
 	char why[200] = "";
 	bool ok = f && image_write(f, IMAGE_PNG, c, texts, ntexts, why, sizeof why);

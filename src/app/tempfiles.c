@@ -8,6 +8,7 @@
  */
 
 #include <limits.h>
+#include <pthread.h>
 #include <signal.h>
 #include <string.h>
 #include <unistd.h>
@@ -53,14 +54,18 @@ static void install_handlers(void)
 	handlers_installed = true;
 }
 
-/* Blocks the handled signals into *old while the table changes. */
-static void block(sigset_t *old)
+void tempfiles_block(sigset_t *old)
 {
 	sigset_t set;
 	sigemptyset(&set);
 	for (int i = 0; i < NSIGNALS; i++)
 		sigaddset(&set, fatal_signals[i]);
-	sigprocmask(SIG_BLOCK, &set, old);
+	pthread_sigmask(SIG_BLOCK, &set, old);
+}
+
+void tempfiles_unblock(const sigset_t *old)
+{
+	pthread_sigmask(SIG_SETMASK, old, NULL);
 }
 
 int tempfiles_track(const char *path)
@@ -68,7 +73,7 @@ int tempfiles_track(const char *path)
 	if (strlen(path) >= PATH_MAX)
 		return -1;
 	sigset_t old;
-	block(&old);
+	tempfiles_block(&old);
 	if (!handlers_installed)
 		install_handlers();
 	int slot = -1;
@@ -79,7 +84,7 @@ int tempfiles_track(const char *path)
 		strcpy(tracked[slot].path, path);
 		tracked[slot].used = 1;
 	}
-	sigprocmask(SIG_SETMASK, &old, NULL);
+	tempfiles_unblock(&old);
 	return slot;
 }
 
@@ -88,7 +93,7 @@ void tempfiles_forget(int handle)
 	if (handle < 0 || handle >= TEMPFILES_MAX)
 		return;
 	sigset_t old;
-	block(&old);
+	tempfiles_block(&old);
 	tracked[handle].used = 0;
-	sigprocmask(SIG_SETMASK, &old, NULL);
+	tempfiles_unblock(&old);
 }

@@ -14,6 +14,7 @@
  * moment it changes the list, so the handler never sees half a name.
  */
 
+#include <signal.h>
 #include <stdbool.h>
 
 /*
@@ -25,6 +26,16 @@ int tempfiles_track(const char *path);
 
 /* tempfiles_forget stops tracking handle (from tempfiles_track; -1 is ignored). */
 void tempfiles_forget(int handle);
+
+/*
+ * tempfiles_block blocks SIGTERM, SIGINT and SIGHUP in the calling thread
+ * (the mask before in old) and tempfiles_unblock restores old.  A file
+ * created between them and tracked before the unblock is never left
+ * behind: a signal that came meanwhile is delivered at the unblock, when
+ * the handler knows the file.
+ */
+void tempfiles_block(sigset_t *old);
+void tempfiles_unblock(const sigset_t *old);
 
 enum { TEMPFILES_MAX = 16 };
 
