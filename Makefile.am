@@ -76,6 +76,7 @@ libcgapp_a_SOURCES = \
 	src/ui/plane.h src/ui/plane.c \
 	src/ui/prompt.h src/ui/prompt.c \
 	src/ui/zoom.h src/ui/zoom.c \
+	src/ui/question.h \
 	src/ui/tablepanel.h src/ui/tablepanel.c \
 	src/ui/runview.h src/ui/runview.c \
 	src/labs/lab.h src/labs/registry.c \
@@ -113,6 +114,7 @@ libcgapp_a_SOURCES = \
 	src/app/replay.h src/app/replay.c \
 	src/app/script.h src/app/script.c src/app/script_load.c \
 	src/app/stepping.h src/app/stepping.c \
+	src/app/exercise_mode.h src/app/exercise_mode.c \
 	src/app/shellkeys.h src/app/shellkeys.c \
 	src/app/snapshot.h src/app/snapshot.c \
 	src/app/trace_export.h src/app/trace_export.c \

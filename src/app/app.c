@@ -260,6 +260,13 @@ static bool view_pointer(App *a, const Event *ev)
 	return stepping_pointer(&a->steps, v, self, ev, a->width, lab_height(a));
 }
 
+static bool view_exercise_key(App *a, const Event *ev)
+{
+	void *self;
+	const Lab *v = viewed(a, &self, NULL);
+	return stepping_exercise_key(&a->steps, v, self, ev->key, ev->mods);
+}
+
 static bool view_key(App *a, const Event *ev)
 {
 	void *self;
@@ -780,6 +787,15 @@ static void perform(App *a, Action act)
 	case ACT_JOURNAL:
 		save_journal(a);
 		break;
+	case ACT_EXERCISE:
+		if (a->lab) {
+			void *self;
+			const Lab *v = viewed(a, &self, NULL);
+			const char *why = stepping_toggle_exercise(&a->steps, v, self);
+			if (why)
+				app_notice(a, why);
+		}
+		break;
 	}
 	a->dirty = true;
 	build_menu(a);
@@ -895,6 +911,10 @@ void app_event(App *a, const Event *ev)
 	case EV_KEY:
 		if (a->lab && a->lab->captures_keys && a->lab->captures_keys(a->state) && !a->help) {
 			feed_lab(a, ev);
+			return;
+		}
+		if (a->lab && !a->help && view_exercise_key(a, ev)) {
+			a->dirty = true;
 			return;
 		}
 		if (shell_key(a, ev->key, ev->mods))

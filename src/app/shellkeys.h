@@ -29,6 +29,7 @@ typedef enum {
 	ACT_TABLE,
 	ACT_EXPORT,
 	ACT_JOURNAL,
+	ACT_EXERCISE, /* predict, then reveal, on the current run (stepping.h) */
 } ActionKind;
 
 /* Where a row applies. */

@@ -3,6 +3,9 @@
 #include <string.h>
 
 #include "app/stepping.h"
+#include "cglab/font.h"
+#include "ui/label.h"
+#include "ui/theme.h"
 
 /*
  * The stepper's and the magnifier's keys, for the help overlay, packed a few
@@ -21,6 +24,7 @@ static const struct {
 	{"Escape", "stop stepping"},
 	{"wheel, [ ]", "zoom factor ([ ] unless the lab uses them)"},
 	{"Shift+arrows, middle drag", "pan; z twice follows again"},
+	{"exercise: 1, 2, click in zoom", "answer; p types p_k first; Escape leaves"},
 };
 enum { HELP_LINE = 76 }; /* characters a help line may take */
 
@@ -40,6 +44,7 @@ static void drop_trace(Stepping *s)
 
 void stepping_free(Stepping *s)
 {
+	exmode_stop(&s->exercise);
 	drop_trace(s);
 	free(s->cells);
 	free(s->scratch);
@@ -50,6 +55,7 @@ void stepping_free(Stepping *s)
 
 void stepping_reset(Stepping *s)
 {
+	exmode_stop(&s->exercise);
 	drop_trace(s);
 	stepper_stop(&s->stepper);
 	s->view = (TableView){0};
@@ -60,9 +66,12 @@ static int64_t run_steps(const Lab *lab, const void *state)
 	return lab && lab->steps && state ? lab->steps->count(state) : 0;
 }
 
+static void exercise_follow(Stepping *s, const Lab *lab, void *state);
+
 void stepping_changed(Stepping *s, const Lab *lab, void *state)
 {
 	s->stale = true;
+	exercise_follow(s, lab, state);
 	if (!s->stepper.active)
 		return;
 	int64_t n = run_steps(lab, state);
@@ -117,6 +126,8 @@ Trace *stepping_trace(Stepping *s, const Lab *lab, void *state)
 	s->stale = false;
 	if (!s->trace && run_steps(lab, state) > 0) {
 		s->trace = lab->steps->trace(state);
+		if (s->trace && s->exercise.on)
+			s->trace = exmode_table(&s->exercise, s->trace);
 		if (s->trace && !s->cells)
 			s->cells = malloc(TRACE_MAX_COLS * sizeof *s->cells);
 		if (s->trace && !s->cells)
@@ -126,6 +137,159 @@ Trace *stepping_trace(Stepping *s, const Lab *lab, void *state)
 }
 
 static TableSource table_source(Stepping *s, const Trace *t);
+
+/*
+ * The exercise.  The step asked is step j = k of the stepper (k steps
+ * shown, the next one asked), while j < n and the lab poses it.
+ */
+static bool asking(const Stepping *s, const Lab *lab, const void *state, StepQuestion *q)
+{
+	int64_t j = s->stepper.k;
+	return s->exercise.on && s->stepper.active && lab->steps && lab->steps->question &&
+	       j < s->stepper.n && lab->steps->question(state, j, q);
+}
+
+/* Shows the steps the task gives (they ask nothing) up to the next question. */
+static void skip_given(Stepping *s, const Lab *lab, void *state)
+{
+	StepQuestion q;
+	while (s->stepper.k < s->stepper.n && !asking(s, lab, state, &q)) {
+		exmode_give(&s->exercise, s->stepper.k);
+		stepper_goto(&s->stepper, s->stepper.k + 1);
+	}
+	table_follow(&s->view);
+}
+
+/* Starts the exercise on the current run at its first step; NULL, or why not. */
+static const char *exercise_begin(Stepping *s, const Lab *lab, void *state)
+{
+	exmode_stop(&s->exercise);
+	s->stale = true; /* the table gains or loses the answers column */
+	if (!lab->steps || !lab->steps->question)
+		return "This lab has no exercise yet: its steps ask no questions.";
+	int64_t n = run_steps(lab, state);
+	if (n <= 0)
+		return "Nothing to exercise on yet: draw first, then e.";
+	Trace *t = stepping_trace(s, lab, state);
+	if (!t || !exmode_start(&s->exercise, t->title, n))
+		return "No memory for the exercise.";
+	s->stale = true;
+	stepper_start(&s->stepper, n);
+	Point p = lab->steps->focus(state, 0);
+	if (!s->zoom.on)
+		zoom_toggle(&s->zoom, p.x, p.y);
+	s->zoom.follow = true;
+	skip_given(s, lab, state);
+	return NULL;
+}
+
+/* A changed run ends the exercise on the old one and starts it on the new. */
+static void exercise_follow(Stepping *s, const Lab *lab, void *state)
+{
+	if (!s->exercise.on)
+		return;
+	Trace *t = run_steps(lab, state) > 0 ? stepping_trace(s, lab, state) : NULL;
+	if (!t) {
+		exmode_stop(&s->exercise);
+		return;
+	}
+	if (trace_rows(t) != s->exercise.n || strcmp(t->title, s->exercise.run) != 0)
+		exercise_begin(s, lab, state);
+}
+
+const char *stepping_toggle_exercise(Stepping *s, const Lab *lab, void *state)
+{
+	if (s->exercise.on) {
+		exmode_stop(&s->exercise);
+		s->stale = true;
+		return NULL;
+	}
+	return exercise_begin(s, lab, state);
+}
+
+/* Marks pixel as the answer to the step asked (q) and shows the step once it is due. */
+static void exercise_answer(Stepping *s, const Lab *lab, void *state, const StepQuestion *q,
+                            Point pixel)
+{
+	Trace *t = stepping_trace(s, lab, state);
+	if (exmode_answer(&s->exercise, s->stepper.k, q, pixel, t ? t->notes : "")) {
+		stepper_goto(&s->stepper, s->stepper.k + 1);
+		skip_given(s, lab, state);
+	}
+}
+
+/* The stepper's keys, which would show the step asked before it is answered. */
+static bool moves_stepper(unsigned key, unsigned mods)
+{
+	return key == KEY_RIGHT || key == KEY_LEFT || key == ' ' || key == KEY_PAGE_UP ||
+	       key == KEY_PAGE_DOWN || ((key == KEY_HOME || key == KEY_END) && (mods & MOD_SHIFT));
+}
+
+bool stepping_exercise_key(Stepping *s, const Lab *lab, void *state, unsigned key,
+                           unsigned mods)
+{
+	if (!s->exercise.on)
+		return false;
+	if (key == KEY_ESCAPE && !s->exercise.typing) {
+		exmode_stop(&s->exercise);
+		s->stale = true;
+		return true;
+	}
+	StepQuestion q;
+	if (!asking(s, lab, state, &q))
+		return false; /* done: the stepper's keys work again */
+	if ((mods & (MOD_CTRL | MOD_ALT)) && !s->exercise.typing)
+		return false;
+	if (key == 'p' && !q.has_value && !s->exercise.typing)
+		return true; /* no value to type; not the lab's p either while asked */
+	if (exmode_key(&s->exercise, key, mods))
+		return true;
+	if (key == '1' || key == '2') {
+		exercise_answer(s, lab, state, &q, q.pixel[key - '1']);
+		return true;
+	}
+	return moves_stepper(key, mods);
+}
+
+/* The canvas pixel under (x, y) in the magnifier, following the step as drawn. */
+static bool zoom_pixel(Stepping *s, const Lab *lab, void *state, int x, int y, int width,
+                       int height, Point *out)
+{
+	Rect zr = zoom_panel(width, height);
+	if (!s->zoom.on || x < zr.x0 || x >= zr.x1 || y < zr.y0 || y >= zr.y1)
+		return false;
+	Point f = lab->steps->focus(state, s->stepper.k);
+	zoom_follow(&s->zoom, f.x, f.y);
+	ZoomView v = zoom_view(&s->zoom, zr);
+	*out = (Point){v.left + (x - zr.x0) / v.factor, v.top + (y - zr.y0) / v.factor};
+	return true;
+}
+
+/* The exercise's panel along the bottom of the canvas: the question, the verdict, the hint. */
+static void draw_exercise(Stepping *s, const Lab *lab, void *state, Canvas *c)
+{
+	StepQuestion q;
+	bool ask = asking(s, lab, state, &q);
+	char text[4 * EXERCISE_SAID_MAX];
+	exmode_prompt(&s->exercise, s->stepper.k, ask ? &q : NULL, text, sizeof text);
+	int lines = 1;
+	for (const char *p = text; *p; p++)
+		lines += *p == '\n';
+	const int pad = 4, line_h = FONT_CELL_H + 2;
+	Rect box = {8, c->height - 8 - lines * line_h - 2 * pad, c->width - 8, c->height - 8};
+	canvas_fill_rect(c, box, THEME_HELP_BG);
+	int y = box.y0 + pad;
+	for (const char *line = text; line; y += line_h) {
+		const char *end = strchr(line, '\n');
+		char one[EXERCISE_SAID_MAX * 2], fitted[EXERCISE_SAID_MAX * 2];
+		snprintf(one, sizeof one, "%.*s", (int)(end ? (size_t)(end - line) : strlen(line)), line);
+		label_fit(fitted, sizeof fitted, one, box.x1 - box.x0 - 2 * pad);
+		bool bad = !strncmp(one, "Wrong", 5) || !strncmp(one, "Not ", 4);
+		font_draw(c, box.x0 + pad, y, fitted,
+		          line == text ? THEME_ACCENT : bad ? THEME_ERROR : THEME_TEXT, 1);
+		line = end ? end + 1 : NULL;
+	}
+}
 
 bool stepping_key(Stepping *s, const Lab *lab, void *state, unsigned key, unsigned mods)
 {
@@ -213,6 +377,16 @@ bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev,
 	Rect panel = table_area(s, width, height);
 	bool in_table = s->table && ev->x >= panel.x0 && ev->x < panel.x1 && ev->y >= panel.y0 &&
 	                ev->y < panel.y1;
+	StepQuestion q;
+	Point pixel;
+	if (ev->type == EV_PRESS && ev->button == 1 && asking(s, lab, state, &q) &&
+	    zoom_pixel(s, lab, state, ev->x, ev->y, width, height, &pixel)) {
+		exercise_answer(s, lab, state, &q, pixel);
+		return true;
+	}
+	/* A row's click would show its step before it is answered. */
+	if (in_table && ev->type == EV_PRESS && ev->button == 1 && asking(s, lab, state, &q))
+		return true;
 	if (in_table && (ev->type == EV_PRESS || ev->type == EV_RELEASE)) {
 		Trace *t = ev->type == EV_PRESS ? stepping_trace(s, lab, state) : NULL;
 		if (t) {
@@ -334,6 +508,8 @@ void stepping_draw(Stepping *s, const Lab *lab, void *state, Canvas *c)
 			table_draw(c, r, &src, -1, &s->view);
 		}
 	}
+	if (s->exercise.on && !c->no_text)
+		draw_exercise(s, lab, state, c);
 }
 
 void stepping_status(const Stepping *s, char *buf, size_t len)
@@ -347,7 +523,12 @@ void stepping_status(const Stepping *s, char *buf, size_t len)
 	if (s->zoom.on && used < len) {
 		char z[64];
 		zoom_label(&s->zoom, z, sizeof z);
-		snprintf(buf + used, len - used, " | %s", z);
+		used += (size_t)snprintf(buf + used, len - used, " | %s", z);
+	}
+	if (s->exercise.on && used < len) {
+		char score[96];
+		exmode_score(&s->exercise, score, sizeof score);
+		snprintf(buf + used, len - used, " | exercise: %s", score);
 	}
 }
 

@@ -28,6 +28,7 @@
 #include <stdint.h>
 
 #include "labs/lab.h"
+#include "app/exercise_mode.h"
 #include "app/stepper.h"
 #include "ui/tablepanel.h"
 #include "ui/zoom.h"
@@ -49,6 +50,7 @@ typedef struct {
 	const Trace *cached_in;  /* the table of the row in cells */
 	int64_t cached;          /* the row in cells, or -1 */
 	char title[TRACE_TITLE_MAX];
+	ExerciseMode exercise;   /* predict, then reveal (exercise_mode.h) */
 } Stepping;
 
 void stepping_init(Stepping *s);
@@ -75,6 +77,21 @@ void stepping_toggle_zoom(Stepping *s, int x, int y);
 void stepping_toggle_table(Stepping *s);
 
 /*
+ * The exercise mode (exercise_mode.h) on the current run, for a lab whose
+ * steps pose questions (LabSteps.question): stepping_toggle_exercise
+ * starts it at the run's first step, with the magnifier on and an answers
+ * column in the table, or ends it; NULL, or why it could not start.
+ * While a step is asked, stepping_exercise_key takes its answer keys (1,
+ * 2, p and the typed value, Escape to leave) before the shell and the lab
+ * see them, and the stepper's keys, which would show the step unanswered;
+ * a left click in the magnifier answers with that pixel.  A new run (the
+ * student draws again) starts the exercise again on it.
+ */
+const char *stepping_toggle_exercise(Stepping *s, const Lab *lab, void *state);
+bool stepping_exercise_key(Stepping *s, const Lab *lab, void *state, unsigned key,
+                           unsigned mods);
+
+/*
  * stepping_key handles a key not claimed by the lab's accelerators; true
  * when it used it.
  */
@@ -91,7 +108,10 @@ bool stepping_animating(const Stepping *s);
 /* stepping_draw draws the lab's picture (at the current step) and the fittings. */
 void stepping_draw(Stepping *s, const Lab *lab, void *state, Canvas *c);
 
-/* stepping_status appends " | step k of n" and the zoom to the status text. */
+/*
+ * stepping_status appends " | step k of n", the zoom and, in the exercise,
+ * " | exercise: 3 of 5 right, 1 after a hint" to the status text.
+ */
 void stepping_status(const Stepping *s, char *buf, size_t len);
 
 /* stepping_keys writes the help overlay's lines for the keys above. */

@@ -25,6 +25,7 @@
 #include "ui/grow.h"
 #include "labs/lab.h"
 #include "ui/plane.h"
+#include "ui/question.h"
 #include "ui/runview.h"
 #include "ui/theme.h"
 #include "ui/zoom.h"
@@ -414,6 +415,37 @@ static void steps_overlay(const void *self, const ZoomView *v, Canvas *c, int64_
 	zoom_midpoint(v, c, (PointF){d.x + st.midpoint.x, d.y - st.midpoint.y}, THEME_MIDPOINT);
 }
 
+/*
+ * The question of step j (question.h): from (x, y), E (x + 1, y) or SE
+ * (x + 1, y - 1), by the sign of p_j (d_j for Bresenham's circle), in the
+ * clicked copy's first octant.  Neither parameter is ever 0 (p_k is the
+ * midpoint's f less 1/4, d_k = 2p_k + 1 is odd), so no step is a tie.
+ */
+static bool steps_question(const void *self, int64_t j, StepQuestion *q)
+{
+	const Circles *s = self;
+	const Object *o = run_object(s);
+	if (!o)
+		return false;
+	CircleTrace t;
+	run_trace(o, &t);
+	CircleStep st = circle_trace_step(&t, j);
+	Point prev = octant_point(&t, j - 1), d = plane_to_device(&s->view.plane, o->centre.x, o->centre.y);
+	*q = (StepQuestion){0};
+	q->table[0] = (Point){prev.x + 1, prev.y};
+	q->table[1] = (Point){prev.x + 1, prev.y - 1};
+	for (int i = 0; i < 2; i++)
+		q->pixel[i] = (Point){d.x + q->table[i].x, d.y - q->table[i].y};
+	snprintf(q->name[0], sizeof q->name[0], "E (x + 1, y)");
+	snprintf(q->name[1], sizeof q->name[1], "SE (x + 1, y - 1)");
+	q->right = st.pixel.y == prev.y ? 0 : 1;
+	q->has_value = true;
+	q->value = st.p;
+	q->value_name = o->bresenham ? "d_k" : "p_k";
+	q->rule = o->bresenham ? "d < 0" : "p < 0";
+	return true;
+}
+
 /* Shows a --check case (runview.h) instead of the objects, until Clear. */
 static bool show_run(void *self, const StudentRun *run)
 {
@@ -441,5 +473,6 @@ const Lab lab_circles = {
 	.steps = &(const LabSteps){
 		LAB_STEPS("the last object's circle, one first-octant decision a step\n"
 		        "(E or SE from (0, r) while x < y, each point with its 8 mirror images)"),
+		.question = steps_question,
 	},
 };

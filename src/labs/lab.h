@@ -49,8 +49,9 @@ typedef enum {
 	LAB_COMPLETED, /* the input completed an action that Undo takes back */
 } LabProgress;
 
-struct ZoomView;   /* zoom.h */
-struct StudentRun; /* runview.h */
+struct ZoomView;     /* zoom.h */
+struct StudentRun;   /* runview.h */
+struct StepQuestion; /* question.h */
 
 /*
  * A lab's stepping interface (optional): the shell's stepper, magnifier and
@@ -76,6 +77,13 @@ typedef struct {
 	void (*overlay)(const void *self, const struct ZoomView *v, Canvas *c, int64_t k);
 	/* what is one line for the help overlay: what one step is in this lab. */
 	const char *what;
+	/*
+	 * question (may be NULL: the lab has no exercise) poses step j of the
+	 * run, 0 <= j < n, before it is shown (question.h, the exercise mode of
+	 * app/exercise_mode.h); false when step j asks nothing (the DDA's step
+	 * 0 plots the start, which the task gives).
+	 */
+	bool (*question)(const void *self, int64_t j, struct StepQuestion *q);
 } LabSteps;
 
 /*

@@ -24,6 +24,7 @@
 #include "ui/grow.h"
 #include "labs/lab.h"
 #include "ui/plane.h"
+#include "ui/question.h"
 #include "ui/runview.h"
 #include "ui/theme.h"
 #include "ui/zoom.h"
@@ -626,6 +627,73 @@ static void steps_overlay(const void *self, const ZoomView *v, Canvas *c, int64_
 	zoom_midpoint(v, c, dev_f(&r, (PointF){st.x, st.y}), THEME_MIDPOINT);
 }
 
+/*
+ * The question of step j (question.h): the pixel after prev, whose major
+ * coordinate the step moves by da (+1 or -1), either keeping its minor
+ * coordinate or stepping it by db (+1 or -1) too.  right is the pixel the
+ * step plots.
+ */
+static void pose(StepQuestion *q, const Run *r, bool xmajor, Point prev, Point right, int da,
+                 int db)
+{
+	const char *a = xmajor ? "x" : "y", *m = xmajor ? "y" : "x";
+	char sa = da < 0 ? '-' : '+', sb = db < 0 ? '-' : '+';
+	Point keep = prev, step = prev;
+	if (xmajor) {
+		keep.x = step.x = right.x;
+		step.y += db;
+	} else {
+		keep.y = step.y = right.y;
+		step.x += db;
+	}
+	q->table[0] = keep;
+	q->table[1] = step;
+	q->right = right.x == keep.x && right.y == keep.y ? 0 : 1;
+	q->table[q->right] = right; /* never other than one of the two: at most 1 a step */
+	for (int i = 0; i < 2; i++)
+		q->pixel[i] = dev(r, q->table[i]);
+	snprintf(q->name[0], sizeof q->name[0], "%s %c 1, same %s", a, sa, m);
+	snprintf(q->name[1], sizeof q->name[1], "%s %c 1, %s %c 1", a, sa, m, sb);
+}
+
+/*
+ * Bresenham's step j decides by p_j between the walk's two candidates (a
+ * tie at p_j = 0); the DDA's step j >= 1 plots the rounded minor value,
+ * half way (.5 exactly, the exact DDA only) a tie.  The DDA's step 0 plots
+ * the start, which the task gives.
+ */
+static bool steps_question(const void *self, int64_t j, StepQuestion *q)
+{
+	Run r;
+	if (!last_run(self, &r))
+		return false;
+	DdaTrace dda;
+	BresenhamTrace bt;
+	run_init(&r, &dda, &bt);
+	*q = (StepQuestion){0};
+	if (r.algo == LINE_BRESENHAM) {
+		BresenhamStep st = bresenham_trace_step(&bt, j);
+		Point prev = run_pixel(&r, &dda, &bt, j - 1);
+		pose(q, &r, bt.xmajor, prev, st.pixel, 1, bt.sy);
+		q->tie = st.p == 0;
+		q->has_value = true;
+		q->value = st.p;
+		q->value_name = "p_k";
+		q->rule = "p < 0";
+		return true;
+	}
+	if (j == 0)
+		return false;
+	Point prev = dda_trace_step(&dda, j - 1).pixel, right = dda_trace_step(&dda, j).pixel;
+	pose(q, &r, dda.xmajor, prev, right, (int)dda.sa, dda.db < 0 ? -1 : 1);
+	if (!dda.accumulating && dda.n) {
+		int64_t twice = 2 * dda.n, num = (2 * j * dda.db + dda.n) % twice;
+		q->tie = num == 0; /* floor(v + 1/2) of an exact v + 1/2 that is whole */
+	}
+	q->rule = "plotted pixel";
+	return true;
+}
+
 /* Shows a --check case (runview.h) instead of the lines, until Clear. */
 static bool show_run(void *self, const StudentRun *run)
 {
@@ -652,5 +720,6 @@ const Lab lab_lines = {
 	.steps = &(const LabSteps){
 		LAB_STEPS("the last line, one pixel decision a step\n"
 		        "(lab coordinates as clicked, y up; the zoom marks chosen, rejected and the point tested)"),
+		.question = steps_question,
 	},
 };

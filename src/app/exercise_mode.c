@@ -1,0 +1,264 @@
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "app/exercise_mode.h"
+#include "ui/keys.h"
+
+bool exmode_start(ExerciseMode *e, const char *run, int64_t n)
+{
+	exmode_stop(e);
+	if (n <= 0 || (uint64_t)n > SIZE_MAX / sizeof *e->answers)
+		return false;
+	e->answers = calloc((size_t)n, sizeof *e->answers);
+	if (!e->answers)
+		return false;
+	e->on = true;
+	e->n = n;
+	snprintf(e->run, sizeof e->run, "%s", run);
+	return true;
+}
+
+void exmode_stop(ExerciseMode *e)
+{
+	free(e->answers);
+	*e = (ExerciseMode){0};
+}
+
+void exmode_give(ExerciseMode *e, int64_t j)
+{
+	if (e->on && j >= 0 && j < e->n)
+		e->answers[j].mark = ANSWER_GIVEN;
+}
+
+/* The value typed, if a whole integer was. */
+static bool typed_value(const ExerciseMode *e, int64_t *v)
+{
+	if (!e->typed[0])
+		return false;
+	char *end;
+	errno = 0;
+	long long x = strtoll(e->typed, &end, 10);
+	if (*end || errno)
+		return false;
+	*v = x;
+	return true;
+}
+
+/* The line of notes starting with rule, into buf (empty when there is none). */
+static void rule_line(const char *notes, const char *rule, char *buf, size_t len)
+{
+	buf[0] = 0;
+	size_t n = rule ? strlen(rule) : 0;
+	for (const char *line = notes; n && line && *line;) {
+		const char *end = strchr(line, '\n');
+		size_t l = end ? (size_t)(end - line) : strlen(line);
+		if (l >= n && !strncmp(line, rule, n)) {
+			snprintf(buf, len, "%.*s", (int)l, line);
+			return;
+		}
+		line = end ? end + 1 : NULL;
+	}
+}
+
+/*
+ * The pixel answered in the table's coordinates: a candidate's own, else
+ * the first candidate's moved by as much, y flipped (the planes of the
+ * labs that step have y up: question.h).
+ */
+static Point table_point(const StepQuestion *q, Point pixel)
+{
+	for (int i = 0; i < 2; i++)
+		if (pixel.x == q->pixel[i].x && pixel.y == q->pixel[i].y)
+			return q->table[i];
+	return (Point){q->table[0].x + (pixel.x - q->pixel[0].x),
+	               q->table[0].y - (pixel.y - q->pixel[0].y)};
+}
+
+/* "(24, 12), p_k = -4": what step j does. */
+static void step_text(const StepQuestion *q, char *buf, size_t len)
+{
+	Point p = q->table[q->right];
+	if (q->has_value)
+		snprintf(buf, len, "(%d, %d), %s = %lld", p.x, p.y, q->value_name, (long long)q->value);
+	else
+		snprintf(buf, len, "(%d, %d)", p.x, p.y);
+}
+
+bool exmode_answer(ExerciseMode *e, int64_t j, const StepQuestion *q, Point pixel,
+                   const char *notes)
+{
+	if (!e->on || j < 0 || j >= e->n || e->answers[j].mark != ANSWER_OPEN)
+		return false;
+	StepAnswer *a = &e->answers[j];
+	a->chosen = table_point(q, pixel);
+	int64_t v = 0;
+	a->typed = typed_value(e, &v);
+	a->value = v;
+	bool is_right = pixel.x == q->pixel[q->right].x && pixel.y == q->pixel[q->right].y;
+	bool is_other = q->tie && pixel.x == q->pixel[1 - q->right].x &&
+	                pixel.y == q->pixel[1 - q->right].y;
+	/* Typed text that is no integer (a lone -) is a wrong value. */
+	bool value_ok = !e->typed[0] || (a->typed && q->has_value && v == q->value);
+	bool right = (is_right || is_other) && value_ok;
+	e->typed[0] = 0;
+	e->typing = false;
+	char step[96];
+	step_text(q, step, sizeof step);
+	if (!right && !e->hinted) {
+		e->hinted = true;
+		rule_line(notes, q->rule, e->hint, sizeof e->hint);
+		snprintf(e->said, sizeof e->said, "Not (%d, %d)%s: try again with the hint.", a->chosen.x,
+		         a->chosen.y, value_ok ? "" : " with that value");
+		return false;
+	}
+	a->mark = !right ? ANSWER_WRONG : e->hinted ? ANSWER_RIGHT_HINT
+	                 : is_other && !is_right ? ANSWER_RIGHT_TIE : ANSWER_RIGHT;
+	e->asked++;
+	e->right += right;
+	e->after_hint += a->mark == ANSWER_RIGHT_HINT;
+	static const char *const verdict[] = {
+		[ANSWER_RIGHT] = "Right", [ANSWER_RIGHT_TIE] = "Right (a tie: either pixel)",
+		[ANSWER_RIGHT_HINT] = "Right after the hint", [ANSWER_WRONG] = "Wrong",
+	};
+	snprintf(e->said, sizeof e->said, "%s: step %lld plots %s.", verdict[a->mark],
+	         (long long)j + 1, step);
+	e->hinted = false;
+	e->hint[0] = 0;
+	return true;
+}
+
+bool exmode_key(ExerciseMode *e, unsigned key, unsigned mods)
+{
+	if (mods & (MOD_CTRL | MOD_ALT))
+		return false;
+	if (!e->typing) {
+		if (key != 'p')
+			return false;
+		e->typing = true;
+		e->typed[0] = 0;
+		return true;
+	}
+	size_t n = strlen(e->typed);
+	if (key == KEY_RETURN || key == KEY_KP_ENTER) {
+		e->typing = false;
+	} else if (key == KEY_ESCAPE) {
+		e->typing = false;
+		e->typed[0] = 0;
+	} else if (key == KEY_BACKSPACE) {
+		if (n)
+			e->typed[n - 1] = 0;
+	} else if (((key >= '0' && key <= '9') || (key == '-' && n == 0)) &&
+	           n + 1 < sizeof e->typed) {
+		e->typed[n] = (char)key;
+		e->typed[n + 1] = 0;
+	}
+	return true; /* while typing, every other key is taken and ignored */
+}
+
+void exmode_score(const ExerciseMode *e, char *buf, size_t len)
+{
+	snprintf(buf, len, "%d of %d right, %d after a hint", e->right, e->asked, e->after_hint);
+}
+
+void exmode_prompt(const ExerciseMode *e, int64_t j, const StepQuestion *q, char *buf,
+                   size_t len)
+{
+	char score[96];
+	exmode_score(e, score, sizeof score);
+	size_t used;
+	if (!q) {
+		used = (size_t)snprintf(buf, len, "Exercise done: %s.\ne or Escape: leave the exercise",
+		                        score);
+	} else {
+		used = (size_t)snprintf(buf, len,
+		                        "Exercise, step %lld of %lld: which pixel next?  1: %s (%d, %d)"
+		                        "  2: %s (%d, %d)\n",
+		                        (long long)j + 1, (long long)e->n, q->name[0], q->table[0].x,
+		                        q->table[0].y, q->name[1], q->table[1].x, q->table[1].y);
+		if (used < len && e->typing)
+			used += (size_t)snprintf(buf + used, len - used,
+			                         "%s = %s_   (Return: keep it, then 1, 2 or a click)",
+			                         q->value_name ? q->value_name : "value", e->typed);
+		else if (used < len && e->typed[0])
+			used += (size_t)snprintf(buf + used, len - used, "%s = %s; now 1, 2 or a click in the zoom",
+			                         q->value_name ? q->value_name : "value", e->typed);
+		else if (used < len)
+			used += (size_t)snprintf(buf + used, len - used, "1, 2 or a click in the zoom%s%s%s",
+			                         q->has_value ? "; p: type " : "",
+			                         q->has_value ? q->value_name : "",
+			                         q->has_value ? " first" : "");
+		if (used < len)
+			used += (size_t)snprintf(buf + used, len - used, " | %s", score);
+	}
+	if (used < len && e->said[0])
+		used += (size_t)snprintf(buf + used, len - used, "\n%s", e->said);
+	if (used < len && e->hint[0])
+		snprintf(buf + used, len - used, "\nHint: %s", e->hint);
+}
+
+/* The answers column over a run's table. */
+typedef struct {
+	TraceOps ops; /* the base's columns and one more: they live with the state */
+	Trace *base;
+	const ExerciseMode *e;
+	const char *headers[TRACE_MAX_COLS];
+} Answered;
+
+static bool answered_row(Trace *t, int64_t k, TraceCell *cells)
+{
+	Answered *w = t->state;
+	size_t n = trace_cols(w->base);
+	if (!trace_row(w->base, k, cells))
+		return false;
+	TraceCell *c = &cells[n];
+	const ExerciseMode *e = w->e;
+	if (!e->on || k >= e->n)
+		return true;
+	const StepAnswer *a = &e->answers[k];
+	static const char *const word[] = {
+		[ANSWER_RIGHT] = "right", [ANSWER_RIGHT_TIE] = "right (tie)",
+		[ANSWER_RIGHT_HINT] = "right after a hint", [ANSWER_WRONG] = "wrong",
+	};
+	if (a->mark == ANSWER_GIVEN)
+		snprintf(c->text, sizeof c->text, "given");
+	else if (a->mark != ANSWER_OPEN && a->typed)
+		snprintf(c->text, sizeof c->text, "(%d, %d) %lld %s", a->chosen.x, a->chosen.y,
+		         (long long)a->value, word[a->mark]);
+	else if (a->mark != ANSWER_OPEN)
+		snprintf(c->text, sizeof c->text, "(%d, %d) %s", a->chosen.x, a->chosen.y, word[a->mark]);
+	return true;
+}
+
+static void answered_free(void *state)
+{
+	Answered *w = state;
+	trace_free(w->base);
+	free(w);
+}
+
+Trace *exmode_table(const ExerciseMode *e, Trace *base)
+{
+	size_t n = trace_cols(base);
+	Answered *w = n < TRACE_MAX_COLS ? malloc(sizeof *w) : NULL;
+	if (!w) {
+		trace_free(base);
+		return NULL;
+	}
+	w->base = base;
+	w->e = e;
+	for (size_t i = 0; i < n; i++)
+		w->headers[i] = trace_header(base, i);
+	w->headers[n] = "yours";
+	w->ops = (TraceOps){n + 1, w->headers, answered_row, answered_free};
+	Trace *t = trace_new(&w->ops, w, trace_rows(base)); /* frees w if it fails */
+	if (!t)
+		return NULL;
+	snprintf(t->title, sizeof t->title, "%s", base->title);
+	snprintf(t->notes, sizeof t->notes, "%s", base->notes);
+	t->more = base->more;
+	t->next = base->next; /* the tables after it stay after it */
+	base->next = NULL;
+	return t;
+}

@@ -1,0 +1,102 @@
+#ifndef CGLAB_EXERCISE_MODE_H
+#define CGLAB_EXERCISE_MODE_H
+
+/*
+ * The exercise mode of a lab that steps (predict, then reveal): before
+ * each step of the current run is shown, the student answers its question
+ * (question.h), cglab marks the answer and then shows the step.  This is
+ * the marking and its record; stepping.c drives it from the keys and the
+ * magnifier and reveals the steps.
+ *
+ * An answer is a pixel (a candidate's key, 1 or 2, or a click in the
+ * magnifier) and, optionally typed before it, the step's decision
+ * parameter (p_k, d_k) as an integer.  It is right when the pixel is the
+ * one the step plots (either at a tie) and a typed value equals the
+ * step's.  A wrong first answer gets one hint, the trace notes' line of
+ * the step's rule, and the same step is asked again; a second wrong answer
+ * is marked wrong and the step shown.  The score counts the steps asked:
+ * "7 of 10 right, 2 after a hint" (the 7 include the 2).
+ */
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "cglab/trace.h"
+#include "ui/question.h"
+
+typedef enum {
+	ANSWER_OPEN,       /* not answered yet */
+	ANSWER_GIVEN,      /* the step asks nothing (a start the task gives) */
+	ANSWER_RIGHT,
+	ANSWER_RIGHT_TIE,  /* right: the other pixel of a tie */
+	ANSWER_RIGHT_HINT, /* right at the second try, after the hint */
+	ANSWER_WRONG,
+} AnswerMark;
+
+typedef struct {
+	AnswerMark mark;
+	Point chosen;  /* the pixel answered last, in the table's coordinates */
+	bool typed;    /* a value was typed with it ... */
+	int64_t value; /* ... this one */
+} StepAnswer;
+
+enum { EXERCISE_TYPED_MAX = 24, EXERCISE_SAID_MAX = 256 };
+
+typedef struct {
+	bool on;
+	int64_t n;                    /* the run's steps */
+	char run[TRACE_TITLE_MAX];    /* the run's title: another run starts again */
+	StepAnswer *answers;          /* n of them */
+	bool hinted;                  /* the step asked now has had its hint */
+	bool typing;                  /* a value is being typed */
+	char typed[EXERCISE_TYPED_MAX];
+	int asked, right, after_hint; /* steps marked, right (after a hint included), after a hint */
+	char said[EXERCISE_SAID_MAX]; /* the last verdict and the step shown */
+	char hint[EXERCISE_SAID_MAX]; /* the hint of the step asked now, or "" */
+} ExerciseMode;
+
+/* exmode_start begins an exercise on a run of n steps titled run; false if out of memory. */
+bool exmode_start(ExerciseMode *e, const char *run, int64_t n);
+/* exmode_stop ends it (the record goes with it). */
+void exmode_stop(ExerciseMode *e);
+
+/* exmode_give records step j as one the task gives. */
+void exmode_give(ExerciseMode *e, int64_t j);
+
+/*
+ * exmode_answer marks the answer pixel (canvas pixels) to step j's
+ * question q, with the value typed so far if any; notes are the run's
+ * trace notes, where the hint comes from.  true when the step is to be
+ * shown now (right, or wrong after the hint).
+ */
+bool exmode_answer(ExerciseMode *e, int64_t j, const StepQuestion *q, Point pixel,
+                   const char *notes);
+
+/*
+ * exmode_key edits the typed value: p starts it, digits and - go in,
+ * BackSpace takes one back, Return keeps it for the pixel answer, Escape
+ * drops it.  true when it used the key.
+ */
+bool exmode_key(ExerciseMode *e, unsigned key, unsigned mods);
+
+/* exmode_score writes "3 of 5 right, 1 after a hint". */
+void exmode_score(const ExerciseMode *e, char *buf, size_t len);
+
+/*
+ * exmode_prompt writes the panel's lines for step j of n asking q (NULL:
+ * the run is done), '\n' between them: the question, how to answer, the
+ * last verdict, the hint.
+ */
+void exmode_prompt(const ExerciseMode *e, int64_t j, const StepQuestion *q, char *buf,
+                   size_t len);
+
+/*
+ * exmode_table is base with one more column, "yours": each row's answer
+ * and its mark ("(21, 11) wrong", "given").  It owns base and reads e's
+ * record as it is when a row is asked; NULL when memory runs out (base is
+ * freed).
+ */
+Trace *exmode_table(const ExerciseMode *e, Trace *base);
+
+#endif

@@ -1,0 +1,285 @@
+/*
+ * The exercise mode in the labs that step (e: predict, then reveal),
+ * driven headless by event scripts as the window is: the marks, the
+ * score, the hint from the trace notes, the answers column, ties, and the
+ * stepper held while a step is asked.  The expected steps come from the
+ * textbook's arithmetic, worked out in the comments, not from cglab.
+ */
+
+#include <stdio.h>
+#include <string.h>
+
+#include "ui/theme.h"
+#include "ui/zoom.h"
+#include "labutil.h"
+
+/* The line (100, 100) -> (130, 120) in window pixels, Bresenham, then e. */
+static const char *const bresenham_line = "key b\nclick 1 100 100\nclick 1 130 120\nkey e\n";
+
+static void status_has(App *a, const char *want)
+{
+	char st[512];
+	app_status(a, st, sizeof st);
+	ck_assert_msg(strstr(st, want) != NULL, "status '%s' lacks '%s'", st, want);
+}
+
+/* The text of row k's last column ("yours") of the table the app shows. */
+static void yours(App *a, int64_t k, char *buf, size_t len)
+{
+	Trace *t = app_trace(a);
+	ck_assert_ptr_nonnull(t);
+	size_t n = trace_cols(t);
+	ck_assert_str_eq(trace_header(t, n - 1), "yours");
+	TraceCell cells[TRACE_MAX_COLS];
+	ck_assert(trace_row(t, k, cells));
+	snprintf(buf, len, "%s", cells[n - 1].text);
+}
+
+static void yours_is(App *a, int64_t k, const char *want)
+{
+	char got[TRACE_CELL_MAX];
+	yours(a, k, got, sizeof got);
+	ck_assert_msg(!strcmp(got, want), "row %lld: '%s', expected '%s'", (long long)k, got, want);
+}
+
+/*
+ * The exercise panel's line i of lines, drawn at the bottom of the lab's
+ * canvas (8 from its edges, 4 inside, a line every FONT_CELL_H + 2).
+ */
+static bool panel_line(const Canvas *c, int lines, int i, const char *text, uint32_t color)
+{
+	int lab_h = c->height - THEME_STATUS_H, line_h = FONT_CELL_H + 2;
+	int y0 = lab_h - 8 - lines * line_h - 8;
+	return text_shown(c, 12, y0 + 4 + i * line_h, text, color);
+}
+
+/*
+ * dx = 30, dy = 20 (y up: the line falls, so the minor step is y - 1 in
+ * the lab's coordinates).  The textbook: p0 = 2dy - dx = 10 >= 0, the
+ * diagonal (2); p1 = 10 + 2dy - 2dx = -10 < 0, straight on (1); p2 = -10 +
+ * 2dy = 30, the diagonal; p3 = 30 - 20 = 10, the diagonal.  In lab
+ * coordinates the start (100, 100) is (-220, 132).
+ * Answers: step 1 right (2); step 2 wrong (2), then the hint, wrong
+ * again (2): shown; step 3 with p typed, 30, right (2); step 4 with
+ * p = 11 typed, wrong (hint), then 2 alone: right after the hint.
+ */
+START_TEST(bresenham_session_marks_and_scores)
+{
+	char script[1024];
+	snprintf(script, sizeof script,
+	         "%skey 2\nkey 2\nkey 2\nkey p\nkey 3\nkey 0\nkey Return\nkey 2\n"
+	         "key p\nkey 1\nkey 1\nkey Return\nkey 2\n",
+	         bresenham_line);
+	Canvas c;
+	App *a = lab_run("lines", script, &c);
+	status_has(a, "step 3 of 30");
+	status_has(a, "exercise: 2 of 3 right, 0 after a hint");
+	yours_is(a, 0, "(-219, 131) right");
+	yours_is(a, 1, "(-218, 130) wrong");
+	yours_is(a, 2, "(-217, 130) 30 right");
+	yours_is(a, 3, "");
+	/* Step 4 is asked again after the wrong value, with the hint: the notes' rule line. */
+	ck_assert(panel_line(&c, 4, 2, "Not (-216, 129) with that value: try again with the hint.",
+	                     THEME_ERROR));
+	ck_assert(panel_line(&c, 4, 3,
+	                     "Hint: p < 0: x + 1, same y, p += 2dy; p >= 0: x + 1, y - 1, p += 2dy - 2dx",
+	                     THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key 2\n");
+	a = lab_run("lines", script, &c);
+	status_has(a, "step 4 of 30"); /* 4 shown, the 5th asked */
+	status_has(a, "exercise: 3 of 4 right, 1 after a hint");
+	yours_is(a, 3, "(-216, 129) right after a hint");
+	ck_assert(panel_line(&c, 3, 0,
+	                     "Exercise, step 5 of 30: which pixel next?  1: x + 1, same y (-215, 129)  "
+	                     "2: x + 1, y - 1 (-215, 128)",
+	                     THEME_ACCENT));
+	ck_assert(panel_line(&c, 3, 2, "Right after the hint: step 4 plots (-216, 129), p_k = 10.",
+	                     THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * A click in the magnifier answers with the pixel under it.  After step 1
+ * (the diagonal, to (101, 101) in window pixels) the magnifier, 12x,
+ * follows that pixel; step 2 plots (102, 101), p1 = -10 < 0.  A click on
+ * (102, 102), the diagonal, is wrong (the hint); one on (102, 101) is then
+ * right after the hint; a click on a pixel no candidate is (104, 98) is
+ * wrong too.
+ */
+START_TEST(clicks_in_the_zoom_answer)
+{
+	Rect panel = zoom_panel(LAB_W, LAB_H - THEME_STATUS_H);
+	int f = ZOOM_DEFAULT, cols = (panel.x1 - panel.x0) / f, rows = (panel.y1 - panel.y0) / f;
+	char script[1024];
+	int left = 101 - cols / 2, top = 101 - rows / 2;
+#define CLICK(x, y) panel.x0 + ((x) - left) * f + f / 2, panel.y0 + ((y) - top) * f + f / 2
+	snprintf(script, sizeof script, "%skey 2\nclick 1 %d %d\nclick 1 %d %d\n", bresenham_line,
+	         CLICK(102, 102), CLICK(102, 101));
+	Canvas c;
+	App *a = lab_run("lines", script, &c);
+	status_has(a, "step 2 of 30");
+	status_has(a, "exercise: 2 of 2 right, 1 after a hint");
+	yours_is(a, 1, "(-218, 131) right after a hint");
+	canvas_free(&c);
+	app_free(a);
+	/* Step 3 plots (103, 102); the magnifier follows (102, 101) now. */
+	left = 102 - cols / 2;
+	top = 101 - rows / 2;
+	snprintf(script + strlen(script), sizeof script - strlen(script), "click 1 %d %d\nclick 1 %d %d\n",
+	         CLICK(104, 98), CLICK(104, 98));
+#undef CLICK
+	a = lab_run("lines", script, &c);
+	status_has(a, "exercise: 2 of 3 right, 1 after a hint");
+	yours_is(a, 2, "(-216, 134) wrong");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * The exact DDA from (100, 100) to (110, 95) in window pixels: dx = 10,
+ * dy = 5 up, y = k/2 from the start: step 1's y is exactly half way, a
+ * tie, and either pixel is right (the DDA rounds it up, the diagonal; 1,
+ * straight on, is taken).  Step 2's y = 1 exactly, the row of the pixel
+ * the DDA plotted at step 1: straight on (1) is right.  The DDA's step 0
+ * plots the start, which is given.
+ */
+START_TEST(dda_tie_takes_either_pixel)
+{
+	char script[512];
+	snprintf(script, sizeof script,
+	         "key d\nclick 1 100 100\nclick 1 110 95\nkey e\nkey 1\nkey 1\n");
+	Canvas c;
+	App *a = lab_run("lines", script, &c);
+	status_has(a, "step 3 of 11");
+	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
+	yours_is(a, 0, "given");
+	yours_is(a, 1, "(-219, 132) right (tie)");
+	yours_is(a, 2, "(-218, 133) right");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * Hearn and Baker's table for r = 10: p0 = -9, -6, -1 (E each), 6 (SE),
+ * -3 (E), 8 (SE), 5 (SE): (1, 10), (2, 10), (3, 10), (4, 9), (5, 9),
+ * (6, 8), (7, 7).  Answers: E E E SE right, SE at step 5 wrong twice, then
+ * p = 8 typed with SE at step 6, right.
+ */
+START_TEST(circle_session_e_or_se)
+{
+	const char *script = "click 1 320 232\nclick 1 330 232\nkey e\n"
+	                     "key 1\nkey 1\nkey 1\nkey 2\nkey 2\nkey 2\nkey p\nkey 8\nkey Return\nkey 2\n";
+	Canvas c;
+	App *a = lab_run("circles", script, &c);
+	status_has(a, "step 6 of 7");
+	status_has(a, "exercise: 5 of 6 right, 0 after a hint");
+	yours_is(a, 3, "(4, 9) right");
+	yours_is(a, 4, "(5, 8) wrong");
+	yours_is(a, 5, "(6, 8) 8 right");
+	ck_assert(panel_line(&c, 3, 0,
+	                     "Exercise, step 7 of 7: which pixel next?  1: E (x + 1, y) (7, 8)  "
+	                     "2: SE (x + 1, y - 1) (7, 7)",
+	                     THEME_ACCENT));
+	canvas_free(&c);
+	app_free(a);
+	/* The last step, then the score of the whole run. */
+	char more[512];
+	snprintf(more, sizeof more, "%skey 2\n", script);
+	a = lab_run("circles", more, &c);
+	status_has(a, "exercise: 6 of 7 right, 0 after a hint");
+	ck_assert(panel_line(&c, 3, 0, "Exercise done: 6 of 7 right, 0 after a hint.", THEME_ACCENT));
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * While a step is asked the stepper's keys do nothing (they would show it
+ * unanswered), and the lab's 1 and 2 (Simple, Dotted) are the answers;
+ * Escape ends the exercise, and the stepper then moves again.
+ */
+START_TEST(stepper_held_while_asked)
+{
+	char script[512];
+	snprintf(script, sizeof script, "%skey Right\nkey Right\nkey space\nkey shift+End\n",
+	         bresenham_line);
+	Canvas c;
+	App *a = lab_run("lines", script, &c);
+	status_has(a, "step 0 of 30");
+	status_has(a, "exercise: 0 of 0 right");
+	canvas_free(&c);
+	app_free(a);
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key Escape\nkey Right\n");
+	a = lab_run("lines", script, &c);
+	status_has(a, "step 1 of 30");
+	char st[512];
+	app_status(a, st, sizeof st);
+	ck_assert_msg(strstr(st, "exercise") == NULL, "%s", st);
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * A new line starts the exercise again on it, with a fresh score; a lab
+ * whose steps ask nothing says so; with nothing drawn there is nothing to
+ * ask.
+ */
+START_TEST(new_run_and_labs_without_questions)
+{
+	char script[512];
+	snprintf(script, sizeof script, "%skey 2\nclick 1 200 200\nclick 1 210 200\n", bresenham_line);
+	Canvas c;
+	App *a = lab_run("lines", script, &c);
+	status_has(a, "step 0 of 10");
+	status_has(a, "exercise: 0 of 0 right");
+	canvas_free(&c);
+	app_free(a);
+	a = lab_run("fill", "key Right\nkey e", &c);
+	status_has(a, "This lab has no exercise yet");
+	canvas_free(&c);
+	app_free(a);
+	a = lab_run("lines", "key Delete\nkey e", &c);
+	status_has(a, "Nothing to exercise on yet");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/* Ctrl+E exports the table with the answers column. */
+START_TEST(export_has_the_answers)
+{
+	char script[512], csv[8192];
+	snprintf(script, sizeof script, "%skey 2\nkey 1", bresenham_line);
+	lab_table_csv("lines", script, csv, sizeof csv);
+	ck_assert_msg(strstr(csv, "k,p,x,y,yours\n") != NULL, "%s", csv);
+	ck_assert_msg(strstr(csv, "0,10,-219,131,\"(-219, 131) right\"") != NULL ||
+	                  strstr(csv, "0,10,-219,131,(-219, 131) right") != NULL,
+	              "%s", csv);
+	ck_assert_msg(strstr(csv, "1,-10,-218,131,(-218, 131) right") != NULL ||
+	                  strstr(csv, "1,-10,-218,131,\"(-218, 131) right\"") != NULL,
+	              "%s", csv);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("lab_exercise");
+	TCase *t = tcase_create("exercise");
+	tcase_add_test(t, bresenham_session_marks_and_scores);
+	tcase_add_test(t, clicks_in_the_zoom_answer);
+	tcase_add_test(t, dda_tie_takes_either_pixel);
+	tcase_add_test(t, circle_session_e_or_se);
+	tcase_add_test(t, stepper_held_while_asked);
+	tcase_add_test(t, new_run_and_labs_without_questions);
+	tcase_add_test(t, export_has_the_answers);
+	suite_add_tcase(s, t);
+	return s;
+}
