@@ -71,6 +71,12 @@ expect 1 "larger than the 64 MiB" "a piped script of 64 MiB and one byte" -- \
 expect 1 "larger than the 64 MiB" "an endless script device" -- \
 	"$CGLAB" --render lines --size 8x8 --script /dev/zero -o "$tmp/64m.ppm"
 rm -f "$tmp/64m.txt"
+# At most 1048576 events, refused at the line of the one more, with its file.
+yes 'key a' | head -n 1048577 >"$tmp/steps.txt"
+expect 1 "steps.txt:1048577: one event more than the 1048576" "a script of 1048577 events" -- \
+	"$CGLAB" --render lines --size 8x8 --script "$tmp/steps.txt" -o "$tmp/steps.ppm"
+test ! -e "$tmp/steps.ppm" || bad "a refused script left its picture"
+rm -f "$tmp/steps.txt"
 
 # Output that cannot be written: a clear error, status 1, no file and no temporary left.
 expect 1 "cannot write" "an unwritable output" -- "$CGLAB" --render lines -o "$tmp/nodir/x.ppm"
@@ -284,9 +290,10 @@ else
 	expect 0 "" "a script of 11 MiB reads in 33 MiB" -- sh -c \
 		'ulimit -v $(($1 + 33792)) && exec "$2" --render lines --size 8x8 --script "$3" -o "$4"' \
 		sh "$base" "$CGLAB" "$tmp/many.txt" "$tmp/s.ppm"
-	# 2M events in 12 MiB need 48 MiB once parsed; given 32, memory runs out.
-	awk 'BEGIN { for (i = 0; i < 2097152; i++) print "key a" }' >"$tmp/many.txt"
-	(ulimit -v $((base + 32768)) &&
+	# 1M events (the most a script may have) in 6 MiB need 24 MiB once
+	# parsed; given 16, memory runs out.
+	awk 'BEGIN { for (i = 0; i < 1048576; i++) print "key a" }' >"$tmp/many.txt"
+	(ulimit -v $((base + 16384)) &&
 		"$CGLAB" --render lines --size 8x8 --script "$tmp/many.txt" -o "$tmp/s.ppm") \
 		>"$tmp/out" 2>"$tmp/err"
 	status=$?

@@ -93,8 +93,12 @@ static bool parse_key(const char *spec, unsigned *key, unsigned *mods)
 	return *key != 0;
 }
 
-/* Parses one line; returns NULL on success or a message (out_of_memory set if so). */
-static const char *parse_line(char *line, int lineno, Script *s, bool *out_of_memory)
+/*
+ * Parses one line; returns NULL on success or a message, with runtime set
+ * when the line is not bad but cannot be had (out of memory, or one event
+ * over SCRIPT_MAX_STEPS).
+ */
+static const char *parse_line(char *line, int lineno, Script *s, bool *runtime)
 {
 	char *hash = strchr(line, '#');
 	if (hash)
@@ -102,9 +106,9 @@ static const char *parse_line(char *line, int lineno, Script *s, bool *out_of_me
 	Words w;
 	char *rest = NULL;
 	if (!split(line, &w, &rest)) {
-		*out_of_memory = rest == NULL;
+		*runtime = rest == NULL;
 		free(rest);
-		return *out_of_memory ? "out of memory"
+		return *runtime ? "out of memory"
 		                      : "too many words; expected a command such as 'click 1 120 80'";
 	}
 	const char *msg = NULL;
@@ -165,10 +169,14 @@ static const char *parse_line(char *line, int lineno, Script *s, bool *out_of_me
 		msg = "unknown command; expected click, press, release, motion, key, menu, tick or resize";
 	}
 	free(rest);
-	if (!msg && !push(s, st)) {
+	if (!msg && s->n >= SCRIPT_MAX_STEPS) {
+		free(st.label);
+		msg = SCRIPT_TOO_MANY_STEPS;
+		*runtime = true;
+	} else if (!msg && !push(s, st)) {
 		free(st.label);
 		msg = "out of memory";
-		*out_of_memory = true;
+		*runtime = true;
 	} else if (msg) {
 		free(st.label);
 	}
@@ -191,13 +199,13 @@ ScriptStatus script_add_line(Script *s, const char *line, size_t len, int lineno
 	}
 	memcpy(copy, line, len);
 	copy[len] = 0;
-	bool out_of_memory = false;
-	const char *msg = parse_line(copy, lineno, s, &out_of_memory);
+	bool runtime = false;
+	const char *msg = parse_line(copy, lineno, s, &runtime);
 	free(copy);
 	if (!msg)
 		return SCRIPT_OK;
 	snprintf(err, errlen, "%s", msg);
-	return out_of_memory ? SCRIPT_ERR_RUNTIME : SCRIPT_ERR_BAD;
+	return runtime ? SCRIPT_ERR_RUNTIME : SCRIPT_ERR_BAD;
 }
 
 ScriptStatus script_parse_buffer(const char *data, size_t len, Script *s, char *err,

@@ -52,11 +52,19 @@ typedef struct {
 } Script;
 
 enum { SCRIPT_MAX_BYTES = 64 << 20 }; /* 64 MiB */
+/*
+ * A replay holds every step of its script, so the steps are bounded too:
+ * 2^20 events, 24 MiB of steps, where 64 MiB of "key a" lines would be
+ * eleven million (264 MiB).  The line that would be one more is refused
+ * (SCRIPT_ERR_RUNTIME) with this message.
+ */
+enum { SCRIPT_MAX_STEPS = 1 << 20 };
+#define SCRIPT_TOO_MANY_STEPS "one event more than the 1048576 a script may have"
 
 /* The outcome of parsing or loading; the values are cglab's exit statuses. */
 typedef enum {
 	SCRIPT_OK = 0,
-	SCRIPT_ERR_RUNTIME = 1, /* out of memory, unreadable, or over SCRIPT_MAX_BYTES */
+	SCRIPT_ERR_RUNTIME = 1, /* out of memory, unreadable, over SCRIPT_MAX_BYTES or _STEPS */
 	SCRIPT_ERR_BAD = 2,     /* a bad line */
 } ScriptStatus;
 
