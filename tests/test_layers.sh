@@ -3,8 +3,9 @@
 # (DESIGN.md): data flows one way, down the list, and nothing includes
 # upward.  Every #include of every source file is read and its edge checked
 # against the one table below; a lab's private folder (src/labs/NAME/) is
-# for that lab alone, only the X code includes <X11/...>, and no two core
-# modules use each other (X.c including Y.h while Y.c includes X.h).  The checker
+# for that lab alone, only the X code includes <X11/...>, and no two
+# modules use each other (X.c including Y.h while Y.c includes X.h, or a
+# longer ring), in any layer.  The checker
 # proves itself first on a small tree with planted upward includes.
 set -u
 : "${top_srcdir:=.}"
@@ -96,9 +97,9 @@ check_tree() {
 			target = d "/" target
 		}
 		mf = module(FILENAME); mt = module(target)
-		# Between the core modules implementations: X.c using Y while
-		# Y.c uses X is a cycle, which the core must not have.
-		if (FILENAME ~ /\.c$/ && mf ~ /^core\// && mt ~ /^core\// && mf != mt &&
+		# Between implementations: X.c using Y while Y.c uses X is a
+		# cycle, which no module may have.
+		if (FILENAME ~ /\.c$/ && mf != mt &&
 		    !((mf, mt) in edge)) {
 			edge[mf, mt] = 1
 			out[mf, ++nout[mf]] = mt

@@ -11,6 +11,7 @@
 #include <X11/Xutil.h>
 
 #include "app/options.h"
+#include "app/uiscale.h"
 #include "xrun.h"
 
 static const char *const scene =

@@ -62,8 +62,8 @@ typedef struct {
 	char **trace_argv;
 } Options;
 
-enum { DEFAULT_WIDTH = 800, DEFAULT_HEIGHT = 600, MAX_SIDE = 8192, DEFAULT_FPS = 60,
-       MAX_FPS = 240, MAX_FRAMES = 100000 };
+/* The default window size, DEFAULT_WIDTH x DEFAULT_HEIGHT, is uiscale.h's. */
+enum { MAX_SIDE = 8192, DEFAULT_FPS = 60, MAX_FPS = 240, MAX_FRAMES = 100000 };
 
 /*
  * frame_pattern_valid tells whether pattern has exactly one integer

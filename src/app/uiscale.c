@@ -1,7 +1,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "app/options.h"
 #include "app/uiscale.h"
 
 bool uiscale_from_dpi(const char *dpi, int *scale)

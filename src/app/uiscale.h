@@ -18,6 +18,8 @@
 #include "cglab/canvas.h"
 
 enum {
+	DEFAULT_WIDTH = 800, /* the default picture (window or --render) at scale 1 */
+	DEFAULT_HEIGHT = 600,
 	MAX_SCALE = 8,
 	DPI_PER_SCALE = 96,  /* Xft.dpi of a scale-1 screen */
 	SCREEN_MARGIN_W = 32, /* what a default window leaves of the screen: decorations */
