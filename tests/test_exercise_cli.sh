@@ -34,6 +34,10 @@ marks() {
 has() {
 	if grep -q -- "$1" "$tmp/out"; then ok "$2"; else bad "$2: no '$1' in: $(cat "$tmp/out")"; fi
 }
+# hasnt PATTERN DESCRIPTION: it holds none.
+hasnt() {
+	if grep -q -- "$1" "$tmp/out"; then bad "$2: '$1' in: $(cat "$tmp/out")"; else ok "$2"; fi
+}
 
 # Bresenham, seed 2: (35, 11) to (19, 23), a tie (p = 0) at k = 1 and k = 5.
 "$CGLAB" --exercise bresenham --seed 2 --key >"$tmp/b.csv"
@@ -89,16 +93,16 @@ fi
 	echo "7,-16,27,18"        # wrong
 } >"$tmp/bad.csv"
 if marks 2 "$tmp/bad.csv" bresenham 2 "malformed and missing rows"; then
-	has "^$tmp/bad.csv:3: malformed: expected 4 cells (k,p,x,y), got 3$" "too few cells"
+	has "^$tmp/bad.csv:3: malformed: row k = 1: expected 4 cells (k,p,x,y), got 3$" "too few cells"
 	has "^$tmp/bad.csv:4: malformed: row k = 2: y 'x' is not a number$" "not a number"
 	has "^$tmp/bad.csv:5: malformed: row k = 3: y is empty$" "an empty cell"
 	has "^$tmp/bad.csv:7: malformed: row k = 4 again (first on line 6)$" "a row twice"
 	has "^$tmp/bad.csv:8: malformed: k '99' is not a row of this task (0 to 15)$" "no such row"
 	has "^$tmp/bad.csv:9: malformed: cell 2: a quote is not closed$" "an open quote"
 	has "^$tmp/bad.csv:10: row k = 7: wrong: p is -16, the key has 16$" "a wrong row among them"
-	has "^$tmp/bad.csv: row k = 1 is missing$" "a row with too few cells is missing"
+	hasnt "^$tmp/bad.csv: row k = 1 is missing$" "a row with too few cells is not missing too"
 	has "^$tmp/bad.csv: row k = 15 is missing$" "the last row missing"
-	has "^$tmp/bad.csv: 1 of 16 rows right, 1 wrong, 11 missing, 6 malformed$" "the summary"
+	has "^$tmp/bad.csv: 1 of 16 rows right, 1 wrong, 10 missing, 6 malformed$" "the summary"
 fi
 
 # Only the header, or not even that.
@@ -120,6 +124,16 @@ if marks 2 "$tmp/none.csv" bresenham 2 "a file that is not there"; then
 fi
 if exits 0 "answers from standard input" sh -c '"$CGLAB" --exercise bresenham --seed 2 --answers - <"$1"' sh "$tmp/b.csv"; then
 	has "^standard input: 16 of 16 rows right" "standard input named"
+fi
+
+# A standard output that cannot be written: status 1 and one line saying why.
+if [ -w /dev/full ]; then
+	for opt in --task --key; do
+		if exits 1 "$opt to /dev/full" sh -c '"$CGLAB" --exercise bresenham --seed 2 "$1" >/dev/full' sh "$opt"; then
+			check "$opt to /dev/full: one line saying why" \
+				'[ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^cglab: --exercise: standard output: No space left on device$" "$tmp/err"'
+		fi
+	done
 fi
 
 # Bad usage: one line on stderr and status 2.

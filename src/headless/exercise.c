@@ -78,18 +78,28 @@ static void read_row(char *line, long lineno, Trace *key, const bool *numeric, A
 		free(line);
 		return;
 	}
-	if (n != ncols) {
-		printf("%s:%ld: malformed: expected %zu cells (", path, lineno, ncols);
-		write_header(stdout, key);
-		printf("), got %zu\n", n);
-		tally->malformed++;
-		free(line);
-		return;
-	}
 	long k;
 	char *kt = csv_trim(cells[0]);
 	int64_t rows = trace_rows(key);
-	if (!parse_whole(kt, 0, (long)rows - 1, &k)) {
+	bool is_row = parse_whole(kt, 0, (long)rows - 1, &k);
+	if (n != ncols) {
+		/* Named once, as this row's when its k says which: not missing as well. */
+		printf("%s:%ld: malformed: ", path, lineno);
+		if (is_row)
+			printf("row %s = %ld: ", trace_header(key, 0), k);
+		printf("expected %zu cells (", ncols);
+		write_header(stdout, key);
+		printf("), got %zu\n", n);
+		tally->malformed++;
+		if (is_row) {
+			if (!answers[k].line)
+				answers[k].line = lineno;
+			answers[k].bad = true;
+		}
+		free(line);
+		return;
+	}
+	if (!is_row) {
 		printf("%s:%ld: malformed: %s '%s' is not a row of this task (0 to %lld)\n", path, lineno,
 		       trace_header(key, 0), kt, (long long)rows - 1);
 		tally->malformed++;
@@ -278,7 +288,11 @@ static int print_task(const ExerciseTask *t)
 	write_header(stdout, key);
 	printf("\n(cglab --trace %s %s)\n", exercise_name(t->algo), args);
 	trace_free(key);
-	return fflush(stdout) ? 1 : 0;
+	if (fflush(stdout) || ferror(stdout)) {
+		fprintf(stderr, "cglab: --exercise: standard output: %s\n", strerror(errno));
+		return 1;
+	}
+	return 0;
 }
 
 static int print_key(const ExerciseTask *t)
