@@ -578,8 +578,145 @@ static bool arg_pattern(char **argv, int i, unsigned long max, const char *what,
 enum { MAX_PIPE_VERTS = 256, MAX_VIEWPORT = 4096 };
 
 /*
- * PRIM [STATE...] -- X Y RRGGBB ...: the state words (pipeline_words) in
- * any order; translate, rotate and scale right-multiply the modelview as
+ * The state words of --trace pipeline: each with the number of values after
+ * it, and whether those are real numbers (read before the word applies them).
+ */
+typedef enum {
+	W_ORTHO, W_FRUSTUM, W_TRANSLATE, W_TRANSLATE_Z, W_ROTATE, W_SCALE, W_VIEWPORT, W_PLANE,
+	W_SMOOTH, W_FLAT, W_POINT_SIZE, W_LINE_WIDTH, W_STIPPLE, W_POLYGON_STIPPLE, W_POLYGON_MODE,
+	W_LINE_SMOOTH
+} PipeWord;
+
+static const struct {
+	const char *name;
+	int n;
+	bool reals;
+} pipe_words[] = {
+	[W_ORTHO] = {"ortho", 4, true},
+	[W_FRUSTUM] = {"frustum", 6, true},
+	[W_TRANSLATE] = {"translate", 2, true},
+	[W_TRANSLATE_Z] = {"translate-z", 1, true},
+	[W_ROTATE] = {"rotate", 1, true},
+	[W_SCALE] = {"scale", 2, true},
+	[W_VIEWPORT] = {"viewport", 4, false},
+	[W_PLANE] = {"plane", 4, true},
+	[W_SMOOTH] = {"smooth", 0, false},
+	[W_FLAT] = {"flat", 0, false},
+	[W_POINT_SIZE] = {"point-size", 1, false},
+	[W_LINE_WIDTH] = {"line-width", 1, false},
+	[W_STIPPLE] = {"stipple", 2, false},
+	[W_POLYGON_STIPPLE] = {"polygon-stipple", 2, false},
+	[W_POLYGON_MODE] = {"polygon-mode", 1, false},
+	[W_LINE_SMOOTH] = {"line-smooth", 0, false},
+};
+
+/*
+ * Applies state word w, whose values are argv[i...], to s; false with b->err
+ * set on a bad value.
+ */
+static bool pipe_word(PipeState *s, PipeWord w, char **argv, int i, Build *b)
+{
+	const char *name = pipe_words[w].name;
+	double v[6];
+	int iv[4];
+	unsigned long pat[2];
+	RasterState *r = &s->raster;
+	if (pipe_words[w].reals && !reals(argv, i, pipe_words[w].n, NULL, v, b))
+		return false;
+	switch (w) {
+	case W_VIEWPORT: {
+		static const char *const vn[4] = {"viewport X", "viewport Y", "viewport W", "viewport H"};
+		for (int k = 0; k < 4; k++)
+			if (!arg_int(argv, i + k, k < 2 ? 0 : 1, MAX_VIEWPORT, vn[k], &iv[k], b))
+				return false;
+		s->vx = iv[0];
+		s->vy = iv[1];
+		s->vw = iv[2];
+		s->vh = iv[3];
+		return true;
+	}
+	case W_POINT_SIZE:
+	case W_LINE_WIDTH:
+		if (!arg_int(argv, i, 1, RASTER_MAX_SIZE, name, &iv[0], b))
+			return false;
+		*(w == W_POINT_SIZE ? &r->point_size : &r->line_width) = iv[0];
+		return true;
+	case W_STIPPLE:
+		if (!arg_int(argv, i, 1, RASTER_MAX_FACTOR, "stipple FACTOR", &iv[0], b) ||
+		    !arg_pattern(argv, i + 1, 0xffff, "stipple PATTERN", &pat[0], b))
+			return false;
+		r->line_stipple = true;
+		r->stipple_factor = iv[0];
+		r->stipple_pattern = (uint16_t)pat[0];
+		return true;
+	case W_POLYGON_STIPPLE:
+		if (!arg_pattern(argv, i, 0xffffffffUL, "polygon-stipple EVEN", &pat[0], b) ||
+		    !arg_pattern(argv, i + 1, 0xffffffffUL, "polygon-stipple ODD", &pat[1], b))
+			return false;
+		r->polygon_stipple = true;
+		for (int k = 0; k < 32; k++)
+			r->polygon_pattern[k] = (uint32_t)pat[k % 2];
+		return true;
+	case W_POLYGON_MODE: {
+		static const char *const modes[3] = {"fill", "line", "point"};
+		for (int k = 0; k < 3; k++)
+			if (!strcmp(argv[i], modes[k])) {
+				r->polygon_mode = (RasterPolygonMode)k;
+				return true;
+			}
+		snprintf(b->err, sizeof b->err, "polygon-mode '%s': expected fill, line or point", argv[i]);
+		return false;
+	}
+	case W_SMOOTH:
+	case W_FLAT:
+		r->shade = w == W_SMOOTH ? RASTER_SMOOTH : RASTER_FLAT;
+		return true;
+	case W_LINE_SMOOTH:
+		r->line_smooth = true;
+		return true;
+	case W_ORTHO:
+	case W_FRUSTUM:
+		if (v[0] == v[1] || v[2] == v[3] || (w == W_FRUSTUM && !(v[4] > 0 && v[4] < v[5]))) {
+			snprintf(b->err, sizeof b->err, w == W_ORTHO ? "ortho: left = right or bottom = top"
+			         : "frustum: left = right, bottom = top, or not 0 < near < far");
+			return false;
+		}
+		s->left = v[0];
+		s->right = v[1];
+		s->bottom = v[2];
+		s->top = v[3];
+		s->frustum = w == W_FRUSTUM;
+		if (s->frustum) {
+			s->znear = v[4];
+			s->zfar = v[5];
+		}
+		return true;
+	case W_TRANSLATE_Z:
+		s->eye_z += v[0];
+		return true;
+	case W_PLANE:
+		if (s->nplanes == PIPE_MAX_PLANES) {
+			snprintf(b->err, sizeof b->err, "at most %d clip planes", PIPE_MAX_PLANES);
+			return false;
+		}
+		memcpy(s->plane[s->nplanes++], v, sizeof s->plane[0]);
+		return true;
+	case W_TRANSLATE:
+		s->modelview = xf_mul(s->modelview, xf_translate(v[0], v[1]));
+		return true;
+	case W_ROTATE:
+		s->modelview = xf_mul(s->modelview, xf_rotate(v[0]));
+		return true;
+	case W_SCALE:
+		s->modelview = xf_mul(s->modelview, xf_scale(v[0], v[1]));
+		return true;
+	}
+	return false;
+}
+
+/*
+ * PRIM [STATE...] -- X Y RRGGBB ...: the state words (pipe_words) in any
+ * order; translate, rotate and scale right-multiply the modelview as
  * OpenGL's do, so the last listed acts first on the vertices.
  */
 static Trace *build_pipeline(int argc, char **argv, Build *b)
@@ -595,17 +732,9 @@ static Trace *build_pipeline(int argc, char **argv, Build *b)
 	pipe_state_init(&s, 64, 64);
 	int i = 1;
 	for (; i < argc && strcmp(argv[i], "--") != 0; i++) {
-		static const struct {
-			const char *name;
-			int n;
-		} words[] = {{"ortho", 4}, {"frustum", 6}, {"translate", 2}, {"translate-z", 1},
-		             {"rotate", 1}, {"scale", 2},
-		             {"viewport", 4}, {"plane", 4}, {"smooth", 0}, {"flat", 0},
-		             {"point-size", 1}, {"line-width", 1}, {"stipple", 2},
-		             {"polygon-stipple", 2}, {"polygon-mode", 1}, {"line-smooth", 0}};
 		int w = -1;
-		for (int k = 0; k < (int)(sizeof words / sizeof words[0]); k++)
-			if (!strcmp(argv[i], words[k].name))
+		for (int k = 0; k < (int)(sizeof pipe_words / sizeof pipe_words[0]); k++)
+			if (!strcmp(argv[i], pipe_words[k].name))
 				w = k;
 		if (w < 0) {
 			snprintf(b->err, sizeof b->err,
@@ -613,102 +742,14 @@ static Trace *build_pipeline(int argc, char **argv, Build *b)
 			         argv[i]);
 			return NULL;
 		}
-		int n = words[w].n;
+		int n = pipe_words[w].n;
 		if (i + n >= argc) {
 			snprintf(b->err, sizeof b->err, "'%s' needs %d value%s", argv[i], n, n == 1 ? "" : "s");
 			return NULL;
 		}
-		const char *name = argv[i++];
-		double v[6];
-		int iv[4];
-		unsigned long pat[2];
-		RasterState *r = &s.raster;
-		if (!strcmp(name, "viewport")) {
-			static const char *const vn[4] = {"viewport X", "viewport Y", "viewport W", "viewport H"};
-			for (int k = 0; k < 4; k++)
-				if (!arg_int(argv, i + k, k < 2 ? 0 : 1, MAX_VIEWPORT, vn[k], &iv[k], b))
-					return NULL;
-			s.vx = iv[0];
-			s.vy = iv[1];
-			s.vw = iv[2];
-			s.vh = iv[3];
-		} else if (!strcmp(name, "point-size") || !strcmp(name, "line-width")) {
-			if (!arg_int(argv, i, 1, RASTER_MAX_SIZE, name, &iv[0], b))
-				return NULL;
-			*(name[0] == 'p' ? &r->point_size : &r->line_width) = iv[0];
-		} else if (!strcmp(name, "stipple")) {
-			if (!arg_int(argv, i, 1, RASTER_MAX_FACTOR, "stipple FACTOR", &iv[0], b) ||
-			    !arg_pattern(argv, i + 1, 0xffff, "stipple PATTERN", &pat[0], b))
-				return NULL;
-			r->line_stipple = true;
-			r->stipple_factor = iv[0];
-			r->stipple_pattern = (uint16_t)pat[0];
-		} else if (!strcmp(name, "polygon-stipple")) {
-			if (!arg_pattern(argv, i, 0xffffffffUL, "polygon-stipple EVEN", &pat[0], b) ||
-			    !arg_pattern(argv, i + 1, 0xffffffffUL, "polygon-stipple ODD", &pat[1], b))
-				return NULL;
-			r->polygon_stipple = true;
-			for (int k = 0; k < 32; k++)
-				r->polygon_pattern[k] = (uint32_t)pat[k % 2];
-		} else if (!strcmp(name, "polygon-mode")) {
-			static const char *const modes[3] = {"fill", "line", "point"};
-			int m = -1;
-			for (int k = 0; k < 3; k++)
-				if (!strcmp(argv[i], modes[k]))
-					m = k;
-			if (m < 0) {
-				snprintf(b->err, sizeof b->err, "polygon-mode '%s': expected fill, line or point",
-				         argv[i]);
-				return NULL;
-			}
-			r->polygon_mode = (RasterPolygonMode)m;
-		} else if (n == 0) {
-			if (!strcmp(name, "smooth") || !strcmp(name, "flat"))
-				r->shade = name[0] == 's' ? RASTER_SMOOTH : RASTER_FLAT;
-			else
-				r->line_smooth = true;
-		} else {
-			if (!reals(argv, i, n, NULL, v, b))
-				return NULL;
-			if (!strcmp(name, "ortho")) {
-				if (v[0] == v[1] || v[2] == v[3]) {
-					snprintf(b->err, sizeof b->err, "ortho: left = right or bottom = top");
-					return NULL;
-				}
-				s.left = v[0];
-				s.right = v[1];
-				s.bottom = v[2];
-				s.top = v[3];
-				s.frustum = false;
-			} else if (!strcmp(name, "frustum")) {
-				if (v[0] == v[1] || v[2] == v[3] || !(v[4] > 0 && v[4] < v[5])) {
-					snprintf(b->err, sizeof b->err,
-					         "frustum: left = right, bottom = top, or not 0 < near < far");
-					return NULL;
-				}
-				s.left = v[0];
-				s.right = v[1];
-				s.bottom = v[2];
-				s.top = v[3];
-				s.znear = v[4];
-				s.zfar = v[5];
-				s.frustum = true;
-			} else if (!strcmp(name, "translate-z")) {
-				s.eye_z += v[0];
-			} else if (!strcmp(name, "plane")) {
-				if (s.nplanes == PIPE_MAX_PLANES) {
-					snprintf(b->err, sizeof b->err, "at most %d clip planes", PIPE_MAX_PLANES);
-					return NULL;
-				}
-				memcpy(s.plane[s.nplanes++], v, sizeof s.plane[0]);
-			} else {
-				Mat3 m = !strcmp(name, "translate") ? xf_translate(v[0], v[1])
-				         : !strcmp(name, "rotate")  ? xf_rotate(v[0])
-				                                    : xf_scale(v[0], v[1]);
-				s.modelview = xf_mul(s.modelview, m);
-			}
-		}
-		i += n - 1;
+		if (!pipe_word(&s, (PipeWord)w, argv, i + 1, b))
+			return NULL;
+		i += n;
 	}
 	if (i >= argc) {
 		snprintf(b->err, sizeof b->err, "expected '--' and then the vertices X Y RRGGBB ...");
