@@ -13,6 +13,7 @@
 #include "labutil.h"
 #include "testutil.h"
 #include "ui/tablepanel.h"
+#include "ui/zoom.h"
 
 static const struct {
 	const char *lab, *script;
@@ -140,12 +141,81 @@ START_TEST(t_cycles_the_views)
 }
 END_TEST
 
+/* The status line's text after replaying script on a. */
+static void status_after(App *a, const char *script, char *buf, size_t len)
+{
+	lab_replay(a, script);
+	app_status(a, buf, len);
+}
+
+/*
+ * A click on the magnifier centres it on the picture's pixel under the
+ * click and says which: clicking the panel's middle then names the same
+ * pixel, and the magnified picture moved.
+ */
+START_TEST(a_click_on_the_magnifier_centres_it)
+{
+	App *a = app_new(800, 600);
+	ck_assert(app_open(a, lab_find("lines")));
+	lab_replay(a, "click 1 100 100\nclick 1 300 200\nkey z\n");
+	Canvas before, after;
+	ck_assert(canvas_new(&before, 800, 600) && canvas_new(&after, 800, 600));
+	app_draw(a, &before);
+	char status[512];
+	status_after(a, "click 1 500 100\n", status, sizeof status);
+	const char *m = strstr(status, "magnifier centred on pixel (");
+	int px, py, qx, qy;
+	ck_assert_msg(m && sscanf(m, "magnifier centred on pixel (%d, %d)", &px, &py) == 2, "%s", status);
+	app_draw(a, &after);
+	Rect zr = zoom_panel(800, 600);
+	bool moved = false;
+	for (int y = zr.y0; y < zr.y1 && !moved; y++)
+		moved = memcmp(before.pixels + y * 800 + zr.x0, after.pixels + y * 800 + zr.x0,
+		               (size_t)(zr.x1 - zr.x0) * 4) != 0;
+	ck_assert_msg(moved, "the magnifier shows the same after the click");
+	char middle[64];
+	snprintf(middle, sizeof middle, "click 1 %d %d\n", (zr.x0 + zr.x1) / 2, (zr.y0 + zr.y1) / 2);
+	status_after(a, middle, status, sizeof status);
+	m = strstr(status, "magnifier centred on pixel (");
+	ck_assert_msg(m && sscanf(m, "magnifier centred on pixel (%d, %d)", &qx, &qy) == 2, "%s", status);
+	ck_assert_msg(qx == px && qy == py, "clicked (%d, %d), now (%d, %d) in the middle", px, py, qx, qy);
+	canvas_free(&before);
+	canvas_free(&after);
+	app_free(a);
+}
+END_TEST
+
+/* A click on the table's title says why no step is shown; one on a row shows its step. */
+START_TEST(a_click_on_the_table_acts_or_says_why_not)
+{
+	App *a = app_new(800, 600);
+	ck_assert(app_open(a, lab_find("lines")));
+	char status[512];
+	status_after(a, "key T\nclick 1 100 46\n", status, sizeof status);
+	ck_assert_msg(strstr(status, "no run to trace yet"), "%s", status);
+	Rect r = table_panel(800, 600);
+	char script[128];
+	/* T twice more hides it, for the clicks that draw a line; a fourth T shows the panel again. */
+	snprintf(script, sizeof script,
+	         "key T\nkey T\nclick 1 100 100\nclick 1 300 200\nkey T\nclick 1 100 %d\n", r.y0 + 6);
+	status_after(a, script, status, sizeof status);
+	ck_assert_msg(strstr(status, "no step here"), "%s", status);
+	/* The first row is under the title and the header. */
+	snprintf(script, sizeof script, "click 1 100 %d\n", r.y0 + 4 + 2 * 11 + 5);
+	status_after(a, script, status, sizeof status);
+	ck_assert_msg(strstr(status, "step 1 of") && !strstr(status, "no step here"), "%s", status);
+	app_free(a);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("tableview");
 	TCase *tc = tcase_create("tableview");
 	tcase_add_test(tc, every_column_reachable);
 	tcase_add_test(tc, t_cycles_the_views);
+	tcase_add_test(tc, a_click_on_the_magnifier_centres_it);
+	tcase_add_test(tc, a_click_on_the_table_acts_or_says_why_not);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -261,8 +261,7 @@ static bool zoom_pixel(Stepping *s, const Lab *lab, void *state, int x, int y, i
 	Point f = lab->steps->focus(state, s->stepper.k);
 	zoom_follow(&s->zoom, f.x, f.y);
 	ZoomView v = zoom_view(&s->zoom, zr);
-	*out = (Point){v.left + (x - zr.x0) / v.factor, v.top + (y - zr.y0) / v.factor};
-	return true;
+	return zoom_pixel_at(&v, x, y, out);
 }
 
 /* The exercise's panel along the bottom of the canvas: the question, the verdict, the hint. */
@@ -377,6 +376,8 @@ bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev,
 	Rect panel = table_area(s, width, height);
 	bool in_table = s->table && ev->x >= panel.x0 && ev->x < panel.x1 && ev->y >= panel.y0 &&
 	                ev->y < panel.y1;
+	if (ev->type == EV_PRESS)
+		s->said[0] = 0;
 	StepQuestion q;
 	Point pixel;
 	if (ev->type == EV_PRESS && ev->button == 1 && asking(s, lab, state, &q) &&
@@ -385,10 +386,15 @@ bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev,
 		return true;
 	}
 	/* A row's click would show its step before it is answered. */
-	if (in_table && ev->type == EV_PRESS && ev->button == 1 && asking(s, lab, state, &q))
+	if (in_table && ev->type == EV_PRESS && ev->button == 1 && asking(s, lab, state, &q)) {
+		snprintf(s->said, sizeof s->said, "answer the step in the magnifier first");
 		return true;
+	}
 	if (in_table && (ev->type == EV_PRESS || ev->type == EV_RELEASE)) {
 		Trace *t = ev->type == EV_PRESS ? stepping_trace(s, lab, state) : NULL;
+		if (ev->type == EV_PRESS && ev->button == 1 && !t)
+			snprintf(s->said, sizeof s->said, "%s: T hides the table",
+			         lab->steps ? "no run to trace yet" : "this lab has no trace table yet");
 		if (t) {
 			TableSource src = table_source(s, t);
 			Rect tr = table_rect(t, &src, panel); /* the steps' table, where rows are steps */
@@ -402,6 +408,9 @@ bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev,
 					if (!s->stepper.active)
 						stepper_start(&s->stepper, run_steps(lab, state));
 					stepper_goto(&s->stepper, row + 1);
+				} else {
+					snprintf(s->said, sizeof s->said,
+					         "no step here: click a row to show its step; T hides the table");
 				}
 			}
 		}
@@ -411,6 +420,14 @@ bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev,
 		return true;
 	Rect zr = zoom_panel(width, height);
 	bool in_zoom = s->zoom.on && ev->x >= zr.x0 && ev->x < zr.x1 && ev->y >= zr.y0 && ev->y < zr.y1;
+	if (in_zoom && ev->type == EV_PRESS && ev->button == 1) {
+		ZoomView v = zoom_view(&s->zoom, zr);
+		Point p;
+		if (zoom_pixel_at(&v, ev->x, ev->y, &p)) {
+			zoom_centre(&s->zoom, p.x, p.y);
+			snprintf(s->said, sizeof s->said, "magnifier centred on pixel (%d, %d)", p.x, p.y);
+		}
+	}
 	return in_zoom && (ev->type == EV_PRESS || ev->type == EV_RELEASE);
 }
 
@@ -528,8 +545,10 @@ void stepping_status(const Stepping *s, char *buf, size_t len)
 	if (s->exercise.on && used < len) {
 		char score[96];
 		exmode_score(&s->exercise, score, sizeof score);
-		snprintf(buf + used, len - used, " | exercise: %s", score);
+		used += (size_t)snprintf(buf + used, len - used, " | exercise: %s", score);
 	}
+	if (s->said[0] && used < len)
+		snprintf(buf + used, len - used, " | %s", s->said);
 }
 
 void stepping_keys(const Lab *lab, char *buf, size_t len)

@@ -17,8 +17,9 @@
  *   the previous one, Shift+Home first, Shift+End last, space play or
  *   pause, Page Up / Page Down faster / slower, Escape stops stepping;
  *   while zoomed: the wheel and [ ] the factor, Shift+arrows and a
- *   middle-button drag pan.  Over the table, a click jumps to the step of
- *   that row and the wheel scrolls.  A run with further tables (the
+ *   middle-button drag pan, and a click centres it where it was.  Over
+ *   the table, a click jumps to the step of that row (or says why not) and
+ *   the wheel scrolls.  A run with further tables (the
  *   vertices after a composite transformation, the Bernstein basis) shows
  *   them below the table of its steps.
  */
@@ -51,6 +52,7 @@ typedef struct {
 	int64_t cached;          /* the row in cells, or -1 */
 	char title[TRACE_TITLE_MAX];
 	ExerciseMode exercise;   /* predict, then reveal (exercise_mode.h) */
+	char said[96];           /* what the last press on a panel did or why nothing: the status line's */
 } Stepping;
 
 void stepping_init(Stepping *s);
@@ -97,7 +99,13 @@ bool stepping_exercise_key(Stepping *s, const Lab *lab, void *state, unsigned ke
  */
 bool stepping_key(Stepping *s, const Lab *lab, void *state, unsigned key, unsigned mods);
 
-/* stepping_pointer handles a press, release or motion over the fittings; true if used. */
+/*
+ * stepping_pointer handles a press, release or motion over the fittings;
+ * true if used.  A left click on the table shows its row's step, or says in
+ * the status line why it cannot (no run, no row there); one on the
+ * magnifier centres it on the picture's pixel under the click (it stops
+ * following the steps) and says which.
+ */
 bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev, int width,
                       int height);
 
@@ -109,8 +117,9 @@ bool stepping_animating(const Stepping *s);
 void stepping_draw(Stepping *s, const Lab *lab, void *state, Canvas *c);
 
 /*
- * stepping_status appends " | step k of n", the zoom and, in the exercise,
- * " | exercise: 3 of 5 right, 1 after a hint" to the status text.
+ * stepping_status appends " | step k of n", the zoom, in the exercise
+ * " | exercise: 3 of 5 right, 1 after a hint", and what the last click on
+ * a panel did to the status text.
  */
 void stepping_status(const Stepping *s, char *buf, size_t len);
 

@@ -115,6 +115,21 @@ ZoomView zoom_view(const Zoom *z, Rect panel)
 	return (ZoomView){panel, f, z->cx - cols / 2, z->cy - rows / 2};
 }
 
+bool zoom_pixel_at(const ZoomView *v, int x, int y, Point *pixel)
+{
+	if (x < v->panel.x0 || x >= v->panel.x1 || y < v->panel.y0 || y >= v->panel.y1)
+		return false;
+	*pixel = (Point){v->left + (x - v->panel.x0) / v->factor, v->top + (y - v->panel.y0) / v->factor};
+	return true;
+}
+
+void zoom_centre(Zoom *z, int x, int y)
+{
+	z->follow = false;
+	z->cx = x;
+	z->cy = y;
+}
+
 void zoom_cells(const ZoomView *v, int *cols, int *rows)
 {
 	*cols = (v->panel.x1 - v->panel.x0 + v->factor - 1) / v->factor;

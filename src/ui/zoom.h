@@ -62,6 +62,15 @@ void zoom_toggle(Zoom *z, int x, int y);
  */
 bool zoom_event(Zoom *z, const Event *ev);
 
+/*
+ * zoom_pixel_at is the canvas pixel whose square is under panel point
+ * (x, y) in view v; false when (x, y) is outside the panel.
+ */
+bool zoom_pixel_at(const ZoomView *v, int x, int y, Point *pixel);
+
+/* zoom_centre centres the magnifier on canvas pixel (x, y) and stops it following. */
+void zoom_centre(Zoom *z, int x, int y);
+
 /* zoom_follow centres a following magnifier on canvas pixel (x, y). */
 void zoom_follow(Zoom *z, int x, int y);
 
