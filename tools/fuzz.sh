@@ -68,7 +68,7 @@ done
 rm -rf fuzz-build/seedwork
 echo "fuzz_check: $(ls "$seeds" | wc -l) seeds from the fixtures of tests/check/"
 
-for target in script ppm raster check; do
+for target in script events ppm raster check; do
 	# shellcheck disable=SC2086
 	"$cc" $cflags -fsanitize=fuzzer -o "fuzz-build/fuzz_$target" "$srcdir/fuzz/fuzz_$target.c" \
 		fuzz-build/libfuzzed.a $libs
