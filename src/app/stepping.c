@@ -532,6 +532,12 @@ void stepping_draw(Stepping *s, const Lab *lab, void *state, Canvas *c)
 void stepping_status(const Stepping *s, char *buf, size_t len)
 {
 	size_t used = strlen(buf);
+	/* The score first: a narrow window cuts the status line's end. */
+	if (s->exercise.on && used < len) {
+		char score[96];
+		exmode_score(&s->exercise, score, sizeof score);
+		used += (size_t)snprintf(buf + used, len - used, " | exercise: %s", score);
+	}
 	if (s->stepper.active && used < len) {
 		char step[64];
 		stepper_label(&s->stepper, step, sizeof step);
@@ -541,11 +547,6 @@ void stepping_status(const Stepping *s, char *buf, size_t len)
 		char z[64];
 		zoom_label(&s->zoom, z, sizeof z);
 		used += (size_t)snprintf(buf + used, len - used, " | %s", z);
-	}
-	if (s->exercise.on && used < len) {
-		char score[96];
-		exmode_score(&s->exercise, score, sizeof score);
-		used += (size_t)snprintf(buf + used, len - used, " | exercise: %s", score);
 	}
 	if (s->said[0] && used < len)
 		snprintf(buf + used, len - used, " | %s", s->said);

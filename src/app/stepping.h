@@ -117,9 +117,9 @@ bool stepping_animating(const Stepping *s);
 void stepping_draw(Stepping *s, const Lab *lab, void *state, Canvas *c);
 
 /*
- * stepping_status appends " | step k of n", the zoom, in the exercise
- * " | exercise: 3 of 5 right, 1 after a hint", and what the last click on
- * a panel did to the status text.
+ * stepping_status appends, in the exercise, " | exercise: 3 of 5 right, 1
+ * after a hint", then " | step k of n", the zoom, and what the last click
+ * on a panel did to the status text.
  */
 void stepping_status(const Stepping *s, char *buf, size_t len);
 
