@@ -54,7 +54,8 @@ libcgcore_a_SOURCES = \
 	include/cglab/exercise.h src/core/exercise.c src/core/exercise_mark.c
 
 ## The core's PNG writer, apart: only the program and its tests need libpng.
-libcgpng_a_SOURCES = include/cglab/pngout.h src/core/pngout.c
+libcgpng_a_SOURCES = include/cglab/pngout.h src/core/pngout.c \
+	include/cglab/apngout.h src/core/apngout.c
 libcgpng_a_CFLAGS = $(AM_CFLAGS) $(PNG_CFLAGS)
 
 ## Printable pages (src/app/page.h), apart: the one module that includes cairo.

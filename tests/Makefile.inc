@@ -262,7 +262,14 @@ check_PROGRAMS += $(BGI_CORPUS) tests/test_bgi
 TESTS += tests/test_bgi
 tests_test_bgi_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"' \
 	-DHERSHEY_FONTS_DIR='"$(HERSHEY_FONTS_DIR)"'
+tests_test_bgi_SOURCES = tests/test_bgi.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_LDADD = $(TEST_LIBS)
+## Animated PNGs of the corpus's animations, read back with libpng.
+check_PROGRAMS += tests/test_bgi_anim
+TESTS += tests/test_bgi_anim
+tests_test_bgi_anim_SOURCES = tests/test_bgi_anim.c tests/bgirun.h tests/bgirun.c
+tests_test_bgi_anim_CPPFLAGS = $(AM_CPPFLAGS) $(PNG_CFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
+tests_test_bgi_anim_LDADD = $(TEST_LIBS)
 tests_bgi_ball_SOURCES = tests/bgi/ball.c
 tests_bgi_ball_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_ball_CFLAGS = $(BGI_CFLAGS)

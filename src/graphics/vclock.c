@@ -10,6 +10,11 @@
  * twice the drawing when it was converted each time).  It is guarded by
  * its own lock so that the signal thread can write it while the program's
  * thread draws.
+ *
+ * A PNG output keeps every frame shown, compressed as it is shown
+ * (apngout.h), and becomes an animated PNG when there were two or more:
+ * its still image is the picture written (what a viewer without APNG and
+ * libpng show), and its frames last as long as they did on the clock.
  */
 
 #include <errno.h>
@@ -21,6 +26,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cglab/apngout.h"
 #include "cglab/pngout.h"
 #include "cglab/ppm.h"
 #include "graphics/gfx.h"
@@ -28,8 +34,11 @@
 
 enum { KEY_ESCAPE = 27, POLL_MS = 1, DEFAULT_SECONDS = 5 };
 
+/* The compressed frames an animated PNG holds at most; later ones are left out, with a message. */
+static const size_t ANIMATION_BYTES = (size_t)256 << 20;
+
 typedef struct {
-	uint64_t now_ms;      /* the virtual clock */
+	atomic_uint_least64_t now_ms; /* the virtual clock (the signal thread reads it) */
 	uint64_t press_ms;    /* when the virtual user presses Escape: S */
 	uint64_t limit_ms;    /* when the program is stopped: 2 S */
 	bool escape_taken;    /* a getch has returned that Escape */
@@ -38,10 +47,12 @@ typedef struct {
 	unsigned frame_no;    /* frames written so far */
 	struct timespec wall; /* the real time when the clock started */
 	Canvas rgb;           /* scratch: a picture being written, in RGB */
-	pthread_mutex_t lock; /* guards shown, shown_map, rgb and any_shown */
+	pthread_mutex_t lock; /* guards shown, shown_map, rgb, any_shown and anim */
 	Canvas shown;         /* the last frame shown, colour numbers, the canvas's stride */
 	uint32_t shown_map[GFX_COLORS]; /* and the RGB of its colour numbers */
 	bool any_shown;
+	bool animating;       /* the output is a PNG: the frames are kept in anim */
+	Apng anim;
 	bool signals_watched;
 	sigset_t signals;
 } VClock;
@@ -49,10 +60,11 @@ typedef struct {
 static VClock vc = {.lock = PTHREAD_MUTEX_INITIALIZER};
 
 /* Writes rgb to path: PNG when the name ends in .png, binary PPM otherwise. */
+static bool ends_in_png(const char *path);
+
 static bool write_picture(const char *path, const Canvas *rgb)
 {
-	size_t n = strlen(path);
-	if (n >= 4 && strcmp(path + n - 4, ".png") == 0) {
+	if (ends_in_png(path)) {
 		FILE *f = fopen(path, "wb");
 		char err[256] = "";
 		bool ok = f && pngout_write(f, rgb, NULL, 0, err, sizeof err);
@@ -76,20 +88,66 @@ static size_t canvas_bytes(const Canvas *c)
 	return (size_t)c->stride * (size_t)c->height * sizeof *c->pixels;
 }
 
-/* Writes the last frame shown to path, in the palette it was shown in (the lock held). */
-static bool write_shown(const char *path)
+static bool ends_in_png(const char *path)
+{
+	size_t n = strlen(path);
+	return n >= 4 && strcmp(path + n - 4, ".png") == 0;
+}
+
+/* Writes the animation to path, rgb its still image, the last frame lasting until now. */
+static bool write_animation(const char *path, const Canvas *rgb)
+{
+	FILE *f = fopen(path, "wb");
+	char err[256] = "";
+	bool ok = f && apngout_write(f, &vc.anim, rgb, vc.now_ms, err, sizeof err);
+	if (f && fclose(f) != 0 && ok) {
+		snprintf(err, sizeof err, "%s", strerror(errno));
+		ok = false;
+	}
+	if (!ok)
+		fprintf(stderr, "graphics: cannot write %s: %s\n", path, f ? err : strerror(errno));
+	return ok;
+}
+
+/* vc.rgb becomes the last frame shown, in the palette it was shown in (the lock held). */
+static void shown_to_rgb(void)
 {
 	gfx_numbers_to_rgb(&vc.shown, vc.shown_map, &vc.rgb);
+}
+
+/*
+ * Writes the last frame shown (in vc.rgb) to the output path: the
+ * animation when two or more frames were kept, otherwise the picture (the
+ * lock held).
+ */
+static bool write_output(const char *path)
+{
+	if (vc.animating && vc.anim.count >= 2)
+		return write_animation(path, &vc.rgb);
 	return write_picture(path, &vc.rgb);
 }
 
+/* Keeps the frame just shown (in vc.rgb) for the animation (the lock held). */
+static void keep_frame(void)
+{
+	char err[256];
+	if (vc.anim.bytes > ANIMATION_BYTES) {
+		snprintf(err, sizeof err, "its frames passed %zu MiB", ANIMATION_BYTES >> 20);
+	} else if (apngout_add(&vc.anim, &vc.rgb, vc.now_ms, err, sizeof err)) {
+		return;
+	}
+	fprintf(stderr, "graphics: the animation keeps its first %zu frames: %s\n", vc.anim.count, err);
+	vc.animating = false;
+}
+
+/* Writes the frame just shown (in vc.rgb) to the frames directory (the lock held). */
 static void write_frame(void)
 {
 	char path[4096];
 	vc.frame_no++;
 	if (snprintf(path, sizeof path, "%s/frame-%06u.png", vc.frames, vc.frame_no) >=
 	        (int)sizeof path ||
-	    !write_shown(path)) {
+	    !write_picture(path, &vc.rgb)) {
 		fprintf(stderr, "graphics: no more frames are written to %s\n", vc.frames);
 		vc.frames = NULL;
 	}
@@ -132,6 +190,10 @@ static void show(void)
 	memcpy(vc.shown.pixels, c->pixels, canvas_bytes(c));
 	memcpy(vc.shown_map, map, sizeof map);
 	vc.any_shown = true;
+	if (vc.frames || vc.animating)
+		shown_to_rgb();
+	if (vc.animating)
+		keep_frame();
 	if (vc.frames)
 		write_frame();
 	pthread_mutex_unlock(&vc.lock);
@@ -155,7 +217,8 @@ static void *watch_signals(void *arg)
 	pthread_mutex_lock(&vc.lock);
 	if (g->open && g->headless && g->output && *g->output) {
 		if (vc.any_shown) {
-			write_shown(g->output);
+			shown_to_rgb();
+			write_output(g->output);
 		} else {
 			/* Read while the program may draw, as a periodic present reads (gfx.h). */
 			gfx_to_rgb(&vc.rgb);
@@ -245,6 +308,9 @@ bool vclock_start(void)
 	if (vc.frames && !*vc.frames)
 		vc.frames = NULL;
 	vc.frame_no = 0;
+	const char *output = gfx()->output;
+	vc.animating = output && ends_in_png(output);
+	apngout_free(&vc.anim);
 	watch_ending_signals();
 	return true;
 }
@@ -308,19 +374,25 @@ void vclock_realtime(struct timespec *ts)
 }
 
 
+/*
+ * The end shows the picture once more, as closegraph presents it in the
+ * window (so a picture drawn after the last wait is the last frame), and
+ * writes the last frame shown: the picture, or the frame before it when
+ * it is blank.
+ */
 void vclock_finish(void)
 {
 	Gfx *g = gfx();
+	atomic_store(&g->dirty, true);
+	show();
 	pthread_mutex_lock(&vc.lock);
 	if (g->output && *g->output) {
-		if (vc.any_shown && blank(gfx_visual_page())) {
-			write_shown(g->output);
-		} else {
-			gfx_to_rgb(&vc.rgb);
-			write_picture(g->output, &vc.rgb);
-		}
+		shown_to_rgb();
+		write_output(g->output);
 	}
 	vc.any_shown = false;
+	vc.animating = false;
+	apngout_free(&vc.anim);
 	canvas_free(&vc.shown);
 	canvas_free(&vc.rgb);
 	pthread_mutex_unlock(&vc.lock);

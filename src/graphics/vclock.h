@@ -27,7 +27,10 @@
  * the program keeps their default action) write the last frame shown and
  * end the program with status 128 + the signal.  CGLAB_GRAPHICS_FRAMES=DIR
  * writes every shown frame that differs from the one before as
- * DIR/frame-NNNNNN.png, numbered from 1.
+ * DIR/frame-NNNNNN.png, numbered from 1.  The end (closegraph or exit)
+ * shows the picture once more before it is written, as the window
+ * presents it.  A PNG output of two or more shown frames is an animated
+ * PNG of them (vclock.c), its still image the picture written.
  */
 
 #include <stdbool.h>
