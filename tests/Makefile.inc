@@ -253,7 +253,8 @@ endif
 ## one headless and asserts its picture and output.
 BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput tests/bgi/winbgim tests/bgi/clock tests/bgi/randoms tests/bgi/flipbook \
 	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles \
-	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen tests/bgi/walker
+	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen tests/bgi/walker \
+	tests/bgi/thickarcs
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -264,12 +265,21 @@ tests_test_bgi_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/
 	-DHERSHEY_FONTS_DIR='"$(HERSHEY_FONTS_DIR)"'
 tests_test_bgi_SOURCES = tests/test_bgi.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_LDADD = $(TEST_LIBS)
-## Animated PNGs of the corpus's animations, read back with libpng.
-check_PROGRAMS += tests/test_bgi_anim
-TESTS += tests/test_bgi_anim
+## Animated PNGs of the corpus's animations, read back with libpng;
+## THICK_WIDTH arcs and pie slices.
+check_PROGRAMS += tests/test_bgi_anim tests/test_bgi_arcs
+TESTS += tests/test_bgi_anim tests/test_bgi_arcs
+tests_test_bgi_arcs_SOURCES = tests/test_bgi_arcs.c tests/bgirun.h tests/bgirun.c
+tests_test_bgi_arcs_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
+tests_test_bgi_arcs_LDADD = $(TEST_LIBS)
 tests_test_bgi_anim_SOURCES = tests/test_bgi_anim.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_anim_CPPFLAGS = $(AM_CPPFLAGS) $(PNG_CFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_anim_LDADD = $(TEST_LIBS)
+tests_bgi_thickarcs_SOURCES = tests/bgi/thickarcs.c
+tests_bgi_thickarcs_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_thickarcs_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_thickarcs_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_thickarcs_LDADD = $(BGI_LDADD)
 tests_bgi_ball_SOURCES = tests/bgi/ball.c
 tests_bgi_ball_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_ball_CFLAGS = $(BGI_CFLAGS)

@@ -1,5 +1,6 @@
 /* The corpus's runner (bgirun.h). */
 
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -120,3 +121,14 @@ bool same(const Canvas *got, const Canvas *want, bool report)
 	return true;
 }
 
+
+bool direction_on_arc(int dx, int dy, int st, int end)
+{
+	double a = atan2(-(double)dy, (double)dx) * 180.0 / M_PI;
+	if (a < 0)
+		a += 360.0;
+	double d = a - st;
+	if (d < 0)
+		d += 360.0;
+	return d <= end - st + 1e-9;
+}

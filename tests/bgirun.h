@@ -48,4 +48,11 @@ bool frame_written(const char *dir, int n);
 /* same compares whole pictures and, if report, names the first differing pixel. */
 bool same(const Canvas *got, const Canvas *want, bool report);
 
+/*
+ * direction_on_arc: whether the direction of (dx, dy) (y down), in degrees
+ * anticlockwise from 3 o'clock in [0, 360), lies on the arc from st
+ * anticlockwise to end (end - st up to 360).
+ */
+bool direction_on_arc(int dx, int dy, int st, int end);
+
 #endif

@@ -395,18 +395,6 @@ START_TEST(test_fill_patterns)
 }
 END_TEST
 
-/* The direction of (dx, dy) (y down) in degrees in [0, 360), and whether it lies on the arc st..end. */
-static bool direction_on_arc(int dx, int dy, int st, int end)
-{
-	double a = atan2(-(double)dy, (double)dx) * 180.0 / M_PI;
-	if (a < 0)
-		a += 360.0;
-	double d = a - st;
-	if (d < 0)
-		d += 360.0;
-	return d <= end - st + 1e-9;
-}
-
 /* pieslice and bar3d: the slice's pixel centres inside the circle and on its angles, the core's circle and lines. */
 START_TEST(test_pieslice_and_bar3d)
 {
