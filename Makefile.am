@@ -24,6 +24,7 @@ libcgcore_a_SOURCES = \
 	include/cglab/curve.h src/core/curve.c \
 	include/cglab/fill.h src/core/fill.c \
 	include/cglab/font.h src/core/font.c src/core/font_glyphs.h \
+	include/cglab/utf8.h src/core/utf8.c \
 	include/cglab/textlog.h src/core/textlog.c \
 	include/cglab/textcheck.h src/core/textcheck.c \
 	include/cglab/geom.h \
@@ -118,6 +119,7 @@ libcgapp_a_SOURCES = \
 	src/app/exercise_mode.h src/app/exercise_mode.c \
 	src/app/shellkeys.h src/app/shellkeys.c \
 	src/app/snapshot.h src/app/snapshot.c \
+	src/app/userdirs.h src/app/userdirs.c \
 	src/app/trace_export.h src/app/trace_export.c \
 	src/app/csvread.h src/app/csvread.c \
 	src/app/uiscale.h src/app/uiscale.c \

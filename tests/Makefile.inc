@@ -25,6 +25,8 @@ UNIT_SUITES += tests/test_lab_runview
 ## fclose interposed by the test itself, the real ones found with dlsym).
 UNIT_SUITES += tests/test_snapshot_signals
 tests_test_snapshot_signals_LDADD = $(TEST_LIBS) $(DL_LIBS)
+## The XDG user directories and UTF-8 text.
+UNIT_SUITES += tests/test_userdirs tests/test_utf8
 ## --check's report escaping and its scratch files (no cglab process, no sandbox).
 UNIT_SUITES += tests/test_check_safety
 tests_test_check_safety_SOURCES = tests/test_check_safety.c src/check/escape.c src/check/scratch.c
@@ -130,6 +132,11 @@ X_DRIVE_CPPFLAGS = $(AM_CPPFLAGS) -DCGLAB_BIN='"$(abs_top_builddir)/cglab$(EXEEX
 tests_test_xresources_CPPFLAGS = $(X_DRIVE_CPPFLAGS)
 tests_test_xresources_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
 tests_test_xresources_LDADD = tests/libxdrive.a $(X_TEST_LIBS)
+## The window's X conventions, against xclock's (x11-apps).
+X_SUITES += tests/test_xconventions
+tests_test_xconventions_CPPFLAGS = $(X_DRIVE_CPPFLAGS)
+tests_test_xconventions_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
+tests_test_xconventions_LDADD = tests/libxdrive.a $(X_TEST_LIBS)
 
 ## The window suites share xrun.c; xfault.c is an LD_PRELOAD library of
 ## planted faults (a refused XShmAttach, a stop before it, an invalid read),

@@ -7,7 +7,7 @@
 
 static bool parse(Options *o, char *err, const char *a0, ...)
 {
-	char *argv[16] = {"cglab"};
+	static char *argv[16] = {"cglab"}; /* o->argv points here: it must outlive the call */
 	int argc = 1;
 	va_list ap;
 	va_start(ap, a0);
@@ -194,6 +194,52 @@ START_TEST(strict_numbers)
 }
 END_TEST
 
+/*
+ * The X options as Xt programs take them: =WxH, -title, -iconic, -rv and +rv,
+ * abbreviated one-dash names while unambiguous, and the command line kept
+ * for WM_COMMAND.
+ */
+START_TEST(x_conventions)
+{
+	Options o;
+	char err[256];
+	ck_assert_msg(parse(&o, err, "-geom", "=300x200-4-5", "-disp", ":3", "-ti", "T", "-ic",
+	                    NULL), "%s", err);
+	ck_assert(o.geometry.has_size && o.geometry.width == 300 && o.geometry.height == 200);
+	ck_assert(o.geometry.has_pos && o.geometry.x_negative && o.geometry.y_negative);
+	ck_assert(o.geometry.x == 4 && o.geometry.y == 5);
+	ck_assert_str_eq(o.display, ":3");
+	ck_assert_str_eq(o.title, "T");
+	ck_assert(o.iconic);
+	ck_assert_int_eq(o.argc, 8);
+	ck_assert_str_eq(o.argv[0], "cglab");
+	ck_assert_str_eq(o.argv[7], "-ic");
+	ck_assert(parse(&o, err, "-rv", NULL) && o.light && o.theme_given);
+	ck_assert(parse(&o, err, "-reverse", NULL) && o.light);
+	ck_assert(parse(&o, err, "+rv", NULL) && !o.light && o.theme_given);
+	ck_assert(parse(&o, err, "=+1+2", NULL) == false); /* a geometry is no option */
+	ck_assert(!parse(&o, err, "-rv", "--theme", "dark", NULL));
+	ck_assert_ptr_nonnull(strstr(err, "both choose the theme"));
+	ck_assert(!parse(&o, err, "-rv", "+rv", NULL));
+	ck_assert_ptr_nonnull(strstr(err, "given twice"));
+	/* -fore is -foreground; -f is -fg or -foreground, the same option; -xy is nothing. */
+	ck_assert(parse(&o, err, "-fore", "red", NULL) && !strcmp(o.foreground, "red"));
+	ck_assert(parse(&o, err, "-f", "red", NULL) && !strcmp(o.foreground, "red"));
+	ck_assert(!parse(&o, err, "-xy", NULL));
+	ck_assert_ptr_nonnull(strstr(err, "unknown option '-xy'"));
+	/* Ambiguous: -re is -reverse or -render?  -render has two dashes: only -reverse. */
+	ck_assert(parse(&o, err, "-re", NULL) && o.light);
+	/* Two dashes are never abbreviated. */
+	ck_assert(!parse(&o, err, "--geom", "10x10", NULL));
+	ck_assert(!parse(&o, err, "--render", "lines", "-o", "x.png", "-title", "T", NULL));
+	ck_assert(!parse(&o, err, "--render", "lines", "-o", "x.png", "-iconic", NULL));
+	Geometry g;
+	ck_assert(parse_geometry("=10x20", &g) && g.has_size && !g.has_pos);
+	ck_assert(!parse_geometry("=", &g));
+	ck_assert(!parse_geometry("==10x20", &g));
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("options");
@@ -206,6 +252,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, help_and_version);
 	tcase_add_test(t, contradictions);
 	tcase_add_test(t, strict_numbers);
+	tcase_add_test(t, x_conventions);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -69,7 +69,7 @@ check "the frames differ" '! cmp -s "$tmp/f-0.png" "$tmp/f-1.png"'
 # the working directory; the menu item saves another beside it, never over it.
 mkdir "$tmp/cwd"
 printf 'click 1 100 100\nkey ctrl+s\nmenu Save picture\n' >"$tmp/save.txt"
-(cd "$tmp/cwd" && XDG_PICTURES_DIR= "$CGLAB" --render lines --script "$tmp/save.txt" -o "$tmp/saved.ppm") \
+(cd "$tmp/cwd" && XDG_PICTURES_DIR= XDG_CONFIG_HOME="$tmp/cwd" "$CGLAB" --render lines --script "$tmp/save.txt" -o "$tmp/saved.ppm") \
 	|| bad "render with ctrl+s"
 n=$(ls "$tmp/cwd" | grep -c '^cglab-lines-[0-9]\{4\}-[0-9][0-9]-[0-9][0-9]-[0-9]\{6\}\(-1\)\{0,1\}\.png$')
 check "Ctrl+S and the menu item saved two pictures in the working directory" '[ "$n" -eq 2 ]'

@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#include <X11/Xatom.h>
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 #include <X11/extensions/XTest.h>
@@ -346,6 +347,51 @@ START_TEST(no_wait_exits_normally)
 }
 END_TEST
 
+/*
+ * The window tells the session what the lab window does (wmwindow.h): its
+ * command line as WM_COMMAND, the host and _NET_WM_PID, and WM_CLASS's
+ * instance from $RESOURCE_NAME, a program's -name where it has none.
+ */
+START_TEST(window_tells_the_session)
+{
+	setenv("RESOURCE_NAME", "bench7", 1);
+	Prog p = {0};
+	start(&p, "scanf");
+	unsetenv("RESOURCE_NAME");
+	char **argv = NULL;
+	int argc = 0;
+	ck_assert(XGetCommand(p.dpy, p.win, &argv, &argc));
+	ck_assert_int_eq(argc, 2);
+	ck_assert_str_eq(argv[0], program());
+	ck_assert_str_eq(argv[1], "scanf");
+	XFreeStringList(argv);
+	XClassHint h;
+	ck_assert(XGetClassHint(p.dpy, p.win, &h));
+	ck_assert_str_eq(h.res_name, "bench7");
+	ck_assert_str_eq(h.res_class, "CglabGraphics");
+	XFree(h.res_name);
+	XFree(h.res_class);
+	XTextProperty tp;
+	ck_assert(XGetWMClientMachine(p.dpy, p.win, &tp));
+	char host[256] = "";
+	gethostname(host, sizeof host);
+	ck_assert_int_eq(tp.nitems, strlen(host));
+	ck_assert(!memcmp(tp.value, host, tp.nitems));
+	XFree(tp.value);
+	Atom type;
+	int format;
+	unsigned long n, after;
+	unsigned char *pid = NULL;
+	ck_assert_int_eq(XGetWindowProperty(p.dpy, p.win, XInternAtom(p.dpy, "_NET_WM_PID", False), 0,
+	                                    1, False, XA_CARDINAL, &type, &format, &n, &after, &pid),
+	                 Success);
+	ck_assert(pid && n == 1);
+	ck_assert_int_eq(*(long *)(void *)pid, p.pid);
+	XFree(pid);
+	stop(&p);
+}
+END_TEST
+
 /* BGI's sixteen colours as the window shows them (the EGA/VGA palette). */
 static const uint32_t ega[16] = {
 	0x000000, 0x0000aa, 0x00aa00, 0x00aaaa, 0xaa0000, 0xaa00aa, 0xaa5500, 0xaaaaaa,
@@ -456,6 +502,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, idle_uses_no_cpu);
 	tcase_add_test(t, destroyed_by_another_client);
 	tcase_add_test(t, no_wait_exits_normally);
+	tcase_add_test(t, window_tells_the_session);
 	tcase_add_test(t, frames_drawn_while_presenting);
 	tcase_add_test(t, store_racing_a_present_is_shown);
 	suite_add_tcase(s, t);

@@ -151,6 +151,12 @@ void xd_load_resources(Display *keeper, const char *display, const char *text)
 
 void xd_run_start(XdRun *r, const char *bin, const char *display, const char *const *args)
 {
+	xd_run_start_env(r, bin, display, args, NULL);
+}
+
+void xd_run_start_env(XdRun *r, const char *bin, const char *display, const char *const *args,
+                      const char *const *env)
+{
 	r->dpy = XOpenDisplay(display);
 	ck_assert_ptr_nonnull(r->dpy);
 	XSelectInput(r->dpy, DefaultRootWindow(r->dpy), SubstructureNotifyMask);
@@ -159,10 +165,13 @@ void xd_run_start(XdRun *r, const char *bin, const char *display, const char *co
 	int n = 3;
 	for (int i = 0; args && args[i] && n < 23; i++)
 		argv[n++] = args[i];
-	static const char *const env[] = {"RESOURCE_NAME=", NULL};
-	r->pid = xd_spawn(argv, env, &r->err_fd);
+	const char *envs[16] = {"RESOURCE_NAME="}; /* the caller's, after it, win */
+	for (int i = 0; env && env[i] && i < 15; i++)
+		envs[i + 1] = env[i];
+	r->pid = xd_spawn(argv, envs, &r->err_fd);
 	XEvent ev;
-	ck_assert_msg(xd_wait_event(r->dpy, MapNotify, 0, 10000, &ev), "cglab's window never mapped");
+	ck_assert_msg(xd_wait_event(r->dpy, MapNotify, 0, 10000, &ev), "%s's window never mapped",
+	              bin);
 	r->win = ev.xmap.window;
 	XWindowAttributes wa;
 	ck_assert(XGetWindowAttributes(r->dpy, r->win, &wa));

@@ -79,6 +79,10 @@ typedef struct {
  */
 void xd_run_start(XdRun *r, const char *bin, const char *display, const char *const *args);
 
+/* xd_run_start_env does the same with env's "NAME=VALUE" strings (up to 15) put after it. */
+void xd_run_start_env(XdRun *r, const char *bin, const char *display, const char *const *args,
+                      const char *const *env);
+
 /* xd_run_stop ends it with SIGTERM, reads its stderr into r->err and closes r->dpy. */
 void xd_run_stop(XdRun *r);
 

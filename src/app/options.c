@@ -18,13 +18,18 @@ const char options_usage[] =
 	"\n"
 	"Window options:\n"
 	"  -display NAME      X display to use (default: $DISPLAY)\n"
-	"  -geometry GEOM     window size and position, WxH+X+Y\n"
+	"  -geometry GEOM     window size and position, [=]WxH+X+Y (-X, -Y: from the\n"
+	"                     right, bottom edge)\n"
+	"  -title TITLE       the window's title (default: NAME and the lab's)\n"
+	"  -iconic            start as an icon\n"
+	"  -rv, +rv           reverse video: the light theme, or the dark one\n"
 	"  --lab NAME         open lab NAME (or its number) instead of the home screen\n"
 	"  --no-shm           present with XPutImage, not the MIT-SHM extension\n"
 	"  --frame-log FILE   log the time of every presented frame (for benchmarks)\n"
 	"  --record FILE      write everything done in the window as an event script\n"
 	"                     that --render --script FILE replays to the same picture\n"
-	"  -name NAME         resource name and WM_CLASS instance (default cglab)\n"
+	"  -name NAME         resource name, WM_CLASS instance and title (default\n"
+	"                     $RESOURCE_NAME, else cglab)\n"
 	"  -xrm 'RES: VALUE'  a resource line, as in ~/.Xresources (see the man page)\n"
 	"  -fg, -bg COLOR     the shell's ink and the canvas background (X colour names)\n"
 	"  -scale N           the interface scale for HiDPI screens, 1..8 (default from\n"
@@ -63,6 +68,7 @@ const char options_usage[] =
 	"  --version          show the version and exit\n"
 	"\n"
 	"Each option may be given once; options that contradict each other are refused.\n"
+	"The X options (one dash) may be abbreviated while unambiguous: -geom, -disp.\n"
 	"Exit status: 0 success, 1 failure (display, files, memory), 2 bad usage or script.\n";
 
 /* Reads a whole number in [lo, hi] from the start of *s, advancing it. */
@@ -78,6 +84,8 @@ static bool read_int(const char **s, long lo, long hi, int *out)
 bool parse_geometry(const char *s, Geometry *g)
 {
 	memset(g, 0, sizeof *g);
+	if (*s == '=') /* the old form's marker, as XParseGeometry allows */
+		s++;
 	if (!*s)
 		return false;
 	if (*s != '+' && *s != '-') {
@@ -146,7 +154,8 @@ bool parse_size(const char *s, int *w, int *h)
 typedef enum {
 	OPT_HELP, OPT_VERSION, OPT_LIST, OPT_DISPLAY, OPT_GEOMETRY, OPT_LAB, OPT_NO_SHM, OPT_RENDER,
 	OPT_SIZE, OPT_SCRIPT, OPT_OUTPUT, OPT_FPS, OPT_FRAMES, OPT_FRAME_LOG, OPT_FORMAT, OPT_RECORD,
-	OPT_NAME, OPT_FG, OPT_BG, OPT_XRM, OPT_THEME, OPT_SCALE, OPT_MAX_ROWS, OPT_JOURNAL, OPT_COUNT
+	OPT_NAME, OPT_FG, OPT_BG, OPT_XRM, OPT_THEME, OPT_SCALE, OPT_MAX_ROWS, OPT_JOURNAL, OPT_TITLE,
+	OPT_ICONIC, OPT_REVERSE, OPT_COUNT
 } OptId;
 
 static const struct {
@@ -172,7 +181,37 @@ static const struct {
 	{"-xrm", OPT_XRM, true},            {"--theme", OPT_THEME, true},
 	{"-scale", OPT_SCALE, true},        {"--scale", OPT_SCALE, true},
 	{"--max-rows", OPT_MAX_ROWS, true}, {"--journal", OPT_JOURNAL, true},
+	{"-title", OPT_TITLE, true},        {"--title", OPT_TITLE, true},
+	{"-iconic", OPT_ICONIC, false},     {"--iconic", OPT_ICONIC, false},
+	{"-rv", OPT_REVERSE, false},        {"-reverse", OPT_REVERSE, false},
+	{"+rv", OPT_REVERSE, false},
 };
+
+/*
+ * The spelling of option a: its exact name, else (for the X options, spelt
+ * with one dash) the one option whose one-dash names a begins, as Xt's
+ * command line takes "-geom" for -geometry.  -1 when none or several match.
+ */
+static int spelling_of(const char *a)
+{
+	size_t n = sizeof spellings / sizeof spellings[0];
+	for (size_t k = 0; k < n; k++)
+		if (!strcmp(a, spellings[k].name))
+			return (int)k;
+	if (a[0] != '-' || a[1] == '-' || !a[1])
+		return -1;
+	int found = -1;
+	for (size_t k = 0; k < n; k++) {
+		const char *name = spellings[k].name;
+		if (name[0] != '-' || name[1] == '-' || strncmp(name, a, strlen(a)))
+			continue;
+		if (found >= 0 && spellings[found].id != spellings[k].id)
+			return -1; /* ambiguous */
+		if (found < 0)
+			found = (int)k;
+	}
+	return found;
+}
 
 /*
  * Options that contradict each other: with `with` given, `what` may not be
@@ -204,6 +243,11 @@ static const struct {
 	{OPT_RENDER, OPT_FG, true, "--render uses no display"},
 	{OPT_RENDER, OPT_BG, true, "--render uses no display"},
 	{OPT_RENDER, OPT_XRM, true, "--render uses no display"},
+	{OPT_RENDER, OPT_TITLE, true, "--render has no window"},
+	{OPT_RENDER, OPT_ICONIC, true, "--render has no window"},
+	{OPT_REVERSE, OPT_THEME, true, "both choose the theme"},
+	{OPT_LIST, OPT_TITLE, true, "--list only lists the labs"},
+	{OPT_LIST, OPT_ICONIC, true, "--list only lists the labs"},
 	{OPT_LIST, OPT_RECORD, true, "--list only lists the labs"},
 	{OPT_LIST, OPT_FORMAT, true, "--list only lists the labs"},
 	{OPT_LIST, OPT_SCALE, true, "--list only lists the labs"},
@@ -264,6 +308,8 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 	o->fps = DEFAULT_FPS;
 	o->scale = 1;
 	o->max_rows = TRACE_DEFAULT_MAX_ROWS;
+	o->argc = argc;
+	o->argv = argv;
 	const char *given[OPT_COUNT] = {0};
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i], *v = NULL;
@@ -278,10 +324,8 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 			o->trace_argv = argv + i + 1;
 			return true;
 		}
-		size_t k = 0, n = sizeof spellings / sizeof spellings[0];
-		while (k < n && strcmp(a, spellings[k].name))
-			k++;
-		if (k == n) {
+		int k = spelling_of(a);
+		if (k < 0) {
 			snprintf(err, errlen, "unknown option '%s' (try --help)", a);
 			return false;
 		}
@@ -310,7 +354,7 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 		case OPT_DISPLAY: o->display = v; break;
 		case OPT_GEOMETRY:
 			if (!parse_geometry(v, &o->geometry)) {
-				snprintf(err, errlen, "bad geometry '%s': expected WxH+X+Y (sides 1..%d)", v,
+				snprintf(err, errlen, "bad geometry '%s': expected [=]WxH+X+Y (sides 1..%d)", v,
 				         MAX_SIDE);
 				return false;
 			}
@@ -377,6 +421,12 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 			o->theme_given = true;
 			break;
 		case OPT_NAME: o->name = v; break;
+		case OPT_TITLE: o->title = v; break;
+		case OPT_ICONIC: o->iconic = true; break;
+		case OPT_REVERSE:
+			o->light = a[0] == '-'; /* -rv reverses the dark default; +rv keeps it */
+			o->theme_given = true;
+			break;
 		case OPT_FG: o->foreground = v; break;
 		case OPT_BG: o->background = v; break;
 		case OPT_XRM:

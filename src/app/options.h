@@ -21,7 +21,7 @@ typedef enum {
 	MODE_VERSION,
 } Mode;
 
-/* An X geometry "WxH+X+Y"; each part optional. */
+/* An X geometry "[=]WxH+X+Y"; each part optional. */
 typedef struct {
 	bool has_size, has_pos;
 	int width, height;
@@ -51,13 +51,17 @@ typedef struct {
 	bool scale_given;     /* -scale was on the command line, or cglab.scale set it */
 	bool size_given;      /* --size was on the command line (else 800x600 times the scale) */
 	/* X resources (resources.h): the Xt-style options, kept as given. */
-	const char *name;       /* -name NAME: resource name and WM_CLASS instance */
+	const char *name;       /* -name NAME: resource name, WM_CLASS instance and title */
+	const char *title;      /* -title TITLE: the window's whole title, or NULL */
+	bool iconic;            /* -iconic: the window starts as an icon */
 	const char *foreground; /* -fg COLOR (*foreground) */
 	const char *background; /* -bg COLOR (*background) */
 	const char *xrm[16];    /* -xrm 'RESOURCE: VALUE', in order */
 	int nxrm;
 	const struct StudentRun *show; /* --check --show: the window opens on this run (runview.h) */
 	int64_t max_rows;     /* --max-rows N: of the trace tables Ctrl+E and Ctrl+Shift+S write */
+	int argc;             /* the whole command line, for WM_COMMAND (argv is the */
+	char **argv;          /* caller's, not copied) */
 	int trace_argc;       /* --trace: the arguments after it, for the trace frontend */
 	char **trace_argv;
 } Options;

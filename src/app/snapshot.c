@@ -4,10 +4,12 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <sys/stat.h>
 
 #include "app/imgformat.h"
 #include "app/snapshot.h"
 #include "app/tempfiles.h"
+#include "app/userdirs.h"
 
 bool snapshot_dir(char *buf, size_t len)
 {
@@ -16,6 +18,10 @@ bool snapshot_dir(char *buf, size_t len)
 		int n = snprintf(buf, len, "%s", xdg);
 		return n > 0 && (size_t)n < len;
 	}
+	struct stat st;
+	if (userdirs_lookup("XDG_PICTURES_DIR", buf, len) && stat(buf, &st) == 0 &&
+	    S_ISDIR(st.st_mode))
+		return true;
 	return getcwd(buf, len) != NULL;
 }
 

@@ -15,8 +15,10 @@
 
 /*
  * snapshot_dir writes the directory pictures go to: $XDG_PICTURES_DIR when
- * it is set to an absolute path, else the working directory (cglab never
- * changes it: the directory it was started in).  False if neither is known.
+ * it is set to an absolute path, else the one user-dirs.dirs names
+ * (userdirs.h) when it is a directory, else the working directory (cglab
+ * never changes it: the directory it was started in).  False if none is
+ * known.
  */
 bool snapshot_dir(char *buf, size_t len);
 

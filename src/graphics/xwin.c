@@ -343,7 +343,13 @@ static void set_hints(int width, int height, const char *title, int left, int to
 		.x = left,
 		.y = top,
 	};
-	WmAtoms atoms = wm_set_properties(xw.dpy, xw.win, title, &size, "graphics", "CglabGraphics");
+	/* A student's program has no -name: $RESOURCE_NAME, as Xlib's programs read it. */
+	const char *name = getenv("RESOURCE_NAME");
+	char cmdline[4096], *argv[64];
+	WmSpec spec = {.title = title, .size = &size, .res_name = name && *name ? name : "graphics",
+	               .res_class = "CglabGraphics",
+	               .argc = wm_own_command(cmdline, sizeof cmdline, argv, 64), .argv = argv};
+	WmAtoms atoms = wm_set_properties(xw.dpy, xw.win, &spec);
 	xw.wm_protocols = atoms.protocols;
 	xw.wm_delete = atoms.delete_window;
 }

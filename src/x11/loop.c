@@ -16,6 +16,7 @@
  */
 
 #include <errno.h>
+#include <locale.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -534,13 +535,16 @@ int x11_run(const Options *o)
 		return 1;
 	}
 	xerror_install("cglab", DisplayString(dpy));
+	/* The user's character set, for WM_LOCALE_NAME; the rest of the C locale stays. */
+	if (!setlocale(LC_CTYPE, "") || !XSupportsLocale())
+		setlocale(LC_CTYPE, "C");
 	Options with_resources = *o;
 	XrmDatabase db = xresources_apply(dpy, &with_resources);
 	o = &with_resources;
 	X x = {.dpy = dpy, .running = true, .scale = o->scale};
 	char err[256];
 	int status = 1;
-	if (!topwin_create(&x.top, dpy, &o->geometry, x.scale, err, sizeof err) ||
+	if (!topwin_create(&x.top, dpy, o, x.scale, err, sizeof err) ||
 	    !backbuffer_init(&x.bb, dpy, x.top.win, x.top.visual, x.top.depth, !o->no_shm, err,
 	                     sizeof err) ||
 	    !menuwin_init(&x.menu, dpy, x.top.root, x.top.visual, x.top.depth, x.top.cmap, x.scale,
@@ -556,7 +560,6 @@ int x11_run(const Options *o)
 	xerror_watch_top_window(x.top.win);
 	/* The root's ConfigureNotify tells when the screen changes size (RandR). */
 	XSelectInput(dpy, x.top.root, StructureNotifyMask);
-	xresources_set_class(dpy, x.top.win, o);
 	int w = x.win_w < x.root_w ? x.win_w : x.root_w, h = x.win_h < x.root_h ? x.win_h : x.root_h;
 	x.app = app_new(uiscale_logical(w, x.scale), uiscale_logical(h, x.scale));
 	if (!x.app || !resize_pictures(&x, w, h) || (o->lab && !app_open(x.app, lab_find(o->lab))) ||

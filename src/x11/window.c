@@ -6,17 +6,40 @@
 #include <X11/Xutil.h>
 
 #include "app/icon.h"
+#include "app/resources.h"
 #include "app/uiscale.h"
 #include "x11/window.h"
 #include "xlib/wmwindow.h"
 
-bool topwin_create(TopWindow *t, Display *dpy, const Geometry *g, int scale, char *err,
+/*
+ * Where -geometry puts a w x h window on an sw x sh screen, as XWMGeometry
+ * does (no border): a negative offset is from the right or bottom edge,
+ * which the window gravity keeps it to (-0-0: SouthEast, the corner),
+ * so that a window manager adding its frame moves it inwards.
+ */
+static void place(const Geometry *g, int sw, int sh, int w, int h, int *x, int *y, int *gravity)
+{
+	*x = *y = 0;
+	*gravity = NorthWestGravity;
+	if (!g->has_pos)
+		return;
+	*x = g->x_negative ? sw - w - g->x : g->x;
+	*y = g->y_negative ? sh - h - g->y : g->y;
+	static const int gravities[2][2] = {{NorthWestGravity, SouthWestGravity},
+	                                    {NorthEastGravity, SouthEastGravity}};
+	*gravity = gravities[g->x_negative][g->y_negative];
+}
+
+bool topwin_create(TopWindow *t, Display *dpy, const Options *o, int scale, char *err,
                    size_t errlen)
 {
+	const Geometry *g = &o->geometry;
 	memset(t, 0, sizeof *t);
 	t->dpy = dpy;
 	t->screen = DefaultScreen(dpy);
 	t->root = RootWindow(dpy, t->screen);
+	t->fixed_title = o->title;
+	t->name = resource_name(o);
 	WmVisual v;
 	wm_pick_visual(dpy, t->screen, &v); /* without TrueColor the backbuffer names the visual */
 	t->visual = v.visual;
@@ -31,11 +54,8 @@ bool topwin_create(TopWindow *t, Display *dpy, const Geometry *g, int scale, cha
 		t->width = g->width;
 		t->height = g->height;
 	}
-	int x = 0, y = 0;
-	if (g->has_pos) {
-		x = g->x_negative ? sw - t->width - g->x : g->x;
-		y = g->y_negative ? sh - t->height - g->y : g->y;
-	}
+	int x, y, gravity;
+	place(g, sw, sh, t->width, t->height, &x, &y, &gravity);
 	XSetWindowAttributes wa = {
 		.background_pixmap = None,
 		.border_pixel = 0,
@@ -55,23 +75,23 @@ bool topwin_create(TopWindow *t, Display *dpy, const Geometry *g, int scale, cha
 	}
 
 	XSizeHints size = {
-		.flags = PMinSize | (g->has_size ? USSize : PSize) | (g->has_pos ? USPosition : 0),
+		.flags = PMinSize | (g->has_size ? USSize : PSize) | (g->has_pos ? USPosition : 0) |
+		         PWinGravity,
 		.min_width = MIN_WIDTH * scale,
 		.min_height = MIN_HEIGHT * scale,
 		.width = t->width,
 		.height = t->height,
 		.x = x,
 		.y = y,
+		.win_gravity = gravity,
 	};
-	WmAtoms atoms = wm_set_properties(dpy, t->win, "cglab", &size, "cglab", "Cglab");
+	char title[128];
+	topwin_title(t, "cglab", title, sizeof title);
+	WmSpec spec = {.title = title, .size = &size, .res_name = t->name, .res_class = "Cglab",
+	               .argc = o->argc, .argv = o->argv, .iconic = o->iconic};
+	WmAtoms atoms = wm_set_properties(dpy, t->win, &spec);
 	t->wm_protocols = atoms.protocols;
 	t->wm_delete = atoms.delete_window;
-	t->net_wm_name = XInternAtom(dpy, "_NET_WM_NAME", False);
-	t->utf8_string = XInternAtom(dpy, "UTF8_STRING", False);
-	long pid = (long)getpid();
-	XChangeProperty(dpy, t->win, XInternAtom(dpy, "_NET_WM_PID", False), XA_CARDINAL, 32,
-	                PropModeReplace, (unsigned char *)&pid, 1);
-	topwin_set_title(t, "cglab");
 	topwin_set_icon(t);
 	return true;
 }
@@ -101,12 +121,22 @@ void topwin_set_icon(TopWindow *t)
 	free(data);
 }
 
-void topwin_set_title(TopWindow *t, const char *title)
+void topwin_title(const TopWindow *t, const char *app_title, char *buf, size_t len)
 {
-	XStoreName(t->dpy, t->win, title);
-	XSetIconName(t->dpy, t->win, title);
-	XChangeProperty(t->dpy, t->win, t->net_wm_name, t->utf8_string, 8, PropModeReplace,
-	                (const unsigned char *)title, (int)strlen(title));
+	static const char own[] = "cglab";
+	if (t->fixed_title)
+		snprintf(buf, len, "%s", t->fixed_title);
+	else if (!strncmp(app_title, own, strlen(own)))
+		snprintf(buf, len, "%s%s", t->name, app_title + strlen(own));
+	else
+		snprintf(buf, len, "%s", app_title);
+}
+
+void topwin_set_title(TopWindow *t, const char *app_title)
+{
+	char title[128];
+	topwin_title(t, app_title, title, sizeof title);
+	wm_set_title(t->dpy, t->win, title);
 }
 
 void topwin_destroy(TopWindow *t)

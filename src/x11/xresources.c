@@ -89,14 +89,3 @@ void xresources_colours(Display *dpy, const Options *o, Recolour *out)
 		recolour_add(out, THEME_STATUS_FG, c);
 	}
 }
-
-void xresources_set_class(Display *dpy, Window win, const Options *o)
-{
-	XClassHint *h = XAllocClassHint();
-	if (!h)
-		return;
-	h->res_name = (char *)resource_name(o);
-	h->res_class = (char *)"Cglab";
-	XSetClassHint(dpy, win, h);
-	XFree(h);
-}

@@ -29,7 +29,4 @@ XrmDatabase xresources_apply(Display *dpy, Options *o);
  */
 void xresources_colours(Display *dpy, const Options *o, Recolour *out);
 
-/* xresources_set_class sets WM_CLASS to (resource name, "Cglab"). */
-void xresources_set_class(Display *dpy, Window win, const Options *o);
-
 #endif

@@ -4,7 +4,7 @@
 /*
  * What every top-level window cglab makes (the lab window, and the student
  * library's graphics window) shares: the visual it is drawn in, and what it
- * tells the window manager.
+ * tells the window manager and the session (ICCCM and EWMH).
  */
 
 #include <stdbool.h>
@@ -29,13 +29,38 @@ typedef struct {
 	Atom protocols, delete_window; /* WM_PROTOCOLS and WM_DELETE_WINDOW */
 } WmAtoms;
 
+/* What a window says about itself. */
+typedef struct {
+	const char *title;              /* UTF-8 (a string that is not is taken as Latin-1) */
+	const XSizeHints *size;         /* WM_NORMAL_HINTS, copied */
+	const char *res_name, *res_class; /* WM_CLASS */
+	int argc;                       /* WM_COMMAND: argv[0..argc-1]; argc 0: none */
+	char **argv;
+	bool iconic;                    /* WM_HINTS' initial state: iconic, else normal */
+} WmSpec;
+
 /*
- * wm_set_properties sets WM_NAME, WM_ICON_NAME and _NET_WM_NAME to title,
- * the size hints (copied), input and normal-state WM hints, WM_CLASS
- * (res_name, res_class), and WM_PROTOCOLS with WM_DELETE_WINDOW, whose
- * atoms it returns.
+ * wm_set_properties sets the title (wm_set_title), the size hints, input
+ * and initial-state WM hints, WM_CLASS, WM_COMMAND, WM_CLIENT_MACHINE (the
+ * host name), WM_LOCALE_NAME (the LC_CTYPE locale of the moment),
+ * _NET_WM_PID, and WM_PROTOCOLS with WM_DELETE_WINDOW, whose atoms it
+ * returns.
  */
-WmAtoms wm_set_properties(Display *dpy, Window win, const char *title, const XSizeHints *size,
-                          const char *res_name, const char *res_class);
+WmAtoms wm_set_properties(Display *dpy, Window win, const WmSpec *spec);
+
+/*
+ * wm_set_title sets WM_NAME and WM_ICON_NAME (STRING when the title is
+ * Latin-1, else COMPOUND_TEXT, as ICCCM asks) and _NET_WM_NAME and
+ * _NET_WM_ICON_NAME (UTF8_STRING).
+ */
+void wm_set_title(Display *dpy, Window win, const char *title);
+
+/*
+ * wm_own_command reads this process's command line from /proc/self/cmdline
+ * into buf and points argv[0..] (at most max) at its words: the library's
+ * WM_COMMAND, which has no argv.  Returns the count, 0 where there is no
+ * /proc.
+ */
+int wm_own_command(char *buf, size_t len, char **argv, int max);
 
 #endif
