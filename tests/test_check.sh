@@ -107,6 +107,17 @@ check line "$dir/line_lastpixel.c"
 status_is 1
 has "FAIL case 1 of 48: line (10,10)-(30,17), you did not plot the last pixel (30,17): both endpoints are pixels of the line"
 has "diagnosis: never plots the last pixel: the loop stops one step early (for i < n where i <= n is meant)"
+# Wrong pixels in every case that finishes, and a crash in three others: each
+# crash named as one (under its class, or on a line of its own), the wrong
+# pixels' diagnosis still found, the crashes after it.
+check line "$dir/line_lastpixel_div.c"
+status_is 1
+has "0 of 48 cases passed"
+has "  FAIL horizontal    0/3   first: case 17, line (5,20)-(40,20), you did not plot the last pixel (40,20): both endpoints are pixels of the line"
+has "  FAIL vertical      0/2   first: case 19, line (20,5)-(20,40), your program crashed (SIGFPE) at step 0"
+has "  FAIL one point     0/1   first: case 25, line (12,12)-(12,12), your program crashed (SIGFPE) at step 0"
+has "  did not finish: case 20, line (20,40)-(20,5), your program crashed (SIGFPE) at step 0"
+has "diagnosis: never plots the last pixel: the loop stops one step early (for i < n where i <= n is meant); besides, cases 19, 20 and 25 did not finish (each listed above)"
 check line "$dir/line_xonly.c"
 status_is 1
 has "31 of 48 cases passed"

@@ -25,23 +25,35 @@ static void tally(const CheckKind *kind, const FileResult *fr, ClassTally *t)
 		}
 }
 
-/* True when the failing cases are exactly those of the classes in set. */
-static bool failures_are(const FileResult *fr, unsigned set)
+/* The cases a pattern is sought in: every one, or (judged_only) those that ran to the end. */
+static bool considered(const CaseResult *c, bool judged_only)
+{
+	return c->judged || !judged_only;
+}
+
+/* True when the failing cases considered are exactly those of the classes in set. */
+static bool failures_are(const FileResult *fr, unsigned set, bool judged_only)
 {
 	for (int k = 0; k < fr->total; k++)
-		if (!fr->cases[k].pass != ((fr->cases[k].classes & set) != 0))
+		if (considered(&fr->cases[k], judged_only) &&
+		    !fr->cases[k].pass != ((fr->cases[k].classes & set) != 0))
 			return false;
 	return true;
 }
 
-void report_diagnosis(const CheckKind *kind, const FileResult *fr, char *buf, size_t len)
+/* The pattern of the failures considered: their one fault, or the fewest whole classes. */
+static void pattern(const CheckKind *kind, const FileResult *fr, bool judged_only, char *buf,
+                    size_t len)
 {
 	buf[0] = 0;
 	const char *fault = NULL;
 	bool one_fault = true;
-	int failed = 0;
+	int failed = 0, total = 0;
 	for (int k = 0; k < fr->total; k++) {
 		const CaseResult *c = &fr->cases[k];
+		if (!considered(c, judged_only))
+			continue;
+		total++;
 		if (c->pass)
 			continue;
 		failed++;
@@ -55,7 +67,7 @@ void report_diagnosis(const CheckKind *kind, const FileResult *fr, char *buf, si
 		snprintf(buf, len, "%s", fault);
 		return;
 	}
-	if (failed == fr->total)
+	if (failed == total)
 		return; /* every class fails: no class explains it */
 	/* The classes whose every case failed; then the fewest whose union is the failures. */
 	int whole[CHECK_MAX_CLASSES], nwhole = 0;
@@ -72,19 +84,59 @@ void report_diagnosis(const CheckKind *kind, const FileResult *fr, char *buf, si
 			for (int i = 0; i < nwhole; i++)
 				if (pick & (1u << i))
 					set |= 1u << whole[i];
-			if (!failures_are(fr, set))
+			if (!failures_are(fr, set, judged_only))
 				continue;
 			size_t used = 0;
 			for (int i = 0; i < nwhole; i++)
 				if (pick & (1u << i)) {
 					int n = snprintf(buf + used, len - used, "%s%s", used ? "; " : "",
 					                 kind->classes[whole[i]].diagnosis);
-					if (n < 0 || (size_t)n >= len - used)
+					if (n < 0 || (size_t)n >= len - used) {
+						buf[0] = 0;
 						return;
+					}
 					used += (size_t)n;
 				}
 			return;
 		}
+}
+
+/* Appends ", 12" (or " and 12" for the last) for case k, the i-th of n. */
+static void list_case(char *buf, size_t len, int k, int i, int n)
+{
+	size_t used = strlen(buf);
+	snprintf(buf + used, len - used, "%s%d", i == 0 ? "" : i == n - 1 ? " and " : ", ", k + 1);
+}
+
+void report_diagnosis(const CheckKind *kind, const FileResult *fr, char *buf, size_t len)
+{
+	int wrong = 0, unfinished = 0, last = -1;
+	for (int k = 0; k < fr->total; k++)
+		if (!fr->cases[k].pass) {
+			wrong += fr->cases[k].judged;
+			unfinished += !fr->cases[k].judged;
+			last = fr->cases[k].judged ? last : k;
+		}
+	if (wrong == 0 || unfinished == 0) {
+		pattern(kind, fr, false, buf, len);
+		return;
+	}
+	/* Both: the pixels' pattern, then what did not finish, which says nothing of them. */
+	pattern(kind, fr, true, buf, len);
+	if (!buf[0])
+		return;
+	size_t used = strlen(buf);
+	if (unfinished == 1) {
+		snprintf(buf + used, len - used, "; besides, case %d did not finish: %s", last + 1,
+		         fr->cases[last].what);
+		return;
+	}
+	snprintf(buf + used, len - used, "; besides, cases ");
+	for (int k = 0, i = 0; k < fr->total; k++)
+		if (!fr->cases[k].pass && !fr->cases[k].judged)
+			list_case(buf, len, k, i++, unfinished);
+	used = strlen(buf);
+	snprintf(buf + used, len - used, " did not finish (each listed above)");
 }
 
 void report_first_error(const char *msg, char *line, size_t len)
@@ -269,6 +321,16 @@ static void text_file(FILE *out, FILE *err, const ReportStyle *s, const FileResu
 				fprintf(out, "  first: case %d, %s, %s", t[c].first_fail + 1, f->desc, f->what);
 			}
 			fputc('\n', out);
+		}
+		/* Every case that did not finish, unless a class line above shows it. */
+		for (int k = 0; k < fr->total; k++) {
+			const CaseResult *f = &fr->cases[k];
+			bool shown = false;
+			for (int c = 0; c < s->kind->nclasses && !shown; c++)
+				shown = t[c].total > 0 && t[c].first_fail == k;
+			if (!f->pass && !f->judged && !shown)
+				fprintf(out, "%s%s  did not finish: case %d, %s, %s\n", p, sep, k + 1, f->desc,
+				        f->what);
 		}
 	}
 	if (diag[0])

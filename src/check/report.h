@@ -5,9 +5,10 @@
  * The --check report of one file, in three formats:
  *   text  the verdict, the first failing case, "checked as", then for a
  *         failing file each class of cases with its verdict and the first
- *         wrong step of a failing class, a diagnosis when the failures are
- *         one fault or a few whole classes, and the ties taken the other
- *         way ("tie: either pixel is right");
+ *         wrong step of a failing class, each case that did not finish
+ *         (a crash, no result in time) that no class line shows, a diagnosis when
+ *         the failures are one fault or a few whole classes, and the ties
+ *         taken the other way ("tie: either pixel is right");
  *   csv   one row a file: file, passed, total, first_failure, checked_as,
  *         a column per class (pass, fail, or empty when no case of it
  *         ran), diagnosis, seed, sandbox;
@@ -30,6 +31,8 @@ typedef struct {
 	bool pass;
 	unsigned classes;   /* kinds.h's classes_of */
 	const char *fault;  /* the judge's one-line diagnosis, or NULL */
+	bool judged;        /* it ran to the end and was judged (false: it crashed, ran out
+	                       of time or was not run, and what says which) */
 } CaseResult;
 
 typedef struct {
@@ -61,7 +64,9 @@ void report_file(FILE *out, FILE *err, const ReportStyle *s, const FileResult *f
  * report_diagnosis writes the one-line diagnosis of fr's failures into buf
  * ("" when no pattern is clear): the fault every failing case shares, else
  * the diagnoses of the fewest whole classes (at most three) whose cases are
- * exactly the failing ones.
+ * exactly the failing ones.  When some cases were judged wrong and others
+ * did not finish, the pattern is that of the judged ones (a crash says
+ * nothing of the pixels), followed by the cases that did not finish.
  */
 void report_diagnosis(const CheckKind *kind, const FileResult *fr, char *buf, size_t len);
 

@@ -10,6 +10,7 @@ void verdicts(const CheckKind *kind, CheckState *st, const RunResult *const *ran
 		kind->choose(ran, n, st);
 	for (int k = 0; k < n; k++) {
 		CaseResult *cr = &fr->cases[k];
+		cr->judged = ran[k] != NULL;
 		if (ran[k]) {
 			st->fault = NULL;
 			cr->pass = kind->judge(k, ran[k], st, cr->what, sizeof cr->what);
