@@ -155,19 +155,46 @@ expect 1 "FAIL case 2 of 24: circle centre (100,100) radius 1, no result after 5
 
 # Ellipses: the midpoint variant the student's pixels follow, the regions, the radii.
 check ellipse "$dir/ellipse_ok.c"
-has "PASS 24/24 cases"
+has "PASS 26/26 cases"
 has "checked as: midpoint ellipse (p exact: float, double, or 4p in integers)"
 check ellipse "$dir/ellipse_round.cpp"
-has "PASS 24/24 cases"
+has "PASS 26/26 cases"
 has "checked as: midpoint ellipse, each region's p0 rounded as Hearn and Baker's ROUND, (int)(p0 + 0.5)"
 check ellipse "$dir/ellipse_region1.c"
 status_is 1
-has "FAIL case 2 of 24: ellipse centre (100,100) rx 0 ry 5, step 1 (region 2): you did not plot (100,104), the midpoint ellipse plots it (p_0 = 6.25)"
+has "FAIL case 2 of 26: ellipse centre (100,100) rx 0 ry 5, step 1 (region 2): you did not plot (100,104), the midpoint ellipse plots it (p_0 = 6.25)"
 has "  FAIL tall          0/6   first: case 5, ellipse centre (100,100) rx 1 ry 2, step 2 (region 2): you did not plot (101,100), the midpoint ellipse plots it (p_1 = 5)"
 has "diagnosis: stops after region 1: region 2, from where the slope passes -1 down to y = 0, is never drawn"
 check ellipse "$dir/ellipse_swapped.c"
-has "  pass circles       3/3 "
+has "  pass circles       4/4 "
 has "diagnosis: swaps rx and ry: rx is the half-width (along x), ry the half-height"
+# The manual's float d1 and d2 in a Turbo C program: where float rounds p (rx 210
+# ry 116) it sees the other sign of an exact p of 4, accepted; --strict refuses it.
+check ellipse "$dir/ellipse_float.c"
+has "PASS 26/26 cases"
+has "checked as: midpoint ellipse, p in float (either pixel where float's rounding leaves the sign of p in doubt)"
+has "tie: either pixel is right: 1 step took the other pixel of a tie, accepted (first: case 22, step 232: you plotted (530,248), the midpoint ellipse plots (529,248); --strict refuses them)"
+expect 1 "FAIL case 22 of 26: ellipse centre (320,240) rx 210 ry 116, step 232 (region 2): you did not plot (529,248), the midpoint ellipse plots it (p_231 = 4)" \
+	ellipse "$dir/ellipse_float.c" --strict
+# Ties both ways: Hearn and Baker's rounded p tested p <= 0 in region 1 and
+# p >= 0 in region 2, in C++; the rounded p is 0 in both regions.
+check ellipse "$dir/ellipse_round_ties.cpp"
+has "PASS 26/26 cases"
+has "tie: either pixel is right: 2 steps took the other pixel of a tie, accepted (first: case 3, step 1: you plotted (101,101), the midpoint ellipse plots (101,100); --strict refuses them)"
+check ellipse "$dir/ellipse_round_ties.cpp" --strict
+status_is 1
+# Region 1 tested with <= (integer p, a Turbo C program): at (3,3) of the circle of
+# radius 4 the slope is -1 and region 1 takes one more step, as right as region 2's;
+# with rx = 0 the test holds at once and the vertical line is lost.
+check ellipse "$dir/ellipse_int_le.c"
+has "24 of 26 cases passed"
+has "checked as: midpoint ellipse, p0 in integer arithmetic (rx * rx / 4 rounds down)"
+has "  pass tall          6/6 "
+has "  FAIL degenerate    0/2   first: case 1, ellipse centre (100,100) rx 0 ry 0, you plotted (101,101) (or an image of it), on no step of the midpoint ellipse"
+has "diagnosis: fails only rx = 0 (a point or a vertical line): the walk still starts at (0, ry) and region 2 draws the line"
+has "tie: either pixel is right: 1 step took the other pixel of a tie, accepted (first: case 12, step 4: you plotted (104,102), the midpoint ellipse plots (103,102); --strict refuses them)"
+check ellipse "$dir/ellipse_int_le.c" --strict
+has "  FAIL circles       3/4   first: case 12, ellipse centre (100,100) rx 4 ry 4, step 4: you plotted (104,102), the midpoint ellipse plots (103,102) (p_3 = 4); a tie, where either pixel is right, but --strict asks for this one"
 
 # Flood fills, 4- and 8-connected, both neighbour orders; the last case a whole
 # 640x480 screen with an 8 MiB stack, where the depth is measured.
@@ -264,7 +291,7 @@ grep -q "draw_line" "$tmp/err" && ok "the linker names the missing draw_line" \
 	|| bad "no linker message: $(cat "$tmp/err")"
 expect 2 "cglab: --check: unknown kind wobble (cglab --check help lists the kinds)" wobble x.c
 # --show: without a display one line and status 2; all passing, nothing opens (no
-# server is listening on the display named); only for line and circle.
+# server is listening on the display named); only for line, circle and ellipse.
 DISPLAY= expect 2 "cglab: --check --show: no display to show the case on (set DISPLAY, or leave out --show)" \
 	line "$dir/line_tie.c" --show
 DISPLAY=:32767 expect 0 "Every case passed: nothing to show." line "$dir/line_ok.c" --show
@@ -276,7 +303,8 @@ else
 	bad "--show with no server: status $status, stderr: $(cat "$tmp/err")"
 fi
 DISPLAY=:32767 expect 0 "Every case passed: nothing to show." circle "$dir/circle_ok.c" --show
-DISPLAY=:32767 expect 2 "cglab: --check: --show applies to line and circle only, not bezier (cglab --check help lists the kinds)" \
+DISPLAY=:32767 expect 0 "Every case passed: nothing to show." ellipse "$dir/ellipse_ok.c" --show
+DISPLAY=:32767 expect 2 "cglab: --check: --show applies to line, circle and ellipse only, not bezier (cglab --check help lists the kinds)" \
 	bezier "$dir/bezier_ok.c" --show
 expect 2 "cglab: --check: --algo takes auto, bresenham, dda, dda-float or dda-double, not midpoint (cglab --check help lists the kinds)" \
 	line "$dir/line_ok.c" --algo midpoint
@@ -343,6 +371,20 @@ else
 fi
 cmp -s "$tmp/csv1" "$tmp/csv2" && [ "$(cat "$tmp/status2")" -eq 2 ] && ok "-j 2 prints the CSV of -j 1" \
 	|| bad "-j 2 differs: $(diff "$tmp/csv1" "$tmp/csv2")"
+# On a terminal (script(1) gives standard error one) a progress line counts the
+# files done (with -j 1, after each file), and is erased before the next report
+# and at the end.
+script -qec "'$cglab' --check line '$dir/line_ok.c' '$dir/line_xonly.c' --seed 0 -j 1 >/dev/null" \
+	/dev/null </dev/null >"$tmp/pty" 2>&1
+esc=$(printf '\033')
+if grep -q "cglab --check: 1 of 2 files checked" "$tmp/pty" && [ "$(tail -c 3 "$tmp/pty")" = "${esc}[K" ]; then
+	ok "a progress line on a terminal, erased at the end"
+else
+	bad "no progress line on a terminal: $(od -c "$tmp/pty" | tail -5)"
+fi
+"$cglab" --check line "$dir/line_ok.c" "$dir/line_xonly.c" --seed 0 -j 2 >/dev/null 2>"$tmp/err"
+grep -q "files checked" "$tmp/err" && bad "a progress line with standard error not a terminal" \
+	|| ok "no progress line when standard error is no terminal"
 "$cglab" --check line "$dir/line_xonly.c" --format json --seed 0 >"$tmp/json" 2>"$tmp/err"
 if python3 -c 'import json,sys; d=json.load(open(sys.argv[1]))[0]; assert d["passed"]==31 and d["checked_as"]=="DDA (exact rounding)"; assert [c for c in d["classes"] if c["name"]=="steep"][0]["first_failure"]==3; assert not d["cases"][2]["pass"]' "$tmp/json" 2>"$tmp/err"; then
 	ok "--format json: the file's verdict, classes and cases"

@@ -132,7 +132,7 @@ START_TEST(show_run_copy_and_clear)
 	studentrun_free(run);
 	snprintf(copy->lab, sizeof copy->lab, "circles");
 	copy->circle = true;
-	copy->r = 3;
+	copy->r = copy->ry = 3;
 	App *a = app_new(LAB_W, LAB_H);
 	ck_assert(app_show_run(a, copy));
 	char st[256];

@@ -192,6 +192,59 @@ START_TEST(check_show_overlays)
 }
 END_TEST
 
+/*
+ * cglab --check ellipse ellipse_region1.c --seed 0 --show: the student stops
+ * after region 1, so of case 2 (rx 0 ry 5 about (100,100), a vertical line)
+ * only the top and bottom are plotted, and the walk's step 1, (100,104) and
+ * (100,96), is not.  The window, the Circles lab, opens at step 2 of 2 with
+ * the case centred: canvas pixel = student pixel + (w/2 - 100, h/2 - 100);
+ * the magnifier centres on the wrong step's pixel, (100,104).  Read back:
+ * a vermilion outline there; step 0's (100,105), right on both sides, an
+ * orange square in a sky-blue outline.
+ */
+START_TEST(check_show_ellipse)
+{
+	const char *src = getenv("top_srcdir");
+	ck_assert_ptr_nonnull(src);
+	checker_environment();
+	setenv("DISPLAY", xrun_server.display, 1);
+	char file[1024];
+	snprintf(file, sizeof file, "%s/tests/check/ellipse_region1.c", src);
+	Run r = {0};
+	r.dpy = XOpenDisplay(xrun_server.display);
+	ck_assert_ptr_nonnull(r.dpy);
+	XSelectInput(r.dpy, DefaultRootWindow(r.dpy), SubstructureNotifyMask);
+	XSync(r.dpy, False);
+	const char *argv[] = {"cglab", "--check", "ellipse", file, "--seed", "0", "--show", NULL};
+	run_spawn(&r, argv);
+	XEvent ev;
+	ck_assert_msg(xd_wait_event(r.dpy, MapNotify, 0, 120000, &ev), "no window for --show");
+	r.win = ev.xmap.window;
+	XWindowAttributes wa;
+	XGetWindowAttributes(r.dpy, r.win, &wa);
+	int w = wa.width, h = wa.height - THEME_STATUS_H, f = ZOOM_DEFAULT, q = f / 4;
+	int cx = w / 2, cy = h / 2 + 4;
+	Point theirs = cell(w, h, f, cx, cy, cx, cy), good = cell(w, h, f, cx, cy + 1, cx, cy);
+	Canvas got;
+	ck_assert(canvas_new(&got, wa.width, wa.height));
+	bool shown = false;
+	for (int i = 0; i < 400 && !shown; i++, xd_sleep_ms(50)) {
+		read_window(&r, &got);
+		shown = pixel(&got, theirs.x, theirs.y) == THEME_REJECTED;
+	}
+	ck_assert_msg(shown, "no vermilion outline at the walk's unplotted pixel");
+	ck_assert_uint_eq(pixel(&got, theirs.x + f - 2, theirs.y + f - 2), THEME_REJECTED);
+	ck_assert_uint_eq(pixel(&got, good.x, good.y), THEME_IDEAL);
+	ck_assert_uint_eq(pixel(&got, good.x + q + 1, good.y + q), THEME_CHOSEN);
+	canvas_free(&got);
+	run_send_delete(&r);
+	run_expect_exit(run_wait(&r, 60000), 1, "--check --show closed");
+	char err[512];
+	read_stderr(&r, err, sizeof err);
+	run_release(&r);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	xrun_skip_without_xvfb();
@@ -206,9 +259,11 @@ Suite *make_suite(void)
 	 * as tests/test_check.sh says too.
 	 */
 #if WITH_ASAN
-	puts("skip: check_show_overlays: the checker's child cannot run a library built with sanitizers");
+	puts("skip: check_show_overlays, check_show_ellipse: the checker's child cannot run a library "
+	     "built with sanitizers");
 #else
 	tcase_add_test(t, check_show_overlays);
+	tcase_add_test(t, check_show_ellipse);
 #endif
 	suite_add_tcase(s, t);
 	return s;

@@ -102,8 +102,8 @@ static int help(void)
 	       "does not compile.  --format csv prints one row per file: file, passed, total,\n"
 	       "first failure, checked as, a column per class, diagnosis, seed, sandbox;\n"
 	       "--format json an array of one object per file, every case included.  --show\n"
-	       "(line, circle) then opens a window on the first failing case, zoomed and\n"
-	       "stepped to its first wrong step, your pixels against cglab's.\n");
+	       "(line, circle, ellipse) then opens a window on the first failing case,\n"
+	       "zoomed and stepped to its first wrong step, your pixels against cglab's.\n");
 	return 0;
 }
 
@@ -213,7 +213,7 @@ static int parse(int argc, char **argv, CheckOptions *o)
 	if (o->conn != 4 && o->kind != &check_flood_kind && o->kind != &check_boundary_kind)
 		return usage("--conn applies to flood-fill and boundary-fill only, not", o->kind->name);
 	if (o->show && !o->kind->show)
-		return usage("--show applies to line and circle only, not", o->kind->name);
+		return usage("--show applies to line, circle and ellipse only, not", o->kind->name);
 	const char *display = getenv("DISPLAY");
 	if (o->show && (!display || !*display)) {
 		fprintf(stderr, "cglab: --check --show: no display to show the case on (set DISPLAY, "

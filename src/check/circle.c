@@ -226,7 +226,7 @@ static StudentRun *show(int k, const RunResult *r, const CheckState *st)
 	snprintf(run->reference, sizeof run->reference, "the midpoint circle");
 	run->circle = true;
 	run->a = (Point){cc->xc, cc->yc};
-	run->r = cc->r;
+	run->r = run->ry = cc->r;
 	/* The student's plots grouped by step, in plotting order within a step. */
 	for (size_t i = 0; i < r->n; i++)
 		run->yours_at[step_of[i] + 1]++;

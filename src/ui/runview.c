@@ -61,7 +61,7 @@ void studentrun_free(StudentRun *run)
 static Rect bounds(const StudentRun *run)
 {
 	if (run->circle)
-		return (Rect){run->a.x - run->r, run->a.y - run->r, run->a.x + run->r, run->a.y + run->r};
+		return (Rect){run->a.x - run->r, run->a.y - run->ry, run->a.x + run->r, run->a.y + run->ry};
 	Point a = run->a, b = run->b;
 	return (Rect){a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y, a.x > b.x ? a.x : b.x,
 	              a.y > b.y ? a.y : b.y};
@@ -229,7 +229,7 @@ void runview_overlay(const StudentRun *run, const ZoomView *v, Canvas *c, int64_
 {
 	Point a = on_canvas(run, run->a);
 	if (run->circle) {
-		zoom_ideal_circle(v, c, (PointF){a.x, a.y}, run->r, IDEAL);
+		zoom_ideal_ellipse(v, c, (PointF){a.x, a.y}, run->r, run->ry, IDEAL);
 	} else {
 		Point b = on_canvas(run, run->b);
 		zoom_ideal_segment(v, c, (PointF){a.x, a.y}, (PointF){b.x, b.y}, IDEAL);
@@ -297,5 +297,6 @@ const Lab runview_lab = {
 	.name = "run",
 	.title = "A student's run",
 	.draw = draw,
-	.steps = &(const LabSteps){LAB_STEPS("one step is one pixel of a line, one octant decision of a circle")},
+	.steps = &(const LabSteps){LAB_STEPS("one step is one pixel of a line, one octant decision of a circle, "
+	                                     "one quadrant point of an ellipse")},
 };

@@ -10,7 +10,9 @@
  * pixel each (the student's j-th putpixel against the reference's j-th
  * pixel); for a circle, one first-octant decision each (the student's
  * pixels that fold onto the j-th new octant point against the reference's
- * eight symmetric images).  Coordinates are the student's own window
+ * eight symmetric images); for an ellipse, one first-quadrant point of the
+ * walk each (the student's pixels that fold onto it against its four
+ * images), then the student's points on no step of it.  Coordinates are the student's own window
  * pixels (graphics.h: origin top left, y down); the view adds an offset
  * that brings the case onto the canvas.
  *
@@ -35,14 +37,15 @@
 struct ZoomView;
 
 typedef struct StudentRun {
-	char lab[16];         /* the lab that shows it: "lines" or "circles" */
+	char lab[16];         /* the lab that shows it: "lines" or "circles" (ellipses too) */
 	char function[16];    /* the student's function: "draw_line" */
 	char reference[24];   /* the reference algorithm: "Bresenham", "the midpoint circle" */
 	char title[200];      /* what was run: "case 7 of 48: line (0,0)-(5,-9)" */
 	char verdict[400];    /* the checker's message for it */
-	bool circle;          /* the ideal geometry: circle (a = centre, r), else segment a-b */
+	bool circle;          /* the ideal geometry: ellipse (a = centre, radii r along x and ry
+	                         along y; ry = r for a circle), else segment a-b */
 	Point a, b;
-	int r;
+	int r, ry;
 	int64_t steps;        /* steps 0 .. steps - 1 */
 	int64_t wrong;        /* the first wrong step, 0 <= wrong < steps */
 	/* Step j: yours[yours_at[j] .. yours_at[j + 1]), ref[ref_at[j] .. ref_at[j + 1]). */

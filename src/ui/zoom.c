@@ -201,13 +201,19 @@ void zoom_ideal_segment(const ZoomView *v, Canvas *dst, PointF a, PointF b, uint
 
 void zoom_ideal_circle(const ZoomView *v, Canvas *dst, PointF centre, double r, uint32_t color)
 {
-	/* Chords of about 4 panel pixels, at least 32 of them. */
-	double len = 2 * M_PI * r * v->factor;
+	zoom_ideal_ellipse(v, dst, centre, r, r, color);
+}
+
+void zoom_ideal_ellipse(const ZoomView *v, Canvas *dst, PointF centre, double rx, double ry,
+                        uint32_t color)
+{
+	/* Chords of about 4 panel pixels (the circumference at most pi (rx + ry)), at least 32. */
+	double len = M_PI * (rx + ry) * v->factor;
 	int n = len / 4 > 32 ? (int)fmin(len / 4, 4096) : 32;
-	PointF prev = {centre.x + r, centre.y};
+	PointF prev = {centre.x + rx, centre.y};
 	for (int i = 1; i <= n; i++) {
 		double a = 2 * M_PI * i / n;
-		PointF p = {centre.x + r * cos(a), centre.y + r * sin(a)};
+		PointF p = {centre.x + rx * cos(a), centre.y + ry * sin(a)};
 		zoom_ideal_segment(v, dst, prev, p, color);
 		prev = p;
 	}

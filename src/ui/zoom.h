@@ -102,6 +102,9 @@ PointF zoom_to_panel(const ZoomView *v, PointF p);
 /* The ideal geometry over the grid, clipped to the panel. */
 void zoom_ideal_segment(const ZoomView *v, Canvas *dst, PointF a, PointF b, uint32_t color);
 void zoom_ideal_circle(const ZoomView *v, Canvas *dst, PointF centre, double r, uint32_t color);
+/* zoom_ideal_ellipse: half-width rx, half-height ry (either may be 0: a segment). */
+void zoom_ideal_ellipse(const ZoomView *v, Canvas *dst, PointF centre, double rx, double ry,
+                        uint32_t color);
 /* zoom_ideal_polyline joins p[0..n-1] (and p[n-1] to p[0] when closed). */
 void zoom_ideal_polyline(const ZoomView *v, Canvas *dst, const PointF *p, size_t n, bool closed,
                          uint32_t color);
