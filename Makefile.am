@@ -182,15 +182,19 @@ check-variants: dist
 .PHONY: check-variants
 
 ## libFuzzer targets (clang): built and run for FUZZ_SECONDS each by
-## tools/fuzz.sh on a copy of their seed corpora in fuzz/corpus/ (fuzz_check's
-## made from the fixtures of tests/check/).
+## tools/fuzz.sh on a copy of their seed corpora in fuzz/corpus/.  make
+## fuzz-seeds makes fuzz_check's (fuzz/corpus/check) again from the fixtures
+## of tests/check/, after a fixture or a kind is added.
 FUZZ_CC = clang
 FUZZ_SECONDS = 20
+FUZZ_TARGET_INPUTS = $(libcgcore_a_SOURCES) $(libcgpng_a_SOURCES) $(libcgpage_a_SOURCES) \
+	$(libcgapp_a_SOURCES) $(CHECK_JUDGE_SOURCES)
 fuzz:
 	$(SHELL) $(top_srcdir)/tools/fuzz.sh "$(FUZZ_CC)" "$(FUZZ_SECONDS)" "$(top_srcdir)" \
-		$(libcgcore_a_SOURCES) $(libcgpng_a_SOURCES) $(libcgpage_a_SOURCES) $(libcgapp_a_SOURCES) \
-		$(CHECK_JUDGE_SOURCES)
-.PHONY: fuzz
+		$(FUZZ_TARGET_INPUTS)
+fuzz-seeds:
+	$(SHELL) $(top_srcdir)/tools/fuzz.sh "$(FUZZ_CC)" seeds "$(top_srcdir)" $(FUZZ_TARGET_INPUTS)
+.PHONY: fuzz fuzz-seeds
 
 ## The window suites' depth24 cases once more with cglab under valgrind's
 ## memcheck.  Every test ends cglab the way a user does (WM_DELETE_WINDOW,

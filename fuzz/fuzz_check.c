@@ -8,7 +8,8 @@
  * run_case and check.c take them; ASan and UBSan report any fault.
  *
  * Input (bytes; a short input reads as zeros):
- *   kind      index into kinds[] below (mod 8)
+ *   kind      index into check_kinds, the one list of kinds (kindlist.c), mod
+ *             their number
  *   flags     bit 0 --strict, bit 1 --conn 8, bits 2-4 --algo (mod 5),
  *             bits 5-6 the format (mod 3), bit 7 several files (prefixed lines)
  *   seed      the run's seed (0: the battery as listed)
@@ -27,8 +28,9 @@
  *     stream  what the program wrote
  * Cases without a run did not run to the end (another case's deadline).
  *
- * Built with -DFUZZ_CHECK_SEEDS it is instead the maker of the seeds,
- * from the test fixtures (tools/fuzz.sh):
+ * Built with -DFUZZ_CHECK_SEEDS it is instead the maker of the seeds
+ * (fuzz/corpus/check, checked in), from the test fixtures (make
+ * fuzz-seeds, tools/fuzz.sh):
  *   fuzz_check_seeds define KIND            prints KIND's driver switch (CHECK_LINE)
  *   fuzz_check_seeds make KIND CONN PROGRAM OUT
  * runs PROGRAM (a fixture linked with driver.c and recordlib.c, outside any
@@ -49,12 +51,7 @@
 #include "check/report.h"
 #include "check/verdict.h"
 
-/* The order of check.c's table: the header's kind byte indexes it. */
-static const CheckKind *const kinds[] = {
-	&check_line_kind, &check_circle_kind, &check_flood_kind, &check_boundary_kind,
-	&check_scanline_kind, &check_clip_kind, &check_transform_kind, &check_bezier_kind,
-};
-enum { NKINDS = sizeof kinds / sizeof kinds[0], HEADER = 4, RUN_HEADER = 6 };
+enum { HEADER = 4, RUN_HEADER = 6 };
 enum { END_EXIT, END_SIGNAL, END_DEADLINE, END_BWRAP_SIGNAL };
 
 typedef struct {
@@ -153,7 +150,7 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
 	if (!sink && !(sink = fopen("/dev/null", "w")))
 		return 0;
 	In in = {data, size};
-	const CheckKind *kind = kinds[byte(&in) % NKINDS];
+	const CheckKind *kind = check_kinds[byte(&in) % (unsigned)check_nkinds];
 	unsigned flags = byte(&in);
 	CheckState st = {.algo = (CheckAlgo)((flags >> 2 & 7) % CHECK_NALGOS),
 	                 .conn = flags & 2 ? 8 : 4, .strict = flags & 1};
@@ -234,10 +231,10 @@ static int64_t now_ms(void)
 
 static const CheckKind *kind_named(const char *name, unsigned *index)
 {
-	for (unsigned i = 0; i < NKINDS; i++)
-		if (!strcmp(kinds[i]->name, name)) {
-			*index = i;
-			return kinds[i];
+	for (int i = 0; i < check_nkinds; i++)
+		if (!strcmp(check_kinds[i]->name, name)) {
+			*index = (unsigned)i;
+			return check_kinds[i];
 		}
 	fprintf(stderr, "fuzz_check_seeds: no kind %s\n", name);
 	exit(2);

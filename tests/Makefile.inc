@@ -30,6 +30,9 @@ UNIT_SUITES += tests/test_userdirs tests/test_utf8
 ## --check's report escaping and its scratch files (no cglab process, no sandbox).
 UNIT_SUITES += tests/test_check_safety
 tests_test_check_safety_SOURCES = tests/test_check_safety.c src/check/escape.c src/check/scratch.c
+## fuzz_check's seeds (fuzz/corpus/check) against the one list of kinds.
+UNIT_SUITES += tests/test_check_corpus
+tests_test_check_corpus_SOURCES = tests/test_check_corpus.c $(CHECK_JUDGE_SOURCES)
 UNIT_SUITES += tests/test_lab_fill_leak tests/test_lab_fill_steps
 ## The Fill lab's table is compared with the headless --trace frontend itself.
 tests_test_lab_fill_steps_LDADD = libcgheadless.a $(TEST_LIBS)

@@ -6,11 +6,12 @@
 #
 # The sources are compiled once, with the fuzzer's coverage but not its
 # main, into fuzz-build/libfuzzed.a, which every target links.  fuzz_check's
-# seeds are made here from the test fixtures (tests/check/*.c): each is
-# compiled with --check's driver and recording library, as --check does but
-# outside the sandbox, and run on its kind's battery by fuzz_check_seeds
-# (fuzz_check.c's seed maker), which writes what it wrote and how it ended.
-# Usage: tools/fuzz.sh CC SECONDS SRCDIR SOURCES...
+# seeds are made from the test fixtures (tests/check/*.c) by
+# tools/fuzz.sh CC seeds ...: each is compiled with --check's driver and
+# recording library, as --check does but outside the sandbox, and run on
+# its kind's battery by fuzz_check_seeds (fuzz_check.c's seed maker), which
+# writes what it wrote and how it ended.
+# Usage: tools/fuzz.sh CC SECONDS|seeds SRCDIR SOURCES...
 set -e
 cc=$1 seconds=$2 srcdir=$3
 shift 3
@@ -33,51 +34,72 @@ rm -f fuzz-build/libfuzzed.a
 # shellcheck disable=SC2086
 ar rcs fuzz-build/libfuzzed.a $objs
 
-# fuzz_check's corpus: the runs of the fixtures that end (not the loops), one
-# kind each by the name's first word; flood8_ok.c is 8-connected.
-seeds=fuzz-build/corpus-check
-rm -rf "$seeds" fuzz-build/seedwork
-mkdir -p "$seeds" fuzz-build/seedwork
-# shellcheck disable=SC2086
-"$cc" $cflags -fsanitize=fuzzer-no-link -DFUZZ_CHECK_SEEDS -o fuzz-build/fuzz_check_seeds \
-	"$srcdir/fuzz/fuzz_check.c" fuzz-build/libfuzzed.a $libs
-for fixture in "$srcdir"/tests/check/*.c; do
-	name=$(basename "$fixture" .c)
-	conn=4
-	case $name in
-	*_loop | line_bigfile | line_fork | line_syntax | line_missing) continue ;;
-	line_*) kind=line ;;
-	circle_*) kind=circle ;;
-	flood8_*) kind=flood-fill conn=8 ;;
-	flood_*) kind=flood-fill ;;
-	boundary_*) kind=boundary-fill ;;
-	scanline_*) kind=scanline-fill ;;
-	clip_*) kind=cohen-sutherland ;;
-	transform_*) kind=transform ;;
-	bezier_*) kind=bezier ;;
-	*) continue ;;
-	esac
-	define=$(fuzz-build/fuzz_check_seeds define "$kind")
-	work=fuzz-build/seedwork/$name
-	"$cc" -w -I"$srcdir/src/graphics" -Dmain=cglab_student_main -c -o "$work.o" "$fixture"
-	"$cc" -w -I"$srcdir/src/graphics" -D"$define" -o "$work" "$srcdir/src/check/driver.c" \
-		"$srcdir/src/check/recordlib.c" "$srcdir/src/check/recordcon.c" \
-		"$srcdir/src/graphics/random.c" "$work.o" -lm
-	fuzz-build/fuzz_check_seeds make "$kind" "$conn" "$PWD/$work" "$seeds/$name"
-done
-rm -rf fuzz-build/seedwork
-echo "fuzz_check: $(ls "$seeds" | wc -l) seeds from the fixtures of tests/check/"
+# fuzz_check's corpus, fuzz/corpus/check, is checked in; with SECONDS "seeds"
+# (make fuzz-seeds) it is made again from the fixtures: the runs of those
+# that end (not the loops, nor those that attack the run itself), one kind
+# each by the name's first word, flood8_ok.c 8-connected; of those, the ones
+# libFuzzer's merge keeps (the same coverage in fewer).  A seed is named
+# KIND.FIXTURE-PART; tests/test_check_corpus checks that its first byte
+# names that kind and that every kind has seeds.
+if [ "$seconds" = seeds ]; then
+	seeds=fuzz-build/seeds-all
+	rm -rf "$seeds" fuzz-build/seeds-kept fuzz-build/seedwork
+	mkdir -p "$seeds" fuzz-build/seeds-kept fuzz-build/seedwork
+	# shellcheck disable=SC2086
+	"$cc" $cflags -fsanitize=fuzzer-no-link -DFUZZ_CHECK_SEEDS -o fuzz-build/fuzz_check_seeds \
+		"$srcdir/fuzz/fuzz_check.c" fuzz-build/libfuzzed.a $libs
+	for fixture in "$srcdir"/tests/check/*.c; do
+		name=$(basename "$fixture" .c)
+		conn=4
+		case $name in
+		*_loop | line_bigfile | line_fork | line_syntax | line_missing | line_report*) continue ;;
+		line_*) kind=line ;;
+		circle_*) kind=circle ;;
+		ellipse_*) kind=ellipse ;;
+		flood8_*) kind=flood-fill conn=8 ;;
+		flood_*) kind=flood-fill ;;
+		boundary_*) kind=boundary-fill ;;
+		scanline_*) kind=scanline-fill ;;
+		clip_*) kind=cohen-sutherland ;;
+		transform_*) kind=transform ;;
+		bezier_*) kind=bezier ;;
+		*) echo "fuzz.sh: no kind for the fixture $name.c: name it KIND_..." >&2; exit 1 ;;
+		esac
+		define=$(fuzz-build/fuzz_check_seeds define "$kind")
+		work=fuzz-build/seedwork/$name
+		"$cc" -w -I"$srcdir/src/graphics" -Dmain=cglab_student_main -c -o "$work.o" "$fixture"
+		"$cc" -w -I"$srcdir/src/graphics" -D"$define" -o "$work" "$srcdir/src/check/driver.c" \
+			"$srcdir/src/check/recordlib.c" "$srcdir/src/check/recordcon.c" \
+			"$srcdir/src/graphics/random.c" "$work.o" -lm
+		fuzz-build/fuzz_check_seeds make "$kind" "$conn" "$PWD/$work" "$seeds/$kind.$name"
+	done
+	rm -rf fuzz-build/seedwork
+	# shellcheck disable=SC2086
+	"$cc" $cflags -fsanitize=fuzzer -o fuzz-build/fuzz_check "$srcdir/fuzz/fuzz_check.c" \
+		fuzz-build/libfuzzed.a $libs
+	fuzz-build/fuzz_check -merge=1 -max_len=4096 fuzz-build/seeds-kept "$seeds" \
+		>fuzz-build/seeds-merge.log 2>&1
+	# The merge names what it keeps by its SHA-1: the seeds of those contents keep their names.
+	rm -rf "$srcdir/fuzz/corpus/check"
+	mkdir "$srcdir/fuzz/corpus/check"
+	for seed in "$seeds"/*; do
+		sum=$(sha1sum <"$seed" | cut -d' ' -f1)
+		if [ -e "fuzz-build/seeds-kept/$sum" ]; then
+			cp "$seed" "$srcdir/fuzz/corpus/check/"
+		fi
+	done
+	echo "fuzz_check: $(ls "$srcdir/fuzz/corpus/check" | wc -l) of $(ls "$seeds" | wc -l) seeds" \
+		"from the fixtures of tests/check/ kept in fuzz/corpus/check"
+	exit 0
+fi
 
 for target in script events ppm raster check; do
 	# shellcheck disable=SC2086
 	"$cc" $cflags -fsanitize=fuzzer -o "fuzz-build/fuzz_$target" "$srcdir/fuzz/fuzz_$target.c" \
 		fuzz-build/libfuzzed.a $libs
-	if [ "$target" != check ]; then
-		rm -rf "fuzz-build/corpus-$target"
-		cp -r "$srcdir/fuzz/corpus/$target" "fuzz-build/corpus-$target"
-	elif [ -d "$srcdir/fuzz/corpus/check" ]; then
-		cp "$srcdir/fuzz/corpus/check/"* "$seeds/"
-	fi
+	rm -rf "fuzz-build/corpus-$target"
+	cp -r "$srcdir/fuzz/corpus/$target" "fuzz-build/corpus-$target"
+	chmod -R u+w "fuzz-build/corpus-$target"
 	# A target's dictionary (fuzz/TARGET.dict), if it has one: tokens worth inserting.
 	dict=
 	if [ -f "$srcdir/fuzz/$target.dict" ]; then

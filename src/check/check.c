@@ -30,14 +30,7 @@
 #include "check/scratch.h"
 #include "check/verdict.h"
 
-static const CheckKind *const kinds[] = {
-	&check_line_kind, &check_circle_kind, &check_ellipse_kind, &check_flood_kind,
-	&check_boundary_kind, &check_scanline_kind, &check_clip_kind, &check_transform_kind,
-	&check_bezier_kind,
-};
-
 enum {
-	NKINDS = sizeof kinds / sizeof kinds[0],
 	COMPILER_OUTPUT = 4000,
 	/* A file's cases stop after this much wall-clock time (hanging cases). */
 	FILE_BUDGET_S = 3 * RUN_TIMEOUT_S,
@@ -61,9 +54,9 @@ typedef struct {
 
 static const CheckKind *find_kind(const char *name)
 {
-	for (int i = 0; i < NKINDS; i++)
-		if (!strcmp(kinds[i]->name, name))
-			return kinds[i];
+	for (int i = 0; i < check_nkinds; i++)
+		if (!strcmp(check_kinds[i]->name, name))
+			return check_kinds[i];
 	return NULL;
 }
 
@@ -94,9 +87,10 @@ static int help(void)
 	       "Options end at --: the FILEs after it may begin with -; before it such a\n"
 	       "file is not checked, and its row says so.\n\n"
 	       "Kinds and the function FILE must define:\n", FILE_BUDGET_S);
-	for (int i = 0; i < NKINDS; i++) {
-		printf("  %-14s %s;\n  %-14s   %d cases: %s\n", kinds[i]->name, kinds[i]->signature, "",
-		       kinds[i]->ncases, kinds[i]->summary);
+	for (int i = 0; i < check_nkinds; i++) {
+		const CheckKind *k = check_kinds[i];
+		printf("  %-14s %s;\n  %-14s   %d cases: %s\n", k->name, k->signature, "", k->ncases,
+		       k->summary);
 	}
 	printf("\nExit status: 0 every case passed, 1 a case failed, 2 bad usage or a file that\n"
 	       "does not compile.  --format csv prints one row per file: file, passed, total,\n"

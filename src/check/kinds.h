@@ -115,6 +115,10 @@ extern const CheckKind check_clip_kind;
 extern const CheckKind check_transform_kind;
 extern const CheckKind check_bezier_kind;
 
+/* Every kind above, in the order of cglab --check help (kindlist.c). */
+extern const CheckKind *const check_kinds[];
+extern const int check_nkinds;
+
 /*
  * Random instances.  A kind's cases are classes (an octant, a tie, a
  * radius); each run draws its instances from the seed, so a table of
