@@ -241,7 +241,8 @@ CLEANFILES += tests/cglab-valgrind test_check-valgrind.log valgrind-check.*.log
 
 include tests/Makefile.inc
 include src/graphics/Makefile.inc
-EXTRA_DIST += fuzz/fuzz_script.c fuzz/fuzz_events.c fuzz/fuzz_ppm.c fuzz/fuzz_raster.c fuzz/fuzz_check.c fuzz/check.dict fuzz/corpus
+EXTRA_DIST += fuzz/fuzz_script.c fuzz/fuzz_events.c fuzz/fuzz_ppm.c fuzz/fuzz_raster.c \
+	fuzz/fuzz_check.c fuzz/fuzz_compilemsg.c fuzz/check.dict fuzz/corpus
 include bench/Makefile.inc
 
 EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md cglab.1.in \

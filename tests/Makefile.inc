@@ -27,9 +27,11 @@ UNIT_SUITES += tests/test_snapshot_signals
 tests_test_snapshot_signals_LDADD = $(TEST_LIBS) $(DL_LIBS)
 ## The XDG user directories and UTF-8 text.
 UNIT_SUITES += tests/test_userdirs tests/test_utf8
-## --check's report escaping and its scratch files (no cglab process, no sandbox).
+## --check's report escaping, the compiler's messages it keeps and its
+## scratch files (no cglab process, no sandbox).
 UNIT_SUITES += tests/test_check_safety
-tests_test_check_safety_SOURCES = tests/test_check_safety.c src/check/escape.c src/check/scratch.c
+tests_test_check_safety_SOURCES = tests/test_check_safety.c src/check/escape.c \
+	src/check/compilemsg.c src/check/scratch.c
 ## fuzz_check's seeds (fuzz/corpus/check) against the one list of kinds.
 UNIT_SUITES += tests/test_check_corpus
 tests_test_check_corpus_SOURCES = tests/test_check_corpus.c $(CHECK_JUDGE_SOURCES)

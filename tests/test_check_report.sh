@@ -5,7 +5,8 @@
 # JSON is valid UTF-8; every file is reported even when cglab starts with
 # SIGCHLD ignored; the build tree's headers are found beside ./cglab and
 # the installed ones under the configured includedir; under --unsafe a
-# program can signal only itself.  Prints "N passed, N failed".
+# program can signal only itself; a source holding a NUL is refused at
+# its line.  Prints "N passed, N failed".
 . "$(dirname "$0")/harness.sh"
 srcdir=${top_srcdir:-.}
 builddir=${top_builddir:-.}
@@ -107,5 +108,13 @@ printf '#include <graphics.h>\n#include <stdlib.h>\nvoid draw_line(int a, int b,
 "$CGLAB" --check line "$tmp/abort.c" --unsafe --seed 0 >"$tmp/abort" 2>&1
 grep -q "crashed (SIGABRT) at step 1" "$tmp/abort" && ok "--unsafe: abort() still signals itself" ||
 	bad "--unsafe abort: $(cat "$tmp/abort")"
+
+# A source holding a NUL byte is refused at its line, not compiled as another text.
+printf '#include <graphics.h>\nvoid draw_line(int a, int b, int c, int d)\n{ putpixel(a, b, 1);\0 }\n' \
+	>"$tmp/nul.c"
+"$CGLAB" --check line "$tmp/nul.c" --seed 0 >"$tmp/nul" 2>&1
+status=$?
+[ "$status" -eq 2 ] && grep -qF "$tmp/nul.c:3: a NUL byte: a C source is text" "$tmp/nul" &&
+	ok "a NUL in the source is an error naming its line" || bad "a NUL in the source (status $status): $(cat "$tmp/nul")"
 
 summary

@@ -1,7 +1,8 @@
 /*
  * What --check writes of a submission and where (src/check/escape.c,
- * src/check/scratch.c): the report's bytes cannot act on the teacher's
- * terminal or break CSV and JSON, and the scratch directory's files are
+ * src/check/compilemsg.c, src/check/scratch.c): the report's bytes cannot
+ * act on the teacher's terminal or break CSV and JSON, the compiler's
+ * messages are read whole, and the scratch directory's files are
  * made, copied and removed without following a link another process
  * planted there.
  */
@@ -13,6 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "check/compilemsg.h"
 #include "check/escape.h"
 #include "check/scratch.h"
 #include "testutil.h"
@@ -171,6 +173,40 @@ START_TEST(remove_does_not_follow)
 }
 END_TEST
 
+/*
+ * The compiler's messages are read to their length: a NUL (a compiler
+ * quoting a stray byte) neither ends them nor is copied raw, and the
+ * lines about other files are left out.
+ */
+START_TEST(compile_messages_past_nul)
+{
+	static const char out[] = "a.c:1:5: error: stray \0 here\n"
+	                          "other.c:2:1: error: not yours\n"
+	                          "    2 | int q;\n"
+	                          "a.c:3:1: error: the second\n"
+	                          "    3 | x\0y\n"
+	                          "collect2: error: ld returned 1 exit status\n";
+	char msg[400];
+	compile_filter(out, sizeof out - 1, "a.c", "hw/Ann.c", msg, sizeof msg);
+	ck_assert_str_eq(msg, "hw/Ann.c:1:5: error: stray \\x00 here\n"
+	                      "hw/Ann.c:3:1: error: the second\n"
+	                      "    3 | x\\x00y\n"
+	                      "collect2: error: ld returned 1 exit status\n");
+	/* No room for the first line: nothing, not a part of it. */
+	compile_filter(out, sizeof out - 1, "a.c", "hw/Ann.c", msg, 20);
+	ck_assert_str_eq(msg, "");
+}
+END_TEST
+
+/* A source holding a NUL is refused at its line. */
+START_TEST(source_nul_is_found)
+{
+	ck_assert_uint_eq(source_nul_line("int x;\nint y;\n", 14), 0);
+	ck_assert_uint_eq(source_nul_line("int x;\nint\0 y;\n", 15), 2);
+	ck_assert_uint_eq(source_nul_line("\0", 1), 1);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("check_safety");
@@ -180,6 +216,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, csv_field_inside);
 	tcase_add_test(t, json_string_inside);
 	tcase_add_test(t, str_cut);
+	tcase_add_test(t, compile_messages_past_nul);
+	tcase_add_test(t, source_nul_is_found);
 	suite_add_tcase(s, t);
 	t = tcase_create("scratch");
 	tcase_add_test(t, write_refuses_link);

@@ -93,7 +93,7 @@ if [ "$seconds" = seeds ]; then
 	exit 0
 fi
 
-for target in script events ppm raster check; do
+for target in script events ppm raster check compilemsg; do
 	# shellcheck disable=SC2086
 	"$cc" $cflags -fsanitize=fuzzer -o "fuzz-build/fuzz_$target" "$srcdir/fuzz/fuzz_$target.c" \
 		fuzz-build/libfuzzed.a $libs

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "check/compile.h"
+#include "check/compilemsg.h"
 #include "check/sandbox.h"
 #include "check/scratch.h"
 
@@ -201,12 +202,12 @@ static void split(char *s, char **argv, int *argc)
 }
 
 /*
- * Runs one compiler command in dir's sandbox, collecting at most outlen
- * bytes of its messages; returns its exit status, or -1 with why set when
- * a limit or a signal stopped it.
+ * Runs one compiler command in dir's sandbox, collecting at most outlen - 1
+ * bytes of its messages (their number in *got, a NUL after them); returns
+ * its exit status, or -1 with why set when a limit or a signal stopped it.
  */
 static int run_compiler(const CompileJob *job, const char *dir, char **argv, char *out,
-                        size_t outlen, char *why, size_t whylen)
+                        size_t outlen, size_t *got, char *why, size_t whylen)
 {
 	char include[PATH_LEN], driver[PATH_LEN], recordlib[PATH_LEN], recordcon[PATH_LEN];
 	snprintf(include, sizeof include, "%s/include", job->root);
@@ -258,6 +259,7 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 		}
 	}
 	out[n] = 0;
+	*got = n;
 	close(fds[0]);
 	bool killed;
 	int status = sandbox_wait(pid, over ? 0 : deadline, &killed);
@@ -281,71 +283,6 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 	return code;
 }
 
-/* True when the line's text before its first ':' is the name of a tool, not a file. */
-static bool tool_line(const char *line, size_t len)
-{
-	const char *colon = memchr(line, ':', len);
-	if (!colon || colon == line)
-		return false;
-	for (const char *p = line; p < colon; p++)
-		if (*p == ' ' || *p == '\t')
-			return false;
-	const char *base = line;
-	for (const char *p = line; p < colon; p++)
-		if (*p == '/')
-			base = p + 1;
-	return !memchr(base, '.', (size_t)(colon - base));
-}
-
-/* The linker's complaints name symbols, never quote a file. */
-static bool linker_line(const char *line, size_t len)
-{
-	static const char *const says[] = {": undefined reference to ", ": multiple definition of "};
-	for (size_t i = 0; i < sizeof says / sizeof *says; i++) {
-		const char *p = strstr(line, says[i]);
-		if (p && (size_t)(p - line) < len)
-			return true;
-	}
-	return false;
-}
-
-/* gcc's and clang's source excerpt lines: "   12 | text", "      |   ^~~". */
-static bool excerpt_line(const char *line, size_t len)
-{
-	size_t i = strspn(line, " ");
-	while (i < len && line[i] >= '0' && line[i] <= '9')
-		i++;
-	i += strspn(line + i, " ");
-	return i < len && line[i] == '|' && line[0] == ' ';
-}
-
-void compile_filter(const char *out, const char *name, const char *shown, char *msg,
-                    size_t msglen)
-{
-	size_t used = 0, nlen = strlen(name);
-	bool after_own = false;
-	msg[0] = 0;
-	for (const char *line = out; *line;) {
-		size_t len = strcspn(line, "\n");
-		bool own = len > nlen && !strncmp(line, name, nlen) && line[nlen] == ':';
-		/* The linker's complaints name symbols, never quote a file. */
-		bool keep = own || tool_line(line, len) || linker_line(line, len) ||
-		            (after_own && excerpt_line(line, len));
-		if (own || !excerpt_line(line, len))
-			after_own = own;
-		if (keep) {
-			const char *text = own ? line + nlen : line;
-			size_t tlen = own ? len - nlen : len;
-			int k = snprintf(msg + used, msglen - used, "%s%.*s\n", own ? shown : "",
-			                 (int)tlen, text);
-			if (k < 0 || (size_t)k >= msglen - used)
-				break;
-			used += (size_t)k;
-		}
-		line += len + (line[len] == '\n');
-	}
-}
-
 /* compile_submission's work in dir, the compile's own directory. */
 static bool compile_in(const CompileJob *job, const char *file, const char *dir, char *msg,
                        size_t msglen)
@@ -356,6 +293,13 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 	if (!source) {
 		snprintf(msg, msglen, "%s: %s\n", file,
 		         errno == EFBIG ? "larger than 1 MiB: not a student's source" : strerror(errno));
+		return false;
+	}
+	size_t nul = source_nul_line(source, n);
+	if (nul) {
+		snprintf(msg, msglen, "%s:%zu: a NUL byte: a C source is text (saved by a word "
+		         "processor, or not a source at all?)\n", file, nul);
+		free(source);
 		return false;
 	}
 	copy_name(file, name, sizeof name);
@@ -399,7 +343,8 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 		argv[argc++] = tail1[i];
 	argv[argc] = NULL;
 	char out[8192], why[200] = "";
-	int status = run_compiler(job, dir, argv, out, sizeof out, why, sizeof why);
+	size_t got = 0;
+	int status = run_compiler(job, dir, argv, out, sizeof out, &got, why, sizeof why);
 	if (status == 0) {
 		argc = 0;
 		split(cc[1], argv, &argc);
@@ -409,11 +354,11 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 		for (size_t i = 0; i < sizeof tail2 / sizeof *tail2 && argc < MAX_WORDS - 1; i++)
 			argv[argc++] = tail2[i];
 		argv[argc] = NULL;
-		status = run_compiler(job, dir, argv, out, sizeof out, why, sizeof why);
+		status = run_compiler(job, dir, argv, out, sizeof out, &got, why, sizeof why);
 	}
 	if (status == 0)
 		return true;
-	compile_filter(out, name, file, msg, msglen);
+	compile_filter(out, got, name, file, msg, msglen);
 	if (why[0]) {
 		size_t used = strlen(msg);
 		snprintf(msg + used, msglen - used, "%s\n", why);

@@ -47,13 +47,4 @@ bool compile_setup(const char *root, char *err, size_t errlen);
 bool compile_submission(const CompileJob *job, const char *file, const char *dir, char *msg,
                         size_t msglen);
 
-/*
- * compile_filter keeps of the compiler's output out only the lines that
- * name the submission (name, as the compiler saw it) or a tool, and the
- * source excerpts after the former, with name replaced by shown.  A pure
- * function, tested on its own.
- */
-void compile_filter(const char *out, const char *name, const char *shown, char *msg,
-                    size_t msglen);
-
 #endif

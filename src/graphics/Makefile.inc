@@ -144,6 +144,7 @@ CHECK_JUDGE_SOURCES = src/check/records.h src/check/records.c \
 	src/check/case.c src/check/seed.c \
 	src/check/report.h src/check/report.c src/check/escape.h src/check/escape.c \
 	src/check/scratch.h src/check/scratch.c \
+	src/check/compilemsg.h src/check/compilemsg.c \
 	src/check/kinds.h src/check/kindlist.c src/check/line.c src/check/circle.c src/check/ellipse.c \
 	src/check/fill.c src/check/values.c
 cglab_SOURCES += src/check/check.h src/check/check.c \
