@@ -5,8 +5,9 @@
 # JSON is valid UTF-8; every file is reported even when cglab starts with
 # SIGCHLD ignored; the build tree's headers are found beside ./cglab and
 # the installed ones under the configured includedir; under --unsafe a
-# program can signal only itself; a source holding a NUL is refused at
-# its line.  Prints "N passed, N failed".
+# program can signal only itself; with -j a report another hand wrote into
+# is refused; a source holding a NUL is refused at its line.  Prints "N
+# passed, N failed".
 . "$(dirname "$0")/harness.sh"
 srcdir=${top_srcdir:-.}
 builddir=${top_builddir:-.}
@@ -109,6 +110,34 @@ printf '#include <graphics.h>\n#include <stdlib.h>\nvoid draw_line(int a, int b,
 grep -q "crashed (SIGABRT) at step 1" "$tmp/abort" && ok "--unsafe: abort() still signals itself" ||
 	bad "--unsafe abort: $(cat "$tmp/abort")"
 
+# -j: a report file is copied only if it is cglab's (at most 256 KiB, no
+# control byte but tab and newline).  Under --unsafe a program reaches the
+# scratch directory: one appends 300 KiB to its file's report, one writes a
+# forged verdict with terminal controls and NULs past its end; each file is
+# reported as not checked, saying why, and the file after it as ever.
+for forge in huge garbage; do
+	"$CGLAB" --check line "$dir/line_report_$forge.c" "$dir/line_ok.c" -j 2 --unsafe --seed 0 \
+		>"$tmp/forge" 2>"$tmp/forge.err"
+	status=$?
+	size=$(cat "$tmp/forge" "$tmp/forge.err" | wc -c)
+	case $forge in
+	huge) why="its report is larger than any cglab writes (over 256 KiB): something else wrote into it" ;;
+	*) why="its report holds the byte 0x00 (at " ;;
+	esac
+	if [ "$status" -eq 2 ] && [ "$size" -lt 4000 ] && grep -qF "$why" "$tmp/forge" "$tmp/forge.err" &&
+		grep -qF "$dir/line_ok.c: PASS 48/48 cases" "$tmp/forge" && ! grep -q "$esc" "$tmp/forge" &&
+		! grep -q "line_report_$forge.c: PASS" "$tmp/forge"; then
+		ok "-j: a $forge report written into by the program is refused, saying why"
+	else
+		bad "-j, a $forge report (status $status, $size bytes): $(head -c 2000 "$tmp/forge" "$tmp/forge.err" | od -c | head -20)"
+	fi
+done
+# In the sandbox the scratch directory is out of their reach: both pass.
+"$CGLAB" --check line "$dir/line_report_huge.c" "$dir/line_report_garbage.c" -j 2 --seed 0 \
+	>"$tmp/forge" 2>&1
+status=$?
+[ "$status" -eq 0 ] && [ "$(grep -c ': PASS 48/48 cases$' "$tmp/forge")" -eq 2 ] &&
+	ok "-j in the sandbox: neither reaches its report" || bad "-j sandboxed (status $status): $(cat "$tmp/forge")"
 # A source holding a NUL byte is refused at its line, not compiled as another text.
 printf '#include <graphics.h>\nvoid draw_line(int a, int b, int c, int d)\n{ putpixel(a, b, 1);\0 }\n' \
 	>"$tmp/nul.c"

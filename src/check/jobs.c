@@ -1,8 +1,10 @@
 #include <errno.h>
+#include <fcntl.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,19 +27,92 @@ static void progress(int done, int n)
 	fflush(stderr);
 }
 
-/* Copies the file at path to out, then removes it; false when there is none. */
-static bool emit(const char *path, FILE *out)
+/*
+ * A report file is cglab's own text: at most REPORT_MAX bytes (a file's
+ * report is a few KiB: its cases' lines and 30 lines of the compiler's),
+ * no NUL and no control byte but tab and newline (escape.h writes every
+ * other visibly).  Anything else was not written by cglab alone: a program
+ * run with --unsafe can reach the scratch directory.
+ */
+enum { REPORT_MAX = 256 << 10 };
+
+/*
+ * Reads the report at path (never through a link, never a FIFO) into
+ * *text, *len bytes, and returns NULL; or returns why it is not a report,
+ * in why.  Reads at most REPORT_MAX + 1 bytes, whatever the file's size.
+ */
+static const char *take_report(const char *path, char **text, size_t *len, char *why,
+                               size_t whylen)
 {
-	FILE *f = fopen(path, "rb");
-	char buf[8192];
-	size_t k;
-	while (f && (k = fread(buf, 1, sizeof buf, f)) > 0)
-		fwrite(buf, 1, k, out);
-	if (f)
-		fclose(f);
-	remove(path);
-	fflush(out);
-	return f != NULL;
+	*text = NULL;
+	*len = 0;
+	int fd = open(path, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+	struct stat st;
+	if (fd < 0 || fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+		snprintf(why, whylen, "its report is %s the scratch directory",
+		         fd < 0 ? "missing from" : "not a file in");
+		if (fd >= 0)
+			close(fd);
+		return why;
+	}
+	char *buf = malloc(REPORT_MAX + 1);
+	size_t n = 0;
+	while (buf && n <= REPORT_MAX) {
+		ssize_t k = read(fd, buf + n, REPORT_MAX + 1 - n);
+		if (k < 0 && errno == EINTR)
+			continue;
+		if (k <= 0)
+			break;
+		n += (size_t)k;
+	}
+	close(fd);
+	const char *bad = NULL;
+	if (!buf)
+		bad = "cannot be read: out of memory";
+	else if (n > REPORT_MAX)
+		bad = "is larger than any cglab writes";
+	for (size_t i = 0; !bad && i < n; i++) {
+		unsigned char c = (unsigned char)buf[i];
+		if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
+			snprintf(why, whylen, "its report holds the byte 0x%02x (at %zu), which cglab "
+			         "never writes: something else wrote into it", c, i);
+			free(buf);
+			return why;
+		}
+	}
+	if (bad) {
+		snprintf(why, whylen, "its report %s (over %d KiB): something else wrote into it", bad,
+		         REPORT_MAX >> 10);
+		free(buf);
+		return why;
+	}
+	*text = buf;
+	*len = n;
+	return NULL;
+}
+
+/*
+ * Copies job i's reports to stdout and stderr, both or neither, and removes
+ * them; NULL, or why they are not reports (in why).
+ */
+static const char *emit(const char *out, const char *err, char *why, size_t whylen)
+{
+	char *text[2];
+	size_t len[2];
+	const char *gone = take_report(out, &text[0], &len[0], why, whylen);
+	if (!gone && (gone = take_report(err, &text[1], &len[1], why, whylen)))
+		free(text[0]);
+	if (!gone) {
+		fwrite(text[0], 1, len[0], stdout);
+		fwrite(text[1], 1, len[1], stderr);
+		fflush(stdout);
+		fflush(stderr);
+		free(text[0]);
+		free(text[1]);
+	}
+	remove(out);
+	remove(err);
+	return gone;
 }
 
 static void report_paths(const char *scratch, int i, char *out, char *err, size_t len)
@@ -103,7 +178,7 @@ int jobs_run(int n, int jobs, const char *scratch, JobFn fn, JobLostFn lost,
 		return jobs_run(n, 1, scratch, fn, lost, sep, ctx);
 	}
 	int started = 0, running = 0, done = 0, emitted = 0;
-	char out[600], err[600], why[200];
+	char out[600], err[600], why[200], unread[200];
 	fflush(stdout);
 	fflush(stderr);
 	while (emitted < n) {
@@ -134,9 +209,7 @@ int jobs_run(int n, int jobs, const char *scratch, JobFn fn, JobLostFn lost,
 			int s = 2;
 			if (!gone) {
 				s = WEXITSTATUS(status[i]);
-				if (!emit(out, stdout))
-					gone = "its report is missing from the scratch directory";
-				emit(err, stderr);
+				gone = emit(out, err, unread, sizeof unread);
 			} else {
 				remove(out);
 				remove(err);

@@ -16,7 +16,10 @@ typedef int (*JobFn)(void *ctx, int index, FILE *out, FILE *err);
 
 /*
  * A file whose process ended without its report (killed, or its report
- * could not be written): writes a report of status 2 saying why.
+ * could not be written) or with one that is not cglab's (over 256 KiB, or
+ * holding a control byte other than tab and newline, which the report
+ * never writes: a program run with --unsafe wrote into it): writes a
+ * report of status 2 saying why.
  */
 typedef void (*JobLostFn)(void *ctx, int index, FILE *out, FILE *err, const char *why);
 
