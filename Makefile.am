@@ -210,7 +210,10 @@ fuzz-seeds:
 ## the -j jobs it forks -- but not the sandboxes it starts (bwrap and what
 ## runs in them).  Valgrind writes to valgrind-check.PID.log, so that the
 ## suite's assertions on cglab's output hold, and its status 99 fails them;
-## tests/valgrind.supp names its false reports.
+## tests/valgrind.supp names its false reports.  A child that execs after
+## an error (a sandbox's, before bwrap) ends with the new program's status,
+## not 99: so the logs of every process are read too
+## (tools/valgrind-errors.sh), and any error in one fails the target.
 VALGRIND = valgrind --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite \
 	--show-leak-kinds=definite --quiet
 VALGRIND_CHECK = $(VALGRIND) --suppressions=$(abs_top_srcdir)/tests/valgrind.supp \
@@ -230,6 +233,8 @@ check-valgrind: all $(X_WINDOW_SUITES:=$(EXEEXT)) tests/libxfault.so
 		grep FAILED test_check-valgrind.log; cat valgrind-check.*.log; \
 		echo "check-valgrind: --check under valgrind failed (test_check-valgrind.log)" >&2; exit 1; }
 	@tail -n 1 test_check-valgrind.log
+	@$(SHELL) $(top_srcdir)/tools/valgrind-errors.sh valgrind-check.*.log || { \
+		echo "check-valgrind: valgrind reported an error in a process of --check (above)" >&2; exit 1; }
 	@echo "check-valgrind: a planted invalid read must turn it red"
 	@out=`CGLAB_WRAPPER="$(VALGRIND)" CGLAB_PLANT=invalid-read CK_RUN_CASE=depth24 \
 		tests/test_xmenu$(EXEEXT) 2>&1`; status=$$?; \
@@ -248,4 +253,4 @@ include bench/Makefile.inc
 EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md cglab.1.in \
 	tools/debian-deps.sh tools/screenshots.sh tools/fuzz.sh tools/soak.sh doc/screenshots \
 	tools/check-reproducible.sh tools/ci-variants.sh tools/same-pixels.sh doc/HACKING.md \
-	tests/valgrind.supp
+	tools/valgrind-errors.sh tests/valgrind.supp
