@@ -269,6 +269,25 @@ START_TEST(export_has_the_answers)
 }
 END_TEST
 
+/*
+ * A run of two billion steps (a script's line between far coordinates):
+ * the exercise starts on it and holds only the answers reached, where it
+ * once asked for all of them at once (48 GB, refused, or under the
+ * sanitizers a crash).  dx = 2 000 000 000, dy = 1: p0 = 2dy - dx < 0,
+ * straight on (1).
+ */
+START_TEST(exercise_on_a_run_of_billions_of_steps)
+{
+	const char *script = "click 1 -1000000000 300\nclick 1 1000000000 301\nkey e\nkey 1\n";
+	Canvas c;
+	App *a = lab_run("lines", script, &c);
+	status_has(a, "exercise: 1 of 1 right, 0 after a hint");
+	yours_is(a, 1999999999, "");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_exercise");
@@ -280,6 +299,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, stepper_held_while_asked);
 	tcase_add_test(t, new_run_and_labs_without_questions);
 	tcase_add_test(t, export_has_the_answers);
+	tcase_add_test(t, exercise_on_a_run_of_billions_of_steps);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -6,16 +6,41 @@
 #include "app/exercise_mode.h"
 #include "ui/keys.h"
 
+/*
+ * The answer of step j, for writing: the array grows (doubling, never past
+ * n) to hold it, the new answers open.  A run may have billions of steps
+ * (a line between far coordinates) of which a student answers a few, so
+ * the array holds only those reached.  NULL if memory runs out.
+ */
+static StepAnswer *answer_slot(ExerciseMode *e, int64_t j)
+{
+	if (j < e->cap)
+		return &e->answers[j];
+	int64_t cap = e->cap ? e->cap : e->n < 64 ? e->n : 64;
+	while (cap <= j)
+		cap = cap > e->n / 2 ? e->n : 2 * cap;
+	if ((uint64_t)cap > SIZE_MAX / sizeof *e->answers)
+		return NULL;
+	StepAnswer *grown = realloc(e->answers, (size_t)cap * sizeof *grown);
+	if (!grown)
+		return NULL;
+	memset(grown + e->cap, 0, (size_t)(cap - e->cap) * sizeof *grown); /* ANSWER_OPEN */
+	e->answers = grown;
+	e->cap = cap;
+	return &e->answers[j];
+}
+
 bool exmode_start(ExerciseMode *e, const char *run, int64_t n)
 {
 	exmode_stop(e);
-	if (n <= 0 || (uint64_t)n > SIZE_MAX / sizeof *e->answers)
+	if (n <= 0)
 		return false;
-	e->answers = calloc((size_t)n, sizeof *e->answers);
-	if (!e->answers)
-		return false;
-	e->on = true;
 	e->n = n;
+	if (!answer_slot(e, 0)) {
+		exmode_stop(e);
+		return false;
+	}
+	e->on = true;
 	snprintf(e->run, sizeof e->run, "%s", run);
 	return true;
 }
@@ -28,8 +53,9 @@ void exmode_stop(ExerciseMode *e)
 
 void exmode_give(ExerciseMode *e, int64_t j)
 {
-	if (e->on && j >= 0 && j < e->n)
-		e->answers[j].mark = ANSWER_GIVEN;
+	StepAnswer *a = e->on && j >= 0 && j < e->n ? answer_slot(e, j) : NULL;
+	if (a)
+		a->mark = ANSWER_GIVEN;
 }
 
 /* The value typed, if a whole integer was. */
@@ -89,9 +115,9 @@ static void step_text(const StepQuestion *q, char *buf, size_t len)
 bool exmode_answer(ExerciseMode *e, int64_t j, const StepQuestion *q, Point pixel,
                    const char *notes)
 {
-	if (!e->on || j < 0 || j >= e->n || e->answers[j].mark != ANSWER_OPEN)
+	StepAnswer *a = e->on && j >= 0 && j < e->n ? answer_slot(e, j) : NULL;
+	if (!a || a->mark != ANSWER_OPEN)
 		return false;
-	StepAnswer *a = &e->answers[j];
 	a->chosen = table_point(q, pixel);
 	int64_t v = 0;
 	a->typed = typed_value(e, &v);
@@ -214,8 +240,8 @@ static bool answered_row(Trace *t, int64_t k, TraceCell *cells)
 		return false;
 	TraceCell *c = &cells[n];
 	const ExerciseMode *e = w->e;
-	if (!e->on || k >= e->n)
-		return true;
+	if (!e->on || k >= e->cap)
+		return true; /* past the answers held: open */
 	const StepAnswer *a = &e->answers[k];
 	static const char *const word[] = {
 		[ANSWER_RIGHT] = "right", [ANSWER_RIGHT_TIE] = "right (tie)",

@@ -47,7 +47,8 @@ typedef struct {
 	bool on;
 	int64_t n;                    /* the run's steps */
 	char run[TRACE_TITLE_MAX];    /* the run's title: another run starts again */
-	StepAnswer *answers;          /* n of them */
+	StepAnswer *answers;          /* the first cap of the n steps' (the others are open): */
+	int64_t cap;                  /* grown as the steps are answered, not n at once */
 	bool hinted;                  /* the step asked now has had its hint */
 	bool typing;                  /* a value is being typed */
 	char typed[EXERCISE_TYPED_MAX];
