@@ -3,7 +3,9 @@
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <signal.h>
 #include <string.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -179,6 +181,7 @@ int jobs_run(int n, int jobs, const char *scratch, JobFn fn, JobLostFn lost,
 	}
 	int started = 0, running = 0, done = 0, emitted = 0;
 	char out[600], err[600], why[200], unread[200];
+	pid_t self = getpid();
 	fflush(stdout);
 	fflush(stderr);
 	while (emitted < n) {
@@ -186,8 +189,12 @@ int jobs_run(int n, int jobs, const char *scratch, JobFn fn, JobLostFn lost,
 			int i = started++;
 			report_paths(scratch, i, out, err, sizeof out);
 			pid_t p = fork();
-			if (p == 0)
+			if (p == 0) {
+				/* cglab killed, its file jobs die too, instead of running their cases on. */
+				if (prctl(PR_SET_PDEATHSIG, SIGKILL, 0, 0, 0) != 0 || getppid() != self)
+					_exit(REPORT_UNWAITED);
 				_exit(run_to_files(fn, ctx, i, out, err));
+			}
 			if (p < 0) { /* no process: this one does it */
 				status[i] = run_to_files(fn, ctx, i, out, err) << 8;
 				pid[i] = -1;

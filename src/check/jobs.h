@@ -6,7 +6,8 @@
  * at most N at once, its report written to files in the run's directory
  * and copied to stdout and stderr in the files' order, so the output is
  * the same for any N.  On a terminal a progress line on stderr counts the
- * files done.
+ * files done.  A file's process dies with cglab's (SIGKILL, its death
+ * signal), and its sandboxes with it.
  */
 
 #include <stdio.h>

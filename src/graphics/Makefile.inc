@@ -199,5 +199,7 @@ src/check/paths.inc: Makefile
 
 ## --check on correct, wrong, crashing and looping student files, and on
 ## hostile ones (tests/check/attacks/) against the sandbox.
-TESTS += tests/test_check.sh tests/test_check_attacks.sh tests/test_check_report.sh
-EXTRA_DIST += tests/test_check.sh tests/test_check_attacks.sh tests/test_check_report.sh tests/check
+TESTS += tests/test_check.sh tests/test_check_attacks.sh tests/test_check_report.sh \
+	tests/test_check_deathsig.sh
+EXTRA_DIST += tests/test_check.sh tests/test_check_attacks.sh tests/test_check_report.sh tests/check \
+	tests/test_check_deathsig.sh
