@@ -348,11 +348,16 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 	if (status == 0) {
 		argc = 0;
 		split(cc[1], argv, &argc);
-		/* The driver and the library are C, whichever compiler links. */
+		/*
+		 * The driver and the library are C, whichever compiler links; c++
+		 * given C sources no longer adds its own library (iostream's),
+		 * which is named before the maths library it needs.
+		 */
 		char *tail2[] = {inc, define, "-static", "-x", "c", drv, "-x", "c", lib, "-x", "c", con, "-x", "none",
-		                 "student.o", "-o", "program", "-lm"};
+		                 "student.o", "-o", "program", "-lstdc++", "-lm"};
 		for (size_t i = 0; i < sizeof tail2 / sizeof *tail2 && argc < MAX_WORDS - 1; i++)
-			argv[argc++] = tail2[i];
+			if (cxx || strcmp(tail2[i], "-lstdc++"))
+				argv[argc++] = tail2[i];
 		argv[argc] = NULL;
 		status = run_compiler(job, dir, argv, out, sizeof out, &got, why, sizeof why);
 	}
