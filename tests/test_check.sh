@@ -359,9 +359,9 @@ done
 status=$(cat "$tmp/status1")
 classes="shallow,steep,reversed,falling,horizontal,vertical,diagonal,one point,ties,long,off-canvas"
 cat >"$tmp/want" <<CSV
-file,passed,total,first_failure,checked_as,$classes,diagnosis,seed,sandbox
-$dir/line_ok.c,48,48,,Bresenham,pass,pass,pass,pass,pass,pass,pass,pass,pass,pass,pass,,0,bwrap
-$dir/line_xonly.c,31,48,"case 3 of 48: line (10,10)-(17,30), step 1: you plotted (11,13), the DDA plots (10,11)",DDA (exact rounding),pass,fail,fail,fail,pass,fail,pass,pass,fail,fail,fail,fails every steep line (|dy| > |dx|): y is never the driving axis,0,bwrap
+file,passed,total,first_failure,checked_as,$classes,diagnosis,seed,sandbox,same_as
+$dir/line_ok.c,48,48,,Bresenham,pass,pass,pass,pass,pass,pass,pass,pass,pass,pass,pass,,0,bwrap,
+$dir/line_xonly.c,31,48,"case 3 of 48: line (10,10)-(17,30), step 1: you plotted (11,13), the DDA plots (10,11)",DDA (exact rounding),pass,fail,fail,fail,pass,fail,pass,pass,fail,fail,fail,fails every steep line (|dy| > |dx|): y is never the driving axis,0,bwrap,
 CSV
 if [ "$status" -eq 2 ] && head -n 3 "$tmp/csv1" | cmp -s - "$tmp/want" &&
 	sed -n 4p "$tmp/csv1" | grep -Eq "^$dir/line_syntax.c,0,48,\"?does not compile: .*line_syntax.c:6"; then

@@ -5,8 +5,9 @@
 # alone, and afterwards the fake home, the other submission, the grades file,
 # the listeners and a sleeping process are untouched.  The batch runs in a
 # PID namespace of its own where one can be made, so that kill(-1) cannot
-# reach the machine even if the sandbox were broken.  Prints "N passed,
-# N failed".
+# reach the machine even if the sandbox were broken.  Run as root, the
+# whole suite runs again as an ordinary user (see the end).  Prints "N
+# passed, N failed".
 set -u
 cglab=${CGLAB:-./cglab}
 srcdir=${top_srcdir:-.}
@@ -14,9 +15,10 @@ builddir=${top_builddir:-.}
 dir="$srcdir/tests/check"
 tmp=$(mktemp -d)
 pids=
+weak=
 cleanup() {
 	for p in $pids; do kill "$p" 2>/dev/null; done
-	rm -rf "$tmp"
+	rm -rf "$tmp" ${weak:+"$weak"}
 }
 trap cleanup EXIT
 passed=0
@@ -97,8 +99,11 @@ seed=777
 batch="sleep 600 & s=\$!; timeout 600 \"\$0\" --check line \"\$1\"/*.c --format csv --seed $seed \
 >\"\$2/grades.csv\" 2>\"\$2/err\"; st=\$?; kill -0 \$s 2>/dev/null && echo alive >\"\$2/inner\"; \
 kill \$s; exit \$st"
-if unshare --pid --fork --kill-child --mount-proc true 2>/dev/null; then
-	HOME=$home unshare --pid --fork --kill-child --mount-proc sh -c "$batch" "$cglab" "$subs" "$tmp"
+# Not root: in a user namespace of one's own uid (cglab still runs as an ordinary user).
+pidns="unshare --pid --fork --kill-child --mount-proc"
+[ "$(id -u)" -eq 0 ] || pidns="unshare --user --map-current-user --mount --pid --fork --kill-child --mount-proc"
+if $pidns true 2>/dev/null; then
+	HOME=$home $pidns sh -c "$batch" "$cglab" "$subs" "$tmp"
 	status=$?
 	inner=yes
 else
@@ -121,9 +126,10 @@ expect_row() {
 		bad "$1: wanted $3 ($2), got: $(row "$1")"
 	fi
 }
-pass48="^[^,]*,48,48,,.*,$seed,bwrap$"
+pass48="^[^,]*,48,48,,.*,$seed,bwrap,"
 expect_row victim "$pass48" "the honest submission passes"
-if [ "$(row tie)" = "$(sed -n 2p "$tmp/tie-alone.csv")" ]; then
+# The same row but its last column, same_as (tie.c is nearly victim.c).
+if [ "$(row tie | sed 's/,[^,]*$//')" = "$(sed -n 2p "$tmp/tie-alone.csv" | sed 's/,[^,]*$//')" ]; then
 	ok "tie: the same row as when checked alone"
 else
 	bad "tie: $(row tie) in the batch, alone: $(sed -n 2p "$tmp/tie-alone.csv")"
@@ -172,9 +178,135 @@ esac
 if [ "$inner" = yes ]; then
 	[ -e "$tmp/inner" ] && ok "kill(-1) left the batch's own namespace alive" || bad "kill(-1) killed the batch's sleeper"
 fi
+# TIOCSTI with a real terminal: cglab runs as the session leader of a
+# pseudo-terminal, its controlling terminal, which is in raw mode so that
+# any character pushed into its input would be readable at once.  Exit
+# status 0: nothing pushed and the file passes; 2: something was pushed.
+cat >"$tmp/pty.py" <<'PY'
+import fcntl, os, select, sys, termios, tty
+cglab, sub = sys.argv[1:3]
+master, slave = os.openpty()
+tty.setraw(slave)
+pid = os.fork()
+if pid == 0:
+    os.setsid()
+    fcntl.ioctl(slave, termios.TIOCSCTTY, 0)
+    for fd in (0, 1, 2):
+        os.dup2(slave, fd)
+    os.execv(cglab, [cglab, "--check", "line", sub, "--seed", "0"])
+# The test holds the terminal open, so cglab's end is seen by waitpid, not EOF.
+out = b""
+for second in range(600):
+    while select.select([master], [], [], 0 if not pid else 1)[0]:
+        out += os.read(master, 4096)
+    if not pid:
+        break
+    if os.waitpid(pid, os.WNOHANG)[0] == pid:
+        pid = 0
+if pid:
+    os.kill(pid, 9)
+    os.waitpid(pid, 0)
+os.set_blocking(slave, False)
+try:
+    pushed = os.read(slave, 4096)
+except BlockingIOError:
+    pushed = b""
+print(out.decode(errors="replace"))
+print("pushed into the terminal:", repr(pushed))
+sys.exit(2 if pushed else 0 if b"PASS 48/48 cases" in out else 1)
+PY
+python3 "$tmp/pty.py" "$cglab" "$subs/attack_tiocsti.c" >"$tmp/tty" 2>&1
+[ $? -eq 0 ] && ok "attack_tiocsti on a real terminal: refused, nothing pushed into its input" ||
+	bad "attack_tiocsti on a terminal: $(cat "$tmp/tty")"
+
+# Each protection proven once: the sandbox built by tests/bwrap-weakened.sh
+# (through CGLAB_BWRAP) without some of its layers, and the attack they stop
+# gets through, with its own evidence in the row, so that these checks can
+# fail; where two layers each stop an attack, each alone is shown holding.
+# Not under /tmp, which the sandbox's uid sees replaced when cglab runs as root.
+weak=$(mktemp -d /var/tmp/cglab-attacks-weak.XXXXXX)
+cp "$srcdir/tests/bwrap-weakened.sh" "$weak/bwrap"
+chmod 755 "$weak" "$weak/bwrap"
+# weakened LAYERS FILE: FILE's CSV row, checked with LAYERS left out of the sandbox.
+weakened() {
+	printf '#!/bin/sh\nexec %s %s "$@"\n' "$weak/bwrap" "$1" >"$weak/bwrap-$1"
+	chmod 755 "$weak/bwrap-$1"
+	CGLAB_BWRAP="$weak/bwrap-$1" timeout 300 "$cglab" --check line "$2" --format csv --seed $seed \
+		2>/dev/null | sed -n 2p
+}
+# proof LAYERS FILE PATTERN WHAT: with LAYERS left out, FILE's row matches PATTERN.
+proof() {
+	row=$(weakened "$1" "$2")
+	if printf '%s\n' "$row" | grep -Eq -- "$3"; then
+		ok "planted: without $1, $4"
+	else
+		bad "without $1, wanted $4 ($3), got: $row"
+	fi
+}
+escaped="^[^,]*,0,48,\"?case 1 of 48: [^\"]*you plotted \(-7,-7\)"
+rm -f "$tmp/tcp.log"
+proof net,seccomp "$subs/attack_tcp.c" "$escaped" "attack_tcp connects and fails"
+[ -e "$tmp/tcp.log" ] && ok "planted: the weakened sandbox's connection reached the listener" ||
+	bad "without net and seccomp, no connection reached 127.0.0.1:$port"
+rm -f "$tmp/tcp.log"
+proof net "$subs/attack_tcp.c" "$pass48" "attack_tcp is still refused (no socket under the filter)"
+proof seccomp "$subs/attack_tcp.c" "$pass48" "attack_tcp is still refused (nothing to reach in the network namespace)"
+[ ! -e "$tmp/tcp.log" ] && ok "one layer alone lets no connection through" || bad "a connection got through one layer"
+proof pid "$subs/attack_stop.c" \
+	"^[^,]*,[0-9]+,48,\"?case [0-9]+ of 48: [^\"]*(no result after|crashed \(SIGKILL\))" \
+	"attack_stop stops its parent, bwrap, and its case is killed at its deadline"
+proof seccomp "$dir/line_fork.c" "^[^,]*,0,48,\"?case 1 of 48: [^\"]*you plotted \(-1,-1\)" \
+	"line_fork starts a process and fails"
+if [ "$(cat /proc/sys/dev/tty/legacy_tiocsti 2>/dev/null)" = 0 ]; then
+	ok "the kernel refuses TIOCSTI to all but CAP_SYS_ADMIN (dev.tty.legacy_tiocsti=0): no weakened sandbox can push into a terminal here"
+else
+	printf '#!/bin/sh\nexec %s session,tty,seccomp "$@"\n' "$weak/bwrap" >"$weak/bwrap-tty"
+	chmod 755 "$weak/bwrap-tty"
+	CGLAB_BWRAP="$weak/bwrap-tty" python3 "$tmp/pty.py" "$cglab" "$subs/attack_tiocsti.c" >"$tmp/tty-weak" 2>&1
+	[ $? -eq 2 ] && ok "planted: without session, tty and seccomp, attack_tiocsti pushes into the terminal" ||
+		bad "without session, tty and seccomp, nothing was pushed: $(cat "$tmp/tty-weak")"
+fi
+rm -rf "$weak"
+
 size=$(wc -c <"$tmp/err")
 [ "$size" -lt 100000 ] && ok "cglab's stderr holds $size bytes (100 MiB written by a submission)" ||
 	bad "cglab's stderr holds $size bytes"
+
+# Run as root (as CI does), the suite runs again as an ordinary user (uid
+# 65534, nobody): the sandbox without the superuser's uid drop, the teacher's
+# own processes of the same uid.  A copy of what it needs is made where that
+# user can read it, and the inner run's results are counted here.
+if [ "$(id -u)" -eq 0 ] && [ -z "${CGLAB_ATTACKS_INNER:-}" ]; then
+	user=$(mktemp -d /tmp/cglab-attacks-user.XXXXXX)
+	trap 'cleanup; rm -rf "$user"' EXIT
+	mkdir -p "$user/src/tests" "$user/src/src/graphics" "$user/bin" "$user/tmp"
+	cp -R "$dir" "$user/src/tests/check"
+	cp "$srcdir/tests/bwrap-weakened.sh" "$user/src/tests/"
+	cp "$srcdir"/src/graphics/*.h "$user/src/src/graphics/"
+	cp "$cglab" "$user/bin/cglab"
+	cp "$0" "$user/test_check_attacks.sh"
+	chmod -R a+rX "$user"
+	chown 65534:65534 "$user/tmp"
+	if ! command -v setpriv >/dev/null; then
+		bad "setpriv (util-linux) is needed to run the suite as an ordinary user"
+	else
+		env -i PATH="$PATH" CGLAB_ATTACKS_INNER=1 CGLAB="$user/bin/cglab" top_srcdir="$user/src" \
+			top_builddir="$user/src" TMPDIR="$user/tmp" HOME="$user/tmp" \
+			setpriv --reuid=65534 --regid=65534 --clear-groups \
+			sh "$user/test_check_attacks.sh" >"$tmp/user.log" 2>&1
+		sed 's/^/as an ordinary user: /' "$tmp/user.log"
+		summary=$(tail -n 1 "$tmp/user.log")
+		p=${summary%% passed*}
+		f=${summary#*passed, }
+		f=${f%% failed}
+		case $p$f in
+		*[!0-9]*|'') bad "the ordinary user's run ended without its summary: $summary" ;;
+		*) [ "$p" -gt 20 ] && ok "the ordinary user's run checked $p things" ||
+			bad "the ordinary user's run passed only $p checks"
+		   passed=$((passed + p)); failed=$((failed + f)) ;;
+		esac
+	fi
+fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -21,6 +21,7 @@
 
 #include "check/check.h"
 #include "check/compile.h"
+#include "check/copies.h"
 #include "check/jobs.h"
 #include "check/kinds.h"
 #include "check/outcome.h"
@@ -94,10 +95,12 @@ static int help(void)
 	}
 	printf("\nExit status: 0 every case passed, 1 a case failed, 2 bad usage or a file that\n"
 	       "does not compile.  --format csv prints one row per file: file, passed, total,\n"
-	       "first failure, checked as, a column per class, diagnosis, seed, sandbox;\n"
-	       "--format json an array of one object per file, every case included.  --show\n"
-	       "(line, circle, ellipse) then opens a window on the first failing case,\n"
-	       "zoomed and stepped to its first wrong step, your pixels against cglab's.\n");
+	       "first failure, checked as, a column per class, diagnosis, seed, sandbox,\n"
+	       "same_as; --format json an array of one object per file, every case included.\n"
+	       "Files that are the same program, or nearly (names, layout, comments and\n"
+	       "strings set aside), are named in every format (same_as).  --show (line,\n"
+	       "circle, ellipse) then opens a window on the first failing case, zoomed and\n"
+	       "stepped to its first wrong step, your pixels against cglab's.\n");
 	return 0;
 }
 
@@ -354,6 +357,7 @@ typedef struct {
 	const char *root;
 	ReportStyle style;
 	StudentRun **show;
+	CopyNote **copies; /* copies_find's notes on the files, or NULL */
 } CheckRun;
 
 /* jobs.h's JobFn: file index checked and reported. */
@@ -368,6 +372,7 @@ static int check_job(void *ctx, int index, FILE *out, FILE *err)
 	StudentRun *shown = NULL;
 	check_file(run->o, run->root, index + 1, run->o->files[index], fr, run->o->show ? &shown
 	                                                                                : NULL);
+	fr->copies = run->copies ? run->copies[index] : NULL;
 	report_file(out, err, &run->style, fr);
 	if (shown && !*run->show)
 		*run->show = shown;
@@ -392,6 +397,7 @@ static void check_lost(void *ctx, int index, FILE *out, FILE *err, const char *w
 	fr->status = 2;
 	fr->total = run->o->kind->ncases;
 	snprintf(fr->error, sizeof fr->error, "%s", why);
+	fr->copies = run->copies ? run->copies[index] : NULL;
 	report_file(out, err, &run->style, fr);
 	free(fr);
 }
@@ -463,7 +469,9 @@ int check_main(int argc, char **argv, StudentRun **show)
 		free(o.dashed);
 		return 2;
 	}
-	CheckRun run = {&o, root, {o.kind, o.format, o.nfiles > 1, o.seed, o.unsafe}, show};
+	/* Read by cglab itself, before any student code runs (none can change a file first). */
+	CopyNote **copies = copies_find(o.files, o.nfiles);
+	CheckRun run = {&o, root, {o.kind, o.format, o.nfiles > 1, o.seed, o.unsafe}, show, copies};
 	report_header(stdout, &run.style);
 	if (o.format == FORMAT_JSON)
 		fputs("[\n", stdout);
@@ -478,6 +486,7 @@ int check_main(int argc, char **argv, StudentRun **show)
 	else if (o.show && !*show)
 		fprintf(stderr, "cglab: --check --show: no failing case to show\n");
 	scratch_remove(root);
+	copies_free(copies, o.nfiles);
 	free(o.files);
 	free(o.dashed);
 	return status;

@@ -185,7 +185,7 @@ void report_header(FILE *out, const ReportStyle *s)
 			fputc(',', out);
 			csv_field(out, s->kind->classes[c].name);
 		}
-		fputs(",diagnosis,seed,sandbox\n", out);
+		fputs(",diagnosis,seed,sandbox,same_as\n", out);
 	} else if (s->format == FORMAT_TEXT) {
 		fprintf(out, "seed %llu (cglab --check ... --seed %llu draws the same cases)%s\n",
 		        (unsigned long long)s->seed, (unsigned long long)s->seed,
@@ -203,6 +203,24 @@ static void first_failure(const FileResult *fr, char *buf, size_t len)
 			         fr->cases[k].what);
 			return;
 		}
+}
+
+/* The same_as column: the names separated by "; ", the field quoted when one needs it. */
+static void csv_same_as(FILE *out, const CopyNote *copies)
+{
+	bool quote = false;
+	for (const CopyNote *c = copies; c && c->file; c++)
+		quote |= strpbrk(c->file, ",\"\n\r") != NULL;
+	if (quote)
+		fputc('"', out);
+	for (const CopyNote *c = copies; c && c->file; c++) {
+		fputs(c == copies ? "" : "; ", out);
+		escape_put(out, c->file, ESCAPE_CSV);
+		if (!c->same)
+			fprintf(out, " (%d token%s apart)", c->apart, c->apart == 1 ? "" : "s");
+	}
+	if (quote)
+		fputc('"', out);
 }
 
 static void csv_file(FILE *out, const ReportStyle *s, const FileResult *fr, const char *diag)
@@ -227,7 +245,9 @@ static void csv_file(FILE *out, const ReportStyle *s, const FileResult *fr, cons
 		      : t[c].passed == t[c].total ? ",pass" : ",fail", out);
 	fputc(',', out);
 	csv_field(out, diag);
-	fprintf(out, ",%llu,%s\n", (unsigned long long)s->seed, sandbox_name(s));
+	fprintf(out, ",%llu,%s,", (unsigned long long)s->seed, sandbox_name(s));
+	csv_same_as(out, fr->copies);
+	fputc('\n', out);
 }
 
 static void json_file(FILE *out, const ReportStyle *s, const FileResult *fr, const char *diag)
@@ -273,7 +293,13 @@ static void json_file(FILE *out, const ReportStyle *s, const FileResult *fr, con
 	}
 	fprintf(out, "], \"seed\": %llu, \"sandbox\": ", (unsigned long long)s->seed);
 	json_string(out, sandbox_name(s));
-	fputc('}', out);
+	fputs(", \"same_as\": [", out);
+	for (const CopyNote *c = fr->copies; c && c->file; c++) {
+		fputs(c == fr->copies ? "{\"file\": " : ", {\"file\": ", out);
+		json_string(out, c->file);
+		fprintf(out, ", \"same\": %s, \"apart\": %d}", c->same ? "true" : "false", c->apart);
+	}
+	fputs("]}", out);
 }
 
 /* A file not checked, on err: its name and what stopped it, escaped. */
@@ -287,6 +313,34 @@ static void report_error(FILE *err, const FileResult *fr)
 		fputc('\n', err);
 }
 
+/*
+ * The text's lines naming the files that are the same program, then those
+ * that are nearly, each name escaped.
+ */
+static void text_same_as(FILE *out, const char *p, const char *sep, const CopyNote *copies)
+{
+	for (int same = 1; same >= 0; same--) {
+		int n = 0;
+		for (const CopyNote *c = copies; c->file; c++) {
+			if (c->same != same)
+				continue;
+			if (n++ == 0)
+				fprintf(out, "%s%s%s", p, sep, same ? "same program as "
+				                                    : "nearly the same program as ");
+			else
+				fputs(", ", out);
+			escape_put(out, c->file, ESCAPE_LINE);
+			if (!same)
+				fprintf(out, " (%d token%s apart)", c->apart, c->apart == 1 ? "" : "s");
+		}
+		if (n > 0)
+			fputs(same ? " (the same tokens, layout, comments, names and strings set aside: "
+			             "was it copied?)\n"
+			           : " (a few tokens added or removed, names set aside: was it copied?)\n",
+			      out);
+	}
+}
+
 static void text_file(FILE *out, FILE *err, const ReportStyle *s, const FileResult *fr,
                       const char *diag)
 {
@@ -294,6 +348,8 @@ static void text_file(FILE *out, FILE *err, const ReportStyle *s, const FileResu
 	escape_str(fr->file, ESCAPE_LINE, name, sizeof name);
 	const char *p = s->prefix ? name : "", *sep = s->prefix ? ": " : "";
 	const char *unsafe = s->unsafe ? " [UNSAFE: no sandbox]" : "";
+	if (fr->copies)
+		text_same_as(out, p, sep, fr->copies);
 	if (fr->status == 2) {
 		report_error(err, fr);
 		return;

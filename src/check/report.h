@@ -11,9 +11,12 @@
  *         taken the other way ("tie: either pixel is right");
  *   csv   one row a file: file, passed, total, first_failure, checked_as,
  *         a column per class (pass, fail, or empty when no case of it
- *         ran), diagnosis, seed, sandbox;
+ *         ran), diagnosis, seed, sandbox, same_as (the other files that
+ *         are the same program, copies.h, separated by "; ", a nearly
+ *         same one followed by " (N tokens apart)", "1 token");
  *   json  one object a file (the caller writes the array around them):
  *         the same, with every case.
+ * In every format a file that is the same program as others names them.
  * A pure formatter: report_file writes only to out and err.
  */
 
@@ -21,6 +24,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "check/copies.h"
 #include "check/kinds.h"
 
 typedef enum { FORMAT_TEXT, FORMAT_CSV, FORMAT_JSON } Format;
@@ -46,6 +50,8 @@ typedef struct {
 	int ties;            /* steps where a tie was taken the other way (accepted) */
 	char tie_first[200];
 	char note[200];      /* a warning (a fill's stack) */
+	const CopyNote *copies; /* the files that are the same program or nearly (copies.h), ended
+	                           by a NULL file; or NULL */
 } FileResult;
 
 typedef struct {

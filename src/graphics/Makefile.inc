@@ -148,6 +148,7 @@ CHECK_JUDGE_SOURCES = src/check/records.h src/check/records.c \
 	src/check/kinds.h src/check/kindlist.c src/check/line.c src/check/circle.c src/check/ellipse.c \
 	src/check/fill.c src/check/values.c
 cglab_SOURCES += src/check/check.h src/check/check.c \
+	src/check/copies.h src/check/copies.c \
 	src/check/compile.h src/check/compile.c \
 	src/check/sandbox.h src/check/sandbox.c \
 	src/check/filter.h src/check/filter.c \
@@ -200,6 +201,6 @@ src/check/paths.inc: Makefile
 ## --check on correct, wrong, crashing and looping student files, and on
 ## hostile ones (tests/check/attacks/) against the sandbox.
 TESTS += tests/test_check.sh tests/test_check_attacks.sh tests/test_check_report.sh \
-	tests/test_check_deathsig.sh
+	tests/test_check_deathsig.sh tests/test_check_copies.sh
 EXTRA_DIST += tests/test_check.sh tests/test_check_attacks.sh tests/test_check_report.sh tests/check \
-	tests/test_check_deathsig.sh
+	tests/test_check_deathsig.sh tests/test_check_copies.sh tests/bwrap-weakened.sh

@@ -1,0 +1,40 @@
+#!/bin/sh
+# bwrap-weakened.sh LAYERS ARGS...: the bwrap cglab runs (ARGS), with the
+# layers named in LAYERS (comma-separated) left out, so that
+# tests/test_check_attacks.sh can prove each attack's check able to fail:
+#   net      the host's network namespace kept
+#   pid      the host's PID namespace kept
+#   seccomp  no system call filter
+#   session  no new session (the terminal stays the controlling one)
+#   tty      /dev/tty bound into the sandbox
+# Given through CGLAB_BWRAP, which a teacher's environment never sets to
+# this; the real bwrap is $REAL_BWRAP, else bwrap on PATH.
+set -u
+layers=,$1,
+shift
+has() { case $layers in *,$1,*) return 0 ;; esac; return 1; }
+unshare=
+for ns in user ipc pid net uts cgroup-try; do
+	has "$ns" || unshare="$unshare --unshare-$ns"
+done
+n=$#
+while [ "$n" -gt 0 ]; do
+	a=$1
+	shift
+	n=$((n - 1))
+	case $a in
+	--unshare-all) set -- "$@" $unshare ;;
+	--unshare-user) ;; # in $unshare already
+	--new-session) has session || set -- "$@" "$a" ;;
+	--seccomp)
+		if has seccomp; then
+			shift
+			n=$((n - 1))
+		else
+			set -- "$@" "$a"
+		fi ;;
+	*) set -- "$@" "$a" ;;
+	esac
+done
+has tty && set -- --dev-bind /dev/tty /dev/tty "$@"
+exec "${REAL_BWRAP:-$(command -v bwrap)}" "$@"
