@@ -8,8 +8,14 @@
 set -u
 : "${top_srcdir:=.}" "${top_builddir:=.}"
 so=$top_builddir/.libs/libcglab-graphics.so
+# Configured --disable-shared (libtool's record names no shared library):
+# there is no PLT to go through, and nothing to check.
+if test -z "$(sed -n "s/^library_names='\([^']\)/\1/p" "$top_builddir/libcglab-graphics.la")"; then
+	echo "no shared library configured (--disable-shared): no PLT to check"
+	exit 0
+fi
 if test ! -f "$so"; then
-	echo "no shared library $so (configured --disable-shared?)" >&2
+	echo "no shared library $so, although libtool built one" >&2
 	exit 1
 fi
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/graphics-plt.XXXXXX") || exit 99
