@@ -59,23 +59,36 @@ typedef struct {
 
 static VClock vc = {.lock = PTHREAD_MUTEX_INITIALIZER};
 
-/* Writes rgb to path: PNG when the name ends in .png, binary PPM otherwise. */
-static bool ends_in_png(const char *path);
+static bool ends_in_png(const char *path)
+{
+	size_t n = strlen(path);
+	return n >= 4 && strcmp(path + n - 4, ".png") == 0;
+}
 
+/*
+ * Writes rgb to path as a PNG: the animation of the frames shown (the last
+ * lasting until now) with rgb its still image when animated, else rgb alone.
+ */
+static bool write_png(const char *path, const Canvas *rgb, bool animated)
+{
+	FILE *f = fopen(path, "wb");
+	char err[256] = "";
+	bool ok = f && (animated ? apngout_write(f, &vc.anim, rgb, vc.now_ms, err, sizeof err)
+	                         : pngout_write(f, rgb, NULL, 0, err, sizeof err));
+	if (f && fclose(f) != 0 && ok) {
+		snprintf(err, sizeof err, "%s", strerror(errno));
+		ok = false;
+	}
+	if (!ok)
+		fprintf(stderr, "graphics: cannot write %s: %s\n", path, f ? err : strerror(errno));
+	return ok;
+}
+
+/* Writes rgb to path: PNG when the name ends in .png, binary PPM otherwise. */
 static bool write_picture(const char *path, const Canvas *rgb)
 {
-	if (ends_in_png(path)) {
-		FILE *f = fopen(path, "wb");
-		char err[256] = "";
-		bool ok = f && pngout_write(f, rgb, NULL, 0, err, sizeof err);
-		if (f && fclose(f) != 0 && ok) {
-			snprintf(err, sizeof err, "%s", strerror(errno));
-			ok = false;
-		}
-		if (!ok)
-			fprintf(stderr, "graphics: cannot write %s: %s\n", path, f ? err : strerror(errno));
-		return ok;
-	}
+	if (ends_in_png(path))
+		return write_png(path, rgb, false);
 	PpmStatus s = ppm_save(path, rgb);
 	if (s != PPM_OK)
 		fprintf(stderr, "graphics: cannot write %s: %s\n", path, ppm_strerror(s));
@@ -86,27 +99,6 @@ static bool write_picture(const char *path, const Canvas *rgb)
 static size_t canvas_bytes(const Canvas *c)
 {
 	return (size_t)c->stride * (size_t)c->height * sizeof *c->pixels;
-}
-
-static bool ends_in_png(const char *path)
-{
-	size_t n = strlen(path);
-	return n >= 4 && strcmp(path + n - 4, ".png") == 0;
-}
-
-/* Writes the animation to path, rgb its still image, the last frame lasting until now. */
-static bool write_animation(const char *path, const Canvas *rgb)
-{
-	FILE *f = fopen(path, "wb");
-	char err[256] = "";
-	bool ok = f && apngout_write(f, &vc.anim, rgb, vc.now_ms, err, sizeof err);
-	if (f && fclose(f) != 0 && ok) {
-		snprintf(err, sizeof err, "%s", strerror(errno));
-		ok = false;
-	}
-	if (!ok)
-		fprintf(stderr, "graphics: cannot write %s: %s\n", path, f ? err : strerror(errno));
-	return ok;
 }
 
 /* vc.rgb becomes the last frame shown, in the palette it was shown in (the lock held). */
@@ -123,7 +115,7 @@ static void shown_to_rgb(void)
 static bool write_output(const char *path)
 {
 	if (vc.animating && vc.anim.count >= 2)
-		return write_animation(path, &vc.rgb);
+		return write_png(path, &vc.rgb, true);
 	return write_picture(path, &vc.rgb);
 }
 
