@@ -47,6 +47,8 @@ UNIT_SUITES += tests/test_tableview
 UNIT_SUITES += tests/test_exercise
 ## The exercise mode in the window's labs, driven by event scripts.
 UNIT_SUITES += tests/test_lab_exercise
+## Typed inputs draw what the clicks giving the same values draw.
+UNIT_SUITES += tests/test_lab_typed
 ## The canvas suite again, on a canvas built without its run-time-chosen
 ## AVX2 span fill, so that the baseline paths are tested on every processor.
 UNIT_SUITES += tests/test_canvas_baseline

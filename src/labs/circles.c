@@ -25,6 +25,7 @@
 #include "ui/grow.h"
 #include "labs/lab.h"
 #include "ui/plane.h"
+#include "ui/prompt.h"
 #include "ui/question.h"
 #include "ui/runview.h"
 #include "ui/theme.h"
@@ -33,6 +34,7 @@
 /* Notes for the help overlay, below the table of keys. */
 static const char help[] =
 	"Click the centre; drag, or click again, for the radius.  Escape cancels.\n"
+	"Type centre and radius (t) takes x y r in lab coordinates instead.\n"
 	"With All quadrants the object is drawn at (x, y), (-x, y), (x, -y), (-x, -y).\n"
 	"Show octant marks the pixels the algorithm computes; symmetry gives the rest.\n"
 	"Bresenham circle: d_0 = 3 - 2r; since d = 2p + 1 it always picks the same\n"
@@ -61,6 +63,7 @@ typedef struct {
 	bool done; /* the last input completed an action (Undo takes it back) */
 	int algo;        /* 0 the midpoint circle, 1 Bresenham's circle */
 	StudentRun *shown; /* a --check case shown instead of the objects until Clear, or NULL */
+	Prompt prompt; /* Type centre and radius: x y r */
 } Circles;
 
 static const char *const kind_names[] = {"circle", "triangle with circles", "concentric circles"};
@@ -97,18 +100,49 @@ static int radius_to(Point c, Point p)
 	return r > 1e9 ? 1000000000 : (int)r;
 }
 
-static void place(Circles *s)
+/* Adds the current object at centre with radius r. */
+static void place_at(Circles *s, Point centre, int r)
 {
 	Object *o = lab_grow(s->objects, &s->cap, s->n, sizeof *o);
 	if (o) {
 		s->objects = o;
-		s->objects[s->n++] = (Object){s->kind, s->centre, radius_to(s->centre, s->view.pointer),
-		                              s->quadrants, s->filled, s->algo == 1};
+		s->objects[s->n++] = (Object){s->kind, centre, r, s->quadrants, s->filled, s->algo == 1};
 		s->done = true;
 	} else {
 		s->refused = "out of memory: object refused";
 	}
 	s->placing = s->dragging = false;
+}
+
+/* The object at the clicked centre, its radius to the pointer. */
+static void place(Circles *s)
+{
+	place_at(s, s->centre, radius_to(s->centre, s->view.pointer));
+}
+
+/* Type centre and radius: the object the clicks on those lab pixels would draw. */
+static void type_circle(void *self, int unused)
+{
+	Circles *s = self;
+	(void)unused;
+	s->placing = s->dragging = false;
+	prompt_open(&s->prompt, "Centre x y and radius r:", 3, 0);
+}
+
+static bool typed_circle(void *self, Prompt *p)
+{
+	Circles *s = self;
+	if (s->shown) {
+		snprintf(p->error, sizeof p->error, "a --check case is shown: Clear it first");
+		return false;
+	}
+	int v[3];
+	if (!prompt_whole(p, 0, 2, -PROMPT_COORD_MAX, PROMPT_COORD_MAX, "x y", v) ||
+	    !prompt_whole(p, 2, 1, 0, PROMPT_COORD_MAX, "r", v + 2))
+		return false;
+	s->refused = NULL;
+	place_at(s, (Point){v[0], v[1]}, v[2]);
+	return true;
 }
 
 /* The lab's menu and keys, one row an item; rows alike by design (choice.h). */
@@ -123,6 +157,8 @@ static const Choice menu[] = {
 	SEPARATOR,
 	{"Midpoint circle", 'm', 0, RADIO(Circles, algo, 0)},
 	{"Bresenham circle", 'b', 0, RADIO(Circles, algo, 1)},
+	SEPARATOR,
+	{"Type centre and radius", 't', 0, ACTION(type_circle, 0)},
 };
 
 static bool press(void *self, int x, int y)
@@ -158,6 +194,10 @@ static bool on_key(void *self, unsigned key, unsigned mods)
 {
 	Circles *s = self;
 	(void)mods;
+	if (s->prompt.active) {
+		prompt_answer(&s->prompt, key, typed_circle, s);
+		return true;
+	}
 	if (key != KEY_ESCAPE || !s->placing)
 		return false;
 	s->placing = s->dragging = false;
@@ -171,6 +211,7 @@ static bool clear(void *self)
 	s->shown = NULL;
 	s->n = 0;
 	s->placing = s->dragging = false;
+	s->prompt.active = false;
 	return true;
 }
 
@@ -278,7 +319,14 @@ static void draw_objects(Circles *s, Canvas *c, bool without_last)
 
 static void draw(void *self, Canvas *c)
 {
-	draw_objects(self, c, false);
+	Circles *s = self;
+	draw_objects(s, c, false);
+	prompt_draw(&s->prompt, c);
+}
+
+static bool captures_keys(const void *self)
+{
+	return ((const Circles *)self)->prompt.active;
 }
 
 static const char *refusal(const void *self)
@@ -289,7 +337,7 @@ static const char *refusal(const void *self)
 static LabProgress progress(void *self)
 {
 	Circles *s = self;
-	return lab_progress(&s->done, !s->placing);
+	return lab_progress(&s->done, !s->placing && !s->prompt.active);
 }
 
 static void status(const void *self, char *buf, size_t len)
@@ -303,8 +351,10 @@ static void status(const void *self, char *buf, size_t len)
 		         algo, kind_names[s->kind], s->centre.x, s->centre.y, radius_to(s->centre, s->view.pointer),
 		         s->view.pointer.x, s->view.pointer.y);
 	else
-		snprintf(buf, len, "%s, %s | (%d, %d) | click a centre", algo, kind_names[s->kind],
-		         s->view.pointer.x, s->view.pointer.y);
+		snprintf(buf, len, "%s, %s | (%d, %d) | %s", algo, kind_names[s->kind],
+		         s->view.pointer.x, s->view.pointer.y,
+		         s->prompt.active ? "type the centre and radius; Enter draws, Escape cancels"
+		                          : "click a centre");
 }
 
 /*
@@ -467,7 +517,7 @@ const Lab lab_circles = {
 	.number = 3, .name = "circles", .title = "Circles",
 	.summary = "The midpoint circle with 8-way symmetry, and objects drawn in all quadrants.",
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .press = press, .release = release,
-	.key = on_key, .motion = plane_view_motion, .resize = plane_view_resize,
+	.key = on_key, .captures_keys = captures_keys, .motion = plane_view_motion, .resize = plane_view_resize,
 	.show_run = show_run,
 	.shown = shown,
 	.steps = &(const LabSteps){

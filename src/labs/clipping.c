@@ -29,6 +29,7 @@ static const char help[] =
 	"to move it, drag its bottom-right corner to resize.  Convex window: click\n"
 	"its vertices, Enter closes (lines then clip by Cyrus-Beck).  Viewport: drag\n"
 	"in the right panel (inside moves, the corner resizes) or type it (v).\n"
+	"W, L and G type a window, a line or a polygon in lab coordinates (y up).\n"
 	"Exterior keeps what lies outside the window.";
 
 enum {
@@ -516,36 +517,92 @@ static void release(Clipping *s)
 	s->done = true; /* a new window: everything re-clips */
 }
 
-/* Type viewport: x y width height, in pixels from the room's top-left corner. */
-static void type_viewport(void *self, int unused)
+/*
+ * The typed inputs, one prompt for each: what two clicks, a drag or the
+ * polygon's clicks would give, as whole lab coordinates (y up), and the
+ * viewport as x y width height in pixels from its room's top-left corner.
+ */
+enum { TYPED_VIEWPORT, TYPED_WINDOW, TYPED_LINE, TYPED_POLYGON };
+
+static void type_input(void *self, int what)
 {
+	static const struct {
+		const char *question;
+		int numbers;
+	} ask[] = {
+		[TYPED_VIEWPORT] = {NULL, 4},
+		[TYPED_WINDOW] = {"Window xmin ymin xmax ymax:", 4},
+		[TYPED_LINE] = {"Line x1 y1 x2 y2:", 4},
+		[TYPED_POLYGON] = {"Polygon x1 y1 x2 y2 ...:", 0},
+	};
 	Clipping *s = self;
-	(void)unused;
 	cancel_entry(s);
 	Rect p = clipping_viewport_room(s);
 	char q[96];
 	snprintf(q, sizeof q, "Viewport x y width height (room %d x %d):", p.x1 - p.x0, p.y1 - p.y0);
-	prompt_open(&s->prompt, q, 4, 0);
+	prompt_open(&s->prompt, what == TYPED_VIEWPORT ? q : ask[what].question, ask[what].numbers,
+	            what);
 }
 
-/* The typed viewport, if it lies in the room; else the prompt says why and stays open. */
-static void typed_viewport(Clipping *s)
+/* The typed viewport, if it lies in the room. */
+static bool typed_viewport(Clipping *s, Prompt *pr)
 {
 	Rect p = clipping_viewport_room(s);
-	const double *v = s->prompt.values;
+	const double *v = pr->values;
 	int pw = p.x1 - p.x0, ph = p.y1 - p.y0;
 	if (v[2] < VP_MIN || v[3] < VP_MIN || v[0] < 0 || v[1] < 0 || v[0] + v[2] > pw ||
 	    v[1] + v[3] > ph || v[0] != floor(v[0]) || v[1] != floor(v[1]) || v[2] != floor(v[2]) ||
 	    v[3] != floor(v[3])) {
-		snprintf(s->prompt.error, sizeof s->prompt.error,
+		snprintf(pr->error, sizeof pr->error,
 		         "whole pixels, at least %d a side, inside the %d x %d room", VP_MIN, pw, ph);
-		s->prompt.active = true;
-		return;
+		return false;
 	}
 	s->vp = (Rect){p.x0 + (int)v[0], p.y0 + (int)v[1], p.x0 + (int)(v[0] + v[2]),
 	               p.y0 + (int)(v[1] + v[3])};
 	s->vp_set = true;
 	s->done = true;
+	return true;
+}
+
+static bool typed_input(void *self, Prompt *pr)
+{
+	Clipping *s = self;
+	if (pr->tag == TYPED_VIEWPORT)
+		return typed_viewport(s, pr);
+	int v[PROMPT_MAX_VALUES];
+	for (int i = 0; i < pr->count; i += 2) {
+		static const char *const pair[] = {"xmin ymin", "xmax ymax"};
+		char names[32];
+		snprintf(names, sizeof names, "x%d y%d", i / 2 + 1, i / 2 + 1);
+		if (!prompt_whole(pr, i, 2, -PROMPT_COORD_MAX, PROMPT_COORD_MAX,
+		                  pr->tag == TYPED_WINDOW ? pair[i / 2] : names, v + i))
+			return false;
+	}
+	s->message[0] = 0;
+	s->refused = NULL;
+	if (pr->tag == TYPED_WINDOW) {
+		/* A drag's rule: a window has some area, at least 2 a side. */
+		if (v[2] - v[0] < 2 || v[3] - v[1] < 2) {
+			snprintf(pr->error, sizeof pr->error,
+			         "a window needs xmax >= xmin + 2 and ymax >= ymin + 2");
+			return false;
+		}
+		set_rect_window(s, (ClipRect){v[0], v[1], v[2], v[3]});
+		s->done = true;
+		return true;
+	}
+	if (pr->tag == TYPED_LINE)
+		return add_line(s, (PointF){v[0], v[1]}, (PointF){v[2], v[3]}), true;
+	size_t n = (size_t)pr->count / 2;
+	PointF *f = malloc(n * sizeof *f);
+	if (!f) {
+		s->refused = "out of memory: polygon refused";
+		return true;
+	}
+	for (size_t i = 0; i < n; i++)
+		f[i] = (PointF){v[2 * i], v[2 * i + 1]};
+	keep_poly(s, f, n);
+	return true;
 }
 
 /* The lab's menu and keys, one row an item; rows alike by design (choice.h). */
@@ -561,10 +618,14 @@ static const Choice menu[] = {
 	{"Clip", 'c', 0, TOGGLE(Clipping, clip_on)},
 	{"Exterior", 'x', 0, TOGGLE(Clipping, exterior)},
 	SEPARATOR,
-	{"Type viewport", 'v', 0, ACTION(type_viewport, 0)},
+	{"Type viewport", 'v', 0, ACTION(type_input, TYPED_VIEWPORT)},
 	{"Keep aspect ratio", 'a', 0, TOGGLE(Clipping, keep_aspect)},
 	SEPARATOR,
 	{"Close polygon", KEY_RETURN, 0, ACTION(close_polygon, 0)},
+	SEPARATOR,
+	{"Type window", 'W', 0, ACTION(type_input, TYPED_WINDOW)},
+	{"Type line", 'L', 0, ACTION(type_input, TYPED_LINE)},
+	{"Type polygon", 'G', 0, ACTION(type_input, TYPED_POLYGON)},
 };
 
 static bool on_motion(void *self, int x, int y)
@@ -601,8 +662,7 @@ static bool on_key(void *self, unsigned key, unsigned mods)
 	Clipping *s = self;
 	(void)mods;
 	if (s->prompt.active) {
-		if (prompt_key(&s->prompt, key) == PROMPT_ACCEPTED)
-			typed_viewport(s);
+		prompt_answer(&s->prompt, key, typed_input, s);
 		return true;
 	}
 	if (key == KEY_ESCAPE) {
@@ -634,6 +694,7 @@ static bool clear(void *self)
 	cancel_entry(s);
 	forget_items(s);
 	s->message[0] = 0;
+	s->prompt.active = false;
 	return true;
 }
 
@@ -671,7 +732,9 @@ static void status(const void *self, char *buf, size_t len)
 	} else if (!clipping_in_window(s, at)) {
 		snprintf(code, sizeof code, "outside");
 	}
-	const char *hint = s->prompt.active ? "type the viewport; Enter sets it, Escape cancels"
+	const char *hint = s->prompt.active ? (s->prompt.tag == TYPED_VIEWPORT
+	                                           ? "type the viewport; Enter sets it, Escape cancels"
+	                                           : "type the numbers; Enter sets them, Escape cancels")
 	                   : s->entry >= ENTRY_VP_NEW ? "drag the viewport"
 	                                              : hints[s->tool];
 	/* The clipper of the last item, the one Right steps: polygons are always Sutherland-Hodgman's. */

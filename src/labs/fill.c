@@ -30,12 +30,14 @@
 #include "labs/fill/lastfill.h"
 #include "labs/lab.h"
 #include "ui/polyedit.h"
+#include "ui/prompt.h"
 #include "ui/theme.h"
 
 /* Notes for the help overlay, below the table of keys. */
 static const char help[] =
 	"Draw: click vertices; Enter, a click on the first vertex or a double click\n"
-	"closes.  Flood fill recolours the seed's colour; boundary fill stops at\n"
+	"closes (or type them, t: x1 y1 x2 y2 ... in pixels from the top-left; i types\n"
+	"a seed point).  Flood fill recolours the seed's colour; boundary fill stops at\n"
 	"the outline colour.  Animate plays a seed fill in the textbook recursive\n"
 	"order (scan-line: row by row); here Space, +, - and . pause, speed and step\n"
 	"that animation, not the stepper: step with Right and Left.  Escape cancels.";
@@ -83,7 +85,10 @@ typedef struct {
 	bool failed; /* some fill stopped part way for lack of memory */
 	const char *refused; /* why the last press was refused, or NULL */
 	bool done; /* the last input completed an action (Undo takes it back) */
+	Prompt prompt; /* typed vertices (TYPED_VERTICES) or a seed point (TYPED_SEED) */
 } Fill;
+
+enum { TYPED_VERTICES, TYPED_SEED }; /* what the prompt's answer is */
 
 
 static const char *const tool_names[] = {"draw polygon", "flood fill", "boundary fill",
@@ -629,6 +634,48 @@ static void redraw_outlines(void *self, int unused)
 	s->done = true;
 }
 
+/* Type vertices, or a seed point: the polygon, or the fill, those clicks would make. */
+static void type_input(void *self, int what)
+{
+	Fill *s = self;
+	polyedit_clear(&s->current);
+	if (what == TYPED_VERTICES)
+		prompt_open(&s->prompt, "Polygon x1 y1 x2 y2 ... (pixels, y down):", 0, what);
+	else
+		prompt_open(&s->prompt, "Seed point x y (pixels, y down):", 2, what);
+}
+
+static bool typed_input(void *self, Prompt *p)
+{
+	Fill *s = self;
+	int v[PROMPT_MAX_VALUES];
+	if (p->tag == TYPED_SEED) {
+		if (s->tool == TOOL_DRAW) {
+			snprintf(p->error, sizeof p->error, "choose a fill first: f, b or s");
+			return false;
+		}
+		if (!prompt_whole(p, 0, 1, 0, s->view.width - 1, "x", v) ||
+		    !prompt_whole(p, 1, 1, 0, s->view.height - 1, "y", v + 1))
+			return false;
+		s->view.pointer = (Point){v[0], v[1]};
+		on_press(s, v[0], v[1]);
+		return true;
+	}
+	for (int i = 0; i < p->count; i += 2) {
+		char names[32];
+		snprintf(names, sizeof names, "x%d y%d", i / 2 + 1, i / 2 + 1);
+		if (!prompt_whole(p, i, 2, -PROMPT_COORD_MAX, PROMPT_COORD_MAX, names, v + i))
+			return false;
+	}
+	Point q[PROMPT_MAX_VALUES / 2];
+	for (int i = 0; i < p->count / 2; i++)
+		q[i] = (Point){v[2 * i], v[2 * i + 1]};
+	s->message[0] = 0;
+	add_polygon(s, q, (size_t)p->count / 2);
+	s->done = true;
+	return true;
+}
+
 /* The lab's menu and keys, one row an item; rows alike by design (choice.h). */
 static const Choice menu[] = {
 	{"Draw polygon", 'p', 0, RADIO(Fill, tool, TOOL_DRAW)},
@@ -654,6 +701,9 @@ static const Choice menu[] = {
 	{"Concave shape", 'C', 0, ACTION(preset, PRESET_CONCAVE)},
 	{"Chessboard", 'B', 0, ACTION(preset, PRESET_CHESS)},
 	{"Diamond with a hole", 'D', 0, ACTION(preset, PRESET_DIAMOND)},
+	SEPARATOR,
+	{"Type vertices", 't', 0, ACTION(type_input, TYPED_VERTICES)},
+	{"Type seed point", 'i', 0, ACTION(type_input, TYPED_SEED)},
 };
 
 static bool press(void *self, int x, int y)
@@ -667,6 +717,10 @@ static bool on_key(void *self, unsigned key, unsigned mods)
 {
 	Fill *s = self;
 	(void)mods;
+	if (s->prompt.active) {
+		prompt_answer(&s->prompt, key, typed_input, s);
+		return true;
+	}
 	if (key == KEY_KP_ENTER) {
 		close_polygon(s, 0);
 		s->done = true;
@@ -682,8 +736,15 @@ static bool on_key(void *self, unsigned key, unsigned mods)
 
 static bool clear(void *self)
 {
-	clear_paper(self);
+	Fill *s = self;
+	clear_paper(s);
+	s->prompt.active = false;
 	return true;
+}
+
+static bool captures_keys(const void *self)
+{
+	return ((const Fill *)self)->prompt.active;
 }
 
 static bool tick(void *self, unsigned ms, double wall)
@@ -742,6 +803,7 @@ static void draw(void *self, Canvas *c)
 {
 	Fill *s = self;
 	draw_from(s, c, &s->paper, false);
+	prompt_draw(&s->prompt, c);
 }
 
 static const char *refusal(const void *self)
@@ -752,7 +814,7 @@ static const char *refusal(const void *self)
 static LabProgress progress(void *self)
 {
 	Fill *s = self;
-	return lab_progress(&s->done, s->current.n == 0);
+	return lab_progress(&s->done, s->current.n == 0 && !s->prompt.active);
 }
 
 static void status(const void *self, char *buf, size_t len)
@@ -817,7 +879,7 @@ const Lab lab_fill = {
 	.number = 4, .name = "fill", .title = "Polygon filling",
 	.summary = "Flood, boundary and scan-line fills, 4- and 8-connected, step by step.",
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .animating = animating, .press = press,
-	.key = on_key, .tick = tick, .motion = lab_view_motion, .resize = resize, .failure = failure,
+	.key = on_key, .captures_keys = captures_keys, .tick = tick, .motion = lab_view_motion, .resize = resize, .failure = failure,
 	.steps = &(const LabSteps){
 		LAB_STEPS("the last fill; a step is one pixel and its stack (Animate),\n"
 		          "one span pushed, popped or filled (fast fill), or one scan line"),

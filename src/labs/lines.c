@@ -24,6 +24,7 @@
 #include "ui/grow.h"
 #include "labs/lab.h"
 #include "ui/plane.h"
+#include "ui/prompt.h"
 #include "ui/question.h"
 #include "ui/runview.h"
 #include "ui/theme.h"
@@ -32,6 +33,7 @@
 /* Notes for the help overlay, below the table of keys. */
 static const char help[] =
 	"Click the start pixel, then the end pixel; Escape cancels a started line.\n"
+	"Type endpoints (t) takes x1 y1 x2 y2 in lab coordinates instead.\n"
 	"Width applies to dotted, dashed and solid lines (1..15); wide lines\n"
 	"follow the X11 model: the pixels whose centres lie in the rectangle.\n"
 	"Accumulating DDA is the manual's: it adds the increments, so it may drift.";
@@ -63,6 +65,7 @@ typedef struct {
 	/* What the last Compare drawing found. */
 	long cmp_pixels, cmp_differ, cmp_drift;
 	StudentRun *shown; /* a --check case shown instead of the lines until Clear, or NULL */
+	Prompt prompt; /* Type endpoints: x1 y1 x2 y2 */
 } Lines;
 
 static const char *const algo_names[] = {"Bresenham", "DDA", "accumulating DDA"};
@@ -173,6 +176,31 @@ static void compare_chosen(void *self, int unused)
 	s->compare = s->compare && s->n > 0;
 }
 
+/* Type endpoints: the line two clicks on those lab pixels would draw. */
+static void type_endpoints(void *self, int unused)
+{
+	Lines *s = self;
+	(void)unused;
+	s->started = false;
+	prompt_open(&s->prompt, "Line x1 y1 x2 y2:", 4, 0);
+}
+
+static bool typed_endpoints(void *self, Prompt *p)
+{
+	Lines *s = self;
+	if (s->shown) {
+		snprintf(p->error, sizeof p->error, "a --check case is shown: Clear it first");
+		return false;
+	}
+	int v[4];
+	if (!prompt_whole(p, 0, 4, -PROMPT_COORD_MAX, PROMPT_COORD_MAX, "x1 y1 x2 y2", v))
+		return false;
+	s->refused = NULL;
+	add_line(s, (Point){v[0], v[1]}, (Point){v[2], v[3]}, false);
+	s->compare = false;
+	return true;
+}
+
 /* The lab's menu and keys, one row an item; rows alike by design (choice.h). */
 static const Choice menu[] = {
 	{"DDA", 'd', 0, RADIO(Lines, algo, LINE_DDA)},
@@ -188,6 +216,8 @@ static const Choice menu[] = {
 	SEPARATOR,
 	{"Compare", 'c', 0, TOGGLE_THEN(Lines, compare, compare_chosen)},
 	{"Pattern", 'p', 0, ACTION(pattern, 0)},
+	SEPARATOR,
+	{"Type endpoints", 't', 0, ACTION(type_endpoints, 0)},
 };
 
 static bool press(void *self, int x, int y)
@@ -212,6 +242,10 @@ static bool on_key(void *self, unsigned key, unsigned mods)
 {
 	Lines *s = self;
 	(void)mods;
+	if (s->prompt.active) {
+		prompt_answer(&s->prompt, key, typed_endpoints, s);
+		return true;
+	}
 	if (key != KEY_ESCAPE || !s->started)
 		return false;
 	s->started = false;
@@ -226,6 +260,7 @@ static bool clear(void *self)
 	s->n = 0;
 	s->started = false;
 	s->compare = false;
+	s->prompt.active = false;
 	return true;
 }
 
@@ -445,6 +480,12 @@ static void draw(void *self, Canvas *c)
 {
 	Lines *s = self;
 	draw_lines(s, c, s->compare, false);
+	prompt_draw(&s->prompt, c);
+}
+
+static bool captures_keys(const void *self)
+{
+	return ((const Lines *)self)->prompt.active;
 }
 
 static const char *refusal(const void *self)
@@ -455,7 +496,7 @@ static const char *refusal(const void *self)
 static LabProgress progress(void *self)
 {
 	Lines *s = self;
-	return lab_progress(&s->done, !s->started);
+	return lab_progress(&s->done, !s->started && !s->prompt.active);
 }
 
 static void status(const void *self, char *buf, size_t len)
@@ -467,7 +508,9 @@ static void status(const void *self, char *buf, size_t len)
 		         s->cmp_differ, s->cmp_drift);
 	snprintf(buf, len, "%s %s | (%d, %d)%s | %s", algo_names[s->algo],
 	         kind_names[s->kind], s->view.pointer.x, s->view.pointer.y, cmp,
-	         s->started ? "click the end point" : "click the start point");
+	         s->prompt.active ? "type the endpoints; Enter draws, Escape cancels"
+	         : s->started     ? "click the end point"
+	                          : "click the start point");
 }
 
 /*
@@ -715,7 +758,7 @@ const Lab lab_lines = {
 	.number = 2, .name = "lines", .title = "Lines",
 	.summary = "DDA and Bresenham lines: simple, dotted, dashed and solid, in every octant.",
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .press = press, .key = on_key,
-	.motion = plane_view_motion, .resize = plane_view_resize, .show_run = show_run,
+	.captures_keys = captures_keys, .motion = plane_view_motion, .resize = plane_view_resize, .show_run = show_run,
 	.shown = shown,
 	.steps = &(const LabSteps){
 		LAB_STEPS("the last line, one pixel decision a step\n"

@@ -37,7 +37,8 @@
 /* Notes for the help overlay, below the table of keys. */
 static const char help[] =
 	"Numbers go into the prompt at the bottom (Enter applies, Escape cancels);\n"
-	"pivots and mirror lines are clicked.  Steps compose: the matrix shown is\n"
+	"a pivot or fixed point is typed after the numbers (px py) or clicked next,\n"
+	"mirror lines are clicked.  Steps compose: the matrix shown is\n"
 	"the product, the last step on the left.  Positive angles turn anticlockwise.";
 
 enum {
@@ -72,12 +73,12 @@ typedef enum {
 	X(XS_TRANSLATE, "Translate", 't', "Translate by tx ty:", 2, PICK_NONE)                  \
 	X(XS_SCALE, "Scale", 's', "Scale by sx sy:", 2, PICK_NONE)                              \
 	X(XS_SCALE_ABOUT, "Scale about a point", 'f',                                           \
-	  "Scale by sx sy (then click the fixed point):", 2, PICK_POINT)                        \
+	  "Scale by sx sy, then the fixed point px py (or click it):", 2, PICK_POINT)           \
 	X(XS_ROTATE, "Rotate anticlockwise", 'r', "Rotate anticlockwise by degrees:", 1,        \
 	  PICK_NONE)                                                                            \
 	X(XS_ROTATE_CW, "Rotate clockwise", 'e', "Rotate clockwise by degrees:", 1, PICK_NONE)  \
 	X(XS_ROTATE_ABOUT, "Rotate about a point", 'p',                                         \
-	  "Rotate anticlockwise by degrees (then click the pivot):", 1, PICK_POINT)
+	  "Rotate anticlockwise by degrees, then the pivot px py (or click it):", 1, PICK_POINT)
 #define MIRRORS(X)                                                                        \
 	X(XS_REFLECT_X, "Reflect about x axis", 'x', NULL, 0, PICK_NONE)                        \
 	X(XS_REFLECT_Y, "Reflect about y axis", 'y', NULL, 0, PICK_NONE)                        \
@@ -274,35 +275,57 @@ static void begin(Transform *s, XformKind kind)
 	abandon(s);
 	s->message[0] = 0;
 	s->pending = (XformStep){kind, {0}};
+	/* A step that picks a point takes it typed too, after its numbers: any count, checked when done. */
 	if (op_info[kind].question)
-		open_prompt(s, op_info[kind].question, op_info[kind].numbers, (int)kind);
+		open_prompt(s, op_info[kind].question,
+		            op_info[kind].pick == PICK_POINT ? PROMPT_ANY : op_info[kind].numbers, (int)kind);
 	else if (op_info[kind].pick != PICK_NONE)
 		start_pick(s, op_info[kind].pick);
 	else
 		apply(s, s->pending);
 }
 
-static void prompt_done(Transform *s)
+/*
+ * The prompt's answer: the vertices, or a step's numbers, which a step
+ * that picks a point may follow with the point typed (px py); without it
+ * the point is clicked next.
+ */
+static bool prompt_done(void *self, Prompt *p)
 {
-	s->mode = MODE_CHOOSING;
-	if (s->prompt.tag == TAG_VERTICES) {
-		size_t n = (size_t)s->prompt.count / 2;
+	Transform *s = self;
+	if (p->tag == TAG_VERTICES) {
+		size_t n = (size_t)p->count / 2;
 		PointF *v = malloc(n * sizeof *v);
+		s->mode = MODE_CHOOSING;
 		if (!v) {
 			snprintf(s->message, sizeof s->message, "out of memory: the vertices were not kept");
-			return;
+			return true;
 		}
 		for (size_t i = 0; i < n; i++)
-			v[i] = (PointF){s->prompt.values[2 * i], s->prompt.values[2 * i + 1]};
+			v[i] = (PointF){p->values[2 * i], p->values[2 * i + 1]};
 		reset_object(s, v, n);
-		return;
+		return true;
 	}
-	for (int i = 0; i < s->prompt.count && i < 4; i++)
-		s->pending.p[i] = s->prompt.values[i];
-	if (op_info[s->pending.kind].pick == PICK_POINT)
+	int numbers = op_info[s->pending.kind].numbers;
+	bool picks = op_info[s->pending.kind].pick == PICK_POINT;
+	if (picks && p->count != numbers && p->count != numbers + 2) {
+		snprintf(p->error, sizeof p->error, "expected %d number%s, or %d with the point px py; got %d",
+		         numbers, numbers == 1 ? "" : "s", numbers + 2, p->count);
+		return false;
+	}
+	s->mode = MODE_CHOOSING;
+	for (int i = 0; i < numbers; i++)
+		s->pending.p[i] = p->values[i];
+	if (picks && p->count == numbers) {
 		start_pick(s, PICK_POINT);
-	else
-		apply(s, s->pending);
+		return true;
+	}
+	if (picks) {
+		s->pending.p[numbers] = p->values[numbers]; /* the point goes after the numbers */
+		s->pending.p[numbers + 1] = p->values[numbers + 1];
+	}
+	apply(s, s->pending);
+	return true;
 }
 
 static void picked(Transform *s, PointF q)
@@ -351,10 +374,7 @@ static void finish_draft(Transform *s)
 static bool take_key(Transform *s, unsigned key)
 {
 	if (s->mode == MODE_PROMPT) {
-		PromptState st = prompt_key(&s->prompt, key);
-		if (st == PROMPT_ACCEPTED)
-			prompt_done(s);
-		else if (st == PROMPT_CANCELLED)
+		if (prompt_answer(&s->prompt, key, prompt_done, s) == PROMPT_CANCELLED)
 			s->mode = MODE_CHOOSING;
 		return true;
 	}

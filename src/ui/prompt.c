@@ -111,6 +111,45 @@ PromptState prompt_key(Prompt *p, unsigned key)
 	return PROMPT_EDITING;
 }
 
+PromptState prompt_answer(Prompt *p, unsigned key, PromptApply apply, void *self)
+{
+	PromptState st = prompt_key(p, key);
+	if (st != PROMPT_ACCEPTED)
+		return st;
+	if (apply(self, p))
+		return PROMPT_ACCEPTED;
+	p->active = true; /* apply wrote why into p->error */
+	return PROMPT_EDITING;
+}
+
+/* The name of value i in the space-separated list names, into buf. */
+static void value_name(const char *names, int i, char *buf, size_t len)
+{
+	const char *w = names;
+	for (; i > 0 && w; i--) {
+		w = strchr(w, ' ');
+		w = w ? w + 1 : NULL;
+	}
+	size_t n = w ? strcspn(w, " ") : 0;
+	snprintf(buf, len, "%.*s", (int)n, w ? w : "");
+}
+
+bool prompt_whole(Prompt *p, int first, int n, int lo, int hi, const char *names, int *out)
+{
+	for (int i = 0; i < n; i++) {
+		double v = p->values[first + i];
+		char name[24];
+		value_name(names, i, name, sizeof name);
+		if (v != floor(v) || v < lo || v > hi) {
+			snprintf(p->error, sizeof p->error, "%s = %g: expected a whole number from %d to %d",
+			         name, v, lo, hi);
+			return false;
+		}
+		out[i] = (int)v;
+	}
+	return true;
+}
+
 void prompt_draw(const Prompt *p, Canvas *c)
 {
 	if (!p->active)

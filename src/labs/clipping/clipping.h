@@ -87,7 +87,7 @@ typedef struct {
 	ItemKind *order; /* the kinds of the items, in the order added */
 	size_t nitems, order_cap;
 	PolyEdit current;
-	Prompt prompt;  /* the typed viewport */
+	Prompt prompt;  /* a typed viewport, window, line or polygon */
 	Point pointer;  /* lab coordinates */
 	char message[128];
 	const char *refused; /* why the last press was refused, or NULL */
