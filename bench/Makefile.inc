@@ -33,7 +33,14 @@ bench_gfxbench_LDADD = libcglab-graphics.la
 EXTRA_DIST += bench/gfxbench-base.sh
 GFXBENCH_BASELINE =
 
-.PHONY: bench bench-baseline
+## With GFXBENCH_PEER_CFLAGS and GFXBENCH_PEER_LIBS (the compile and link
+## flags of another graphics.h library, built by hand: BENCHMARKS.md says
+## how SDL_bgi was), the same program is built against it as
+## bench/gfxbench-peer, and the section runs it too, round by round.
+GFXBENCH_PEER_CFLAGS =
+GFXBENCH_PEER_LIBS =
+
+.PHONY: bench bench-baseline bench-peer
 bench-baseline:
 	$(AM_V_GEN)rm -f bench/gfxbench-base$(EXEEXT) bench/gfxbench-base$(EXEEXT).rev; \
 	if test -n "$(GFXBENCH_BASELINE)"; then \
@@ -42,8 +49,17 @@ bench-baseline:
 	    "$(AM_CFLAGS) $(X11_CFLAGS) -pthread $(CFLAGS)" "$(X11_LIBS) $(PNG_LIBS) $(LIBS) -lm"; \
 	fi
 
-bench: bench/cgbench$(EXEEXT) bench/gfxbench$(EXEEXT) cglab$(EXEEXT) bench-baseline
+bench-peer:
+	$(AM_V_GEN)rm -f bench/gfxbench-peer$(EXEEXT); \
+	if test -n "$(GFXBENCH_PEER_LIBS)"; then \
+	  $(CC) $(CFLAGS) $(GFXBENCH_PEER_CFLAGS) $(srcdir)/bench/gfxbench.c \
+	    $(GFXBENCH_PEER_LIBS) -o bench/gfxbench-peer$(EXEEXT); \
+	else \
+	  echo "make bench: no peer library (GFXBENCH_PEER_CFLAGS=... GFXBENCH_PEER_LIBS=... adds one)"; \
+	fi
+
+bench: bench/cgbench$(EXEEXT) bench/gfxbench$(EXEEXT) cglab$(EXEEXT) bench-baseline bench-peer
 	./bench/cgbench$(EXEEXT)
 
 CLEANFILES += bench/cgbench$(EXEEXT) bench/gfxbench$(EXEEXT) bench/gfxbench-base$(EXEEXT) \
-	bench/gfxbench-base$(EXEEXT).rev
+	bench/gfxbench-base$(EXEEXT).rev bench/gfxbench-peer$(EXEEXT)

@@ -14,14 +14,34 @@
  * Built like a student's program, against graphics.h alone.  The limit the
  * pixel calls are compared with is the plain loop a compiler makes of the
  * same work on an array of its own: one volatile 32-bit store (load) a
- * pixel, so that it is neither vectorised nor merged.
+ * pixel, so that it is neither vectorised nor merged.  The last line is
+ * the process's peak resident memory.
+ *
+ * The same source builds against SDL_bgi's graphics.h, the peer students
+ * would otherwise use (`make bench GFXBENCH_PEER_CFLAGS=... GFXBENCH_PEER_LIBS=...`):
+ * the two differences are under SDL_BGI_VERSION below.
  */
 
 #include <graphics.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <time.h>
+
+#ifdef SDL_BGI_VERSION
+/*
+ * SDL_bgi: its initwindow takes the size alone, and its fast mode (the
+ * default of initwindow, made sure of by sdlbgifast) draws without showing
+ * until refresh(), which its delay does not call; so a frame is shown by
+ * an explicit refresh after delay(0), as cglab's delay(0) shows it.
+ */
+#define OPEN_WINDOW() (initwindow(W, H) < 0 ? -1 : (sdlbgifast(), 0))
+#define SHOW_FRAME() refresh()
+#else
+#define OPEN_WINDOW() initwindow(W, H, "gfxbench", 0, 0)
+#define SHOW_FRAME() ((void)0)
+#endif
 
 enum { W = 640, H = 480, PASSES = 20, LINES = 100000, CIRCLES = 20000, FLOODS = 50,
        CLEARS = 300, FRAMES = 300, FRAME_CIRCLES = 50 };
@@ -130,6 +150,7 @@ static void frames(void)
 			fillellipse(rnd(W), rnd(H), r, r);
 		}
 		delay(0);
+		SHOW_FRAME();
 	}
 }
 
@@ -155,7 +176,7 @@ static void timed_frames(void)
 
 int main(void)
 {
-	if (initwindow(W, H, "gfxbench", 0, 0) != 0 || graphresult() != grOk) {
+	if (OPEN_WINDOW() != 0 || graphresult() != grOk) {
 		fprintf(stderr, "gfxbench: no graphics device\n");
 		return 1;
 	}
@@ -176,6 +197,9 @@ int main(void)
 	if (wall >= 250e6) /* headless, delay may not sleep at all */
 		printf("delay-cpu-percent %.4f\n",
 		       100.0 * (clock_ns(CLOCK_PROCESS_CPUTIME_ID) - c0) / wall);
+	struct rusage usage;
+	if (getrusage(RUSAGE_SELF, &usage) == 0)
+		printf("max-rss-kib %ld\n", usage.ru_maxrss);
 	closegraph();
 	return 0;
 }
