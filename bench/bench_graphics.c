@@ -160,6 +160,11 @@ static void table(const char *title, const Variant variants[GFX_VARIANTS],
 			printf(" %26s %9s", variants[v].title, "ratio");
 	printf("\n");
 	for (int k = 0; k < GFX_PATTERNS; k++) {
+		bool any = false; /* headless, delay's CPU has no figure */
+		for (int v = 0; v < GFX_VARIANTS; v++)
+			any |= shown[v] && s[v][k].n > 0;
+		if (!any)
+			continue;
 		char a[64];
 		figure(a, sizeof a, &s[0][k], patterns[k].unit);
 		printf("  %-50s %26s", patterns[k].what, a);
