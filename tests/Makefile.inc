@@ -220,7 +220,7 @@ tests_test_xfill_LDADD =
 endif
 
 EXTRA_DIST += $(SCRIPT_TESTS) tests/harness.sh tests/no_check.sh tests/private_tmp.sh \
-	tests/suite_count.sh tests/test_gloracle.c
+	tests/suite_count.sh tests/test_gloracle.c tests/api-effects.txt
 
 ## After the suite: every entry of TESTS left one result of its own, in a
 ## log no other test writes (tests/suite_count.sh), so that TOTAL is the
@@ -268,7 +268,7 @@ endif
 BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput tests/bgi/winbgim tests/bgi/clock tests/bgi/randoms tests/bgi/flipbook \
 	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles \
 	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen tests/bgi/walker \
-	tests/bgi/thickarcs
+	tests/bgi/thickarcs tests/bgi/smiley tests/bgi/bresenham tests/bgi/traffic tests/bgi/koch
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -283,6 +283,38 @@ tests_test_bgi_LDADD = $(TEST_LIBS)
 ## THICK_WIDTH arcs and pie slices.
 check_PROGRAMS += tests/test_bgi_anim tests/test_bgi_arcs
 TESTS += tests/test_bgi_anim tests/test_bgi_arcs
+## The effects of the calls the other suites only call (fillellipse, sound).
+check_PROGRAMS += tests/test_bgi_effects
+TESTS += tests/test_bgi_effects
+tests_test_bgi_effects_SOURCES = tests/test_bgi_effects.c tests/bgirun.h tests/bgirun.c
+tests_test_bgi_effects_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
+tests_test_bgi_effects_LDADD = $(TEST_LIBS)
+## Lab programs of the kinds courses hand out (Bresenham, a traffic light, Koch).
+check_PROGRAMS += tests/test_bgi_labs
+TESTS += tests/test_bgi_labs
+tests_test_bgi_labs_SOURCES = tests/test_bgi_labs.c tests/bgirun.h tests/bgirun.c
+tests_test_bgi_labs_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
+tests_test_bgi_labs_LDADD = $(TEST_LIBS)
+tests_bgi_bresenham_SOURCES = tests/bgi/bresenham.c
+tests_bgi_bresenham_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_bresenham_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_bresenham_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_bresenham_LDADD = $(BGI_LDADD)
+tests_bgi_traffic_SOURCES = tests/bgi/traffic.c
+tests_bgi_traffic_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_traffic_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_traffic_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_traffic_LDADD = $(BGI_LDADD)
+tests_bgi_koch_SOURCES = tests/bgi/koch.cc
+tests_bgi_koch_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_koch_CXXFLAGS = $(SAN_CFLAGS)
+tests_bgi_koch_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_koch_LDADD = $(BGI_LDADD)
+tests_bgi_smiley_SOURCES = tests/bgi/smiley.c
+tests_bgi_smiley_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_smiley_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_smiley_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_smiley_LDADD = $(BGI_LDADD)
 tests_test_bgi_arcs_SOURCES = tests/test_bgi_arcs.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_arcs_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_arcs_LDADD = $(TEST_LIBS)

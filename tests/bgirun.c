@@ -1,5 +1,7 @@
 /* The corpus's runner (bgirun.h). */
 
+#include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -35,6 +37,23 @@ bool frame_written(const char *dir, int n)
 	return access(path, F_OK) == 0;
 }
 
+/* What a pseudo-terminal's master holds once its slave is closed, up to cap bytes. */
+static size_t read_terminal(int master, char *buf, size_t cap)
+{
+	ck_assert_int_eq(fcntl(master, F_SETFL, O_NONBLOCK), 0);
+	size_t n = 0;
+	while (n < cap) {
+		ssize_t k = read(master, buf + n, cap - n);
+		if (k > 0)
+			n += (size_t)k;
+		else if (k < 0 && errno == EINTR)
+			continue;
+		else
+			break; /* EOF, EIO (the slave closed) or EAGAIN (nothing more) */
+	}
+	return n;
+}
+
 void run(const char *name, const RunOpts *opts, Run *r)
 {
 	memset(r, 0, sizeof *r);
@@ -51,11 +70,21 @@ void run(const char *name, const RunOpts *opts, Run *r)
 	write_file(in, opts->input);
 	if (opts->frames || opts->kill_after)
 		ck_assert_int_eq(mkdir(frames, 0700), 0);
+	int tty = -1;
+	if (opts->tty_stderr) {
+		tty = posix_openpt(O_RDWR | O_NOCTTY);
+		ck_assert_int_ge(tty, 0);
+		ck_assert_int_eq(grantpt(tty), 0);
+		ck_assert_int_eq(unlockpt(tty), 0);
+		snprintf(err, sizeof err, "%s", ptsname(tty));
+	}
 	pid_t pid = fork();
 	ck_assert_int_ge(pid, 0);
 	if (pid == 0) {
 		if (!freopen(in, "r", stdin) || !freopen(out, "w", stdout) || !freopen(err, "w", stderr))
 			_exit(126);
+		if (tty >= 0)
+			close(tty);
 		setenv("CGLAB_GRAPHICS_OUTPUT", pic, 1);
 		unsetenv("DISPLAY");
 		unsetenv("CGLAB_GRAPHICS_KEYS");
@@ -87,11 +116,16 @@ void run(const char *name, const RunOpts *opts, Run *r)
 	size_t n = fread(r->out, 1, sizeof r->out - 1, f);
 	r->out[n] = '\0';
 	fclose(f);
-	f = fopen(err, "r");
-	ck_assert_ptr_nonnull(f);
-	n = fread(r->err, 1, sizeof r->err - 1, f);
+	if (tty >= 0) {
+		n = read_terminal(tty, r->err, sizeof r->err - 1);
+		close(tty);
+	} else {
+		f = fopen(err, "r");
+		ck_assert_ptr_nonnull(f);
+		n = fread(r->err, 1, sizeof r->err - 1, f);
+		fclose(f);
+	}
 	r->err[n] = '\0';
-	fclose(f);
 	r->have_pic = !opts->png && ppm_load(pic, &r->pic) == PPM_OK;
 }
 

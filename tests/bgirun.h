@@ -25,6 +25,7 @@ typedef struct {
 	int kill_after;      /* > 0: SIGTERM once this many frames were written */
 	const char *fonts;   /* CGLAB_GRAPHICS_FONTS, or NULL */
 	bool png;            /* the picture written as dir/pic.png, not dir/pic.ppm (not loaded) */
+	bool tty_stderr;     /* standard error a terminal (a pseudo-terminal's slave), read into err */
 } RunOpts;
 
 typedef struct {

@@ -14,6 +14,15 @@
  *           "frame N" and waits for a line on stdin; then draws one more
  *           frame the same way with no wait at all, prints "drawn" and
  *           blocks in fgets until stdin closes;
+ *   mouse   polls ismouseclick(WM_LBUTTONDOWN) with delay(10) until a click
+ *           is queued, prints "click 1 X Y" (ismouseclick, mousex, mousey),
+ *           clears the queue with clearmouseclick and prints "cleared N X Y"
+ *           (ismouseclick and getmouseclick after it), then polls until the
+ *           pointer leaves X and prints "moved X Y"; then exits 0;
+ *   pages   draws on page 1 (a green bar from (10, 10) to (309, 189) on
+ *           black) while page 0, the scene, stays visual, delay(0), prints
+ *           "hidden" and waits for a line on stdin; then setvisualpage(1),
+ *           prints "shown" and blocks in fgets until stdin closes;
  *   late    makes the window's thread, in the first complete present once
  *           it has read the canvas, draw one more pixel (LATE_X, LATE_Y) in
  *           LIGHTMAGENTA: a store that raced the present's read.  Then
@@ -81,6 +90,43 @@ static void draw_late_pixel(bool complete)
 	}
 }
 
+static void mouse(void)
+{
+	while (!ismouseclick(WM_LBUTTONDOWN))
+		delay(10);
+	int x = mousex(), y = mousey();
+	printf("click %d %d %d\n", ismouseclick(WM_LBUTTONDOWN), x, y);
+	clearmouseclick(WM_LBUTTONDOWN);
+	int cx, cy;
+	int still = ismouseclick(WM_LBUTTONDOWN);
+	getmouseclick(WM_LBUTTONDOWN, &cx, &cy);
+	printf("cleared %d %d %d\n", still, cx, cy);
+	fflush(stdout);
+	while (mousex() == x)
+		delay(10);
+	printf("moved %d %d\n", mousex(), mousey());
+	fflush(stdout);
+}
+
+static void pages(void)
+{
+	char line[64];
+	setactivepage(1);
+	cleardevice();
+	setfillstyle(SOLID_FILL, GREEN);
+	bar(10, 10, 309, 189);
+	delay(0);
+	printf("hidden\n");
+	fflush(stdout);
+	if (!fgets(line, sizeof line, stdin))
+		return;
+	setvisualpage(1);
+	printf("shown\n");
+	fflush(stdout);
+	while (fgets(line, sizeof line, stdin))
+		;
+}
+
 static void late(void)
 {
 	xwin_after_read_hook = draw_late_pixel;
@@ -124,6 +170,11 @@ int main(int argc, char **argv)
 	}
 	if (strcmp(mode, "frames") == 0) {
 		frames();
+		closegraph();
+		return 0;
+	}
+	if (strcmp(mode, "mouse") == 0 || strcmp(mode, "pages") == 0) {
+		(strcmp(mode, "mouse") == 0 ? mouse : pages)();
 		closegraph();
 		return 0;
 	}

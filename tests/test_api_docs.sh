@@ -8,8 +8,14 @@
 #     asserts (tests/bgi/, tests/graphics_*.c, examples/, and --check's
 #     driver for its cglab_putpixel_hook), so a function
 #     removed from the library breaks the build of that test.
+#   - every one has its line in tests/api-effects.txt, the inventory of
+#     the test that asserts its effect: the test exists, the program it
+#     names calls the function, and the test's file runs that program
+#     (names it in quotes; --check's suites run its driver through cglab).
 # The checker proves itself first: a manual page missing setactivepage and
-# a header declaring an undocumented function must both be reported.
+# a header declaring an undocumented function must both be reported, and
+# so must an inventory missing a function, naming a test that does not
+# exist or a program that does not call its function.
 set -u
 : "${top_srcdir:=.}"
 s=$top_srcdir
@@ -51,6 +57,39 @@ compare() {
 	return $ok
 }
 
+# check_effects INVENTORY HEADER_LIST: prints each line of the inventory
+# that does not hold and each function without one, false if there is one.
+check_effects() {
+	ok=0
+	grep -v '^#' "$1" | while read -r f t p rest; do
+		file=${t%%:*}
+		case $t in
+		none) [ -n "$rest" ] || echo "$f: no effect, and no reason given" ;;
+		*:*)	grep -q "^START_TEST(${t#*:})" "$s/$file" 2>/dev/null ||
+				echo "$f: no test ${t#*:} in $file" ;;
+		*) [ -f "$s/$t" ] || echo "$f: no test $t" ;;
+		esac
+		grep -q "\\b$f *(" "$s/$p" 2>/dev/null || echo "$f: not called by $p"
+		case $t in
+		none | */test_check*) ;; # src/check/driver.c: cglab --check runs it
+		*) prog=$(basename "$p"); prog=${prog%.*}
+			grep -q "\"$prog\"\|/$prog\"" "$s/$file" || echo "$f: $file does not run $p" ;;
+		esac
+	done >"$tmp/effects-problems"
+	grep -v '^#' "$1" | awk '{print $1}' | LC_ALL=C sort >"$tmp/effects-names"
+	for f in $(LC_ALL=C comm -23 "$2" "$tmp/effects-names"); do
+		echo "$f: no line in tests/api-effects.txt"
+	done >>"$tmp/effects-problems"
+	for f in $(LC_ALL=C uniq -d "$tmp/effects-names"); do
+		echo "$f: two lines in tests/api-effects.txt"
+	done >>"$tmp/effects-problems"
+	for f in $(LC_ALL=C comm -13 "$2" "$tmp/effects-names"); do
+		echo "$f: in tests/api-effects.txt, declared in no header"
+	done >>"$tmp/effects-problems"
+	cat "$tmp/effects-problems"
+	[ ! -s "$tmp/effects-problems" ]
+}
+
 # The checker first, on planted faults.
 header_functions $HEADERS >"$tmp/h"
 grep -v 'setactivepage' "$s/cglab-graphics.3.in" >"$tmp/man"
@@ -69,6 +108,18 @@ if compare "$tmp/h2" "$tmp/m2" | grep -q '^undocumented_call: declared in a head
 else
 	echo "not ok - the checker missed a planted declaration"; status=1
 fi
+
+grep -v '^sound ' "$s/tests/api-effects.txt" |
+	sed 's/:test_fill_patterns /:test_no_such_test /; s/^arc \([^ ]*\) [^ ]*/arc \1 tests\/bgi\/menu.c/' \
+	>"$tmp/effects"
+check_effects "$tmp/effects" "$tmp/h" >"$tmp/effects-out"
+for want in 'sound: no line' 'no test test_no_such_test in tests/test_bgi.c' 'arc: not called by tests/bgi/menu.c'; do
+	if grep -q "$want" "$tmp/effects-out"; then
+		echo "ok - the inventory's checker finds '$want'"
+	else
+		echo "not ok - the inventory's checker missed '$want'"; status=1
+	fi
+done
 
 # The real headers and page.
 man_functions "$s/cglab-graphics.3.in" >"$tmp/m"
@@ -90,5 +141,11 @@ if [ -z "$missing" ]; then
 	echo "ok - every one is called by a lab program a test runs"
 else
 	echo "not ok - called by no program of the corpus:$missing"; status=1
+fi
+
+if check_effects "$s/tests/api-effects.txt" "$tmp/h"; then
+	echo "ok - each of the $n functions has the test of its effect in tests/api-effects.txt"
+else
+	echo "not ok - tests/api-effects.txt is not whole"; status=1
 fi
 exit $status

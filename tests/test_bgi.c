@@ -296,27 +296,54 @@ START_TEST(test_winbgim_cxx)
 }
 END_TEST
 
-/* dos.h: gettime follows the headless clock (delay 1.5 s and sleep 2 s are 3.5 s of it). */
+/* Whether the local time of day s (seconds since midnight), or with s < 0 the date y-m-d, is that of a moment in [t0, t1]. */
+static bool local_moment_in(time_t t0, time_t t1, int s, int y, int m, int d)
+{
+	for (time_t t = t0; t <= t1; t++) {
+		struct tm tm;
+		localtime_r(&t, &tm);
+		if (s >= 0 ? tm.tm_hour * 3600 + tm.tm_min * 60 + tm.tm_sec == s
+		           : tm.tm_year + 1900 == y && tm.tm_mon + 1 == m && tm.tm_mday == d)
+			return true;
+	}
+	return false;
+}
+
+/*
+ * dos.h: gettime follows the headless clock (delay 1.5 s and sleep 2 s are
+ * 3.5 s of it) from the real time at the start; getdate is the date then.
+ */
 START_TEST(test_dos_time)
 {
+	time_t before = time(NULL);
 	Run r;
 	run("clock", &(RunOpts){0}, &r);
+	time_t after = time(NULL);
 	ck_assert_int_eq(r.status, 0);
-	int s0, h0, s1, h1, year, month;
-	ck_assert_int_eq(sscanf(r.out, "%d %d %d %d %d %d", &s0, &h0, &s1, &h1, &year, &month), 6);
-	int elapsed = ((s1 * 100 + h1) - (s0 * 100 + h0) + 360000) % 360000;
+	int h0, m0, s0, c0, h1, m1, s1, c1, year, month, day;
+	ck_assert_int_eq(sscanf(r.out, "%d:%d:%d.%d %d:%d:%d.%d %d-%d-%d", &h0, &m0, &s0, &c0, &h1,
+	                        &m1, &s1, &c1, &year, &month, &day),
+	                 11);
+	int t0 = h0 * 3600 + m0 * 60 + s0, t1 = h1 * 3600 + m1 * 60 + s1;
+	int elapsed = ((t1 * 100 + c1) - (t0 * 100 + c0) + 8640000) % 8640000;
 	ck_assert_int_eq(elapsed, 350);
-	ck_assert_int_ge(year, 2024);
-	ck_assert(month >= 1 && month <= 12);
+	ck_assert_msg(local_moment_in(before, after, t0, 0, 0, 0), "start: %s", r.out);
+	/* getdate at 3.5 s of the clock: the date of a moment up to 4 s after the run's real ones. */
+	ck_assert_msg(local_moment_in(before, after + 4, -1, year, month, day), "date: %s", r.out);
 	run_done(&r);
 }
 END_TEST
 
-/* random(n) is rand() % n and random() is glibc's, in one program. */
+/*
+ * random(n) is rand() % n and random() is glibc's, in one program; after
+ * randomize(), random(n) draws from srand(time(NULL)): a second of the run.
+ */
 START_TEST(test_random_both_meanings)
 {
+	time_t before = time(NULL);
 	Run r;
 	run("randoms", &(RunOpts){0}, &r);
+	time_t after = time(NULL);
 	ck_assert_int_eq(r.status, 0);
 	char want[512];
 	int n = 0;
@@ -326,8 +353,18 @@ START_TEST(test_random_both_meanings)
 	srandom(9);
 	for (int i = 0; i < 3; i++)
 		n += snprintf(want + n, sizeof want - (size_t)n, "%ld ", random());
-	snprintf(want + n, sizeof want - (size_t)n, "1\n");
-	ck_assert_str_eq(r.out, want);
+	ck_assert_msg(strncmp(r.out, want, (size_t)n) == 0, "output %s, expected %s...", r.out, want);
+	bool seeded = false;
+	for (time_t t = before; t <= after && !seeded; t++) {
+		char tail[128];
+		int k = 0;
+		srand((unsigned)t);
+		for (int i = 0; i < 3; i++)
+			k += snprintf(tail + k, sizeof tail - (size_t)k, "%d ", rand() % 32768);
+		snprintf(tail + k, sizeof tail - (size_t)k, "1\n");
+		seeded = strcmp(r.out + n, tail) == 0;
+	}
+	ck_assert_msg(seeded, "after randomize: %s", r.out + n);
 	run_done(&r);
 }
 END_TEST
@@ -465,6 +502,8 @@ START_TEST(test_images_every_operation)
 	Run r;
 	run("images", &(RunOpts){0}, &r);
 	ck_assert_int_eq(r.status, 0);
+	/* imagesize: the header's two words, then a byte a pixel of the 30 x 20, either corner first. */
+	ck_assert_str_eq(r.out, "604 604\n");
 	ck_assert(r.have_pic);
 	Canvas want;
 	ck_assert(canvas_new(&want, 640, 480));

@@ -2,7 +2,9 @@
  * graphics.h in a real window, under a private Xvfb: the window shows the
  * same pixels as the headless picture without any flush call, repaints
  * them after being covered, delivers keys (BGI codes) and clicks from the
- * window while stdin stays the program's, and closing the window (or
+ * window while stdin stays the program's, WinBGIm's polled mouse
+ * (ismouseclick, mousex, mousey, clearmouseclick) and two pages (the
+ * active one hidden until setvisualpage) work, and closing the window (or
  * another client destroying it) ends the program with status 0 whatever it
  * is blocked in.  Skips (exit 77) where
  * no Xvfb is installed.
@@ -285,6 +287,71 @@ START_TEST(keys_clicks_and_stdin)
 }
 END_TEST
 
+/*
+ * WinBGIm's polled mouse: ismouseclick sees a queued click, mousex and
+ * mousey the pointer where XTest put it, clearmouseclick empties the
+ * queue (ismouseclick false, getmouseclick -1 -1), and a motion moves
+ * mousex and mousey.
+ */
+START_TEST(mouse_polled_and_cleared)
+{
+	Prog p = {0};
+	start(&p, "mouse");
+	XTestFakeMotionEvent(p.dpy, DefaultScreen(p.dpy), 70, 80, 0);
+	XTestFakeButtonEvent(p.dpy, 1, True, 0);
+	XTestFakeButtonEvent(p.dpy, 1, False, 0);
+	XFlush(p.dpy);
+	char line[64];
+	ck_assert(read_line(&p, line, sizeof line, 10000));
+	ck_assert_str_eq(line, "click 1 70 80");
+	ck_assert(read_line(&p, line, sizeof line, 10000));
+	ck_assert_str_eq(line, "cleared 0 -1 -1");
+	XTestFakeMotionEvent(p.dpy, DefaultScreen(p.dpy), 120, 30, 0);
+	XFlush(p.dpy);
+	ck_assert(read_line(&p, line, sizeof line, 10000));
+	ck_assert_str_eq(line, "moved 120 30");
+	int status = finish(&p, 10000);
+	ck_assert(WIFEXITED(status));
+	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	stop(&p);
+}
+END_TEST
+
+/*
+ * Two pages in the window: what is drawn on the active page 1 stays
+ * hidden, the window showing the visual page 0 (the scene) after a
+ * present; setvisualpage(1) then shows page 1 (a green bar on black) with
+ * no further call.
+ */
+START_TEST(pages_in_the_window)
+{
+	Canvas scene, page1;
+	headless_picture(&scene);
+	ck_assert(canvas_new(&page1, WIN_W, WIN_H));
+	canvas_fill_rect(&page1, (Rect){10, 10, 310, 190}, 0x00aa00);
+	Prog p = {0};
+	start(&p, "pages");
+	char line[64];
+	ck_assert(read_line(&p, line, sizeof line, 10000));
+	ck_assert_str_eq(line, "hidden");
+	ck_assert_int_eq(wait_for_picture(&p, &scene, 10000), 0);
+	sleep_ms(200); /* the window thread's presents go on: still the visual page */
+	ck_assert_int_eq(differences(&p, &scene), 0);
+	ck_assert_int_eq(write(p.in_fd, "\n", 1), 1);
+	ck_assert(read_line(&p, line, sizeof line, 10000));
+	ck_assert_str_eq(line, "shown");
+	ck_assert_int_eq(wait_for_picture(&p, &page1, 10000), 0);
+	close(p.in_fd);
+	p.in_fd = -1;
+	int status = finish(&p, 10000);
+	ck_assert(WIFEXITED(status));
+	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	stop(&p);
+	canvas_free(&page1);
+	canvas_free(&scene);
+}
+END_TEST
+
 /* Closing the window while the program blocks in getch ends it with status 0. */
 START_TEST(close_while_in_getch)
 {
@@ -498,6 +565,8 @@ Suite *make_suite(void)
 	tcase_set_timeout(t, 60);
 	tcase_add_test(t, window_shows_and_repaints);
 	tcase_add_test(t, keys_clicks_and_stdin);
+	tcase_add_test(t, mouse_polled_and_cleared);
+	tcase_add_test(t, pages_in_the_window);
 	tcase_add_test(t, close_while_in_getch);
 	tcase_add_test(t, idle_uses_no_cpu);
 	tcase_add_test(t, destroyed_by_another_client);

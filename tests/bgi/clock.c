@@ -16,8 +16,8 @@ int main(void)
 	getdate(&d);
 	sound(440);
 	nosound();
-	printf("%d %d %d %d %d %d\n", t0.ti_sec + 60 * t0.ti_min, t0.ti_hund,
-	       t1.ti_sec + 60 * t1.ti_min, t1.ti_hund, d.da_year, d.da_mon);
+	printf("%d:%d:%d.%d %d:%d:%d.%d %d-%d-%d\n", t0.ti_hour, t0.ti_min, t0.ti_sec, t0.ti_hund,
+	       t1.ti_hour, t1.ti_min, t1.ti_sec, t1.ti_hund, d.da_year, d.da_mon, d.da_day);
 	closegraph();
 	return 0;
 }

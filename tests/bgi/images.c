@@ -1,5 +1,6 @@
 /* A sprite saved with getimage and put back with every operation. */
 #include <graphics.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 int main(void)
@@ -14,6 +15,7 @@ int main(void)
 		for (x = 0; x < 30; x++)
 			putpixel(5 + x, 5 + y, (x * y + 1) % 16);
 	sprite = malloc(imagesize(5, 5, 34, 24));
+	printf("%u %u\n", imagesize(5, 5, 34, 24), imagesize(34, 24, 5, 5));
 	getimage(34, 24, 5, 5, sprite);
 	for (op = COPY_PUT; op <= NOT_PUT; op++)
 		putimage(100 + 50 * op, 100, sprite, op);

@@ -1,4 +1,4 @@
-/* Turbo C's random(n) and glibc's random() in one program. */
+/* Turbo C's random(n) and glibc's random() in one program, and random(n) after randomize(). */
 #include <graphics.h>
 #include <stdio.h>
 
@@ -12,6 +12,8 @@ int main(void)
 	for (i = 0; i < 3; i++)
 		printf("%ld ", random());
 	randomize();
+	for (i = 0; i < 3; i++)
+		printf("%ld ", (long)random(32768));
 	printf("%d\n", random(1) == 0);
 	return 0;
 }
