@@ -639,17 +639,27 @@ typedef struct {
 	const char *text;
 } TextRun;
 
-/* Runs tests/bgi/fonts with t; *w and *h are its textwidth and textheight, and graphresult its result. */
-static int run_text(const TextRun *t, const char *fonts, Run *r, int *w, int *h)
+/*
+ * Runs tests/bgi/fonts with t; *w and *h are its textwidth and textheight,
+ * *cp_x (unless NULL) getx after drawing, and graphresult its result.
+ */
+static int run_text_cp(const TextRun *t, const char *fonts, Run *r, int *w, int *h, int *cp_x)
 {
 	char in[256];
 	snprintf(in, sizeof in, "%d %d %d %d %d %d %d %d %d %d %d %d %s\n", t->font, t->dir, t->size,
 	         t->mx, t->dx, t->my, t->dy, t->hj, t->vj, t->x, t->y, t->piecewise, t->text);
 	run("fonts", &(RunOpts){.input = in, .fonts = fonts}, r);
 	ck_assert(r->have_pic);
-	int result;
-	ck_assert_msg(sscanf(r->out, "%d %d %d", &result, w, h) == 3, "output '%s'", r->out);
+	int result, x;
+	ck_assert_msg(sscanf(r->out, "%d %d %d %d", &result, w, h, &x) == 4, "output '%s'", r->out);
+	if (cp_x)
+		*cp_x = x;
 	return result;
+}
+
+static int run_text(const TextRun *t, const char *fonts, Run *r, int *w, int *h)
+{
+	return run_text_cp(t, fonts, r, w, h, NULL);
 }
 
 /* The ink's bounding box (half-open), every ink pixel LIGHTGREEN; the number of ink pixels. */
@@ -678,7 +688,9 @@ static int ink_box(const Canvas *c, Rect *box)
  * size's factor, textheight the font's whole height at it plus one; a
  * string holding the font's highest and lowest glyphs fills that height
  * from y, and its ink spans, across, the glyphs' own points placed at
- * their rounded advances from x.
+ * their rounded advances from x.  Drawn a character at a time by outtext,
+ * the picture is the same and the CP ends textwidth from x: the width
+ * drawn is textwidth's.
  */
 START_TEST(test_stroked_fonts_measure_their_ink)
 {
@@ -729,6 +741,14 @@ START_TEST(test_stroked_fonts_measure_their_ink)
 		              c[0], ink.x0, ink.x1, 20 + x0, 20 + x1);
 		ck_assert_msg(ink.y0 == 40 && ink.y1 == 40 + h, "font %d: ink y %d..%d, box 40..%d", c[0],
 		              ink.y0, ink.y1, 40 + h);
+		/* Drawn a character at a time with outtext: the same picture, and the CP moved by textwidth. */
+		Run each;
+		int cp_x;
+		t.piecewise = 1;
+		ck_assert_int_eq(run_text_cp(&t, NULL, &each, &w, &h, &cp_x), grOk);
+		ck_assert_msg(same(&each.pic, &r.pic, true), "font %d a character at a time", c[0]);
+		ck_assert_int_eq(cp_x, 20 + w);
+		run_done(&each);
 		run_done(&r);
 	}
 }

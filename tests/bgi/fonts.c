@@ -1,8 +1,8 @@
 /*
  * One text in any font, read with scanf as a lab exercise would:
  *   font direction charsize multx divx multy divy horiz vert x y piecewise text
- * prints what settextstyle left in graphresult and the text's textwidth and
- * textheight, and draws it at (x, y) justified; piecewise 1 draws it a
+ * prints what settextstyle left in graphresult, the text's textwidth and
+ * textheight and, after drawing it, the current position's x; it draws it at (x, y) justified; piecewise 1 draws it a
  * character at a time with outtext from moveto(x, y).
  */
 #include <graphics.h>
@@ -30,7 +30,7 @@ void main()
 	} else {
 		outtextxy(x, y, text);
 	}
-	printf("%d %d\n", textwidth(text), textheight(text));
+	printf("%d %d %d\n", textwidth(text), textheight(text), getx());
 	getch();
 	closegraph();
 }
