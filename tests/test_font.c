@@ -90,6 +90,53 @@ START_TEST(non_ascii_and_offscreen)
 }
 END_TEST
 
+/* The pixels of c in color, and the ink pixels of ch's glyph. */
+static unsigned ink_of(const Canvas *c, uint32_t color)
+{
+	unsigned n = 0;
+	for (int y = 0; y < c->height; y++)
+		for (int x = 0; x < c->width; x++)
+			n += c->pixels[y * c->stride + x] == color;
+	return n;
+}
+
+static unsigned ink_of_glyph(char ch)
+{
+	unsigned n = 0;
+	for (int y = 0; y < FONT_GLYPH_H; y++)
+		for (int x = 0; x < FONT_GLYPH_W; x++)
+			n += font_glyph_ink(ch, x, y);
+	return n;
+}
+
+/*
+ * Hidden text (font_hide_text) inks nothing on the hidden memory and its
+ * views, returns the same x, and leaves other memory and later text alone.
+ */
+START_TEST(hidden_text)
+{
+	Canvas c, other, view;
+	canvas_new(&c, 40, 24);
+	canvas_new(&other, 40, 24);
+	canvas_sub(&c, (Rect){10, 10, 40, 24}, &view);
+	font_hide_text(&c);
+	ck_assert(font_text_hidden(&view));
+	ck_assert(!font_text_hidden(&other));
+	ck_assert_int_eq(font_draw(&c, 2, 2, "AB", 7, 1), 2 + 2 * FONT_CELL_W);
+	ck_assert_int_eq(font_draw_outlined(&view, 2, 2, "AB", 7, 9, 1), 2 + 2 * FONT_CELL_W);
+	for (int i = 0; i < 40 * 24; i++)
+		ck_assert_uint_eq(c.pixels[i], 0u);
+	font_draw(&other, 2, 2, "A", 7, 1);
+	ck_assert_uint_eq(ink_of(&other, 7), ink_of_glyph('A'));
+	font_show_text();
+	ck_assert(!font_text_hidden(&view));
+	font_draw(&view, 2, 2, "A", 7, 1);
+	ck_assert_uint_eq(ink_of(&c, 7), ink_of_glyph('A'));
+	canvas_free(&c);
+	canvas_free(&other);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("font");
@@ -100,6 +147,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, measures);
 	tcase_add_test(t, draw_matches_glyph);
 	tcase_add_test(t, non_ascii_and_offscreen);
+	tcase_add_test(t, hidden_text);
 	suite_add_tcase(s, t);
 	return s;
 }

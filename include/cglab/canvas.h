@@ -28,7 +28,6 @@ typedef struct {
 	int stride; /* in pixels */
 	Rect clip;
 	bool owns; /* pixels were allocated by canvas_new or canvas_new_window */
-	bool no_text; /* font_draw lays text out but draws no pixels (a picture without its text) */
 } Canvas;
 
 /* An RGB colour from 8-bit components. */

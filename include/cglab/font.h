@@ -38,4 +38,18 @@ int font_draw(Canvas *c, int x, int y, const char *s, uint32_t color, int scale)
 int font_draw_outlined(Canvas *c, int x, int y, const char *s, uint32_t color, uint32_t outline,
                        int scale);
 
+/*
+ * A picture without its text (the magnifier's): from font_hide_text(c) to
+ * font_show_text(), text drawn on c's pixels -- c or any view of the same
+ * memory (canvas_sub, canvas_wrap) -- is laid out as always (the x returned,
+ * the text log's record) but no glyph pixel is written.  Whoever draws that
+ * picture hides the text for its drawing and shows it again; the canvas
+ * itself stays plain pixels.  One picture at a time, on one thread (the
+ * app's): font_hide_text replaces the one before.
+ */
+void font_hide_text(const Canvas *c);
+void font_show_text(void);
+/* font_text_hidden tells whether text drawn on c's pixels is hidden now. */
+bool font_text_hidden(const Canvas *c);
+
 #endif

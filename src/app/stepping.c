@@ -443,9 +443,9 @@ bool stepping_animating(const Stepping *s)
 
 /*
  * The picture the magnifier shows: the lab's picture at this step without
- * its text, drawn again only in the region the view shows, on a canvas
- * whose text drawing is off (Canvas.no_text).  A lab with no run, or out of
- * memory, shows the canvas as drawn.
+ * its text, drawn again only in the region the view shows, with the text
+ * on its canvas hidden (font_hide_text) for that drawing.  A lab with no
+ * run, or out of memory, shows the canvas as drawn.
  */
 static const Canvas *magnified(Stepping *s, const Lab *lab, void *state, const Canvas *c,
                                const ZoomView *v, int64_t n)
@@ -456,16 +456,17 @@ static const Canvas *magnified(Stepping *s, const Lab *lab, void *state, const C
 		canvas_free(&s->picture);
 		if (!canvas_new(&s->picture, c->width, c->height))
 			return c;
-		s->picture.no_text = true;
 	}
 	int cols, rows;
 	zoom_cells(v, &cols, &rows);
 	canvas_reset_clip(&s->picture);
 	canvas_set_clip(&s->picture, (Rect){v->left, v->top, v->left + cols, v->top + rows});
+	font_hide_text(&s->picture);
 	if (s->stepper.active)
 		lab->steps->draw(state, &s->picture, s->stepper.k);
 	else
 		lab->draw(state, &s->picture);
+	font_show_text();
 	return &s->picture;
 }
 
@@ -525,7 +526,7 @@ void stepping_draw(Stepping *s, const Lab *lab, void *state, Canvas *c)
 			table_draw(c, r, &src, -1, &s->view);
 		}
 	}
-	if (s->exercise.on && !c->no_text)
+	if (s->exercise.on)
 		draw_exercise(s, lab, state, c);
 }
 

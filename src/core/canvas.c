@@ -58,7 +58,6 @@ void canvas_wrap(Canvas *c, uint32_t *pixels, int width, int height, int stride)
 	c->height = height;
 	c->stride = stride;
 	c->owns = false;
-	c->no_text = false;
 	canvas_reset_clip(c);
 }
 
@@ -96,7 +95,6 @@ void canvas_sub(const Canvas *c, Rect r, Canvas *out)
 {
 	Rect v = rect_intersect(r, c->clip);
 	out->owns = false;
-	out->no_text = c->no_text;
 	out->stride = c->stride;
 	out->width = v.x1 - v.x0;
 	out->height = v.y1 - v.y0;

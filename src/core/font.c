@@ -70,17 +70,41 @@ static void record(const Canvas *c, int x, int y, const char *s, uint32_t color,
 	}
 }
 
+/* The memory whose text is hidden now (font_hide_text): stride * rows pixels from base. */
+static struct {
+	const uint32_t *base;
+	size_t len;
+} hidden;
+
+void font_hide_text(const Canvas *c)
+{
+	hidden.base = c->pixels;
+	hidden.len = (size_t)c->stride * (size_t)c->height;
+}
+
+void font_show_text(void)
+{
+	hidden.base = NULL;
+	hidden.len = 0;
+}
+
+bool font_text_hidden(const Canvas *c)
+{
+	return hidden.base && c->pixels >= hidden.base && c->pixels < hidden.base + hidden.len;
+}
+
 /* Draws s with its first cell's top-left corner at (x, y); returns font_draw's x. */
 static int draw_string(Canvas *c, int x, int y, const char *s, uint32_t color, int scale)
 {
 	int cx = x;
+	bool ink = !font_text_hidden(c);
 	for (; *s; s++) {
 		if (*s == '\n') {
 			cx = x;
 			y += FONT_CELL_H * scale;
 			continue;
 		}
-		if (*s != ' ' && !c->no_text)
+		if (*s != ' ' && ink)
 			draw_glyph(c, cx, y, *s, color, scale);
 		cx += FONT_CELL_W * scale;
 	}

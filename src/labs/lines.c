@@ -450,10 +450,7 @@ static void draw_demo(Lines *s, Canvas *c)
  */
 static void draw_lines(Lines *s, Canvas *c, bool compare, bool without_last)
 {
-	if (c->no_text) /* the magnifier's picture: no scale numbers, no labels */
-		plane_draw_grid(c, &s->view.plane);
-	else
-		plane_draw(c, &s->view.plane);
+	plane_draw(c, &s->view.plane);
 	const char *hint = NULL;
 	if (s->n == 0 && !s->started) {
 		draw_demo(s, c);
@@ -472,7 +469,7 @@ static void draw_lines(Lines *s, Canvas *c, bool compare, bool without_last)
 	}
 	if (s->started)
 		draw_segment(c, &s->view.plane, s->start, s->view.pointer, current_style(s), THEME_PREVIEW);
-	if (!c->no_text)
+	if (!font_text_hidden(c)) /* the magnifier's picture: no labels, no caption's panel */
 		draw_text(s, c, hint);
 }
 
@@ -597,7 +594,7 @@ static void steps_draw(void *self, Canvas *c, int64_t k)
 		canvas_put(c, p.x, p.y, r.color);
 	}
 	/* The labels and the caption stay on top, where draw put them (a run has no hint). */
-	if (!c->no_text)
+	if (!font_text_hidden(c))
 		draw_text(s, c, NULL);
 }
 

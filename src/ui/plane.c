@@ -70,7 +70,8 @@ void plane_take_labels(const Plane *p, Labels *l)
 		labels_take(l, plane_name_rect(p, q));
 }
 
-void plane_draw_grid(Canvas *c, const Plane *p)
+/* The grid and the axes with their ticks: the plane without its text. */
+static void draw_grid(Canvas *c, const Plane *p)
 {
 	canvas_clear(c, THEME_BG);
 	/* The grid, every GRID lab units from the origin. */
@@ -91,7 +92,7 @@ void plane_draw_grid(Canvas *c, const Plane *p)
 
 void plane_draw(Canvas *c, const Plane *p)
 {
-	plane_draw_grid(c, p);
+	draw_grid(c, p);
 	/* The ticks' scale labels. */
 	textlog_scenery(c, true);
 	char num[16];

@@ -53,7 +53,4 @@ bool plane_view_resize(void *self, int width, int height);
 /* plane_draw draws the grid, the axes with their scale, and the quadrant names. */
 void plane_draw(Canvas *c, const Plane *p);
 
-/* plane_draw_grid draws the grid and the axes with their ticks, and no text (for the magnifier). */
-void plane_draw_grid(Canvas *c, const Plane *p);
-
 #endif

@@ -270,7 +270,7 @@ static int64_t steps_count(const void *self)
 
 static void steps_draw(void *self, Canvas *c, int64_t k)
 {
-	runview_draw(self, c, k, !c->no_text);
+	runview_draw(self, c, k, !font_text_hidden(c));
 }
 
 static Trace *steps_trace(const void *self)
