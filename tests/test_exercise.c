@@ -83,10 +83,35 @@ START_TEST(seed_table)
 		{EXERCISE_BRESENHAM_CIRCLE, 2, "18"},
 		{EXERCISE_BRESENHAM_CIRCLE, 60, "23"},
 		{EXERCISE_BRESENHAM_CIRCLE, 2147483647, "28"},
+		{EXERCISE_COHEN_SUTHERLAND, 0, "17 16 46 40 53 53 7 36"},
+		{EXERCISE_COHEN_SUTHERLAND, 1, "18 19 47 37 10 40 19 5"},
+		{EXERCISE_COHEN_SUTHERLAND, 2, "19 18 44 35 59 11 44 43"},
+		{EXERCISE_COHEN_SUTHERLAND, 60, "19 12 40 29 3 18 46 9"},
+		{EXERCISE_COHEN_SUTHERLAND, 2147483647, "20 19 48 36 0 32 54 26"},
+		{EXERCISE_LIANG_BARSKY, 0, "19 18 45 39 60 3 60 45"},
+		{EXERCISE_LIANG_BARSKY, 1, "17 16 47 34 43 32 13 22"},
+		{EXERCISE_LIANG_BARSKY, 2, "15 14 41 35 26 17 49 17"},
+		{EXERCISE_LIANG_BARSKY, 60, "13 16 37 34 32 35 36 53"},
+		{EXERCISE_LIANG_BARSKY, 2147483647, "20 19 48 42 28 16 32 2"},
+		{EXERCISE_SUTHERLAND_HODGMAN, 0, "18 15 40 33 35 11 49 4 36 25"},
+		{EXERCISE_SUTHERLAND_HODGMAN, 1, "15 15 39 33 41 25 34 17 29 13 49 13"},
+		{EXERCISE_SUTHERLAND_HODGMAN, 2, "20 15 47 30 50 41 45 37 41 19 56 29"},
+		{EXERCISE_SUTHERLAND_HODGMAN, 60, "16 14 42 33 41 40 36 26 48 45"},
+		{EXERCISE_SUTHERLAND_HODGMAN, 2147483647, "17 20 37 37 46 40 27 40 40 25"},
+		{EXERCISE_SCANLINE, 0, "26 9 24 21 16 23"},
+		{EXERCISE_SCANLINE, 1, "12 35 6 17 15 24 21 27"},
+		{EXERCISE_SCANLINE, 2, "23 21 29 16 27 28 24 33"},
+		{EXERCISE_SCANLINE, 60, "9 22 24 24 20 32 8 30"},
+		{EXERCISE_SCANLINE, 2147483647, "31 24 17 19 18 5 23 14"},
+		{EXERCISE_KOCH, 0, "5 486"},
+		{EXERCISE_KOCH, 1, "4 162"},
+		{EXERCISE_KOCH, 2, "3 27"},
+		{EXERCISE_KOCH, 60, "5 243"},
+		{EXERCISE_KOCH, 2147483647, "4 81"},
 	};
 	for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
 		ExerciseTask t;
-		char args[64];
+		char args[128];
 		exercise_generate(table[i].algo, table[i].seed, &t);
 		exercise_args(&t, args, sizeof args);
 		ck_assert_msg(!strcmp(args, table[i].args), "%s seed %llu: '%s', expected '%s'",
@@ -106,7 +131,60 @@ static bool row_is_tie(ExerciseAlgo a, const TraceCell *c)
 }
 
 /*
- * Every task of seeds 0..1999 has 10 to 20 rows and lies at x, y >= 0;
+ * The steps a student takes in a task's table, counted here from the
+ * table's own cells: the questions of a row that the sheet asks (the
+ * clippers' outcodes, boundary, new endpoint and verdict; p, q, r, u1, u2;
+ * each edge's case and the output list; Koch's four counts after depth 0),
+ * else one a row.
+ */
+static int64_t steps_of(ExerciseAlgo a, Trace *key)
+{
+	int64_t steps = 0;
+	TraceCell c[TRACE_MAX_COLS];
+	for (int64_t k = 0; k < trace_rows(key); k++) {
+		REQUIRE(trace_row(key, k, c));
+		switch (a) {
+		case EXERCISE_COHEN_SUTHERLAND:
+			steps += 4; /* code0 and code1 as one, boundary, new endpoint, verdict */
+			break;
+		case EXERCISE_LIANG_BARSKY:
+			steps += 5;
+			break;
+		case EXERCISE_SUTHERLAND_HODGMAN: {
+			int cases = 0;
+			for (const char *p = c[3].text; (p = strstr(p, "-")); p++)
+				cases++; /* one '-' a case: in-in, in-out, out-in, out-out */
+			steps += cases + 1;
+			break;
+		}
+		case EXERCISE_KOCH:
+			steps += k ? 4 : 0;
+			break;
+		default:
+			steps++;
+		}
+	}
+	return steps;
+}
+
+/* Whether a polygon turns both ways (concave); it fails the test if three vertices in turn are on a line. */
+static bool concave(const ExerciseTask *t)
+{
+	int pos = 0, neg = 0;
+	for (int i = 0; i < t->npoly; i++) {
+		int j = (i + 1) % t->npoly, k = (i + 2) % t->npoly;
+		long cross = (long)(t->px[j] - t->px[i]) * (t->py[k] - t->py[i]) -
+		             (long)(t->py[j] - t->py[i]) * (t->px[k] - t->px[i]);
+		ck_assert_msg(cross != 0, "a polygon with vertices %d, %d, %d on a line", i, j, k);
+		pos += cross > 0;
+		neg += cross < 0;
+	}
+	return pos && neg;
+}
+
+/*
+ * Every task of seeds 0..1999 has 10 to 20 steps and lies at x, y >= 0,
+ * no polygon with three vertices in turn on a line;
  * among the line tasks of seeds 1..60 (a class) some are steep, some given
  * against the walk's direction, some falling, and some have a tie.  Over
  * the 2000 seeds the ties are sought: without the seek 796 Bresenham and
@@ -122,15 +200,18 @@ START_TEST(tasks_sized_and_varied)
 			exercise_generate((ExerciseAlgo)a, seed, &t);
 			Trace *key = exercise_key(&t);
 			REQUIRE(key);
-			int64_t rows = trace_rows(key);
-			ck_assert_msg(rows >= EXERCISE_MIN_ROWS && rows <= EXERCISE_MAX_ROWS,
-			              "%s seed %llu: %lld rows", exercise_name((ExerciseAlgo)a),
-			              (unsigned long long)seed, (long long)rows);
+			int64_t rows = trace_rows(key), steps = steps_of((ExerciseAlgo)a, key);
+			REQUIRE(exercise_steps((ExerciseAlgo)a, key) == steps);
+			ck_assert_msg(steps >= EXERCISE_MIN_ROWS && steps <= EXERCISE_MAX_ROWS,
+			              "%s seed %llu: %lld steps", exercise_name((ExerciseAlgo)a),
+			              (unsigned long long)seed, (long long)steps);
 			bool line = a == EXERCISE_BRESENHAM || a == EXERCISE_DDA;
 			if (line) {
 				REQUIRE(t.x0 >= 0 && t.y0 >= 0 && t.x1 >= 0 && t.y1 >= 0);
-			} else {
+			} else if (a == EXERCISE_CIRCLE || a == EXERCISE_BRESENHAM_CIRCLE) {
 				REQUIRE(t.r > 0);
+			} else if (t.npoly) {
+				(void)concave(&t);
 			}
 			if (line) {
 				TraceCell c[TRACE_MAX_COLS];
@@ -160,6 +241,104 @@ START_TEST(tasks_sized_and_varied)
 			              "%s: %d of 2000 tasks with a tie", exercise_name((ExerciseAlgo)a),
 			              all_ties);
 	}
+}
+END_TEST
+
+/* The last row's cell col of key (the verdict, the note, ...), copied into out. */
+static void last_cell(Trace *key, size_t col, char *out, size_t len)
+{
+	TraceCell c[TRACE_MAX_COLS];
+	REQUIRE(trace_row(key, trace_rows(key) - 1, c));
+	snprintf(out, len, "%s", c[col].text);
+}
+
+static bool outside(const ExerciseTask *t, int x, int y)
+{
+	return x < t->xmin || x > t->xmax || y < t->ymin || y > t->ymax;
+}
+
+/*
+ * The clippers', the scan-line fill's and Koch's tasks of a class (seeds
+ * 1..60) meet the cases an exam asks about, read from their keys:
+ * Cohen-Sutherland segments with both endpoints outside, accepted and
+ * rejected after a clip; Liang-Barsky ones visible and rejected;
+ * Sutherland-Hodgman polygons that two boundaries or more cut (a case
+ * other than in-in in two rows); scan-line polygons concave and convex,
+ * triangles and quadrilaterals; Koch depths 3 to 5 whose segments have a
+ * whole length.  Every coordinate is at least 0.
+ */
+START_TEST(other_tasks_varied)
+{
+	int cs_out = 0, cs_accept = 0, cs_reject = 0, lb_out = 0, lb_visible = 0, lb_reject = 0;
+	int sh_cut_twice = 0, scan_concave = 0, scan_convex = 0, scan_tri = 0, scan_quad = 0;
+	int koch_depth[6] = {0};
+	char cell[TRACE_CELL_MAX];
+	for (uint64_t seed = 1; seed <= 60; seed++) {
+		ExerciseTask t;
+		for (int a = EXERCISE_COHEN_SUTHERLAND; a < EXERCISE_ALGO_COUNT; a++) {
+			exercise_generate((ExerciseAlgo)a, seed, &t);
+			Trace *key = exercise_key(&t);
+			REQUIRE(key);
+			for (int i = 0; i < t.npoly; i++)
+				REQUIRE(t.px[i] >= 0 && t.py[i] >= 0);
+			REQUIRE(t.x0 >= 0 && t.y0 >= 0 && t.x1 >= 0 && t.y1 >= 0);
+			bool both_out = outside(&t, t.x0, t.y0) && outside(&t, t.x1, t.y1);
+			switch (a) {
+			case EXERCISE_COHEN_SUTHERLAND:
+				last_cell(key, 8, cell, sizeof cell);
+				cs_out += both_out;
+				cs_accept += !strcmp(cell, "accept");
+				cs_reject += !strcmp(cell, "reject");
+				break;
+			case EXERCISE_LIANG_BARSKY:
+				last_cell(key, 7, cell, sizeof cell);
+				lb_out += both_out;
+				lb_reject += strstr(cell, "reject") != NULL;
+				lb_visible += strstr(cell, "reject") == NULL;
+				break;
+			case EXERCISE_SUTHERLAND_HODGMAN: {
+				(void)concave(&t);
+				int cut = 0;
+				TraceCell c[TRACE_MAX_COLS];
+				for (int64_t k = 0; k < trace_rows(key); k++) {
+					REQUIRE(trace_row(key, k, c));
+					cut += strstr(c[3].text, "out") != NULL;
+				}
+				sh_cut_twice += cut >= 2;
+				break;
+			}
+			case EXERCISE_SCANLINE:
+				scan_concave += concave(&t);
+				scan_convex += !concave(&t);
+				scan_tri += t.npoly == 3;
+				scan_quad += t.npoly == 4;
+				break;
+			default: { /* koch */
+				REQUIRE(t.depth >= 3 && t.depth <= 5);
+				int third = t.length;
+				for (int i = 0; i < t.depth; i++) {
+					REQUIRE(third % 3 == 0);
+					third /= 3;
+				}
+				koch_depth[t.depth]++;
+				break;
+			}
+			}
+			trace_free(key);
+		}
+	}
+	ck_assert_msg(cs_out >= 30 && cs_accept >= 10 && cs_reject >= 10,
+	              "cohen-sutherland: %d both outside, %d accepted, %d rejected", cs_out, cs_accept,
+	              cs_reject);
+	ck_assert_msg(lb_out >= 30 && lb_visible >= 10 && lb_reject >= 10,
+	              "liang-barsky: %d both outside, %d visible, %d rejected", lb_out, lb_visible,
+	              lb_reject);
+	ck_assert_msg(sh_cut_twice >= 50, "sutherland-hodgman: %d of 60 cut twice", sh_cut_twice);
+	ck_assert_msg(scan_concave >= 5 && scan_convex >= 5 && scan_tri >= 10 && scan_quad >= 10,
+	              "scanline: %d concave, %d convex, %d triangles, %d quadrilaterals",
+	              scan_concave, scan_convex, scan_tri, scan_quad);
+	ck_assert_msg(koch_depth[3] && koch_depth[4] && koch_depth[5], "koch: depths %d %d %d",
+	              koch_depth[3], koch_depth[4], koch_depth[5]);
 }
 END_TEST
 
@@ -338,6 +517,7 @@ Suite *make_suite(void)
 	tcase_add_test(g, prng_range_bounds);
 	tcase_add_test(g, seed_table);
 	tcase_add_test(g, tasks_sized_and_varied);
+	tcase_add_test(g, other_tasks_varied);
 	suite_add_tcase(s, g);
 	TCase *k = tcase_create("mark");
 	tcase_add_test(k, cells_match);

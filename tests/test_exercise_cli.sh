@@ -11,7 +11,8 @@ task_args() {
 }
 
 # The key of each task of a class of 60 equals cglab --trace's CSV of that task.
-for algo in bresenham dda circle bresenham-circle; do
+for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky \
+	sutherland-hodgman scanline koch; do
 	differ=""
 	for seed in $(seq 1 60); do
 		args=$(task_args "$algo" "$seed")
@@ -103,6 +104,46 @@ if marks 2 "$tmp/bad.csv" bresenham 2 "malformed and missing rows"; then
 	hasnt "^$tmp/bad.csv: row k = 1 is missing$" "a row with too few cells is not missing too"
 	has "^$tmp/bad.csv: row k = 15 is missing$" "the last row missing"
 	has "^$tmp/bad.csv: 1 of 16 rows right, 1 wrong, 10 missing, 6 malformed$" "the summary"
+fi
+
+# Cohen-Sutherland, seed 1: (10, 40) to (19, 5) against x 18..47, y 19..37,
+# both endpoints outside, clipped at the top and the left, then rejected.
+# A student's table typed by hand: endpoints to two decimals, words in
+# capitals, the rows out of order.
+"$CGLAB" --exercise cohen-sutherland --seed 1 --task >"$tmp/cs.task"
+check "cohen-sutherland seed 1 is the task above" \
+	'grep -q "^Clip the line from (10, 40) to (19, 5) to the window x 18..47, y 19..37 by Cohen-Sutherland.$" "$tmp/cs.task" &&
+	 grep -q "^3 rows (12 steps): iter,p0,p1,code0,code1,and,boundary,new endpoint,verdict$" "$tmp/cs.task"'
+cat >"$tmp/cs.csv" <<'EOF'
+iter,p0,p1,code0,code1,and,boundary,new endpoint,verdict
+1,"(10, 40)","(19, 5)",1001,0100,0000,top y = 37,"p0 = (10.77, 37)",CONTINUE
+3,"(18, 8.89)","(19, 5)",0100,0100,0100,-,-,REJECT
+2,"(10.77, 37)","(19, 5)",0001,0100,0000,Left x = 18,"p0 = (18, 8.89)",continue
+EOF
+if marks 0 "$tmp/cs.csv" cohen-sutherland 1 "cohen-sutherland: a hand-typed right table"; then
+	has "^$tmp/cs.csv: 3 of 3 rows right, 0 wrong, 0 missing, 0 malformed$" "cohen-sutherland: all right"
+fi
+# An outcode's bits the wrong way round, an endpoint 0.03 off, and a row 0 for the first iteration.
+cat >"$tmp/cs-bad.csv" <<'EOF'
+iter,p0,p1,code0,code1,and,boundary,new endpoint,verdict
+0,"(10, 40)","(19, 5)",1001,0100,0000,top y = 37,"p0 = (10.77, 37)",continue
+2,"(10.77, 37)","(19, 5)",1000,0100,0000,left x = 18,"p0 = (18, 8.89)",continue
+3,"(18, 8.92)","(19, 5)",0100,0100,0100,-,-,reject
+EOF
+if marks 2 "$tmp/cs-bad.csv" cohen-sutherland 1 "cohen-sutherland: wrong, malformed and missing rows"; then
+	has "^$tmp/cs-bad.csv:2: malformed: iter '0' is not a row of this task (1 to 3)$" "a row 0 named, the rows' range given"
+	has "^$tmp/cs-bad.csv: row iter = 1 is missing$" "the first iteration missing"
+	has "^$tmp/cs-bad.csv:3: row iter = 2: wrong: code0 is 1000, the key has 0001$" "the wrong outcode named"
+	has "^$tmp/cs-bad.csv:4: row iter = 3: wrong: p0 is (18, 8.92), the key has (18, 8.88888888888889)$" "the endpoint past 0.01 named"
+	has "^$tmp/cs-bad.csv: 0 of 3 rows right, 2 wrong, 1 missing, 1 malformed$" "cohen-sutherland: the summary"
+fi
+
+# Koch, seed 2: depth 3 on 27; the total length at depth 3 is 64 (the key's
+# 63.999999999999986 is the sum in doubles), a segment count wrong.
+"$CGLAB" --exercise koch --seed 2 --key | sed -e 's/,63.999999999999986,/,64,/' -e '4s/^2,16,/2,12,/' >"$tmp/koch.csv"
+if marks 1 "$tmp/koch.csv" koch 2 "koch: a whole total length, a wrong count"; then
+	has "^$tmp/koch.csv:4: row n = 2: wrong: segments is 12, the key has 16$" "the segment count named"
+	has "^$tmp/koch.csv: 3 of 4 rows right, 1 wrong" "the whole 64 right"
 fi
 
 # Only the header, or not even that.

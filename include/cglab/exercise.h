@@ -17,7 +17,28 @@
  *     DDA: a minor value exactly half way, .5), where the line's lengths
  *     allow one;
  *   circles (circle, bresenham-circle): a radius whose first octant takes
- *     10-20 rows.
+ *     10-20 rows;
+ *   scanline: a triangle or quadrilateral of 10-20 scan lines, its
+ *     vertices in turn in different quadrants about a centre (a simple
+ *     polygon), with probability 1/2 a concave quadrilateral.
+ * A clipper's or a Koch curve's table is short by nature (a clip has at
+ * most five iterations or four boundaries; Koch's segments grow as 4^n),
+ * so there a step is one question a row asks (exercise_steps), and every
+ * task has 10 to 20 of them:
+ *   cohen-sutherland: 4 an iteration (the outcodes, the boundary, the new
+ *     endpoint, the verdict): a window and a segment clipped in 3 to 5
+ *     iterations, so that both endpoints are mostly outside, rejected
+ *     after a clip with probability 1/3;
+ *   liang-barsky: 5 a boundary (p, q, r, u1, u2): a window and a segment
+ *     not rejected at the first boundary, both endpoints outside with
+ *     probability 3/4;
+ *   sutherland-hodgman: for each boundary the case of each input edge and
+ *     the output list: a window and a triangle or quadrilateral across it;
+ *   koch: 4 a depth after the first (segments, segment length, total
+ *     length, points): depth 3 to 5 on a segment of length 3^depth
+ *     times 1 or 2, so that every length is whole.
+ * A candidate that does not fit is drawn again, so the draws of a seed
+ * are still fixed.
  * The drawing order of the draws is part of the contract (the test pins a
  * table of seed -> task): change it and every student's task changes.
  *
@@ -41,10 +62,15 @@ typedef enum {
 	EXERCISE_DDA,
 	EXERCISE_CIRCLE,
 	EXERCISE_BRESENHAM_CIRCLE,
+	EXERCISE_COHEN_SUTHERLAND,
+	EXERCISE_LIANG_BARSKY,
+	EXERCISE_SUTHERLAND_HODGMAN,
+	EXERCISE_SCANLINE,
+	EXERCISE_KOCH,
 	EXERCISE_ALGO_COUNT,
 } ExerciseAlgo;
 
-enum { EXERCISE_MIN_ROWS = 10, EXERCISE_MAX_ROWS = 20 };
+enum { EXERCISE_MIN_ROWS = 10, EXERCISE_MAX_ROWS = 20, EXERCISE_MAX_POLY = 4 };
 
 /* Reals of the key are accepted this close (two decimals, rounded or cut). */
 #define EXERCISE_TOLERANCE 0.01
@@ -52,8 +78,12 @@ enum { EXERCISE_MIN_ROWS = 10, EXERCISE_MAX_ROWS = 20 };
 typedef struct {
 	ExerciseAlgo algo;
 	uint64_t seed;
-	int x0, y0, x1, y1; /* lines */
-	int r;              /* circles */
+	int x0, y0, x1, y1;         /* lines; the clipped segment */
+	int r;                      /* circles */
+	int xmin, ymin, xmax, ymax; /* clippers: the window */
+	int npoly;                  /* sutherland-hodgman, scanline: the polygon */
+	int px[EXERCISE_MAX_POLY], py[EXERCISE_MAX_POLY];
+	int depth, length;          /* koch */
 } ExerciseTask;
 
 /* exercise_name is the algorithm's --trace name ("bresenham", ...). */
@@ -72,6 +102,13 @@ void exercise_statement(const ExerciseTask *t, char *buf, size_t len);
 
 /* exercise_key is the task's trace table (NULL when memory runs out). */
 Trace *exercise_key(const ExerciseTask *t);
+
+/*
+ * exercise_steps is the number of steps of key, the table of a task of
+ * algorithm a: its rows, or for a clipper and Koch its cells after the
+ * first column (see above).
+ */
+int64_t exercise_steps(ExerciseAlgo a, const Trace *key);
 
 /* The marking of one answer table, row by row. */
 typedef enum {

@@ -4,13 +4,21 @@
 #include "cglab/exercise.h"
 #include "cglab/prng.h"
 #include "cglab/trace_circle.h"
+#include "cglab/trace_clip.h"
+#include "cglab/trace_curve.h"
 #include "cglab/trace_line.h"
+#include "cglab/trace_scan.h"
 
 static const char *const names[EXERCISE_ALGO_COUNT] = {
 	[EXERCISE_BRESENHAM] = "bresenham",
 	[EXERCISE_DDA] = "dda",
 	[EXERCISE_CIRCLE] = "circle",
 	[EXERCISE_BRESENHAM_CIRCLE] = "bresenham-circle",
+	[EXERCISE_COHEN_SUTHERLAND] = "cohen-sutherland",
+	[EXERCISE_LIANG_BARSKY] = "liang-barsky",
+	[EXERCISE_SUTHERLAND_HODGMAN] = "sutherland-hodgman",
+	[EXERCISE_SCANLINE] = "scanline",
+	[EXERCISE_KOCH] = "koch",
 };
 
 const char *exercise_name(ExerciseAlgo a)
@@ -102,6 +110,150 @@ static void generate_circle(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 	t->r = fit[prng_below(g, (uint64_t)nfit)];
 }
 
+/*
+ * The clippers' window: (xmin, ymin) in [12, 20] x [12, 20], 20-30 wide
+ * and 15-25 high; a segment's points in the box around it, [0, 60] x
+ * [0, 55], a polygon's within 12 of a corner.
+ */
+static void draw_window(Prng *g, ExerciseTask *t)
+{
+	t->xmin = prng_range(g, 12, 20);
+	t->ymin = prng_range(g, 12, 20);
+	t->xmax = t->xmin + prng_range(g, 20, 30);
+	t->ymax = t->ymin + prng_range(g, 15, 25);
+}
+
+static bool inside_window(const ExerciseTask *t, int x, int y)
+{
+	return x >= t->xmin && x <= t->xmax && y >= t->ymin && y <= t->ymax;
+}
+
+/*
+ * A segment's endpoints: with probability 3/4 both outside the window,
+ * else the first inside; each drawn again until it lies where it should.
+ */
+static void draw_segment(Prng *g, ExerciseTask *t)
+{
+	bool first_inside = prng_below(g, 4) == 0;
+	do {
+		t->x0 = prng_range(g, 0, 60);
+		t->y0 = prng_range(g, 0, 55);
+	} while (inside_window(t, t->x0, t->y0) != first_inside);
+	do {
+		t->x1 = prng_range(g, 0, 60);
+		t->y1 = prng_range(g, 0, 55);
+	} while (inside_window(t, t->x1, t->y1) || (t->x1 == t->x0 && t->y1 == t->y0));
+}
+
+/*
+ * A polygon of 3 or 4 vertices, one in each of as many quadrants about the
+ * centre (cx, cy), the quadrants taken in turn anticlockwise (y up) from a
+ * drawn one: a simple polygon, concave where a vertex lies near the
+ * centre.  Each vertex is 1 to r from the centre on each axis.
+ */
+static void draw_polygon(Prng *g, ExerciseTask *t, int cx, int cy, int r)
+{
+	static const int sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+	t->npoly = prng_range(g, 3, 4);
+	int skip = t->npoly == 3 ? prng_range(g, 0, 3) : -1, first = prng_range(g, 0, 3), n = 0;
+	for (int i = 0; i < 4; i++) {
+		int q = (first + i) % 4;
+		if (q == skip)
+			continue;
+		t->px[n] = cx + sx[q] * prng_range(g, 1, r);
+		t->py[n] = cy + sy[q] * prng_range(g, 1, r);
+		n++;
+	}
+}
+
+/* Draws a candidate task of a (neither a line nor a circle) from g. */
+static void draw_candidate(ExerciseAlgo a, Prng *g, ExerciseTask *t)
+{
+	switch (a) {
+	case EXERCISE_COHEN_SUTHERLAND:
+	case EXERCISE_LIANG_BARSKY:
+		draw_window(g, t);
+		draw_segment(g, t);
+		break;
+	case EXERCISE_SUTHERLAND_HODGMAN:
+		/* About one of the window's corners, so that two boundaries or more clip. */
+		draw_window(g, t);
+		{
+			int cx = prng_below(g, 2) ? t->xmin : t->xmax;
+			int cy = prng_below(g, 2) ? t->ymin : t->ymax;
+			draw_polygon(g, t, cx, cy, 12);
+		}
+		break;
+	case EXERCISE_SCANLINE:
+		{
+			int cx = prng_range(g, 12, 28), cy = prng_range(g, 12, 28);
+			draw_polygon(g, t, cx, cy, 11);
+		}
+		break;
+	default: /* EXERCISE_KOCH */
+		t->depth = prng_range(g, 3, 5);
+		t->length = prng_range(g, 1, 2);
+		for (int i = 0; i < t->depth; i++)
+			t->length *= 3;
+		break;
+	}
+}
+
+/* The turn at the polygon's vertex i + 1: the cross product of its edges in and out. */
+static long turn(const ExerciseTask *t, int i)
+{
+	int j = (i + 1) % t->npoly, k = (i + 2) % t->npoly;
+	return (long)(t->px[j] - t->px[i]) * (t->py[k] - t->py[i]) -
+	       (long)(t->py[j] - t->py[i]) * (t->px[k] - t->px[i]);
+}
+
+/* Whether no three vertices in turn of the polygon lie on a line (a triangle of no area). */
+static bool polygon_proper(const ExerciseTask *t)
+{
+	for (int i = 0; i < t->npoly; i++)
+		if (turn(t, i) == 0)
+			return false;
+	return true;
+}
+
+/* Whether the polygon turns both ways: concave. */
+static bool polygon_concave(const ExerciseTask *t)
+{
+	bool left = false, right = false;
+	for (int i = 0; i < t->npoly; i++) {
+		left |= turn(t, i) > 0;
+		right |= turn(t, i) < 0;
+	}
+	return left && right;
+}
+
+static ClipRect window(const ExerciseTask *t)
+{
+	return (ClipRect){t->xmin, t->ymin, t->xmax, t->ymax};
+}
+
+/* Whether Cohen-Sutherland rejects the task's segment. */
+static bool cs_rejects(const ExerciseTask *t)
+{
+	CsTable run;
+	cs_trace(&run, window(t), (PointF){t->x0, t->y0}, (PointF){t->x1, t->y1});
+	return !run.visible;
+}
+
+/*
+ * Whether the candidate is a task: its polygon (if any) proper and its
+ * table of 10 to 20 steps (false also when memory ran out).
+ */
+static bool fits(const ExerciseTask *t)
+{
+	if (t->npoly && !polygon_proper(t))
+		return false;
+	Trace *key = exercise_key(t);
+	int64_t steps = key ? exercise_steps(t->algo, key) : 0;
+	trace_free(key);
+	return steps >= EXERCISE_MIN_ROWS && steps <= EXERCISE_MAX_ROWS;
+}
+
 void exercise_generate(ExerciseAlgo a, uint64_t seed, ExerciseTask *t)
 {
 	*t = (ExerciseTask){.algo = a, .seed = seed};
@@ -111,30 +263,138 @@ void exercise_generate(ExerciseAlgo a, uint64_t seed, ExerciseTask *t)
 	prng_seed(&g, seed ^ ((uint64_t)a << 56));
 	if (a == EXERCISE_CIRCLE || a == EXERCISE_BRESENHAM_CIRCLE)
 		generate_circle(a, &g, t);
-	else
+	else if (a == EXERCISE_BRESENHAM || a == EXERCISE_DDA)
 		generate_line(a, &g, t);
+	else if (a == EXERCISE_COHEN_SUTHERLAND) {
+		/* A third of the segments rejected after a clip (few are, drawn freely). */
+		bool reject = prng_below(&g, 3) == 0;
+		do
+			draw_candidate(a, &g, t);
+		while (!fits(t) || cs_rejects(t) != reject);
+	} else if (a == EXERCISE_SCANLINE) {
+		/* Half of them concave (few are, drawn freely). */
+		bool concave = prng_below(&g, 2);
+		do
+			draw_candidate(a, &g, t);
+		while (!fits(t) || polygon_concave(t) != concave);
+	} else {
+		do
+			draw_candidate(a, &g, t);
+		while (!fits(t));
+	}
+}
+
+/* The number of words of a cell ("in-out out-in in-in": 3). */
+static int64_t words(const char *s)
+{
+	int64_t n = 0;
+	for (const char *p = s; *p; p++)
+		n += *p != ' ' && (p == s || p[-1] == ' ');
+	return n;
+}
+
+int64_t exercise_steps(ExerciseAlgo a, const Trace *key)
+{
+	int64_t rows = trace_rows(key);
+	switch (a) {
+	case EXERCISE_COHEN_SUTHERLAND:
+		return 4 * rows;
+	case EXERCISE_LIANG_BARSKY:
+		return 5 * rows;
+	case EXERCISE_KOCH:
+		return 4 * (rows - 1);
+	case EXERCISE_SUTHERLAND_HODGMAN: {
+		/* Each boundary: one case per input edge (column 3), and the output list. */
+		int64_t steps = 0;
+		TraceCell c[TRACE_MAX_COLS];
+		for (int64_t k = 0; k < rows; k++)
+			steps += trace_row((Trace *)key, k, c) ? words(c[3].text) + 1 : 0;
+		return steps;
+	}
+	default:
+		return rows;
+	}
+}
+
+/* Writes the polygon's vertices at buf, each as fmt makes it, after the first sep. */
+static void polygon_text(const ExerciseTask *t, const char *fmt, const char *sep, char *buf,
+                         size_t len)
+{
+	size_t used = 0;
+	buf[0] = 0;
+	for (int i = 0; i < t->npoly && used < len; i++) {
+		int n = snprintf(buf + used, len - used, "%s", i ? sep : "");
+		used += n > 0 ? (size_t)n : 0;
+		if (used < len) {
+			n = snprintf(buf + used, len - used, fmt, t->px[i], t->py[i]);
+			used += n > 0 ? (size_t)n : 0;
+		}
+	}
 }
 
 void exercise_args(const ExerciseTask *t, char *buf, size_t len)
 {
-	if (t->algo == EXERCISE_CIRCLE || t->algo == EXERCISE_BRESENHAM_CIRCLE)
+	char poly[128];
+	polygon_text(t, "%d %d", " ", poly, sizeof poly);
+	switch (t->algo) {
+	case EXERCISE_CIRCLE:
+	case EXERCISE_BRESENHAM_CIRCLE:
 		snprintf(buf, len, "%d", t->r);
-	else
+		break;
+	case EXERCISE_COHEN_SUTHERLAND:
+	case EXERCISE_LIANG_BARSKY:
+		snprintf(buf, len, "%d %d %d %d %d %d %d %d", t->xmin, t->ymin, t->xmax, t->ymax, t->x0,
+		         t->y0, t->x1, t->y1);
+		break;
+	case EXERCISE_SUTHERLAND_HODGMAN:
+		snprintf(buf, len, "%d %d %d %d %s", t->xmin, t->ymin, t->xmax, t->ymax, poly);
+		break;
+	case EXERCISE_SCANLINE:
+		snprintf(buf, len, "%s", poly);
+		break;
+	case EXERCISE_KOCH:
+		snprintf(buf, len, "%d %d", t->depth, t->length);
+		break;
+	default:
 		snprintf(buf, len, "%d %d %d %d", t->x0, t->y0, t->x1, t->y1);
+		break;
+	}
 }
 
 void exercise_statement(const ExerciseTask *t, char *buf, size_t len)
 {
+	char poly[160];
+	polygon_text(t, "(%d, %d)", ", ", poly, sizeof poly);
 	switch (t->algo) {
 	case EXERCISE_BRESENHAM:
 	case EXERCISE_DDA:
 		snprintf(buf, len, "Trace the %s line from (%d, %d) to (%d, %d).",
 		         t->algo == EXERCISE_DDA ? "DDA" : "Bresenham", t->x0, t->y0, t->x1, t->y1);
 		break;
-	default:
+	case EXERCISE_CIRCLE:
+	case EXERCISE_BRESENHAM_CIRCLE:
 		snprintf(buf, len, "Trace the %s circle of radius %d centred at the origin, "
 		         "first octant, from (0, %d).",
 		         t->algo == EXERCISE_CIRCLE ? "midpoint" : "Bresenham", t->r, t->r);
+		break;
+	case EXERCISE_COHEN_SUTHERLAND:
+	case EXERCISE_LIANG_BARSKY:
+		snprintf(buf, len, "Clip the line from (%d, %d) to (%d, %d) to the window "
+		         "x %d..%d, y %d..%d by %s.", t->x0, t->y0, t->x1, t->y1, t->xmin, t->xmax,
+		         t->ymin, t->ymax,
+		         t->algo == EXERCISE_LIANG_BARSKY ? "Liang-Barsky" : "Cohen-Sutherland");
+		break;
+	case EXERCISE_SUTHERLAND_HODGMAN:
+		snprintf(buf, len, "Clip the polygon %s to the window x %d..%d, y %d..%d by "
+		         "Sutherland-Hodgman.", poly, t->xmin, t->xmax, t->ymin, t->ymax);
+		break;
+	case EXERCISE_SCANLINE:
+		snprintf(buf, len, "Fill the polygon %s by the scan-line algorithm (even-odd rule).",
+		         poly);
+		break;
+	default: /* EXERCISE_KOCH */
+		snprintf(buf, len, "Trace the Koch curve on a segment of length %d to depth %d.",
+		         t->length, t->depth);
 		break;
 	}
 }
@@ -148,7 +408,25 @@ Trace *exercise_key(const ExerciseTask *t)
 		return trace_dda(t->x0, t->y0, t->x1, t->y1);
 	case EXERCISE_CIRCLE:
 		return trace_circle(t->r);
-	default:
+	case EXERCISE_BRESENHAM_CIRCLE:
 		return trace_circle_bresenham(t->r);
+	case EXERCISE_COHEN_SUTHERLAND:
+		return trace_cohen_sutherland(window(t), (PointF){t->x0, t->y0}, (PointF){t->x1, t->y1});
+	case EXERCISE_LIANG_BARSKY:
+		return trace_liang_barsky(window(t), (PointF){t->x0, t->y0}, (PointF){t->x1, t->y1});
+	case EXERCISE_SUTHERLAND_HODGMAN: {
+		PointF p[EXERCISE_MAX_POLY];
+		for (int i = 0; i < t->npoly; i++)
+			p[i] = (PointF){t->px[i], t->py[i]};
+		return trace_sutherland_hodgman(window(t), p, (size_t)t->npoly);
+	}
+	case EXERCISE_SCANLINE: {
+		Point p[EXERCISE_MAX_POLY];
+		for (int i = 0; i < t->npoly; i++)
+			p[i] = (Point){t->px[i], t->py[i]};
+		return trace_scanline(p, (size_t)t->npoly, POLY_EVEN_ODD);
+	}
+	default: /* EXERCISE_KOCH */
+		return trace_koch(t->depth, t->length);
 	}
 }

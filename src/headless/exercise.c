@@ -15,7 +15,7 @@ enum { SEED_MAX = 2147483647, LINE_MAX_BYTES = 4096 };
 static void list_algos(FILE *f)
 {
 	fputs("Usage: cglab --exercise ALGO --seed N --task|--key|--answers FILE\n"
-	      "A task for each seed (a student's roll number), 10 to 20 rows of the\n"
+	      "A task for each seed (a student's roll number), 10 to 20 steps of the\n"
 	      "algorithm's trace table.  ALGO is one of:\n", f);
 	for (int a = 0; a < EXERCISE_ALGO_COUNT; a++)
 		fprintf(f, "  %s\n", exercise_name((ExerciseAlgo)a));
@@ -31,8 +31,18 @@ typedef struct {
 
 typedef struct {
 	const char *path;        /* as named in messages */
+	char (*labels)[TRACE_CELL_MAX]; /* the key's first cell of each row: its k, iter, y, ... */
 	int64_t right, ties, wrong, missing, malformed;
 } Tally;
+
+/* The row of the key whose first cell is label, or -1. */
+static int64_t row_of(const Tally *tally, int64_t rows, const char *label)
+{
+	for (int64_t k = 0; k < rows; k++)
+		if (!strcmp(tally->labels[k], label))
+			return k;
+	return -1;
+}
 
 /* A numeric column of the key needs a number: one token that strtod reads whole. */
 static bool is_number(const char *s)
@@ -78,15 +88,14 @@ static void read_row(char *line, long lineno, Trace *key, const bool *numeric, A
 		free(line);
 		return;
 	}
-	long k;
 	char *kt = csv_trim(cells[0]);
-	int64_t rows = trace_rows(key);
-	bool is_row = parse_whole(kt, 0, (long)rows - 1, &k);
+	int64_t rows = trace_rows(key), k = row_of(tally, rows, kt);
+	bool is_row = k >= 0;
 	if (n != ncols) {
 		/* Named once, as this row's when its k says which: not missing as well. */
 		printf("%s:%ld: malformed: ", path, lineno);
 		if (is_row)
-			printf("row %s = %ld: ", trace_header(key, 0), k);
+			printf("row %s = %s: ", trace_header(key, 0), kt);
 		printf("expected %zu cells (", ncols);
 		write_header(stdout, key);
 		printf("), got %zu\n", n);
@@ -100,15 +109,15 @@ static void read_row(char *line, long lineno, Trace *key, const bool *numeric, A
 		return;
 	}
 	if (!is_row) {
-		printf("%s:%ld: malformed: %s '%s' is not a row of this task (0 to %lld)\n", path, lineno,
-		       trace_header(key, 0), kt, (long long)rows - 1);
+		printf("%s:%ld: malformed: %s '%s' is not a row of this task (%s to %s)\n", path, lineno,
+		       trace_header(key, 0), kt, tally->labels[0], tally->labels[rows - 1]);
 		tally->malformed++;
 		free(line);
 		return;
 	}
 	if (answers[k].line) {
-		printf("%s:%ld: malformed: row %s = %ld again (first on line %ld)\n", path, lineno,
-		       trace_header(key, 0), k, answers[k].line);
+		printf("%s:%ld: malformed: row %s = %s again (first on line %ld)\n", path, lineno,
+		       trace_header(key, 0), kt, answers[k].line);
 		tally->malformed++;
 		answers[k].bad = true; /* neither copy is marked */
 		free(line);
@@ -119,8 +128,8 @@ static void read_row(char *line, long lineno, Trace *key, const bool *numeric, A
 	for (size_t i = 1; i < ncols; i++) {
 		char *c = csv_trim(cells[i]);
 		if (!*c || (numeric[i] && !is_number(c))) {
-			printf("%s:%ld: malformed: row %s = %ld: %s %s%s%s\n", path, lineno,
-			       trace_header(key, 0), k, trace_header(key, i), *c ? "'" : "is empty", c,
+			printf("%s:%ld: malformed: row %s = %s: %s %s%s%s\n", path, lineno,
+			       trace_header(key, 0), kt, trace_header(key, i), *c ? "'" : "is empty", c,
 			       *c ? "' is not a number" : "");
 			tally->malformed++;
 			answers[k].bad = true;
@@ -145,18 +154,18 @@ static bool mark_rows(ExerciseMarker *m, Answer *answers, Tally *tally)
 		if (a->bad)
 			continue; /* malformed, named already */
 		if (!a->line) {
-			printf("%s: row %s = %lld is missing\n", tally->path, k_name, (long long)k);
+			printf("%s: row %s = %s is missing\n", tally->path, k_name, tally->labels[k]);
 			tally->missing++;
 		} else if (mk.verdict == MARK_RIGHT) {
 			tally->right++;
 		} else if (mk.verdict == MARK_RIGHT_TIE) {
-			printf("%s:%ld: row %s = %lld: right, the tie taken the other way\n", tally->path,
-			       a->line, k_name, (long long)k);
+			printf("%s:%ld: row %s = %s: right, the tie taken the other way\n", tally->path,
+			       a->line, k_name, tally->labels[k]);
 			tally->right++;
 			tally->ties++;
 		} else {
-			printf("%s:%ld: row %s = %lld: wrong: %s is %s, the key has %s%s%s", tally->path,
-			       a->line, k_name, (long long)k, trace_header(key, mk.col), a->cells[mk.col],
+			printf("%s:%ld: row %s = %s: wrong: %s is %s, the key has %s%s%s", tally->path,
+			       a->line, k_name, tally->labels[k], trace_header(key, mk.col), a->cells[mk.col],
 			       mk.expected[mk.col].text, mk.tie ? " (a tie: or " : "",
 			       mk.tie ? mk.other[mk.col].text : "");
 			if (mk.tie)
@@ -164,6 +173,25 @@ static bool mark_rows(ExerciseMarker *m, Answer *answers, Tally *tally)
 			fputs("\n", stdout);
 			tally->wrong++;
 		}
+	}
+	return true;
+}
+
+/*
+ * Reads the key's first cell of each row into labels, and which columns
+ * need a number: those whose every row is one.  false when memory ran out.
+ */
+static bool key_columns(Trace *key, char (*labels)[TRACE_CELL_MAX], bool *numeric)
+{
+	TraceCell c[TRACE_MAX_COLS];
+	for (size_t i = 0; i < trace_cols(key); i++)
+		numeric[i] = true;
+	for (int64_t k = 0; k < trace_rows(key); k++) {
+		if (!trace_row(key, k, c))
+			return false;
+		snprintf(labels[k], TRACE_CELL_MAX, "%s", c[0].text);
+		for (size_t i = 0; i < trace_cols(key); i++)
+			numeric[i] = numeric[i] && c[i].numeric;
 	}
 	return true;
 }
@@ -181,19 +209,17 @@ static int mark_file(const ExerciseTask *task, const char *path)
 	Trace *key = m ? exercise_marker_key(m) : NULL;
 	int64_t rows = key ? trace_rows(key) : 0;
 	Answer *answers = key ? calloc((size_t)rows, sizeof *answers) : NULL;
-	TraceCell first[TRACE_MAX_COLS];
-	bool numeric[TRACE_MAX_COLS] = {false};
-	if (!answers || !trace_row(key, 0, first)) {
+	Tally tally = {name, key ? calloc((size_t)rows, sizeof *tally.labels) : NULL, 0, 0, 0, 0, 0};
+	bool numeric[TRACE_MAX_COLS];
+	if (!answers || !tally.labels || !key_columns(key, tally.labels, numeric)) {
 		fprintf(stderr, "cglab: --exercise: out of memory\n");
 		free(answers);
+		free(tally.labels);
 		exercise_marker_free(m);
 		if (f != stdin)
 			fclose(f);
 		return 2;
 	}
-	for (size_t i = 0; i < trace_cols(key); i++)
-		numeric[i] = first[i].numeric;
-	Tally tally = {name, 0, 0, 0, 0, 0};
 	char *line = NULL;
 	size_t cap = 0;
 	ssize_t got;
@@ -250,6 +276,7 @@ static int mark_file(const ExerciseTask *task, const char *path)
 	for (int64_t k = 0; k < rows; k++)
 		free(answers[k].text);
 	free(answers);
+	free(tally.labels);
 	exercise_marker_free(m);
 	if (f != stdin)
 		fclose(f);
@@ -284,7 +311,11 @@ static int print_task(const ExerciseTask *t)
 		fprintf(stderr, "cglab: --exercise: out of memory\n");
 		return 1;
 	}
-	printf("%s\n%lld rows: ", statement, (long long)trace_rows(key));
+	int64_t rows = trace_rows(key), steps = exercise_steps(t->algo, key);
+	printf("%s\n%lld rows", statement, (long long)rows);
+	if (steps != rows)
+		printf(" (%lld steps)", (long long)steps);
+	fputs(": ", stdout);
 	write_header(stdout, key);
 	printf("\n(cglab --trace %s %s)\n", exercise_name(t->algo), args);
 	trace_free(key);
