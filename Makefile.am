@@ -35,7 +35,7 @@ libcgcore_a_SOURCES = \
 	include/cglab/pixfmt.h src/core/pixfmt.c \
 	include/cglab/polyfill.h src/core/polyfill.c \
 	include/cglab/ppm.h src/core/ppm.c \
-	include/cglab/raster.h src/core/raster.c \
+	include/cglab/raster.h include/cglab/raster_state.h src/core/raster.c \
 	include/cglab/pipeline.h src/core/pipeline.c \
 	include/cglab/xform.h src/core/xform.c \
 	src/core/int128.h \

@@ -5,7 +5,9 @@
 # against the one table below; a lab's private folder (src/labs/NAME/) is
 # for that lab alone, only the X code includes <X11/...>, and no two
 # modules use each other (X.c including Y.h while Y.c includes X.h, or a
-# longer ring), in any layer.  The checker
+# longer ring), in any layer.  A header of CALLERS_ONLY is included by the
+# files that call it and by no header, which would show it to every file
+# including that header.  The checker
 # proves itself first on a small tree with planted upward includes.
 set -u
 : "${top_srcdir:=.}"
@@ -26,13 +28,17 @@ graphics: core xlib
 check: core ui
 '
 X11_LAYERS='x11 xlib graphics'
+# The rasterizer: imm.h and pipeline.h show their users only the state
+# they keep (cglab/raster_state.h), and the Primitives lab, which draws
+# with the rasterizer itself, includes it where it does.
+CALLERS_ONLY='cglab/raster.h'
 
 # check_tree ROOT: prints every edge ROOT's sources have that RULES do not
 # allow, then "read N includes in LAYER..." for the layers seen; exits 1 on
 # any disallowed edge.
 check_tree() {
 	(cd "$1" && find src include -type f \( -name '*.c' -o -name '*.h' -o -name '*.inc' \) |
-		LC_ALL=C sort | xargs awk -v rules="$RULES" -v xlayers="$X11_LAYERS" '
+		LC_ALL=C sort | xargs awk -v rules="$RULES" -v xlayers="$X11_LAYERS" -v callers_only="$CALLERS_ONLY" '
 	function layer(path,   p) {
 		if (path ~ /^include\/cglab\// || path ~ /^src\/core\//) return "core"
 		if (path == "src/main.c") return "main"
@@ -70,6 +76,8 @@ check_tree() {
 		}
 		n = split(xlayers, to, " ")
 		for (j = 1; j <= n; j++) xok[to[j]] = 1
+		n = split(callers_only, to, " ")
+		for (j = 1; j <= n; j++) only_callers[to[j]] = 1
 		bad = 0
 	}
 	FNR == 1 { from = layer(FILENAME)
@@ -115,6 +123,10 @@ check_tree() {
 				from " may include only" (allowed[from] == "" ? " itself" : allowed[from])
 			bad = 1
 		}
+		if (FILENAME ~ /\.h$/ && (target in only_callers)) {
+			print FILENAME ":" FNR ": a header includes \"" target "\": only the files that call it may"
+			bad = 1
+		}
 		# A lab s private folder labs/NAME/: only labs/NAME.c and the folder itself.
 		if (target ~ /^labs\/[^\/]+\//) {
 			owner = target; sub(/^labs\//, "", owner); sub(/\/.*/, "", owner)
@@ -154,18 +166,21 @@ printf '#include "labs/lab.h"\n#include <X11/Xlib.h>\n' >"$work/src/ui/zoom.c"
 printf '#include "ui/zoom.h"\n#include "labs/lab.h"\n' >"$work/src/app/app.c"
 mkdir -p "$work/src/graphics" # a bare name is its neighbour: no fault
 printf '#include "bgicolors.h"\n' >"$work/src/graphics/conio.h"
+printf '#include "raster.h"\n' >"$work/include/cglab/imm.h"
+printf '#include "cglab/raster.h"\n' >"$work/src/core/imm.c"
 out=$(check_tree "$work")
 status=$?
 for want in 'src/core/canvas.c:2: core includes "app/app.h"' \
 	'src/labs/lines.c:2: includes "labs/fill/lastfill.h", private to the fill lab' \
 	'src/ui/zoom.c:2: ui includes <X11/Xlib.h>' \
+	'include/cglab/imm.h:1: a header includes "cglab/raster.h"' \
 	'modules include each other: core/'; do
 	if ! printf '%s\n' "$out" | grep -qF "$want"; then
 		echo "FAILED: the planted fault went unnoticed: $want"
 		failed=1
 	fi
 done
-if [ "$status" -eq 0 ] || [ "$(printf '%s\n' "$out" | grep -c '^src/\|^modules')" -ne 4 ]; then
+if [ "$status" -eq 0 ] || [ "$(printf '%s\n' "$out" | grep -c '^src/\|^include/\|^modules')" -ne 5 ]; then
 	echo "FAILED: the planted tree gave status $status and:"
 	printf '%s\n' "$out"
 	failed=1

@@ -36,7 +36,7 @@
 
 #include "cglab/canvas.h"
 #include "cglab/geom.h"
-#include "cglab/raster.h"
+#include "cglab/raster_state.h"
 #include "cglab/xform.h"
 
 typedef enum {

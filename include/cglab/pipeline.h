@@ -45,7 +45,7 @@
 #include <stdint.h>
 
 #include "cglab/imm.h"
-#include "cglab/raster.h"
+#include "cglab/raster_state.h"
 #include "cglab/xform.h"
 
 enum {

@@ -79,24 +79,7 @@
 
 #include "cglab/canvas.h"
 #include "cglab/geom.h"
-
-typedef enum { RASTER_FLAT, RASTER_SMOOTH } RasterShade;
-typedef enum { RASTER_FILL, RASTER_LINE, RASTER_POINT } RasterPolygonMode;
-
-enum { RASTER_MAX_SIZE = 16, RASTER_MAX_FACTOR = 256 };
-
-typedef struct {
-	RasterShade shade;
-	int point_size;          /* 1..RASTER_MAX_SIZE */
-	int line_width;          /* 1..RASTER_MAX_SIZE */
-	bool line_stipple;       /* GL_LINE_STIPPLE enabled */
-	int stipple_factor;      /* 1..RASTER_MAX_FACTOR */
-	uint16_t stipple_pattern;
-	bool polygon_stipple;    /* GL_POLYGON_STIPPLE enabled */
-	uint32_t polygon_pattern[32];
-	RasterPolygonMode polygon_mode;
-	bool line_smooth;        /* GL_LINE_SMOOTH enabled */
-} RasterState;
+#include "cglab/raster_state.h"
 
 /* A vertex in window coordinates (GL's frame) with its clip w and colour. */
 typedef struct {
@@ -114,12 +97,6 @@ typedef struct {
 	RasterEmit emit;
 	void *ctx;
 } RasterSink;
-
-/* raster_defaults is OpenGL's initial state: flat, size 1, width 1, nothing enabled, FILL. */
-void raster_defaults(RasterState *s);
-
-/* raster_state_clamp brings every number of s into its range. */
-void raster_state_clamp(RasterState *s);
 
 /* raster_vertex: a vertex at (x, y), clip w 1, of colour 0xRRGGBB. */
 RasterVertex raster_vertex(double x, double y, uint32_t color);

@@ -5,6 +5,7 @@
 #include "cglab/imm.h"
 #include "cglab/line.h"
 #include "cglab/polyfill.h"
+#include "cglab/raster.h"
 
 static const char *const prim_names[IMM_PRIM_COUNT] = {
 	"GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_TRIANGLES",

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cglab/pipeline.h"
+#include "cglab/raster.h"
 
 void pipe_state_init(PipeState *s, int width, int height)
 {

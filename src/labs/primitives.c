@@ -20,6 +20,7 @@
 
 #include "cglab/font.h"
 #include "cglab/pipeline.h"
+#include "cglab/raster.h"
 #include "cglab/trace_pipeline.h"
 #include "ui/caption.h"
 #include "labs/primitives/clipplanes.h"

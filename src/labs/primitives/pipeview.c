@@ -5,6 +5,7 @@
 
 #include "cglab/font.h"
 #include "cglab/line.h"
+#include "cglab/raster.h"
 #include "cglab/trace_pipeline.h"
 #include "ui/caption.h"
 #include "labs/primitives/pipeview.h"
