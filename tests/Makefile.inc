@@ -268,7 +268,8 @@ endif
 BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput tests/bgi/winbgim tests/bgi/clock tests/bgi/randoms tests/bgi/flipbook \
 	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles \
 	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen tests/bgi/walker \
-	tests/bgi/thickarcs tests/bgi/smiley tests/bgi/bresenham tests/bgi/traffic tests/bgi/koch
+	tests/bgi/thickarcs tests/bgi/smiley tests/bgi/bresenham tests/bgi/traffic tests/bgi/koch \
+	tests/bgi/hilbert tests/bgi/midcircle
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -289,7 +290,8 @@ TESTS += tests/test_bgi_effects
 tests_test_bgi_effects_SOURCES = tests/test_bgi_effects.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_effects_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_effects_LDADD = $(TEST_LIBS)
-## Lab programs of the kinds courses hand out (Bresenham, a traffic light, Koch).
+## Lab programs of the kinds courses hand out (Bresenham, a midpoint circle, a traffic
+## light, Koch, Hilbert).
 check_PROGRAMS += tests/test_bgi_labs
 TESTS += tests/test_bgi_labs
 tests_test_bgi_labs_SOURCES = tests/test_bgi_labs.c tests/bgirun.h tests/bgirun.c
@@ -305,6 +307,16 @@ tests_bgi_traffic_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_traffic_CFLAGS = $(BGI_CFLAGS)
 tests_bgi_traffic_LDFLAGS = $(GFX_PROG_LINK)
 tests_bgi_traffic_LDADD = $(BGI_LDADD)
+tests_bgi_hilbert_SOURCES = tests/bgi/hilbert.c
+tests_bgi_hilbert_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_hilbert_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_hilbert_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_hilbert_LDADD = $(BGI_LDADD)
+tests_bgi_midcircle_SOURCES = tests/bgi/midcircle.c
+tests_bgi_midcircle_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_midcircle_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_midcircle_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_midcircle_LDADD = $(BGI_LDADD)
 tests_bgi_koch_SOURCES = tests/bgi/koch.cc
 tests_bgi_koch_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_koch_CXXFLAGS = $(SAN_CFLAGS)

@@ -1,9 +1,11 @@
 /*
  * Lab programs of the kinds a course hands out, each built unchanged and
  * run headless, its picture against the core's rasterizers: Bresenham's
- * line written by the student (scanf'd endpoints, reversed, steep, ties),
- * a traffic light animated until the headless key (floodfill frames), and
- * the Koch snowflake in C++ (recursion on doubles, rounded to line()).
+ * line and midpoint circle written by the student (scanf'd endpoints,
+ * reversed, steep, ties; radii 0 and 1), a traffic light animated until the
+ * headless key (floodfill frames), the Koch snowflake in C++ (recursion on
+ * doubles, rounded to line()) and the Hilbert curve (moveto and lineto),
+ * its cells' order computed here another way.
  */
 
 #include <math.h>
@@ -42,6 +44,31 @@ START_TEST(test_student_bresenham)
 	ck_assert(canvas_new(&want, 640, 480));
 	for (int i = 0; i < N; i++)
 		line_draw(&want, lines[i][0], lines[i][1], lines[i][2], lines[i][3], ega[1 + i % 15]);
+	ck_assert(same(&r.pic, &want, true));
+	canvas_free(&want);
+	run_done(&r);
+}
+END_TEST
+
+/* The student's midpoint circle is the core's, radii 0 and 1 included, the colours going round. */
+START_TEST(test_student_midpoint_circle)
+{
+	static const int circles[][3] = {{320, 240, 200}, {100, 100, 37}, {600, 50, 0},
+	                                 {620, 460, 1},   {50, 420, 2},   {320, 240, 99}};
+	enum { N = sizeof circles / sizeof circles[0] };
+	char in[512];
+	int n = 0;
+	for (int i = 0; i < N; i++)
+		n += snprintf(in + n, sizeof in - (size_t)n, "%d %d %d\n", circles[i][0], circles[i][1],
+		              circles[i][2]);
+	snprintf(in + n, sizeof in - (size_t)n, "0 0 -1\n");
+	Run r;
+	run("midcircle", &(RunOpts){.input = in}, &r);
+	ck_assert(r.have_pic);
+	Canvas want;
+	ck_assert(canvas_new(&want, 640, 480));
+	for (int i = 0; i < N; i++)
+		circle_draw(&want, circles[i][0], circles[i][1], circles[i][2], ega[i % 15 + 1]);
 	ck_assert(same(&r.pic, &want, true));
 	canvas_free(&want);
 	run_done(&r);
@@ -127,12 +154,63 @@ START_TEST(test_koch_snowflake_cxx)
 }
 END_TEST
 
+/*
+ * Cell d of the Hilbert curve of side n (a power of two), from its index
+ * by the bits two at a time (Wikipedia's d2xy), axes swapped: the curve
+ * from the top left cell down, across the bottom and up to the top right.
+ */
+static void hilbert_cell(int n, int d, int *col, int *row)
+{
+	int x = 0, y = 0;
+	for (int s = 1, t = d; s < n; s *= 2, t /= 4) {
+		int rx = 1 & (t / 2), ry = 1 & (t ^ rx);
+		if (ry == 0) {
+			if (rx == 1) {
+				x = s - 1 - x;
+				y = s - 1 - y;
+			}
+			int swap = x;
+			x = y;
+			y = swap;
+		}
+		x += s * rx;
+		y += s * ry;
+	}
+	*col = y;
+	*row = x;
+}
+
+/* Order 5: 32 x 32 cells of 12 pixels from (128, 48), the curve through their centres, the core's lines. */
+START_TEST(test_hilbert_curve)
+{
+	Run r;
+	run("hilbert", &(RunOpts){0}, &r);
+	ck_assert(r.have_pic);
+	Canvas want;
+	ck_assert(canvas_new(&want, 640, 480));
+	int px = 128 + 6, py = 48 + 6;
+	for (int d = 0; d < 32 * 32; d++) {
+		int col, row;
+		hilbert_cell(32, d, &col, &row);
+		int x = 128 + 12 * col + 6, y = 48 + 12 * row + 6;
+		line_draw(&want, px, py, x, y, ega[10]);
+		px = x;
+		py = y;
+	}
+	ck_assert(same(&r.pic, &want, true));
+	canvas_free(&want);
+	run_done(&r);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("bgi labs");
 	TCase *tc = tcase_create("labs");
 	tcase_add_test(tc, test_student_bresenham);
+	tcase_add_test(tc, test_student_midpoint_circle);
 	tcase_add_test(tc, test_traffic_light_until_the_key);
+	tcase_add_test(tc, test_hilbert_curve);
 	tcase_add_test(tc, test_koch_snowflake_cxx);
 	suite_add_tcase(s, tc);
 	return s;
