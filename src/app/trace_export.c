@@ -142,6 +142,52 @@ static void cut_text(Writer *w, const Trace *t, char *out, size_t len)
 	trace_cut_message(&cut, w->lim->max_rows, out, len);
 }
 
+/*
+ * The rows of t that are shown, each made into w->cells and written by row
+ * (one line in the format; ctx its state), then, when the table was cut,
+ * the message saying so, written by cut.  Stops at a row that cannot be
+ * made or written (w->status says which).
+ */
+typedef void RowWriter(Writer *w, size_t n, void *ctx);
+typedef void CutWriter(Writer *w, size_t n, const char *msg, void *ctx);
+
+static void write_rows(Writer *w, Trace *t, RowWriter *row, CutWriter *cut, void *ctx)
+{
+	size_t n = trace_cols(t);
+	for (int64_t k = 0; k < shown_rows(w, t); k++) {
+		if (!make_row(w, t, k))
+			return;
+		row(w, n, ctx);
+		if (!row_done(w))
+			return;
+	}
+	if (is_cut(w, t)) {
+		char msg[160];
+		cut_text(w, t, msg, sizeof msg);
+		cut(w, n, msg, ctx);
+	}
+}
+
+static void csv_row(Writer *w, size_t n, void *ctx)
+{
+	(void)ctx;
+	for (size_t i = 0; i < n; i++) {
+		if (i)
+			fputc(',', w->f);
+		csv_cell(w->f, w->cells[i].text);
+	}
+	fputc('\n', w->f);
+}
+
+static void csv_cut(Writer *w, size_t n, const char *msg, void *ctx)
+{
+	(void)ctx;
+	csv_cell(w->f, msg);
+	for (size_t i = 1; i < n; i++)
+		fputc(',', w->f);
+	fputc('\n', w->f);
+}
+
 static void write_csv(Writer *w, Trace *t)
 {
 	FILE *f = w->f;
@@ -152,26 +198,7 @@ static void write_csv(Writer *w, Trace *t)
 		csv_cell(f, trace_header(t, i));
 	}
 	fputc('\n', f);
-	for (int64_t k = 0; k < shown_rows(w, t); k++) {
-		if (!make_row(w, t, k))
-			return;
-		for (size_t i = 0; i < n; i++) {
-			if (i)
-				fputc(',', f);
-			csv_cell(f, w->cells[i].text);
-		}
-		fputc('\n', f);
-		if (!row_done(w))
-			return;
-	}
-	if (is_cut(w, t)) {
-		char msg[160];
-		cut_text(w, t, msg, sizeof msg);
-		csv_cell(f, msg);
-		for (size_t i = 1; i < n; i++)
-			fputc(',', f);
-		fputc('\n', f);
-	}
+	write_rows(w, t, csv_row, csv_cut, NULL);
 }
 
 /* Which columns hold numbers (aligned right), judged by the first row. */
@@ -187,6 +214,29 @@ static bool column_kinds(Writer *w, Trace *t, bool *numeric)
 	for (size_t i = 0; i < n; i++)
 		numeric[i] = w->cells[i].numeric;
 	return true;
+}
+
+static void md_row(Writer *w, size_t n, void *ctx)
+{
+	(void)ctx;
+	fputc('|', w->f);
+	for (size_t i = 0; i < n; i++) {
+		fputc(' ', w->f);
+		md_cell(w->f, w->cells[i].text);
+		fputs(" |", w->f);
+	}
+	fputc('\n', w->f);
+}
+
+static void md_cut(Writer *w, size_t n, const char *msg, void *ctx)
+{
+	(void)ctx;
+	fputs("| ", w->f);
+	md_cell(w->f, msg);
+	fputs(" |", w->f);
+	for (size_t i = 1; i < n; i++)
+		fputs(" |", w->f);
+	fputc('\n', w->f);
 }
 
 static void write_md(Writer *w, Trace *t)
@@ -211,29 +261,7 @@ static void write_md(Writer *w, Trace *t)
 	for (size_t i = 0; i < n; i++)
 		fputs(numeric[i] ? "---:|" : "---|", f);
 	fputc('\n', f);
-	for (int64_t k = 0; k < shown_rows(w, t); k++) {
-		if (!make_row(w, t, k))
-			return;
-		fputc('|', f);
-		for (size_t i = 0; i < n; i++) {
-			fputc(' ', f);
-			md_cell(f, w->cells[i].text);
-			fputs(" |", f);
-		}
-		fputc('\n', f);
-		if (!row_done(w))
-			return;
-	}
-	if (is_cut(w, t)) {
-		char msg[160];
-		cut_text(w, t, msg, sizeof msg);
-		fputs("| ", f);
-		md_cell(f, msg);
-		fputs(" |", f);
-		for (size_t i = 1; i < n; i++)
-			fputs(" |", f);
-		fputc('\n', f);
-	}
+	write_rows(w, t, md_row, md_cut, NULL);
 }
 
 /* One aligned text cell: numbers to the right, the last text column unpadded. */
@@ -256,6 +284,22 @@ static void widen(const Writer *w, size_t n, size_t *width)
 		if (len > width[i])
 			width[i] = len;
 	}
+}
+
+/* A text row; ctx is the column widths, widened by a row wider than the sample. */
+static void text_row(Writer *w, size_t n, void *ctx)
+{
+	size_t *width = ctx;
+	widen(w, n, width);
+	for (size_t i = 0; i < n; i++)
+		text_cell(w->f, i, n, width[i], w->cells[i].numeric, w->cells[i].text);
+	fputc('\n', w->f);
+}
+
+static void text_cut(Writer *w, size_t n, const char *msg, void *ctx)
+{
+	(void)n, (void)ctx;
+	fprintf(w->f, "(%s)\n", msg);
 }
 
 /*
@@ -289,21 +333,7 @@ static void write_text(Writer *w, Trace *t)
 			fputc('-', f);
 	}
 	fputc('\n', f);
-	for (int64_t k = 0; k < rows; k++) {
-		if (!make_row(w, t, k))
-			return;
-		widen(w, n, width);
-		for (size_t i = 0; i < n; i++)
-			text_cell(f, i, n, width[i], w->cells[i].numeric, w->cells[i].text);
-		fputc('\n', f);
-		if (!row_done(w))
-			return;
-	}
-	if (is_cut(w, t)) {
-		char msg[160];
-		cut_text(w, t, msg, sizeof msg);
-		fprintf(f, "(%s)\n", msg);
-	}
+	write_rows(w, t, text_row, text_cut, width);
 }
 
 TraceWriteStatus trace_write(FILE *f, Trace *t, TraceFormat format, const TraceLimits *lim,
