@@ -351,6 +351,45 @@ START_TEST(sh_concave_coincident_edges)
 }
 END_TEST
 
+/*
+ * The order of a window's edges changes Sutherland-Hodgman's stages, as
+ * worked by hand for the diamond (-5, 5) (5, -5) (15, 5) (5, 15) and the
+ * window 0..10: Hearn & Baker's left edge first keeps (5, -5) and cuts the
+ * edges (5, 15) -> (-5, 5) at (0, 10) (in-out) and (-5, 5) -> (5, -5) at
+ * (0, 0) (out-in); the bottom edge first keeps (-5, 5) and cuts
+ * (-5, 5) -> (5, -5) at (0, 0) and (5, -5) -> (15, 5) at (10, 0).  The
+ * result covers the window (area 100) in every order.
+ */
+START_TEST(sh_edge_order)
+{
+	const PointF diamond[4] = {{-5, 5}, {5, -5}, {15, 5}, {5, 15}};
+	const ClipRect w = {0, 0, 10, 10};
+	static const PointF lrbt1[5] = {{0, 10}, {0, 0}, {5, -5}, {15, 5}, {5, 15}};
+	static const PointF brtl1[5] = {{-5, 5}, {0, 0}, {10, 0}, {15, 5}, {5, 15}};
+	static const size_t lrbt_edges[4] = {3, 1, 0, 2};
+	ClipShResult r;
+	for (int o = 0; o < CLIP_SH_ORDERS; o++) {
+		ck_assert(clip_sh_rect_order(diamond, 4, w, (ClipShOrder)o, &r));
+		ck_assert(fabs(clip_signed_area(r.stage[4], r.count[4]) - 100) < 1e-9);
+		const PointF *want = o == CLIP_SH_LRBT ? lrbt1 : o == CLIP_SH_BRTL ? brtl1 : NULL;
+		if (want) {
+			ck_assert_uint_eq(r.count[1], 5);
+			for (size_t i = 0; i < 5; i++)
+				ck_assert_msg(r.stage[1][i].x == want[i].x && r.stage[1][i].y == want[i].y,
+				              "%s: stage 1 vertex %zu is (%g, %g)", clip_sh_orders[o].names, i,
+				              r.stage[1][i].x, r.stage[1][i].y);
+		}
+		if (o == CLIP_SH_LRBT)
+			ck_assert_mem_eq(r.edge, lrbt_edges, sizeof lrbt_edges);
+		clip_sh_free(&r);
+	}
+	/* An order that is no permutation of the edges is refused. */
+	const PointF c[4] = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+	ck_assert(!clip_sh_order(diamond, 4, c, 4, (const size_t[]){0, 1, 1, 3}, &r));
+	ck_assert(!clip_sh_order(diamond, 4, c, 4, (const size_t[]){0, 1, 2, 4}, &r));
+}
+END_TEST
+
 /* Window to viewport and its inverse compose to the identity; corners map to corners. */
 START_TEST(window_viewport_identity)
 {
@@ -379,6 +418,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, sh_area_and_containment);
 	tcase_add_test(t, sh_inside_outside_enclosing);
 	tcase_add_test(t, sh_concave_coincident_edges);
+	tcase_add_test(t, sh_edge_order);
 	tcase_add_test(t, window_viewport_identity);
 	suite_add_tcase(s, t);
 	return s;

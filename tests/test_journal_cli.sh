@@ -116,6 +116,19 @@ while read -r number name _; do
 		"pdfimages -list '$tmp/$name.pdf' | awk '\$3 == \"image\" && \$4 == 800 && \$5 == 584 { found = 1 } END { exit !found }'"
 done <"$tmp/labs"
 
+# Hearn & Baker's clip-edge order (key 6) on the Clipping lab's page: the
+# table's title and note name it and its rows run left, right, bottom, top.
+printf 'key Delete\nkey 6\nkey g\nclick 1 100 100\nclick 1 400 150\nclick 1 250 500\nkey Return\n' >"$tmp/lrbt.script"
+if journal clipping "$tmp/lrbt.script" "$tmp/lrbt.pdf"; then
+	pdftotext -raw "$tmp/lrbt.pdf" "$tmp/lrbt.txt"
+	check "the clipping page names Hearn & Baker's order" \
+		"grep -q 'Sutherland-Hodgman (left, right, bottom, top)' '$tmp/lrbt.txt' && grep -q 'clip edges in the order left, right, bottom, top' '$tmp/lrbt.txt'"
+	order=$(grep -o -E '^[1-4] (left|right|bottom|top) ' "$tmp/lrbt.txt" | tr -d '0-9 ' | tr '\n' ' ')
+	check "its rows run left, right, bottom, top ($order)" "[ '$order' = 'left right bottom top ' ]"
+else
+	bad "the clipping page in Hearn & Baker's order: $(cat "$tmp/err")"
+fi
+
 # The page as PNG: every page at 150 dpi, one below the other.
 if journal circles "$tmp/circle.script" "$tmp/circle.png"; then
 	size=$(od -An -tu1 -j16 -N8 "$tmp/circle.png" | awk '{ print $3 * 256 + $4, $7 * 256 + $8 }')

@@ -522,6 +522,38 @@ END_TEST
  * window and vertices, the same code: the lab's exported CSV equals
  * trace_write of trace_sutherland_hodgman, row for row.
  */
+/*
+ * Hearn & Baker's order (key 6): the lab's table is --trace's in that order,
+ * its rows from the left edge, its title naming the order.
+ */
+START_TEST(polygon_table_in_chosen_order)
+{
+	char cwd[4096];
+	const char *tmp = getenv("TMPDIR");
+	ck_assert(tmp && getcwd(cwd, sizeof cwd) && chdir(tmp) == 0);
+	Canvas c;
+	App *a = lab_run("clipping", "key Delete\nkey 6\nkey g\nclick 1 60 100\nclick 1 340 120\n"
+	                             "click 1 200 400\nkey Return\nkey ctrl+e", &c);
+	char *got = test_read_file("cglab-clipping-1.csv", NULL);
+	PointF poly[3] = {{60 - OX, OY - 100}, {340 - OX, OY - 120}, {200 - OX, OY - 400}};
+	Trace *t = trace_sutherland_hodgman_order((ClipRect){-100, -80, 100, 80}, CLIP_SH_LRBT, poly, 3);
+	FILE *f = tmpfile();
+	ck_assert(t && f && trace_write(f, t, TRACE_CSV, &(TraceLimits){TRACE_DEFAULT_MAX_ROWS, NULL, NULL}, NULL) == TRACE_WRITTEN);
+	char *want = test_read_stream(f, NULL);
+	ck_assert(got && want);
+	ck_assert_str_eq(got, want);
+	ck_assert_msg(strstr(got, "\n1,left x = xmin,") && strstr(got, "\n2,right x = xmax,") &&
+	              strstr(got, "\n3,bottom y = ymin,") && strstr(got, "\n4,top y = ymax,"), "%s", got);
+	ck_assert_msg(strstr(t->title, "(left, right, bottom, top)"), "%s", t->title);
+	trace_free(t);
+	free(got);
+	free(want);
+	ck_assert(remove("cglab-clipping-1.csv") == 0 && chdir(cwd) == 0);
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
 START_TEST(polygon_table_is_the_trace)
 {
 	char cwd[4096];
@@ -565,6 +597,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, convex_window_clips);
 	tcase_add_test(t, concave_window_refused);
 	tcase_add_test(t, polygon_table_is_the_trace);
+	tcase_add_test(t, polygon_table_in_chosen_order);
 	tcase_add_test(t, polygon_step_zoomed);
 	suite_add_tcase(s, t);
 	t = tcase_create("labels");

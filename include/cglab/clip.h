@@ -81,6 +81,7 @@ typedef struct {
 	size_t nstages;                        /* the clipper's edge count */
 	PointF *stage[CLIP_SH_MAX_STAGES + 1]; /* stage[0] the input, stage[k] after k edges */
 	size_t count[CLIP_SH_MAX_STAGES + 1];
+	size_t edge[CLIP_SH_MAX_STAGES]; /* stage k + 1 is stage k clipped by the clipper's edge[k] */
 } ClipShResult;
 
 /*
@@ -98,8 +99,39 @@ size_t clip_sh_edge(const PointF *in, size_t n, PointF a, PointF b, bool inside_
  */
 bool clip_sh(const PointF *poly, size_t n, const PointF *clipper, size_t m, ClipShResult *r);
 
+/*
+ * clip_sh_order is clip_sh with the clipper's edges taken in the order
+ * order[0 .. m-1], a permutation of 0 .. m-1 (edge i runs from clipper[i]
+ * to clipper[i + 1]); NULL: their own order.  The result's area is the same
+ * in every order; its stages, and where its vertex list starts, are not.
+ * False also when order is no permutation.
+ */
+bool clip_sh_order(const PointF *poly, size_t n, const PointF *clipper, size_t m,
+                   const size_t *order, ClipShResult *r);
+
+/*
+ * The orders in which textbooks clip by a window's four edges, each as the
+ * edges of the window's corners anticlockwise from the bottom-left (edge 0
+ * the bottom, 1 the right, 2 the top, 3 the left), as clip_sh_rect takes
+ * them: round the window anticlockwise from the bottom (cglab's first
+ * order), Hearn & Baker's left, right, bottom, top, and round it clockwise
+ * from the left (the clipper listed clockwise, as many lab manuals do).
+ */
+typedef enum { CLIP_SH_BRTL, CLIP_SH_LRBT, CLIP_SH_LTRB, CLIP_SH_ORDERS } ClipShOrder;
+
+typedef struct {
+	const char *word;  /* for cglab --trace: "lrbt" */
+	const char *names; /* "left, right, bottom, top" */
+	size_t edge[4];
+} ClipShOrderInfo;
+
+extern const ClipShOrderInfo clip_sh_orders[CLIP_SH_ORDERS];
+
 /* clip_sh_rect clips against a window: four stages, the bottom, right, top and left edges. */
 bool clip_sh_rect(const PointF *poly, size_t n, ClipRect w, ClipShResult *r);
+
+/* clip_sh_rect_order clips against a window by its edges in order o. */
+bool clip_sh_rect_order(const PointF *poly, size_t n, ClipRect w, ClipShOrder o, ClipShResult *r);
 
 void clip_sh_free(ClipShResult *r);
 

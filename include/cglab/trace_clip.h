@@ -19,8 +19,9 @@
  *     rejected as soon as u1 > u2,
  * from u1 = 0, u2 = 1.  Visible: (x0 + u1 dx, y0 + u1 dy) .. (x0 + u2 dx, y0 + u2 dy).
  *
- * Sutherland-Hodgman: one row per clip boundary in clip_sh_rect's order
- * (bottom, right, top, left): the input vertex list (clip_sh_rect's stage
+ * Sutherland-Hodgman: one row per clip boundary in the order clipped
+ * (clip_sh_rect's bottom, right, top, left unless another of clip.h's
+ * orders is chosen): the input vertex list (clip_sh_rect's stage
  * k), each polygon edge's case, s -> p from the last vertex round to the
  * first: in-in (emit p), in-out (emit the crossing), out-in (emit the
  * crossing and p), out-out (nothing), and the output list (stage k + 1).
@@ -85,7 +86,8 @@ typedef enum {
 
 /*
  * sh_trace_cases writes the case of each edge (in[i-1] -> in[i], i = 0..n-1)
- * of stage k of r = clip_sh(..., c, m) (clipped by c's edge k) into cases;
+ * of stage k of r = clip_sh_order(..., c, m, ...) (clipped by c's edge
+ * r->edge[k]) into cases;
  * n = r->count[k].  For a window, c is its corners anticlockwise from the
  * bottom-left, as clip_sh_rect takes them.
  */
@@ -108,6 +110,8 @@ void cb_trace(CbTable *t, const PointF *c, size_t m, PointF a, PointF b);
 Trace *trace_cohen_sutherland(ClipRect w, PointF a, PointF b);
 Trace *trace_liang_barsky(ClipRect w, PointF a, PointF b);
 Trace *trace_sutherland_hodgman(ClipRect w, const PointF *poly, size_t n);
+/* The same with the window's edges in order o (clip_sh_rect_order), named in the title and a note. */
+Trace *trace_sutherland_hodgman_order(ClipRect w, ClipShOrder o, const PointF *poly, size_t n);
 
 /*
  * The same two against a convex clipper c[0..m-1] (clip_convex_check):

@@ -156,12 +156,21 @@ void clip_sh_free(ClipShResult *r)
 	memset(r, 0, sizeof *r);
 }
 
-bool clip_sh(const PointF *poly, size_t n, const PointF *clipper, size_t m, ClipShResult *r)
+bool clip_sh_order(const PointF *poly, size_t n, const PointF *clipper, size_t m,
+                   const size_t *order, ClipShResult *r)
 {
 	memset(r, 0, sizeof *r);
 	double area = clip_signed_area(clipper, m);
 	if (m < 3 || m > CLIP_SH_MAX_STAGES || area == 0)
 		return false;
+	bool seen[CLIP_SH_MAX_STAGES] = {false};
+	for (size_t k = 0; k < m; k++) {
+		size_t e = order ? order[k] : k;
+		if (e >= m || seen[e])
+			return false;
+		seen[e] = true;
+		r->edge[k] = e;
+	}
 	bool left = area > 0; /* anticlockwise: the inside is to the left of each edge */
 	r->nstages = m;
 	r->stage[0] = malloc((n + 1) * sizeof(PointF));
@@ -172,23 +181,39 @@ bool clip_sh(const PointF *poly, size_t n, const PointF *clipper, size_t m, Clip
 	r->count[0] = n;
 	for (size_t k = 0; k < m; k++) {
 		/* One clip edge can at most double the vertex count (2n bounds its output). */
-		size_t in = r->count[k];
+		size_t in = r->count[k], e = r->edge[k];
 		r->stage[k + 1] = malloc((2 * in + 1) * sizeof(PointF));
 		if (!r->stage[k + 1]) {
 			clip_sh_free(r);
 			return false;
 		}
-		r->count[k + 1] = clip_sh_edge(r->stage[k], in, clipper[k], clipper[(k + 1) % m], left,
+		r->count[k + 1] = clip_sh_edge(r->stage[k], in, clipper[e], clipper[(e + 1) % m], left,
 		                               r->stage[k + 1]);
 	}
 	return true;
 }
 
-bool clip_sh_rect(const PointF *poly, size_t n, ClipRect w, ClipShResult *r)
+bool clip_sh(const PointF *poly, size_t n, const PointF *clipper, size_t m, ClipShResult *r)
+{
+	return clip_sh_order(poly, n, clipper, m, NULL, r);
+}
+
+const ClipShOrderInfo clip_sh_orders[CLIP_SH_ORDERS] = {
+	[CLIP_SH_BRTL] = {"brtl", "bottom, right, top, left", {0, 1, 2, 3}},
+	[CLIP_SH_LRBT] = {"lrbt", "left, right, bottom, top", {3, 1, 0, 2}},
+	[CLIP_SH_LTRB] = {"ltrb", "left, top, right, bottom", {3, 2, 1, 0}},
+};
+
+bool clip_sh_rect_order(const PointF *poly, size_t n, ClipRect w, ClipShOrder o, ClipShResult *r)
 {
 	/* Anticlockwise from the bottom-left: bottom, right, top, left edges. */
 	PointF c[4] = {{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}};
-	return clip_sh(poly, n, c, 4, r);
+	return clip_sh_order(poly, n, c, 4, clip_sh_orders[o].edge, r);
+}
+
+bool clip_sh_rect(const PointF *poly, size_t n, ClipRect w, ClipShResult *r)
+{
+	return clip_sh_rect_order(poly, n, w, CLIP_SH_BRTL, r);
 }
 
 Mat3 clip_window_to_viewport(ClipRect w, ClipRect v)

@@ -100,7 +100,7 @@ void sh_trace_cases(const ClipShResult *r, size_t k, const PointF *c, size_t m, 
 {
 	/* clip_sh's inside test: the left of each edge when c is anticlockwise, else the right. */
 	double sign = clip_signed_area(c, m) > 0 ? 1 : -1;
-	PointF a = c[k], b = c[(k + 1) % m];
+	PointF a = c[r->edge[k]], b = c[(r->edge[k] + 1) % m];
 	size_t n = r->count[k];
 	const PointF *in = r->stage[k];
 	for (size_t i = 0; i < n; i++) {
@@ -277,6 +277,7 @@ typedef struct {
 	PointF clipper[CLIP_SH_MAX_STAGES];
 	size_t m;
 	bool rect;     /* the clipper is a window: boundaries named bottom, right, top, left */
+	const size_t *order; /* the edges' order (clip_sh_order), or NULL: the clipper's own */
 	ShCase *cases; /* room for the largest stage */
 } ShState;
 
@@ -296,14 +297,14 @@ static const char *const case_names[4] = {"in-in", "in-out", "out-in", "out-out"
 static bool sh_row(Trace *tr, int64_t k, TraceCell *cells)
 {
 	ShState *s = tr->state;
-	size_t n = s->r.count[k];
+	size_t n = s->r.count[k], e = s->r.edge[k];
 	cell_int(&cells[0], k + 1);
 	if (s->rect) {
-		cell_text(&cells[1], "%s", sh_names[k]);
+		cell_text(&cells[1], "%s", sh_names[e]);
 	} else {
 		char a[96], b[96];
-		point_text(a, sizeof a, s->clipper[k]);
-		point_text(b, sizeof b, s->clipper[(k + 1) % s->m]);
+		point_text(a, sizeof a, s->clipper[e]);
+		point_text(b, sizeof b, s->clipper[(e + 1) % s->m]);
 		cell_text(&cells[1], "%s -> %s", a, b);
 	}
 	cell_points(&cells[2], s->r.stage[k], n);
@@ -326,8 +327,12 @@ static bool sh_row(Trace *tr, int64_t k, TraceCell *cells)
 
 static const TraceOps sh_ops = {5, sh_headers, sh_row, sh_destroy};
 
-/* The table of clip_sh(poly, clipper c); rect: c is a window's corners from corners(). */
-static Trace *sh_table(const PointF *c, size_t m, bool rect, const PointF *poly, size_t n)
+/*
+ * The table of clip_sh_order(poly, clipper c, order); rect: c is a window's
+ * corners from corners(), and order names the order of its edges (NULL: none is named).
+ */
+static Trace *sh_table(const PointF *c, size_t m, const ClipShOrderInfo *order, bool rect,
+                       const PointF *poly, size_t n)
 {
 	ShState *s = calloc(1, sizeof *s);
 	if (!s)
@@ -337,7 +342,7 @@ static Trace *sh_table(const PointF *c, size_t m, bool rect, const PointF *poly,
 	if (s->m)
 		memcpy(s->clipper, c, m * sizeof *c);
 	/* A clipper of zero area is none (clip_sh refuses it). */
-	if (!s->m || !clip_sh(poly, n, c, m, &s->r)) {
+	if (!s->m || !clip_sh_order(poly, n, c, m, order ? order->edge : NULL, &s->r)) {
 		clip_sh_free(&s->r);
 		free(s);
 		return NULL;
@@ -354,26 +359,37 @@ static Trace *sh_table(const PointF *c, size_t m, bool rect, const PointF *poly,
 	Trace *t = trace_new(&sh_ops, s, (int64_t)s->r.nstages);
 	if (!t)
 		return NULL;
-	snprintf(t->title, sizeof t->title, "Sutherland-Hodgman, a polygon of %zu vertices", n);
+	if (order)
+		snprintf(t->title, sizeof t->title, "Sutherland-Hodgman (%s), a polygon of %zu vertices",
+		         order->names, n);
+	else
+		snprintf(t->title, sizeof t->title, "Sutherland-Hodgman, a polygon of %zu vertices", n);
 	trace_note(t, "edge s -> p: in-in emits p, in-out the crossing, out-in the crossing and p, "
 	           "out-out nothing");
 	trace_note(t, "result: %zu vertices", s->r.count[s->r.nstages]);
 	return t;
 }
 
-Trace *trace_sutherland_hodgman(ClipRect w, const PointF *poly, size_t n)
+Trace *trace_sutherland_hodgman_order(ClipRect w, ClipShOrder o, const PointF *poly, size_t n)
 {
 	PointF c[4];
 	corners(w, c);
-	Trace *t = sh_table(c, 4, true, poly, n);
-	if (t)
+	Trace *t = sh_table(c, 4, &clip_sh_orders[o], true, poly, n);
+	if (t) {
 		window_note(t, w);
+		trace_note(t, "clip edges in the order %s", clip_sh_orders[o].names);
+	}
 	return t;
+}
+
+Trace *trace_sutherland_hodgman(ClipRect w, const PointF *poly, size_t n)
+{
+	return trace_sutherland_hodgman_order(w, CLIP_SH_BRTL, poly, n);
 }
 
 Trace *trace_sutherland_hodgman_convex(const PointF *c, size_t m, const PointF *poly, size_t n)
 {
-	Trace *t = sh_table(c, m, false, poly, n);
+	Trace *t = sh_table(c, m, NULL, false, poly, n);
 	if (t)
 		trace_note(t, "clipper: a convex polygon of %zu vertices, its inside on each edge's %s", m,
 		           clip_signed_area(c, m) > 0 ? "left" : "right");

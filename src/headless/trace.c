@@ -224,6 +224,15 @@ static Trace *build_sutherland_hodgman(int argc, char **argv, Build *b)
 {
 	ClipRect w;
 	size_t n;
+	/* An optional first word: the order of the window's edges (clip.h), by their initials. */
+	ClipShOrder order = CLIP_SH_BRTL;
+	for (int o = 0; argc > 0 && o < CLIP_SH_ORDERS; o++)
+		if (!strcmp(argv[0], clip_sh_orders[o].word)) {
+			order = (ClipShOrder)o;
+			argc--;
+			argv++;
+			break;
+		}
 	if (argc < 4) {
 		snprintf(b->err, sizeof b->err, "expected XMIN YMIN XMAX YMAX then the polygon's vertices");
 		return NULL;
@@ -233,7 +242,7 @@ static Trace *build_sutherland_hodgman(int argc, char **argv, Build *b)
 	PointF *p = vertices(argc, argv, 4, &n, b);
 	if (!p)
 		return NULL;
-	Trace *t = nomem(trace_sutherland_hodgman(w, p, n), b);
+	Trace *t = nomem(trace_sutherland_hodgman_order(w, order, p, n), b);
 	free(p);
 	return t;
 }
@@ -786,8 +795,10 @@ static const Algo algos[] = {
 	 "Cohen-Sutherland: outcodes, AND, boundary, new endpoint, verdict", build_cohen_sutherland},
 	{"liang-barsky", "XMIN YMIN XMAX YMAX X0 Y0 X1 Y1",
 	 "Liang-Barsky: p_k, q_k, r_k, u1, u2 per boundary", build_liang_barsky},
-	{"sutherland-hodgman", "XMIN YMIN XMAX YMAX X1 Y1 X2 Y2 X3 Y3 ...",
-	 "Sutherland-Hodgman: input, edge cases, output per boundary", build_sutherland_hodgman},
+	{"sutherland-hodgman", "[brtl|lrbt|ltrb] XMIN YMIN XMAX YMAX X1 Y1 X2 Y2 X3 Y3 ...",
+	 "Sutherland-Hodgman: input, edge cases, output per boundary, the boundaries\n"
+	 "                       in the order of their initials (brtl, the default; lrbt Hearn & Baker's)",
+	 build_sutherland_hodgman},
 	{"cyrus-beck", "X0 Y0 X1 Y1 CX1 CY1 CX2 CY2 CX3 CY3 ...",
 	 "Cyrus-Beck against a convex clipper: p, q, r, t0, t1 per edge", build_cyrus_beck},
 	{"scanline", "[even-odd|nonzero] X1 Y1 X2 Y2 X3 Y3 ...",

@@ -112,6 +112,12 @@ static void set_convex_window(Clipping *s, const PointF *v, size_t n)
 	}
 }
 
+bool clipping_sh(const Clipping *s, const PointF *v, size_t n, ClipShResult *r)
+{
+	return clip_sh_order(v, n, s->win_poly, s->win_n,
+	                     s->win_rect ? clip_sh_orders[s->sh_order].edge : NULL, r);
+}
+
 bool clipping_in_window(const Clipping *s, PointF q)
 {
 	/* The rectangle's own test: the same closed region, and exact while a drag makes it flat. */
@@ -618,6 +624,10 @@ static const Choice menu[] = {
 	{"Clip", 'c', 0, TOGGLE(Clipping, clip_on)},
 	{"Exterior", 'x', 0, TOGGLE(Clipping, exterior)},
 	SEPARATOR,
+	{"Edges bottom, right, top, left", '5', 0, RADIO(Clipping, sh_order, CLIP_SH_BRTL)},
+	{"Edges left, right, bottom, top (Hearn & Baker)", '6', 0, RADIO(Clipping, sh_order, CLIP_SH_LRBT)},
+	{"Edges left, top, right, bottom", '7', 0, RADIO(Clipping, sh_order, CLIP_SH_LTRB)},
+	SEPARATOR,
 	{"Type viewport", 'v', 0, ACTION(type_input, TYPED_VIEWPORT)},
 	{"Keep aspect ratio", 'a', 0, TOGGLE(Clipping, keep_aspect)},
 	SEPARATOR,
@@ -739,8 +749,11 @@ static void status(const void *self, char *buf, size_t len)
 	                                              : hints[s->tool];
 	/* The clipper of the last item, the one Right steps: polygons are always Sutherland-Hodgman's. */
 	bool polygon = s->nitems > 0 && s->order[s->nitems - 1] == ITEM_POLY;
+	char sh[64] = "Sutherland-Hodgman";
+	if (s->win_rect && s->sh_order != CLIP_SH_BRTL)
+		snprintf(sh, sizeof sh, "Sutherland-Hodgman (%s)", clip_sh_orders[s->sh_order].word);
 	snprintf(buf, len, "%s%s | (%d, %d) %s | %s",
-	         polygon ? "Sutherland-Hodgman" : clipping_clipper_names[clipping_line_clipper(s)],
+	         polygon ? sh : clipping_clipper_names[clipping_line_clipper(s)],
 	         s->exterior ? ", exterior" : "",
 	         s->pointer.x, s->pointer.y, code, hint);
 }

@@ -66,6 +66,7 @@ typedef struct {
 	bool keep_aspect;
 	int tool;        /* Tool */
 	int clipper;     /* LineClipper */
+	int sh_order;    /* ClipShOrder: a rectangle's edges for Sutherland-Hodgman */
 	bool clip_on;
 	bool exterior;   /* keep what lies outside the window */
 	ClipRect win;    /* lab coordinates, integral; the polygon's bounding box */
@@ -97,6 +98,12 @@ typedef struct {
 /* The line clipper in use: Cyrus-Beck whenever the window is not a rectangle. */
 LineClipper clipping_line_clipper(const Clipping *s);
 extern const char *const clipping_clipper_names[3];
+
+/*
+ * clipping_sh clips v[0..n-1] by the window, Sutherland-Hodgman's stages:
+ * a rectangle's edges in the order chosen, a convex window's in its own.
+ */
+bool clipping_sh(const Clipping *s, const PointF *v, size_t n, ClipShResult *r);
 
 /* Lab point to device pixel (rounded). */
 Point clipping_dev(const Clipping *s, PointF q);

@@ -140,7 +140,7 @@ static void draw_clipped_poly(const Clipping *s, Canvas *w, const Poly *p, uint3
 {
 	if (!s->exterior || stage >= 0) {
 		ClipShResult r;
-		if (!clip_sh(p->v, p->n, s->win_poly, s->win_n, &r))
+		if (!clipping_sh(s, p->v, p->n, &r))
 			return;
 		size_t k = stage >= 0 && (size_t)stage < r.nstages ? (size_t)stage : r.nstages;
 		size_t m = r.count[k];
@@ -149,7 +149,7 @@ static void draw_clipped_poly(const Clipping *s, Canvas *w, const Poly *p, uint3
 		if (k == r.nstages)
 			poly_fill_f(w, dv, m, POLY_EVEN_ODD, fill_colour(col));
 		else
-			mark_edge(s, w, k);
+			mark_edge(s, w, r.edge[k]);
 		outline(w, dv, m, col, true);
 		clip_sh_free(&r);
 		return;
@@ -229,6 +229,9 @@ static void caption(const Clipping *s, Canvas *w, long sh_stage)
 		         sh_stage, s->win_n);
 	else if (sh_stage >= 0)
 		snprintf(hint, sizeof hint, "Sutherland-Hodgman: the result, after all %zu edges", s->win_n);
+	else if (s->win_rect && s->sh_order != CLIP_SH_BRTL && s->npolys)
+		snprintf(hint, sizeof hint, "Polygons clip by the edges %s.",
+		         clip_sh_orders[s->sh_order].names);
 	else if (!s->win_rect && s->clipper != CLIP_CYRUS_BECK)
 		snprintf(hint, sizeof hint, "%s needs a rectangle: lines clip by Cyrus-Beck",
 		         clipping_clipper_names[s->clipper]);
@@ -285,7 +288,7 @@ static bool formula_sample(const Clipping *s, PointF *w)
 {
 	for (size_t i = 0; i < s->npolys; i++) {
 		ClipShResult r;
-		if (!clip_sh(s->polys[i].v, s->polys[i].n, s->win_poly, s->win_n, &r))
+		if (!clipping_sh(s, s->polys[i].v, s->polys[i].n, &r))
 			continue;
 		bool some = r.count[r.nstages] > 0;
 		if (some)
@@ -363,7 +366,7 @@ void clipping_draw_viewport(Clipping *s, Canvas *c)
 	canvas_set_clip(&inside, v);
 	for (size_t i = 0; i < s->npolys; i++) {
 		ClipShResult r;
-		if (!clip_sh(s->polys[i].v, s->polys[i].n, s->win_poly, s->win_n, &r))
+		if (!clipping_sh(s, s->polys[i].v, s->polys[i].n, &r))
 			continue;
 		size_t n = r.count[r.nstages];
 		PointF *d = r.stage[r.nstages]; /* mapped to viewport pixels in place */

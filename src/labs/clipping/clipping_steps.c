@@ -138,7 +138,8 @@ static Trace *steps_trace(const void *self)
 	if (!clip_run(s, &r))
 		return NULL;
 	if (r.kind == RUN_SH)
-		return s->win_rect ? trace_sutherland_hodgman(s->win, r.poly->v, r.poly->n)
+		return s->win_rect ? trace_sutherland_hodgman_order(s->win, (ClipShOrder)s->sh_order,
+		                                                    r.poly->v, r.poly->n)
 		                   : trace_sutherland_hodgman_convex(s->win_poly, s->win_n, r.poly->v,
 		                                                     r.poly->n);
 	switch (clipping_line_clipper(s)) {
@@ -175,7 +176,7 @@ static bool is_corner(const Clipping *s, PointF q)
 static bool sh_stage(const Clipping *s, const ClipRun *r, int64_t k, ClipShResult *out)
 {
 	return k >= 0 && (size_t)k <= s->win_n &&
-	       clip_sh(r->poly->v, r->poly->n, s->win_poly, s->win_n, out);
+	       clipping_sh(s, r->poly->v, r->poly->n, out);
 }
 
 static Point steps_focus(const void *self, int64_t k)
@@ -188,7 +189,7 @@ static Point steps_focus(const void *self, int64_t k)
 		ClipShResult sh;
 		Point p = clipping_dev(s, r.poly->v[0]);
 		if (k > 0 && sh_stage(s, &r, k, &sh)) {
-			size_t e = (size_t)k - 1;
+			size_t e = sh.edge[k - 1];
 			PointF a = s->win_poly[e], b = s->win_poly[(e + 1) % s->win_n];
 			p = clipping_dev(s, (PointF){(a.x + b.x) / 2, (a.y + b.y) / 2});
 			/* The first crossing the step made on edge e, else the first of its vertices on e. */
@@ -233,7 +234,7 @@ static void steps_overlay(const void *self, const ZoomView *v, Canvas *c, int64_
 		size_t st = k < 0 ? 0 : (size_t)k;
 		ideal_polygon(s, v, c, sh.stage[st], sh.count[st], THEME_IDEAL);
 		if (k > 0) {
-			size_t e = (size_t)k - 1;
+			size_t e = sh.edge[k - 1];
 			zoom_ideal_segment(v, c, exact(s, s->win_poly[e]),
 			                   exact(s, s->win_poly[(e + 1) % s->win_n]), THEME_CURRENT);
 			for (size_t i = 0; i < sh.count[st]; i++)
