@@ -100,7 +100,7 @@ libcgapp_a_SOURCES = \
 	src/app/stepper.h src/app/stepper.c \
 	src/app/app.h src/app/app.c \
 	src/app/history.h src/app/history.c \
-	src/app/journal.h src/app/journal.c \
+	src/app/journal.h src/app/journal.c src/app/page_trace.h src/app/page_trace.c \
 	src/app/icon.h src/app/icon.c \
 	src/app/imgformat.h src/app/imgformat.c \
 	src/app/menu.h src/app/menu.c \
@@ -136,7 +136,7 @@ XLIB_HELPERS = \
 	src/xlib/wmwindow.h src/xlib/wmwindow.c
 libcgheadless_a_SOURCES = src/headless/render.h src/headless/render.c \
 	src/headless/trace.h src/headless/trace.c \
-	src/headless/exercise.h src/headless/exercise.c
+	src/headless/exercise.h src/headless/exercise.c src/headless/sheet.h src/headless/sheet.c
 
 libcgx11_a_SOURCES = \
 	src/x11/x11.h src/x11/loop.c \

@@ -14,6 +14,7 @@
 #include "check/check.h"
 #include "config.h"
 #include "headless/exercise.h"
+#include "headless/sheet.h"
 #include "headless/render.h"
 #include "headless/trace.h"
 #include "ui/runview.h"
@@ -75,6 +76,9 @@ int main(int argc, char **argv)
 	/* So does --exercise (src/headless/exercise.h). */
 	if (argc >= 2 && !strcmp(argv[1], "--exercise"))
 		return exercise_run(argc - 2, argv + 2);
+	/* And --exercise-sheet (src/headless/sheet.h). */
+	if (argc >= 2 && !strcmp(argv[1], "--exercise-sheet"))
+		return exercise_sheet_run(argc - 2, argv + 2);
 	Options o;
 	char err[256];
 	if (!options_parse(argc, argv, &o, err, sizeof err)) {

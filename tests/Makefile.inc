@@ -68,6 +68,7 @@ SCRIPT_TESTS += tests/test_graphics_plt.sh
 ## The journal page, read back with poppler (pdftotext, pdfinfo, pdfimages).
 SCRIPT_TESTS += tests/test_journal_cli.sh
 SCRIPT_TESTS += tests/test_exercise_cli.sh
+SCRIPT_TESTS += tests/test_exercise_sheet.sh
 X_SUITES += tests/test_xrecord tests/test_xresources
 X_SUITES += tests/test_xsteps tests/test_xfill
 

@@ -33,3 +33,9 @@ echo "$dir/lines-light.png"
 "$cglab" --render lines --size 800x600 --script "$dir/lines-journal.txt" \
 	--journal "$dir/journal-page.png"
 echo "$dir/journal-page.png"
+# The first page of a class's Cohen-Sutherland sheet, as PNG (poppler's pdftoppm).
+sheet=$(mktemp) || exit 1
+"$cglab" --exercise-sheet cohen-sutherland --seeds 1-60 -o "$sheet" &&
+	pdftoppm -r 100 -f 1 -l 1 -png -singlefile "$sheet" "$dir/exercise-sheet"
+rm -f "$sheet"
+echo "$dir/exercise-sheet.png"

@@ -7,28 +7,11 @@
 
 #include "config.h"
 #include "app/journal.h"
+#include "app/page_trace.h"
 #include "app/snapshot.h"
 #include "app/tempfiles.h"
 #include "app/trace_export.h"
 #include "ui/keys.h"
-
-/* A trace table as a page table's source: its rows, at most max of them. */
-typedef struct {
-	Trace *t;
-	TraceCell *cells;
-} TraceSource;
-
-static bool trace_source_row(void *ctx, int64_t k, PageCell *cells)
-{
-	TraceSource *s = ctx;
-	if (!trace_row(s->t, k, s->cells))
-		return false;
-	for (size_t j = 0; j < trace_cols(s->t); j++) {
-		snprintf(cells[j].text, sizeof cells[j].text, "%s", s->cells[j].text);
-		cells[j].numeric = s->cells[j].numeric;
-	}
-	return true;
-}
 
 /* One table of the run, its title the table's own, cut at max_rows saying so. */
 static bool add_table(Page *p, Trace *t, int64_t max_rows, TraceCell *cells, bool first)
@@ -37,7 +20,7 @@ static bool add_table(Page *p, Trace *t, int64_t max_rows, TraceCell *cells, boo
 	size_t ncols = trace_cols(t);
 	for (size_t j = 0; j < ncols; j++)
 		headers[j] = trace_header(t, j);
-	TraceSource src = {t, cells};
+	PageTraceSource src = {t, cells, false};
 	int64_t rows = trace_rows(t);
 	char note[240] = "", title[TRACE_TITLE_MAX + 16];
 	if (rows > max_rows || t->more) {
@@ -52,7 +35,7 @@ static bool add_table(Page *p, Trace *t, int64_t max_rows, TraceCell *cells, boo
 	snprintf(title, sizeof title, "%s", first ? "Trace table" : t->title);
 	PageTable pt = {
 		.title = title, .ncols = ncols, .headers = headers, .nrows = rows,
-		.row = trace_source_row, .ctx = &src, .last_note = note[0] ? note : NULL,
+		.row = page_trace_row, .ctx = &src, .last_note = note[0] ? note : NULL,
 	};
 	if (!first && t->notes[0] && !page_preformatted(p, t->notes))
 		return false;

@@ -1,0 +1,25 @@
+#ifndef CGLAB_PAGE_TRACE_H
+#define CGLAB_PAGE_TRACE_H
+
+/*
+ * A trace table (cglab/trace.h) as a printable page's table source
+ * (page.h): the journal prints a run's table with it, an exercise sheet a
+ * task's table, whole for the key or blank for a student to fill.
+ */
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "app/page.h"
+#include "cglab/trace.h"
+
+typedef struct {
+	Trace *t;
+	TraceCell *cells; /* room for TRACE_MAX_COLS cells, the caller's */
+	bool blank;       /* only each row's first cell (its k), the others a dozen spaces */
+} PageTraceSource;
+
+/* page_trace_row is a PageTable's row: ctx is a PageTraceSource. */
+bool page_trace_row(void *ctx, int64_t k, PageCell *cells);
+
+#endif

@@ -1,0 +1,150 @@
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "config.h"
+#include "cglab/exercise.h"
+#include "app/number.h"
+#include "app/outfile.h"
+#include "app/page.h"
+#include "app/page_trace.h"
+#include "headless/sheet.h"
+
+/* A class's seeds at most: a sheet of more pages is no class's. */
+enum { SEED_MAX = 2147483647, SHEET_MAX_SEEDS = 1000 };
+
+static int usage_error(const char *fmt, const char *what)
+{
+	fputs("cglab: --exercise-sheet: ", stderr);
+	fprintf(stderr, fmt, what);
+	fputs(" (usage: cglab --exercise-sheet ALGO --seeds A-B [--answers] -o FILE.pdf)\n", stderr);
+	return 2;
+}
+
+/* Reads --seeds' value: N or A-B, whole numbers from 0 to SEED_MAX, A <= B. */
+static bool seeds_parse(const char *s, long *first, long *last)
+{
+	char a[32];
+	const char *dash = strchr(s, '-');
+	size_t n = dash ? (size_t)(dash - s) : strlen(s);
+	if (n == 0 || n >= sizeof a)
+		return false;
+	memcpy(a, s, n);
+	a[n] = 0;
+	if (!parse_whole(a, 0, SEED_MAX, first))
+		return false;
+	if (!dash) {
+		*last = *first;
+		return true;
+	}
+	return parse_whole(dash + 1, 0, SEED_MAX, last) && *last >= *first;
+}
+
+/* The task of one seed on a page of its own: blank for the student, or the key. */
+static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceCell *cells)
+{
+	ExerciseTask t;
+	exercise_generate(algo, (uint64_t)seed, &t);
+	Trace *key = exercise_key(&t);
+	if (!key)
+		return false;
+	char heading[160], statement[256], seed_text[32], steps[64];
+	snprintf(heading, sizeof heading, "%s %s, seed %ld", answers ? "Answer key:" : "Exercise:",
+	         exercise_name(algo), seed);
+	exercise_statement(&t, statement, sizeof statement);
+	snprintf(seed_text, sizeof seed_text, "%ld", seed);
+	snprintf(steps, sizeof steps, "%lld", (long long)exercise_steps(algo, key));
+	PageField fields[] = {
+		{"Name", "______________________________"},
+		{"Seed", seed_text},
+		{"Steps", steps},
+	};
+	const char *headers[TRACE_MAX_COLS];
+	for (size_t j = 0; j < trace_cols(key); j++)
+		headers[j] = trace_header(key, j);
+	PageTraceSource src = {key, cells, !answers};
+	PageTable table = {
+		.title = answers ? "The trace table" : "Fill in the trace table",
+		.ncols = trace_cols(key), .headers = headers, .nrows = trace_rows(key),
+		.row = page_trace_row, .ctx = &src, .last_note = NULL,
+	};
+	bool ok = page_break(p) && page_heading(p, 1, heading) &&
+	          page_fields(p, answers ? fields + 1 : fields, answers ? 2 : 3) &&
+	          page_paragraph(p, statement) &&
+	          (!answers || !key->notes[0] || page_preformatted(p, key->notes)) &&
+	          page_table(p, &table);
+	trace_free(key);
+	return ok;
+}
+
+/* The sheet or key of seeds first..last, written to path; the exit status. */
+static int write_sheet(ExerciseAlgo algo, long first, long last, bool answers, const char *path)
+{
+	char title[160], footer[256], err[512];
+	snprintf(title, sizeof title, "%s %s, seeds %ld-%ld", answers ? "Answer key" : "Exercise sheet",
+	         exercise_name(algo), first, last);
+	snprintf(footer, sizeof footer, "%s %s, %s", PACKAGE_NAME, PACKAGE_VERSION, title);
+	Page *p = page_new(title, NULL, footer);
+	TraceCell *cells = calloc(TRACE_MAX_COLS, sizeof *cells);
+	bool ok = p && cells;
+	for (long seed = first; ok && seed <= last; seed++)
+		ok = add_task(p, algo, seed, answers, cells);
+	free(cells);
+	if (!ok) {
+		fprintf(stderr, "cglab: --exercise-sheet: %s\n",
+		        p && page_error(p)[0] ? page_error(p) : "out of memory");
+		page_free(p);
+		return 1;
+	}
+	OutFile out;
+	ok = outfile_open(path, &out, err, sizeof err);
+	if (ok && !page_write_pdf(p, out.f)) {
+		snprintf(err, sizeof err, "%s", page_error(p));
+		outfile_abort(&out);
+		ok = false;
+	} else if (ok) {
+		ok = outfile_commit(&out, err, sizeof err);
+	}
+	if (!ok)
+		fprintf(stderr, "cglab: --exercise-sheet: cannot write %s: %s\n", path, err);
+	page_free(p);
+	return ok ? 0 : 1;
+}
+
+int exercise_sheet_run(int argc, char **argv)
+{
+	if (argc < 1)
+		return usage_error("%sneeds an algorithm", "");
+	ExerciseAlgo algo;
+	if (!exercise_lookup(argv[0], &algo))
+		return usage_error("unknown algorithm '%s' (cglab --exercise help lists them)", argv[0]);
+	const char *seeds = NULL, *path = NULL;
+	bool answers = false;
+	for (int i = 1; i < argc; i++) {
+		const char *a = argv[i];
+		if (!strcmp(a, "--answers")) {
+			answers = true;
+			continue;
+		}
+		if (strcmp(a, "--seeds") && strcmp(a, "-o"))
+			return usage_error("unknown option '%s'", a);
+		if (i + 1 >= argc)
+			return usage_error("option '%s' needs a value", a);
+		*(!strcmp(a, "-o") ? &path : &seeds) = argv[++i];
+	}
+	long first, last;
+	if (!seeds)
+		return usage_error("%sneeds --seeds A-B", "");
+	if (!seeds_parse(seeds, &first, &last))
+		return usage_error("bad --seeds '%s': expected N or A-B, 0 <= A <= B <= 2147483647",
+		                   seeds);
+	if (last - first >= SHEET_MAX_SEEDS) {
+		char n[32];
+		snprintf(n, sizeof n, "%d", SHEET_MAX_SEEDS);
+		return usage_error("--seeds: at most %s seeds a sheet", n);
+	}
+	if (!path)
+		return usage_error("%sneeds -o FILE.pdf", "");
+	return write_sheet(algo, first, last, answers, path);
+}

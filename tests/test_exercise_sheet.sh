@@ -1,0 +1,105 @@
+#!/bin/sh
+# cglab --exercise-sheet read back with poppler: a class's sheet has one
+# page a seed with that seed's task (the statement --exercise --task
+# prints) and its table blank but for the rows' first cells; the answer key
+# has every cell of --exercise --key for each seed, in order; bad uses fail
+# with one line.  Prints "N passed, N failed".
+. "$(dirname "$0")/harness.sh"
+
+for tool in pdftotext pdfinfo; do
+	if ! command -v "$tool" >/dev/null 2>&1; then
+		echo "FAILED: $tool (poppler-utils, tools/debian-deps.sh) is needed to read the pages back"
+		exit 1
+	fi
+done
+
+# words FILE: the words and numbers of a text, one a line (a cell's
+# "(10.77, 37)" gives 10.77 and 37; a line wrapped on the page or not, the same).
+words() {
+	tr -c 'A-Za-z0-9.\n-' '\n' <"$1" | sed '/^$/d'
+}
+
+# in_order WANT HAVE: every line of WANT is in HAVE, in WANT's order (others between).
+in_order() {
+	awk 'BEGIN { n = 0; i = 0 } NR == FNR { want[n++] = $0; next } i < n && $0 == want[i] { i++ } END { exit (i < n) }' "$1" "$2"
+}
+
+# in_text WANT TEXT: every line of WANT is in TEXT in WANT's order, TEXT's
+# blanks and line breaks aside (a number too wide for its column is broken
+# between characters on the page).
+in_text() {
+	awk 'BEGIN { n = 0 } NR == FNR { want[n++] = $0; next } { gsub(/[ \t]/, ""); s = s $0 }
+		END { for (i = 0; i < n; i++) { at = index(s, want[i]); if (!at) exit 1; s = substr(s, at + length(want[i])) } }' "$1" "$2"
+}
+
+# pages PDF: its number of pages.
+pages() {
+	pdfinfo "$1" | sed -n 's/^Pages: *//p'
+}
+
+for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky \
+	sutherland-hodgman scanline koch; do
+	if ! exits 0 "$algo: the sheet of seeds 7-9" "$CGLAB" --exercise-sheet "$algo" --seeds 7-9 -o "$tmp/sheet.pdf" ||
+		! exits 0 "$algo: the key of seeds 7-9" "$CGLAB" --exercise-sheet "$algo" --seeds 7-9 --answers -o "$tmp/key.pdf"; then
+		continue
+	fi
+	check "$algo: a page a seed" '[ "$(pages "$tmp/sheet.pdf")" = 3 ] && [ "$(pages "$tmp/key.pdf")" = 3 ]'
+	pdftotext -raw "$tmp/sheet.pdf" "$tmp/sheet.txt"
+	pdftotext -raw "$tmp/key.pdf" "$tmp/key.txt"
+	words "$tmp/sheet.txt" >"$tmp/sheet.words"
+	: >"$tmp/statements" && : >"$tmp/keys" && : >"$tmp/labels"
+	for seed in 7 8 9; do
+		"$CGLAB" --exercise "$algo" --seed "$seed" --task | head -1 >"$tmp/statement"
+		echo "Seed $seed" >>"$tmp/statements"
+		cat "$tmp/statement" >>"$tmp/statements"
+		"$CGLAB" --exercise "$algo" --seed "$seed" --key >"$tmp/k.csv"
+		cat "$tmp/statement" "$tmp/k.csv" >>"$tmp/keys"
+		# The sheet's table: the header, then each row's first cell alone.
+		{ cat "$tmp/statement"; head -1 "$tmp/k.csv"; sed 1d "$tmp/k.csv" | sed 's/,.*//'; } >>"$tmp/labels"
+	done
+	words "$tmp/statements" >"$tmp/want"
+	check "$algo: each page the seed's task, in order" 'in_order "$tmp/want" "$tmp/sheet.words"'
+	words "$tmp/labels" >"$tmp/want"
+	check "$algo: the sheet's tables have the key's columns and rows" 'in_order "$tmp/want" "$tmp/sheet.words"'
+	# Blank: the words of the sheet are the statements', the tables' labels and the page's own.
+	words "$tmp/labels" | sort -u >"$tmp/allowed"
+	printf '%s\n' Exercise "$algo" seed Name Seed Steps Fill in the trace table sheet seeds 7-9 \
+		page of >>"$tmp/allowed"
+	"$CGLAB" --version | head -1 | tr ' ' '\n' >>"$tmp/allowed"
+	sort -u "$tmp/allowed" -o "$tmp/allowed"
+	sort -u "$tmp/sheet.words" | comm -23 - "$tmp/allowed" | grep -v '^[0-9.]*$' >"$tmp/extra" || :
+	check "$algo: the sheet gives no answer (extra words: $(tr '\n' ' ' <"$tmp/extra"))" '[ ! -s "$tmp/extra" ]'
+	words "$tmp/keys" >"$tmp/want"
+	check "$algo: the key has every cell of --key, in order" 'in_text "$tmp/want" "$tmp/key.txt"'
+done
+
+# Bresenham seed 2's sheet holds none of its p_k column; its key all of them.
+"$CGLAB" --exercise-sheet bresenham --seeds 2 -o "$tmp/b.pdf"
+"$CGLAB" --exercise-sheet bresenham --seeds 2 --answers -o "$tmp/bk.pdf"
+pdftotext -raw "$tmp/b.pdf" "$tmp/b.txt"
+pdftotext -raw "$tmp/bk.pdf" "$tmp/bk.txt"
+check "bresenham seed 2: no p_k < 0 on the sheet" '! grep -q -- "-8" "$tmp/b.txt"'
+check "bresenham seed 2: the key's p_k on its page" 'grep -q "^1 0 21 21$" "$tmp/bk.txt" && grep -q "^2 -8 22 21$" "$tmp/bk.txt"'
+
+# Bad uses: one line on stderr, status 2, no file.
+usage() {
+	what=$1 pattern=$2
+	shift 2
+	if exits 2 "$what" "$CGLAB" --exercise-sheet "$@"; then
+		check "$what: one line with '$pattern'" \
+			'[ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q -- "$pattern" "$tmp/err" && [ ! -e "$tmp/bad.pdf" ]'
+	fi
+}
+usage "no algorithm" "needs an algorithm"
+usage "an unknown algorithm" "unknown algorithm 'koh'" koh --seeds 1 -o "$tmp/bad.pdf"
+usage "no seeds" "needs --seeds A-B" koch -o "$tmp/bad.pdf"
+usage "seeds backwards" "bad --seeds '9-7'" koch --seeds 9-7 -o "$tmp/bad.pdf"
+usage "a seed not a number" "bad --seeds '1-x'" koch --seeds 1-x -o "$tmp/bad.pdf"
+usage "too many seeds" "at most 1000 seeds" koch --seeds 0-1000 -o "$tmp/bad.pdf"
+usage "no -o" "needs -o FILE.pdf" koch --seeds 1
+usage "-o without a file" "option '-o' needs a value" koch --seeds 1 -o
+if exits 1 "a folder that is not there" "$CGLAB" --exercise-sheet koch --seeds 1 -o "$tmp/none/s.pdf"; then
+	check "the file named on stderr" 'grep -q "^cglab: --exercise-sheet: cannot write $tmp/none/s.pdf: " "$tmp/err"'
+fi
+
+summary
