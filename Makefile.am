@@ -23,7 +23,7 @@ libcgcore_a_SOURCES = \
 	include/cglab/clip.h src/core/clip.c src/core/clip_convex.c \
 	include/cglab/curve.h src/core/curve.c \
 	include/cglab/fill.h src/core/fill.c \
-	include/cglab/font.h src/core/font.c src/core/font_glyphs.h \
+	include/cglab/font.h src/core/font.c src/core/font_glyphs.h src/core/font_unicode.h \
 	include/cglab/utf8.h src/core/utf8.c \
 	include/cglab/textlog.h src/core/textlog.c \
 	include/cglab/textcheck.h src/core/textcheck.c \
@@ -253,4 +253,4 @@ include bench/Makefile.inc
 EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md cglab.1.in \
 	tools/debian-deps.sh tools/screenshots.sh tools/fuzz.sh tools/soak.sh doc/screenshots \
 	tools/check-reproducible.sh tools/ci-variants.sh tools/same-pixels.sh doc/HACKING.md \
-	tools/valgrind-errors.sh tests/valgrind.supp
+	tools/valgrind-errors.sh tools/misc-fixed-glyphs.py tests/valgrind.supp

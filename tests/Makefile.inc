@@ -140,6 +140,10 @@ X_DRIVE_CPPFLAGS = $(AM_CPPFLAGS) -DCGLAB_BIN='"$(abs_top_builddir)/cglab$(EXEEX
 tests_test_xresources_CPPFLAGS = $(X_DRIVE_CPPFLAGS)
 tests_test_xresources_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
 tests_test_xresources_LDADD = tests/libxdrive.a $(X_TEST_LIBS)
+## The bitmap font's non-ASCII glyphs against the X server's misc-fixed fonts (xfonts-base).
+X_SUITES += tests/test_xglyphs
+tests_test_xglyphs_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
+tests_test_xglyphs_LDADD = $(X_TEST_LIBS)
 ## The window's X conventions, against xclock's (x11-apps).
 X_SUITES += tests/test_xconventions
 tests_test_xconventions_CPPFLAGS = $(X_DRIVE_CPPFLAGS)

@@ -20,6 +20,7 @@
 
 #include "cglab/circle.h"
 #include "cglab/fill.h"
+#include "cglab/font.h"
 #include "cglab/polyfill.h"
 #include "cglab/line.h"
 #include "cglab/ppm.h"
@@ -820,6 +821,64 @@ START_TEST(test_text_justified_continued_and_turned)
 END_TEST
 
 /*
+ * UTF-8 text, and a Latin-1 source's bytes: in the bitmap font each code
+ * point is a cell (textwidth("\xc3\xa9t\xce\xb1") is three cells) lit as
+ * font_glyph_ink says (its non-ASCII glyphs are checked against the X
+ * server's fonts by test_xglyphs), and "\xe9t" in Latin-1 is the same
+ * picture as its UTF-8; in a stroked font Greek letters are Hershey's Greek
+ * (greekc beside Roman triplex, its 'a', 'b', 'x' alpha, beta, omega), read
+ * from the font file here, and a Latin-1 letter is '?'.
+ */
+START_TEST(test_text_utf8_and_latin1)
+{
+	TextRun t = {DEFAULT_FONT, HORIZ_DIR, 2, 1, 1, 1, 1, LEFT_TEXT, TOP_TEXT, 30, 50, 0,
+	             "\xc3\xa9t\xce\xb1"};
+	static const uint32_t cps[] = {0xe9, 't', 0x3b1};
+	Run utf8;
+	int w, h;
+	ck_assert_int_eq(run_text(&t, NULL, &utf8, &w, &h), grOk);
+	ck_assert_int_eq(w, 3 * 6 * 2);
+	ck_assert_int_eq(h, 11 * 2);
+	for (int y = 0; y < utf8.pic.height; y++)
+		for (int x = 0; x < utf8.pic.width; x++) {
+			int u = (x - 30) / 2, v = (y - 50) / 2, cell = u / 6;
+			bool ink = x >= 30 && y >= 50 && cell < 3 && font_glyph_ink(cps[cell], u % 6, v);
+			ck_assert_msg(utf8.pic.pixels[(size_t)y * (size_t)utf8.pic.stride + (size_t)x] ==
+			                  (ink ? ega[10] : 0u),
+			              "pixel (%d, %d)", x, y);
+		}
+	TextRun l1 = t, u8 = t;
+	l1.text = "\xe9t";
+	u8.text = "\xc3\xa9t";
+	Run a, b;
+	run_text(&l1, NULL, &a, &w, &h);
+	ck_assert_int_eq(w, 2 * 6 * 2);
+	run_text(&u8, NULL, &b, &w, &h);
+	assert_same_runs(&a, &b, "Latin-1 and UTF-8");
+	run_done(&a);
+	run_done(&b);
+	run_done(&utf8);
+
+	TextRun greek = {TRIPLEX_FONT, HORIZ_DIR, 4, 1, 1, 1, 1, LEFT_TEXT, TOP_TEXT, 20, 40, 0,
+	                 "\xce\xb1\xce\xb2\xcf\x89"};
+	run_text(&greek, NULL, &a, &w, &h);
+	ck_assert_int_eq(w, jhf_width("greekc", "abx", 1, 1));
+	Rect ink;
+	ck_assert_int_gt(ink_box(&a.pic, &ink), 0);
+	int x0, x1;
+	jhf_ink_columns("greekc", "abx", 1, 1, &x0, &x1);
+	ck_assert_msg(ink.x0 == 20 + x0 && ink.x1 == 20 + x1, "Greek ink x %d..%d, glyphs %d..%d",
+	              ink.x0, ink.x1, 20 + x0, 20 + x1);
+	run_done(&a);
+	TextRun accent = greek;
+	accent.text = "\xe9";
+	run_text(&accent, NULL, &a, &w, &h);
+	ck_assert_int_eq(w, jhf_width("rowmant", "?", 1, 1));
+	run_done(&a);
+}
+END_TEST
+
+/*
  * A stroked font that cannot be read: graphresult is grFontNotFound, the
  * bitmap font draws at the size asked (6x11 a unit), and stderr names the
  * file, with the line and what was expected when it is malformed.
@@ -1016,6 +1075,7 @@ Suite *make_suite(void)
 	tcase_add_test(borland, test_two_pages);
 	tcase_add_test(borland, test_stroked_fonts_measure_their_ink);
 	tcase_add_test(borland, test_text_justified_continued_and_turned);
+	tcase_add_test(borland, test_text_utf8_and_latin1);
 	tcase_add_test(borland, test_missing_and_malformed_fonts);
 	tcase_add_test(borland, test_leftover_calls);
 	tcase_add_test(borland, test_conio_text_screen);

@@ -10,7 +10,7 @@ START_TEST(every_glyph_has_ink)
 		int ink = 0;
 		for (int y = 0; y < FONT_GLYPH_H; y++)
 			for (int x = 0; x < FONT_GLYPH_W; x++)
-				ink += font_glyph_ink((char)ch, x, y);
+				ink += font_glyph_ink((uint32_t)ch, x, y);
 		ck_assert_msg(ink > 0, "glyph %c is empty", ch);
 	}
 	for (int y = 0; y < FONT_GLYPH_H; y++)
@@ -27,7 +27,7 @@ START_TEST(glyphs_are_distinct)
 			bool same = true;
 			for (int y = 0; y < FONT_GLYPH_H && same; y++)
 				for (int x = 0; x < FONT_GLYPH_W && same; x++)
-					same = font_glyph_ink((char)a, x, y) == font_glyph_ink((char)b, x, y);
+					same = font_glyph_ink((uint32_t)a, x, y) == font_glyph_ink((uint32_t)b, x, y);
 			ck_assert_msg(!same, "glyphs %c and %c are identical", a, b);
 		}
 }
@@ -75,18 +75,61 @@ START_TEST(draw_matches_glyph)
 }
 END_TEST
 
-/* Characters outside ASCII draw as '?', and text off the canvas is safe. */
-START_TEST(non_ascii_and_offscreen)
+/* Whether a and b, drawn at scale, light the same pixels. */
+static bool same_pixels(const char *a, const char *b, int scale)
 {
-	Canvas a, b;
+	Canvas ca, cb;
+	canvas_new(&ca, 64, 40);
+	canvas_new(&cb, 64, 40);
+	font_draw(&ca, 1, 1, a, 1, scale);
+	font_draw(&cb, 1, 1, b, 1, scale);
+	bool same = memcmp(ca.pixels, cb.pixels, 64 * 40 * 4) == 0;
+	canvas_free(&ca);
+	canvas_free(&cb);
+	return same;
+}
+
+/*
+ * UTF-8 text is a cell a code point; a byte that begins no well-formed
+ * sequence is Latin-1 (an ISO 8859-1 source's "\xe9" is U+00E9); the C1
+ * controls, code points without a glyph and stray bytes that decode to
+ * them draw as U+FFFD; text off the canvas is safe.
+ */
+START_TEST(utf8_text)
+{
+	ck_assert_int_eq(font_text_width("\xc3\xa9", 1), font_text_width("e", 1));
+	ck_assert_int_eq(font_text_width("\xce\xb1\xce\xb2\xce\xb3", 2), 3 * FONT_CELL_W * 2);
+	ck_assert_int_eq(font_text_width("\xe9t\xe9\n\xc3\xa9", 1), 3 * FONT_CELL_W);
+	ck_assert_int_eq(font_text_width("\xf0\x9f\x98\x80", 1), FONT_CELL_W); /* one code point */
+	ck_assert_int_eq(font_text_width("\xe2\x98", 1), 2 * FONT_CELL_W);       /* cut: two bytes */
+	ck_assert(same_pixels("\xe9t\xe9", "\xc3\xa9t\xc3\xa9", 2));
+	ck_assert(!same_pixels("\xc3\xa9", "e", 1));
+	ck_assert(same_pixels("\x81", "\xef\xbf\xbd", 1));
+	ck_assert(same_pixels("\t", "\xef\xbf\xbd", 1));
+	ck_assert(same_pixels("\xf0\x9f\x98\x80", "\xef\xbf\xbd", 1)); /* no glyph: U+FFFD */
+	ck_assert(same_pixels("\xe2\x98", "\xc3\xa2\xc2\x98", 1)); /* 'a circumflex', then a C1 */
+	ck_assert(!same_pixels("\xef\xbf\xbd", "?", 1));
+	Canvas a;
 	canvas_new(&a, 8, 12);
-	canvas_new(&b, 8, 12);
-	font_draw(&a, 0, 0, "\x81", 1, 1);
-	font_draw(&b, 0, 0, "?", 1, 1);
-	ck_assert_int_eq(memcmp(a.pixels, b.pixels, 8 * 12 * 4), 0);
-	font_draw(&a, -100000, 2000000000, "offscreen", 1, 3);
+	font_draw(&a, -100000, 2000000000, "offscreen \xc3\xa9\xff", 1, 3);
 	canvas_free(&a);
-	canvas_free(&b);
+}
+END_TEST
+
+/* A non-ASCII glyph is drawn at its cell as font_glyph_ink says, the cells before it counted by code point. */
+START_TEST(draw_matches_unicode_glyph)
+{
+	Canvas c;
+	canvas_new(&c, 40, 14);
+	int end = font_draw(&c, 2, 3, "\xce\xa3\xc3\x85", 3, 1); /* Sigma, A-ring */
+	ck_assert_int_eq(end, 2 + 2 * FONT_CELL_W);
+	for (int y = 0; y < 14; y++)
+		for (int x = 0; x < 40; x++) {
+			bool ink = font_glyph_ink(0x3a3, x - 2, y - 3) ||
+			           font_glyph_ink(0xc5, x - 2 - FONT_CELL_W, y - 3);
+			ck_assert_uint_eq(c.pixels[y * 40 + x], ink ? 3u : 0u);
+		}
+	canvas_free(&c);
 }
 END_TEST
 
@@ -146,7 +189,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, descenders_below_baseline);
 	tcase_add_test(t, measures);
 	tcase_add_test(t, draw_matches_glyph);
-	tcase_add_test(t, non_ascii_and_offscreen);
+	tcase_add_test(t, utf8_text);
+	tcase_add_test(t, draw_matches_unicode_glyph);
 	tcase_add_test(t, hidden_text);
 	suite_add_tcase(s, t);
 	return s;

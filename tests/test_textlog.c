@@ -216,6 +216,42 @@ START_TEST(fit_cuts_after_a_word)
 }
 END_TEST
 
+/*
+ * UTF-8 text: a line's box is a cell a code point, its ink checked glyph by
+ * glyph (so nothing is lost over plain paper), and label_fit counts
+ * characters, not bytes, and cuts only between whole ones.
+ */
+START_TEST(utf8_boxes_and_fits)
+{
+	TextLog log;
+	Canvas c = canvas_with(&log);
+	font_draw(&c, 10, 20, "\xc3\xa9t\xc3\xa9 \xce\xb1", WHITE, 1);
+	ck_assert_uint_eq(log.n, 1);
+	ck_assert(same_rect(log.boxes[0].box, (Rect){10, 20, 10 + 4 * 6 + 5, 20 + 9}));
+	ck_assert_int_eq(textlog_ink_lost(&log, 0, &c), 0);
+	canvas_fill_rect(&c, (Rect){10, 20, 16, 22}, BLACK); /* the first accent's rows */
+	long accent = 0;
+	for (int gy = 0; gy < 2; gy++)
+		for (int gx = 0; gx < FONT_GLYPH_W; gx++)
+			accent += font_glyph_ink(0xe9, gx, gy);
+	ck_assert_int_gt(accent, 0);
+	ck_assert_int_eq(textlog_ink_lost(&log, 0, &c), accent);
+	textlog_free(&log);
+	canvas_free(&c);
+
+	char out[64];
+	const char *fur = "Kreis f\xc3\xbcr Sch\xc3\xbcler"; /* 17 characters, 19 bytes */
+	ck_assert(!label_fit(out, sizeof out, fur, 17 * 6));
+	ck_assert_str_eq(out, fur);
+	ck_assert(label_fit(out, sizeof out, fur, 16 * 6));
+	ck_assert_str_eq(out, "Kreis f\xc3\xbcr...");
+	ck_assert(label_fit(out, sizeof out, "\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9", 5 * 6));
+	ck_assert_str_eq(out, "\xc3\xa9\xc3\xa9...");
+	ck_assert(label_fit(out, 8, "\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9", 100));
+	ck_assert_str_eq(out, "\xc3\xa9\xc3\xa9..."); /* 4 bytes and "..." in 8: two whole characters */
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("textlog");
@@ -227,6 +263,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, ink_and_contrast);
 	tcase_add_test(t, labels_beside_their_points);
 	tcase_add_test(t, fit_cuts_after_a_word);
+	tcase_add_test(t, utf8_boxes_and_fits);
 	suite_add_tcase(s, t);
 	return s;
 }

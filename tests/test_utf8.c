@@ -52,6 +52,40 @@ START_TEST(latin1_fallback)
 }
 END_TEST
 
+/*
+ * utf8_count and utf8_prefix against utf8_next walking a copy of the first
+ * n bytes, NUL-terminated there (a sequence cut at n is then ill-formed, as
+ * both count it): strings of well-formed, cut and stray pieces, every n, k.
+ */
+START_TEST(count_and_prefix)
+{
+	static const char *const pieces[] = {"a", " ", "\xc3\xa9", "\xe2\x98\x83", "\xf0\x9f\x98\x80",
+	                                     "\xe9", "\x80", "\xc3", "\xe2\x98", "\xc0\xaf", "\xed\xa0\x80"};
+	srand(31);
+	for (int round = 0; round < 300; round++) {
+		char s[64] = "";
+		for (int i = 0; i < 8; i++)
+			strcat(s, pieces[rand() % (int)(sizeof pieces / sizeof pieces[0])]);
+		size_t len = strlen(s);
+		for (size_t n = 0; n <= len; n++) {
+			char head[64];
+			memcpy(head, s, n);
+			head[n] = '\0';
+			const char *p = head;
+			size_t steps = 0;
+			for (;;) {
+				ck_assert_uint_eq(utf8_prefix(s, n, steps), (size_t)(p - head));
+				if (!utf8_next(&p))
+					break;
+				steps++;
+			}
+			ck_assert_uint_eq(utf8_count(s, n), steps);
+			ck_assert_uint_eq(utf8_prefix(s, n, steps + 5), n);
+		}
+	}
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("utf8");
@@ -59,6 +93,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, validity);
 	tcase_add_test(t, decoding);
 	tcase_add_test(t, latin1_fallback);
+	tcase_add_test(t, count_and_prefix);
 	suite_add_tcase(s, t);
 	return s;
 }

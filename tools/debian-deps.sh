@@ -13,7 +13,7 @@ apt-get install -y -q --no-install-recommends \
 	libx11-dev libxext-dev libxtst-dev check \
 	libpng-dev libcairo2-dev poppler-utils hershey-fonts-data \
 	bubblewrap libseccomp-dev \
-	xvfb xauth x11-apps xdotool imagemagick \
+	xvfb xauth xfonts-base x11-apps xdotool imagemagick \
 	x11-xserver-utils \
 	man-db groff-base desktop-file-utils clang valgrind python3 \
 	libopencv-imgproc-dev appstream libosmesa6-dev

@@ -2,10 +2,17 @@
 #define CGLAB_FONT_H
 
 /*
- * cglab's own bitmap font: printable ASCII in a 6x11 pixel cell (5x9 glyphs,
- * one column and two rows of spacing), drawn at an integer scale.  Characters
- * outside 0x20..0x7e draw as '?'.  Text is drawn with its cell's top-left
- * corner at (x, y); '\n' starts a new line.
+ * cglab's bitmap font: a 6x11 pixel cell (5x9 glyphs, one column and two
+ * rows of spacing), drawn at an integer scale; '\n' starts a new line and
+ * text is drawn with its cell's top-left corner at (x, y).
+ *
+ * Text is UTF-8, one cell a code point (utf8_next): a byte that does not
+ * begin a well-formed sequence is read as Latin-1, so an ISO 8859-1 string
+ * (a Turbo C source saved so) draws as its author saw it.  Printable ASCII
+ * has cglab's own glyphs; Latin-1 Supplement, Latin Extended-A, Greek,
+ * general punctuation, arrows and mathematical operators have the X
+ * misc-fixed fonts' (font_unicode.h); every other code point, the C0 and C1
+ * controls among them, draws as U+FFFD, the replacement glyph.
  */
 
 #include "cglab/canvas.h"
@@ -17,8 +24,11 @@ enum {
 	FONT_CELL_H = 11,
 };
 
-/* font_glyph_ink tells whether pixel (gx, gy) of character ch is ink. */
-bool font_glyph_ink(char ch, int gx, int gy);
+/* font_glyph_ink tells whether pixel (gx, gy) of code point cp's glyph is ink. */
+bool font_glyph_ink(uint32_t cp, int gx, int gy);
+
+/* font_has_glyph tells whether cp has a glyph of its own (else it draws as U+FFFD). */
+bool font_has_glyph(uint32_t cp);
 
 /* font_text_width is the width in pixels of the widest line of s at scale. */
 int font_text_width(const char *s, int scale);

@@ -25,6 +25,19 @@ bool utf8_valid(const char *s);
 uint32_t utf8_next(const char **s);
 
 /*
+ * utf8_count is the number of code points utf8_next reads in the first n
+ * bytes of s (a sequence cut at n counts its bytes one each, as Latin-1).
+ */
+size_t utf8_count(const char *s, size_t n);
+
+/*
+ * utf8_prefix is the length in bytes of the first k code points of s's
+ * first n bytes (n when they hold fewer): where text k glyphs wide may be
+ * cut without splitting a sequence.
+ */
+size_t utf8_prefix(const char *s, size_t n, size_t k);
+
+/*
  * utf8_or_latin1 returns a malloc'd UTF-8 copy of s: s itself when it is
  * valid UTF-8, else s read as Latin-1.  NULL when out of memory.
  */

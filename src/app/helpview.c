@@ -3,6 +3,7 @@
 
 #include "cglab/font.h"
 #include "cglab/textlog.h"
+#include "cglab/utf8.h"
 #include "ui/theme.h"
 #include "app/helpview.h"
 
@@ -35,17 +36,21 @@ typedef struct {
 	int rows;                     /* lines a column holds */
 } Flow;
 
-/* Adds one line of text (no newline), wrapped at spaces to max_chars. */
+/*
+ * Adds one line of text (no newline), wrapped at spaces to max_chars
+ * characters (code points), each piece at most LINE_LEN - 1 bytes.
+ */
 static void add_line(Lines *l, const char *s, size_t len, bool dim, int max_chars)
 {
 	if (max_chars < 1)
 		max_chars = 1;
-	if (max_chars >= LINE_LEN)
-		max_chars = LINE_LEN - 1;
 	do {
 		size_t take = len;
-		if ((int)take > max_chars) {
-			take = (size_t)max_chars;
+		size_t reach = utf8_prefix(s, len, (size_t)max_chars);
+		while (reach > LINE_LEN - 1) /* the piece's bytes within a line, backed off a sequence */
+			reach = utf8_prefix(s, len, utf8_count(s, reach) - 1);
+		if (take > reach) {
+			take = reach;
 			size_t sp = take;
 			while (sp > 0 && s[sp] != ' ')
 				sp--;

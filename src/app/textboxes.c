@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "cglab/font.h"
+#include "cglab/utf8.h"
 #include "app/textboxes.h"
 
 void textboxes_clear(TextBoxes *t)
@@ -25,10 +26,10 @@ void textboxes_elide(const char *text, int max_w, char *buf, size_t len)
 {
 	size_t n = strcspn(text, "\n");
 	int fit = max_w / FONT_CELL_W;
-	if ((int)n <= fit || fit < 0) {
+	if (fit < 0 || utf8_count(text, n) <= (size_t)fit) {
 		snprintf(buf, len, "%.*s", (int)n, text);
 		return;
 	}
-	int keep = fit > 3 ? fit - 3 : 0;
-	snprintf(buf, len, "%.*s%s", keep, text, fit >= 3 ? "..." : "");
+	size_t keep = utf8_prefix(text, n, fit > 3 ? (size_t)fit - 3 : 0); /* whole characters */
+	snprintf(buf, len, "%.*s%s", (int)keep, text, fit >= 3 ? "..." : "");
 }

@@ -2,24 +2,59 @@
 
 #include "cglab/font.h"
 #include "cglab/textlog.h"
+#include "cglab/utf8.h"
 #include "core/font_glyphs.h"
+#include "core/font_unicode.h"
 
-/* Each glyph string holds 9 rows of 5 characters plus a space: 6 per row. */
-bool font_glyph_ink(char ch, int gx, int gy)
+enum { REPLACEMENT = 0xfffd };
+
+static bool is_ascii_glyph(uint32_t cp)
 {
-	unsigned char u = (unsigned char)ch;
-	if (u < 0x20 || u > 0x7e)
-		u = '?';
+	return cp >= 0x20 && cp <= 0x7e;
+}
+
+/* The imported glyph of cp (font_unicode is sorted), or NULL. */
+static const uint8_t *unicode_rows(uint32_t cp)
+{
+	size_t lo = 0, hi = sizeof font_unicode / sizeof font_unicode[0];
+	while (lo < hi) {
+		size_t mid = lo + (hi - lo) / 2;
+		if (font_unicode[mid].cp == cp)
+			return font_unicode[mid].rows;
+		if (font_unicode[mid].cp < cp)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	return NULL;
+}
+
+bool font_has_glyph(uint32_t cp)
+{
+	return is_ascii_glyph(cp) || unicode_rows(cp) != NULL;
+}
+
+/*
+ * An ASCII glyph string holds 9 rows of 5 characters plus a space: 6 per
+ * row; an imported glyph's row is a mask, bit 4 its leftmost column.
+ */
+bool font_glyph_ink(uint32_t cp, int gx, int gy)
+{
 	if (gx < 0 || gy < 0 || gx >= FONT_GLYPH_W || gy >= FONT_GLYPH_H)
 		return false;
-	return font_glyphs[u - 0x20][gy * (FONT_GLYPH_W + 1) + gx] == '#';
+	if (is_ascii_glyph(cp))
+		return font_glyphs[cp - 0x20][gy * (FONT_GLYPH_W + 1) + gx] == '#';
+	const uint8_t *rows = unicode_rows(cp);
+	if (!rows)
+		rows = unicode_rows(REPLACEMENT);
+	return rows[gy] >> (FONT_GLYPH_W - 1 - gx) & 1;
 }
 
 int font_text_width(const char *s, int scale)
 {
 	int widest = 0, cur = 0;
-	for (; *s; s++) {
-		if (*s == '\n') {
+	for (uint32_t cp; (cp = utf8_next(&s)) != 0;) {
+		if (cp == '\n') {
 			cur = 0;
 			continue;
 		}
@@ -38,14 +73,14 @@ int font_text_height(const char *s, int scale)
 	return lines * FONT_CELL_H * scale;
 }
 
-static void draw_glyph(Canvas *c, int x, int y, char ch, uint32_t color, int scale)
+static void draw_glyph(Canvas *c, int x, int y, uint32_t cp, uint32_t color, int scale)
 {
 	Rect cell = {x, y, x + FONT_GLYPH_W * scale, y + FONT_GLYPH_H * scale};
 	if (rect_empty(rect_intersect(cell, c->clip)))
 		return;
 	for (int gy = 0; gy < FONT_GLYPH_H; gy++)
 		for (int gx = 0; gx < FONT_GLYPH_W; gx++)
-			if (font_glyph_ink(ch, gx, gy))
+			if (font_glyph_ink(cp, gx, gy))
 				canvas_fill_rect(c, (Rect){x + gx * scale, y + gy * scale,
 				                           x + (gx + 1) * scale, y + (gy + 1) * scale}, color);
 }
@@ -58,8 +93,9 @@ static void record(const Canvas *c, int x, int y, const char *s, uint32_t color,
 		size_t n = end ? (size_t)(end - s) : strlen(s);
 		while (n > 0 && s[n - 1] == ' ')
 			n--;
+		int cells = (int)utf8_count(s, n);
 		/* The cells without their trailing spacing: the last column and rows hold no ink. */
-		Rect box = {x, y, x + (int)n * FONT_CELL_W * scale - (FONT_CELL_W - FONT_GLYPH_W) * scale,
+		Rect box = {x, y, x + cells * FONT_CELL_W * scale - (FONT_CELL_W - FONT_GLYPH_W) * scale,
 		            y + FONT_GLYPH_H * scale};
 		if (n > 0)
 			textlog_line(c, box, x, y, s, n, color, scale);
@@ -98,14 +134,14 @@ static int draw_string(Canvas *c, int x, int y, const char *s, uint32_t color, i
 {
 	int cx = x;
 	bool ink = !font_text_hidden(c);
-	for (; *s; s++) {
-		if (*s == '\n') {
+	for (uint32_t cp; (cp = utf8_next(&s)) != 0;) {
+		if (cp == '\n') {
 			cx = x;
 			y += FONT_CELL_H * scale;
 			continue;
 		}
-		if (*s != ' ' && ink)
-			draw_glyph(c, cx, y, *s, color, scale);
+		if (cp != ' ' && ink)
+			draw_glyph(c, cx, y, cp, color, scale);
 		cx += FONT_CELL_W * scale;
 	}
 	return cx;

@@ -2,8 +2,9 @@
 
 #include "cglab/font.h"
 #include "cglab/textcheck.h"
+#include "cglab/utf8.h"
 
-static bool ink_at(char ch, int gx, int gy, int scale)
+static bool ink_at(uint32_t ch, int gx, int gy, int scale)
 {
 	return ch != ' ' && gx >= 0 && gy >= 0 && font_glyph_ink(ch, gx / scale, gy / scale);
 }
@@ -16,15 +17,16 @@ static void each_cell_pixel(const TextBox *b, const Canvas *c,
                             void (*visit)(void *ctx, bool ink, bool near, uint32_t pixel), void *ctx)
 {
 	int cx = b->x, cy = b->y, s = b->scale;
-	for (const char *p = b->text; *p; p++) {
+	const char *p = b->text;
+	for (uint32_t ch; (ch = utf8_next(&p)) != 0;) {
 		for (int py = -1; py <= FONT_GLYPH_H * s; py++)
 			for (int px = -1; px <= FONT_GLYPH_W * s; px++) {
 				int x = cx + px, y = cy + py;
 				if (x < 0 || y < 0 || x >= c->width || y >= c->height)
 					continue;
-				bool near = ink_at(*p, px - 1, py, s) || ink_at(*p, px + 1, py, s) ||
-				            ink_at(*p, px, py - 1, s) || ink_at(*p, px, py + 1, s);
-				visit(ctx, ink_at(*p, px, py, s), near,
+				bool near = ink_at(ch, px - 1, py, s) || ink_at(ch, px + 1, py, s) ||
+				            ink_at(ch, px, py - 1, s) || ink_at(ch, px, py + 1, s);
+				visit(ctx, ink_at(ch, px, py, s), near,
 				      c->pixels[(size_t)y * (size_t)c->stride + (size_t)x]);
 			}
 		cx += FONT_CELL_W * s;

@@ -53,6 +53,32 @@ uint32_t utf8_next(const char **s)
 	return cp;
 }
 
+/* The bytes of the code point at s, of n > 0 left, as utf8_next reads it. */
+static size_t step(const char *s, size_t n)
+{
+	uint32_t cp;
+	const unsigned char *u = (const unsigned char *)s;
+	/* decode reads at most up to a NUL or a byte that is not a continuation. */
+	int len = *u ? decode(u, &cp) : 1;
+	return len == 0 || (size_t)len > n ? 1 : (size_t)len;
+}
+
+size_t utf8_count(const char *s, size_t n)
+{
+	size_t count = 0;
+	for (size_t i = 0; i < n; i += step(s + i, n - i))
+		count++;
+	return count;
+}
+
+size_t utf8_prefix(const char *s, size_t n, size_t k)
+{
+	size_t i = 0;
+	for (; i < n && k > 0; k--)
+		i += step(s + i, n - i);
+	return i;
+}
+
 char *utf8_or_latin1(const char *s)
 {
 	if (utf8_valid(s))

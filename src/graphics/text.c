@@ -37,6 +37,7 @@
 
 #include "cglab/font.h"
 #include "cglab/line.h"
+#include "cglab/utf8.h"
 #include "graphics/gfx.h"
 #include "graphics/graphics.h"
 #include "graphics/hershey.h"
@@ -54,6 +55,37 @@ static const char *const stroked[] = {
 	[EUROPEAN_FONT] = "futuram",    /* the sans-serif duplex */
 	[BOLD_FONT] = "timesrb",        /* Times bold */
 };
+
+/* The Greek letters beside each stroked font: Hershey's simplex Greek beside the simplex fonts. */
+static const char *const greek[] = {
+	[TRIPLEX_FONT] = "greekc",     [SMALL_FONT] = "greeks",   [SANS_SERIF_FONT] = "greeks",
+	[GOTHIC_FONT] = "greekc",      [SCRIPT_FONT] = "greeks",  [SIMPLEX_FONT] = "greeks",
+	[TRIPLEX_SCR_FONT] = "greekc", [COMPLEX_FONT] = "greekc", [EUROPEAN_FONT] = "greekc",
+	[BOLD_FONT] = "greekc",
+};
+
+/*
+ * The glyph of code point cp in font f (text is UTF-8, a byte that begins
+ * no well-formed sequence Latin-1, as for the bitmap font): printable ASCII
+ * is f's own; a Greek letter, U+0391..U+03A9 or U+03B1..U+03C9, is the
+ * Greek font's, whose 'A'..'X' and 'a'..'x' are alpha..omega in the Greek
+ * alphabet's order (final sigma is sigma); anything else is f's '?', for
+ * Hershey's fonts hold no other letters.
+ */
+static const HersheyGlyph *stroke_glyph(const HersheyFont *f, uint32_t cp)
+{
+	if (cp < 0x80)
+		return hershey_glyph(f, (unsigned char)cp);
+	const HersheyFont *g = NULL;
+	int letter = -1;
+	if (cp >= 0x391 && cp <= 0x3a9 && cp != 0x3a2)
+		letter = 'A' + (int)(cp - 0x391) - (cp > 0x3a2);
+	else if (cp >= 0x3b1 && cp <= 0x3c9)
+		letter = 'a' + (int)(cp - 0x3b1) - (cp > 0x3c2);
+	if (letter >= 0)
+		g = hershey_font(greek[gfx()->font]);
+	return g ? hershey_glyph(g, (unsigned char)letter) : hershey_glyph(f, '?');
+}
 
 /* A scale as two fractions. */
 typedef struct {
@@ -115,8 +147,8 @@ int textwidth(const char *textstring)
 		return font_text_width(textstring, bitmap_scale());
 	Scale s = stroke_scale();
 	int64_t w = 0;
-	for (const unsigned char *p = (const unsigned char *)textstring; *p && w <= INT_MAX; p++) {
-		const HersheyGlyph *gl = hershey_glyph(f, *p);
+	for (uint32_t cp; w <= INT_MAX && (cp = utf8_next(&textstring)) != 0;) {
+		const HersheyGlyph *gl = stroke_glyph(f, cp);
 		w += scaled(gl->right - gl->left, s.xn, s.xd);
 	}
 	return clamp_int(w);
@@ -144,8 +176,8 @@ static void strokes(const HersheyFont *f, const char *text, StrokeFn fn, void *c
 {
 	Scale s = stroke_scale();
 	int64_t x = 0;
-	for (const unsigned char *p = (const unsigned char *)text; *p; p++) {
-		const HersheyGlyph *gl = hershey_glyph(f, *p);
+	for (uint32_t cp; (cp = utf8_next(&text)) != 0;) {
+		const HersheyGlyph *gl = stroke_glyph(f, cp);
 		bool down = false;
 		int px = 0, py = 0;
 		for (int i = 0; i < gl->n; i++) {

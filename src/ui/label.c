@@ -2,6 +2,7 @@
 
 #include "cglab/clip.h"
 #include "cglab/font.h"
+#include "cglab/utf8.h"
 #include "ui/label.h"
 
 enum { GAP = 4 }; /* pixels between a point and its label */
@@ -113,13 +114,15 @@ bool label_fit(char *out, size_t len, const char *s, int width)
 		return false;
 	size_t n = strlen(s);
 	size_t room = width > 0 ? (size_t)width / FONT_CELL_W : 0; /* characters that fit */
-	if (n <= room && n < len) {
+	if (utf8_count(s, n) <= room && n < len) {
 		memcpy(out, s, n + 1);
 		return false;
 	}
-	size_t keep = room >= 3 ? room - 3 : 0;
-	if (keep + 4 > len)
-		keep = len > 4 ? len - 4 : 0;
+	/* keep is in bytes: the characters that fit before "...", and out's room. */
+	size_t keep = utf8_prefix(s, n, room >= 3 ? room - 3 : 0);
+	if (keep + 4 > len) /* out's room, backed off a sequence's continuation bytes */
+		for (keep = len > 4 ? len - 4 : 0; keep > 0 && ((unsigned char)s[keep] & 0xc0) == 0x80;)
+			keep--;
 	size_t cut = keep;
 	while (cut > 0 && s[cut] != ' ')
 		cut--;

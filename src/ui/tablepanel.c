@@ -3,6 +3,7 @@
 
 #include "cglab/font.h"
 #include "cglab/textlog.h"
+#include "cglab/utf8.h"
 #include "ui/label.h"
 #include "ui/tablepanel.h"
 #include "ui/theme.h"
@@ -99,8 +100,8 @@ static size_t fit_columns(int *width, size_t ncols, int x0, int right, bool *nar
 }
 
 /*
- * The lines text wraps onto, room characters wide: line k is len[k] bytes
- * from text + start[k].  A line ends at the last space within reach that
+ * The lines text wraps onto, room characters (code points) wide: line k is
+ * len[k] bytes from text + start[k].  A line ends at the last space within reach that
  * follows a ')', a ';' or a '|' (so that a point "(x, y)" is not parted),
  * else at the last space, else after room characters; the spaces at a
  * break are dropped.  At most most lines: the last one then holds the rest.
@@ -112,12 +113,13 @@ static int wrap(const char *text, size_t room, size_t *start, size_t *len, int m
 	int k = 0;
 	while (k < most) {
 		start[k] = pos;
-		if (n - pos <= room || k == most - 1) {
+		if (utf8_count(text + pos, n - pos) <= room || k == most - 1) {
 			len[k++] = n - pos;
 			break;
 		}
+		size_t reach = utf8_prefix(text + pos, n - pos, room); /* room characters' bytes */
 		size_t soft = 0, best = 0;
-		for (size_t i = pos + 1; i <= pos + room; i++)
+		for (size_t i = pos + 1; i <= pos + reach; i++)
 			if (text[i] == ' ') {
 				soft = i;
 				char before = text[i - 1];
@@ -125,7 +127,7 @@ static int wrap(const char *text, size_t room, size_t *start, size_t *len, int m
 				    (before == ',' && i >= pos + 2 && text[i - 2] == ')'))
 					best = i;
 			}
-		size_t cut = best ? best : soft ? soft : pos + room;
+		size_t cut = best ? best : soft ? soft : pos + reach;
 		len[k++] = cut - pos;
 		for (pos = cut; text[pos] == ' '; pos++)
 			;
