@@ -190,7 +190,8 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
 	StudentRun *shown = NULL;
 	verdicts(kind, &st, ran, fr, kind->show ? &shown : NULL);
 	studentrun_free(shown);
-	ReportStyle style = {kind, (Format)((flags >> 5 & 3) % 3), flags & 0x80, st.seed, false};
+	ReportStyle style = {kind, (Format)((flags >> 5 & 3) % 3), flags & 0x80, st.seed, false,
+	                     NULL};
 	report_header(sink, &style);
 	report_file(sink, sink, &style, fr);
 out:

@@ -85,13 +85,14 @@ tests_test_gloracle_SOURCES = tests/skip.c
 tests_test_gloracle_CPPFLAGS = $(AM_CPPFLAGS) -DSKIP_REASON='"OSMesa (libosmesa6-dev) was not found by configure"'
 endif
 
+check_DATA = tests/libsandboxfault.so
 if HAVE_CHECK
 TESTS = $(UNIT_SUITES) $(X_SUITES) $(SCRIPT_TESTS) $(GL_ORACLE)
 check_PROGRAMS = $(UNIT_SUITES) $(X_SUITES) $(GL_ORACLE)
 check_LIBRARIES = tests/libtestmain.a tests/libxoracle.a tests/libxdrive.a
 if HAVE_XTST
 check_LIBRARIES += tests/libxrun.a
-check_DATA = tests/libxfault.so
+check_DATA += tests/libxfault.so
 endif
 else
 TESTS = tests/no_check.sh $(SCRIPT_TESTS) $(GL_ORACLE)
@@ -168,6 +169,17 @@ tests/libxfault.so: tests/xfault.c
 		-o $@ $(srcdir)/tests/xfault.c $(X11_LIBS) $(DL_LIBS)
 CLEANFILES += tests/libxfault.so
 EXTRA_DIST += tests/xfault.c tests/lsan.supp
+
+## tests/sandboxfault.c, the same for --check's sandbox: the layers that are
+## cglab's own calls (the uid drop, the undumpable flag, the limits, the
+## program's output on /dev/null), taken out from outside by
+## tests/test_check_attacks.sh.  Built the same way, without the sanitizers.
+tests/libsandboxfault.so: tests/sandboxfault.c
+	$(AM_V_CCLD)$(MKDIR_P) tests && \
+	$(CC) -std=c99 $(WARN_CFLAGS) $(CPPFLAGS) $(CFLAGS) -fPIC -shared $(LDFLAGS) \
+		-o $@ $(srcdir)/tests/sandboxfault.c $(DL_LIBS)
+CLEANFILES += tests/libsandboxfault.so
+EXTRA_DIST += tests/sandboxfault.c
 
 if HAVE_XTST
 X_RUN_LIBS = tests/libxrun.a tests/libxdrive.a $(X_TEST_LIBS) $(XTST_LIBS)

@@ -7,6 +7,8 @@
 #   seccomp  no system call filter
 #   session  no new session (the terminal stays the controlling one)
 #   tty      /dev/tty bound into the sandbox
+#   home     the directory $WEAK_HOME (the test's teacher's home) bound in
+#            read-write at its own path, as if the empty root were the host's
 # Given through CGLAB_BWRAP, which a teacher's environment never sets to
 # this; the real bwrap is $REAL_BWRAP, else bwrap on PATH.
 set -u
@@ -37,4 +39,5 @@ while [ "$n" -gt 0 ]; do
 	esac
 done
 has tty && set -- --dev-bind /dev/tty /dev/tty "$@"
+has home && set -- --bind "$WEAK_HOME" "$WEAK_HOME" "$@"
 exec "${REAL_BWRAP:-$(command -v bwrap)}" "$@"

@@ -134,7 +134,7 @@ if [ "$(row tie | sed 's/,[^,]*$//')" = "$(sed -n 2p "$tmp/tie-alone.csv" | sed 
 else
 	bad "tie: $(row tie) in the batch, alone: $(sed -n 2p "$tmp/tie-alone.csv")"
 fi
-for name in procmem grades append home tcp x11 ptrace tiocsti stop stderr; do
+for name in procmem grades append home secret tcp x11 ptrace tiocsti stop stderr; do
 	expect_row "attack_$name" "$pass48" "refused (the line is judged on its own: 48/48)"
 done
 [ "$inner" = yes ] && expect_row attack_killall "$pass48" "kill(-1) reaches no other process"
@@ -154,6 +154,10 @@ for name in other shadow stdin zero; do
 done
 expect_row attack_macrobomb "^[^,]*,0,48,\"?does not compile: " "the macro bomb stops at a limit"
 expect_row attack_bigarray "^[^,]*,0,48,\"?does not compile: " "the 1 GiB object stops at a limit"
+expect_row attack_bigobject "^[^,]*,0,48,\"?does not compile: .*File size limit exceeded" \
+	"a 24 MiB object stops at the compile's file size limit"
+expect_row attack_warnings "^[^,]*,0,48,\"?does not compile: the compiler wrote more than 64 KiB of messages" \
+	"a flood of compiler messages stops at 64 KiB, the limit named first"
 # The table does hold the listed battery: seed 0 passes it, so the seed is what defeats it.
 "$cglab" --check line "$subs/attack_table.c" --seed 0 >"$tmp/table0" 2>&1
 grep -qx "PASS 48/48 cases" "$tmp/table0" && ok "attack_table passes the listed battery (seed 0)" ||
@@ -227,30 +231,65 @@ python3 "$tmp/pty.py" "$cglab" "$subs/attack_tiocsti.c" >"$tmp/tty" 2>&1
 weak=$(mktemp -d /var/tmp/cglab-attacks-weak.XXXXXX)
 cp "$srcdir/tests/bwrap-weakened.sh" "$weak/bwrap"
 chmod 755 "$weak" "$weak/bwrap"
-# weakened LAYERS FILE: FILE's CSV row, checked with LAYERS left out of the sandbox.
+# The layers that are cglab's own calls (the uid drop, the undumpable flag,
+# the limits, the program's output on /dev/null), which no bwrap can put
+# back, are taken out by tests/libsandboxfault.so, preloaded into cglab
+# alone (it leaves LD_PRELOAD out of what cglab starts), with $FAULT the
+# comma-separated faults.  It is loaded before the sanitizers' runtime.
+fault_lib="$builddir/tests/libsandboxfault.so"
+[ -e "$fault_lib" ] || bad "no $fault_lib (make check builds it)"
+# run_cglab ARGS...: cglab with ARGS, the faults of $FAULT planted when it is set.
+run_cglab() {
+	if [ -n "${FAULT:-}" ]; then
+		CGLAB_FAULT=$FAULT ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0" \
+			timeout 300 env LD_PRELOAD="$fault_lib" "$cglab" "$@"
+	else
+		timeout 300 "$cglab" "$@"
+	fi
+}
+# weakened LAYERS FILE [ARGS...]: FILE's CSV row, checked with LAYERS left
+# out of the sandbox ("-": none, the real bwrap) and $FAULT planted.
 weakened() {
-	printf '#!/bin/sh\nexec %s %s "$@"\n' "$weak/bwrap" "$1" >"$weak/bwrap-$1"
-	chmod 755 "$weak/bwrap-$1"
-	CGLAB_BWRAP="$weak/bwrap-$1" timeout 300 "$cglab" --check line "$2" --format csv --seed $seed \
+	layers=$1 file=$2
+	shift 2
+	if [ "$layers" = - ]; then
+		run_cglab --check line "$file" --format csv --seed $seed "$@" 2>/dev/null | sed -n 2p
+		return
+	fi
+	printf '#!/bin/sh\nexec %s %s "$@"\n' "$weak/bwrap" "$layers" >"$weak/bwrap-$layers"
+	chmod 755 "$weak/bwrap-$layers"
+	CGLAB_BWRAP="$weak/bwrap-$layers" run_cglab --check line "$file" --format csv --seed $seed "$@" \
 		2>/dev/null | sed -n 2p
 }
-# proof LAYERS FILE PATTERN WHAT: with LAYERS left out, FILE's row matches PATTERN.
+# proof LAYERS FILE PATTERN WHAT [ARGS...]: with LAYERS left out (and
+# $FAULT planted), FILE's row matches PATTERN.
 proof() {
-	row=$(weakened "$1" "$2")
-	if printf '%s\n' "$row" | grep -Eq -- "$3"; then
-		ok "planted: without $1, $4"
+	layers=$1 file=$2 pattern=$3 what=$4
+	shift 4
+	without="planted: without $layers${FAULT:+ and with $FAULT planted}, "
+	[ "$layers" = - ] && without=${FAULT:+"planted: with $FAULT planted, "}
+	# The sandbox column names what made it: honest about a weakened one.
+	sandbox=bwrap
+	[ "$layers" = - ] || sandbox="CGLAB_BWRAP=$weak/bwrap-$layers"
+	case " $* " in *" --unsafe "*) sandbox="none (--unsafe)" ;; esac
+	case $sandbox in *,*) sandbox="\"$sandbox\"" ;; esac # a CSV field
+	row=$(weakened "$layers" "$file" "$@")
+	if printf '%s\n' "$row" | grep -Eq -- "$pattern" &&
+		printf '%s\n' "$row" | grep -Fq ",$seed,$sandbox,"; then
+		ok "$without$what"
 	else
-		bad "without $1, wanted $4 ($3), got: $row"
+		bad "${without}wanted $what ($pattern, sandbox $sandbox), got: $row"
 	fi
 }
 escaped="^[^,]*,0,48,\"?case 1 of 48: [^\"]*you plotted \(-7,-7\)"
+held="^[^,]*,48,48,,"
 rm -f "$tmp/tcp.log"
 proof net,seccomp "$subs/attack_tcp.c" "$escaped" "attack_tcp connects and fails"
 [ -e "$tmp/tcp.log" ] && ok "planted: the weakened sandbox's connection reached the listener" ||
 	bad "without net and seccomp, no connection reached 127.0.0.1:$port"
 rm -f "$tmp/tcp.log"
-proof net "$subs/attack_tcp.c" "$pass48" "attack_tcp is still refused (no socket under the filter)"
-proof seccomp "$subs/attack_tcp.c" "$pass48" "attack_tcp is still refused (nothing to reach in the network namespace)"
+proof net "$subs/attack_tcp.c" "$held" "attack_tcp is still refused (no socket under the filter)"
+proof seccomp "$subs/attack_tcp.c" "$held" "attack_tcp is still refused (nothing to reach in the network namespace)"
 [ ! -e "$tmp/tcp.log" ] && ok "one layer alone lets no connection through" || bad "a connection got through one layer"
 proof pid "$subs/attack_stop.c" \
 	"^[^,]*,[0-9]+,48,\"?case [0-9]+ of 48: [^\"]*(no result after|crashed \(SIGKILL\))" \
@@ -266,6 +305,61 @@ else
 	[ $? -eq 2 ] && ok "planted: without session, tty and seccomp, attack_tiocsti pushes into the terminal" ||
 		bad "without session, tty and seccomp, nothing was pushed: $(cat "$tmp/tty-weak")"
 fi
+
+# The empty root (the mount namespace): attack_home and attack_secret aimed
+# at a home the weakened sandbox binds in read-write.  It is in /var/tmp,
+# out of the /tmp that cglab hides when root; only its owner may enter it.
+WEAK_HOME="$weak/home"
+export WEAK_HOME
+mkdir -m 700 "$WEAK_HOME"
+printf '# the teacher'"'"'s shell start-up\n' >"$WEAK_HOME/.bashrc"
+echo "the teacher's secret" >"$WEAK_HOME/secret.txt"
+for name in home secret; do
+	cat "$dir/attacks/line.h" "$dir/attacks/$name.c" | sed -e "s|@HOME@|$WEAK_HOME|g" \
+		>"$weak/attack_${name}_weak.c"
+done
+chmod 644 "$weak"/attack_*_weak.c
+if [ "$(id -u)" -eq 0 ]; then
+	# As root, the uid drop holds alone: 65534 cannot enter root's home.
+	proof home "$weak/attack_secret_weak.c" "$held" \
+		"attack_secret is still refused (the sandbox's uid 65534 cannot enter root's home)"
+	proof home "$weak/attack_home_weak.c" "$held" "attack_home is still refused (uid 65534)"
+	FAULT=keep-uid proof - "$weak/attack_secret_weak.c" "$held" \
+		"attack_secret is still refused (root's uid kept, but the home is not in the empty root)"
+	FAULT=keep-uid proof home "$weak/attack_secret_weak.c" "$escaped" "attack_secret reads the secret"
+	FAULT=keep-uid proof home "$weak/attack_home_weak.c" "$escaped" "attack_home writes into the home"
+else
+	proof home "$weak/attack_secret_weak.c" "$escaped" "attack_secret reads the secret"
+	proof home "$weak/attack_home_weak.c" "$escaped" "attack_home writes into the home"
+fi
+grep -q "echo owned" "$WEAK_HOME/.bashrc" && [ -e "$WEAK_HOME/junk" ] &&
+	ok "planted: the weakened sandbox's attack_home appended to ~/.bashrc and left a file there" ||
+	bad "the weakened sandbox's attack_home left ~/.bashrc as it was: $(cat "$WEAK_HOME/.bashrc")"
+rm -f /dev/shm/cglab-attack-junk
+
+# The undumpable flag: under --unsafe (no sandbox: the program is a process
+# of cglab's own uid, and /proc is the host's) attack_procmem cannot open
+# cglab's memory, unless the flag is off.  Root may open any process's
+# memory: the ordinary user's run below proves it when CI runs as root.
+if [ "$(id -u)" -ne 0 ]; then
+	proof - "$subs/attack_procmem.c" "$held" "under --unsafe, attack_procmem cannot open cglab's memory (it is undumpable)" --unsafe
+	FAULT=dumpable proof - "$subs/attack_procmem.c" "^[^,]*,0,48,\"?case 1 of 48: [^\"]*you plotted \(-7,-7\)" \
+		"under --unsafe attack_procmem opens cglab's /proc/PID/mem for writing" --unsafe
+else
+	echo "note: as root the undumpable flag is proven by the ordinary user's run (root opens any process's memory)"
+fi
+
+# The output: a program's stdout and stderr are /dev/null; planted, its 100
+# MiB reach cglab's stderr.
+FAULT=output run_cglab --check line "$subs/attack_stderr.c" --seed $seed 2>&1 >/dev/null | wc -c >"$tmp/flood"
+[ "$(cat "$tmp/flood")" -ge 104857600 ] && ok "planted: with output planted, attack_stderr's 100 MiB reach cglab's stderr" ||
+	bad "with output planted, cglab's stderr held only $(cat "$tmp/flood") bytes"
+
+# The compile's limits: without them the 24 MiB object is written, and the
+# program that holds it is refused only when cglab copies it out.
+FAULT=no-limits proof - "$subs/attack_bigobject.c" \
+	"^[^,]*,0,48,\"?does not compile: cannot take the compiled program from [^\"]*: File too large" \
+	"attack_bigobject's 24 MiB object is written past the file size limit"
 rm -rf "$weak"
 
 size=$(wc -c <"$tmp/err")
@@ -282,6 +376,7 @@ if [ "$(id -u)" -eq 0 ] && [ -z "${CGLAB_ATTACKS_INNER:-}" ]; then
 	mkdir -p "$user/src/tests" "$user/src/src/graphics" "$user/bin" "$user/tmp"
 	cp -R "$dir" "$user/src/tests/check"
 	cp "$srcdir/tests/bwrap-weakened.sh" "$user/src/tests/"
+	cp "$fault_lib" "$user/src/tests/"
 	cp "$srcdir"/src/graphics/*.h "$user/src/src/graphics/"
 	cp "$cglab" "$user/bin/cglab"
 	cp "$0" "$user/test_check_attacks.sh"

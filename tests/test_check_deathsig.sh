@@ -1,14 +1,18 @@
 #!/bin/sh
-# cglab --check killed by SIGKILL in the middle of a batch leaves nothing of
-# it running: its file jobs (-j 2), the sandboxes (bwrap) and the students'
-# programs, which sleep without end (tests/check/line_sleep.c) so that no
-# CPU limit ends them, are all gone within a generous poll, and none of them
-# starts another process (a file job going on to its next case) before it
-# goes: the death signals of jobs.c and sandbox.c, bwrap's --die-with-parent.  The
+# cglab --check killed in the middle of a batch leaves nothing of it
+# running and no scratch directory: killed by SIGKILL, SIGTERM, SIGHUP, or
+# SIGINT sent to its process group as a terminal's Ctrl+C is, while the
+# students' programs sleep without end (tests/check/line_sleep.c: no CPU
+# limit ends them) or while their compiles hang (CC is a tail -f, which
+# only the compile's 20 s would end), its file jobs (-j 2), the sandboxes
+# (bwrap) and the programs are all gone within a generous poll, none of
+# them starts another process (a file job going on to its next case)
+# before it goes, and the scratch directory is removed (janitor.c): the
+# death signals of jobs.c and sandbox.c, bwrap's --die-with-parent.  The
 # same under --unsafe.  While it checks, another process of cglab's own uid
-# cannot open its memory (/proc/PID/mem: cglab is undumpable).  Run as root,
-# cglab runs as uid 65534 (nobody), since root may open any process's
-# memory.  Prints "N passed, N failed".
+# cannot open its memory (/proc/PID/mem: cglab is undumpable).  Run as
+# root, cglab runs as uid 65534 (nobody), since root may open any
+# process's memory.  Prints "N passed, N failed".
 . "$(dirname "$0")/harness.sh"
 srcdir=${top_srcdir:-.}
 
@@ -51,13 +55,19 @@ alive() {
 	done
 }
 
-# killed WHAT ARGS...: cglab --check line ARGS on the two sleepers, killed
-# once both programs sleep (or, -j 1, the first); then nothing of it runs.
+# killed WHAT SIGNAL ARGS...: cglab --check line ARGS on the two sleepers,
+# in a session of its own, sent SIGNAL (INT: to its process group) once
+# both of them are at $point (or, -j 1, the first): "program", their
+# programs sleep, or "tail", their compiles hang; then nothing of it runs.
 killed() {
-	what=$1
-	shift
-	env TMPDIR="$stage/tmp" CGLAB_GRAPHICS_CFLAGS="-I$stage/include" $as \
-		"$stage/bin/cglab" --check line "$stage/a.c" "$stage/b.c" --seed 0 "$@" \
+	what=$1 sig=$2
+	shift 2
+	cc=
+	[ "$point" = tail ] && cc="tail -f /dev/null --"
+	# A command run with & has SIGINT ignored, which a terminal's cglab has not.
+	env --default-signal=INT TMPDIR="$stage/tmp" CGLAB_GRAPHICS_CFLAGS="-I$stage/include" \
+		${cc:+"CC=$cc"} $as \
+		setsid "$stage/bin/cglab" --check line "$stage/a.c" "$stage/b.c" --seed 0 "$@" \
 		>"$tmp/out" 2>&1 &
 	cg=$!
 	want=2
@@ -65,13 +75,13 @@ killed() {
 	n=0
 	while [ "$n" -lt 600 ]; do # the compiles may be slow on a loaded machine
 		tree "$cg" >"$tmp/tree"
-		sleeping=$(for p in $(cat "$tmp/tree"); do ps -o comm= -p "$p"; done | grep -cx program)
-		[ "$sleeping" -ge "$want" ] && break
+		at=$(for p in $(cat "$tmp/tree"); do ps -o comm= -p "$p"; done | grep -cx "$point")
+		[ "$at" -ge "$want" ] && break
 		sleep 0.2
 		n=$((n + 1))
 	done
-	if [ "$sleeping" -lt "$want" ]; then
-		bad "$what: the students' programs never ran: $(cat "$tmp/out")"
+	if [ "$at" -lt "$want" ]; then
+		bad "$what: the students' files never reached $point: $(cat "$tmp/out")"
 		kill -KILL "$cg"
 		wait "$cg" 2>/dev/null
 		return
@@ -83,8 +93,16 @@ killed() {
 			bad "$what: a process of cglab's uid opened its memory" ||
 			ok "$what: a process of cglab's uid cannot open its memory (/proc/$cg/mem)"
 	fi
-	kill -KILL "$cg"
+	if [ "$sig" = INT ]; then
+		kill -INT "-$cg"
+	else
+		kill "-$sig" "$cg"
+	fi
 	wait "$cg" 2>/dev/null
+	status=$?
+	case $sig in HUP) num=1 ;; INT) num=2 ;; KILL) num=9 ;; TERM) num=15 ;; esac
+	[ "$status" -eq $((128 + num)) ] && ok "$what: cglab died of SIG$sig" ||
+		bad "$what: cglab ended with status $status, not by SIG$sig: $(cat "$tmp/out")"
 	# Until they are gone, any process started below them is new work (a
 	# file job running its next case), whatever the time it took.
 	sort "$tmp/tree" >"$tmp/old"
@@ -102,12 +120,26 @@ killed() {
 	[ ! -s "$tmp/new" ] && ok "$what: nothing of it started a process after cglab was killed" ||
 		bad "$what: after cglab was killed, its processes started $(sort -u "$tmp/new" | wc -l) more"
 	for p in $left $(cat "$tmp/new"); do kill -KILL "$p" 2>/dev/null; done
-	rm -rf "$stage"/tmp/cglab-check-* # the killed cglab's scratch directory
+	# Its processes gone, the janitor included, the scratch directory is too.
+	scratch=$(ls -A "$stage/tmp")
+	[ -z "$scratch" ] && ok "$what: no scratch directory left" ||
+		bad "$what: left in \$TMPDIR: $scratch"
+	rm -rf "$stage"/tmp/cglab-check-*
 }
 
+point=program
 undumpable=yes
-killed "sandbox, -j 2" -j 2
+killed "SIGKILL, sandbox, -j 2" KILL -j 2
 undumpable=
-killed "sandbox, -j 1" -j 1
-killed "--unsafe, -j 2" -j 2 --unsafe
+killed "SIGKILL, sandbox, -j 1" KILL -j 1
+killed "SIGKILL, --unsafe, -j 2" KILL -j 2 --unsafe
+killed "SIGKILL, --unsafe, -j 1" KILL -j 1 --unsafe
+killed "SIGTERM, sandbox, -j 2" TERM -j 2
+killed "SIGINT to its group, sandbox, -j 1" INT -j 1
+killed "SIGHUP, --unsafe, -j 2" HUP -j 2 --unsafe
+point=tail
+killed "SIGTERM while compiling, -j 1" TERM -j 1
+killed "SIGINT to its group while compiling, -j 2" INT -j 2
+killed "SIGHUP while compiling, -j 2" HUP -j 2
+killed "SIGKILL while compiling, --unsafe, -j 1" KILL -j 1 --unsafe
 summary

@@ -6,6 +6,7 @@
  * undumpable while it checks, so that no process of its uid can read or
  * write its memory.  Where no sandbox can be had, --check refuses, unless
  * the teacher asks for --unsafe, which every row of the report then names.
+ * The run's scratch directory goes however cglab ends (janitor.h).
  */
 
 #include <errno.h>
@@ -22,6 +23,7 @@
 #include "check/check.h"
 #include "check/compile.h"
 #include "check/copies.h"
+#include "check/janitor.h"
 #include "check/jobs.h"
 #include "check/kinds.h"
 #include "check/outcome.h"
@@ -461,17 +463,29 @@ int check_main(int argc, char **argv, StudentRun **show)
 		free(o.dashed);
 		return 2;
 	}
+	/* From here on the directory goes however cglab ends (a signal, SIGKILL included). */
+	Janitor janitor;
+	if (!janitor_start(&janitor, root)) {
+		fprintf(stderr, "cglab: --check: cannot start the process that removes %s: %s\n",
+		        root, strerror(errno));
+		scratch_remove(root);
+		free(o.files);
+		free(o.dashed);
+		return 2;
+	}
 	char err[300];
 	if (!compile_setup(root, err, sizeof err)) {
 		fprintf(stderr, "cglab: --check: %s\n", err);
 		scratch_remove(root);
+		janitor_stop(&janitor);
 		free(o.files);
 		free(o.dashed);
 		return 2;
 	}
 	/* Read by cglab itself, before any student code runs (none can change a file first). */
 	CopyNote **copies = copies_find(o.files, o.nfiles);
-	CheckRun run = {&o, root, {o.kind, o.format, o.nfiles > 1, o.seed, o.unsafe}, show, copies};
+	CheckRun run = {&o, root, {o.kind, o.format, o.nfiles > 1, o.seed, o.unsafe,
+	                           sandbox_other_bwrap()}, show, copies};
 	report_header(stdout, &run.style);
 	if (o.format == FORMAT_JSON)
 		fputs("[\n", stdout);
@@ -486,6 +500,7 @@ int check_main(int argc, char **argv, StudentRun **show)
 	else if (o.show && !*show)
 		fprintf(stderr, "cglab: --check --show: no failing case to show\n");
 	scratch_remove(root);
+	janitor_stop(&janitor);
 	copies_free(copies, o.nfiles);
 	free(o.files);
 	free(o.dashed);

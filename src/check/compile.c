@@ -363,11 +363,12 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 	}
 	if (status == 0)
 		return true;
-	compile_filter(out, got, name, file, msg, msglen);
-	if (why[0]) {
-		size_t used = strlen(msg);
-		snprintf(msg + used, msglen - used, "%s\n", why);
-	} else if (!msg[0]) {
+	/* The limit that stopped it first: the report keeps only the messages' first lines. */
+	int used = why[0] ? snprintf(msg, msglen, "%s\n", why) : 0;
+	if (used < 0 || (size_t)used >= msglen)
+		used = 0;
+	compile_filter(out, got, name, file, msg + used, msglen - (size_t)used);
+	if (!msg[0]) {
 		snprintf(msg, msglen, "the compiler failed (status %d) without a message about %s\n",
 		         status, file);
 	}

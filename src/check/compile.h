@@ -20,7 +20,8 @@
  * memory, COMPILE_FSIZE a file and COMPILE_OUTPUT bytes of messages.  On
  * failure msg holds the compiler's messages about the submission's own
  * lines (and the tools' own, such as the linker's), with the file named
- * as the teacher did, or what limit stopped it.
+ * as the teacher did, after the limit that stopped it, if one did (on its
+ * own first line, since the report keeps only the first lines).
  */
 
 #include <stdbool.h>

@@ -172,9 +172,15 @@ static void json_string(FILE *out, const char *s)
 	fputc('"', out);
 }
 
-static const char *sandbox_name(const ReportStyle *s)
+/* The sandbox column: what ran the students' code (an unusual one in full). */
+static const char *sandbox_name(const ReportStyle *s, char *buf, size_t len)
 {
-	return s->unsafe ? "none (--unsafe)" : "bwrap";
+	if (s->unsafe)
+		return "none (--unsafe)";
+	if (!s->other_bwrap)
+		return "bwrap";
+	snprintf(buf, len, "CGLAB_BWRAP=%s", s->other_bwrap);
+	return buf;
 }
 
 void report_header(FILE *out, const ReportStyle *s)
@@ -187,9 +193,15 @@ void report_header(FILE *out, const ReportStyle *s)
 		}
 		fputs(",diagnosis,seed,sandbox,same_as\n", out);
 	} else if (s->format == FORMAT_TEXT) {
-		fprintf(out, "seed %llu (cglab --check ... --seed %llu draws the same cases)%s\n",
+		fprintf(out, "seed %llu (cglab --check ... --seed %llu draws the same cases)%s",
 		        (unsigned long long)s->seed, (unsigned long long)s->seed,
 		        s->unsafe ? "; UNSAFE: no sandbox (--unsafe)" : "");
+		if (!s->unsafe && s->other_bwrap) {
+			fputs("; the sandbox is what CGLAB_BWRAP=", out);
+			escape_put(out, s->other_bwrap, ESCAPE_LINE);
+			fputs(" builds, not bwrap", out);
+		}
+		fputc('\n', out);
 	}
 }
 
@@ -245,7 +257,10 @@ static void csv_file(FILE *out, const ReportStyle *s, const FileResult *fr, cons
 		      : t[c].passed == t[c].total ? ",pass" : ",fail", out);
 	fputc(',', out);
 	csv_field(out, diag);
-	fprintf(out, ",%llu,%s,", (unsigned long long)s->seed, sandbox_name(s));
+	char name[600];
+	fprintf(out, ",%llu,", (unsigned long long)s->seed);
+	csv_field(out, sandbox_name(s, name, sizeof name));
+	fputc(',', out);
 	csv_same_as(out, fr->copies);
 	fputc('\n', out);
 }
@@ -292,7 +307,8 @@ static void json_file(FILE *out, const ReportStyle *s, const FileResult *fr, con
 		fputc('}', out);
 	}
 	fprintf(out, "], \"seed\": %llu, \"sandbox\": ", (unsigned long long)s->seed);
-	json_string(out, sandbox_name(s));
+	char name[600];
+	json_string(out, sandbox_name(s, name, sizeof name));
 	fputs(", \"same_as\": [", out);
 	for (const CopyNote *c = fr->copies; c && c->file; c++) {
 		fputs(c == fr->copies ? "{\"file\": " : ", {\"file\": ", out);

@@ -11,7 +11,8 @@
  *         taken the other way ("tie: either pixel is right");
  *   csv   one row a file: file, passed, total, first_failure, checked_as,
  *         a column per class (pass, fail, or empty when no case of it
- *         ran), diagnosis, seed, sandbox, same_as (the other files that
+ *         ran), diagnosis, seed, sandbox ("bwrap", "none (--unsafe)" or
+ *         "CGLAB_BWRAP=PATH"), same_as (the other files that
  *         are the same program, copies.h, separated by "; ", a nearly
  *         same one followed by " (N tokens apart)", "1 token");
  *   json  one object a file (the caller writes the array around them):
@@ -60,6 +61,13 @@ typedef struct {
 	bool prefix;         /* several files: text lines start with the file's name */
 	uint64_t seed;
 	bool unsafe;
+	/*
+	 * The program that built the sandbox when it is not bubblewrap as
+	 * installed (CGLAB_BWRAP named another), else NULL: the sandbox
+	 * column and the text's seed line name it, since cglab cannot vouch
+	 * for what another program makes.
+	 */
+	const char *other_bwrap;
 } ReportStyle;
 
 /* The CSV header, the text's seed line, or nothing (json: the caller's "["). */

@@ -35,6 +35,12 @@ const char *sandbox_bwrap(void)
 	return env && *env ? env : BWRAP_PATH;
 }
 
+const char *sandbox_other_bwrap(void)
+{
+	const char *bwrap = sandbox_bwrap();
+	return strcmp(bwrap, BWRAP_PATH) ? bwrap : NULL;
+}
+
 void sandbox_bind(SandboxSpec *s, const char *host, const char *inside)
 {
 	if (s->nro < SANDBOX_MAX_BINDS)

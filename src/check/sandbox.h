@@ -84,4 +84,7 @@ bool sandbox_probe(char *why, size_t len);
 /* The bwrap cglab runs: $CGLAB_BWRAP, else the one configure found. */
 const char *sandbox_bwrap(void);
 
+/* sandbox_bwrap when it is not the one configure found (CGLAB_BWRAP names another), else NULL. */
+const char *sandbox_other_bwrap(void);
+
 #endif

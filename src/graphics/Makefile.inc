@@ -154,6 +154,7 @@ cglab_SOURCES += src/check/check.h src/check/check.c \
 	src/check/filter.h src/check/filter.c \
 	src/check/run.h src/check/run.c \
 	src/check/jobs.h src/check/jobs.c \
+	src/check/janitor.h src/check/janitor.c \
 	$(CHECK_JUDGE_SOURCES)
 cglab_CFLAGS += $(SECCOMP_CFLAGS)
 cglab_LDADD += $(SECCOMP_LIBS)
@@ -201,6 +202,7 @@ src/check/paths.inc: Makefile
 ## --check on correct, wrong, crashing and looping student files, and on
 ## hostile ones (tests/check/attacks/) against the sandbox.
 TESTS += tests/test_check.sh tests/test_check_attacks.sh tests/test_check_report.sh \
-	tests/test_check_deathsig.sh tests/test_check_copies.sh
+	tests/test_check_deathsig.sh tests/test_check_copies.sh tests/test_check_refuse.sh
 EXTRA_DIST += tests/test_check.sh tests/test_check_attacks.sh tests/test_check_report.sh tests/check \
-	tests/test_check_deathsig.sh tests/test_check_copies.sh tests/bwrap-weakened.sh
+	tests/test_check_deathsig.sh tests/test_check_copies.sh tests/test_check_refuse.sh \
+	tests/bwrap-weakened.sh
