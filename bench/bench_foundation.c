@@ -200,35 +200,48 @@ static void fill_case(BenchEnv *env, FillCtx *x, const char *what)
  * thousands of edges active on a scan line, crossing each other, where
  * sorting the crossings by insertion alone was quadratic; at a million
  * vertices, 10^8 crossings, which polyfill.c counts instead of sorting.
- * Ours only: the X server takes no request of that size.
+ * Ours only: the X server takes no request of that size.  The same star
+ * with real vertices (poly_fill_f, a quarter pixel off the integer ones)
+ * goes the same way since poly_fill_f shares the walk; before, it sorted
+ * by insertion alone.
  */
 typedef struct {
 	Canvas *c;
 	Point *pts;
+	PointF *real;
 	size_t n;
 } StarCtx;
 
 static void do_star(void *p)
 {
 	StarCtx *x = p;
-	poly_fill(x->c, x->pts, x->n, POLY_EVEN_ODD, 0xffffff);
+	if (x->real)
+		poly_fill_f(x->c, x->real, x->n, POLY_EVEN_ODD, 0xffffff);
+	else
+		poly_fill(x->c, x->pts, x->n, POLY_EVEN_ODD, 0xffffff);
 }
 
-static void star_case(Canvas *c, size_t n)
+static void star_case(Canvas *c, size_t n, bool real)
 {
-	StarCtx x = {c, malloc(n * sizeof(Point)), n};
-	if (!x.pts)
+	StarCtx x = {c, malloc(n * sizeof(Point)), real ? malloc(n * sizeof(PointF)) : NULL, n};
+	if (!x.pts || (real && !x.real)) {
+		free(x.pts);
+		free(x.real);
 		return;
+	}
 	for (size_t i = 0; i < n; i++) {
 		double a = 2 * M_PI * (double)i / (double)n, r = i % 2 ? 300 : 500;
 		x.pts[i] = (Point){960 + (int)lround(r * cos(a)), 540 + (int)lround(r * sin(a))};
+		if (real)
+			x.real[i] = (PointF){x.pts[i].x + 0.25, x.pts[i].y + 0.25};
 	}
 	double median, fastest, slowest;
 	bench_spread(do_star, &x, &median, &fastest, &slowest);
 	char label[64];
-	snprintf(label, sizeof label, "star of %zu vertices, even-odd", n);
+	snprintf(label, sizeof label, "star of %zu %svertices, even-odd", n, real ? "real " : "");
 	printf("  %-52s %10.4g ms (%.4g..%.4g)\n", label, median * 1e3, fastest * 1e3, slowest * 1e3);
 	free(x.pts);
+	free(x.real);
 }
 
 void bench_polyfill(BenchEnv *env)
@@ -271,8 +284,10 @@ void bench_polyfill(BenchEnv *env)
 	fill_case(env, x, "16 large stars, non-zero");
 	x->rule = POLY_EVEN_ODD;
 	fill_case(env, x, "16 large stars, even-odd");
-	star_case(&x->c, 30000);
-	star_case(&x->c, 1000000);
+	star_case(&x->c, 30000, false);
+	star_case(&x->c, 1000000, false);
+	star_case(&x->c, 30000, true);
+	star_case(&x->c, 1000000, true);
 
 	XFreeGC(env->dpy, x->gc);
 	XFreePixmap(env->dpy, x->pix);

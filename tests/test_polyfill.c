@@ -240,6 +240,173 @@ START_TEST(counted_bands_join)
 }
 END_TEST
 
+/*
+ * poly_fill_f as it was before it shared poly_fill's walk: crossings
+ * evaluated in double precision and kept sorted by insertion, every line
+ * (quadratic in the active edges, but the pixels of its rule).  The oracle
+ * of real_fill_as_before.
+ */
+typedef struct {
+	double x0, y0, slope;
+	int64_t y_first, y_end;
+	int winding;
+	double xc;
+} RefEdge;
+
+static int64_t ref_ceil_sat(double v)
+{
+	if (!(v > -4e18))
+		return INT64_MIN / 2;
+	if (!(v < 4e18))
+		return INT64_MAX / 2;
+	return (int64_t)ceil(v);
+}
+
+static int64_t ref_max(int64_t a, int64_t b) { return a > b ? a : b; }
+static int64_t ref_min(int64_t a, int64_t b) { return a < b ? a : b; }
+
+static int ref_cmp_start(const void *a, const void *b)
+{
+	const RefEdge *ea = *(RefEdge *const *)a, *eb = *(RefEdge *const *)b;
+	return (ea->y_first > eb->y_first) - (ea->y_first < eb->y_first);
+}
+
+static void ref_span(Canvas *c, int64_t y, int64_t xa, int64_t xb, uint32_t color)
+{
+	xa = ref_max(xa, c->clip.x0);
+	xb = ref_min(xb, c->clip.x1);
+	for (int64_t x = xa; x < xb; x++)
+		c->pixels[y * c->stride + x] = color;
+}
+
+static void ref_fill_f(Canvas *c, const PointF *pts, size_t n, FillRule rule, uint32_t color)
+{
+	RefEdge *edges = malloc(n * sizeof *edges);
+	RefEdge **active = malloc(n * sizeof *active), **table = malloc(n * sizeof *table);
+	ck_assert(edges && active && table);
+	size_t nedges = 0;
+	for (size_t i = 0; i < n; i++) {
+		PointF p = pts[i], q = pts[(i + 1) % n];
+		if (!(p.y == p.y) || !(q.y == q.y) || p.y == q.y)
+			continue;
+		RefEdge *e = &edges[nedges];
+		e->winding = q.y > p.y ? 1 : -1;
+		if (q.y < p.y) {
+			PointF t = p; p = q; q = t;
+		}
+		e->y_first = ref_max(ref_ceil_sat(p.y), c->clip.y0);
+		e->y_end = ref_min(ref_ceil_sat(q.y), c->clip.y1);
+		if (e->y_first >= e->y_end)
+			continue;
+		e->x0 = p.x;
+		e->y0 = p.y;
+		e->slope = (q.x - p.x) / (q.y - p.y);
+		table[nedges++] = e;
+	}
+	qsort(table, nedges, sizeof *table, ref_cmp_start);
+	size_t nactive = 0, next = 0;
+	int64_t y = nedges ? table[0]->y_first : 0;
+	while (next < nedges || nactive > 0) {
+		if (nactive == 0 && table[next]->y_first > y)
+			y = table[next]->y_first;
+		while (next < nedges && table[next]->y_first == y)
+			active[nactive++] = table[next++];
+		for (size_t i = 0; i < nactive; i++) {
+			RefEdge *e = active[i];
+			e->xc = ceil(e->x0 + ((double)y - e->y0) * e->slope);
+			size_t j = i;
+			while (j > 0 && active[j - 1]->xc > e->xc) {
+				active[j] = active[j - 1];
+				j--;
+			}
+			active[j] = e;
+		}
+		int wind = 0;
+		double start = 0;
+		for (size_t i = 0; i < nactive; i++) {
+			if (rule == POLY_EVEN_ODD) {
+				if (i % 2 == 1)
+					ref_span(c, y, ref_ceil_sat(active[i - 1]->xc), ref_ceil_sat(active[i]->xc),
+					         color);
+				continue;
+			}
+			int before = wind;
+			wind += active[i]->winding;
+			if (before == 0 && wind != 0)
+				start = active[i]->xc;
+			else if (before != 0 && wind == 0)
+				ref_span(c, y, ref_ceil_sat(start), ref_ceil_sat(active[i]->xc), color);
+		}
+		y++;
+		size_t kept = 0;
+		for (size_t i = 0; i < nactive; i++)
+			if (active[i]->y_end > y)
+				active[kept++] = active[i];
+		nactive = kept;
+	}
+	free(edges);
+	free(active);
+	free(table);
+}
+
+/* A real coordinate in [lo, hi]: on the pixel grid, on a half, or anywhere, by turns. */
+static double real_coordinate(unsigned long long *seed, int lo, int hi)
+{
+	double v = test_range(seed, lo, hi);
+	switch (test_rand(seed) % 4) {
+	case 0: return v;
+	case 1: return v + 0.5;
+	default: return v + (double)(test_rand(seed) % 1000000) / 1e6;
+	}
+}
+
+/*
+ * poly_fill_f lights the pixels it lit before it shared poly_fill's walk
+ * (ref_fill_f): on random polygons of 3 to 3000 real vertices, on the grid,
+ * on halves and anywhere, some far outside the canvas, in both rules, on a
+ * canvas with a clip not at its origin.  The many-vertex ones have
+ * crossings enough to be counted (the walk's other path), the few-vertex
+ * ones are sorted.
+ */
+START_TEST(real_fill_as_before)
+{
+	enum { W = 160, H = 120 };
+	static const size_t sizes[] = {3, 4, 5, 8, 17, 40, 300, 3000};
+	unsigned long long seed = 2026;
+	long lit = 0;
+	for (int round = 0; round < 40; round++) {
+		size_t n = sizes[round % 8];
+		PointF *p = malloc(n * sizeof *p);
+		ck_assert(p);
+		int far = round % 5 == 4 ? 1000000 : 30;
+		for (size_t i = 0; i < n; i++)
+			p[i] = (PointF){real_coordinate(&seed, -far, W + far),
+			                real_coordinate(&seed, -far, H + far)};
+		for (int r = 0; r < 2; r++) {
+			FillRule rule = r ? POLY_NONZERO : POLY_EVEN_ODD;
+			Canvas got, want;
+			ck_assert(canvas_new(&got, W, H) && canvas_new(&want, W, H));
+			Rect clip = {7, 5, W - 3, H - 9};
+			canvas_set_clip(&got, clip);
+			canvas_set_clip(&want, clip);
+			ck_assert(poly_fill_f(&got, p, n, rule, 1));
+			ref_fill_f(&want, p, n, rule, 1);
+			long differ = 0;
+			for (int i = 0; i < W * H; i++) {
+				differ += got.pixels[i] != want.pixels[i];
+				lit += got.pixels[i] != 0;
+			}
+			ck_assert_msg(differ == 0, "round %d (%zu vertices), rule %d: %ld pixels differ",
+			              round, n, r, differ);
+			canvas_free(&got);
+			canvas_free(&want);
+		}
+		free(p);
+	}
+	ck_assert(lit > 0);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("polyfill");
@@ -254,6 +421,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, contours_make_holes);
 	tcase_add_test(t, thousands_of_vertices);
 	tcase_add_test(t, counted_bands_join);
+	tcase_add_test(t, real_fill_as_before);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -49,9 +49,10 @@ bool poly_fill_contours(Canvas *c, const Point *pts, const size_t *counts,
                         size_t ncontours, FillRule rule, uint32_t color);
 
 /*
- * poly_fill_f fills a polygon with real vertices by the same rule: the
- * crossings are computed in double precision.  Used for wide lines and any
- * shape whose corners are not on pixel centres.
+ * poly_fill_f fills a polygon with real vertices by the same rule and the
+ * same walk (sorted or counted crossings, O(E log E + crossings + pixels)):
+ * the crossings are computed in double precision.  Used for wide lines and
+ * any shape whose corners are not on pixel centres.
  */
 bool poly_fill_f(Canvas *c, const PointF *pts, size_t n, FillRule rule, uint32_t color);
 
