@@ -27,6 +27,7 @@ fi
 # temporary behind and still ends by that signal.  A writer is killed once
 # its temporary exists (the table it writes would take hours); a background
 # job of sh ignores SIGINT, which env --default-signal gives back.
+printf 'click 1 -1000000000 300\nclick 1 1000000000 301\nkey T\nkey ctrl+shift+s\n' >"$tmp/save.txt"
 defaults=
 env --default-signal=INT true 2>/dev/null && defaults=--default-signal=INT
 # temporary DIR: waits (up to 300 s of a loaded machine) for a .cglab- file in DIR.
@@ -38,10 +39,17 @@ temporary() {
 	done
 	[ "$n" -lt 3000 ]
 }
-# killed WHAT SIGNAL STATUS -- COMMAND...: run in a fresh directory, killed mid-write.
+# killed WHAT SIGNAL STATUS [LEFT] -- COMMAND...: run in a fresh directory, killed
+# mid-write; no file whose name matches the pattern LEFT (grep's; a temporary
+# unless given) may be left.
 killed() {
-	what=$1 sig=$2 want=$3
-	shift 4
+	what=$1 sig=$2 want=$3 pattern='^\.cglab-'
+	shift 3
+	if [ "$1" != -- ]; then
+		pattern=$1
+		shift
+	fi
+	shift
 	rm -rf "$tmp/kill"
 	mkdir "$tmp/kill"
 	(cd "$tmp/kill" && exec env $defaults "$@" 2>/dev/null) &
@@ -55,13 +63,13 @@ killed() {
 	kill -"$sig" "$pid"
 	wait "$pid"
 	st=$?
-	left=$(ls -A "$tmp/kill" | grep '^\.cglab-')
+	left=$(ls -A "$tmp/kill" | grep "$pattern")
 	if [ "$st" -ne "$want" ]; then
 		bad "$what, SIG$sig: exit status $st, expected $want (killed by the signal)"
 	elif [ -n "$left" ]; then
 		bad "$what, SIG$sig: left $left"
 	else
-		ok "$what, killed by SIG$sig mid-write, leaves no temporary"
+		ok "$what, killed by SIG$sig mid-write, leaves no file matching $pattern"
 	fi
 }
 for sig in TERM INT HUP; do
@@ -74,6 +82,10 @@ for sig in TERM INT HUP; do
 		--max-rows 1000000000 -o table.txt
 	killed "Ctrl+E in --render" "$sig" "$want" -- "$CGLAB" --render lines --script "$tmp/long.txt" \
 		--max-rows 1000000000 -o pic.png
+	# Ctrl+Shift+S saves the picture and, beside it, the table shown: killed while the
+	# table is filled, it leaves neither the picture nor any part of the table.
+	killed "Ctrl+Shift+S in --render" "$sig" "$want" . -- env XDG_PICTURES_DIR="$tmp/kill" \
+		"$CGLAB" --render lines --script "$tmp/save.txt" --max-rows 1000000000 -o "$tmp/save.png"
 done
 
 # A script that is also an output is refused before anything is written,

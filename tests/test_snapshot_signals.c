@@ -2,10 +2,12 @@
  * A snapshot (snapshot_save, snapshot_save_beside) ended by SIGTERM at any
  * point of its writing leaves no file: not the empty companion it has just
  * created, not the picture it has just created, not the half-written
- * picture.  The points are made deterministic by interposing open and
- * fclose in this program (snapshot.c, linked statically, calls ours): the
- * process sends itself SIGTERM right after the chosen open created its file
- * in the test's directory, or in fclose before the picture is complete.
+ * picture, not the two while the caller fills the companion (before
+ * snapshot_release).  The points are made deterministic by interposing
+ * open and fclose in this program (snapshot.c, linked statically, calls
+ * ours): the process sends itself SIGTERM right after the chosen open
+ * created its file in the test's directory, in fclose before the picture
+ * is complete, or once the companion holds a part of its table.
  * Each case runs in a child, which must die by SIGTERM (tempfiles.c's
  * handler raises it again) and leave the directory empty; with no signal
  * both files are there.
@@ -97,11 +99,13 @@ static int files_in(const char *dir)
 }
 
 /*
- * Saves a picture (with a ".csv" companion when beside) in a child, the
- * signal planted after_create / in_fclose; returns the child's wait status
+ * Saves a picture (with a ".csv" companion when beside, which the child
+ * then fills) in a child, the signal planted after_create / in_fclose /
+ * while the companion is filled; returns the child's wait status
  * and leaves the number of files in the directory in *left.
  */
-static int save_in_child(bool beside, int after_create, bool in_fclose, int *left)
+static int save_in_child(bool beside, int after_create, bool in_fclose, bool signal_while_filling,
+                         int *left)
 {
 	char dir[] = "/tmp/cglab-snapsig-XXXXXX";
 	ck_assert_ptr_nonnull(mkdtemp(dir));
@@ -123,11 +127,22 @@ static int save_in_child(bool beside, int after_create, bool in_fclose, int *lef
 		plant.in_fclose = in_fclose;
 		struct tm when = {.tm_year = 126, .tm_mon = 11, .tm_mday = 24};
 		char path[512], companion[512], err[256];
+		SnapshotHeld held;
 		bool ok = beside ? snapshot_save_beside(dir, "lines", &when, &c, NULL, 0, ".csv", path,
-		                                        sizeof path, companion, sizeof companion, err,
-		                                        sizeof err)
+		                                        sizeof path, companion, sizeof companion, &held,
+		                                        err, sizeof err)
 		                 : snapshot_save(dir, "lines", &when, &c, NULL, 0, path, sizeof path,
 		                                 err, sizeof err);
+		if (ok && beside) {
+			/* The caller fills the companion while both are held, then releases them. */
+			FILE *f = fopen(companion, "w");
+			if (!f || fputs("x,y\n0,0\n", f) < 0 || fflush(f) != 0)
+				_exit(3);
+			if (signal_while_filling)
+				raise(SIGTERM);
+			fclose(f);
+			snapshot_release(&held);
+		}
 		_exit(ok ? 0 : 2);
 	}
 	int status;
@@ -147,10 +162,11 @@ static int save_in_child(bool beside, int after_create, bool in_fclose, int *lef
 	return status;
 }
 
-static void expect_nothing_left(bool beside, int after_create, bool in_fclose)
+static void expect_nothing_left(bool beside, int after_create, bool in_fclose,
+                                bool signal_while_filling)
 {
 	int left;
-	int status = save_in_child(beside, after_create, in_fclose, &left);
+	int status = save_in_child(beside, after_create, in_fclose, signal_while_filling, &left);
 	ck_assert_msg(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM,
 	              "beside %d, create %d, fclose %d: the child was not ended by SIGTERM (status %d)",
 	              beside, after_create, in_fclose, status);
@@ -162,10 +178,10 @@ static void expect_nothing_left(bool beside, int after_create, bool in_fclose)
 START_TEST(no_signal_writes_both)
 {
 	int left;
-	int status = save_in_child(true, 0, false, &left);
+	int status = save_in_child(true, 0, false, false, &left);
 	ck_assert(WIFEXITED(status) && WEXITSTATUS(status) == 0);
 	ck_assert_int_eq(left, 2);
-	status = save_in_child(false, 0, false, &left);
+	status = save_in_child(false, 0, false, false, &left);
 	ck_assert(WIFEXITED(status) && WEXITSTATUS(status) == 0);
 	ck_assert_int_eq(left, 1);
 }
@@ -174,17 +190,24 @@ END_TEST
 /* SIGTERM just after the companion is created, just after the picture is. */
 START_TEST(sigterm_after_each_create)
 {
-	expect_nothing_left(true, 1, false);
-	expect_nothing_left(true, 2, false);
-	expect_nothing_left(false, 1, false);
+	expect_nothing_left(true, 1, false, false);
+	expect_nothing_left(true, 2, false, false);
+	expect_nothing_left(false, 1, false, false);
 }
 END_TEST
 
 /* SIGTERM while the picture is written, before it is closed. */
 START_TEST(sigterm_while_writing)
 {
-	expect_nothing_left(true, 0, true);
-	expect_nothing_left(false, 0, true);
+	expect_nothing_left(true, 0, true, false);
+	expect_nothing_left(false, 0, true, false);
+}
+END_TEST
+
+/* SIGTERM while the caller fills the companion: neither it nor the picture is left. */
+START_TEST(sigterm_while_filling_companion)
+{
+	expect_nothing_left(true, 0, false, true);
 }
 END_TEST
 
@@ -195,6 +218,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, no_signal_writes_both);
 	tcase_add_test(t, sigterm_after_each_create);
 	tcase_add_test(t, sigterm_while_writing);
+	tcase_add_test(t, sigterm_while_filling_companion);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -21,7 +21,6 @@
 #include "app/uiscale.h"
 #include "app/lighttheme.h"
 #include "app/snapshot.h"
-#include "app/tempfiles.h"
 #include "ui/runview.h"
 
 typedef struct {
@@ -462,17 +461,15 @@ static bool write_table(App *a, Trace *t, const char *path, char *err, size_t er
 
 /*
  * write_table for Ctrl+Shift+S: table is the empty file snapshot.h reserved
- * beside the picture, removed if the table cannot be written or a signal
- * ends cglab first.
+ * beside the picture, removed if the table cannot be written (a signal
+ * removes it while snapshot_save_beside holds it tracked).
  */
 static bool write_table_beside(App *a, Trace *t, const char *table, char *err, size_t errlen,
                                char *cut_note, size_t notelen)
 {
-	int tracked = tempfiles_track(table);
 	bool ok = write_table(a, t, table, err, errlen, cut_note, notelen);
 	if (!ok)
 		remove(table);
-	tempfiles_forget(tracked);
 	return ok;
 }
 
@@ -543,10 +540,16 @@ static void save_picture(App *a, bool with_table)
 	Trace *t = with_table && a->steps.table ? current_trace(a) : NULL;
 	const char *lab = a->lab ? a->lab->name : "home";
 	ImageText texts[] = {{"Software", PACKAGE_NAME " " PACKAGE_VERSION}, {"Lab", lab}};
-	if (!snapshot_save_beside(dir, lab, &now, &shown, texts, 2, t ? ".csv" : NULL, path,
-	                          sizeof path, table, sizeof table, err, sizeof err))
+	SnapshotHeld held;
+	bool saved = snapshot_save_beside(dir, lab, &now, &shown, texts, 2, t ? ".csv" : NULL, path,
+	                                  sizeof path, table, sizeof table, &held, err, sizeof err);
+	/* Until the table is written, a signal removes both files (snapshot.h). */
+	bool table_ok = saved && (!t || write_table_beside(a, t, table, err, sizeof err, cut, sizeof cut));
+	if (saved)
+		snapshot_release(&held);
+	if (!saved)
 		snprintf(a->notice, sizeof a->notice, "Cannot save: %s", err);
-	else if (t && !write_table_beside(a, t, table, err, sizeof err, cut, sizeof cut)) {
+	else if (!table_ok) {
 		snprintf(a->notice, sizeof a->notice, "Saved %s; cannot write %s: %s", path, table, err);
 	} else if (t)
 		snprintf(a->notice, sizeof a->notice, "Saved %s and %s%s", path, table, cut);

@@ -48,9 +48,11 @@ static bool companion_name(const char *path, const char *ext, char *buf, size_t 
 bool snapshot_save_beside(const char *dir, const char *lab, const struct tm *when,
                           const Canvas *c, const ImageText *texts, size_t ntexts, const char *ext,
                           char *path, size_t pathlen, char *companion, size_t companionlen,
-                          char *err, size_t errlen)
+                          SnapshotHeld *held, char *err, size_t errlen)
 {
 	int fd = -1, tracked = -1, tracked_companion = -1;
+	if (held)
+		*held = (SnapshotHeld){-1, -1};
 	for (int n = 0; fd < 0 && n < SNAPSHOT_MAX_TRIES; n++) {
 		if (!snapshot_name(path, pathlen, dir, lab, when, n) ||
 		    (ext && !companion_name(path, ext, companion, companionlen))) {
@@ -114,9 +116,21 @@ bool snapshot_save_beside(const char *dir, const char *lab, const struct tm *whe
 			unlink(companion);
 		snprintf(err, errlen, "cannot write %s: %s", path, why);
 	}
+	if (ok && ext && held) {
+		/* The companion is yet to be filled: both stay tracked until the caller's release. */
+		*held = (SnapshotHeld){tracked, tracked_companion};
+		return true;
+	}
 	tempfiles_forget(tracked);
 	tempfiles_forget(tracked_companion);
 	return ok;
+}
+
+void snapshot_release(SnapshotHeld *held)
+{
+	tempfiles_forget(held->picture);
+	tempfiles_forget(held->companion);
+	*held = (SnapshotHeld){-1, -1};
 }
 
 bool snapshot_save(const char *dir, const char *lab, const struct tm *when, const Canvas *c,
@@ -124,5 +138,5 @@ bool snapshot_save(const char *dir, const char *lab, const struct tm *when, cons
                    size_t errlen)
 {
 	return snapshot_save_beside(dir, lab, when, c, texts, ntexts, NULL, path, pathlen, NULL, 0,
-	                            err, errlen);
+	                            NULL, err, errlen);
 }

@@ -46,10 +46,20 @@ bool snapshot_save(const char *dir, const char *lab, const struct tm *when, cons
  * the same base name with extension ext (".csv"): a name n counts as taken
  * when either file exists, and the companion is created empty (O_EXCL) for
  * the caller to fill, its name in companion.  On failure neither is left.
+ * With ext, both files stay tracked for removal on a signal (tempfiles.h)
+ * on success, in *held, until the caller has filled the companion and
+ * calls snapshot_release(held): a signal that ends the program before then
+ * leaves neither the picture nor a part of the companion.
  */
+typedef struct {
+	int picture, companion; /* tempfiles_track's handles, -1 for none */
+} SnapshotHeld;
 bool snapshot_save_beside(const char *dir, const char *lab, const struct tm *when,
                           const Canvas *c, const ImageText *texts, size_t ntexts, const char *ext,
                           char *path, size_t pathlen, char *companion, size_t companionlen,
-                          char *err, size_t errlen);
+                          SnapshotHeld *held, char *err, size_t errlen);
+
+/* snapshot_release stops tracking what snapshot_save_beside held (the files stay). */
+void snapshot_release(SnapshotHeld *held);
 
 #endif
