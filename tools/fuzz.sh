@@ -18,8 +18,8 @@ shift 3
 san="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
 # Word-split where used: the source directory's path must have no blanks.
 cflags="-g -O1 $san -std=c99 -D_XOPEN_SOURCE=700 -I. -I$srcdir/include -I$srcdir/src \
-	$(pkg-config --cflags libpng cairo)"
-libs="$(pkg-config --libs libpng cairo) -lm"
+	$(pkg-config --cflags libpng cairo x11 xext) -pthread"
+libs="$(pkg-config --libs libpng cairo x11 xext) -lm -pthread"
 rm -rf fuzz-build/obj
 mkdir -p fuzz-build/obj
 objs=
@@ -93,10 +93,16 @@ if [ "$seconds" = seeds ]; then
 	exit 0
 fi
 
-for target in script events ppm raster check compilemsg; do
+for target in script events ppm raster graphics check compilemsg; do
 	# shellcheck disable=SC2086
 	"$cc" $cflags -fsanitize=fuzzer -o "fuzz-build/fuzz_$target" "$srcdir/fuzz/fuzz_$target.c" \
 		fuzz-build/libfuzzed.a $libs
+	# fuzz_graphics_print FILE... prints the graphics.h calls an input makes, as C.
+	if [ "$target" = graphics ]; then
+		# shellcheck disable=SC2086
+		"$cc" $cflags -DFUZZ_GRAPHICS_PRINT -o fuzz-build/fuzz_graphics_print \
+			"$srcdir/fuzz/fuzz_graphics.c" fuzz-build/libfuzzed.a $libs
+	fi
 	rm -rf "fuzz-build/corpus-$target"
 	cp -r "$srcdir/fuzz/corpus/$target" "fuzz-build/corpus-$target"
 	chmod -R u+w "fuzz-build/corpus-$target"
