@@ -47,6 +47,26 @@ START_TEST(good_lines)
 }
 END_TEST
 
+/*
+ * A menu label has as many words as it has: "Edges left, right, bottom, top
+ * (Hearn & Baker)" is eight, which the other commands' word limit refused.
+ */
+START_TEST(long_menu_labels)
+{
+	Script s;
+	char err[256];
+	const char *text = "menu Edges left, right, bottom, top (Hearn & Baker)\n"
+	                   "menu a b c d e f g h i j k l m n o p q r s t u v w x y z\n";
+	ck_assert_msg(script_parse(text, &s, err, sizeof err), "%s", err);
+	ck_assert_uint_eq(s.n, 2);
+	ck_assert_str_eq(s.steps[0].label, "Edges left, right, bottom, top (Hearn & Baker)");
+	ck_assert_str_eq(s.steps[1].label, "a b c d e f g h i j k l m n o p q r s t u v w x y z");
+	script_free(&s);
+	ck_assert(!script_parse("key a b c d e f g h i", &s, err, sizeof err));
+	ck_assert_ptr_nonnull(strstr(err, "1: too many words"));
+}
+END_TEST
+
 /* Each bad line is refused with its line number and what was expected. */
 START_TEST(bad_lines)
 {
@@ -180,6 +200,7 @@ Suite *make_suite(void)
 	Suite *s = suite_create("script");
 	TCase *t = tcase_create("parse");
 	tcase_add_test(t, good_lines);
+	tcase_add_test(t, long_menu_labels);
 	tcase_add_test(t, bad_lines);
 	tcase_add_test(t, nul_bytes_refused);
 	tcase_add_test(t, key_names);

@@ -23,7 +23,10 @@ static void trim_right(char *s)
 		s[--n] = 0;
 }
 
-/* Splits line (modified in place) into words; returns false if too many. */
+/*
+ * Splits line (modified in place) into words; returns false if too many.  A
+ * menu line is split into its first word only: the label is w->rest.
+ */
 static bool split(char *line, Words *w, char **rest_copy)
 {
 	w->n = 0;
@@ -53,6 +56,8 @@ static bool split(char *line, Words *w, char **rest_copy)
 			*p++ = 0;
 		while (isspace((unsigned char)*p))
 			p++;
+		if (w->n == 1 && !strcmp(w->word[0], "menu"))
+			break; /* its label is the rest, however many words it has */
 	}
 	return true;
 }
