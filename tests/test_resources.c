@@ -98,6 +98,70 @@ START_TEST(bad_values_warn_once)
 }
 END_TEST
 
+/*
+ * Xt's shell resources: title, iconic and reverseVideo (the light theme, as
+ * -rv), Booleans in any of Xt's words and cases; the command line's -title,
+ * -iconic, -rv, +rv and --theme win, and so does the theme resource over
+ * reverseVideo.
+ */
+START_TEST(shell_resources)
+{
+	static const char *const on[] = {"title", "Lab one", "iconic", "On", "reverseVideo", "YES", NULL};
+	static const char *const off[] = {"iconic", "0", "reverseVideo", "false", NULL};
+	static const char *const both[] = {"theme", "dark", "reverseVideo", "true", NULL};
+	const char *bare[] = {"cglab"};
+	Fake f = {on, "", 0};
+	Options o = parsed(1, bare);
+	resources_apply(&o, lookup, &f, warn, &f);
+	ck_assert_str_eq(o.title, "Lab one");
+	ck_assert(o.iconic);
+	ck_assert(o.light);
+	ck_assert_int_eq(f.nwarnings, 0);
+
+	Fake g = {off, "", 0};
+	o = parsed(1, bare);
+	resources_apply(&o, lookup, &g, warn, &g);
+	ck_assert_ptr_null(o.title);
+	ck_assert(!o.iconic && !o.light);
+	ck_assert_int_eq(g.nwarnings, 0);
+
+	Fake h = {both, "", 0};
+	o = parsed(1, bare);
+	resources_apply(&o, lookup, &h, warn, &h);
+	ck_assert(!o.light);
+
+	const char *given[] = {"cglab", "-title", "Mine", "+rv"};
+	Fake k = {on, "", 0};
+	o = parsed(4, given);
+	resources_apply(&o, lookup, &k, warn, &k);
+	ck_assert_str_eq(o.title, "Mine");
+	ck_assert(!o.light);
+	ck_assert(o.iconic);
+
+	const char *iconic[] = {"cglab", "-iconic"};
+	Fake m = {off, "", 0};
+	o = parsed(2, iconic);
+	resources_apply(&o, lookup, &m, warn, &m);
+	ck_assert(o.iconic);
+}
+END_TEST
+
+/* A Boolean that is not one of Xt's words: one warning each, false kept. */
+START_TEST(bad_booleans_warn_once)
+{
+	static const char *const pairs[] = {"iconic", "sometimes", "reverseVideo", "2", NULL};
+	Fake f = {pairs, "", 0};
+	const char *argv[] = {"cglab"};
+	Options o = parsed(1, argv);
+	resources_apply(&o, lookup, &f, warn, &f);
+	ck_assert(!o.iconic && !o.light);
+	ck_assert_int_eq(f.nwarnings, 2);
+	ck_assert_ptr_nonnull(strstr(f.warnings, "resource cglab.iconic: bad value 'sometimes' "
+	                                         "(expected true or false"));
+	ck_assert_ptr_nonnull(strstr(f.warnings, "resource cglab.reverseVideo: bad value '2'"));
+}
+END_TEST
+
 /* -xrm lines are kept in order; the X options are refused with --render. */
 START_TEST(xrm_options_parse)
 {
@@ -255,6 +319,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, values_apply);
 	tcase_add_test(t, command_line_wins);
 	tcase_add_test(t, bad_values_warn_once);
+	tcase_add_test(t, shell_resources);
+	tcase_add_test(t, bad_booleans_warn_once);
 	tcase_add_test(t, xrm_options_parse);
 	tcase_add_test(t, recolour_maps_listed_colours);
 	tcase_add_test(t, light_theme_is_on_white);

@@ -293,6 +293,48 @@ START_TEST(iconic_state)
 }
 END_TEST
 
+/*
+ * The title and iconic resources, from -xrm, as xclock's: the resource's
+ * title in WM_NAME and the iconic state in WM_HINTS; -title on the command
+ * line beats a *title resource in both.
+ */
+START_TEST(shell_resources_as_xclock)
+{
+	static const struct {
+		const char *cglab[5], *xclock[5];
+		const char *title;
+		int state;
+	} cases[] = {
+		{{"-xrm", "cglab.title: Lab one", "-xrm", "cglab.iconic: on"},
+		 {"-xrm", "xclock.title: Lab one", "-xrm", "xclock.iconic: on"}, "Lab one", IconicState},
+		{{"-title", "Given", "-xrm", "*title: Resource"},
+		 {"-title", "Given", "-xrm", "*title: Resource"}, "Given", NormalState},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		const char *const *runs[] = {cases[i].cglab, cases[i].xclock};
+		const char *bins[] = {CGLAB_BIN, "xclock"};
+		/* Xt takes an empty $RESOURCE_NAME (xd_run's default) as the name. */
+		const char *const names[][2] = {{"RESOURCE_NAME=cglab", NULL}, {"RESOURCE_NAME=xclock", NULL}};
+		for (int b = 0; b < 2; b++) {
+			XdRun r = {0};
+			start(&r, bins[b], runs[b], names[b]);
+			Atom encoding;
+			char *name = wm_name(&r, &encoding);
+			ck_assert_msg(!strcmp(name, cases[i].title), "%s case %zu: WM_NAME '%s', want '%s'",
+			              bins[b], i, name, cases[i].title);
+			XWMHints *h = XGetWMHints(r.dpy, r.win);
+			ck_assert_ptr_nonnull(h);
+			int state = h->flags & StateHint ? h->initial_state : NormalState;
+			ck_assert_msg(state == cases[i].state, "%s case %zu: state %d, want %d", bins[b], i,
+			              state, cases[i].state);
+			XFree(h);
+			free(name);
+			xd_run_stop(&r);
+		}
+	}
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	if (!xvfb_available()) {
@@ -311,6 +353,7 @@ Suite *make_suite(void)
 	tcase_add_loop_test(t, session_as_xclock, 0, 2);
 	tcase_add_test(t, title_in_any_script);
 	tcase_add_test(t, iconic_state);
+	tcase_add_test(t, shell_resources_as_xclock);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -1,6 +1,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "labs/lab.h"
 #include "app/number.h"
@@ -23,6 +24,25 @@ static void warnf(ResourceWarn warn, void *ctx, const Options *o, const char *re
 	         resource_name(o), resource, value, expected, fallback);
 	warn(ctx, msg);
 }
+
+/*
+ * A Boolean resource as Xt's String-to-Boolean converter reads it: true,
+ * yes, on or 1; false, no, off or 0; in any case.  Anything else is refused
+ * and leaves *out as it was.
+ */
+static bool parse_boolean(const char *v, bool *out)
+{
+	static const char *const words[][2] = {{"true", "false"}, {"yes", "no"}, {"on", "off"}, {"1", "0"}};
+	for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
+		for (int no = 0; no < 2; no++)
+			if (!strcasecmp(v, words[i][no])) {
+				*out = !no;
+				return true;
+			}
+	return false;
+}
+
+#define BOOLEAN_WORDS "true or false (yes, no, on, off, 1, 0)"
 
 void resources_apply(Options *o, ResourceLookup lookup, void *lookup_ctx, ResourceWarn warn,
                      void *warn_ctx)
@@ -47,7 +67,16 @@ void resources_apply(Options *o, ResourceLookup lookup, void *lookup_ctx, Resour
 			o->light = !strcmp(v, "light");
 		else
 			warnf(warn, warn_ctx, o, "theme", v, "dark or light", "dark");
+	} else if (!o->theme_given && (v = lookup(lookup_ctx, "reverseVideo", "ReverseVideo")) != NULL) {
+		/* Xt's reverseVideo, as -rv: the light theme; theme, when set too, wins. */
+		if (!parse_boolean(v, &o->light))
+			warnf(warn, warn_ctx, o, "reverseVideo", v, BOOLEAN_WORDS, "false");
 	}
+	if (!o->title)
+		o->title = lookup(lookup_ctx, "title", "Title");
+	if (!o->iconic && (v = lookup(lookup_ctx, "iconic", "Iconic")) != NULL &&
+	    !parse_boolean(v, &o->iconic))
+		warnf(warn, warn_ctx, o, "iconic", v, BOOLEAN_WORDS, "false");
 	if (!o->foreground)
 		o->foreground = lookup(lookup_ctx, "foreground", "Foreground");
 	if (!o->background)

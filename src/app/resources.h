@@ -31,8 +31,10 @@ typedef void (*ResourceWarn)(void *ctx, const char *message);
 const char *resource_name(const Options *o);
 
 /*
- * resources_apply fills o's lab, fps, theme, foreground and background from the
- * resources where the command line did not set them.
+ * resources_apply fills o's lab, fps, theme (or reverseVideo), foreground,
+ * background, title and iconic from the resources where the command line did
+ * not set them.  A string it sets points into the lookup's database, which
+ * must outlive o.
  */
 void resources_apply(Options *o, ResourceLookup lookup, void *lookup_ctx, ResourceWarn warn,
                      void *warn_ctx);
