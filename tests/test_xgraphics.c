@@ -163,6 +163,22 @@ static bool read_line(Prog *p, char *buf, size_t len, int ms)
 	return false;
 }
 
+/* The program's next line on stdout is want (within 10 s). */
+static void expect_line(Prog *p, const char *want)
+{
+	char line[64];
+	ck_assert_msg(read_line(p, line, sizeof line, 10000), "no line '%s' from the program", want);
+	ck_assert_str_eq(line, want);
+}
+
+/* The program exits by itself within 10 s, with status code. */
+static void expect_exit(Prog *p, int code)
+{
+	int status = finish(p, 10000);
+	ck_assert(WIFEXITED(status));
+	ck_assert_int_eq(WEXITSTATUS(status), code);
+}
+
 /* The headless picture of the same program: the oracle for the window. */
 static void headless_picture(Canvas *c)
 {
@@ -253,9 +269,7 @@ START_TEST(window_shows_and_repaints)
 	XSync(p.dpy, False);
 	ck_assert_int_eq(wait_for_picture(&p, &want, 10000), 0);
 	close_window(&p);
-	int status = finish(&p, 10000);
-	ck_assert(WIFEXITED(status));
-	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	expect_exit(&p, 0);
 	stop(&p);
 	canvas_free(&want);
 }
@@ -280,9 +294,7 @@ START_TEST(keys_clicks_and_stdin)
 		ck_assert_str_eq(line, want[i]);
 	}
 	ck_assert_int_eq(write(p.in_fd, "7\n", 2), 2);
-	int status = finish(&p, 10000);
-	ck_assert(WIFEXITED(status));
-	ck_assert_int_eq(WEXITSTATUS(status), 7);
+	expect_exit(&p, 7);
 	stop(&p);
 }
 END_TEST
@@ -301,18 +313,12 @@ START_TEST(mouse_polled_and_cleared)
 	XTestFakeButtonEvent(p.dpy, 1, True, 0);
 	XTestFakeButtonEvent(p.dpy, 1, False, 0);
 	XFlush(p.dpy);
-	char line[64];
-	ck_assert(read_line(&p, line, sizeof line, 10000));
-	ck_assert_str_eq(line, "click 1 70 80");
-	ck_assert(read_line(&p, line, sizeof line, 10000));
-	ck_assert_str_eq(line, "cleared 0 -1 -1");
+	expect_line(&p, "click 1 70 80");
+	expect_line(&p, "cleared 0 -1 -1");
 	XTestFakeMotionEvent(p.dpy, DefaultScreen(p.dpy), 120, 30, 0);
 	XFlush(p.dpy);
-	ck_assert(read_line(&p, line, sizeof line, 10000));
-	ck_assert_str_eq(line, "moved 120 30");
-	int status = finish(&p, 10000);
-	ck_assert(WIFEXITED(status));
-	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	expect_line(&p, "moved 120 30");
+	expect_exit(&p, 0);
 	stop(&p);
 }
 END_TEST
@@ -331,21 +337,16 @@ START_TEST(pages_in_the_window)
 	canvas_fill_rect(&page1, (Rect){10, 10, 310, 190}, 0x00aa00);
 	Prog p = {0};
 	start(&p, "pages");
-	char line[64];
-	ck_assert(read_line(&p, line, sizeof line, 10000));
-	ck_assert_str_eq(line, "hidden");
+	expect_line(&p, "hidden");
 	ck_assert_int_eq(wait_for_picture(&p, &scene, 10000), 0);
 	sleep_ms(200); /* the window thread's presents go on: still the visual page */
 	ck_assert_int_eq(differences(&p, &scene), 0);
 	ck_assert_int_eq(write(p.in_fd, "\n", 1), 1);
-	ck_assert(read_line(&p, line, sizeof line, 10000));
-	ck_assert_str_eq(line, "shown");
+	expect_line(&p, "shown");
 	ck_assert_int_eq(wait_for_picture(&p, &page1, 10000), 0);
 	close(p.in_fd);
 	p.in_fd = -1;
-	int status = finish(&p, 10000);
-	ck_assert(WIFEXITED(status));
-	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	expect_exit(&p, 0);
 	stop(&p);
 	canvas_free(&page1);
 	canvas_free(&scene);
@@ -358,9 +359,7 @@ START_TEST(close_while_in_getch)
 	Prog p = {0};
 	start(&p, "getch");
 	close_window(&p);
-	int status = finish(&p, 10000);
-	ck_assert(WIFEXITED(status));
-	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	expect_exit(&p, 0);
 	stop(&p);
 }
 END_TEST
@@ -394,9 +393,7 @@ START_TEST(destroyed_by_another_client)
 	ck_assert_int_eq(wait_for_picture(&p, &want, 10000), 0);
 	XDestroyWindow(p.dpy, p.win);
 	XSync(p.dpy, False);
-	int status = finish(&p, 10000);
-	ck_assert(WIFEXITED(status));
-	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	expect_exit(&p, 0);
 	stop(&p);
 	canvas_free(&want);
 }
@@ -407,9 +404,7 @@ START_TEST(no_wait_exits_normally)
 {
 	Prog p = {0};
 	start(&p, "nowait");
-	int status = finish(&p, 10000);
-	ck_assert(WIFEXITED(status));
-	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	expect_exit(&p, 0);
 	stop(&p);
 }
 END_TEST
@@ -517,9 +512,7 @@ START_TEST(frames_drawn_while_presenting)
 	ck_assert_int_eq(wait_for_picture(&p, &want, 10000), 0);
 	close(p.in_fd);
 	p.in_fd = -1;
-	int status = finish(&p, 10000);
-	ck_assert(WIFEXITED(status));
-	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	expect_exit(&p, 0);
 	stop(&p);
 	canvas_free(&want);
 }
@@ -547,9 +540,7 @@ START_TEST(store_racing_a_present_is_shown)
 	ck_assert_msg(diff == 0, "the window after delay(0): %ld pixels differ", diff);
 	close(p.in_fd);
 	p.in_fd = -1;
-	int status = finish(&p, 10000);
-	ck_assert(WIFEXITED(status));
-	ck_assert_int_eq(WEXITSTATUS(status), 0);
+	expect_exit(&p, 0);
 	stop(&p);
 	canvas_free(&want);
 }
