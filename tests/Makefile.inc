@@ -286,7 +286,8 @@ BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput
 	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles \
 	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen tests/bgi/walker \
 	tests/bgi/thickarcs tests/bgi/smiley tests/bgi/bresenham tests/bgi/traffic tests/bgi/koch \
-	tests/bgi/hilbert tests/bgi/midcircle
+	tests/bgi/hilbert tests/bgi/midcircle \
+	tests/bgi/dda tests/bgi/cohen tests/bgi/transform tests/bgi/bezier
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -314,6 +315,33 @@ TESTS += tests/test_bgi_labs
 tests_test_bgi_labs_SOURCES = tests/test_bgi_labs.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_labs_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_labs_LDADD = $(TEST_LIBS)
+## Geometry labs (a float DDA, Cohen-Sutherland with outcodes, a C++ triangle's
+## transformations, a Bezier curve), against exact arithmetic, the core and the curve.
+check_PROGRAMS += tests/test_bgi_geometry
+TESTS += tests/test_bgi_geometry
+tests_test_bgi_geometry_SOURCES = tests/test_bgi_geometry.c tests/bgirun.h tests/bgirun.c
+tests_test_bgi_geometry_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
+tests_test_bgi_geometry_LDADD = $(TEST_LIBS)
+tests_bgi_dda_SOURCES = tests/bgi/dda.c
+tests_bgi_dda_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_dda_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_dda_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_dda_LDADD = $(BGI_LDADD)
+tests_bgi_cohen_SOURCES = tests/bgi/cohen.c
+tests_bgi_cohen_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_cohen_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_cohen_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_cohen_LDADD = $(BGI_LDADD)
+tests_bgi_transform_SOURCES = tests/bgi/transform.cc
+tests_bgi_transform_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_transform_CXXFLAGS = $(SAN_CFLAGS)
+tests_bgi_transform_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_transform_LDADD = $(BGI_LDADD)
+tests_bgi_bezier_SOURCES = tests/bgi/bezier.c
+tests_bgi_bezier_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_bezier_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_bezier_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_bezier_LDADD = $(BGI_LDADD)
 tests_bgi_bresenham_SOURCES = tests/bgi/bresenham.c
 tests_bgi_bresenham_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_bresenham_CFLAGS = $(BGI_CFLAGS)
