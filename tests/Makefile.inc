@@ -287,7 +287,7 @@ BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput
 	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen tests/bgi/walker \
 	tests/bgi/thickarcs tests/bgi/smiley tests/bgi/bresenham tests/bgi/traffic tests/bgi/koch \
 	tests/bgi/hilbert tests/bgi/midcircle \
-	tests/bgi/dda tests/bgi/cohen tests/bgi/transform tests/bgi/bezier
+	tests/bgi/dda tests/bgi/cohen tests/bgi/transform tests/bgi/bezier tests/bgi/analog tests/bgi/rain tests/bgi/solar
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -305,7 +305,7 @@ TESTS += tests/test_bgi_anim tests/test_bgi_arcs
 ## The effects of the calls the other suites only call (fillellipse, sound).
 check_PROGRAMS += tests/test_bgi_effects
 TESTS += tests/test_bgi_effects
-tests_test_bgi_effects_SOURCES = tests/test_bgi_effects.c tests/bgirun.h tests/bgirun.c
+tests_test_bgi_effects_SOURCES = tests/test_bgi_effects.c tests/bgioracle.h tests/bgioracle.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_effects_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_effects_LDADD = $(TEST_LIBS)
 ## Lab programs of the kinds courses hand out (Bresenham, a midpoint circle, a traffic
@@ -342,6 +342,28 @@ tests_bgi_bezier_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_bezier_CFLAGS = $(BGI_CFLAGS)
 tests_bgi_bezier_LDFLAGS = $(GFX_PROG_LINK)
 tests_bgi_bezier_LDADD = $(BGI_LDADD)
+## Animated scenes (an analog clock, a man in the rain, a solar system), their
+## last frames computed from what they must show.
+check_PROGRAMS += tests/test_bgi_scenes
+TESTS += tests/test_bgi_scenes
+tests_test_bgi_scenes_SOURCES = tests/test_bgi_scenes.c tests/bgioracle.h tests/bgioracle.c tests/bgirun.h tests/bgirun.c
+tests_test_bgi_scenes_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
+tests_test_bgi_scenes_LDADD = $(TEST_LIBS)
+tests_bgi_analog_SOURCES = tests/bgi/analog.c
+tests_bgi_analog_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_analog_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_analog_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_analog_LDADD = $(BGI_LDADD)
+tests_bgi_rain_SOURCES = tests/bgi/rain.c
+tests_bgi_rain_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_rain_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_rain_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_rain_LDADD = $(BGI_LDADD)
+tests_bgi_solar_SOURCES = tests/bgi/solar.c
+tests_bgi_solar_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_solar_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_solar_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_solar_LDADD = $(BGI_LDADD)
 tests_bgi_bresenham_SOURCES = tests/bgi/bresenham.c
 tests_bgi_bresenham_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_bresenham_CFLAGS = $(BGI_CFLAGS)
