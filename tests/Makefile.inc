@@ -287,7 +287,9 @@ BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput
 	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen tests/bgi/walker \
 	tests/bgi/thickarcs tests/bgi/smiley tests/bgi/bresenham tests/bgi/traffic tests/bgi/koch \
 	tests/bgi/hilbert tests/bgi/midcircle \
-	tests/bgi/dda tests/bgi/cohen tests/bgi/transform tests/bgi/bezier tests/bgi/analog tests/bgi/rain tests/bgi/solar
+	tests/bgi/dda tests/bgi/cohen tests/bgi/transform tests/bgi/bezier tests/bgi/analog tests/bgi/rain tests/bgi/solar \
+	tests/bgi/barchart tests/bgi/boundary tests/bgi/flood8 tests/bgi/midellipse tests/bgi/flag tests/bgi/hut \
+	tests/bgi/chess tests/bgi/sine tests/bgi/sierpinski tests/bgi/concentric tests/bgi/olympic tests/bgi/car tests/bgi/bounce
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -364,6 +366,78 @@ tests_bgi_solar_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_solar_CFLAGS = $(BGI_CFLAGS)
 tests_bgi_solar_LDFLAGS = $(GFX_PROG_LINK)
 tests_bgi_solar_LDADD = $(BGI_LDADD)
+## Still pictures of first labs (bar3d charts, recursive fills, a float midpoint
+## ellipse, a flag, a hut, a chessboard, waves, Sierpinski, circles, rings).
+check_PROGRAMS += tests/test_bgi_drawings
+TESTS += tests/test_bgi_drawings
+tests_test_bgi_drawings_SOURCES = tests/test_bgi_drawings.c tests/bgioracle.h tests/bgioracle.c tests/bgirun.h tests/bgirun.c
+tests_test_bgi_drawings_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
+tests_test_bgi_drawings_LDADD = $(TEST_LIBS)
+tests_bgi_barchart_SOURCES = tests/bgi/barchart.c
+tests_bgi_barchart_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_barchart_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_barchart_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_barchart_LDADD = $(BGI_LDADD)
+tests_bgi_boundary_SOURCES = tests/bgi/boundary.c
+tests_bgi_boundary_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_boundary_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_boundary_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_boundary_LDADD = $(BGI_LDADD)
+tests_bgi_flood8_SOURCES = tests/bgi/flood8.c
+tests_bgi_flood8_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_flood8_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_flood8_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_flood8_LDADD = $(BGI_LDADD)
+tests_bgi_midellipse_SOURCES = tests/bgi/midellipse.c
+tests_bgi_midellipse_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_midellipse_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_midellipse_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_midellipse_LDADD = $(BGI_LDADD)
+tests_bgi_flag_SOURCES = tests/bgi/flag.c
+tests_bgi_flag_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_flag_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_flag_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_flag_LDADD = $(BGI_LDADD)
+tests_bgi_hut_SOURCES = tests/bgi/hut.c
+tests_bgi_hut_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_hut_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_hut_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_hut_LDADD = $(BGI_LDADD)
+tests_bgi_chess_SOURCES = tests/bgi/chess.c
+tests_bgi_chess_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_chess_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_chess_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_chess_LDADD = $(BGI_LDADD)
+tests_bgi_sine_SOURCES = tests/bgi/sine.c
+tests_bgi_sine_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_sine_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_sine_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_sine_LDADD = $(BGI_LDADD)
+tests_bgi_sierpinski_SOURCES = tests/bgi/sierpinski.c
+tests_bgi_sierpinski_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_sierpinski_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_sierpinski_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_sierpinski_LDADD = $(BGI_LDADD)
+tests_bgi_concentric_SOURCES = tests/bgi/concentric.c
+tests_bgi_concentric_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_concentric_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_concentric_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_concentric_LDADD = $(BGI_LDADD)
+tests_bgi_olympic_SOURCES = tests/bgi/olympic.c
+tests_bgi_olympic_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_olympic_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_olympic_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_olympic_LDADD = $(BGI_LDADD)
+tests_bgi_car_SOURCES = tests/bgi/car.c
+tests_bgi_car_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_car_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_car_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_car_LDADD = $(BGI_LDADD)
+tests_bgi_bounce_SOURCES = tests/bgi/bounce.c
+tests_bgi_bounce_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_bounce_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_bounce_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_bounce_LDADD = $(BGI_LDADD)
 tests_bgi_bresenham_SOURCES = tests/bgi/bresenham.c
 tests_bgi_bresenham_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_bresenham_CFLAGS = $(BGI_CFLAGS)

@@ -5,7 +5,8 @@
  * show: an analog clock's dial and hands at the time it printed (a time
  * of the run), a man walking in the rain (the drops from rand's own
  * sequence, the umbrella's fill the core's), and a solar system's planets
- * on their elliptical orbits.
+ * on their elliptical orbits; a car driven across the screen and a ball
+ * bouncing in a box, their last frames.
  */
 
 #include <math.h>
@@ -146,6 +147,56 @@ START_TEST(test_solar_system)
 }
 END_TEST
 
+/* The car's last frame at x = 400: the ground, the body's outline, the wheels filled DARKGRAY up to their WHITE rims. */
+START_TEST(test_moving_car)
+{
+	Run r;
+	run("car", &(RunOpts){0}, &r);
+	ck_assert(r.have_pic);
+	Canvas want;
+	ck_assert(canvas_new(&want, 640, 480));
+	line_draw(&want, 0, 331, 639, 331, ega[2]);
+	static const int body[][2] = {{0, 300}, {200, 300}, {200, 260}, {150, 260}, {120, 220},
+	                              {60, 220},  {30, 260},  {0, 260},   {0, 300}};
+	for (int i = 0; i < 8; i++)
+		line_draw(&want, 400 + body[i][0], body[i][1], 400 + body[i + 1][0], body[i + 1][1], ega[12]);
+	circle_draw(&want, 450, 310, 20, ega[15]);
+	circle_draw(&want, 550, 310, 20, ega[15]);
+	ck_assert_int_eq(fill_boundary(&want, 450, 310, ega[8], ega[15], FILL_4, NULL), FILL_OK);
+	ck_assert_int_eq(fill_boundary(&want, 550, 310, ega[8], ega[15], FILL_4, NULL), FILL_OK);
+	ck_assert(same(&r.pic, &want, true));
+	canvas_free(&want);
+	run_done(&r);
+}
+END_TEST
+
+/* The ball's 150th frame: its centre after 149 moves, reflected at the box's walls as the program reflects it. */
+START_TEST(test_bouncing_ball)
+{
+	int x = 100, y = 100, dx = 6, dy = 4;
+	for (int i = 0; i < 149; i++) {
+		x += dx;
+		y += dy;
+		if (x - 20 <= 20 || x + 20 >= 620)
+			dx = -dx;
+		if (y - 20 <= 20 || y + 20 >= 460)
+			dy = -dy;
+	}
+	ck_assert(dx < 0 || dy < 0); /* it has bounced */
+	Run r;
+	run("bounce", &(RunOpts){0}, &r);
+	ck_assert(r.have_pic);
+	Canvas want;
+	ck_assert(canvas_new(&want, 640, 480));
+	oracle_rectangle(&want, 20, 20, 620, 460, ega[15]);
+	circle_draw(&want, x, y, 20, ega[14]);
+	ck_assert_int_eq(fill_boundary(&want, x, y, ega[4], ega[14], FILL_4, NULL), FILL_OK);
+	ck_assert(same(&r.pic, &want, true));
+	canvas_free(&want);
+	run_done(&r);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("bgi scenes");
@@ -153,6 +204,8 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_analog_clock);
 	tcase_add_test(tc, test_man_in_the_rain);
 	tcase_add_test(tc, test_solar_system);
+	tcase_add_test(tc, test_moving_car);
+	tcase_add_test(tc, test_bouncing_ball);
 	suite_add_tcase(s, tc);
 	return s;
 }
