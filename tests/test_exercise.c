@@ -509,6 +509,121 @@ START_TEST(dda_tie_either_way)
 }
 END_TEST
 
+/*
+ * The midpoint circle with the other rule at p = 0, "p <= 0: E", written
+ * as a student would: every row right, the p = 0 rows as ties, for every
+ * radius a task can have (10-20 rows) whose walk meets a p = 0; and that
+ * walk has as many rows as the key (none missing, none extra).
+ */
+START_TEST(circle_tie_either_way)
+{
+	int radii_with_tie = 0;
+	for (int r = 1; r <= 100; r++) {
+		ExerciseTask t = {.algo = EXERCISE_CIRCLE, .r = r};
+		Trace *key = exercise_key(&t);
+		REQUIRE(key);
+		int64_t n = trace_rows(key);
+		ExerciseMarker *m = exercise_marker_new(&t);
+		REQUIRE(m);
+		int x = 0, y = r, p = 1 - r, ties = 0, k = 0;
+		for (; x < y && n >= EXERCISE_MIN_ROWS && n <= EXERCISE_MAX_ROWS; k++) {
+			bool tie = p == 0, southeast = p > 0;
+			int pk = p;
+			x++;
+			y -= southeast;
+			p += 2 * x + 1 - (southeast ? 2 * y : 0);
+			int v[6] = {k, pk, x, y, 2 * x, 2 * y};
+			char cells[6][24];
+			const char *texts[6];
+			for (int i = 0; i < 6; i++) {
+				snprintf(cells[i], sizeof cells[i], "%d", v[i]);
+				texts[i] = cells[i];
+			}
+			Mark mk;
+			REQUIRE(exercise_mark(m, texts, &mk));
+			ck_assert_msg(mk.verdict == (tie ? MARK_RIGHT_TIE : MARK_RIGHT), "r %d row %d: %d", r,
+			              k, mk.verdict);
+			ties += tie;
+		}
+		if (ties) {
+			ck_assert_msg(k == n, "r %d: the other walk has %d rows, the key %lld", r, k,
+			              (long long)n);
+			radii_with_tie++;
+		}
+		trace_free(key);
+		exercise_marker_free(m);
+	}
+	ck_assert_int_ge(radii_with_tie, 5);
+}
+END_TEST
+
+/* A p = 0 row taken neither way, or with a wrong pixel, is wrong. */
+START_TEST(circle_tie_only_the_two)
+{
+	ExerciseTask t = {.algo = EXERCISE_CIRCLE, .r = 10};
+	ExerciseMarker *m = exercise_marker_new(&t);
+	REQUIRE(m);
+	Mark mk;
+	/* r = 10: p = -9, -6, -1, 6: no tie; row 0 with y 9 (SE at p < 0) is wrong. */
+	const char *row0[6] = {"0", "-9", "1", "9", "2", "18"};
+	REQUIRE(exercise_mark(m, row0, &mk));
+	ck_assert_int_eq(mk.verdict, MARK_WRONG);
+	ck_assert(!mk.tie);
+	ck_assert_uint_eq(mk.col, 3);
+	exercise_marker_free(m);
+}
+END_TEST
+
+/* Outcodes are four bits: 0101 right, 101 and 00101 wrong, and said to be short or long. */
+START_TEST(outcodes_four_bits)
+{
+	ExerciseTask t;
+	exercise_generate(EXERCISE_COHEN_SUTHERLAND, 1, &t);
+	Trace *key = exercise_key(&t);
+	REQUIRE(key);
+	static const struct {
+		const char *code0;
+		MarkVerdict verdict;
+		bool not_four_bits;
+	} cases[] = {
+		{"1001", MARK_RIGHT, false},  {" 1001 ", MARK_RIGHT, false},
+		{"1000", MARK_WRONG, false},  {"1001.0", MARK_WRONG, true},
+		{"01001", MARK_WRONG, true},  {"9", MARK_WRONG, true},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		ExerciseMarker *m = exercise_marker_new(&t);
+		REQUIRE(m);
+		Row row;
+		key_row(key, 0, &row); /* iter 1: code0 1001, code1 0100, and 0000 */
+		row.texts[3] = cases[i].code0;
+		Mark mk;
+		REQUIRE(exercise_mark(m, row.texts, &mk));
+		ck_assert_msg(mk.verdict == cases[i].verdict && mk.not_four_bits == cases[i].not_four_bits,
+		              "code0 '%s': verdict %d, not four bits %d", cases[i].code0, mk.verdict,
+		              mk.not_four_bits);
+		exercise_marker_free(m);
+	}
+	/* The row of iteration 2: code0 0001, which the number 1 (or 001) is not. */
+	const char *shorts[] = {"1", "001", "0001"};
+	for (size_t i = 0; i < 3; i++) {
+		ExerciseMarker *m = exercise_marker_new(&t);
+		REQUIRE(m);
+		Row row;
+		Mark mk;
+		key_row(key, 0, &row);
+		REQUIRE(exercise_mark(m, row.texts, &mk));
+		key_row(key, 1, &row);
+		ck_assert_str_eq(row.c[3].text, "0001");
+		row.texts[3] = shorts[i];
+		REQUIRE(exercise_mark(m, row.texts, &mk));
+		ck_assert_int_eq(mk.verdict, i == 2 ? MARK_RIGHT : MARK_WRONG);
+		ck_assert(mk.not_four_bits == (i < 2));
+		exercise_marker_free(m);
+	}
+	trace_free(key);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("exercise");
@@ -525,6 +640,9 @@ Suite *make_suite(void)
 	tcase_add_test(k, bresenham_tie_either_way);
 	tcase_add_test(k, bresenham_missing_row_follows_key);
 	tcase_add_test(k, dda_tie_either_way);
+	tcase_add_test(k, circle_tie_either_way);
+	tcase_add_test(k, circle_tie_only_the_two);
+	tcase_add_test(k, outcodes_four_bits);
 	suite_add_tcase(s, k);
 	return s;
 }

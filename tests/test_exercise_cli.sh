@@ -80,6 +80,24 @@ if marks 1 "$tmp/dbad.csv" dda 3 "a DDA pixel two off, a real one decimal"; then
 	has "^$tmp/dbad.csv:3: row k = 1: wrong: x is 37.4, the key has 37.416666666667$" "the real named"
 fi
 
+# The midpoint circle, seed 1: r = 14, p = 0 at k = 7.  A student's "p <= 0: E"
+# takes (8, 12) there and goes on from it (p = 17, then SE to (9, 11) ...).
+"$CGLAB" --exercise circle --seed 1 --key >"$tmp/c.csv"
+awk -F, 'BEGIN { OFS = "," }
+	NR == 1 { print; next }
+	NR == 2 { x = 0; y = 14; p = 1 - y }
+	{ pk = p; x++; if (p > 0) y--; p += 2 * x + 1 - (pk > 0 ? 2 * y : 0); print NR - 2, pk, x, y, 2 * x, 2 * y }' \
+	"$tmp/c.csv" >"$tmp/ctie.csv"
+check "the circle's other tie rule differs from the key" '! cmp -s "$tmp/ctie.csv" "$tmp/c.csv"'
+if marks 0 "$tmp/ctie.csv" circle 1 "a circle's p = 0 taken E"; then
+	has "^$tmp/ctie.csv:9: row k = 7: right, the tie taken the other way$" "the circle's tie named"
+	has "10 of 10 rows right (1 with a tie" "every row of the circle's other rule right"
+fi
+sed -e '9s/^7,0,8,11,16,22$/7,0,8,10,16,20/' "$tmp/c.csv" >"$tmp/cbad.csv"
+if marks 1 "$tmp/cbad.csv" circle 1 "a circle's p = 0 row with neither candidate"; then
+	has "^$tmp/cbad.csv:9: row k = 7: wrong: y is 10, the key has 11 (a tie: or 12)$" "the circle's tie offered"
+fi
+
 # Malformed rows, each named with its line, and missing rows named; nothing scored silently.
 {
 	echo "k,p,x,y"
@@ -136,6 +154,13 @@ if marks 2 "$tmp/cs-bad.csv" cohen-sutherland 1 "cohen-sutherland: wrong, malfor
 	has "^$tmp/cs-bad.csv:3: row iter = 2: wrong: code0 is 1000, the key has 0001$" "the wrong outcode named"
 	has "^$tmp/cs-bad.csv:4: row iter = 3: wrong: p0 is (18, 8.92), the key has (18, 8.88888888888889)$" "the endpoint past 0.01 named"
 	has "^$tmp/cs-bad.csv: 0 of 3 rows right, 2 wrong, 1 missing, 1 malformed$" "cohen-sutherland: the summary"
+fi
+
+# An outcode is four bits: iteration 2's code0 0001 written 1 (a spreadsheet
+# drops the 0s) is wrong, and the message says why.
+sed -e '4s/,0001,0100,/,1,0100,/' "$tmp/cs.csv" >"$tmp/cs-bits.csv"
+if marks 1 "$tmp/cs-bits.csv" cohen-sutherland 1 "cohen-sutherland: an outcode of one digit"; then
+	has "^$tmp/cs-bits.csv:4: row iter = 2: wrong: code0 is 1, the key has 0001 (an outcode is four bits, TBRL)$" "the short outcode named"
 fi
 
 # Koch, seed 2: depth 3 on 27; the total length at depth 3 is 64 (the key's

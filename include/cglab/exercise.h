@@ -48,7 +48,11 @@
  * within EXERCISE_TOLERANCE.  A tie accepts either pixel: Bresenham's
  * p_k = 0 either candidate (and the rows after follow the student's
  * choice: a walk that takes ties the other way, "p > 0 steps
- * diagonally", is right throughout), the DDA's .5 either rounding.
+ * diagonally", is right throughout), the DDA's .5 either rounding, the
+ * midpoint circle's p_k = 0 E or SE (the rows after on the student's
+ * walk: "p <= 0: E" is right throughout).  A Cohen-Sutherland outcode
+ * (code0, code1, and) is four bits TBRL and is compared as four bits:
+ * "101" is not "0101" (Mark.not_four_bits says so).
  */
 
 #include <stdbool.h>
@@ -123,6 +127,7 @@ typedef struct {
 	TraceCell expected[TRACE_MAX_COLS]; /* the row the rule gives here */
 	bool tie;                         /* the step is a tie ... */
 	TraceCell other[TRACE_MAX_COLS];  /* ... and this row is right too */
+	bool not_four_bits;               /* MARK_WRONG at an outcode not written as four bits */
 } Mark;
 
 typedef struct ExerciseMarker ExerciseMarker;

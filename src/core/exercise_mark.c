@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cglab/exercise.h"
+#include "cglab/trace_circle.h"
 #include "cglab/trace_line.h"
 
 /*
@@ -22,11 +23,24 @@ typedef struct {
 	int64_t a, b, p;
 } Walk;
 
+/*
+ * The midpoint circle's walk as the student took it: the point (x, y)
+ * reached and p_k.  p_k = 0 is no tie of the geometry (the integer p_0 =
+ * 1 - r is 5/4 - r rounded, so the midpoint lies 1/4 outside), but it is
+ * one of the rule: textbooks write "p < 0: E" and "p <= 0: E" both, so a
+ * student taking E there goes on from E with the p < 0 update.  (The
+ * Bresenham circle's d_k is odd, never 0: no tie.)
+ */
+typedef struct {
+	int64_t x, y, p;
+} CircleWalk;
+
 struct ExerciseMarker {
 	ExerciseTask task;
 	Trace *key;
 	int64_t k; /* the next row to mark */
 	Walk walk;
+	CircleWalk circle;
 };
 
 ExerciseMarker *exercise_marker_new(const ExerciseTask *t)
@@ -47,6 +61,8 @@ ExerciseMarker *exercise_marker_new(const ExerciseTask *t)
 		w->b = w->line.b0;
 		w->p = 2 * w->line.dy - w->line.dx;
 	}
+	if (t->algo == EXERCISE_CIRCLE)
+		m->circle = (CircleWalk){0, t->r, 1 - (int64_t)t->r};
 	return m;
 }
 
@@ -184,11 +200,80 @@ static void dda_other(const ExerciseTask *t, int64_t k, Mark *out, size_t ncols)
 	cell_int(minor, strtoll(minor->text, NULL, 10) - 1);
 }
 
-static bool row_matches(const TraceCell *key, const char *const *cells, size_t ncols,
-                        size_t *first_wrong)
+/*
+ * The midpoint circle's row k from its walk: "k,p,x,y,2x,2y", the point
+ * the rule takes; at p_k = 0 the other one too.  Once the walk has passed
+ * the diagonal (x >= y) it has no row k: the key's stands (no task's
+ * radius has a walk that ends on another row for a tie taken the other
+ * way: only r = 6 does, of the radii 1..100).
+ */
+static bool circle_rows(const CircleWalk *w, Trace *key, int64_t k, Mark *out)
+{
+	if (w->x >= w->y)
+		return trace_row(key, k, out->expected);
+	TraceCell *rows[2] = {out->expected, out->other};
+	int64_t y[2] = {w->p >= 0 ? w->y - 1 : w->y, w->p >= 0 ? w->y : w->y - 1};
+	for (int i = 0; i < 2; i++) {
+		cell_int(&rows[i][0], k);
+		cell_int(&rows[i][1], w->p);
+		cell_int(&rows[i][2], w->x + 1);
+		cell_int(&rows[i][3], y[i]);
+		cell_int(&rows[i][4], 2 * (w->x + 1));
+		cell_int(&rows[i][5], 2 * y[i]);
+	}
+	out->tie = w->p == 0;
+	return true;
+}
+
+/* The circle's step as the student took it: SE (y - 1) or E, p updated by the rule. */
+static void circle_advance(CircleWalk *w, bool southeast)
+{
+	if (w->x >= w->y)
+		return;
+	w->x++;
+	w->y -= southeast;
+	w->p += 2 * w->x + 1 - (southeast ? 2 * w->y : 0);
+}
+
+/*
+ * Whether column col of algorithm a's table is a Cohen-Sutherland
+ * outcode (code0, code1, and): four bits TBRL, compared as four bits, so
+ * that 101 is not 0101 (a code of three bits is a slip: a bit left out,
+ * or the leading 0 of "0101" lost to a spreadsheet; either way not the
+ * code asked for).
+ */
+static bool is_outcode(ExerciseAlgo a, size_t col)
+{
+	return a == EXERCISE_COHEN_SUTHERLAND && col >= 3 && col <= 5;
+}
+
+/* The answer read as four bits: exactly four characters 0 or 1, blanks around them aside. */
+static bool four_bits(const char *s, char bits[5])
+{
+	while (isspace((unsigned char)*s))
+		s++;
+	size_t n = 0;
+	for (; (*s == '0' || *s == '1') && n < 4; s++)
+		bits[n++] = *s;
+	bits[n] = 0;
+	while (isspace((unsigned char)*s))
+		s++;
+	return n == 4 && !*s;
+}
+
+static bool cell_right(ExerciseAlgo a, size_t col, const TraceCell *key, const char *answer)
+{
+	char bits[5];
+	if (is_outcode(a, col))
+		return four_bits(answer, bits) && !strcmp(bits, key->text);
+	return exercise_cell_matches(key, answer);
+}
+
+static bool row_matches(ExerciseAlgo a, const TraceCell *key, const char *const *cells,
+                        size_t ncols, size_t *first_wrong)
 {
 	for (size_t i = 0; i < ncols; i++)
-		if (!exercise_cell_matches(&key[i], cells[i])) {
+		if (!cell_right(a, i, &key[i], cells[i])) {
 			if (first_wrong)
 				*first_wrong = i;
 			return false;
@@ -202,19 +287,28 @@ bool exercise_mark(ExerciseMarker *m, const char *const *cells, Mark *out)
 	memset(out, 0, sizeof *out);
 	if (m->task.algo == EXERCISE_BRESENHAM) {
 		walk_rows(&m->walk, m->k, out);
+	} else if (m->task.algo == EXERCISE_CIRCLE) {
+		if (m->k >= trace_rows(m->key) || !circle_rows(&m->circle, m->key, m->k, out))
+			return false;
 	} else {
 		if (!trace_row(m->key, m->k, out->expected))
 			return false;
 		if (m->task.algo == EXERCISE_DDA)
 			dda_other(&m->task, m->k, out, ncols);
 	}
+	ExerciseAlgo a = m->task.algo;
 	out->verdict = MARK_WRONG;
-	if (cells && row_matches(out->expected, cells, ncols, &out->col))
+	if (cells && row_matches(a, out->expected, cells, ncols, &out->col))
 		out->verdict = MARK_RIGHT;
-	else if (cells && out->tie && row_matches(out->other, cells, ncols, NULL))
+	else if (cells && out->tie && row_matches(a, out->other, cells, ncols, NULL))
 		out->verdict = MARK_RIGHT_TIE;
-	if (m->task.algo == EXERCISE_BRESENHAM)
+	char bits[5];
+	out->not_four_bits = out->verdict == MARK_WRONG && cells && is_outcode(a, out->col) &&
+	                     !four_bits(cells[out->col], bits);
+	if (a == EXERCISE_BRESENHAM)
 		walk_advance(&m->walk, (m->walk.p >= 0) != (out->verdict == MARK_RIGHT_TIE));
+	if (a == EXERCISE_CIRCLE)
+		circle_advance(&m->circle, (m->circle.p >= 0) != (out->verdict == MARK_RIGHT_TIE));
 	m->k++;
 	return true;
 }
