@@ -517,66 +517,54 @@ START_TEST(polygon_step_zoomed)
 }
 END_TEST
 
-/*
- * A polygon's stepping table is --trace sutherland-hodgman's for the same
- * window and vertices, the same code: the lab's exported CSV equals
- * trace_write of trace_sutherland_hodgman, row for row.
- */
+/* The triangle the table tests draw: its clicks in the window, and its vertices in the world (origin (OX, OY), y up). */
+#define TRIANGLE_CLICKS "click 1 60 100\nclick 1 340 120\nclick 1 200 400\n"
+static const PointF triangle[3] = {{60 - OX, OY - 100}, {340 - OX, OY - 120}, {200 - OX, OY - 400}};
+
+/* What --trace writes of t as CSV with the default limits; the caller frees it. */
+static char *written_csv(Trace *t)
+{
+	FILE *f = tmpfile();
+	ck_assert(t && f && trace_write(f, t, TRACE_CSV, &(TraceLimits){TRACE_DEFAULT_MAX_ROWS, NULL, NULL}, NULL) == TRACE_WRITTEN);
+	return test_read_stream(f, NULL); /* which closes f */
+}
+
 /*
  * Hearn & Baker's order (key 6): the lab's table is --trace's in that order,
  * its rows from the left edge, its title naming the order.
  */
 START_TEST(polygon_table_in_chosen_order)
 {
-	char cwd[4096];
-	const char *tmp = getenv("TMPDIR");
-	ck_assert(tmp && getcwd(cwd, sizeof cwd) && chdir(tmp) == 0);
-	Canvas c;
-	App *a = lab_run("clipping", "key Delete\nkey 6\nkey g\nclick 1 60 100\nclick 1 340 120\n"
-	                             "click 1 200 400\nkey Return\nkey ctrl+e", &c);
-	char *got = test_read_file("cglab-clipping-1.csv", NULL);
-	PointF poly[3] = {{60 - OX, OY - 100}, {340 - OX, OY - 120}, {200 - OX, OY - 400}};
-	Trace *t = trace_sutherland_hodgman_order((ClipRect){-100, -80, 100, 80}, CLIP_SH_LRBT, poly, 3);
-	FILE *f = tmpfile();
-	ck_assert(t && f && trace_write(f, t, TRACE_CSV, &(TraceLimits){TRACE_DEFAULT_MAX_ROWS, NULL, NULL}, NULL) == TRACE_WRITTEN);
-	char *want = test_read_stream(f, NULL);
-	ck_assert(got && want);
+	static char got[1 << 16];
+	lab_table_csv("clipping", "key Delete\nkey 6\nkey g\n" TRIANGLE_CLICKS "key Return", got, sizeof got);
+	Trace *t = trace_sutherland_hodgman_order((ClipRect){-100, -80, 100, 80}, CLIP_SH_LRBT, triangle, 3);
+	char *want = written_csv(t);
+	ck_assert(want);
 	ck_assert_str_eq(got, want);
 	ck_assert_msg(strstr(got, "\n1,left x = xmin,") && strstr(got, "\n2,right x = xmax,") &&
 	              strstr(got, "\n3,bottom y = ymin,") && strstr(got, "\n4,top y = ymax,"), "%s", got);
 	ck_assert_msg(strstr(t->title, "(left, right, bottom, top)"), "%s", t->title);
 	trace_free(t);
-	free(got);
 	free(want);
-	ck_assert(remove("cglab-clipping-1.csv") == 0 && chdir(cwd) == 0);
-	canvas_free(&c);
-	app_free(a);
 }
 END_TEST
 
+/*
+ * A polygon's stepping table is --trace sutherland-hodgman's for the same
+ * window and vertices, the same code: the lab's exported CSV equals
+ * trace_write of trace_sutherland_hodgman, row for row.
+ */
 START_TEST(polygon_table_is_the_trace)
 {
-	char cwd[4096];
-	const char *tmp = getenv("TMPDIR");
-	ck_assert(tmp && getcwd(cwd, sizeof cwd) && chdir(tmp) == 0);
-	Canvas c;
-	App *a = lab_run("clipping", "key Delete\nkey g\nclick 1 60 100\nclick 1 340 120\n"
-	                             "click 1 200 400\nkey Return\nkey ctrl+e", &c);
-	char *got = test_read_file("cglab-clipping-1.csv", NULL);
-	PointF poly[3] = {{60 - OX, OY - 100}, {340 - OX, OY - 120}, {200 - OX, OY - 400}};
-	Trace *t = trace_sutherland_hodgman((ClipRect){-100, -80, 100, 80}, poly, 3);
-	FILE *f = tmpfile();
-	ck_assert(t && f && trace_write(f, t, TRACE_CSV, &(TraceLimits){TRACE_DEFAULT_MAX_ROWS, NULL, NULL}, NULL) == TRACE_WRITTEN);
-	char *want = test_read_stream(f, NULL);
-	ck_assert(got && want);
+	static char got[1 << 16];
+	lab_table_csv("clipping", "key Delete\nkey g\n" TRIANGLE_CLICKS "key Return", got, sizeof got);
+	Trace *t = trace_sutherland_hodgman((ClipRect){-100, -80, 100, 80}, triangle, 3);
+	char *want = written_csv(t);
+	ck_assert(want);
 	ck_assert_str_eq(got, want);
 	ck_assert_msg(strstr(got, "\n1,bottom y = ymin,") && strstr(got, "\n4,left x = xmin,"), "%s", got);
 	trace_free(t);
-	free(got);
 	free(want);
-	ck_assert(remove("cglab-clipping-1.csv") == 0 && chdir(cwd) == 0);
-	canvas_free(&c);
-	app_free(a);
 }
 END_TEST
 

@@ -56,6 +56,19 @@ static void rows_of(const Grid *g, int x0, int x1, int y0, int y1, char *out)
 static RasterVertex at(double x, double y, uint32_t c) { return raster_vertex(x, y, c); }
 
 /*
+ * The line a-b alone, drawn white with s on g made fresh (its fragments
+ * added to *counter): rows_of(g, x0, x1, y0, y1) in out, which it returns.
+ */
+static const char *line_rows(const RasterState *s, Grid *g, int64_t *counter, RasterVertex a,
+			     RasterVertex b, int x0, int x1, int y0, int y1, char *out)
+{
+	RasterSink k = grid_sink(g);
+	raster_line(s, &k, counter, &a, &b, 0xffffff);
+	rows_of(g, x0, x1, y0, y1, out);
+	return out;
+}
+
+/*
  * Points: a size-1 point is the fragment (floor x_w, floor y_w); a size s
  * point is every fragment whose centre lies in the s x s square centred on
  * (floor x_w + 1/2, floor y_w + 1/2) for odd s, on (floor(x_w + 1/2),
@@ -200,43 +213,25 @@ START_TEST(line_diamond_exit)
 	RasterState s;
 	raster_defaults(&s);
 	Grid g;
-	RasterSink k = grid_sink(&g);
 	int64_t counter = 0;
 	RasterVertex a = at(0.5, 0.5, 0), b = at(8.5, 4.5, 0);
-	raster_line(&s, &k, &counter, &a, &b, 0xffffff);
 	char rows[128];
-	rows_of(&g, 0, 8, 0, 4, rows);
-	ck_assert_str_eq(rows, ".......#.|.....##..|...##....|.##......|#........");
+	ck_assert_str_eq(line_rows(&s, &g, &counter, a, b, 0, 8, 0, 4, rows),
+			 ".......#.|.....##..|...##....|.##......|#........");
 	ck_assert_int_eq(counter, 8);
-	k = grid_sink(&g);
-	raster_line(&s, &k, &counter, &b, &a, 0xffffff);
-	rows_of(&g, 0, 8, 0, 4, rows);
-	ck_assert_str_eq(rows, ".......##|.....##..|...##....|.##......|.........");
+	ck_assert_str_eq(line_rows(&s, &g, &counter, b, a, 0, 8, 0, 4, rows),
+			 ".......##|.....##..|...##....|.##......|.........");
 	/* A horizontal line along a row boundary takes the row below (slope 0); y-major ties go left. */
-	k = grid_sink(&g);
-	RasterVertex c = at(1, 2, 0), d = at(9, 2, 0);
-	raster_line(&s, &k, &counter, &c, &d, 0xffffff);
-	rows_of(&g, 0, 9, 1, 2, rows);
-	ck_assert_str_eq(rows, "..........|.########.");
-	k = grid_sink(&g);
-	RasterVertex e = at(3, 0.5, 0), f = at(3, 4.5, 0);
-	raster_line(&s, &k, &counter, &e, &f, 0xffffff);
-	rows_of(&g, 2, 3, 0, 4, rows);
-	ck_assert_str_eq(rows, "..|#.|#.|#.|#.");
+	ck_assert_str_eq(line_rows(&s, &g, &counter, at(1, 2, 0), at(9, 2, 0), 0, 9, 1, 2, rows),
+			 "..........|.########.");
+	ck_assert_str_eq(line_rows(&s, &g, &counter, at(3, 0.5, 0), at(3, 4.5, 0), 2, 3, 0, 4, rows),
+			 "..|#.|#.|#.|#.");
 	/* The end exactly on a diamond's boundary: perturbed into it, so that fragment is not drawn. */
-	k = grid_sink(&g);
 	RasterVertex h0 = at(0, 3.5, 0), h1 = at(4, 3.5, 0);
-	raster_line(&s, &k, &counter, &h0, &h1, 0xffffff);
-	rows_of(&g, 0, 4, 3, 3, rows);
-	ck_assert_str_eq(rows, "###..");
-	k = grid_sink(&g);
-	raster_line(&s, &k, &counter, &h1, &h0, 0xffffff);
-	rows_of(&g, 0, 4, 3, 3, rows);
-	ck_assert_str_eq(rows, "####.");
+	ck_assert_str_eq(line_rows(&s, &g, &counter, h0, h1, 0, 4, 3, 3, rows), "###..");
+	ck_assert_str_eq(line_rows(&s, &g, &counter, h1, h0, 0, 4, 3, 3, rows), "####.");
 	/* Off-centre: each column's fragment is the row the line crosses at the column's centre. */
-	k = grid_sink(&g);
-	RasterVertex m0 = at(0.2, 0.9, 0), m1 = at(7.9, 3.3, 0);
-	raster_line(&s, &k, &counter, &m0, &m1, 0xffffff);
+	line_rows(&s, &g, &counter, at(0.2, 0.9, 0), at(7.9, 3.3, 0), 0, 7, 0, 3, rows);
 	for (int x = 0; x < 8; x++) {
 		double yc = 0.9 + (x + 0.5 - 0.2) * (3.3 - 0.9) / (7.9 - 0.2);
 		ck_assert_msg(g.hits[(int)floor(yc)][x] == 1, "column %d", x);

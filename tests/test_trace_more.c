@@ -214,6 +214,43 @@ static void visit(void *ctx, int x, int y, size_t depth)
 	v->n++;
 }
 
+/* A random seed-fill case: the seed, and the fill it starts. */
+typedef struct {
+	int x, y;
+	bool boundary; /* to the white boundary, else a flood of the seed's colour */
+	Connectivity conn;
+} FillCase;
+
+/*
+ * Walls c: each pixel white (the boundary) with probability wall_percent,
+ * else black, or when odd_colour is set one in ten 0x123456 instead.
+ */
+static void random_walls(unsigned long long *seed, Canvas *c, int wall_percent, bool odd_colour)
+{
+	for (int i = 0; i < c->width * c->height; i++)
+		c->pixels[i] = test_range(seed, 0, 99) < wall_percent
+		                       ? 0xffffff
+		                       : odd_colour && !test_range(seed, 0, 9) ? 0x123456 : 0;
+}
+
+/* Case n's seed drawn in w x h (x first), a boundary fill for odd n, 4-connected for n % 4 < 2. */
+static FillCase fill_case(unsigned long long *seed, int w, int h, int n)
+{
+	FillCase f;
+	f.x = test_range(seed, 0, w - 1);
+	f.y = test_range(seed, 0, h - 1);
+	f.boundary = n % 2;
+	f.conn = n % 4 < 2 ? FILL_4 : FILL_8;
+	return f;
+}
+
+/* want becomes c's picture and clip (same size). */
+static void copy_picture(Canvas *want, const Canvas *c)
+{
+	memcpy(want->pixels, c->pixels, sizeof(uint32_t) * (size_t)c->width * (size_t)c->height);
+	canvas_set_clip(want, c->clip);
+}
+
 /*
  * The seed record reads back every step's pixel, depth and whole stack
  * (from the chain of parents) as the stepper had them, on random canvases.
@@ -226,15 +263,12 @@ START_TEST(seed_record_is_the_stepper)
 	canvas_new(&c, W, H);
 	static Point want[W * H], got[W * H];
 	for (int n = 0; n < 200; n++) {
-		for (int i = 0; i < W * H; i++)
-			c.pixels[i] = test_range(&seed, 0, 99) < 30 ? 0xffffff : 0;
-		int sx = test_range(&seed, 0, W - 1), sy = test_range(&seed, 0, H - 1);
-		bool boundary = n % 2;
-		Connectivity conn = n % 4 < 2 ? FILL_4 : FILL_8;
+		random_walls(&seed, &c, 30, false);
+		FillCase f = fill_case(&seed, W, H, n);
 		SeedTrace t;
 		SeedRecord r;
-		REQUIRE(seed_trace_init(&t, &c, sx, sy, 0xff0000, boundary, 0xffffff, conn));
-		REQUIRE(seed_record(&r, &c, sx, sy, 0xff0000, boundary, 0xffffff, conn));
+		REQUIRE(seed_trace_init(&t, &c, f.x, f.y, 0xff0000, f.boundary, 0xffffff, f.conn));
+		REQUIRE(seed_record(&r, &c, f.x, f.y, 0xff0000, f.boundary, 0xffffff, f.conn));
 		SeedStep s;
 		int64_t k = 0;
 		while (seed_trace_next(&t, &s)) {
@@ -267,21 +301,17 @@ START_TEST(seed_fill_steps_are_the_fills)
 	canvas_new(&want, W, H);
 	static Visits v;
 	for (int n = 0; n < 600; n++) {
-		for (int i = 0; i < W * H; i++)
-			c.pixels[i] = test_range(&seed, 0, 99) < 35 ? 0xffffff : (test_range(&seed, 0, 9) ? 0 : 0x123456);
+		random_walls(&seed, &c, 35, true);
 		canvas_set_clip(&c, n % 3 ? (Rect){0, 0, W, H} : (Rect){3, 2, W - 4, H - 3});
-		int sx = test_range(&seed, 0, W - 1), sy = test_range(&seed, 0, H - 1);
-		bool boundary = n % 2;
-		Connectivity conn = n % 4 < 2 ? FILL_4 : FILL_8;
-		memcpy(want.pixels, c.pixels, sizeof(uint32_t) * W * H);
-		canvas_set_clip(&want, c.clip);
+		FillCase f = fill_case(&seed, W, H, n);
+		copy_picture(&want, &c);
 		v.n = 0;
-		if (boundary)
-			fill_boundary_teaching(&want, sx, sy, 0xff0000, 0xffffff, conn, visit, &v, NULL);
+		if (f.boundary)
+			fill_boundary_teaching(&want, f.x, f.y, 0xff0000, 0xffffff, f.conn, visit, &v, NULL);
 		else
-			fill_flood_teaching(&want, sx, sy, 0xff0000, conn, visit, &v, NULL);
+			fill_flood_teaching(&want, f.x, f.y, 0xff0000, f.conn, visit, &v, NULL);
 		SeedTrace t;
-		REQUIRE(seed_trace_init(&t, &c, sx, sy, 0xff0000, boundary, 0xffffff, conn));
+		REQUIRE(seed_trace_init(&t, &c, f.x, f.y, 0xff0000, f.boundary, 0xffffff, f.conn));
 		SeedStep s;
 		size_t k = 0;
 		while (seed_trace_next(&t, &s)) {
@@ -293,7 +323,7 @@ START_TEST(seed_fill_steps_are_the_fills)
 		REQUIRE(k == v.n);
 		REQUIRE(memcmp(t.run.work.pixels, want.pixels, sizeof(uint32_t) * W * H) == 0);
 		/* The caller's canvas is untouched. */
-		REQUIRE(c.pixels[sy * W + sx] != 0xff0000 || v.n == 0);
+		REQUIRE(c.pixels[f.y * W + f.x] != 0xff0000 || v.n == 0);
 		seed_trace_free(&t);
 	}
 	canvas_free(&c);
@@ -314,21 +344,17 @@ START_TEST(span_fill_steps_are_the_fills)
 	canvas_new(&c, W, H);
 	canvas_new(&want, W, H);
 	for (int n = 0; n < 600; n++) {
-		for (int i = 0; i < W * H; i++)
-			c.pixels[i] = test_range(&seed, 0, 99) < 30 ? 0xffffff : 0;
+		random_walls(&seed, &c, 30, false);
 		canvas_set_clip(&c, n % 3 ? (Rect){0, 0, W, H} : (Rect){2, 3, W - 5, H - 2});
-		int sx = test_range(&seed, 0, W - 1), sy = test_range(&seed, 0, H - 1);
-		bool boundary = n % 2;
-		Connectivity conn = n % 4 < 2 ? FILL_4 : FILL_8;
-		memcpy(want.pixels, c.pixels, sizeof(uint32_t) * W * H);
-		canvas_set_clip(&want, c.clip);
+		FillCase f = fill_case(&seed, W, H, n);
+		copy_picture(&want, &c);
 		FillStats st;
-		if (boundary)
-			fill_boundary(&want, sx, sy, 0xff0000, 0xffffff, conn, &st);
+		if (f.boundary)
+			fill_boundary(&want, f.x, f.y, 0xff0000, 0xffffff, f.conn, &st);
 		else
-			fill_flood(&want, sx, sy, 0xff0000, conn, &st);
+			fill_flood(&want, f.x, f.y, 0xff0000, f.conn, &st);
 		SpanTrace t;
-		REQUIRE(span_trace_init(&t, &c, sx, sy, 0xff0000, boundary, 0xffffff, conn));
+		REQUIRE(span_trace_init(&t, &c, f.x, f.y, 0xff0000, f.boundary, 0xffffff, f.conn));
 		SpanStep s;
 		size_t pixels = 0, pushes = 0, pops = 0;
 		int64_t k = 0;
