@@ -188,7 +188,8 @@ check-variants: dist
 FUZZ_CC = clang
 FUZZ_SECONDS = 20
 FUZZ_TARGET_INPUTS = $(libcgcore_a_SOURCES) $(libcgpng_a_SOURCES) $(libcgpage_a_SOURCES) \
-	$(libcgapp_a_SOURCES) $(CHECK_JUDGE_SOURCES) $(GRAPHICS_SOURCES) $(XLIB_HELPERS)
+	$(libcgapp_a_SOURCES) $(CHECK_JUDGE_SOURCES) $(GRAPHICS_SOURCES) $(XLIB_HELPERS) \
+	fuzz/fuzz_replay.c
 fuzz:
 	$(SHELL) $(top_srcdir)/tools/fuzz.sh "$(FUZZ_CC)" "$(FUZZ_SECONDS)" "$(top_srcdir)" \
 		$(FUZZ_TARGET_INPUTS)
@@ -246,7 +247,7 @@ CLEANFILES += tests/cglab-valgrind test_check-valgrind.log valgrind-check.*.log
 
 include tests/Makefile.inc
 include src/graphics/Makefile.inc
-EXTRA_DIST += fuzz/fuzz_script.c fuzz/fuzz_events.c fuzz/fuzz_ppm.c fuzz/fuzz_raster.c \
+EXTRA_DIST += fuzz/fuzz_replay.c fuzz/fuzz_replay.h fuzz/fuzz_script.c fuzz/fuzz_events.c fuzz/fuzz_ppm.c fuzz/fuzz_raster.c \
 	fuzz/fuzz_check.c fuzz/fuzz_compilemsg.c fuzz/fuzz_graphics.c fuzz/check.dict fuzz/corpus
 include bench/Makefile.inc
 

@@ -11,14 +11,12 @@
  * parse is this generator's bug and aborts the run.
  */
 
-#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
-#include "app/replay.h"
 #include "app/shellkeys.h"
+#include "fuzz_replay.h"
 #include "ui/keys.h"
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
@@ -130,39 +128,12 @@ static bool event_line(Bytes *b, char *text, size_t *len)
 	return true;
 }
 
-/* Where the labs' saves and exports go (XDG_PICTURES_DIR): emptied after each run. */
-static char pictures[] = "/tmp/fuzz-events-XXXXXX";
-
-static void empty_pictures(void);
-
-static void remove_pictures(void)
-{
-	empty_pictures();
-	rmdir(pictures);
-}
-
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
 	(void)argc;
 	(void)argv;
-	if (!mkdtemp(pictures) || setenv("XDG_PICTURES_DIR", pictures, 1) != 0)
-		abort();
-	atexit(remove_pictures);
+	fuzz_replay_init();
 	return 0;
-}
-
-static void empty_pictures(void)
-{
-	DIR *d = opendir(pictures);
-	struct dirent *e;
-	char path[sizeof pictures + 300];
-	while (d && (e = readdir(d)))
-		if (e->d_name[0] != '.') {
-			snprintf(path, sizeof path, "%s/%s", pictures, e->d_name);
-			unlink(path);
-		}
-	if (d)
-		closedir(d);
 }
 
 int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
@@ -181,20 +152,7 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
 		fprintf(stderr, "fuzz_events made a script that does not parse: %s\n%s", err, text);
 		abort();
 	}
-	App *a = app_new(WIN_W, WIN_H);
-	if (a) {
-		app_open(a, lab_at(lab));
-		replay_script(a, &s, err, sizeof err);
-		Canvas c;
-		int w, h;
-		app_size(a, &w, &h);
-		if (w * (long)h <= 1 << 20 && canvas_new(&c, w, h)) {
-			app_draw(a, &c);
-			canvas_free(&c);
-		}
-		app_free(a);
-	}
+	fuzz_replay(lab_at(lab), WIN_W, WIN_H, &s);
 	script_free(&s);
-	empty_pictures();
 	return 0;
 }
