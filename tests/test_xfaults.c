@@ -148,11 +148,7 @@ START_TEST(extreme_resizes)
 	xd_sleep_ms(300);
 	XResizeWindow(r.dpy, r.win, WIN_W, WIN_H);
 	XSync(r.dpy, False);
-	Canvas want;
-	App *a = render("primitives", "", &want);
-	ck_assert_int_eq(wait_for_picture(&r, &want, 30000), 0);
-	canvas_free(&want);
-	app_free(a);
+	ck_assert_int_eq(shows_render(&r, "primitives", "", 30000), 0);
 	run_close(&r);
 }
 END_TEST
@@ -167,27 +163,17 @@ START_TEST(huge_window_draws_screen_size)
 {
 	Run r = {0};
 	run_start(&r, "primitives", NULL);
-	Canvas want;
-	App *a = render("primitives", "", &want);
-	ck_assert_int_eq(wait_for_picture(&r, &want, 30000), 0);
-	canvas_free(&want);
-	app_free(a);
+	ck_assert_int_eq(shows_render(&r, "primitives", "", 30000), 0);
 	XResizeWindow(r.dpy, r.win, 32767, 32767);
 	XSync(r.dpy, False);
-	a = render_size("primitives", "", SCREEN_W, SCREEN_H, &want);
-	ck_assert_int_eq(wait_for_picture(&r, &want, 10000), 0);
+	ck_assert_int_eq(shows_render_size(&r, "primitives", "", SCREEN_W, SCREEN_H, 10000), 0);
 	long mode = 0;
 	long bytes = segment_bytes(r.pid, &mode);
 	ck_assert_msg(bytes > 0 && bytes <= (long)canvas_window_stride(SCREEN_W) * SCREEN_H * 4,
 	              "a %ld-byte segment for a %dx%d screen", bytes, SCREEN_W, SCREEN_H);
-	canvas_free(&want);
-	app_free(a);
 	XResizeWindow(r.dpy, r.win, WIN_W, WIN_H);
 	XSync(r.dpy, False);
-	a = render("primitives", "", &want);
-	ck_assert_int_eq(wait_for_picture(&r, &want, 10000), 0);
-	canvas_free(&want);
-	app_free(a);
+	ck_assert_int_eq(shows_render(&r, "primitives", "", 10000), 0);
 	run_close(&r);
 }
 END_TEST

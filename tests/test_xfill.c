@@ -20,12 +20,8 @@ static void window_shows(const char *script)
 	Run r = {0};
 	run_start(&r, "fill", NULL);
 	inject(&r, "fill", script);
-	Canvas want;
-	App *a = render("fill", script, &want);
-	long d = wait_for_picture(&r, &want, 30000);
+	long d = shows_render(&r, "fill", script, 30000);
 	ck_assert_msg(d == 0, "%ld pixels differ from the headless render of:\n%s", d, script);
-	app_free(a);
-	canvas_free(&want);
 	run_close(&r);
 }
 

@@ -93,11 +93,7 @@ START_TEST(escape_closes_menu)
 	ck_assert_msg(xd_wait_event(r.dpy, UnmapNotify, menu, 30000, &ev), "the menu stayed open");
 	ck_assert(find_menu(&r) == 0);
 	/* The picture is the untouched demo scene. */
-	Canvas want;
-	App *a = render("primitives", "motion 200 150", &want);
-	ck_assert_int_eq(wait_for_picture(&r, &want, 30000), 0);
-	canvas_free(&want);
-	app_free(a);
+	ck_assert_int_eq(shows_render(&r, "primitives", "motion 200 150", 30000), 0);
 	run_close(&r);
 }
 END_TEST

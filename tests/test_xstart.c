@@ -28,12 +28,8 @@ START_TEST(window_equals_render)
 	Run r = {0};
 	run_start(&r, "primitives", NULL);
 	inject(&r, "primitives", scene);
-	Canvas want;
-	App *a = render("primitives", scene, &want);
-	long d = wait_for_picture(&r, &want, 30000);
+	long d = shows_render(&r, "primitives", scene, 30000);
 	ck_assert_msg(d == 0, "%ld pixels differ from the headless render", d);
-	app_free(a);
-	canvas_free(&want);
 	run_close(&r);
 }
 END_TEST
@@ -142,11 +138,7 @@ START_TEST(depth16_visual_is_565)
 	ck_assert_uint_eq(wa.visual->red_mask, 0xf800);
 	ck_assert_uint_eq(wa.visual->green_mask, 0x07e0);
 	ck_assert_uint_eq(wa.visual->blue_mask, 0x001f);
-	Canvas want;
-	App *a = render("primitives", "", &want);
-	ck_assert_int_eq(wait_for_picture(&r, &want, 30000), 0);
-	canvas_free(&want);
-	app_free(a);
+	ck_assert_int_eq(shows_render(&r, "primitives", "", 30000), 0);
 	run_close(&r);
 }
 END_TEST
@@ -221,12 +213,8 @@ START_TEST(stepped_window_equals_render)
 		Run r = {0};
 		run_start(&r, runs[i].lab, NULL);
 		inject(&r, runs[i].lab, runs[i].script);
-		Canvas want;
-		App *a = render(runs[i].lab, runs[i].script, &want);
-		long d = wait_for_picture(&r, &want, 30000);
+		long d = shows_render(&r, runs[i].lab, runs[i].script, 30000);
 		ck_assert_msg(d == 0, "%s: %ld pixels differ from the headless render", runs[i].lab, d);
-		app_free(a);
-		canvas_free(&want);
 		run_close(&r);
 	}
 }

@@ -129,6 +129,57 @@ static void checker_environment(void)
 }
 
 /*
+ * Starts cglab --check KIND tests/check/FILE ARGS... (args: KIND, FILE's
+ * name, then ARGS, NULL-terminated, at most 8 in all) with the checker's
+ * environment on xrun's server, and waits for its window, whose
+ * attributes it leaves in *wa.
+ */
+static void show_start(Run *r, const char *const *args, XWindowAttributes *wa)
+{
+	const char *src = getenv("top_srcdir");
+	ck_assert_ptr_nonnull(src);
+	checker_environment();
+	setenv("DISPLAY", xrun_server.display, 1);
+	char file[1024];
+	snprintf(file, sizeof file, "%s/tests/check/%s", src, args[1]);
+	const char *argv[11] = {"cglab", "--check", args[0], file};
+	for (int i = 2; args[i]; i++) {
+		ck_assert_int_lt(i + 2, 10);
+		argv[i + 2] = args[i];
+	}
+	r->dpy = XOpenDisplay(xrun_server.display);
+	ck_assert_ptr_nonnull(r->dpy);
+	XSelectInput(r->dpy, DefaultRootWindow(r->dpy), SubstructureNotifyMask);
+	XSync(r->dpy, False);
+	run_spawn(r, argv);
+	XEvent ev;
+	ck_assert_msg(xd_wait_event(r->dpy, MapNotify, 0, 120000, &ev), "no window for --show");
+	r->win = ev.xmap.window;
+	XGetWindowAttributes(r->dpy, r->win, wa);
+}
+
+/* Reads the window into got until its pixel p is c, for 20 s at the most: whether it was. */
+static bool read_until(Run *r, Canvas *got, Point p, uint32_t c)
+{
+	bool shown = false;
+	for (int i = 0; i < 400 && !shown; i++, xd_sleep_ms(50)) {
+		read_window(r, got);
+		shown = pixel(got, p.x, p.y) == c;
+	}
+	return shown;
+}
+
+/* Closes the window as its window manager would: cglab exits 1 (a case failed). */
+static void show_close(Run *r)
+{
+	run_send_delete(r);
+	run_expect_exit(run_wait(r, 60000), 1, "--check --show closed");
+	char err[512];
+	read_stderr(r, err, sizeof err);
+	run_release(r);
+}
+
+/*
  * cglab --check line line_tie.c --algo bresenham --strict --seed 0 --show:
  * the student's Bresenham takes the other side of the tie at step 10 of
  * (10,10)-(30,17) (a failure only under --strict), plotting (20,13)
@@ -143,38 +194,20 @@ static void checker_environment(void)
  */
 START_TEST(check_show_overlays)
 {
-	const char *src = getenv("top_srcdir");
-	ck_assert_ptr_nonnull(src);
-	checker_environment();
-	setenv("DISPLAY", xrun_server.display, 1);
-	char file[1024];
-	snprintf(file, sizeof file, "%s/tests/check/line_tie.c", src);
 	Run r = {0};
-	r.dpy = XOpenDisplay(xrun_server.display);
-	ck_assert_ptr_nonnull(r.dpy);
-	XSelectInput(r.dpy, DefaultRootWindow(r.dpy), SubstructureNotifyMask);
-	XSync(r.dpy, False);
-	/* --seed 0: the battery as listed; --strict: the tie is this case's failure. */
-	const char *argv[] = {"cglab", "--check", "line", file, "--algo", "bresenham",
-	                      "--strict", "--seed", "0", "--show", NULL};
-	run_spawn(&r, argv);
-	XEvent ev;
-	ck_assert_msg(xd_wait_event(r.dpy, MapNotify, 0, 120000, &ev), "no window for --show");
-	r.win = ev.xmap.window;
 	XWindowAttributes wa;
-	XGetWindowAttributes(r.dpy, r.win, &wa);
+	/* --seed 0: the battery as listed; --strict: the tie is this case's failure. */
+	const char *args[] = {"line", "line_tie.c", "--algo", "bresenham", "--strict", "--seed", "0",
+	                      "--show", NULL};
+	show_start(&r, args, &wa);
 	int w = wa.width, h = wa.height - THEME_STATUS_H, f = ZOOM_DEFAULT, q = f / 4;
 	int cx = w / 2, cy = h / 2;
 	Point mine = cell(w, h, f, cx, cy, cx, cy), theirs = cell(w, h, f, cx, cy + 1, cx, cy);
 	Point good = cell(w, h, f, cx - 1, cy, cx, cy);
 	Canvas got;
 	ck_assert(canvas_new(&got, wa.width, wa.height));
-	bool shown = false;
-	for (int i = 0; i < 400 && !shown; i++, xd_sleep_ms(50)) {
-		read_window(&r, &got);
-		shown = pixel(&got, theirs.x, theirs.y) == THEME_REJECTED;
-	}
-	ck_assert_msg(shown, "no vermilion outline at the reference's wrong pixel");
+	ck_assert_msg(read_until(&r, &got, theirs, THEME_REJECTED),
+	              "no vermilion outline at the reference's wrong pixel");
 	ck_assert_uint_eq(pixel(&got, theirs.x + f - 2, theirs.y + f - 2), THEME_REJECTED);
 	ck_assert_uint_eq(pixel(&got, mine.x + q + 1, mine.y + q), THEME_CHOSEN);
 	ck_assert_uint_eq(pixel(&got, mine.x + f / 2, mine.y + f / 2), THEME_REJECTED);
@@ -184,11 +217,7 @@ START_TEST(check_show_overlays)
 	Point next = cell(w, h, f, cx + 1, cy + 1, cx, cy);
 	ck_assert_uint_ne(pixel(&got, next.x + q + 1, next.y + q), THEME_CHOSEN);
 	canvas_free(&got);
-	run_send_delete(&r);
-	run_expect_exit(run_wait(&r, 60000), 1, "--check --show closed");
-	char err[512];
-	read_stderr(&r, err, sizeof err);
-	run_release(&r);
+	show_close(&r);
 }
 END_TEST
 
@@ -204,44 +233,22 @@ END_TEST
  */
 START_TEST(check_show_ellipse)
 {
-	const char *src = getenv("top_srcdir");
-	ck_assert_ptr_nonnull(src);
-	checker_environment();
-	setenv("DISPLAY", xrun_server.display, 1);
-	char file[1024];
-	snprintf(file, sizeof file, "%s/tests/check/ellipse_region1.c", src);
 	Run r = {0};
-	r.dpy = XOpenDisplay(xrun_server.display);
-	ck_assert_ptr_nonnull(r.dpy);
-	XSelectInput(r.dpy, DefaultRootWindow(r.dpy), SubstructureNotifyMask);
-	XSync(r.dpy, False);
-	const char *argv[] = {"cglab", "--check", "ellipse", file, "--seed", "0", "--show", NULL};
-	run_spawn(&r, argv);
-	XEvent ev;
-	ck_assert_msg(xd_wait_event(r.dpy, MapNotify, 0, 120000, &ev), "no window for --show");
-	r.win = ev.xmap.window;
 	XWindowAttributes wa;
-	XGetWindowAttributes(r.dpy, r.win, &wa);
+	const char *args[] = {"ellipse", "ellipse_region1.c", "--seed", "0", "--show", NULL};
+	show_start(&r, args, &wa);
 	int w = wa.width, h = wa.height - THEME_STATUS_H, f = ZOOM_DEFAULT, q = f / 4;
 	int cx = w / 2, cy = h / 2 + 4;
 	Point theirs = cell(w, h, f, cx, cy, cx, cy), good = cell(w, h, f, cx, cy + 1, cx, cy);
 	Canvas got;
 	ck_assert(canvas_new(&got, wa.width, wa.height));
-	bool shown = false;
-	for (int i = 0; i < 400 && !shown; i++, xd_sleep_ms(50)) {
-		read_window(&r, &got);
-		shown = pixel(&got, theirs.x, theirs.y) == THEME_REJECTED;
-	}
-	ck_assert_msg(shown, "no vermilion outline at the walk's unplotted pixel");
+	ck_assert_msg(read_until(&r, &got, theirs, THEME_REJECTED),
+	              "no vermilion outline at the walk's unplotted pixel");
 	ck_assert_uint_eq(pixel(&got, theirs.x + f - 2, theirs.y + f - 2), THEME_REJECTED);
 	ck_assert_uint_eq(pixel(&got, good.x, good.y), THEME_IDEAL);
 	ck_assert_uint_eq(pixel(&got, good.x + q + 1, good.y + q), THEME_CHOSEN);
 	canvas_free(&got);
-	run_send_delete(&r);
-	run_expect_exit(run_wait(&r, 60000), 1, "--check --show closed");
-	char err[512];
-	read_stderr(&r, err, sizeof err);
-	run_release(&r);
+	show_close(&r);
 }
 END_TEST
 

@@ -419,6 +419,21 @@ long wait_for_picture(Run *r, Canvas *want, int ms)
 	return diff;
 }
 
+long shows_render_size(Run *r, const char *lab, const char *script, int width, int height, int ms)
+{
+	Canvas want;
+	App *a = render_size(lab, script, width, height, &want);
+	long diff = wait_for_picture(r, &want, ms);
+	canvas_free(&want);
+	app_free(a);
+	return diff;
+}
+
+long shows_render(Run *r, const char *lab, const char *script, int ms)
+{
+	return shows_render_size(r, lab, script, WIN_W, WIN_H, ms);
+}
+
 Window find_menu(Run *r)
 {
 	Window root, parent, *kids = NULL;

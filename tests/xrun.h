@@ -121,6 +121,14 @@ void quantise(Run *r, Canvas *c);
  */
 long wait_for_picture(Run *r, Canvas *want, int ms);
 
+/*
+ * shows_render_size is wait_for_picture of the headless render of script
+ * in lab at width x height (render_size), the render freed after: the
+ * number of pixels the window still differs by after ms, 0 once it shows it.
+ */
+long shows_render_size(Run *r, const char *lab, const char *script, int width, int height, int ms);
+long shows_render(Run *r, const char *lab, const char *script, int ms);
+
 /* find_menu returns a mapped override-redirect window other than cglab's. */
 Window find_menu(Run *r);
 
