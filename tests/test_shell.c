@@ -336,6 +336,95 @@ START_TEST(shell_keys_documented)
 }
 END_TEST
 
+/*
+ * Whether the key the man page writes as name ("Ctrl+Shift+s", "BackSpace",
+ * "T") is a row of the shell's table: its modifiers spelled out before its
+ * keysym's name, matched as shell_key_find matches a key press.
+ */
+static bool is_shell_key(const char *name)
+{
+	static const struct {
+		const char *prefix;
+		unsigned mod;
+	} prefixes[] = {{"Ctrl+", MOD_CTRL}, {"Alt+", MOD_ALT}, {"Shift+", MOD_SHIFT}};
+	unsigned mods = 0;
+	for (size_t i = 0; i < sizeof prefixes / sizeof prefixes[0]; i++)
+		if (!strncmp(name, prefixes[i].prefix, strlen(prefixes[i].prefix))) {
+			mods |= prefixes[i].mod;
+			name += strlen(prefixes[i].prefix);
+			i = (size_t)-1; /* the prefixes in any order */
+		}
+	unsigned key = key_from_name(name);
+	for (size_t i = 0; i < shell_keys_len; i++)
+		if (key && shell_keys[i].key == key && (mods & shell_keys[i].care) == shell_keys[i].mods)
+			return true;
+	return false;
+}
+
+/* The keys of KEYS IN EVERY LAB that are not the shell table's: the menu's button, the labs', the stepper's. */
+static bool not_in_shell_table(const char *key)
+{
+	return !strcmp(key, "right button") || !strcmp(key, "F2") || !strcmp(key, "F9") ||
+	       !strcmp(key, "Right");
+}
+
+/*
+ * The other direction: every key a tag of the man page's KEYS IN EVERY LAB
+ * names (a .TP entry's .B or .BR line: its bold words) is a row of the
+ * shell's table, but for the three the table does not hold: the right
+ * button (the menu), F2 .. F9 (the labs' keys, app.c) and Right (the
+ * stepper, stepping.c).  So the section documents no key the shell does
+ * not take, and with shell_keys_documented, every key it takes.
+ */
+START_TEST(documented_keys_are_shell_keys)
+{
+	char *man = test_read_source("cglab.1.in");
+	ck_assert_msg(man, "cglab.1.in not found (top_srcdir)");
+	char *from = strstr(man, "\n.SH KEYS IN EVERY LAB\n");
+	ck_assert_msg(from, "the man page has no KEYS IN EVERY LAB");
+	char *end = strstr(from + 1, "\n.SH ");
+	if (end)
+		*end = '\0';
+	int tags = 0;
+	for (char *p = strstr(from, "\n.TP"); p; p = strstr(p + 1, "\n.TP")) {
+		char *tag = strchr(p + 1, '\n');
+		ck_assert_ptr_nonnull(tag);
+		char line[256];
+		snprintf(line, sizeof line, "%.*s", (int)strcspn(tag + 1, "\n"), tag + 1);
+		bool alternate = !strncmp(line, ".BR ", 4);
+		ck_assert_msg(alternate || !strncmp(line, ".B ", 3), "a tag not in bold: %s", line);
+		tags++;
+		if (!alternate) { /* one key, perhaps of two words */
+			const char *key = line + 3;
+			ck_assert_msg(not_in_shell_table(key) || is_shell_key(key),
+			              "the man page's %s is no key of the shell's table", key);
+			continue;
+		}
+		/* .BR's words alternate bold and roman: the keys, and what stands between them. */
+		char *w = line + 4;
+		for (int k = 0; *w; k++) {
+			char word[64];
+			size_t n;
+			if (*w == '"') {
+				n = strcspn(w + 1, "\"");
+				snprintf(word, sizeof word, "%.*s", (int)n, w + 1);
+				w += n + 1 + (w[n + 1] == '"');
+			} else {
+				n = strcspn(w, " ");
+				snprintf(word, sizeof word, "%.*s", (int)n, w);
+				w += n;
+			}
+			w += strspn(w, " ");
+			if (k % 2 == 0)
+				ck_assert_msg(not_in_shell_table(word) || is_shell_key(word),
+				              "the man page's %s (%s) is no key of the shell's table", word, line);
+		}
+	}
+	ck_assert_int_gt(tags, 10);
+	free(man);
+}
+END_TEST
+
 /* No key is taken by two rows with different actions where both apply. */
 START_TEST(shell_keys_unambiguous)
 {
@@ -375,6 +464,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, every_lab_extreme_sizes);
 	tcase_add_test(t, documented);
 	tcase_add_test(t, shell_keys_documented);
+	tcase_add_test(t, documented_keys_are_shell_keys);
 	tcase_add_test(t, shell_keys_unambiguous);
 	suite_add_tcase(s, t);
 	return s;

@@ -5,7 +5,8 @@
  * The shell's keys and global menu entries, written once: the table drives
  * the menu's global part and its accelerator labels (app.c: build_menu),
  * which key does what (shell_key_find), and through the menu the help
- * overlay; tests/test_shellkeys.c holds the man page's KEYS section to it.
+ * overlay; tests/test_shell.c holds the man page's KEYS IN EVERY LAB to it
+ * both ways (shell_keys_documented, documented_keys_are_shell_keys).
  * Each lab's own keys are its Choice table (choice.h); the stepper's keys,
  * which act on a run, are stepping.c's.
  */
