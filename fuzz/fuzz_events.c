@@ -19,7 +19,6 @@
 #include "fuzz_replay.h"
 #include "ui/keys.h"
 
-int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size);
 
 enum { MAX_EVENTS = 24, SCRIPT_CAP = 4096, WIN_W = 128, WIN_H = 96 };
@@ -126,14 +125,6 @@ static bool event_line(Bytes *b, char *text, size_t *len)
 	memcpy(text + *len, line, n + 1);
 	*len += n;
 	return true;
-}
-
-int LLVMFuzzerInitialize(int *argc, char ***argv)
-{
-	(void)argc;
-	(void)argv;
-	fuzz_replay_init();
-	return 0;
 }
 
 int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-/* Where the labs' saves and exports go (XDG_PICTURES_DIR): emptied after each run. */
+/* Where the labs' saves go (XDG_PICTURES_DIR): emptied after each run. */
 static char pictures[] = "/tmp/fuzz-replay-XXXXXX";
 
 static void empty_pictures(void)
@@ -30,11 +30,14 @@ static void remove_pictures(void)
 	rmdir(pictures);
 }
 
-void fuzz_replay_init(void)
+int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
+	(void)argc;
+	(void)argv;
 	if (!mkdtemp(pictures) || setenv("XDG_PICTURES_DIR", pictures, 1) != 0)
 		abort();
 	atexit(remove_pictures);
+	return 0;
 }
 
 void fuzz_replay(const Lab *lab, int w, int h, const Script *s)

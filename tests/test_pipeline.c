@@ -539,6 +539,17 @@ START_TEST(triangle_by_two_planes_is_a_pentagon)
 }
 END_TEST
 
+/* s as pipe_state_init makes it for a w x h canvas, its box [left, right] x [bottom, top]. */
+static void box_state(PipeState *s, int w, int h, double left, double right, double bottom,
+                      double top)
+{
+	pipe_state_init(s, w, h);
+	s->left = left;
+	s->right = right;
+	s->bottom = bottom;
+	s->top = top;
+}
+
 /*
  * glFrustum(l, r, b, t, n, f) with the plane at eye z = -d: clip = P eye
  * for pipe_projection's P, w_c = d, and NDC x = (2n x_e / d + (r + l)(-1)) / (r - l)
@@ -547,12 +558,8 @@ END_TEST
 START_TEST(frustum_is_perspective)
 {
 	PipeState s;
-	pipe_state_init(&s, 100, 100);
+	box_state(&s, 100, 100, -2, 2, -1, 1);
 	s.frustum = true;
-	s.left = -2;
-	s.right = 2;
-	s.bottom = -1;
-	s.top = 1;
 	s.znear = 1;
 	s.zfar = 10;
 	s.eye_z = -4;
@@ -652,11 +659,7 @@ END_TEST
 START_TEST(stages_by_hand)
 {
 	PipeState s;
-	pipe_state_init(&s, 100, 100);
-	s.left = 0;
-	s.right = 10;
-	s.bottom = 0;
-	s.top = 10;
+	box_state(&s, 100, 100, 0, 10, 0, 10);
 	s.modelview = xf_translate(1, 2);
 	s.vx = 5;
 	s.vy = 5;
@@ -681,11 +684,7 @@ END_TEST
 START_TEST(stipple_reset_per_segment)
 {
 	PipeState s;
-	pipe_state_init(&s, 21, 21);
-	s.left = 0;
-	s.right = 21;
-	s.bottom = 0;
-	s.top = 21;
+	box_state(&s, 21, 21, 0, 21, 0, 21);
 	s.raster.line_stipple = true;
 	s.raster.stipple_pattern = 0x0003; /* steps 0, 1 of every 16 */
 	/* ortho [0,21]^2 on a 21 x 21 viewport: window = object, vertices at centres of row 10 */
