@@ -168,15 +168,36 @@ static void write_rows(Writer *w, Trace *t, RowWriter *row, CutWriter *cut, void
 	}
 }
 
+/* The texts of a table's line: the row made in w->cells, or the header. */
+static void row_texts(const Writer *w, size_t n, const char **text)
+{
+	for (size_t i = 0; i < n; i++)
+		text[i] = w->cells[i].text;
+}
+
+static void header_texts(Trace *t, size_t n, const char **text)
+{
+	for (size_t i = 0; i < n; i++)
+		text[i] = trace_header(t, i);
+}
+
+/* One CSV line of n texts: the header and every row. */
+static void csv_line(FILE *f, size_t n, const char *const *text)
+{
+	for (size_t i = 0; i < n; i++) {
+		if (i)
+			fputc(',', f);
+		csv_cell(f, text[i]);
+	}
+	fputc('\n', f);
+}
+
 static void csv_row(Writer *w, size_t n, void *ctx)
 {
 	(void)ctx;
-	for (size_t i = 0; i < n; i++) {
-		if (i)
-			fputc(',', w->f);
-		csv_cell(w->f, w->cells[i].text);
-	}
-	fputc('\n', w->f);
+	const char *text[TRACE_MAX_COLS];
+	row_texts(w, n, text);
+	csv_line(w->f, n, text);
 }
 
 static void csv_cut(Writer *w, size_t n, const char *msg, void *ctx)
@@ -190,14 +211,10 @@ static void csv_cut(Writer *w, size_t n, const char *msg, void *ctx)
 
 static void write_csv(Writer *w, Trace *t)
 {
-	FILE *f = w->f;
 	size_t n = trace_cols(t);
-	for (size_t i = 0; i < n; i++) {
-		if (i)
-			fputc(',', f);
-		csv_cell(f, trace_header(t, i));
-	}
-	fputc('\n', f);
+	const char *text[TRACE_MAX_COLS];
+	header_texts(t, n, text);
+	csv_line(w->f, n, text);
 	write_rows(w, t, csv_row, csv_cut, NULL);
 }
 
@@ -216,16 +233,24 @@ static bool column_kinds(Writer *w, Trace *t, bool *numeric)
 	return true;
 }
 
+/* One Markdown table line of n texts: the header and every row. */
+static void md_line(FILE *f, size_t n, const char *const *text)
+{
+	fputc('|', f);
+	for (size_t i = 0; i < n; i++) {
+		fputc(' ', f);
+		md_cell(f, text[i]);
+		fputs(" |", f);
+	}
+	fputc('\n', f);
+}
+
 static void md_row(Writer *w, size_t n, void *ctx)
 {
 	(void)ctx;
-	fputc('|', w->f);
-	for (size_t i = 0; i < n; i++) {
-		fputc(' ', w->f);
-		md_cell(w->f, w->cells[i].text);
-		fputs(" |", w->f);
-	}
-	fputc('\n', w->f);
+	const char *text[TRACE_MAX_COLS];
+	row_texts(w, n, text);
+	md_line(w->f, n, text);
 }
 
 static void md_cut(Writer *w, size_t n, const char *msg, void *ctx)
@@ -251,13 +276,10 @@ static void write_md(Writer *w, Trace *t)
 	bool numeric[TRACE_MAX_COLS];
 	if (!column_kinds(w, t, numeric))
 		return;
+	const char *text[TRACE_MAX_COLS];
+	header_texts(t, n, text);
+	md_line(f, n, text);
 	fputc('|', f);
-	for (size_t i = 0; i < n; i++) {
-		fputc(' ', f);
-		md_cell(f, trace_header(t, i));
-		fputs(" |", f);
-	}
-	fputs("\n|", f);
 	for (size_t i = 0; i < n; i++)
 		fputs(numeric[i] ? "---:|" : "---|", f);
 	fputc('\n', f);
