@@ -181,6 +181,12 @@ tests/libsandboxfault.so: tests/sandboxfault.c
 CLEANFILES += tests/libsandboxfault.so
 EXTRA_DIST += tests/sandboxfault.c
 
+## The suites that drive the window through XTest, each built from its
+## source with libXtst, or from tests/skip.c (a skip naming the reason)
+## without it.  Automake takes every program's _SOURCES and per-program
+## flags literally, one set for each branch: one defined in a branch only
+## is empty in the other, not the default (tests/NAME.c, AM_CPPFLAGS), and
+## no pattern or loop makes them; so each suite is written in both.
 if HAVE_XTST
 X_RUN_LIBS = tests/libxrun.a tests/libxdrive.a $(X_TEST_LIBS) $(XTST_LIBS)
 tests_test_xstart_SOURCES = tests/test_xstart.c
