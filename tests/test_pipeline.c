@@ -260,23 +260,26 @@ START_TEST(strip_is_half_open)
 }
 END_TEST
 
+/* The default state with glLineStipple(factor, pattern) on. */
+static void stipple_state(RasterState *s, int factor, uint16_t pattern)
+{
+	raster_defaults(s);
+	s->line_stipple = true;
+	s->stipple_pattern = pattern;
+	s->stipple_factor = factor;
+}
+
 /* glLineStipple(2, 0x00FF): fragment s is drawn iff bit (s / 2) mod 16 is set. */
 START_TEST(stipple_00ff_factor_2)
 {
 	RasterState s;
-	raster_defaults(&s);
-	s.line_stipple = true;
-	s.stipple_pattern = 0x00ff;
-	s.stipple_factor = 2;
+	stipple_state(&s, 2, 0x00ff);
 	Grid g;
-	RasterSink k = grid_sink(&g);
 	int64_t counter = 0;
-	RasterVertex a = at(0.5, 0.5, 0), b = at(40.5, 0.5, 0);
-	raster_line(&s, &k, &counter, &a, &b, 0xffffff);
 	/* s = 0..15 lit, 16..31 dark, 32..39 lit; the end (40) is not drawn. */
 	char row[W + 1];
-	rows_of(&g, 0, W - 1, 0, 0, row);
-	ck_assert_str_eq(row, "################................########........");
+	ck_assert_str_eq(line_rows(&s, &g, &counter, at(0.5, 0.5, 0), at(40.5, 0.5, 0), 0, W - 1, 0, 0, row),
+	                 "################................########........");
 	ck_assert_int_eq(counter, 40);
 }
 END_TEST
@@ -285,9 +288,7 @@ END_TEST
 START_TEST(stipple_continues_along_strip)
 {
 	RasterState s;
-	raster_defaults(&s);
-	s.line_stipple = true;
-	s.stipple_pattern = 0x0f0f;
+	stipple_state(&s, 1, 0x0f0f);
 	Grid g;
 	RasterSink k = grid_sink(&g);
 	int64_t counter = 0;
