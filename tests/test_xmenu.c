@@ -9,17 +9,23 @@
 
 #include "xrun.h"
 
+/* Right-clicks at the window's (200, 150) and waits for the menu to map: its MapNotify in *ev. */
+static void right_click_menu(Run *r, XEvent *ev)
+{
+	XTestFakeMotionEvent(r->dpy, 0, 200, 150, 0);
+	XTestFakeButtonEvent(r->dpy, 3, True, 0);
+	XTestFakeButtonEvent(r->dpy, 3, False, 0);
+	XSync(r->dpy, False);
+	ck_assert(xd_wait_event(r->dpy, MapNotify, 0, 30000, ev));
+}
+
 /* A right click opens the menu, drawn as the pure menu_draw draws it. */
 START_TEST(right_click_opens_menu)
 {
 	Run r = {0};
 	run_start(&r, "primitives", NULL);
-	XTestFakeMotionEvent(r.dpy, 0, 200, 150, 0);
-	XTestFakeButtonEvent(r.dpy, 3, True, 0);
-	XTestFakeButtonEvent(r.dpy, 3, False, 0);
-	XSync(r.dpy, False);
 	XEvent ev;
-	ck_assert(xd_wait_event(r.dpy, MapNotify, 0, 30000, &ev));
+	right_click_menu(&r, &ev);
 	Window menu = find_menu(&r);
 	ck_assert(menu != 0);
 	App *a = render("primitives", "", NULL);
@@ -81,12 +87,8 @@ START_TEST(escape_closes_menu)
 {
 	Run r = {0};
 	run_start(&r, "primitives", NULL);
-	XTestFakeMotionEvent(r.dpy, 0, 200, 150, 0);
-	XTestFakeButtonEvent(r.dpy, 3, True, 0);
-	XTestFakeButtonEvent(r.dpy, 3, False, 0);
-	XSync(r.dpy, False);
 	XEvent ev;
-	ck_assert(xd_wait_event(r.dpy, MapNotify, 0, 30000, &ev));
+	right_click_menu(&r, &ev);
 	Window menu = ev.xmap.window;
 	fake_key(r.dpy, XK_Escape, 0);
 	XSync(r.dpy, False);
