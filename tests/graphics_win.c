@@ -27,11 +27,20 @@
  *           it has read the canvas, draw one more pixel (LATE_X, LATE_Y) in
  *           LIGHTMAGENTA: a store that raced the present's read.  Then
  *           delay(0) once more, prints "shown" and waits for stdin to close.
+ *   asleep  blocks in fgets; the first time after that the window's thread
+ *           is about to sleep until an event, another connection destroys
+ *           the window and the thread goes on only once the DestroyNotify
+ *           is waiting on its socket: an event that came between the drain
+ *           of the queue and the sleep.  The program must end, status 0
+ *           (5 if stdin closed first).
  */
 
 #include <graphics.h>
+#include <poll.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <string.h>
+#include <X11/Xlib.h>
 
 #include "xwin.h"
 
@@ -139,6 +148,24 @@ static void late(void)
 		;
 }
 
+static atomic_bool asleep_armed;
+
+static void destroy_before_sleep(Display *dpy, Window win, int timeout)
+{
+	static bool done;
+	if (done || timeout >= 0 || !atomic_load(&asleep_armed))
+		return;
+	done = true;
+	Display *other = XOpenDisplay(DisplayString(dpy));
+	if (!other)
+		return;
+	XDestroyWindow(other, win);
+	XSync(other, False);
+	XCloseDisplay(other);
+	struct pollfd fd = {ConnectionNumber(dpy), POLLIN, 0};
+	poll(&fd, 1, 5000);
+}
+
 int main(int argc, char **argv)
 {
 	const char *mode = argc > 1 ? argv[1] : "nowait";
@@ -182,6 +209,16 @@ int main(int argc, char **argv)
 		late();
 		closegraph();
 		return 0;
+	}
+	if (strcmp(mode, "asleep") == 0) {
+		/* Armed, then a drawing call wakes the thread: it sleeps again armed. */
+		xwin_before_sleep_hook = destroy_before_sleep;
+		atomic_store(&asleep_armed, true);
+		putpixel(0, 0, getpixel(0, 0));
+		char line[64];
+		while (fgets(line, sizeof line, stdin))
+			;
+		return 5;
 	}
 	if (strcmp(mode, "getch") == 0) {
 		for (;;)

@@ -399,6 +399,20 @@ START_TEST(destroyed_by_another_client)
 }
 END_TEST
 
+/*
+ * ... and so does a DestroyNotify that came while the window's thread went
+ * from draining its queue to its sleep (graphics_win's "asleep"): the
+ * thread must not sleep with the event read but not handled.
+ */
+START_TEST(destroyed_as_the_thread_sleeps)
+{
+	Prog p = {0};
+	start(&p, "asleep");
+	expect_exit(&p, 0);
+	stop(&p);
+}
+END_TEST
+
 /* A program that never waits still maps its window and exits normally at closegraph. */
 START_TEST(no_wait_exits_normally)
 {
@@ -561,6 +575,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, close_while_in_getch);
 	tcase_add_test(t, idle_uses_no_cpu);
 	tcase_add_test(t, destroyed_by_another_client);
+	tcase_add_test(t, destroyed_as_the_thread_sleeps);
 	tcase_add_test(t, no_wait_exits_normally);
 	tcase_add_test(t, window_tells_the_session);
 	tcase_add_test(t, frames_drawn_while_presenting);

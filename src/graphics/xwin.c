@@ -210,6 +210,7 @@ static int button_kind(unsigned button, bool press)
 }
 
 void (*xwin_after_read_hook)(bool complete);
+void (*xwin_before_sleep_hook)(Display *dpy, Window win, int timeout);
 
 /*
  * Presents the canvas.  Clearing `dirty` and deciding whether the present
@@ -306,8 +307,19 @@ static void *run(void *arg)
 			pthread_mutex_unlock(&xw.qlock);
 			continue;
 		}
-		XFlush(xw.dpy);
+		/*
+		 * The last X call before poll must be one that leaves both of
+		 * Xlib's queues empty: XFlush reads what has arrived into
+		 * Xlib's queue (_XFlush ends in _XEventsQueued), and poll would
+		 * then sleep on an empty socket with the event unread -- a
+		 * DestroyNotify read so left the program running without its
+		 * window.  XPending flushes, reads and says what is queued.
+		 */
 		int timeout = wait < 0 ? -1 : (int)((wait + 999999) / 1000000);
+		if (xwin_before_sleep_hook)
+			xwin_before_sleep_hook(xw.dpy, xw.win, timeout);
+		if (XPending(xw.dpy))
+			continue;
 		if (poll(fds, 2, timeout) < 0 && errno != EINTR) {
 			/* The thread ends: release xwin_flush and xwin_key(true). */
 			pthread_mutex_lock(&xw.qlock);

@@ -13,6 +13,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+struct _XDisplay; /* Xlib's Display, for the test hook below */
+
 /* xwin_open maps a width x height window and starts the thread; false with err on failure. */
 bool xwin_open(int width, int height, const char *title, int left, int top, char *err,
                size_t errlen);
@@ -25,6 +27,15 @@ bool xwin_open(int width, int height, const char *title, int left, int top, char
  * shown all the same.
  */
 extern void (*xwin_after_read_hook)(bool complete);
+
+/*
+ * For tests/graphics_win.c only: when not NULL, the window's thread calls
+ * it each time it has drained the connection's events and is about to
+ * sleep, with its connection (Xlib's Display), its window and the sleep's
+ * timeout in ms (-1: until an event or a wake-up).  An event the hook makes
+ * arrive there is one that came between the drain and the sleep.
+ */
+extern void (*xwin_before_sleep_hook)(struct _XDisplay *dpy, unsigned long win, int timeout);
 
 /* xwin_changed tells the thread the canvas changed (call after gfx_end's unlock). */
 void xwin_changed(void);
