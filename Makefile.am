@@ -78,7 +78,7 @@ libcgapp_a_SOURCES = \
 	src/ui/plane.h src/ui/plane.c \
 	src/ui/prompt.h src/ui/prompt.c \
 	src/ui/zoom.h src/ui/zoom.c \
-	src/ui/question.h \
+	src/ui/question.h src/ui/question.c \
 	src/ui/tablepanel.h src/ui/tablepanel.c \
 	src/ui/runview.h src/ui/runview.c \
 	src/labs/lab.h src/labs/registry.c \

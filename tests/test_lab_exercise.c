@@ -242,7 +242,7 @@ START_TEST(new_run_and_labs_without_questions)
 	status_has(a, "exercise: 0 of 0 right");
 	canvas_free(&c);
 	app_free(a);
-	a = lab_run("fill", "key Right\nkey e", &c);
+	a = lab_run("primitives", "menu Exercise", &c);
 	status_has(a, "This lab has no exercise yet");
 	canvas_free(&c);
 	app_free(a);

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "app/exercise_mode.h"
+#include "cglab/exercise.h"
 #include "ui/keys.h"
 
 /*
@@ -155,6 +156,90 @@ bool exmode_answer(ExerciseMode *e, int64_t j, const StepQuestion *q, Point pixe
 	return true;
 }
 
+/* The text with brackets, commas and semicolons as spaces: "(3, 4)" reads as "3 4". */
+static void loosen(const char *text, char *buf, size_t len)
+{
+	snprintf(buf, len, "%s", text);
+	for (char *p = buf; *p; p++)
+		if (strchr("(),;[]", *p))
+			*p = ' ';
+}
+
+bool exmode_text_matches(const char *expected, const char *typed)
+{
+	TraceCell key;
+	char answer[EXERCISE_TYPED_MAX];
+	loosen(expected, key.text, sizeof key.text);
+	loosen(typed, answer, sizeof answer);
+	return exercise_cell_matches(&key, answer);
+}
+
+/* Appends typed to the step's record of texts, " | " between. */
+static void record_text(StepAnswer *a, const char *typed)
+{
+	size_t n = strlen(a->text);
+	snprintf(a->text + n, sizeof a->text - n, "%s%s", n ? " | " : "", typed[0] ? typed : "-");
+}
+
+bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const char *expected,
+                        const char *notes)
+{
+	StepAnswer *a = e->on && j >= 0 && j < e->n ? answer_slot(e, j) : NULL;
+	if (!a || a->mark != ANSWER_OPEN || e->cell >= q->ncells)
+		return false;
+	const QuestionCell *c = &q->cell[e->cell];
+	char typed[EXERCISE_TYPED_MAX];
+	snprintf(typed, sizeof typed, "%s", e->typed);
+	e->typed[0] = 0;
+	bool right = typed[0] && exmode_text_matches(expected, typed);
+	if (!right && !e->hinted) {
+		e->hinted = true;
+		rule_line(notes, c->rule, e->hint, sizeof e->hint);
+		snprintf(e->said, sizeof e->said, "Not %s: try again with the hint.",
+		         typed[0] ? typed : "nothing");
+		return false;
+	}
+	record_text(a, typed);
+	a->cells++;
+	a->cells_right += right;
+	e->asked++;
+	e->right += right;
+	e->after_hint += right && e->hinted;
+	e->step_hinted |= e->hinted;
+	e->step_wrong |= !right;
+	snprintf(e->said, sizeof e->said, "%s: %s is %s.",
+	         !right ? "Wrong" : e->hinted ? "Right after the hint" : "Right", c->label, expected);
+	e->hinted = false;
+	e->hint[0] = 0;
+	if (++e->cell < q->ncells)
+		return false;
+	a->mark = e->step_wrong ? ANSWER_WRONG : e->step_hinted ? ANSWER_RIGHT_HINT : ANSWER_RIGHT;
+	e->cell = 0;
+	e->step_hinted = e->step_wrong = false;
+	return true;
+}
+
+ExKey exmode_text_key(ExerciseMode *e, unsigned key, unsigned mods)
+{
+	if (mods & (MOD_CTRL | MOD_ALT))
+		return EXKEY_NONE;
+	size_t n = strlen(e->typed);
+	if (key == KEY_RETURN || key == KEY_KP_ENTER)
+		return EXKEY_SUBMIT;
+	if (key == KEY_ESCAPE) {
+		if (!n)
+			return EXKEY_NONE;
+		e->typed[0] = 0;
+	} else if (key == KEY_BACKSPACE) {
+		if (n)
+			e->typed[n - 1] = 0;
+	} else if (key >= ' ' && key <= '~' && n + 1 < sizeof e->typed) {
+		e->typed[n] = (char)key;
+		e->typed[n + 1] = 0;
+	}
+	return EXKEY_USED; /* every other key is taken and ignored */
+}
+
 bool exmode_key(ExerciseMode *e, unsigned key, unsigned mods)
 {
 	if (mods & (MOD_CTRL | MOD_ALT))
@@ -197,6 +282,11 @@ void exmode_prompt(const ExerciseMode *e, int64_t j, const StepQuestion *q, char
 	if (!q) {
 		used = (size_t)snprintf(buf, len, "Exercise done: %s.\ne or Escape: leave the exercise",
 		                        score);
+	} else if (q->ncells > 0) {
+		int i = e->cell < q->ncells ? e->cell : q->ncells - 1;
+		used = (size_t)snprintf(buf, len, "Exercise, step %lld of %lld: %s?\n> %s_   (Return: mark it)"
+		                        " | %s", (long long)j + 1, (long long)e->n, q->cell[i].label,
+		                        e->typed, score);
 	} else {
 		used = (size_t)snprintf(buf, len,
 		                        "Exercise, step %lld of %lld: which pixel next?  1: %s (%d, %d)"
@@ -249,6 +339,11 @@ static bool answered_row(Trace *t, int64_t k, TraceCell *cells)
 	};
 	if (a->mark == ANSWER_GIVEN)
 		snprintf(c->text, sizeof c->text, "given");
+	else if (a->mark == ANSWER_WRONG && a->cells)
+		snprintf(c->text, sizeof c->text, "%s wrong (%d of %d right)", a->text, a->cells_right,
+		         a->cells);
+	else if (a->mark != ANSWER_OPEN && a->cells)
+		snprintf(c->text, sizeof c->text, "%s %s", a->text, word[a->mark]);
 	else if (a->mark != ANSWER_OPEN && a->typed)
 		snprintf(c->text, sizeof c->text, "(%d, %d) %lld %s", a->chosen.x, a->chosen.y,
 		         (long long)a->value, word[a->mark]);

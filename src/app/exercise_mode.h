@@ -16,6 +16,12 @@
  * the step's rule, and the same step is asked again; a second wrong answer
  * is marked wrong and the step shown.  The score counts the steps asked:
  * "7 of 10 right, 2 after a hint" (the 7 include the 2).
+ *
+ * A step that asks typed cells (question.h: an outcode, a span, a
+ * matrix) asks them in turn: each is typed and marked as a pixel is (one
+ * hint, then the answer shown), and counts once in the score; the step is
+ * shown after its last cell.  Its record is the texts typed and how many
+ * were right: wrong when any was.
  */
 
 #include <stdbool.h>
@@ -24,6 +30,8 @@
 
 #include "cglab/trace.h"
 #include "ui/question.h"
+
+enum { EXERCISE_ANSWER_MAX = 192 };
 
 typedef enum {
 	ANSWER_OPEN,       /* not answered yet */
@@ -39,9 +47,11 @@ typedef struct {
 	Point chosen;  /* the pixel answered last, in the table's coordinates */
 	bool typed;    /* a value was typed with it ... */
 	int64_t value; /* ... this one */
+	int cells, cells_right;   /* typed cells: marked, right */
+	char text[EXERCISE_ANSWER_MAX]; /* the texts typed, " | " between */
 } StepAnswer;
 
-enum { EXERCISE_TYPED_MAX = 24, EXERCISE_SAID_MAX = 256 };
+enum { EXERCISE_TYPED_MAX = 96, EXERCISE_SAID_MAX = 256 };
 
 typedef struct {
 	bool on;
@@ -49,7 +59,9 @@ typedef struct {
 	char run[TRACE_TITLE_MAX];    /* the run's title: another run starts again */
 	StepAnswer *answers;          /* the first cap of the n steps' (the others are open): */
 	int64_t cap;                  /* grown as the steps are answered, not n at once */
-	bool hinted;                  /* the step asked now has had its hint */
+	bool hinted;                  /* the step (typed: the cell) asked now has had its hint */
+	int cell;                     /* a typed step: the cell asked now */
+	bool step_hinted, step_wrong; /* a typed step: a cell of it had a hint, was wrong */
 	bool typing;                  /* a value is being typed */
 	char typed[EXERCISE_TYPED_MAX];
 	int asked, right, after_hint; /* steps marked, right (after a hint included), after a hint */
@@ -80,6 +92,27 @@ bool exmode_answer(ExerciseMode *e, int64_t j, const StepQuestion *q, Point pixe
  * drops it.  true when it used the key.
  */
 bool exmode_key(ExerciseMode *e, unsigned key, unsigned mods);
+
+/*
+ * exmode_answer_text marks the text typed so far as the answer to cell
+ * e->cell of step j's typed question q, whose right text is expected.
+ * true when the step is to be shown now (its last cell marked).
+ */
+bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const char *expected,
+                        const char *notes);
+
+/* exmode_text_matches tells whether typed is right for expected (brackets and commas aside). */
+bool exmode_text_matches(const char *expected, const char *typed);
+
+typedef enum { EXKEY_NONE, EXKEY_USED, EXKEY_SUBMIT } ExKey;
+
+/*
+ * exmode_text_key edits the text of a typed cell: printable characters go
+ * in, BackSpace takes one back, Escape clears it; Return submits it
+ * (EXKEY_SUBMIT).  EXKEY_NONE: the key is not the text's (Escape on an
+ * empty text, a key with Ctrl or Alt).
+ */
+ExKey exmode_text_key(ExerciseMode *e, unsigned key, unsigned mods);
 
 /* exmode_score writes "3 of 5 right, 1 after a hint". */
 void exmode_score(const ExerciseMode *e, char *buf, size_t len);

@@ -25,6 +25,7 @@ static const struct {
 	{"wheel, [ ]", "zoom factor ([ ] unless the lab uses them)"},
 	{"Shift+arrows, middle drag", "pan; z twice follows again"},
 	{"exercise: 1, 2, click in zoom", "answer; p types p_k first; Escape leaves"},
+	{"exercise, a typed answer", "type it, Return marks it; Escape clears, then leaves"},
 };
 enum { HELP_LINE = 76 }; /* characters a help line may take */
 
@@ -218,6 +219,54 @@ static void exercise_answer(Stepping *s, const Lab *lab, void *state, const Step
 	}
 }
 
+/*
+ * The text the typed cell c asks, from the run's tables (or c's own), into
+ * buf; false when the table has no such cell or memory runs out.
+ */
+static bool cell_expected(Stepping *s, const Lab *lab, void *state, const QuestionCell *c,
+                          char *buf, size_t len)
+{
+	buf[0] = 0;
+	if (c->col < 0) {
+		snprintf(buf, len, "%s", c->text);
+		return true;
+	}
+	Trace *t = stepping_trace(s, lab, state);
+	for (int i = 0; t && i < c->table; i++)
+		t = t->next;
+	TraceCell *cells = t ? malloc(TRACE_MAX_COLS * sizeof *cells) : NULL;
+	bool ok = cells && c->col + c->count <= (int)trace_cols(t) && trace_row(t, c->row, cells);
+	size_t used = 0;
+	for (int i = 0; ok && i < c->count && used < len; i++)
+		used += (size_t)snprintf(buf + used, len - used, "%s%s", i ? ", " : "",
+		                         cells[c->col + i].text);
+	free(cells);
+	if (!ok)
+		return false;
+	const char *from = buf;
+	if (c->part == QUESTION_AFTER_EQUALS && strrchr(buf, '='))
+		for (from = strrchr(buf, '=') + 1; *from == ' '; from++)
+			;
+	memmove(buf, from, strlen(from) + 1);
+	if (c->part == QUESTION_FIRST_WORD)
+		buf[strcspn(buf, " ")] = 0;
+	return true;
+}
+
+/* Marks the text typed as the answer to the typed cell asked (of q); the step is shown after its last. */
+static void exercise_answer_text(Stepping *s, const Lab *lab, void *state, const StepQuestion *q)
+{
+	char expected[TRACE_CELL_MAX];
+	int i = s->exercise.cell < q->ncells ? s->exercise.cell : 0;
+	if (!cell_expected(s, lab, state, &q->cell[i], expected, sizeof expected))
+		snprintf(expected, sizeof expected, "?");
+	Trace *t = stepping_trace(s, lab, state);
+	if (exmode_answer_text(&s->exercise, s->stepper.k, q, expected, t ? t->notes : "")) {
+		stepper_goto(&s->stepper, s->stepper.k + 1);
+		skip_given(s, lab, state);
+	}
+}
+
 /* The stepper's keys, which would show the step asked before it is answered. */
 static bool moves_stepper(unsigned key, unsigned mods)
 {
@@ -230,13 +279,21 @@ bool stepping_exercise_key(Stepping *s, const Lab *lab, void *state, unsigned ke
 {
 	if (!s->exercise.on)
 		return false;
+	StepQuestion q;
+	bool ask = asking(s, lab, state, &q);
+	if (ask && q.ncells > 0) { /* a typed cell: every plain key is its text's */
+		ExKey k = exmode_text_key(&s->exercise, key, mods);
+		if (k == EXKEY_SUBMIT)
+			exercise_answer_text(s, lab, state, &q);
+		if (k != EXKEY_NONE)
+			return true;
+	}
 	if (key == KEY_ESCAPE && !s->exercise.typing) {
 		exmode_stop(&s->exercise);
 		s->stale = true;
 		return true;
 	}
-	StepQuestion q;
-	if (!asking(s, lab, state, &q))
+	if (!ask)
 		return false; /* done: the stepper's keys work again */
 	if ((mods & (MOD_CTRL | MOD_ALT)) && !s->exercise.typing)
 		return false;
@@ -380,7 +437,7 @@ bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev,
 		s->said[0] = 0;
 	StepQuestion q;
 	Point pixel;
-	if (ev->type == EV_PRESS && ev->button == 1 && asking(s, lab, state, &q) &&
+	if (ev->type == EV_PRESS && ev->button == 1 && asking(s, lab, state, &q) && !q.ncells &&
 	    zoom_pixel(s, lab, state, ev->x, ev->y, width, height, &pixel)) {
 		exercise_answer(s, lab, state, &q, pixel);
 		return true;

@@ -21,6 +21,7 @@
 #include "cglab/trace_curve.h"
 #include "ui/caption.h"
 #include "labs/lab.h"
+#include "ui/question.h"
 #include "ui/theme.h"
 #include "ui/zoom.h"
 
@@ -633,12 +634,34 @@ static void steps_overlay(const void *self, const ZoomView *v, Canvas *c, int64_
 	free(levels);
 }
 
+/*
+ * The questions of step j (question.h), typed: the points of the de
+ * Casteljau level it computes (level 0, the control points, is given);
+ * Koch's segments and total length at depth j (depth 0 is given).
+ */
+static bool steps_question(const void *self, int64_t j, StepQuestion *q)
+{
+	Run r;
+	current_run(self, &r);
+	*q = (StepQuestion){0};
+	if (j == 0 || r.kind == RUN_NONE)
+		return false;
+	if (r.kind == RUN_BEZIER)
+		return question_cell(q, 0, j, 1, 1, "P_i^r", "the points of level %lld (x, y each)",
+		                     (long long)j);
+	question_cell(q, 0, j, 1, 1, "each segment", "the number of segments at depth %lld",
+	              (long long)j);
+	question_cell(q, 0, j, 3, 1, "each segment", "the total length at depth %lld", (long long)j);
+	return true;
+}
+
 const Lab lab_curves = {
 	.number = 7, .name = "curves", .title = "Curves and fractals",
 	.summary = "Bezier curves, the Koch snowflake, fractal terrain and a fern.",
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .press = press, .release = release,
 	.motion = motion, .resize = lab_view_resize,
 	.steps = &(const LabSteps){
+		.question = steps_question,
 		LAB_STEPS("the Bezier construction at t, one de Casteljau level a step\n"
 		          "(also the demo's cubic), or in Koch mode one depth a step"),
 	},

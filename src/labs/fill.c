@@ -31,6 +31,7 @@
 #include "labs/lab.h"
 #include "ui/polyedit.h"
 #include "ui/prompt.h"
+#include "ui/question.h"
 #include "ui/theme.h"
 
 /* Notes for the help overlay, below the table of keys. */
@@ -875,12 +876,39 @@ static void steps_overlay(const void *self, const ZoomView *v, Canvas *c, int64_
 	last_fill_marks(&s->run, v, c, k);
 }
 
+/*
+ * The questions of step j (question.h), typed, in the columns of the
+ * run's table: a seed fill's next pixel set (x, y; the seed, step 0, is
+ * given); a span fill's next span pushed (y, x0, x1; its pops and fills
+ * are shown, not asked); a scan line's crossings with the active edges,
+ * then its spans.
+ */
+static bool steps_question(const void *self, int64_t j, StepQuestion *q)
+{
+	const LastFill *r = &((const Fill *)self)->run;
+	*q = (StepQuestion){0};
+	switch (r->kind) {
+	case LAST_SEED:
+		return j > 0 && question_cell(q, 0, j, 1, 2, "fill(x, y)", "the next pixel set (x, y)");
+	case LAST_SPAN:
+		return r->span.step[j].op == SPAN_PUSH &&
+		       question_cell(q, 0, j, 2, 3, "after a fill", "the next span pushed: y, x0, x1");
+	case LAST_SCAN:
+		question_cell(q, 0, j, 3, 1, "an edge is active", "this scan line's crossings (x)");
+		question_cell(q, 0, j, 4, 1, "spans:", "its spans (x0..x1 each)");
+		return true;
+	default:
+		return false;
+	}
+}
+
 const Lab lab_fill = {
 	.number = 4, .name = "fill", .title = "Polygon filling",
 	.summary = "Flood, boundary and scan-line fills, 4- and 8-connected, step by step.",
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .animating = animating, .press = press,
 	.key = on_key, .captures_keys = captures_keys, .tick = tick, .motion = lab_view_motion, .resize = resize, .failure = failure,
 	.steps = &(const LabSteps){
+		.question = steps_question,
 		LAB_STEPS("the last fill; a step is one pixel and its stack (Animate),\n"
 		          "one span pushed, popped or filled (fast fill), or one scan line"),
 	},

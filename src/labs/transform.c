@@ -31,6 +31,7 @@
 #include "ui/plane.h"
 #include "ui/polyedit.h"
 #include "ui/prompt.h"
+#include "ui/question.h"
 #include "ui/theme.h"
 #include "ui/zoom.h"
 
@@ -727,6 +728,25 @@ static void steps_overlay(const void *self, const ZoomView *v, Canvas *c, int64_
 	free(p);
 }
 
+/*
+ * The questions of step j (question.h), typed: the running product after
+ * the step's matrix (its nine numbers by rows), and after the last step
+ * the object's vertices transformed (x', y'), the first few, from the
+ * table after it.
+ */
+static bool steps_question(const void *self, int64_t j, StepQuestion *q)
+{
+	const Transform *s = self;
+	*q = (StepQuestion){0};
+	const char *rule = "p' = M p";
+	question_cell(q, 0, j, 3, 1, rule, "the product after step %lld (9 numbers by rows)",
+	              (long long)j + 1);
+	if ((uint64_t)j + 1 == s->nops)
+		for (size_t i = 0; i < s->nbase && q->ncells < QUESTION_CELLS_MAX; i++)
+			question_cell(q, 1, (int64_t)i, 3, 2, rule, "vertex %zu transformed: x', y'", i + 1);
+	return true;
+}
+
 const Lab lab_transform = {
 	.number = 6, .name = "transform", .title = "Transformations",
 	.summary = "Translation, scaling, rotation, reflection and shear as 3x3 matrices.",
@@ -734,6 +754,7 @@ const Lab lab_transform = {
 	.captures_keys = captures_keys, .press = press, .key = on_key, .tick = tick,
 	.motion = plane_view_motion, .resize = plane_view_resize,
 	.steps = &(const LabSteps){
+		.question = steps_question,
 		LAB_STEPS("the composite, one matrix a step (rotation about p: T(p) R T(-p))\n"
 		          "the table: each matrix, the running product, then the vertices"),
 	},

@@ -14,6 +14,16 @@
  * DDA's .5) accepts either.  The hint is a line of the run's trace notes,
  * the one that starts with rule: the step's rule as `cglab --trace` states
  * it.
+ *
+ * A step whose answer is no pixel (an outcode, a span, a matrix, a list of
+ * vertices) asks typed cells instead (ncells > 0): each in turn, the text
+ * the student types against the text of a cell of the run's tables, the
+ * way the answer tables of `cglab --exercise --answers` are marked
+ * (exercise_cell_matches: words as words, numbers within the step's
+ * precision), brackets and commas aside.  A cell is named by its table
+ * (0 the run's table, 1 the one after it ...), row and columns (the texts
+ * of count columns from col, joined by ", "), or given as text (col < 0:
+ * the lab words it, "clip" for Cohen-Sutherland's continue).
  */
 
 #include <stdbool.h>
@@ -21,7 +31,25 @@
 
 #include "cglab/geom.h"
 
-enum { QUESTION_NAME_MAX = 32 };
+enum { QUESTION_NAME_MAX = 32, QUESTION_CELLS_MAX = 8, QUESTION_LABEL_MAX = 64,
+       QUESTION_TEXT_MAX = 96 };
+
+/* The part of a cell's text that is asked. */
+typedef enum {
+	QUESTION_WHOLE,
+	QUESTION_FIRST_WORD,   /* "left" of "left x = 10" */
+	QUESTION_AFTER_EQUALS, /* "(10, 12.5)" of "p0 = (10, 12.5)" */
+} QuestionPart;
+
+typedef struct {
+	char label[QUESTION_LABEL_MAX]; /* what to type: "code0, the outcode of p0 (TBRL)" */
+	int table;                      /* the cell: table (0 the run's), */
+	int64_t row;                    /* its row, */
+	int col, count;                 /* columns col .. col + count - 1; col < 0: text */
+	QuestionPart part;              /* col >= 0: the part of their text asked */
+	char text[QUESTION_TEXT_MAX];   /* col < 0: the answer */
+	const char *rule;               /* the trace notes' line of its rule starts so */
+} QuestionCell;
 
 typedef struct StepQuestion {
 	Point pixel[2];                      /* the candidates in canvas pixels */
@@ -33,6 +61,13 @@ typedef struct StepQuestion {
 	int64_t value;                       /* ... of this value, */
 	const char *value_name;              /* called this ("p_k", "d_k") */
 	const char *rule;                    /* the trace notes' line of the rule starts so */
+	int ncells;                          /* > 0: typed cells are asked, not a pixel */
+	QuestionCell cell[QUESTION_CELLS_MAX];
 } StepQuestion;
+
+/* question_cell adds a typed cell to q (no more past QUESTION_CELLS_MAX); its label from fmt. */
+QuestionCell *question_cell(StepQuestion *q, int table, int64_t row, int col, int count,
+                            const char *rule, const char *fmt, ...)
+	__attribute__((format(printf, 7, 8)));
 
 #endif

@@ -13,11 +13,13 @@
 
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "cglab/circle.h"
 #include "cglab/line.h"
 #include "cglab/trace_clip.h"
 #include "labs/clipping/clipping.h"
+#include "ui/question.h"
 #include "ui/theme.h"
 #include "ui/zoom.h"
 
@@ -257,7 +259,49 @@ static void steps_overlay(const void *self, const ZoomView *v, Canvas *c, int64_
 	zoom_midpoint(v, c, exact(s, found), THEME_MIDPOINT);
 }
 
+/*
+ * The questions of step j (question.h), typed: a Cohen-Sutherland
+ * iteration's outcodes (four bits, TBRL), its verdict (accept, reject or
+ * clip) and, for a clip, the boundary and the new endpoint; a Liang-Barsky
+ * (Cyrus-Beck) boundary's u1 and u2 (t0 and t1) after it; a
+ * Sutherland-Hodgman clip edge's output list.  The columns are the
+ * tables' (trace_clip.c).
+ */
+static bool steps_question(const void *self, int64_t j, StepQuestion *q)
+{
+	ClipRun r;
+	if (!clip_run(self, &r))
+		return false;
+	*q = (StepQuestion){0};
+	if (r.kind == RUN_SH) {
+		question_cell(q, 0, j, 4, 1, "edge s -> p", "the output list after this clip edge");
+		return true;
+	}
+	if (r.kind == RUN_PARAM) {
+		bool lb = clipping_line_clipper(self) == CLIP_LIANG_BARSKY;
+		const char *rule = lb ? "p = -dx" : "p = -n";
+		question_cell(q, 0, j, 5, 1, rule, "%s after this boundary", lb ? "u1" : "t0");
+		question_cell(q, 0, j, 6, 1, rule, "%s after this boundary", lb ? "u2" : "t1");
+		return true;
+	}
+	const CsStep *st = &r.cst.step[j];
+	const char *codes = "outcodes TBRL", *moves = "an outside endpoint moves";
+	question_cell(q, 0, j, 3, 1, codes, "code0, p0's outcode (four bits, TBRL)");
+	question_cell(q, 0, j, 4, 1, codes, "code1, p1's outcode (four bits, TBRL)");
+	QuestionCell *v = question_cell(q, 0, j, -1, 0, codes, "the verdict: accept, reject or clip");
+	snprintf(v->text, sizeof v->text, "%s", st->verdict == CS_ACCEPT   ? "accept"
+	                                        : st->verdict == CS_REJECT ? "reject" : "clip");
+	if (st->verdict == CS_CONTINUE) {
+		question_cell(q, 0, j, 6, 1, moves, "the boundary: left, right, bottom or top")->part =
+			QUESTION_FIRST_WORD;
+		question_cell(q, 0, j, 7, 1, moves, "the new endpoint (x, y)")->part =
+			QUESTION_AFTER_EQUALS;
+	}
+	return true;
+}
+
 const LabSteps clipping_steps = {
+	.question = steps_question,
 	LAB_STEPS("the last item: a line, one Cohen-Sutherland endpoint replacement\n"
 	          "or one Liang-Barsky or Cyrus-Beck boundary a step; a polygon, one\n"
 	          "Sutherland-Hodgman clip edge a step (n no longer steps it: Right does)"),

@@ -1,0 +1,277 @@
+/*
+ * The exercise mode's typed questions (e in Fill, Clipping, Transform and
+ * Curves): an outcode, a verdict, a span, a matrix, typed through the
+ * exercise's panel and marked against the run's table, one hint from the
+ * trace notes' rule before the answer is shown, the score kept.  Scripts
+ * drive it as the window is; the expected answers are worked out in the
+ * comments from the textbook's arithmetic, not taken from cglab.
+ */
+
+#include <stdio.h>
+#include <string.h>
+
+#include "ui/keys.h"
+#include "ui/theme.h"
+#include "labutil.h"
+
+/* Appends to script the keys that type text, then Return (a "\n" in text is Return too). */
+static void type(char *script, size_t len, const char *text)
+{
+	for (const char *p = text;; p++) {
+		char name[32];
+		unsigned key = !*p || *p == '\n' ? KEY_RETURN : (unsigned char)*p;
+		ck_assert(key_name(key, name, sizeof name));
+		size_t n = strlen(script);
+		ck_assert(n + strlen(name) + 6 < len);
+		snprintf(script + n, len - n, "key %s\n", name);
+		if (!*p)
+			return;
+	}
+}
+
+static void status_has(App *a, const char *want)
+{
+	char st[512];
+	app_status(a, st, sizeof st);
+	ck_assert_msg(strstr(st, want) != NULL, "status '%s' lacks '%s'", st, want);
+}
+
+/* Row k's "yours" of table 0 is want. */
+static void yours_is(App *a, int64_t k, const char *want)
+{
+	Trace *t = app_trace(a);
+	ck_assert_ptr_nonnull(t);
+	size_t n = trace_cols(t);
+	ck_assert_str_eq(trace_header(t, n - 1), "yours");
+	TraceCell cells[TRACE_MAX_COLS];
+	ck_assert(trace_row(t, k, cells));
+	ck_assert_msg(!strcmp(cells[n - 1].text, want), "row %lld: '%s', expected '%s'", (long long)k,
+	              cells[n - 1].text, want);
+}
+
+/* The exercise panel along the bottom of the frame has a line that starts with text. */
+static bool panel_has(const Canvas *c, const char *text, uint32_t color)
+{
+	int lab_h = c->height - THEME_STATUS_H, line_h = FONT_CELL_H + 2;
+	for (int lines = 1; lines <= 4; lines++)
+		for (int i = 0; i < lines; i++)
+			if (text_shown(c, 12, lab_h - 8 - lines * line_h - 8 + 4 + i * line_h, text, color))
+				return true;
+	return false;
+}
+
+/*
+ * Cohen-Sutherland, window 0 0 .. 100 100, line (-20, 40) -> (60, 120), a
+ * slope of 1.  Iteration 1: p0 is left of the window (0001, TBRL), p1
+ * above it (1000); the AND is 0000, so clip: p0, outside, moves to the
+ * boundary of its highest bit, left x = 0, where y = 40 + 20 = 60.
+ * Iteration 2: p0 (0, 60) is 0000, p1 still 1000: clip p1 at top y = 100,
+ * x = -20 + 60 = 40.  Iteration 3: both 0000, accept.
+ * Answers: iteration 1 all right but the boundary (right, then left after
+ * the hint); iteration 2's code0 wrong twice (0100), the rest right;
+ * iteration 3 right.
+ */
+static const char cs_setup[] = "key Delete\nkey W\n";
+
+START_TEST(cohen_sutherland_outcodes_verdict_boundary_endpoint)
+{
+	char script[8192] = "";
+	snprintf(script, sizeof script, "%s", cs_setup);
+	type(script, sizeof script, "0 0 100 100");
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key L\n");
+	type(script, sizeof script, "-20 40 60 120");
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key e\n");
+	type(script, sizeof script, "0001\n1000\nclip\nright");
+	Canvas c;
+	App *a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 3 of 3 right, 0 after a hint");
+	ck_assert(panel_has(&c, "Exercise, step 1 of 3: the boundary: left, right, bottom or top?",
+	                    THEME_ACCENT));
+	ck_assert(panel_has(&c, "Not right: try again with the hint.", THEME_ERROR));
+	ck_assert(panel_has(&c, "Hint: an outside endpoint moves to the boundary of its highest set bit",
+	                    THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "left\n(0, 60)\n0100\n0100\n1000\nclip\ntop\n40 100");
+	a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 9 of 10 right, 1 after a hint");
+	status_has(a, "step 2 of 3");
+	yours_is(a, 0, "0001 | 1000 | clip | left | (0, 60) right after a hint");
+	yours_is(a, 1, "0100 | 1000 | clip | top | 40 100 wrong (4 of 5 right)");
+	ck_assert(panel_has(&c, "Right: the new endpoint (x, y) is (40, 100).", THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "0000\n0000\naccept");
+	a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 12 of 13 right, 1 after a hint");
+	ck_assert(panel_has(&c, "Exercise done: 12 of 13 right, 1 after a hint.", THEME_ACCENT));
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * Liang-Barsky on the same window and line: dx = dy = 80; p = -dx, dx,
+ * -dy, dy = -80, 80, -80, 80; q = x0 - xmin, xmax - x0, y0 - ymin,
+ * ymax - y0 = -20, 120, 40, 60.  Left: r = -20/-80 = 0.25 > 0, entering:
+ * u1 = 0.25; right: r = 1.5, leaving, > 1: u2 stays 1; bottom: r = -0.5,
+ * entering, < u1: kept; top: r = 0.75, leaving: u2 = 0.75.
+ */
+START_TEST(liang_barsky_u1_u2)
+{
+	char script[8192] = "";
+	snprintf(script, sizeof script, "%s", cs_setup);
+	type(script, sizeof script, "0 0 100 100");
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key L\n");
+	type(script, sizeof script, "-20 40 60 120");
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key 2\nkey e\n");
+	type(script, sizeof script, "0.25\n1\n0.25\n1\n0.25\n1\n0.25\n0.7\n0.7\n");
+	Canvas c;
+	App *a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 7 of 8 right, 0 after a hint");
+	yours_is(a, 3, "0.25 | 0.7 wrong (1 of 2 right)");
+	ck_assert(panel_has(&c, "Wrong: u2 after this boundary is 0.75.", THEME_ERROR));
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * A flood fill (the teaching fill, 4-connected) in the square (100, 100)
+ * .. (300, 300) from (200, 200): fill(x, y) sets the pixel, then fills
+ * right first, so the pixels set after the seed (given) are (201, 200),
+ * (202, 200), ...
+ */
+START_TEST(seed_fill_next_pixel)
+{
+	char script[4096] = "key Delete\nclick 1 100 100\nclick 1 300 100\nclick 1 300 300\n"
+	                    "click 1 100 300\nkey Return\nkey a\nkey f\nclick 1 200 200\nkey e\n";
+	type(script, sizeof script, "201 200\n(202, 200)\n200 201\n200 201");
+	Canvas c;
+	App *a = lab_run("fill", script, &c);
+	status_has(a, "exercise: 2 of 3 right, 0 after a hint");
+	yours_is(a, 0, "given");
+	yours_is(a, 2, "(202, 200) right");
+	yours_is(a, 3, "200 201 wrong (0 of 1 right)");
+	ck_assert(panel_has(&c, "Wrong: the next pixel set (x, y) is 203, 200.", THEME_ERROR));
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * Translate by (45, 30), then scale by 2 about the origin: the products
+ * are T = [1 0 45; 0 1 30; 0 0 1] and S T = [2 0 90; 0 2 60; 0 0 1]; a
+ * vertex (x, y) goes to (2x + 90, 2y + 60).
+ */
+START_TEST(transform_products_and_vertices)
+{
+	char script[8192] = "key t\n";
+	type(script, sizeof script, "45 30");
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key s\n");
+	type(script, sizeof script, "2 2");
+	snprintf(script + strlen(script), sizeof script - strlen(script), "menu Exercise\n");
+	type(script, sizeof script, "1 0 45 0 1 30 0 0 1\n[2 0 90; 0 2 60; 0 0 1]");
+	Canvas c;
+	App *a = lab_run("transform", script, &c);
+	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
+	ck_assert(panel_has(&c, "Exercise, step 2 of 2: vertex 1 transformed: x', y'?", THEME_ACCENT));
+	/* The vertices, as the table after the steps lists them before the steps. */
+	Trace *t = app_trace(a);
+	ck_assert_ptr_nonnull(t);
+	ck_assert_ptr_nonnull(t->next);
+	int64_t nv = trace_rows(t->next);
+	ck_assert_int_ge(nv, 3);
+	for (int64_t i = 0; i < nv && i < 7; i++) {
+		TraceCell cells[TRACE_MAX_COLS];
+		ck_assert(trace_row(t->next, i, cells));
+		char xy[64];
+		snprintf(xy, sizeof xy, "%g %g", 2 * atof(cells[1].text) + 90,
+		         2 * atof(cells[2].text) + 60);
+		type(script, sizeof script, xy);
+	}
+	canvas_free(&c);
+	app_free(a);
+	a = lab_run("transform", script, &c);
+	char want[64];
+	int64_t asked = 2 + (nv < 7 ? nv : 7);
+	snprintf(want, sizeof want, "exercise: %lld of %lld right, 0 after a hint", (long long)asked,
+	         (long long)asked);
+	status_has(a, want);
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * Koch: each segment becomes 4 of a third its length, so at depth 1 the
+ * figure has 4 times the segments of depth 0 (given, row 0) and 4/3 its
+ * total length.
+ */
+START_TEST(koch_segments_and_length)
+{
+	char script[4096] = "key k\nkey e\n";
+	Canvas c;
+	App *a = lab_run("curves", script, &c);
+	Trace *t = app_trace(a);
+	ck_assert_ptr_nonnull(t);
+	TraceCell cells[TRACE_MAX_COLS];
+	ck_assert(trace_row(t, 0, cells));
+	char answers[128];
+	snprintf(answers, sizeof answers, "%lld\n%.2f", 4 * atoll(cells[1].text),
+	         atof(cells[3].text) * 4 / 3);
+	yours_is(a, 0, "given");
+	canvas_free(&c);
+	app_free(a);
+	type(script, sizeof script, answers);
+	a = lab_run("curves", script, &c);
+	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/* While a typed cell is asked, every plain key is its text's: e, p, the digits, Right. */
+START_TEST(typed_keys_are_the_answers)
+{
+	char script[8192] = "";
+	snprintf(script, sizeof script, "%s", cs_setup);
+	type(script, sizeof script, "0 0 100 100");
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key L\n");
+	type(script, sizeof script, "-20 40 60 120");
+	snprintf(script + strlen(script), sizeof script - strlen(script),
+	         "key e\nkey Right\nkey e\nkey p\nkey BackSpace\nkey BackSpace\nkey 1\n");
+	Canvas c;
+	App *a = lab_run("clipping", script, &c);
+	status_has(a, "step 0 of 3");
+	ck_assert(panel_has(&c, "> 1_", THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+	/* Escape clears the text, then leaves. */
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key Escape\n");
+	a = lab_run("clipping", script, &c);
+	ck_assert(panel_has(&c, "> _", THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key Escape\n");
+	char st[512];
+	lab_status("clipping", script, st, sizeof st);
+	ck_assert_msg(strstr(st, "exercise") == NULL, "%s", st);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("lab_exercise_typed");
+	TCase *t = tcase_create("typed");
+	tcase_add_test(t, cohen_sutherland_outcodes_verdict_boundary_endpoint);
+	tcase_add_test(t, liang_barsky_u1_u2);
+	tcase_add_test(t, seed_fill_next_pixel);
+	tcase_add_test(t, transform_products_and_vertices);
+	tcase_add_test(t, koch_segments_and_length);
+	tcase_add_test(t, typed_keys_are_the_answers);
+	suite_add_tcase(s, t);
+	return s;
+}
