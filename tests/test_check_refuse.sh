@@ -5,7 +5,8 @@
 # namespaces refused, simulated for real: cglab runs as an ordinary uid in
 # a user namespace whose user.max_user_namespaces is 0, so that bwrap's own
 # --unshare-user fails there as on a kernel that refuses them (as root and
-# as an ordinary user alike: the namespace's uid 65534 is the caller's).
+# as an ordinary user alike: the namespace's uid 65534 is the caller's),
+# and refused outright (EPERM) by tests/nouserns's seccomp filter.
 # --unsafe, the way out named, still checks there.  Prints "N passed, N
 # failed".
 . "$(dirname "$0")/harness.sh"
@@ -47,4 +48,17 @@ else
 		check "--unsafe without user namespaces checks the file, named unsafe" \
 			'grep -qx "PASS 48/48 cases \[UNSAFE: no sandbox\]" "$tmp/out"'
 fi
+# The other form, a kernel that refuses user namespaces outright (EPERM, as
+# Debian's kernel.unprivileged_userns_clone=0 does), simulated by
+# tests/nouserns's seccomp filter on cglab and all it starts.
+nouserns=${top_builddir:-.}/tests/nouserns
+if exits 2 "user namespaces refused (EPERM)" "$nouserns" "$CGLAB" --check line "$sub" --seed 0; then
+	refused "user namespaces refused (EPERM)"
+	grep -Eq "bubblewrap cannot make a sandbox here \(bwrap: No permissions to creat[a-z]* (a )?new namespace.*\): enable unprivileged user namespaces \(sysctl kernel.unprivileged_userns_clone=1" "$tmp/err" &&
+		ok "user namespaces refused (EPERM): the message quotes bwrap and says what to enable" ||
+		bad "user namespaces refused (EPERM): $(cat "$tmp/err")"
+fi
+exits 0 "--unsafe, user namespaces refused (EPERM)" "$nouserns" "$CGLAB" --check line "$sub" --seed 0 --unsafe &&
+	check "--unsafe where user namespaces are refused (EPERM) checks the file, named unsafe" \
+		'grep -qx "PASS 48/48 cases \[UNSAFE: no sandbox\]" "$tmp/out"'
 summary

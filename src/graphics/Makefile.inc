@@ -199,6 +199,13 @@ src/check/paths.inc: Makefile
 	  for h in $(cglabinclude_HEADERS); do printf ' "%s",' "$${h##*/}"; done; \
 	  echo; } >$@-t && mv $@-t $@
 
+## tests/nouserns.c runs a command where no user namespace can be made
+## (EPERM, as a kernel refusing them says), for tests/test_check_refuse.sh.
+check_PROGRAMS += tests/nouserns
+tests_nouserns_SOURCES = tests/nouserns.c
+tests_nouserns_CFLAGS = $(AM_CFLAGS) $(SECCOMP_CFLAGS)
+tests_nouserns_LDADD = $(SECCOMP_LIBS)
+
 ## --check on correct, wrong, crashing and looping student files, and on
 ## hostile ones (tests/check/attacks/) against the sandbox.
 TESTS += tests/test_check.sh tests/test_check_attacks.sh tests/test_check_report.sh \
