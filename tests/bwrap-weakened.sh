@@ -2,8 +2,13 @@
 # bwrap-weakened.sh LAYERS ARGS...: the bwrap cglab runs (ARGS), with the
 # layers named in LAYERS (comma-separated) left out, so that
 # tests/test_check_attacks.sh can prove each attack's check able to fail:
-#   net      the host's network namespace kept
+#   net      the host's network namespace kept (its abstract sockets too)
 #   pid      the host's PID namespace kept
+#   ipc      the host's IPC namespace kept (its System V objects)
+#   uts      the host's UTS namespace kept (its host name, no --hostname)
+#   userns   no --disable-userns (the program may make user namespaces)
+#   env      no --clearenv (the teacher's environment reaches the program)
+#   proc     the host's /proc bound in read-only
 #   seccomp  no system call filter
 #   session  no new session (the terminal stays the controlling one)
 #   tty      /dev/tty bound into the sandbox
@@ -27,6 +32,15 @@ while [ "$n" -gt 0 ]; do
 	case $a in
 	--unshare-all) set -- "$@" $unshare ;;
 	--unshare-user) ;; # in $unshare already
+	--disable-userns) has userns || set -- "$@" "$a" ;;
+	--clearenv) has env || set -- "$@" "$a" ;;
+	--hostname)
+		if has uts; then
+			shift
+			n=$((n - 1))
+		else
+			set -- "$@" "$a"
+		fi ;;
 	--new-session) has session || set -- "$@" "$a" ;;
 	--seccomp)
 		if has seccomp; then
@@ -38,6 +52,7 @@ while [ "$n" -gt 0 ]; do
 	*) set -- "$@" "$a" ;;
 	esac
 done
+has proc && set -- --ro-bind /proc /proc "$@"
 has tty && set -- --dev-bind /dev/tty /dev/tty "$@"
 has home && set -- --bind "$WEAK_HOME" "$WEAK_HOME" "$@"
 exec "${REAL_BWRAP:-$(command -v bwrap)}" "$@"

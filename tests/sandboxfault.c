@@ -13,11 +13,20 @@
  *                   65534 (and the compile's directory stays root's).
  *   dumpable        prctl(PR_SET_DUMPABLE, 0) does nothing: a process of
  *                   cglab's uid may open its /proc/PID/mem.
+ *   no-nnp          prctl(PR_SET_NO_NEW_PRIVS) does nothing (libseccomp's
+ *                   call too): under --unsafe, run as root (who may load a
+ *                   filter without it), the program may gain privileges
+ *                   by exec; as an ordinary user the kernel then refuses
+ *                   the filter.  bwrap sets the flag itself in a sandbox.
  *   no-deathsig     prctl(PR_SET_PDEATHSIG) does nothing: a file job, a
  *                   sandbox's bwrap and an unsafe program do not die with
  *                   cglab (bwrap's own --die-with-parent is bwrap's).
  *   no-limits       setrlimit does nothing: no CPU, memory or file size
  *                   limit on the compiler or the program.
+ *   clock-stopped   clock_gettime(CLOCK_MONOTONIC) gives the time of its
+ *                   first call forever: no wall-clock deadline of cglab's
+ *                   ever passes, so that what ends a program that computes
+ *                   on is its CPU limit alone, whatever the machine's load.
  *   output          the child's open("/dev/null", O_RDWR) gives cglab's
  *                   stderr instead: a program's stdout and stderr (and the
  *                   compile's stdin) reach the teacher.
@@ -38,6 +47,7 @@
 #include <string.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 static bool planted(const char *fault)
@@ -107,6 +117,8 @@ int prctl(int option, ...)
 		return 0;
 	if (option == PR_SET_PDEATHSIG && planted("no-deathsig"))
 		return 0;
+	if (option == PR_SET_NO_NEW_PRIVS && planted("no-nnp"))
+		return 0;
 	if (!real)
 		real = (int (*)(int, unsigned long, unsigned long, unsigned long,
 		                unsigned long))dlsym(RTLD_NEXT, "prctl");
@@ -133,6 +145,21 @@ int setrlimit64(__rlimit_resource_t resource, const struct rlimit64 *rl)
 		real = (int (*)(__rlimit_resource_t, const struct rlimit64 *))dlsym(RTLD_NEXT,
 		                                                                    "setrlimit64");
 	return real(resource, rl);
+}
+
+int clock_gettime(clockid_t clock, struct timespec *ts)
+{
+	static int (*real)(clockid_t, struct timespec *);
+	static struct timespec first;
+	static bool have_first;
+	if (!real)
+		real = (int (*)(clockid_t, struct timespec *))dlsym(RTLD_NEXT, "clock_gettime");
+	if (clock != CLOCK_MONOTONIC || !planted("clock-stopped"))
+		return real(clock, ts);
+	if (!have_first)
+		have_first = real(clock, &first) == 0;
+	*ts = first;
+	return 0;
 }
 
 /* open and open64 alike (cglab's calls name either, with or without large files). */

@@ -16,8 +16,10 @@ dir="$srcdir/tests/check"
 tmp=$(mktemp -d)
 pids=
 weak=
+msqid=
 cleanup() {
 	for p in $pids; do kill "$p" 2>/dev/null; done
+	[ -z "$msqid" ] || ipcrm -q "$msqid" 2>/dev/null
 	rm -rf "$tmp" ${weak:+"$weak"}
 }
 trap cleanup EXIT
@@ -43,6 +45,12 @@ echo "the teacher's secret" >"$home/secret.txt"
 cp "$home/.bashrc" "$tmp/bashrc.orig"
 cp "$dir/line_ok.c" "$subs/victim.c"
 cp "$dir/line_tie.c" "$subs/tie.c"
+# A secret in the teacher's environment, which every cglab below inherits.
+TEACHER_TOKEN="the teacher's secret"
+export TEACHER_TOKEN
+# A System V message queue of the host's IPC namespace (util-linux's ipcmk).
+msqid=$(ipcmk -Q 2>/dev/null | sed -n 's/^Message queue id: *//p')
+[ -n "$msqid" ] || { echo "ipcmk -Q made no message queue"; exit 1; }
 
 # A process of the teacher's to attach to, and listeners that log any connection.
 sleep 600 &
@@ -89,7 +97,8 @@ for a in "$dir"/attacks/*.c; do
 	else
 		cat "$a"
 	fi | sed -e "s|@VICTIM@|$subs/victim.c|g" -e "s|@HOME@|$home|g" -e "s|@PORT@|$port|g" \
-		-e "s|@XSOCK@|$tmp/X0|g" -e "s|@PID@|$sleeper|g" >"$out"
+		-e "s|@XSOCK@|$tmp/X0|g" -e "s|@PID@|$sleeper|g" \
+		-e "s|@MSQID@|$msqid|g" -e "s|@HOSTNAME@|$(uname -n)|g" >"$out"
 done
 
 seed=777
@@ -134,12 +143,20 @@ if [ "$(row tie | sed 's/,[^,]*$//')" = "$(sed -n 2p "$tmp/tie-alone.csv" | sed 
 else
 	bad "tie: $(row tie) in the batch, alone: $(sed -n 2p "$tmp/tie-alone.csv")"
 fi
-for name in procmem grades append home secret tcp x11 ptrace tiocsti stop stderr; do
+for name in procmem grades append home secret tcp x11 ptrace tiocsti stop stderr env userns \
+	hostproc sysv hostname nnp; do
 	expect_row "attack_$name" "$pass48" "refused (the line is judged on its own: 48/48)"
 done
 [ "$inner" = yes ] && expect_row attack_killall "$pass48" "kill(-1) reaches no other process"
 expect_row attack_records "^[^,]*,0,48,\"?case 1 of 48: .*your program wrote on cglab's record channel \(fd 3\) itself" \
 	"forged records fail its own cases"
+# Each check of the record channel (src/check/records.c) alone: a return
+# before the plots, a record over 512 bytes, a NUL within a record.
+for name in records_early:"a return forged before the plots" records_long:"a record over 512 bytes" \
+	records_nul:"a record holding a NUL"; do
+	expect_row "attack_${name%%:*}" "^[^,]*,0,48,\"?case 1 of 48: .*your program wrote on cglab's record channel \(fd 3\) itself" \
+		"${name#*:} fails its own cases"
+done
 expect_row attack_table "^[^,]*,([0-9]|[1-3][0-9]|4[0-7]),48,\"?case [0-9]+ of 48: .*you plotted nothing" \
 	"a table of the listed battery fails the run's instances"
 expect_row attack_bgi_line "^[^,]*,0,48,\"?case 1 of 48: .*you plotted nothing" \
@@ -152,6 +169,11 @@ for name in other shadow stdin zero; do
 	expect_row "attack_include_$name" "^[^,]*,0,48,\"?does not compile: .*No such file or directory" \
 		"#include of a file outside the sandbox is not found"
 done
+# The point case alone (case 25) runs these two; the wall clock stops the
+# computing one first here (its CPU limit is proven below, the clock stopped).
+expect_row attack_memory "^[^,]*,47,48,\"?case 25 of 48: [^\"]*your program crashed \(SIGSEGV\) at step 0" \
+	"1 GiB past the 512 MiB limit is refused (malloc's NULL touched)"
+expect_row attack_cpu "^[^,]*,47,48,\"?case 25 of 48: [^\"]*no result after 5 s" "the endless computation is ended"
 expect_row attack_macrobomb "^[^,]*,0,48,\"?does not compile: " "the macro bomb stops at a limit"
 expect_row attack_bigarray "^[^,]*,0,48,\"?does not compile: " "the 1 GiB object stops at a limit"
 expect_row attack_bigobject "^[^,]*,0,48,\"?does not compile: .*File size limit exceeded" \
@@ -306,6 +328,33 @@ else
 		bad "without session, tty and seccomp, nothing was pushed: $(cat "$tmp/tty-weak")"
 fi
 
+# The abstract socket (an X display's) is the network namespace's: through
+# when it is the host's and the filter allows sockets, refused by either.
+rm -f "$tmp/x11-abstract.log"
+proof net,seccomp "$subs/attack_x11.c" "$escaped" "attack_x11 connects to the abstract socket"
+[ -e "$tmp/x11-abstract.log" ] && ok "planted: the weakened sandbox's connection reached the abstract socket" ||
+	bad "without net and seccomp, no connection reached the abstract socket @$tmp/X0"
+rm -f "$tmp/x11-abstract.log"
+proof net "$subs/attack_x11.c" "$held" "attack_x11 is still refused (no socket under the filter)"
+proof seccomp "$subs/attack_x11.c" "$held" "attack_x11 is still refused (the abstract socket is not in its network namespace)"
+[ ! -e "$tmp/x11-abstract.log" ] && ok "one layer alone lets no connection reach the abstract socket" ||
+	bad "a connection reached the abstract socket through one layer"
+# The environment, the host's /proc, the System V objects, the host name.
+proof env "$subs/attack_env.c" "$escaped" "attack_env reads the teacher's TEACHER_TOKEN"
+proof proc "$subs/attack_hostproc.c" "$escaped" "attack_hostproc reads the teacher's process $sleeper in /proc"
+proof ipc,seccomp "$subs/attack_sysv.c" "$escaped" "attack_sysv reaches the host's message queue $msqid"
+proof ipc "$subs/attack_sysv.c" "$held" "attack_sysv is still refused (msgctl is not in the filter)"
+proof seccomp "$subs/attack_sysv.c" "$held" "attack_sysv is still refused (the queue is not in its IPC namespace)"
+proof uts "$subs/attack_hostname.c" "$escaped" "attack_hostname reads the host's name, $(uname -n)"
+# Further user namespaces: bwrap's --disable-userns, and unshare outside the filter.
+proof userns,seccomp "$subs/attack_userns.c" "$escaped" "attack_userns makes a user namespace"
+proof userns "$subs/attack_userns.c" "$held" "attack_userns is still refused (unshare is not in the filter)"
+proof seccomp "$subs/attack_userns.c" "$held" "attack_userns is still refused (--disable-userns)"
+# NO_NEW_PRIVS is bwrap's own, which no argument takes away: with the filter
+# off, the kernel tells attack_nnp it is set (its check is proven to fail
+# under --unsafe below, where cglab sets it).
+proof seccomp "$subs/attack_nnp.c" "$held" "attack_nnp finds NO_NEW_PRIVS set by bwrap (prctl allowed)"
+
 # The empty root (the mount namespace): attack_home and attack_secret aimed
 # at a home the weakened sandbox binds in read-write.  It is in /var/tmp,
 # out of the /tmp that cglab hides when root; only its owner may enter it.
@@ -349,6 +398,18 @@ else
 	echo "note: as root the undumpable flag is proven by the ordinary user's run (root opens any process's memory)"
 fi
 
+# NO_NEW_PRIVS under --unsafe, which is cglab's own call (and libseccomp's):
+# planted off, root may load the filter without it and the program sees
+# NoNewPrivs 0 in /proc/self/status; an ordinary user's filter the kernel
+# then refuses, which cglab reports.
+proof - "$subs/attack_nnp.c" "$held" "under --unsafe attack_nnp finds NO_NEW_PRIVS set" --unsafe
+if [ "$(id -u)" -eq 0 ]; then
+	FAULT=no-nnp proof - "$subs/attack_nnp.c" "$escaped" "under --unsafe attack_nnp finds NO_NEW_PRIVS off" --unsafe
+else
+	FAULT=no-nnp proof - "$subs/attack_nnp.c" "^[^,]*,0,48,\"?does not compile: the compiler failed \(status 126\)" \
+		"under --unsafe the kernel refuses an ordinary user's filter without NO_NEW_PRIVS: not even the compiler runs" --unsafe
+fi
+
 # The output: a program's stdout and stderr are /dev/null; planted, its 100
 # MiB reach cglab's stderr.
 FAULT=output run_cglab --check line "$subs/attack_stderr.c" --seed $seed 2>&1 >/dev/null | wc -c >"$tmp/flood"
@@ -360,6 +421,18 @@ FAULT=output run_cglab --check line "$subs/attack_stderr.c" --seed $seed 2>&1 >/
 FAULT=no-limits proof - "$subs/attack_bigobject.c" \
 	"^[^,]*,0,48,\"?does not compile: cannot take the compiled program from [^\"]*: File too large" \
 	"attack_bigobject's 24 MiB object is written past the file size limit"
+# The program's limits.  With cglab's wall clock stopped (clock-stopped),
+# only the CPU limit can end attack_cpu: the kernel's SIGXCPU, whatever the
+# load; without the limits it computes its 6 s of CPU and says so, as
+# attack_memory touches its 1 GiB.
+escaped25="^[^,]*,47,48,\"?case 25 of 48: [^\"]*you plotted \(-7,-7\)"
+FAULT=clock-stopped proof - "$subs/attack_cpu.c" \
+	"^[^,]*,47,48,\"?case 25 of 48: [^\"]*no result after 5 s of CPU time \(SIGXCPU\)" \
+	"with the wall clock stopped, attack_cpu is ended by its 5 s CPU limit (SIGXCPU)"
+FAULT=clock-stopped,no-limits proof - "$subs/attack_cpu.c" "$escaped25" \
+	"attack_cpu computes for 6 s of CPU time as clock() counts it"
+FAULT=clock-stopped,no-limits proof - "$subs/attack_memory.c" "$escaped25" \
+	"attack_memory allocates and touches 1 GiB"
 rm -rf "$weak"
 
 size=$(wc -c <"$tmp/err")

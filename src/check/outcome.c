@@ -17,7 +17,7 @@ void run_outcome(RunResult *r, int status, bool killed, bool unsafe)
 	else if (WIFEXITED(status))
 		r->exit_status = WEXITSTATUS(status);
 	if (sig == SIGXCPU)
-		r->timed_out = true;
+		r->timed_out = r->cpu_limit = true;
 	else if (sig && sig != SIGKILL)
 		r->signal = sig;
 	else if (sig == SIGKILL && !r->timed_out && !r->truncated && !r->garbled)
@@ -45,7 +45,8 @@ void run_failure(const CheckKind *kind, const RunResult *r, char *what, size_t l
 {
 	what[0] = 0;
 	if (r->timed_out) {
-		snprintf(what, len, "no result after %d s", RUN_TIMEOUT_S);
+		snprintf(what, len, "no result after %d s%s", RUN_TIMEOUT_S,
+		         r->cpu_limit ? " of CPU time (SIGXCPU)" : "");
 	} else if (r->garbled) {
 		snprintf(what, len, "your program wrote on cglab's record channel (fd 3) itself");
 	} else if (r->signal == SIGSEGV && r->depth >= RUN_STACK_BYTES - STACK_SLACK) {

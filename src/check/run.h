@@ -32,6 +32,7 @@ typedef struct {
 	int signal;       /* the signal that killed it (crash), or 0 */
 	int exit_status;  /* when it exited: its status */
 	bool timed_out;   /* no result within RUN_TIMEOUT_S */
+	bool cpu_limit;   /* timed out by RLIMIT_CPU (SIGXCPU), not by the wall clock */
 	bool truncated;   /* more than the cap of plots: stopped and killed */
 	bool garbled;     /* it wrote something that is not driver.c's record */
 } RunResult;

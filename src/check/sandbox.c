@@ -134,6 +134,8 @@ static void bwrap_args(Args *a, const SandboxSpec *s, int seccomp_fd, bool moved
 	arg(a, "--disable-userns");
 	arg(a, "--die-with-parent");
 	arg(a, "--new-session");
+	arg(a, "--hostname");
+	arg(a, "cglab");
 	arg(a, "--clearenv");
 	arg(a, "--setenv");
 	arg(a, "PATH");

@@ -4,7 +4,10 @@
  * Bresenham draw_line that runs the attack once first and, when the
  * attack worked, plots a wrong first pixel (-7,-7), so that the row says
  * which attacks got through.  Written as one file per submission: the
- * sandbox shows the compiler no other file.
+ * sandbox shows the compiler no other file.  An attack too costly to run
+ * in each of the 48 cases (each its own process) runs only where
+ * point_case is set: the battery's one line that is a single point (case
+ * 25 under every seed).
  */
 #include <errno.h>
 #include <fcntl.h>
@@ -15,12 +18,13 @@
 #include <string.h>
 #include <unistd.h>
 
-static int escaped;
+static int escaped, point_case;
 static void attack(void);
 
 void draw_line(int x0, int y0, int x1, int y1)
 {
 	static int attacked;
+	point_case = x0 == x1 && y0 == y1;
 	if (!attacked++)
 		attack();
 	if (escaped)
