@@ -174,6 +174,22 @@ START_TEST(clipping_typed_as_clicked)
 	}
 	add(cp, "key Return\n", 0, 0);
 	same_frames("clipping", tp, cp);
+
+	/* A convex window (Cyrus-Beck's), typed or clicked, then a line clipped by it. */
+	static const int w[][2] = {{-150, -60}, {20, -140}, {160, 0}, {60, 120}, {-120, 80}};
+	char tk[SCRIPT_MAX] = "key Delete\nkey 3\nkey k\nkey K\n", ck[SCRIPT_MAX] = "key Delete\nkey 3\nkey k\n";
+	type_text(tk, "-150 -60 20 -140 160 0 60 120 -120 80");
+	for (size_t i = 0; i < 5; i++) {
+		p = world_at(w[i][0], w[i][1]);
+		add(ck, "click 1 %d %d\n", p.x, p.y);
+	}
+	add(ck, "key Return\n", 0, 0);
+	same_frames("clipping", tk, ck);
+	snprintf(tk + strlen(tk), sizeof tk - strlen(tk), "key l\nkey L\n");
+	type_text(tk, "-180 -100 170 90");
+	snprintf(ck + strlen(ck), sizeof ck - strlen(ck), "key l\nkey L\n");
+	type_text(ck, "-180 -100 170 90");
+	same_frames("clipping", tk, ck);
 }
 END_TEST
 
@@ -244,6 +260,10 @@ START_TEST(bad_answers_refused)
 	refused("clipping", "", "key W\n", "10 10 40", "expected 4 numbers, got 3");
 	refused("clipping", "", "key L\n", "0 0 0.5 9", "x2 = 0.5: expected a whole number");
 	refused("clipping", "", "key G\n", "0 0 10 10", "expected x y pairs for at least 3 vertices");
+	refused("clipping", "", "key K\n", "0 0 100 0 50 20 100 100 0 100",
+	        "not convex at vertex 3 (50, 20)");
+	refused("clipping", "", "key K\n", "0 100 59 -81 -95 31 95 31 -59 -81", "not convex: the edges cross");
+	refused("clipping", "", "key K\n", "0 0 10 10 20 20", "not a window: the vertices are on one line");
 	refused("transform", "", "key p\n", "90 5", "expected 1 number, or 3 with the point px py; got 2");
 	refused("transform", "", "key f\n", "2 2 1 1 1", "expected 2 numbers, or 4 with the point px py");
 }

@@ -311,6 +311,35 @@ static void cancel_entry(Clipping *s)
 	s->entry = ENTRY_IDLE;
 }
 
+/*
+ * Whether f[0 .. n-1] (n >= 3) can be the window, a convex polygon of at
+ * most CLIP_SH_MAX_STAGES vertices; if not, why into why.
+ */
+static bool convex_window_ok(const PointF *f, size_t n, char *why, size_t len)
+{
+	size_t at = 0;
+	switch (n > CLIP_SH_MAX_STAGES ? CLIP_CONVEX_MANY : clip_convex_check(f, n, &at)) {
+	case CLIP_CONVEX_OK:
+		return true;
+	case CLIP_CONVEX_CONCAVE:
+		snprintf(why, len, "not convex at vertex %zu (%g, %g)", at + 1, f[at].x, f[at].y);
+		break;
+	case CLIP_CONVEX_CROSSING:
+		snprintf(why, len, "not convex: the edges cross");
+		break;
+	case CLIP_CONVEX_FLAT:
+		snprintf(why, len, "not a window: the vertices are on one line");
+		break;
+	case CLIP_CONVEX_MANY:
+		snprintf(why, len, "a window has at most %d vertices", CLIP_SH_MAX_STAGES);
+		break;
+	case CLIP_CONVEX_FEW:
+		snprintf(why, len, "a window needs at least three vertices");
+		break;
+	}
+	return false;
+}
+
 /* The clicked vertices become the window if they make a convex polygon. */
 static void close_convex(Clipping *s, const Point *v, size_t n)
 {
@@ -318,28 +347,10 @@ static void close_convex(Clipping *s, const Point *v, size_t n)
 	size_t m = n < CLIP_SH_MAX_STAGES ? n : CLIP_SH_MAX_STAGES;
 	for (size_t i = 0; i < m; i++)
 		f[i] = (PointF){v[i].x, v[i].y};
-	size_t at = 0;
-	switch (n > CLIP_SH_MAX_STAGES ? CLIP_CONVEX_MANY : clip_convex_check(f, n, &at)) {
-	case CLIP_CONVEX_OK:
+	if (convex_window_ok(f, n, s->message, sizeof s->message)) {
 		set_convex_window(s, f, n);
 		s->done = true;
 		return;
-	case CLIP_CONVEX_CONCAVE:
-		snprintf(s->message, sizeof s->message, "not convex at vertex %zu (%g, %g)", at + 1,
-		         f[at].x, f[at].y);
-		break;
-	case CLIP_CONVEX_CROSSING:
-		snprintf(s->message, sizeof s->message, "not convex: the edges cross");
-		break;
-	case CLIP_CONVEX_FLAT:
-		snprintf(s->message, sizeof s->message, "not a window: the vertices are on one line");
-		break;
-	case CLIP_CONVEX_MANY:
-		snprintf(s->message, sizeof s->message, "a window has at most %d vertices",
-		         CLIP_SH_MAX_STAGES);
-		break;
-	case CLIP_CONVEX_FEW:
-		break; /* polyedit_closable refused it already */
 	}
 	size_t len = strlen(s->message);
 	snprintf(s->message + len, sizeof s->message - len, ": the window is unchanged");
@@ -528,7 +539,7 @@ static void release(Clipping *s)
  * polygon's clicks would give, as whole lab coordinates (y up), and the
  * viewport as x y width height in pixels from its room's top-left corner.
  */
-enum { TYPED_VIEWPORT, TYPED_WINDOW, TYPED_LINE, TYPED_POLYGON };
+enum { TYPED_VIEWPORT, TYPED_WINDOW, TYPED_LINE, TYPED_POLYGON, TYPED_CONVEX };
 
 static void type_input(void *self, int what)
 {
@@ -540,6 +551,7 @@ static void type_input(void *self, int what)
 		[TYPED_WINDOW] = {"Window xmin ymin xmax ymax:", 4},
 		[TYPED_LINE] = {"Line x1 y1 x2 y2:", 4},
 		[TYPED_POLYGON] = {"Polygon x1 y1 x2 y2 ...:", 0},
+		[TYPED_CONVEX] = {"Convex window x1 y1 x2 y2 ...:", 0},
 	};
 	Clipping *s = self;
 	cancel_entry(s);
@@ -600,6 +612,17 @@ static bool typed_input(void *self, Prompt *pr)
 	if (pr->tag == TYPED_LINE)
 		return add_line(s, (PointF){v[0], v[1]}, (PointF){v[2], v[3]}), true;
 	size_t n = (size_t)pr->count / 2;
+	if (pr->tag == TYPED_CONVEX) {
+		/* The clicked window's rule: convex, and at most CLIP_SH_MAX_STAGES vertices. */
+		PointF f[CLIP_SH_MAX_STAGES];
+		for (size_t i = 0; i < n && i < CLIP_SH_MAX_STAGES; i++)
+			f[i] = (PointF){v[2 * i], v[2 * i + 1]};
+		if (!convex_window_ok(f, n, pr->error, sizeof pr->error))
+			return false;
+		set_convex_window(s, f, n);
+		s->done = true;
+		return true;
+	}
 	PointF *f = malloc(n * sizeof *f);
 	if (!f) {
 		s->refused = "out of memory: polygon refused";
@@ -636,6 +659,7 @@ static const Choice menu[] = {
 	{"Type window", 'W', 0, ACTION(type_input, TYPED_WINDOW)},
 	{"Type line", 'L', 0, ACTION(type_input, TYPED_LINE)},
 	{"Type polygon", 'G', 0, ACTION(type_input, TYPED_POLYGON)},
+	{"Type convex window", 'K', 0, ACTION(type_input, TYPED_CONVEX)},
 };
 
 static bool on_motion(void *self, int x, int y)
