@@ -295,7 +295,8 @@ BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput
 	tests/bgi/hilbert tests/bgi/midcircle \
 	tests/bgi/dda tests/bgi/cohen tests/bgi/transform tests/bgi/bezier tests/bgi/analog tests/bgi/rain tests/bgi/solar \
 	tests/bgi/barchart tests/bgi/boundary tests/bgi/flood8 tests/bgi/midellipse tests/bgi/flag tests/bgi/hut \
-	tests/bgi/chess tests/bgi/sine tests/bgi/sierpinski tests/bgi/concentric tests/bgi/olympic tests/bgi/car tests/bgi/bounce
+	tests/bgi/chess tests/bgi/sine tests/bgi/sierpinski tests/bgi/concentric tests/bgi/olympic tests/bgi/car tests/bgi/bounce \
+	tests/bgi/sysinfo tests/bgi/textgraph tests/bgi/siren
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -444,6 +445,21 @@ tests_bgi_bounce_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_bounce_CFLAGS = $(BGI_CFLAGS)
 tests_bgi_bounce_LDFLAGS = $(GFX_PROG_LINK)
 tests_bgi_bounce_LDADD = $(BGI_LDADD)
+tests_bgi_sysinfo_SOURCES = tests/bgi/sysinfo.c
+tests_bgi_sysinfo_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_sysinfo_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_sysinfo_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_sysinfo_LDADD = $(BGI_LDADD)
+tests_bgi_textgraph_SOURCES = tests/bgi/textgraph.c
+tests_bgi_textgraph_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_textgraph_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_textgraph_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_textgraph_LDADD = $(BGI_LDADD)
+tests_bgi_siren_SOURCES = tests/bgi/siren.c
+tests_bgi_siren_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_siren_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_siren_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_siren_LDADD = $(BGI_LDADD)
 tests_bgi_bresenham_SOURCES = tests/bgi/bresenham.c
 tests_bgi_bresenham_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_bresenham_CFLAGS = $(BGI_CFLAGS)

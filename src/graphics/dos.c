@@ -3,6 +3,7 @@
  * and time of the graphics library's clock (vclock_realtime).
  */
 
+#include <stdbool.h>
 #include <stdio.h>
 #include <time.h>
 #include <unistd.h>
@@ -22,17 +23,29 @@ unsigned int cglab_sleep(unsigned int seconds)
 }
 
 /* The PC speaker: a bell on a terminal, once a sound, nothing elsewhere. */
+/* The speaker is on: between sound() and nosound(). */
+static bool sounding;
+
+/*
+ * The PC speaker's tone, which plays until nosound, is one terminal bell
+ * when it starts: a sound() while the speaker is already on (a siren's
+ * rising pitch) rings nothing more, and nosound() lets the next sound()
+ * ring again (each note of a melody).  Only a terminal's standard error
+ * hears it.
+ */
 void sound(unsigned frequency)
 {
 	(void)frequency;
-	if (isatty(STDERR_FILENO)) {
+	if (!sounding && isatty(STDERR_FILENO)) {
 		fputc('\a', stderr);
 		fflush(stderr);
 	}
+	sounding = true;
 }
 
 void nosound(void)
 {
+	sounding = false;
 }
 
 static struct tm local_now(long *nanoseconds)

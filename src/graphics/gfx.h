@@ -78,6 +78,7 @@ typedef struct {
 
 	bool open;           /* between initgraph/initwindow and closegraph */
 	bool headless;       /* CGLAB_GRAPHICS_OUTPUT was set */
+	bool text_mode;      /* restorecrtmode until setgraphmode: keys come from the terminal */
 	const char *output;  /* where the headless picture goes ("" or NULL: nowhere) */
 	Canvas canvas;       /* the active page (colour numbers); clip = the viewport or the screen */
 	Canvas pages[2];     /* own the pixels; page 1 empty until first named */

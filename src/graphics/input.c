@@ -2,7 +2,8 @@
  * Time, keys and the mouse.  In a window they come from xwin.c's queues;
  * headless, from the virtual clock and user of vclock.c (the mouse never
  * clicks); with no device open, getch and kbhit read the terminal
- * (term.c) and delay sleeps.
+ * (term.c) and delay sleeps; in restorecrtmode's text mode getch and
+ * kbhit read the terminal while delay keeps the device's clock.
  */
 
 #include <errno.h>
@@ -26,6 +27,12 @@ static bool windowed(void)
 static bool headless(void)
 {
 	return gfx()->open && gfx()->headless;
+}
+
+/* Keys come from the terminal: no device open, or restorecrtmode's text mode. */
+static bool keys_from_terminal(void)
+{
+	return !gfx()->open || gfx()->text_mode;
 }
 
 static void sleep_ms(unsigned milliseconds)
@@ -53,10 +60,10 @@ int getch(void)
 		pushed_back = -1;
 		return c;
 	}
+	if (keys_from_terminal())
+		return term_getch();
 	if (headless())
 		return vclock_getch();
-	if (!windowed())
-		return term_getch();
 	xwin_flush();
 	return xwin_key(true);
 }
@@ -73,10 +80,10 @@ int kbhit(void)
 {
 	if (pushed_back >= 0)
 		return 1;
+	if (keys_from_terminal())
+		return term_kbhit();
 	if (headless())
 		return vclock_kbhit();
-	if (!windowed())
-		return term_kbhit();
 	xwin_flush();
 	return xwin_key_ready();
 }

@@ -78,6 +78,7 @@ void setgraphmode(int mode)
 	}
 	if (!gfx_begin())
 		return;
+	g->text_mode = false;
 	g->graphmode = mode;
 	gfx_defaults();
 	cleardevice();
@@ -85,10 +86,18 @@ void setgraphmode(int mode)
 
 void restorecrtmode(void)
 {
-	/* The text screen is the terminal, which is there all along: the window stays, shown. */
+	/*
+	 * Back to the text screen, which is the terminal, there all along
+	 * (conio.h writes to it in either mode): until setgraphmode, getch
+	 * and kbhit read the terminal's keys, not the window's or the
+	 * headless clock's.  The window stays, shown as it was.
+	 */
 	Gfx *g = gfx();
-	if (g->open && !g->headless)
+	if (!g->open)
+		return;
+	if (!g->headless)
 		xwin_flush();
+	g->text_mode = true;
 }
 
 void graphdefaults(void)

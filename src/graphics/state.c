@@ -183,6 +183,7 @@ static int open_device(int width, int height, const char *title, int left, int t
 	gfx_pages_open();
 	gfx_defaults();
 	state.graphmode = VGAHI;
+	state.text_mode = false;
 	const char *out = getenv("CGLAB_GRAPHICS_OUTPUT");
 	state.headless = out != NULL;
 	state.output = out;
