@@ -108,6 +108,11 @@ START_TEST(seed_table)
 		{EXERCISE_KOCH, 2, "3 27"},
 		{EXERCISE_KOCH, 60, "5 243"},
 		{EXERCISE_KOCH, 2147483647, "4 81"},
+		{EXERCISE_BEZIER, 0, "0.6 27 10 0 13 10 20 9 6 29 27 7 23"},
+		{EXERCISE_BEZIER, 1, "0.6 22 5 14 11 3 21 28 3 31 17"},
+		{EXERCISE_BEZIER, 2, "0.5 32 4 36 19 27 22 2 29 22 2 5 30"},
+		{EXERCISE_BEZIER, 60, "0.75 29 24 32 0 27 3 36 23 12 1"},
+		{EXERCISE_BEZIER, 2147483647, "0.5 33 19 24 6 40 30 8 3 26 20"},
 	};
 	for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
 		ExerciseTask t;
@@ -159,6 +164,10 @@ static int64_t steps_of(ExerciseAlgo a, Trace *key)
 		}
 		case EXERCISE_KOCH:
 			steps += k ? 4 : 0;
+			break;
+		case EXERCISE_BEZIER: /* each point of a level after the control polygon: one '(' */
+			for (const char *p = c[1].text; k && (p = strchr(p, '(')); p++)
+				steps++;
 			break;
 		default:
 			steps++;
@@ -271,7 +280,7 @@ START_TEST(other_tasks_varied)
 {
 	int cs_out = 0, cs_accept = 0, cs_reject = 0, lb_out = 0, lb_visible = 0, lb_reject = 0;
 	int sh_cut_twice = 0, scan_concave = 0, scan_convex = 0, scan_tri = 0, scan_quad = 0;
-	int koch_depth[6] = {0};
+	int koch_depth[6] = {0}, bezier_half = 0, bezier_other = 0;
 	char cell[TRACE_CELL_MAX];
 	for (uint64_t seed = 1; seed <= 60; seed++) {
 		ExerciseTask t;
@@ -313,6 +322,16 @@ START_TEST(other_tasks_varied)
 				scan_tri += t.npoly == 3;
 				scan_quad += t.npoly == 4;
 				break;
+			case EXERCISE_BEZIER:
+				/* One table, the levels: its last row the curve's one point. */
+				REQUIRE(key->next == NULL && t.nctrl >= 5 && trace_rows(key) == t.nctrl);
+				last_cell(key, 1, cell, sizeof cell);
+				REQUIRE(cell[0] == '(' && strchr(cell, ')') == cell + strlen(cell) - 1);
+				for (int i = 0; i < t.nctrl; i++)
+					REQUIRE(t.cx[i] >= 0 && t.cx[i] <= 40 && t.cy[i] >= 0 && t.cy[i] <= 30);
+				bezier_half += t.t100 == 50;
+				bezier_other += t.t100 != 50;
+				break;
 			default: { /* koch */
 				REQUIRE(t.depth >= 3 && t.depth <= 5);
 				int third = t.length;
@@ -339,6 +358,8 @@ START_TEST(other_tasks_varied)
 	              scan_concave, scan_convex, scan_tri, scan_quad);
 	ck_assert_msg(koch_depth[3] && koch_depth[4] && koch_depth[5], "koch: depths %d %d %d",
 	              koch_depth[3], koch_depth[4], koch_depth[5]);
+	ck_assert_msg(bezier_half >= 20 && bezier_other >= 20, "bezier: %d at t = 0.5, %d other",
+	              bezier_half, bezier_other);
 }
 END_TEST
 

@@ -12,12 +12,16 @@ task_args() {
 
 # The key of each task of a class of 60 equals cglab --trace's CSV of that task.
 for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky \
-	sutherland-hodgman scanline koch; do
+	sutherland-hodgman scanline koch bezier; do
 	differ=""
 	for seed in $(seq 1 60); do
 		args=$(task_args "$algo" "$seed")
 		# shellcheck disable=SC2086 # the arguments are words
 		"$CGLAB" --trace "$algo" $args --format csv >"$tmp/trace.csv" 2>&1
+		# Bezier's key is the first table, the levels (the Bernstein table is no question).
+		if [ "$algo" = bezier ]; then
+			sed '/^$/,$d' "$tmp/trace.csv" >"$tmp/levels.csv" && mv "$tmp/levels.csv" "$tmp/trace.csv"
+		fi
 		"$CGLAB" --exercise "$algo" --seed "$seed" --key >"$tmp/key.csv" 2>&1
 		if [ -z "$args" ] || ! cmp -s "$tmp/trace.csv" "$tmp/key.csv"; then
 			differ="$differ $seed"
@@ -169,6 +173,26 @@ fi
 if marks 1 "$tmp/koch.csv" koch 2 "koch: a whole total length, a wrong count"; then
 	has "^$tmp/koch.csv:4: row n = 2: wrong: segments is 12, the key has 16$" "the segment count named"
 	has "^$tmp/koch.csv: 3 of 4 rows right, 1 wrong" "the whole 64 right"
+fi
+
+# Bezier, seed 2: t = 0.5, six control points.  Worked by hand to two
+# decimals (level 4's 15.5625 as 15.56, the point 19.28125 as 19.28), the
+# rows in reverse order; then one point of level 2 halved the wrong way.
+cat >"$tmp/bz.csv" <<'EOF'
+level,points
+5,"(19.28, 20.28)"
+4,"(23, 20.63) (15.56, 19.94)"
+3,"(27.88, 19.5) (18.13, 21.75) (13, 18.13)"
+2,"(32.75, 16) (23, 23) (13.25, 20.5) (12.75, 15.75)"
+1,"(34, 11.5) (31.5, 20.5) (14.5, 25.5) (12, 15.5) (13.5, 16)"
+0,"(32, 4) (36, 19) (27, 22) (2, 29) (22, 2) (5, 30)"
+EOF
+if marks 0 "$tmp/bz.csv" bezier 2 "bezier: a hand-worked table to two decimals"; then
+	has "^$tmp/bz.csv: 6 of 6 rows right, 0 wrong" "bezier: every level right"
+fi
+sed -e 's/(23, 23) (13.25/(23, 21.5) (13.25/' "$tmp/bz.csv" >"$tmp/bz-bad.csv"
+if marks 1 "$tmp/bz-bad.csv" bezier 2 "bezier: a wrong point"; then
+	has "^$tmp/bz-bad.csv:5: row level = 2: wrong: points is (32.75, 16) (23, 21.5) (13.25, 20.5) (12.75, 15.75), the key has (32.75, 16) (23, 23) (13.25, 20.5) (12.75, 15.75)$" "bezier: the wrong level named"
 fi
 
 # Only the header, or not even that.

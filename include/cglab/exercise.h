@@ -36,7 +36,12 @@
  *     the output list: a window and a triangle or quadrilateral across it;
  *   koch: 4 a depth after the first (segments, segment length, total
  *     length, points): depth 3 to 5 on a segment of length 3^depth
- *     times 1 or 2, so that every length is whole.
+ *     times 1 or 2, so that every length is whole;
+ *   bezier: one a point of de Casteljau's levels after the control
+ *     polygon (n (n - 1) / 2 of n points): 5 or 6 control points in
+ *     [0, 40] x [0, 30], t = 0.5 half the time (the exam's), else 0.25,
+ *     0.75, 0.4 or 0.6.  The key is --trace bezier's first table, the
+ *     levels; the Bernstein table after it is a check, not a question.
  * A candidate that does not fit is drawn again, so the draws of a seed
  * are still fixed.
  * The drawing order of the draws is part of the contract (the test pins a
@@ -71,10 +76,16 @@ typedef enum {
 	EXERCISE_SUTHERLAND_HODGMAN,
 	EXERCISE_SCANLINE,
 	EXERCISE_KOCH,
+	EXERCISE_BEZIER,
 	EXERCISE_ALGO_COUNT,
 } ExerciseAlgo;
 
-enum { EXERCISE_MIN_ROWS = 10, EXERCISE_MAX_ROWS = 20, EXERCISE_MAX_POLY = 4 };
+enum {
+	EXERCISE_MIN_ROWS = 10,
+	EXERCISE_MAX_ROWS = 20,
+	EXERCISE_MAX_POLY = 4,
+	EXERCISE_MAX_CTRL = 6,
+};
 
 /* Reals of the key are accepted this close (two decimals, rounded or cut). */
 #define EXERCISE_TOLERANCE 0.01
@@ -88,6 +99,9 @@ typedef struct {
 	int npoly;                  /* sutherland-hodgman, scanline: the polygon */
 	int px[EXERCISE_MAX_POLY], py[EXERCISE_MAX_POLY];
 	int depth, length;          /* koch */
+	int nctrl;                  /* bezier: the control points, and t in hundredths */
+	int cx[EXERCISE_MAX_CTRL], cy[EXERCISE_MAX_CTRL];
+	int t100;
 } ExerciseTask;
 
 /* exercise_name is the algorithm's --trace name ("bresenham", ...). */

@@ -19,6 +19,7 @@ static const char *const names[EXERCISE_ALGO_COUNT] = {
 	[EXERCISE_SUTHERLAND_HODGMAN] = "sutherland-hodgman",
 	[EXERCISE_SCANLINE] = "scanline",
 	[EXERCISE_KOCH] = "koch",
+	[EXERCISE_BEZIER] = "bezier",
 };
 
 const char *exercise_name(ExerciseAlgo a)
@@ -190,6 +191,16 @@ static void draw_candidate(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 			draw_polygon(g, t, cx, cy, 11);
 		}
 		break;
+	case EXERCISE_BEZIER: {
+		static const int other_t[4] = {25, 75, 40, 60};
+		t->nctrl = prng_range(g, 5, 6);
+		t->t100 = prng_below(g, 2) ? 50 : other_t[prng_below(g, 4)];
+		for (int i = 0; i < t->nctrl; i++) {
+			t->cx[i] = prng_range(g, 0, 40);
+			t->cy[i] = prng_range(g, 0, 30);
+		}
+		break;
+	}
 	default: /* EXERCISE_KOCH */
 		t->depth = prng_range(g, 3, 5);
 		t->length = prng_range(g, 1, 2);
@@ -303,6 +314,8 @@ int64_t exercise_steps(ExerciseAlgo a, const Trace *key)
 		return 5 * rows;
 	case EXERCISE_KOCH:
 		return 4 * (rows - 1);
+	case EXERCISE_BEZIER: /* level r has rows - r points */
+		return rows * (rows - 1) / 2;
 	case EXERCISE_SUTHERLAND_HODGMAN: {
 		/* Each boundary: one case per input edge (column 3), and the output list. */
 		int64_t steps = 0;
@@ -355,6 +368,12 @@ void exercise_args(const ExerciseTask *t, char *buf, size_t len)
 	case EXERCISE_KOCH:
 		snprintf(buf, len, "%d %d", t->depth, t->length);
 		break;
+	case EXERCISE_BEZIER: {
+		size_t used = (size_t)snprintf(buf, len, "%g", t->t100 / 100.0);
+		for (int i = 0; i < t->nctrl && used < len; i++)
+			used += (size_t)snprintf(buf + used, len - used, " %d %d", t->cx[i], t->cy[i]);
+		break;
+	}
 	default:
 		snprintf(buf, len, "%d %d %d %d", t->x0, t->y0, t->x1, t->y1);
 		break;
@@ -392,6 +411,18 @@ void exercise_statement(const ExerciseTask *t, char *buf, size_t len)
 		snprintf(buf, len, "Fill the polygon %s by the scan-line algorithm (even-odd rule).",
 		         poly);
 		break;
+	case EXERCISE_BEZIER: {
+		char ctrl[160];
+		size_t used = 0;
+		ctrl[0] = 0;
+		for (int i = 0; i < t->nctrl && used < sizeof ctrl; i++)
+			used += (size_t)snprintf(ctrl + used, sizeof ctrl - used, "%s(%d, %d)", i ? ", " : "",
+			                         t->cx[i], t->cy[i]);
+		snprintf(buf, len, "Find the point at t = %g of the Bezier curve with the control "
+		         "points %s by de Casteljau's construction: each level's points.",
+		         t->t100 / 100.0, ctrl);
+		break;
+	}
 	default: /* EXERCISE_KOCH */
 		snprintf(buf, len, "Trace the Koch curve on a segment of length %d to depth %d.",
 		         t->length, t->depth);
@@ -425,6 +456,17 @@ Trace *exercise_key(const ExerciseTask *t)
 		for (int i = 0; i < t->npoly; i++)
 			p[i] = (Point){t->px[i], t->py[i]};
 		return trace_scanline(p, (size_t)t->npoly, POLY_EVEN_ODD);
+	}
+	case EXERCISE_BEZIER: {
+		PointF p[EXERCISE_MAX_CTRL];
+		for (int i = 0; i < t->nctrl; i++)
+			p[i] = (PointF){t->cx[i], t->cy[i]};
+		Trace *levels = trace_bezier(t->t100 / 100.0, p, (size_t)t->nctrl);
+		if (levels) { /* the levels only: the Bernstein table is no question */
+			trace_free(levels->next);
+			levels->next = NULL;
+		}
+		return levels;
 	}
 	default: /* EXERCISE_KOCH */
 		return trace_koch(t->depth, t->length);
