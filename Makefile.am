@@ -114,7 +114,7 @@ libcgapp_a_SOURCES = \
 	src/app/recorder.h src/app/recorder.c \
 	src/app/resources.h src/app/resources.c \
 	src/app/replay.h src/app/replay.c \
-	src/app/script.h src/app/script.c src/app/script_load.c \
+	src/app/script.h src/app/script.c src/app/script_file.h src/app/script_file.c \
 	src/app/stepping.h src/app/stepping.c \
 	src/app/exercise_mode.h src/app/exercise_mode.c \
 	src/app/shellkeys.h src/app/shellkeys.c \

@@ -13,7 +13,7 @@
 
 UNIT_SUITES = tests/test_canvas tests/test_circle tests/test_clip tests/test_curve \
 	tests/test_fill tests/test_font tests/test_ppm tests/test_line tests/test_polyfill \
-	tests/test_xform tests/test_imm tests/test_pixfmt tests/test_script tests/test_menu \
+	tests/test_xform tests/test_imm tests/test_pixfmt tests/test_script tests/test_script_file tests/test_menu \
 	tests/test_options tests/test_shell tests/test_lab_primitives tests/test_lab_lines \
 	tests/test_lab_circles tests/test_lab_fill tests/test_lab_clipping tests/test_lab_transform \
 	tests/test_lab_curves tests/test_lab_anim \

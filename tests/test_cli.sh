@@ -68,15 +68,22 @@ expect 1 "larger than the 64 MiB" "a script of 64 MiB and one byte" -- \
 expect 1 "larger than the 64 MiB" "a piped script of 64 MiB and one byte" -- \
 	sh -c '"$1" --render lines --size 8x8 --script /dev/stdin -o "$2" <"$3"' sh \
 	"$CGLAB" "$tmp/64m.ppm" "$tmp/64m.txt"
-expect 1 "larger than the 64 MiB" "an endless script device" -- \
+expect 1 "larger than the 64 MiB" "an endless piped script" -- \
+	sh -c 'yes "key a" | "$1" --render lines --size 8x8 --script - -o "$2"' sh \
+	"$CGLAB" "$tmp/64m.ppm"
+expect 2 "/dev/zero:1: longer than the 4096 bytes" "an endless script device, no newline" -- \
 	"$CGLAB" --render lines --size 8x8 --script /dev/zero -o "$tmp/64m.ppm"
 rm -f "$tmp/64m.txt"
-# At most 1048576 events, refused at the line of the one more, with its file.
-yes 'key a' | head -n 1048577 >"$tmp/steps.txt"
-expect 1 "steps.txt:1048577: one event more than the 1048576" "a script of 1048577 events" -- \
-	"$CGLAB" --render lines --size 8x8 --script "$tmp/steps.txt" -o "$tmp/steps.ppm"
-test ! -e "$tmp/steps.ppm" || bad "a refused script left its picture"
-rm -f "$tmp/steps.txt"
+# A line may have 4096 bytes, not one more: refused at its line, nothing written.
+{ printf 'key a\n#'; head -c 4095 /dev/zero | tr '\0' x; printf '\nkey a\n'; } >"$tmp/long.txt"
+expect 0 "" "a line of 4096 bytes" -- \
+	"$CGLAB" --render lines --size 8x8 --script "$tmp/long.txt" -o "$tmp/long.ppm"
+rm -f "$tmp/long.ppm"
+{ printf 'key a\n#'; head -c 4096 /dev/zero | tr '\0' x; printf '\nkey a\n'; } >"$tmp/long.txt"
+expect 2 "long.txt:2: longer than the 4096 bytes a line may have" "a line of 4097 bytes" -- \
+	"$CGLAB" --render lines --size 8x8 --script "$tmp/long.txt" -o "$tmp/long.ppm"
+test ! -e "$tmp/long.ppm" || bad "a script with a line too long left its picture"
+rm -f "$tmp/long.txt"
 
 # Output that cannot be written: a clear error, status 1, no file and no temporary left.
 expect 1 "cannot write" "an unwritable output" -- "$CGLAB" --render lines -o "$tmp/nodir/x.ppm"
@@ -290,16 +297,6 @@ else
 	expect 0 "" "a script of 11 MiB reads in 33 MiB" -- sh -c \
 		'ulimit -v $(($1 + 33792)) && exec "$2" --render lines --size 8x8 --script "$3" -o "$4"' \
 		sh "$base" "$CGLAB" "$tmp/many.txt" "$tmp/s.ppm"
-	# 1M events (the most a script may have) in 6 MiB need 24 MiB once
-	# parsed; given 16, memory runs out.
-	awk 'BEGIN { for (i = 0; i < 1048576; i++) print "key a" }' >"$tmp/many.txt"
-	(ulimit -v $((base + 16384)) &&
-		"$CGLAB" --render lines --size 8x8 --script "$tmp/many.txt" -o "$tmp/s.ppm") \
-		>"$tmp/out" 2>"$tmp/err"
-	status=$?
-	[ "$status" -eq 1 ] && grep -q "many.txt.*out of memory" "$tmp/err" \
-		&& ok "running out of memory reading a script is status 1" \
-		|| bad "a script out of memory: status $status, $(cat "$tmp/err")"
 	rm -f "$tmp/many.txt"
 fi
 

@@ -125,6 +125,34 @@ st=$?
 [ "$st" -eq 0 ] && cmp -s "$tmp/fifo.png" "$tmp/stdin.png" &&
 	ok "--script - reads standard input: the same picture and chunk" ||
 	bad "--script -: status $st, $(cat "$tmp/err")"
+printf 'click 1 100 100\nclick 1 300 200\n' >"$tmp/script.txt"
+wait_for "$CGLAB" --render lines --script - -o "$tmp/stdinfile.png" <"$tmp/script.txt" 2>"$tmp/err"
+st=$?
+[ "$st" -eq 0 ] && cmp -s "$tmp/fifo.png" "$tmp/stdinfile.png" &&
+	ok "--script - from a regular file: the same picture and chunk" ||
+	bad "--script - <file: status $st, $(cat "$tmp/err")"
+# shellcheck disable=SC2016 # bash's own expansions
+wait_for bash -c '"$1" --render lines --script <(printf "click 1 100 100\nclick 1 300 200\n") -o "$2"' \
+	bash "$CGLAB" "$tmp/subst.png" 2>"$tmp/err"
+st=$?
+[ "$st" -eq 0 ] && cmp -s "$tmp/fifo.png" "$tmp/subst.png" &&
+	ok "--script <(...), a process substitution: the same picture and chunk" ||
+	bad "--script <(...): status $st, $(cat "$tmp/err")"
+# A bad line at the end of a FIFO's script: the whole script is read and
+# checked before any of it is replayed, so the Ctrl+E before that line
+# exports no table, and no picture is written (nor a copy of the script
+# left in TMPDIR, which tests/private_tmp.sh checks).
+mkdir "$tmp/badfifo"
+mkfifo "$tmp/bad.fifo"
+{ cat "$tmp/long.txt"; printf 'click 1 x 5\n'; } >"$tmp/bad.fifo" &
+(cd "$tmp/badfifo" && wait_for "$CGLAB" --render lines --script "$tmp/bad.fifo" --max-rows 5 \
+	-o pic.png 2>"$tmp/err")
+st=$?
+wait
+[ "$st" -eq 2 ] && grep -q "bad.fifo:4: expected integer coordinates" "$tmp/err" &&
+	[ -z "$(ls -A "$tmp/badfifo")" ] &&
+	ok "a FIFO's script with a bad last line: refused, its Ctrl+E before it wrote nothing" ||
+	bad "a bad FIFO script: status $st, left '$(ls -A "$tmp/badfifo")', $(cat "$tmp/err")"
 # Over a mebibyte of script: the chunk keeps the first whole lines and says so.
 {
 	printf 'click 1 100 100\n'

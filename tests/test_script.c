@@ -136,33 +136,6 @@ START_TEST(nul_bytes_refused)
 }
 END_TEST
 
-/*
- * A script holds at most SCRIPT_MAX_STEPS events: that many parse, one more
- * is refused at its line as a runtime error, and blank lines, which are no
- * events, do not count.
- */
-START_TEST(steps_bounded)
-{
-	static const char event[] = "tick 0\n";
-	size_t n = SCRIPT_MAX_STEPS, len = strlen(event);
-	char *text = malloc((n + 2) * len + 1);
-	ck_assert_ptr_nonnull(text);
-	text[0] = '\n'; /* a blank first line */
-	for (size_t i = 0; i < n + 1; i++)
-		memcpy(text + 1 + i * len, event, len);
-	Script s;
-	char err[256];
-	ck_assert_int_eq(script_parse_buffer(text, 1 + n * len, &s, err, sizeof err), SCRIPT_OK);
-	ck_assert_uint_eq(s.n, SCRIPT_MAX_STEPS);
-	script_free(&s);
-	ck_assert_int_eq(script_parse_buffer(text, 1 + (n + 1) * len, &s, err, sizeof err),
-	                 SCRIPT_ERR_RUNTIME);
-	ck_assert_str_eq(err, "1048578: " SCRIPT_TOO_MANY_STEPS);
-	ck_assert_uint_eq(s.n, 0);
-	free(text);
-}
-END_TEST
-
 /* Keysym names: letters, named keys and F keys; nonsense is unknown. */
 START_TEST(key_names)
 {
@@ -204,7 +177,6 @@ Suite *make_suite(void)
 	tcase_add_test(t, bad_lines);
 	tcase_add_test(t, nul_bytes_refused);
 	tcase_add_test(t, key_names);
-	tcase_add_test(t, steps_bounded);
 	tcase_add_test(t, key_labels);
 	suite_add_tcase(s, t);
 	return s;

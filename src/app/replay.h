@@ -10,6 +10,7 @@
 
 #include "app/app.h"
 #include "app/script.h"
+#include "app/script_file.h"
 
 /*
  * replay_script feeds every step; it stops at the first step that cannot be
@@ -18,5 +19,12 @@
  * err.
  */
 bool replay_script(App *a, const Script *s, char *err, size_t errlen);
+
+/*
+ * replay_script_file replays an opened script file as script_file_replay
+ * reads it, no step kept, with "PATH:LINE: message" in err; the steps before
+ * one that cannot be carried out (SCRIPT_ERR_BAD) have had their effect.
+ */
+ScriptStatus replay_script_file(App *a, ScriptFile *sf, char *err, size_t errlen);
 
 #endif

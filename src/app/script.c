@@ -99,11 +99,11 @@ static bool parse_key(const char *spec, unsigned *key, unsigned *mods)
 }
 
 /*
- * Parses one line; returns NULL on success or a message, with runtime set
- * when the line is not bad but cannot be had (out of memory, or one event
- * over SCRIPT_MAX_STEPS).
+ * Parses one line into *out (of kind STEP_NONE for a line with no event);
+ * returns NULL on success or a message, with runtime set when the line is
+ * not bad but cannot be had (out of memory).
  */
-static const char *parse_line(char *line, int lineno, Script *s, bool *runtime)
+static const char *parse_line(char *line, int lineno, ScriptStep *out, bool *runtime)
 {
 	char *hash = strchr(line, '#');
 	if (hash)
@@ -122,6 +122,7 @@ static const char *parse_line(char *line, int lineno, Script *s, bool *runtime)
 	const char *cmd = w.n ? w.word[0] : "";
 	if (w.n == 0) {
 		free(rest);
+		*out = (ScriptStep){.kind = STEP_NONE};
 		return NULL;
 	} else if (!strcmp(cmd, "click") || !strcmp(cmd, "press") || !strcmp(cmd, "release")) {
 		if (w.n != 4)
@@ -174,23 +175,17 @@ static const char *parse_line(char *line, int lineno, Script *s, bool *runtime)
 		msg = "unknown command; expected click, press, release, motion, key, menu, tick or resize";
 	}
 	free(rest);
-	if (!msg && s->n >= SCRIPT_MAX_STEPS) {
+	if (msg)
 		free(st.label);
-		msg = SCRIPT_TOO_MANY_STEPS;
-		*runtime = true;
-	} else if (!msg && !push(s, st)) {
-		free(st.label);
-		msg = "out of memory";
-		*runtime = true;
-	} else if (msg) {
-		free(st.label);
-	}
+	else
+		*out = st;
 	return msg;
 }
 
-ScriptStatus script_add_line(Script *s, const char *line, size_t len, int lineno, char *err,
-                             size_t errlen)
+ScriptStatus script_parse_step(const char *line, size_t len, int lineno, ScriptStep *st,
+                               char *err, size_t errlen)
 {
+	*st = (ScriptStep){.kind = STEP_NONE};
 	if (len == 0)
 		return SCRIPT_OK; /* an empty line (line may be NULL then) */
 	if (memchr(line, 0, len)) {
@@ -205,12 +200,33 @@ ScriptStatus script_add_line(Script *s, const char *line, size_t len, int lineno
 	memcpy(copy, line, len);
 	copy[len] = 0;
 	bool runtime = false;
-	const char *msg = parse_line(copy, lineno, s, &runtime);
+	const char *msg = parse_line(copy, lineno, st, &runtime);
 	free(copy);
 	if (!msg)
 		return SCRIPT_OK;
 	snprintf(err, errlen, "%s", msg);
 	return runtime ? SCRIPT_ERR_RUNTIME : SCRIPT_ERR_BAD;
+}
+
+void script_step_free(ScriptStep *st)
+{
+	free(st->label);
+	st->label = NULL;
+}
+
+ScriptStatus script_add_line(Script *s, const char *line, size_t len, int lineno, char *err,
+                             size_t errlen)
+{
+	ScriptStep st;
+	ScriptStatus status = script_parse_step(line, len, lineno, &st, err, errlen);
+	if (status != SCRIPT_OK || st.kind == STEP_NONE)
+		return status;
+	if (!push(s, st)) {
+		script_step_free(&st);
+		snprintf(err, errlen, "out of memory");
+		return SCRIPT_ERR_RUNTIME;
+	}
+	return SCRIPT_OK;
 }
 
 ScriptStatus script_parse_buffer(const char *data, size_t len, Script *s, char *err,
@@ -258,7 +274,7 @@ Event script_event(const ScriptStep *st)
 void script_free(Script *s)
 {
 	for (size_t i = 0; i < s->n; i++)
-		free(s->steps[i].label);
+		script_step_free(&s->steps[i]);
 	free(s->steps);
 	memset(s, 0, sizeof *s);
 }

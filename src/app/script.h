@@ -18,7 +18,8 @@
  * Coordinates are integers from -1000000000 to 1000000000.  Parsing is all
  * or nothing: a bad line yields an error naming its line number and what was
  * expected, and no events.  A script is text: a NUL byte anywhere is a bad
- * line, and a script may have at most SCRIPT_MAX_BYTES bytes.
+ * line.  A script read from a file (app/script_file.h) may have at most
+ * SCRIPT_MAX_BYTES bytes, and a line at most SCRIPT_MAX_LINE.
  */
 
 #include <stdbool.h>
@@ -30,11 +31,12 @@ typedef enum {
 	STEP_EVENT, /* deliver ev */
 	STEP_CLICK, /* press then release ev.button at (ev.x, ev.y) */
 	STEP_MENU,  /* choose the menu entry labelled label */
+	STEP_NONE,  /* a blank or comment line: nothing to do */
 } StepKind;
 
 /*
- * One step, packed: a script of 64 MiB may hold ten million of them, so a
- * step takes 24 bytes rather than a whole Event; script_event unpacks it.
+ * One step, packed: a parsed Script holds all of its steps, so a step takes
+ * 24 bytes rather than a whole Event; script_event unpacks it.
  */
 typedef struct {
 	unsigned char kind;   /* a StepKind */
@@ -53,18 +55,16 @@ typedef struct {
 
 enum { SCRIPT_MAX_BYTES = 64 << 20 }; /* 64 MiB */
 /*
- * A replay holds every step of its script, so the steps are bounded too:
- * 2^20 events, 24 MiB of steps, where 64 MiB of "key a" lines would be
- * eleven million (264 MiB).  The line that would be one more is refused
- * (SCRIPT_ERR_RUNTIME) with this message.
+ * The longest line of a script read from a file, its newline not counted:
+ * a replay holds one line at a time, so this bounds its memory however long
+ * the script.  No event needs more than a few dozen bytes.
  */
-enum { SCRIPT_MAX_STEPS = 1 << 20 };
-#define SCRIPT_TOO_MANY_STEPS "one event more than the 1048576 a script may have"
+enum { SCRIPT_MAX_LINE = 4096 };
 
 /* The outcome of parsing or loading; the values are cglab's exit statuses. */
 typedef enum {
 	SCRIPT_OK = 0,
-	SCRIPT_ERR_RUNTIME = 1, /* out of memory, unreadable, over SCRIPT_MAX_BYTES or _STEPS */
+	SCRIPT_ERR_RUNTIME = 1, /* out of memory, unreadable, over SCRIPT_MAX_BYTES */
 	SCRIPT_ERR_BAD = 2,     /* a bad line */
 } ScriptStatus;
 
@@ -80,24 +80,11 @@ ScriptStatus script_parse_buffer(const char *data, size_t len, Script *s, char *
 bool script_parse(const char *text, Script *s, char *err, size_t errlen);
 
 /*
- * script_load reads and parses the file at path one line at a time, holding
- * only the longest line besides the parsed steps.  The file is read once,
- * from the start to its end, so it may be of any type: a FIFO, a process
- * substitution, a terminal; "-" is standard input.  On error it leaves *s
- * empty and writes "PATH:LINE: message" or "PATH: reason" into err.
- */
-ScriptStatus script_load(const char *path, Script *s, char *err, size_t errlen);
-
-/*
  * The bytes of a script as they are read, for whoever keeps a copy (the
  * PNG's provenance, the --record file): each line without its newline, in
  * order, before it is parsed.
  */
 typedef void (*ScriptLineSink)(void *ctx, const char *line, size_t len);
-
-/* script_load_tee is script_load, also handing every line read to sink. */
-ScriptStatus script_load_tee(const char *path, Script *s, ScriptLineSink sink, void *ctx,
-                             char *err, size_t errlen);
 
 /* script_event is the event of step st (for a click, its press). */
 Event script_event(const ScriptStep *st);
@@ -105,9 +92,18 @@ Event script_event(const ScriptStep *st);
 void script_free(Script *s);
 
 /*
- * script_add_line parses one line (len bytes, without its newline) as line
- * number lineno and appends its step, if any, to s.  On error it writes the
- * message, without the line number, into err and leaves s as it was.
+ * script_parse_step parses one line (len bytes, without its newline) as line
+ * number lineno into *st: a step of kind STEP_NONE for a blank or comment
+ * line.  On error it writes the message, without the line number, into err.
+ * A menu step owns its label: script_step_free frees it.
+ */
+ScriptStatus script_parse_step(const char *line, size_t len, int lineno, ScriptStep *st,
+                               char *err, size_t errlen);
+void script_step_free(ScriptStep *st);
+
+/*
+ * script_add_line parses one line as script_parse_step does and appends its
+ * step, if any, to s.  On error it leaves s as it was.
  */
 ScriptStatus script_add_line(Script *s, const char *line, size_t len, int lineno, char *err,
                              size_t errlen);

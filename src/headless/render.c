@@ -44,7 +44,7 @@ static void provenance_init(Provenance *p, const Lab *lab)
 	p->texts[p->n++] = (ImageText){"Lab", lab->name};
 }
 
-/* script_load_tee's sink: keeps each line while the text fits. */
+/* script_file_open's sink: keeps each line while the text fits. */
 static void provenance_line(void *ctx, const char *line, size_t len)
 {
 	Provenance *p = ctx;
@@ -259,13 +259,14 @@ int render_run(const Options *o)
 		fprintf(stderr, "cglab: unknown lab '%s' (cglab --list shows them)\n", o->lab);
 		return 2;
 	}
-	Script script = {0};
+	/* The whole script is read and checked before any of it is replayed. */
+	ScriptFile script = {0};
 	char err[512];
 	Provenance prov;
 	provenance_init(&prov, lab);
 	if (o->script) {
-		ScriptStatus ss = script_load_tee(o->script, &script, provenance_line, &prov, err,
-		                                  sizeof err);
+		ScriptStatus ss = script_file_open(&script, o->script, provenance_line, &prov, err,
+		                                   sizeof err);
 		if (ss != SCRIPT_OK) {
 			fprintf(stderr, "cglab: %s\n", err);
 			free(prov.script);
@@ -287,10 +288,13 @@ int render_run(const Options *o)
 	app_set_max_rows(app, o->max_rows);
 	app_set_report(app, app_report_stderr, NULL);
 	app_set_scale(app, s);
-	if (!replay_script(app, &script, err, sizeof err)) {
-		fprintf(stderr, "cglab: %s:%s\n", o->script, err);
-		status = 2;
-		goto out;
+	if (o->script) {
+		ScriptStatus ss = replay_script_file(app, &script, err, sizeof err);
+		if (ss != SCRIPT_OK) {
+			fprintf(stderr, "cglab: %s\n", err);
+			status = (int)ss;
+			goto out;
+		}
 	}
 	/* Work that stopped part way would make a picture other than the one asked for. */
 	if (app_failure(app)) {
@@ -322,7 +326,7 @@ int render_run(const Options *o)
 out:
 	picture_free(&pic);
 	app_free(app);
-	script_free(&script);
+	script_file_close(&script);
 	free(prov.script);
 	return status;
 }

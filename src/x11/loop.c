@@ -452,7 +452,7 @@ static int run(X *x)
 	return 0;
 }
 
-/* script_load_tee's sink: the --script's lines, copied into the --record file as read. */
+/* script_file_open's sink: the --script's lines, copied into the --record file as read. */
 static void record_script_line(void *ctx, const char *line, size_t len)
 {
 	X *x = ctx;
@@ -464,28 +464,27 @@ static void record_script_line(void *ctx, const char *line, size_t len)
 
 /*
  * Replays a script into the shell before the window appears; 0, or an exit
- * status.  The script is read once, and copied into the --record file as it
- * is read (so a FIFO or a pipe works too).
+ * status.  The script is read once, checked whole, and copied into the
+ * --record file as it is read (so a FIFO or a pipe works too), then
+ * replayed (app/script_file.h).
  */
 static int replay_file(X *x, const char *path)
 {
-	Script s;
+	ScriptFile sf;
 	char err[512];
 	if (x->record) {
 		char head[4200];
 		snprintf(head, sizeof head, "# from --script %s\n", path);
 		record_write(x, head);
 	}
-	ScriptStatus st = script_load_tee(path, &s, record_script_line, x, err, sizeof err);
-	if (st != SCRIPT_OK) {
-		fprintf(stderr, "cglab: %s\n", err);
-		return (int)st;
+	ScriptStatus st = script_file_open(&sf, path, record_script_line, x, err, sizeof err);
+	if (st == SCRIPT_OK) {
+		st = replay_script_file(x->app, &sf, err, sizeof err);
+		script_file_close(&sf);
 	}
-	bool ok = replay_script(x->app, &s, err, sizeof err);
-	if (!ok)
-		fprintf(stderr, "cglab: %s:%s\n", path, err);
-	script_free(&s);
-	return ok ? 0 : 2;
+	if (st != SCRIPT_OK)
+		fprintf(stderr, "cglab: %s\n", err);
+	return (int)st;
 }
 
 /*
