@@ -73,6 +73,33 @@ static bool panel_has(const Canvas *c, const char *text, uint32_t color)
  */
 static const char cs_setup[] = "key Delete\nkey W\n";
 
+/*
+ * An outcode is marked as --exercise --answers marks it: as four bits, so
+ * "1" is not p0's 0001 (it gets the hint), and "0001" then is.
+ */
+START_TEST(outcode_typed_as_four_bits)
+{
+	char script[8192] = "";
+	snprintf(script, sizeof script, "%s", cs_setup);
+	type(script, sizeof script, "0 0 100 100");
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key L\n");
+	type(script, sizeof script, "-20 40 60 120");
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key e\n");
+	type(script, sizeof script, "1");
+	Canvas c;
+	App *a = lab_run("clipping", script, &c);
+	ck_assert(panel_has(&c, "Not 1: try again with the hint.", THEME_ERROR));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "0001");
+	a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 1 of 1 right, 1 after a hint");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
 START_TEST(cohen_sutherland_outcodes_verdict_boundary_endpoint)
 {
 	char script[8192] = "";
@@ -267,6 +294,7 @@ Suite *make_suite(void)
 	Suite *s = suite_create("lab_exercise_typed");
 	TCase *t = tcase_create("typed");
 	tcase_add_test(t, cohen_sutherland_outcodes_verdict_boundary_endpoint);
+	tcase_add_test(t, outcode_typed_as_four_bits);
 	tcase_add_test(t, liang_barsky_u1_u2);
 	tcase_add_test(t, seed_fill_next_pixel);
 	tcase_add_test(t, transform_products_and_vertices);

@@ -162,4 +162,11 @@ bool exercise_mark(ExerciseMarker *m, const char *const *cells, Mark *out);
 /* exercise_cell_matches tells whether a student's text is right for the key's cell. */
 bool exercise_cell_matches(const TraceCell *key, const char *answer);
 
+/*
+ * exercise_outcode_matches tells whether answer is the key's outcode
+ * written as exactly four bits (blanks around them aside): how
+ * exercise_mark marks Cohen-Sutherland's outcode columns.
+ */
+bool exercise_outcode_matches(const TraceCell *key, const char *answer);
+
 #endif

@@ -165,10 +165,14 @@ static void loosen(const char *text, char *buf, size_t len)
 			*p = ' ';
 }
 
-bool exmode_text_matches(const char *expected, const char *typed)
+bool exmode_text_matches(const char *expected, const char *typed, bool outcode)
 {
 	TraceCell key;
 	char answer[EXERCISE_TYPED_MAX];
+	if (outcode) {
+		snprintf(key.text, sizeof key.text, "%s", expected);
+		return exercise_outcode_matches(&key, typed);
+	}
 	loosen(expected, key.text, sizeof key.text);
 	loosen(typed, answer, sizeof answer);
 	return exercise_cell_matches(&key, answer);
@@ -191,7 +195,7 @@ bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const
 	char typed[EXERCISE_TYPED_MAX];
 	snprintf(typed, sizeof typed, "%s", e->typed);
 	e->typed[0] = 0;
-	bool right = typed[0] && exmode_text_matches(expected, typed);
+	bool right = typed[0] && exmode_text_matches(expected, typed, c->outcode);
 	if (!right && !e->hinted) {
 		e->hinted = true;
 		rule_line(notes, c->rule, e->hint, sizeof e->hint);

@@ -101,8 +101,11 @@ bool exmode_key(ExerciseMode *e, unsigned key, unsigned mods);
 bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const char *expected,
                         const char *notes);
 
-/* exmode_text_matches tells whether typed is right for expected (brackets and commas aside). */
-bool exmode_text_matches(const char *expected, const char *typed);
+/*
+ * exmode_text_matches tells whether typed is right for expected (brackets
+ * and commas aside), as exactly four bits where outcode is true.
+ */
+bool exmode_text_matches(const char *expected, const char *typed, bool outcode);
 
 typedef enum { EXKEY_NONE, EXKEY_USED, EXKEY_SUBMIT } ExKey;
 

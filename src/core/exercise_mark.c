@@ -261,11 +261,16 @@ static bool four_bits(const char *s, char bits[5])
 	return n == 4 && !*s;
 }
 
-static bool cell_right(ExerciseAlgo a, size_t col, const TraceCell *key, const char *answer)
+bool exercise_outcode_matches(const TraceCell *key, const char *answer)
 {
 	char bits[5];
+	return four_bits(answer, bits) && !strcmp(bits, key->text);
+}
+
+static bool cell_right(ExerciseAlgo a, size_t col, const TraceCell *key, const char *answer)
+{
 	if (is_outcode(a, col))
-		return four_bits(answer, bits) && !strcmp(bits, key->text);
+		return exercise_outcode_matches(key, answer);
 	return exercise_cell_matches(key, answer);
 }
 

@@ -49,6 +49,7 @@ typedef struct {
 	QuestionPart part;              /* col >= 0: the part of their text asked */
 	char text[QUESTION_TEXT_MAX];   /* col < 0: the answer */
 	const char *rule;               /* the trace notes' line of its rule starts so */
+	bool outcode;                   /* right only as the key's four bits (exercise_outcode_matches) */
 } QuestionCell;
 
 typedef struct StepQuestion {

@@ -286,8 +286,8 @@ static bool steps_question(const void *self, int64_t j, StepQuestion *q)
 	}
 	const CsStep *st = &r.cst.step[j];
 	const char *codes = "outcodes TBRL", *moves = "an outside endpoint moves";
-	question_cell(q, 0, j, 3, 1, codes, "code0, p0's outcode (four bits, TBRL)");
-	question_cell(q, 0, j, 4, 1, codes, "code1, p1's outcode (four bits, TBRL)");
+	question_cell(q, 0, j, 3, 1, codes, "code0, p0's outcode (four bits, TBRL)")->outcode = true;
+	question_cell(q, 0, j, 4, 1, codes, "code1, p1's outcode (four bits, TBRL)")->outcode = true;
 	QuestionCell *v = question_cell(q, 0, j, -1, 0, codes, "the verdict: accept, reject or clip");
 	snprintf(v->text, sizeof v->text, "%s", st->verdict == CS_ACCEPT   ? "accept"
 	                                        : st->verdict == CS_REJECT ? "reject" : "clip");
