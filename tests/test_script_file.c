@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -133,7 +134,16 @@ START_TEST(regular_file)
 	fputs(sample, f);
 	fclose(f);
 	read_both_passes(path, sample);
-	ck_assert_int_eq(entries(scratch), 1); /* a regular file is read again, not copied */
+	ck_assert_int_eq(entries(scratch), 1);
+	/* A regular file is read again, not copied: the replay reads its inode. */
+	ScriptFile sf;
+	char err[512];
+	ck_assert_int_eq(script_file_open(&sf, path, NULL, NULL, err, sizeof err), SCRIPT_OK);
+	struct stat file, replayed;
+	ck_assert_int_eq(stat(path, &file), 0);
+	ck_assert_int_eq(fstat(fileno(sf.f), &replayed), 0);
+	ck_assert(file.st_dev == replayed.st_dev && file.st_ino == replayed.st_ino);
+	script_file_close(&sf);
 }
 END_TEST
 
@@ -236,7 +246,7 @@ START_TEST(line_limit)
 	snprintf(path, sizeof path, "%s/long.txt", scratch);
 	for (int extra = 0; extra < 2; extra++) {
 		FILE *f = fopen(path, "w");
-		for (int i = 0; i < 10900; i++) /* 65400 bytes: the long line crosses 65536 */
+		for (int i = 0; i < 9350; i++) /* 65450 bytes: the long line crosses 65536 */
 			fputs("tick 0\n", f);
 		fputc('#', f);
 		for (int i = 1; i < SCRIPT_MAX_LINE + extra; i++)
@@ -250,13 +260,13 @@ START_TEST(line_limit)
 			ck_assert_msg(st == SCRIPT_OK, "%s", err);
 			Script got = {0};
 			ck_assert_int_eq(script_file_replay(&sf, collect, &got, err, sizeof err), SCRIPT_OK);
-			ck_assert_uint_eq(got.n, 10901);
-			ck_assert_int_eq(got.steps[10900].line, 10902);
+			ck_assert_uint_eq(got.n, 9351);
+			ck_assert_int_eq(got.steps[9350].line, 9352);
 			script_free(&got);
 			script_file_close(&sf);
 		} else {
 			char want[4300];
-			snprintf(want, sizeof want, "%s:10901: longer than the 4096 bytes a line may have",
+			snprintf(want, sizeof want, "%s:9351: longer than the 4096 bytes a line may have",
 			         path);
 			ck_assert_int_eq(st, SCRIPT_ERR_BAD);
 			ck_assert_str_eq(err, want);

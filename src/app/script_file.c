@@ -144,8 +144,10 @@ static FILE *new_copy(const char *name, char *err, size_t errlen)
 		tempfiles_block(&old);
 		fd = mkstemp(path);
 		int e = errno;
-		if (fd >= 0)
+		if (fd >= 0) {
 			unlink(path);
+			fcntl(fd, F_SETFD, FD_CLOEXEC); /* as O_TMPFILE's: no child inherits it */
+		}
 		tempfiles_unblock(&old);
 		errno = e;
 	}
