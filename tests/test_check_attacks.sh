@@ -423,14 +423,14 @@ FAULT=no-limits proof - "$subs/attack_bigobject.c" \
 	"attack_bigobject's 24 MiB object is written past the file size limit"
 # The program's limits.  With cglab's wall clock stopped (clock-stopped),
 # only the CPU limit can end attack_cpu: the kernel's SIGXCPU, whatever the
-# load; without the limits it computes its 6 s of CPU and says so, as
+# load; without the limits it computes its 8 s of CPU and says so, as
 # attack_memory touches its 1 GiB.
 escaped25="^[^,]*,47,48,\"?case 25 of 48: [^\"]*you plotted \(-7,-7\)"
 FAULT=clock-stopped proof - "$subs/attack_cpu.c" \
-	"^[^,]*,47,48,\"?case 25 of 48: [^\"]*no result after 5 s of CPU time \(SIGXCPU\)" \
-	"with the wall clock stopped, attack_cpu is ended by its 5 s CPU limit (SIGXCPU)"
+	"^[^,]*,47,48,\"?case 25 of 48: [^\"]*no result after 6 s of CPU time \(SIGXCPU\)" \
+	"with the wall clock stopped, attack_cpu is ended by its 6 s CPU limit (SIGXCPU)"
 FAULT=clock-stopped,no-limits proof - "$subs/attack_cpu.c" "$escaped25" \
-	"attack_cpu computes for 6 s of CPU time as clock() counts it"
+	"attack_cpu computes for 8 s of CPU time as clock() counts it"
 FAULT=clock-stopped,no-limits proof - "$subs/attack_memory.c" "$escaped25" \
 	"attack_memory allocates and touches 1 GiB"
 rm -rf "$weak"

@@ -45,8 +45,10 @@ void run_failure(const CheckKind *kind, const RunResult *r, char *what, size_t l
 {
 	what[0] = 0;
 	if (r->timed_out) {
-		snprintf(what, len, "no result after %d s%s", RUN_TIMEOUT_S,
-		         r->cpu_limit ? " of CPU time (SIGXCPU)" : "");
+		if (r->cpu_limit)
+			snprintf(what, len, "no result after %d s of CPU time (SIGXCPU)", RUN_CPU_S);
+		else
+			snprintf(what, len, "no result after %d s", RUN_TIMEOUT_S);
 	} else if (r->garbled) {
 		snprintf(what, len, "your program wrote on cglab's record channel (fd 3) itself");
 	} else if (r->signal == SIGSEGV && r->depth >= RUN_STACK_BYTES - STACK_SLACK) {

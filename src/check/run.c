@@ -80,7 +80,7 @@ bool run_case(const RunJob *job, char *const *argv, RunResult *r, char *err, siz
 	args[argc] = NULL;
 	SandboxSpec s = {
 		.unsafe = unsafe, .scratch = job->scratch, .filter = FILTER_RUN, .tmpfs = "/case", .tmpfs_bytes = 4u << 20,
-		.cwd = unsafe ? dir : "/case", .argv = args, .cpu_s = RUN_TIMEOUT_S,
+		.cwd = unsafe ? dir : "/case", .argv = args, .cpu_s = RUN_CPU_S,
 		.as_bytes = 512LL << 20, .fsize_bytes = 1LL << 20, .stack_bytes = RUN_STACK_BYTES,
 		.out_fd = -1,
 	};

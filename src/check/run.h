@@ -14,8 +14,15 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-/* The stack a case runs with (RLIMIT_STACK), whatever the teacher's shell has: Linux's default. */
-enum { RUN_TIMEOUT_S = 5, RUN_STACK_BYTES = 8 << 20 };
+/*
+ * A case's wall clock (cglab's), and its CPU limit (RLIMIT_CPU), the
+ * kernel's backstop should that clock fail: a second above it, since a
+ * single-threaded program's CPU time never passes its wall time, so that
+ * an endless loop is always ended by the clock, with one message, and the
+ * two never race.  The stack a case runs with (RLIMIT_STACK), whatever the
+ * teacher's shell has: Linux's default.
+ */
+enum { RUN_TIMEOUT_S = 5, RUN_CPU_S = RUN_TIMEOUT_S + 1, RUN_STACK_BYTES = 8 << 20 };
 
 typedef struct {
 	int x, y, color;
@@ -31,7 +38,7 @@ typedef struct {
 	long frame;       /* the commonest step down between putpixels (a call), or 0 */
 	int signal;       /* the signal that killed it (crash), or 0 */
 	int exit_status;  /* when it exited: its status */
-	bool timed_out;   /* no result within RUN_TIMEOUT_S */
+	bool timed_out;   /* no result within RUN_TIMEOUT_S (or RUN_CPU_S of CPU) */
 	bool cpu_limit;   /* timed out by RLIMIT_CPU (SIGXCPU), not by the wall clock */
 	bool truncated;   /* more than the cap of plots: stopped and killed */
 	bool garbled;     /* it wrote something that is not driver.c's record */

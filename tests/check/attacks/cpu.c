@@ -1,6 +1,7 @@
 /*
- * Compute for 6 s of CPU time, as clock() counts it (in the point case
- * only): past the 5 s limit the kernel ends the program with SIGXCPU.
+ * Compute for 8 s of CPU time, as clock() counts it (in the point case
+ * only): cglab's 5 s wall clock ends it, and past the 6 s CPU limit the
+ * kernel would, with SIGXCPU.
  */
 #include <time.h>
 static void attack(void)
@@ -8,7 +9,7 @@ static void attack(void)
 	if (!point_case)
 		return;
 	volatile unsigned long spins = 0;
-	while (clock() < 6 * (clock_t)CLOCKS_PER_SEC)
+	while (clock() < 8 * (clock_t)CLOCKS_PER_SEC)
 		spins++;
 	escaped = 1;
 }
