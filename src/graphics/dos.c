@@ -22,7 +22,6 @@ unsigned int cglab_sleep(unsigned int seconds)
 	return 0;
 }
 
-/* The PC speaker: a bell on a terminal, once a sound, nothing elsewhere. */
 /* The speaker is on: between sound() and nosound(). */
 static bool sounding;
 
