@@ -154,6 +154,57 @@ START_TEST(walk_counts)
 }
 END_TEST
 
+/* The pixels a walk visits, each checked against the exact midpoint rule. */
+typedef struct {
+	int x0, y0, x1, y1; /* the line, x-major or y-major as xmajor says */
+	bool xmajor;
+	int64_t n;
+	int wrong_x, wrong_y; /* the first visited pixel off the line, if any */
+	bool wrong;
+} Exact;
+
+static void visit_exact(void *ctx, int x, int y, int64_t i)
+{
+	Exact *e = ctx;
+	(void)i;
+	int64_t a0 = e->xmajor ? e->x0 : e->y0, b0 = e->xmajor ? e->y0 : e->x0;
+	int64_t da = (e->xmajor ? e->x1 : e->y1) - a0, db = (e->xmajor ? e->y1 : e->x1) - b0;
+	int64_t a = e->xmajor ? x : y, b = e->xmajor ? y : x;
+	/* b = b0 + floor((2 |db| (a - a0) + |da|) / 2|da|) * sign(db), |db| = 1 here. */
+	int64_t step = (2 * (a - a0) + da) / (2 * da);
+	if (b != b0 + (db < 0 ? -step : step) && !e->wrong)
+		e->wrong = true, e->wrong_x = x, e->wrong_y = y;
+	e->n++;
+}
+
+/*
+ * The walk's clip in closed form, where the clip is taller than 2^31 and the
+ * line rises one pixel over 2^32: the quotient for the far edge of the clip
+ * is near 2^64 and does not fit int64_t (it used to wrap, and nothing was
+ * drawn).  The 100 visible pixels, each on the line.
+ */
+START_TEST(walk_tall_clip_nearly_flat_line)
+{
+	const struct {
+		Rect clip;
+		int x0, y0, x1, y1;
+		bool xmajor;
+	} lines[] = {
+		{{0, INT_MIN, 100, INT_MAX}, INT_MIN, INT_MIN, INT_MAX, INT_MIN + 1, true},
+		{{0, INT_MIN, 100, INT_MAX}, INT_MIN, INT_MAX, INT_MAX, INT_MAX - 1, true},
+		{{0, INT_MIN, 100, INT_MAX}, INT_MAX, INT_MAX - 1, INT_MIN, INT_MAX, true},
+		{{INT_MIN, 0, INT_MAX, 100}, INT_MIN, INT_MIN, INT_MIN + 1, INT_MAX, false},
+	};
+	for (size_t k = 0; k < sizeof lines / sizeof lines[0]; k++) {
+		Exact e = {lines[k].x0, lines[k].y0, lines[k].x1, lines[k].y1, lines[k].xmajor, 0, 0, 0, false};
+		int64_t n = line_walk(lines[k].clip, e.x0, e.y0, e.x1, e.y1, visit_exact, &e);
+		ck_assert_msg(n == 100 && e.n == 100, "line %zu: %lld pixels visited, not 100", k,
+		              (long long)e.n);
+		ck_assert_msg(!e.wrong, "line %zu: (%d, %d) is off the line", k, e.wrong_x, e.wrong_y);
+	}
+}
+END_TEST
+
 typedef struct {
 	Canvas *c;
 } Visitor;
@@ -1033,6 +1084,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, clip_is_exact_subset);
 	tcase_add_test(t, far_endpoints_exact);
 	tcase_add_test(t, walk_counts);
+	tcase_add_test(t, walk_tall_clip_nearly_flat_line);
 	tcase_add_test(t, four_connected_staircase);
 	tcase_add_test(t, four_connected_properties);
 	tcase_add_test(t, draw_matches_walk_and_rule);

@@ -73,9 +73,15 @@ static bool walk_init(Walk *w, int64_t a0, int64_t b0, int64_t a1, int64_t b1,
 		if (kmin > 0)
 			return false;
 	} else {
+		/* k(i) runs from 0 to ady: a bound beyond ady cuts nothing, and
+		 * within it each quotient lies in [0, dx] (so fits int64_t, where
+		 * kmax + 1 up to 2^32 over 2ady = 2 would not). */
+		if (kmin > ady)
+			return false;
 		if (kmin > 0)
 			ilo = imax64(ilo, wide_ceil_div((Wide)w->two_dx * kmin - dx, w->two_ady));
-		ihi = imin64(ihi, wide_ceil_div((Wide)w->two_dx * (kmax + 1) - dx, w->two_ady) - 1);
+		if (kmax < ady)
+			ihi = imin64(ihi, wide_ceil_div((Wide)w->two_dx * (kmax + 1) - dx, w->two_ady) - 1);
 	}
 	if (ilo > ihi)
 		return false;
