@@ -287,7 +287,9 @@ endif
 ## built as a student builds them: only the include directory that
 ## `pkg-config --cflags cglab-graphics` names, no warnings asked for but
 ## void main's silenced (VOID_MAIN_CFLAGS), linked with the library.  tests/test_bgi runs each
-## one headless and asserts its picture and output.
+## one headless and asserts its picture and output.  tests/bgi/README says
+## why the programs repeat each other.
+EXTRA_DIST += tests/bgi/README
 BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput tests/bgi/winbgim tests/bgi/clock tests/bgi/randoms tests/bgi/flipbook \
 	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles \
 	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen tests/bgi/walker \

@@ -17,6 +17,18 @@
 #include "graphics/gfx.h"
 #include "graphics/graphics.h"
 
+/*
+ * Borland's patterns by their graphics.h numbers, the first byte the top
+ * row, the high bit of a byte the left pixel (so LTSLASH_FILL's 0x01,
+ * 0x02, 0x04, ... climbs to the right).  As Borland's manual names them:
+ * EMPTY_FILL all background, SOLID_FILL all fill colour, LINE_FILL ---
+ * (two rows on, two off), LTSLASH_FILL /// one pixel wide, SLASH_FILL ///
+ * three wide, BKSLASH_FILL \\\ three wide, LTBKSLASH_FILL \\\ close
+ * lines, HATCH_FILL a light grid every 4 pixels, XHATCH_FILL a heavy
+ * cross-hatch of diamonds, INTERLEAVE_FILL interleaving lines (a check of
+ * 2 x 1 cells), WIDE_DOT_FILL and CLOSE_DOT_FILL widely and closely
+ * spaced dots.
+ */
 static const unsigned char patterns[USER_FILL][8] = {
 	[EMPTY_FILL] = {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00},
 	[SOLID_FILL] = {0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff},
