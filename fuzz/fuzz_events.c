@@ -44,8 +44,10 @@ static long coordinate(Bytes *b)
 	                             32767, 32768, -32768, 65536, 536870912, 999999999,
 	                             1000000000, -1000000000, -999999999};
 	unsigned k = pick(b, 2 + sizeof edges / sizeof edges[0]);
-	if (k == 0)
-		return (long)(next(b) | next(b) << 8) - 32768; /* anywhere near the window */
+	if (k == 0) {
+		unsigned low = next(b); /* anywhere near the window */
+		return (long)(low | next(b) << 8) - 32768;
+	}
 	if (k == 1)
 		return (long)next(b) % (WIN_W + 40) - 20;
 	return edges[k - 2];
@@ -72,8 +74,8 @@ static void key_spec(Bytes *b, char *out, size_t len)
 			return;
 		}
 	}
-	snprintf(out, len, "%s%s", mods[pick(b, sizeof mods / sizeof mods[0])],
-	         names[pick(b, sizeof names / sizeof names[0])]);
+	const char *mod = mods[pick(b, sizeof mods / sizeof mods[0])];
+	snprintf(out, len, "%s%s", mod, names[pick(b, sizeof names / sizeof names[0])]);
 }
 
 /* Appends one event line made from b to text (of len used bytes); false if full. */
@@ -83,20 +85,30 @@ static bool event_line(Bytes *b, char *text, size_t *len)
 	static const long sides[] = {1, 2, 7, WIN_W, 640, 8192};
 	char line[160], key[96];
 	unsigned button = 1 + pick(b, 5);
-	switch (pick(b, 9)) {
+	/*
+	 * Bytes are taken in order, one statement at a time: the order in which
+	 * a call's arguments are evaluated is the compiler's (gcc goes right to
+	 * left, clang left to right), and a seed must mean one script.
+	 */
+	unsigned command = pick(b, 9);
+	long x = 0, y = 0;
+	if (command <= 4) {
+		x = coordinate(b);
+		y = coordinate(b);
+	}
+	switch (command) {
 	case 0:
 	case 1:
-		snprintf(line, sizeof line, "click %u %ld %ld\n", button, coordinate(b), coordinate(b));
+		snprintf(line, sizeof line, "click %u %ld %ld\n", button, x, y);
 		break;
 	case 2:
-		snprintf(line, sizeof line, "press %u %ld %ld\n", button, coordinate(b), coordinate(b));
+		snprintf(line, sizeof line, "press %u %ld %ld\n", button, x, y);
 		break;
 	case 3:
-		snprintf(line, sizeof line, "release %u %ld %ld\n", button, coordinate(b),
-		         coordinate(b));
+		snprintf(line, sizeof line, "release %u %ld %ld\n", button, x, y);
 		break;
 	case 4:
-		snprintf(line, sizeof line, "motion %ld %ld\n", coordinate(b), coordinate(b));
+		snprintf(line, sizeof line, "motion %ld %ld\n", x, y);
 		break;
 	case 5:
 	case 6:
@@ -114,9 +126,10 @@ static bool event_line(Bytes *b, char *text, size_t *len)
 	default:
 		if (next(b) & 1)
 			snprintf(line, sizeof line, "tick %ld\n", ticks[pick(b, 6)]);
-		else
-			snprintf(line, sizeof line, "resize %ld %ld\n", sides[pick(b, 6)],
-			         sides[pick(b, 6)]);
+		else {
+			long width = sides[pick(b, 6)];
+			snprintf(line, sizeof line, "resize %ld %ld\n", width, sides[pick(b, 6)]);
+		}
 		break;
 	}
 	size_t n = strlen(line);
