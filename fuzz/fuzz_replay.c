@@ -3,47 +3,81 @@
 #include "fuzz_replay.h"
 
 #include <dirent.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
-/* Where the labs' saves go (XDG_PICTURES_DIR): emptied after each run. */
-static char pictures[] = "/tmp/fuzz-replay-XXXXXX";
+/* Where the replay runs and its files go: emptied after each run. */
+static char workdir[] = "/tmp/fuzz-replay-XXXXXX";
+/* The working directory the fuzzer was started in, to return to. */
+static int started_in = -1;
 
-static void empty_pictures(void)
+static void empty_workdir(void)
 {
-	DIR *d = opendir(pictures);
+	DIR *d = opendir(workdir);
 	struct dirent *e;
-	char path[sizeof pictures + 300];
+	char path[sizeof workdir + 300];
 	while (d && (e = readdir(d)))
 		if (e->d_name[0] != '.') {
-			snprintf(path, sizeof path, "%s/%s", pictures, e->d_name);
+			snprintf(path, sizeof path, "%s/%s", workdir, e->d_name);
 			unlink(path);
 		}
 	if (d)
 		closedir(d);
 }
 
-static void remove_pictures(void)
+static void remove_workdir(void)
 {
-	empty_pictures();
-	rmdir(pictures);
+	empty_workdir();
+	rmdir(workdir);
+}
+
+/*
+ * argv with -artifact_prefix=DIR/ added, DIR the working directory, unless
+ * an -artifact_prefix is given already (libFuzzer reads its flags after
+ * LLVMFuzzerInitialize).
+ */
+static void artifacts_where_started(int *argc, char ***argv)
+{
+	for (int i = 1; i < *argc; i++)
+		if (strncmp((*argv)[i], "-artifact_prefix=", 17) == 0)
+			return;
+	char *cwd = getcwd(NULL, 0);
+	size_t len = cwd ? strlen(cwd) + 20 : 0;
+	char *flag = cwd ? malloc(len) : NULL;
+	char **args = malloc((size_t)(*argc + 2) * sizeof *args);
+	if (!flag || !args)
+		abort();
+	snprintf(flag, len, "-artifact_prefix=%s/", cwd);
+	free(cwd);
+	memcpy(args, *argv, (size_t)*argc * sizeof *args);
+	args[(*argc)++] = flag;
+	args[*argc] = NULL;
+	*argv = args; /* kept to the end of the run, as libFuzzer keeps argv */
 }
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
-	(void)argc;
-	(void)argv;
-	if (!mkdtemp(pictures) || setenv("XDG_PICTURES_DIR", pictures, 1) != 0)
+	struct rlimit fsize = {FUZZ_MAX_FILE, FUZZ_MAX_FILE};
+	artifacts_where_started(argc, argv);
+	started_in = open(".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+	if (started_in < 0 || !mkdtemp(workdir) || setenv("XDG_PICTURES_DIR", workdir, 1) != 0 ||
+	    setrlimit(RLIMIT_FSIZE, &fsize) != 0)
 		abort();
-	atexit(remove_pictures);
+	atexit(remove_workdir);
 	return 0;
 }
 
 void fuzz_replay(const Lab *lab, int w, int h, const Script *s)
 {
+	if (chdir(workdir) != 0)
+		abort();
 	App *a = app_new(w, h);
 	if (a) {
+		app_set_max_rows(a, FUZZ_MAX_ROWS);
 		if (lab)
 			app_open(a, lab);
 		char err[256];
@@ -56,5 +90,7 @@ void fuzz_replay(const Lab *lab, int w, int h, const Script *s)
 		}
 		app_free(a);
 	}
-	empty_pictures();
+	empty_workdir();
+	if (fchdir(started_in) != 0)
+		abort();
 }

@@ -112,11 +112,26 @@ for target in script events ppm raster graphics check compilemsg; do
 		dict=-dict=$(cd "$srcdir/fuzz" && pwd)/$target.dict
 	fi
 	# The fuzzer's progress goes to fuzz-build/fuzz_TARGET.log; on a crash, its end is shown.
+	before=$(cd fuzz-build && printf '%s\n' * .[!.]*)
 	# shellcheck disable=SC2086
 	if ! (cd fuzz-build && "./fuzz_$target" -max_total_time="$seconds" -max_len=4096 $dict \
 		-print_final_stats=1 "corpus-$target" >"fuzz_$target.log" 2>&1); then
 		tail -n 40 "fuzz-build/fuzz_$target.log"
 		echo "fuzz_$target: CRASH; the input is in fuzz-build/"
+		exit 1
+	fi
+	# A run writes in its working directory only its log (the replays write in
+	# a directory of their own, fuzz_replay.h): anything else is a bug.
+	left=
+	for f in fuzz-build/* fuzz-build/.[!.]*; do
+		name=${f#fuzz-build/}
+		if [ -e "$f" ] && [ "$name" != "fuzz_$target.log" ] &&
+			! printf '%s\n' "$before" | grep -qxF "$name"; then
+			left="$left $name"
+		fi
+	done
+	if [ -n "$left" ]; then
+		echo "fuzz_$target: left in fuzz-build/:$left"
 		exit 1
 	fi
 	runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "fuzz-build/fuzz_$target.log")
