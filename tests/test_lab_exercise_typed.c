@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "app/exercise_mode.h"
 #include "ui/keys.h"
 #include "ui/theme.h"
 #include "labutil.h"
@@ -27,6 +28,14 @@ static void type(char *script, size_t len, const char *text)
 		if (!*p)
 			return;
 	}
+}
+
+/* Appends the script lines of text to script. */
+static void lines(char *script, size_t len, const char *text)
+{
+	size_t n = strlen(script);
+	ck_assert(n + strlen(text) < len);
+	snprintf(script + n, len - n, "%s", text);
 }
 
 static void status_has(App *a, const char *want)
@@ -71,7 +80,15 @@ static bool panel_has(const Canvas *c, const char *text, uint32_t color)
  * the hint); iteration 2's code0 wrong twice (0100), the rest right;
  * iteration 3 right.
  */
-static const char cs_setup[] = "key Delete\nkey W\n";
+/* The Clipping lab's script: a clear canvas, the window (xmin ymin xmax ymax) and the line typed. */
+static void clipping_line(char *script, size_t len, const char *window, const char *line)
+{
+	script[0] = 0;
+	lines(script, len, "key Delete\nkey W\n");
+	type(script, len, window);
+	lines(script, len, "key L\n");
+	type(script, len, line);
+}
 
 /*
  * An outcode is marked as --exercise --answers marks it: as four bits, so
@@ -79,12 +96,9 @@ static const char cs_setup[] = "key Delete\nkey W\n";
  */
 START_TEST(outcode_typed_as_four_bits)
 {
-	char script[8192] = "";
-	snprintf(script, sizeof script, "%s", cs_setup);
-	type(script, sizeof script, "0 0 100 100");
-	snprintf(script + strlen(script), sizeof script - strlen(script), "key L\n");
-	type(script, sizeof script, "-20 40 60 120");
-	snprintf(script + strlen(script), sizeof script - strlen(script), "key e\n");
+	char script[8192];
+	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
+	lines(script, sizeof script, "key e\n");
 	type(script, sizeof script, "1");
 	Canvas c;
 	App *a = lab_run("clipping", script, &c);
@@ -102,12 +116,9 @@ END_TEST
 
 START_TEST(cohen_sutherland_outcodes_verdict_boundary_endpoint)
 {
-	char script[8192] = "";
-	snprintf(script, sizeof script, "%s", cs_setup);
-	type(script, sizeof script, "0 0 100 100");
-	snprintf(script + strlen(script), sizeof script - strlen(script), "key L\n");
-	type(script, sizeof script, "-20 40 60 120");
-	snprintf(script + strlen(script), sizeof script - strlen(script), "key e\n");
+	char script[8192];
+	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
+	lines(script, sizeof script, "key e\n");
 	type(script, sizeof script, "0001\n1000\nclip\nright");
 	Canvas c;
 	App *a = lab_run("clipping", script, &c);
@@ -148,12 +159,9 @@ END_TEST
  */
 START_TEST(liang_barsky_u1_u2)
 {
-	char script[8192] = "";
-	snprintf(script, sizeof script, "%s", cs_setup);
-	type(script, sizeof script, "0 0 100 100");
-	snprintf(script + strlen(script), sizeof script - strlen(script), "key L\n");
-	type(script, sizeof script, "-20 40 60 120");
-	snprintf(script + strlen(script), sizeof script - strlen(script), "key 2\nkey e\n");
+	char script[8192];
+	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
+	lines(script, sizeof script, "key 2\nkey e\n");
 	type(script, sizeof script, "0.25\n1\n0.25\n1\n0.25\n1\n0.25\n0.7\n0.7\n");
 	Canvas c;
 	App *a = lab_run("clipping", script, &c);
@@ -263,13 +271,10 @@ END_TEST
 /* While a typed cell is asked, every plain key is its text's: e, p, the digits, Right. */
 START_TEST(typed_keys_are_the_answers)
 {
-	char script[8192] = "";
-	snprintf(script, sizeof script, "%s", cs_setup);
-	type(script, sizeof script, "0 0 100 100");
-	snprintf(script + strlen(script), sizeof script - strlen(script), "key L\n");
-	type(script, sizeof script, "-20 40 60 120");
-	snprintf(script + strlen(script), sizeof script - strlen(script),
-	         "key e\nkey Right\nkey e\nkey p\nkey BackSpace\nkey BackSpace\nkey 1\n");
+	char script[8192];
+	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
+	lines(script, sizeof script,
+	      "key e\nkey Right\nkey e\nkey p\nkey BackSpace\nkey BackSpace\nkey 1\n");
 	Canvas c;
 	App *a = lab_run("clipping", script, &c);
 	status_has(a, "step 0 of 3");
@@ -277,15 +282,97 @@ START_TEST(typed_keys_are_the_answers)
 	canvas_free(&c);
 	app_free(a);
 	/* Escape clears the text, then leaves. */
-	snprintf(script + strlen(script), sizeof script - strlen(script), "key Escape\n");
+	lines(script, sizeof script, "key Escape\n");
 	a = lab_run("clipping", script, &c);
 	ck_assert(panel_has(&c, "> _", THEME_TEXT));
 	canvas_free(&c);
 	app_free(a);
-	snprintf(script + strlen(script), sizeof script - strlen(script), "key Escape\n");
+	lines(script, sizeof script, "key Escape\n");
 	char st[512];
 	lab_status("clipping", script, st, sizeof st);
 	ck_assert_msg(strstr(st, "exercise") == NULL, "%s", st);
+}
+END_TEST
+
+/*
+ * The window retyped (from the menu: the lab's prompt takes the keys)
+ * while the first iteration is half answered: the title (the line) and
+ * the rows (clip, clip, accept) stay, but in the window 10 10 .. 100 100
+ * p0 (-20, 40) moves to the left boundary x = 10, where y = 40 + 30 = 70,
+ * not (0, 60): another question, asked again from code0.  The four cells
+ * marked stay in the score.
+ */
+START_TEST(question_changed_half_answered)
+{
+	char script[8192];
+	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
+	lines(script, sizeof script, "key e\n");
+	type(script, sizeof script, "0001\n1000\nclip\nleft");
+	lines(script, sizeof script, "menu Type window\n");
+	type(script, sizeof script, "10 10 100 100");
+	Canvas c;
+	App *a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 4 of 4 right, 0 after a hint");
+	ck_assert(panel_has(&c, "Exercise, step 1 of 3: code0, p0's outcode (four bits, TBRL)?",
+	                    THEME_ACCENT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "0001\n1000\nclip\nleft\n(10, 70)");
+	a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 9 of 9 right, 0 after a hint");
+	yours_is(a, 0, "0001 | 1000 | clip | left | (10, 70) right");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/* Types text into the exercise's panel as keys, then marks it (Return). */
+static bool answer(ExerciseMode *e, int64_t j, const StepQuestion *q, const char *text)
+{
+	for (const char *p = text; *p; p++)
+		ck_assert_int_eq(exmode_text_key(e, (unsigned char)*p, 0), EXKEY_USED);
+	ck_assert_int_eq(exmode_text_key(e, KEY_RETURN, 0), EXKEY_SUBMIT);
+	return exmode_answer_text(e, j, q, "");
+}
+
+/*
+ * A question of five cells answered up to its last, then one of three
+ * asked at the same step: the prompt, the answer expected and the marking
+ * all take the new question's first cell, and its three cells finish the
+ * step.
+ */
+START_TEST(question_shrinks_half_answered)
+{
+	ExerciseMode e = {0};
+	ck_assert(exmode_start(&e, "a run", 2));
+	StepQuestion five = {0}, three = {0};
+	for (int i = 0; i < 5; i++)
+		snprintf(question_cell(&five, 0, 0, -1, 0, NULL, "five's %d", i)->text,
+		         QUESTION_TEXT_MAX, "%d", i);
+	for (int i = 0; i < 3; i++)
+		snprintf(question_cell(&three, 0, 0, -1, 0, NULL, "three's %d", i)->text,
+		         QUESTION_TEXT_MAX, "t%d", i);
+	exmode_ask(&e, 0, &five);
+	for (int i = 0; i < 4; i++) {
+		char text[8];
+		snprintf(text, sizeof text, "%d", i);
+		ck_assert(!answer(&e, 0, &five, text));
+	}
+	exmode_ask(&e, 0, &three);
+	char prompt[1024];
+	exmode_prompt(&e, 0, &three, prompt, sizeof prompt);
+	ck_assert_msg(strstr(prompt, "step 1 of 2: three's 0?") != NULL, "%s", prompt);
+	ck_assert(!answer(&e, 0, &three, "t0"));
+	ck_assert_str_eq(e.said, "Right: three's 0 is t0.");
+	ck_assert(!answer(&e, 0, &three, "t1"));
+	ck_assert(answer(&e, 0, &three, "t2"));
+	ck_assert_int_eq(e.answers[0].mark, ANSWER_RIGHT);
+	ck_assert_str_eq(e.answers[0].text, "t0 | t1 | t2");
+	char score[96];
+	exmode_score(&e, score, sizeof score);
+	ck_assert_str_eq(score, "7 of 7 right, 0 after a hint");
+	exmode_stop(&e);
 }
 END_TEST
 
@@ -300,6 +387,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, transform_products_and_vertices);
 	tcase_add_test(t, koch_segments_and_length);
 	tcase_add_test(t, typed_keys_are_the_answers);
+	tcase_add_test(t, question_changed_half_answered);
+	tcase_add_test(t, question_shrinks_half_answered);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -113,12 +113,45 @@ static void step_text(const StepQuestion *q, char *buf, size_t len)
 		snprintf(buf, len, "(%d, %d)", p.x, p.y);
 }
 
+void exmode_ask(ExerciseMode *e, int64_t j, const StepQuestion *q)
+{
+	if (e->has_question && e->question_step == j && question_same(&e->question, q))
+		return;
+	e->has_question = true;
+	e->question_step = j;
+	e->question = *q;
+	e->cell = 0;
+	e->hinted = e->step_hinted = e->step_wrong = false;
+	e->hint[0] = 0;
+	StepAnswer *a = j >= 0 && j < e->cap ? &e->answers[j] : NULL;
+	if (a && a->mark == ANSWER_OPEN) /* texts typed to another question */
+		*a = (StepAnswer){ANSWER_OPEN};
+}
+
+const QuestionCell *exmode_cell(const ExerciseMode *e, int64_t j, const StepQuestion *q)
+{
+	if (q->ncells <= 0)
+		return NULL;
+	bool asked = e->has_question && e->question_step == j && question_same(&e->question, q);
+	return &q->cell[asked ? e->cell : 0];
+}
+
+/* The step's question is answered: the next is asked from its start. */
+static void question_done(ExerciseMode *e)
+{
+	e->has_question = false;
+	e->cell = 0;
+	e->hinted = e->step_hinted = e->step_wrong = false;
+	e->hint[0] = 0;
+}
+
 bool exmode_answer(ExerciseMode *e, int64_t j, const StepQuestion *q, Point pixel,
                    const char *notes)
 {
 	StepAnswer *a = e->on && j >= 0 && j < e->n ? answer_slot(e, j) : NULL;
 	if (!a || a->mark != ANSWER_OPEN)
 		return false;
+	exmode_ask(e, j, q);
 	a->chosen = table_point(q, pixel);
 	int64_t v = 0;
 	a->typed = typed_value(e, &v);
@@ -151,8 +184,7 @@ bool exmode_answer(ExerciseMode *e, int64_t j, const StepQuestion *q, Point pixe
 	};
 	snprintf(e->said, sizeof e->said, "%s: step %lld plots %s.", verdict[a->mark],
 	         (long long)j + 1, step);
-	e->hinted = false;
-	e->hint[0] = 0;
+	question_done(e);
 	return true;
 }
 
@@ -185,13 +217,14 @@ static void record_text(StepAnswer *a, const char *typed)
 	snprintf(a->text + n, sizeof a->text - n, "%s%s", n ? " | " : "", typed[0] ? typed : "-");
 }
 
-bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const char *expected,
-                        const char *notes)
+bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const char *notes)
 {
 	StepAnswer *a = e->on && j >= 0 && j < e->n ? answer_slot(e, j) : NULL;
-	if (!a || a->mark != ANSWER_OPEN || e->cell >= q->ncells)
+	if (!a || a->mark != ANSWER_OPEN || q->ncells <= 0)
 		return false;
+	exmode_ask(e, j, q);
 	const QuestionCell *c = &q->cell[e->cell];
+	const char *expected = c->text;
 	char typed[EXERCISE_TYPED_MAX];
 	snprintf(typed, sizeof typed, "%s", e->typed);
 	e->typed[0] = 0;
@@ -199,7 +232,8 @@ bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const
 	if (!right && !e->hinted) {
 		e->hinted = true;
 		rule_line(notes, c->rule, e->hint, sizeof e->hint);
-		snprintf(e->said, sizeof e->said, "Not %s: try again with the hint.",
+		/* A long answer is cut to what the panel's line can show. */
+		snprintf(e->said, sizeof e->said, "Not %.200s: try again with the hint.",
 		         typed[0] ? typed : "nothing");
 		return false;
 	}
@@ -218,8 +252,7 @@ bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const
 	if (++e->cell < q->ncells)
 		return false;
 	a->mark = e->step_wrong ? ANSWER_WRONG : e->step_hinted ? ANSWER_RIGHT_HINT : ANSWER_RIGHT;
-	e->cell = 0;
-	e->step_hinted = e->step_wrong = false;
+	question_done(e);
 	return true;
 }
 
@@ -287,10 +320,9 @@ void exmode_prompt(const ExerciseMode *e, int64_t j, const StepQuestion *q, char
 		used = (size_t)snprintf(buf, len, "Exercise done: %s.\ne or Escape: leave the exercise",
 		                        score);
 	} else if (q->ncells > 0) {
-		int i = e->cell < q->ncells ? e->cell : q->ncells - 1;
 		used = (size_t)snprintf(buf, len, "Exercise, step %lld of %lld: %s?\n> %s_   (Return: mark it)"
-		                        " | %s", (long long)j + 1, (long long)e->n, q->cell[i].label,
-		                        e->typed, score);
+		                        " | %s", (long long)j + 1, (long long)e->n,
+		                        exmode_cell(e, j, q)->label, e->typed, score);
 	} else {
 		used = (size_t)snprintf(buf, len,
 		                        "Exercise, step %lld of %lld: which pixel next?  1: %s (%d, %d)"

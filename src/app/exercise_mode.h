@@ -51,7 +51,13 @@ typedef struct {
 	char text[EXERCISE_ANSWER_MAX]; /* the texts typed, " | " between */
 } StepAnswer;
 
-enum { EXERCISE_TYPED_MAX = 96, EXERCISE_SAID_MAX = 256 };
+/*
+ * EXERCISE_TYPED_MAX bounds the text typed into the panel, for both of its
+ * uses: a pixel question's value (p_k, after p) and a typed cell's answer,
+ * which may be as long as a cell of the table (a Sutherland-Hodgman output
+ * list, a scan line's spans), so it is a cell's size.
+ */
+enum { EXERCISE_TYPED_MAX = TRACE_CELL_MAX, EXERCISE_SAID_MAX = 256 };
 
 typedef struct {
 	bool on;
@@ -59,11 +65,19 @@ typedef struct {
 	char run[TRACE_TITLE_MAX];    /* the run's title: another run starts again */
 	StepAnswer *answers;          /* the first cap of the n steps' (the others are open): */
 	int64_t cap;                  /* grown as the steps are answered, not n at once */
-	bool hinted;                  /* the step (typed: the cell) asked now has had its hint */
-	int cell;                     /* a typed step: the cell asked now */
-	bool step_hinted, step_wrong; /* a typed step: a cell of it had a hint, was wrong */
-	bool typing;                  /* a value is being typed */
-	char typed[EXERCISE_TYPED_MAX];
+	/*
+	 * The question asked now and its step, as exmode_ask last saw them;
+	 * the cell asked and the hints belong to it, and go with it: when the
+	 * question changes, its step is asked again from the first cell.
+	 */
+	bool has_question;
+	int64_t question_step;
+	StepQuestion question;
+	bool hinted;                  /* the question (typed: the cell) asked now has had its hint */
+	int cell;                     /* a typed question: the cell asked now, < its ncells */
+	bool step_hinted, step_wrong; /* a typed question: a cell of it had a hint, was wrong */
+	bool typing;                  /* a pixel question's value is being typed (after p) */
+	char typed[EXERCISE_TYPED_MAX]; /* the text typed so far, of the value or of the cell */
 	int asked, right, after_hint; /* steps marked, right (after a hint included), after a hint */
 	char said[EXERCISE_SAID_MAX]; /* the last verdict and the step shown */
 	char hint[EXERCISE_SAID_MAX]; /* the hint of the step asked now, or "" */
@@ -76,6 +90,19 @@ void exmode_stop(ExerciseMode *e);
 
 /* exmode_give records step j as one the task gives. */
 void exmode_give(ExerciseMode *e, int64_t j);
+
+/*
+ * exmode_ask tells e that step j asks q now (its typed cells' texts filled
+ * in from the run's tables).  The same step asking the same question
+ * (question_same) goes on where it is; any other question starts at its
+ * first cell, its hints and the step's record of texts dropped (cells
+ * marked before stay in the score: they were asked).  The stepper calls it
+ * wherever it poses a question; the calls below make it too.
+ */
+void exmode_ask(ExerciseMode *e, int64_t j, const StepQuestion *q);
+
+/* exmode_cell is the cell of q asked now (its first if q is not the question asked); NULL: q asks none. */
+const QuestionCell *exmode_cell(const ExerciseMode *e, int64_t j, const StepQuestion *q);
 
 /*
  * exmode_answer marks the answer pixel (canvas pixels) to step j's
@@ -94,12 +121,12 @@ bool exmode_answer(ExerciseMode *e, int64_t j, const StepQuestion *q, Point pixe
 bool exmode_key(ExerciseMode *e, unsigned key, unsigned mods);
 
 /*
- * exmode_answer_text marks the text typed so far as the answer to cell
- * e->cell of step j's typed question q, whose right text is expected.
- * true when the step is to be shown now (its last cell marked).
+ * exmode_answer_text marks the text typed so far as the answer to the cell
+ * asked now (exmode_cell) of step j's typed question q, right when it is
+ * the cell's text.  true when the step is to be shown now (its last cell
+ * marked).
  */
-bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const char *expected,
-                        const char *notes);
+bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const char *notes);
 
 /*
  * exmode_text_matches tells whether typed is right for expected (brackets

@@ -140,14 +140,56 @@ Trace *stepping_trace(Stepping *s, const Lab *lab, void *state)
 static TableSource table_source(Stepping *s, const Trace *t);
 
 /*
- * The exercise.  The step asked is step j = k of the stepper (k steps
- * shown, the next one asked), while j < n and the lab poses it.
+ * The answer of the typed cell c, read from the run's tables into c->text
+ * (a cell the lab words, col < 0, has its own); "?" when the table has no
+ * such cell or memory runs out.
  */
-static bool asking(const Stepping *s, const Lab *lab, const void *state, StepQuestion *q)
+static void cell_expected(Stepping *s, const Lab *lab, void *state, QuestionCell *c)
+{
+	if (c->col < 0)
+		return;
+	char *buf = c->text;
+	size_t len = sizeof c->text;
+	buf[0] = 0;
+	Trace *t = stepping_trace(s, lab, state);
+	for (int i = 0; t && i < c->table; i++)
+		t = t->next;
+	TraceCell *cells = t ? malloc(TRACE_MAX_COLS * sizeof *cells) : NULL;
+	bool ok = cells && c->col + c->count <= (int)trace_cols(t) && trace_row(t, c->row, cells);
+	size_t used = 0;
+	for (int i = 0; ok && i < c->count && used < len; i++)
+		used += (size_t)snprintf(buf + used, len - used, "%s%s", i ? ", " : "",
+		                         cells[c->col + i].text);
+	free(cells);
+	if (!ok) {
+		snprintf(buf, len, "?");
+		return;
+	}
+	const char *from = buf;
+	if (c->part == QUESTION_AFTER_EQUALS && strrchr(buf, '='))
+		for (from = strrchr(buf, '=') + 1; *from == ' '; from++)
+			;
+	memmove(buf, from, strlen(from) + 1);
+	if (c->part == QUESTION_FIRST_WORD)
+		buf[strcspn(buf, " ")] = 0;
+}
+
+/*
+ * The exercise.  The step asked is step j = k of the stepper (k steps
+ * shown, the next one asked), while j < n and the lab poses it: q, its
+ * typed cells' answers read from the tables, and the exercise told
+ * (exmode_ask) so that a changed question is asked from its start.
+ */
+static bool asking(Stepping *s, const Lab *lab, void *state, StepQuestion *q)
 {
 	int64_t j = s->stepper.k;
-	return s->exercise.on && s->stepper.active && lab->steps && lab->steps->question &&
-	       j < s->stepper.n && lab->steps->question(state, j, q);
+	if (!s->exercise.on || !s->stepper.active || !lab->steps || !lab->steps->question ||
+	    j >= s->stepper.n || !lab->steps->question(state, j, q))
+		return false;
+	for (int i = 0; i < q->ncells; i++)
+		cell_expected(s, lab, state, &q->cell[i]);
+	exmode_ask(&s->exercise, j, q);
+	return true;
 }
 
 /* Shows the steps the task gives (they ask nothing) up to the next question. */
@@ -219,49 +261,11 @@ static void exercise_answer(Stepping *s, const Lab *lab, void *state, const Step
 	}
 }
 
-/*
- * The text the typed cell c asks, from the run's tables (or c's own), into
- * buf; false when the table has no such cell or memory runs out.
- */
-static bool cell_expected(Stepping *s, const Lab *lab, void *state, const QuestionCell *c,
-                          char *buf, size_t len)
-{
-	buf[0] = 0;
-	if (c->col < 0) {
-		snprintf(buf, len, "%s", c->text);
-		return true;
-	}
-	Trace *t = stepping_trace(s, lab, state);
-	for (int i = 0; t && i < c->table; i++)
-		t = t->next;
-	TraceCell *cells = t ? malloc(TRACE_MAX_COLS * sizeof *cells) : NULL;
-	bool ok = cells && c->col + c->count <= (int)trace_cols(t) && trace_row(t, c->row, cells);
-	size_t used = 0;
-	for (int i = 0; ok && i < c->count && used < len; i++)
-		used += (size_t)snprintf(buf + used, len - used, "%s%s", i ? ", " : "",
-		                         cells[c->col + i].text);
-	free(cells);
-	if (!ok)
-		return false;
-	const char *from = buf;
-	if (c->part == QUESTION_AFTER_EQUALS && strrchr(buf, '='))
-		for (from = strrchr(buf, '=') + 1; *from == ' '; from++)
-			;
-	memmove(buf, from, strlen(from) + 1);
-	if (c->part == QUESTION_FIRST_WORD)
-		buf[strcspn(buf, " ")] = 0;
-	return true;
-}
-
 /* Marks the text typed as the answer to the typed cell asked (of q); the step is shown after its last. */
 static void exercise_answer_text(Stepping *s, const Lab *lab, void *state, const StepQuestion *q)
 {
-	char expected[TRACE_CELL_MAX];
-	int i = s->exercise.cell < q->ncells ? s->exercise.cell : 0;
-	if (!cell_expected(s, lab, state, &q->cell[i], expected, sizeof expected))
-		snprintf(expected, sizeof expected, "?");
 	Trace *t = stepping_trace(s, lab, state);
-	if (exmode_answer_text(&s->exercise, s->stepper.k, q, expected, t ? t->notes : "")) {
+	if (exmode_answer_text(&s->exercise, s->stepper.k, q, t ? t->notes : "")) {
 		stepper_goto(&s->stepper, s->stepper.k + 1);
 		skip_given(s, lab, state);
 	}

@@ -24,6 +24,11 @@
  * (0 the run's table, 1 the one after it ...), row and columns (the texts
  * of count columns from col, joined by ", "), or given as text (col < 0:
  * the lab words it, "clip" for Cohen-Sutherland's continue).
+ *
+ * A question asked is the same question while question_same says so: the
+ * same cells with the same answers, or the same pixels and value.  While
+ * it is, a typed step goes on from the cell it is at; any other is asked
+ * from its first cell (exercise_mode.h).
  */
 
 #include <stdbool.h>
@@ -31,8 +36,9 @@
 
 #include "cglab/geom.h"
 
+/* QUESTION_TEXT_MAX holds a trace cell's text (TRACE_CELL_MAX, cglab/trace.h). */
 enum { QUESTION_NAME_MAX = 32, QUESTION_CELLS_MAX = 8, QUESTION_LABEL_MAX = 64,
-       QUESTION_TEXT_MAX = 96 };
+       QUESTION_TEXT_MAX = 512 };
 
 /* The part of a cell's text that is asked. */
 typedef enum {
@@ -47,7 +53,8 @@ typedef struct {
 	int64_t row;                    /* its row, */
 	int col, count;                 /* columns col .. col + count - 1; col < 0: text */
 	QuestionPart part;              /* col >= 0: the part of their text asked */
-	char text[QUESTION_TEXT_MAX];   /* col < 0: the answer */
+	char text[QUESTION_TEXT_MAX];   /* the answer: col < 0, the lab's; else the stepper
+	                                   reads it from the cell when it asks (stepping.c) */
 	const char *rule;               /* the trace notes' line of its rule starts so */
 	bool outcode;                   /* right only as the key's four bits (exercise_outcode_matches) */
 } QuestionCell;
@@ -70,5 +77,8 @@ typedef struct StepQuestion {
 QuestionCell *question_cell(StepQuestion *q, int table, int64_t row, int col, int count,
                             const char *rule, const char *fmt, ...)
 	__attribute__((format(printf, 7, 8)));
+
+/* question_same tells whether a and b ask the same: every field a question's answer depends on. */
+bool question_same(const StepQuestion *a, const StepQuestion *b);
 
 #endif
