@@ -376,6 +376,111 @@ START_TEST(question_shrinks_half_answered)
 }
 END_TEST
 
+/*
+ * Cyrus-Beck on the convex window (0, 0) (100, 0) (100, 100) (0, 100),
+ * counter-clockwise, and the line a = (-20, 40) -> b = (60, 120), d = b - a
+ * = (80, 80).  Per edge, n turned inwards, p = -n . d, q = n . (a - edge
+ * start), r = q / p: bottom n = (0, 1): p = -80, q = 40, r = -0.5,
+ * entering, t0 = max(0, -0.5) = 0; right n = (-1, 0): p = 80, q = 120,
+ * r = 1.5, leaving, t1 = min(1, 1.5) = 1; top n = (0, -1): p = 80, q = 60,
+ * r = 0.75, leaving, t1 = 0.75; left n = (1, 0): p = -80, q = -20,
+ * r = 0.25, entering, t0 = 0.25.
+ */
+START_TEST(cyrus_beck_t0_t1)
+{
+	char script[8192] = "key Delete\nkey K\n";
+	type(script, sizeof script, "0 0 100 0 100 100 0 100");
+	lines(script, sizeof script, "key L\n");
+	type(script, sizeof script, "-20 40 60 120");
+	lines(script, sizeof script, "key 3\nkey e\n");
+	type(script, sizeof script, "0\n1\n0\n0.5");
+	Canvas c;
+	App *a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 3 of 3 right, 0 after a hint");
+	ck_assert(panel_has(&c, "Not 0.5: try again with the hint.", THEME_ERROR));
+	ck_assert(panel_has(&c, "Hint: p = -n . (b - a), q = n . (a - edge start), r = q/p",
+	                    THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "0.5\n0\n0.75\n0.25\n0.75");
+	a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 7 of 8 right, 0 after a hint");
+	yours_is(a, 1, "0 | 0.5 wrong (1 of 2 right)");
+	yours_is(a, 3, "0.25 | 0.75 right");
+	ck_assert(panel_has(&c, "Exercise done: 7 of 8 right, 0 after a hint.", THEME_ACCENT));
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * Sutherland-Hodgman, window 0 0 .. 100 100 clipped bottom, right, top,
+ * left, the triangle v0 (20, -20), v1 (80, 40), v2 (20, 40).  The bottom
+ * edge (y >= 0), each vertex p with s the one before it (v2 before v0):
+ * v2 -> v0, in-out: the crossing (20, 0); v0 -> v1, out-in: the crossing,
+ * a third of the way (y from -20 to 40), (40, 0), then v1; v1 -> v2,
+ * in-in: v2.  The output: (20, 0) (40, 0) (80, 40) (20, 40); every vertex
+ * of it is inside the right edge, so its output is the same list.
+ */
+START_TEST(sutherland_hodgman_output_list)
+{
+	char script[8192];
+	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
+	lines(script, sizeof script, "key G\n");
+	type(script, sizeof script, "20 -20 80 40 20 40");
+	lines(script, sizeof script, "key e\n");
+	type(script, sizeof script, "20 0 80 40 20 40");
+	Canvas c;
+	App *a = lab_run("clipping", script, &c);
+	ck_assert(panel_has(&c, "Exercise, step 1 of 4: the output list after this clip edge?",
+	                    THEME_ACCENT));
+	ck_assert(panel_has(&c, "Not 20 0 80 40 20 40: try again with the hint.", THEME_ERROR));
+	ck_assert(panel_has(&c, "Hint: edge s -> p: in-in emits p, in-out the crossing", THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "(20, 0) (40, 0) (80, 40) (20, 40)\n20 0 40 0 80 40 20 40");
+	a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 2 of 2 right, 1 after a hint");
+	yours_is(a, 0, "(20, 0) (40, 0) (80, 40) (20, 40) right after a hint");
+	yours_is(a, 1, "20 0 40 0 80 40 20 40 right");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * de Casteljau at t = 0.5 (the lab's start) on the control points clicked,
+ * (100, 300) (200, 100) (400, 100) (500, 300): each level is the midpoints
+ * of the one before, level 1 (150, 200) (300, 100) (450, 200), level 2
+ * (225, 150) (375, 150), level 3 the curve's point (300, 150).
+ */
+START_TEST(de_casteljau_levels)
+{
+	char script[8192] = "key b\nclick 1 100 300\nclick 1 200 100\nclick 1 400 100\n"
+	                    "click 1 500 300\nkey e\n";
+	type(script, sizeof script, "150 200 300 100 450 200\n225 150 375 150\n300 140");
+	Canvas c;
+	App *a = lab_run("curves", script, &c);
+	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
+	ck_assert(panel_has(&c, "Exercise, step 4 of 4: the points of level 3 (x, y each)?",
+	                    THEME_ACCENT));
+	ck_assert(panel_has(&c, "Not 300 140: try again with the hint.", THEME_ERROR));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "300 140");
+	a = lab_run("curves", script, &c);
+	status_has(a, "exercise: 2 of 3 right, 0 after a hint");
+	yours_is(a, 0, "given");
+	yours_is(a, 1, "150 200 300 100 450 200 right");
+	ck_assert(panel_has(&c, "Wrong: the points of level 3 (x, y each) is (300, 150).", THEME_ERROR));
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_exercise_typed");
@@ -389,6 +494,9 @@ Suite *make_suite(void)
 	tcase_add_test(t, typed_keys_are_the_answers);
 	tcase_add_test(t, question_changed_half_answered);
 	tcase_add_test(t, question_shrinks_half_answered);
+	tcase_add_test(t, cyrus_beck_t0_t1);
+	tcase_add_test(t, sutherland_hodgman_output_list);
+	tcase_add_test(t, de_casteljau_levels);
 	suite_add_tcase(s, t);
 	return s;
 }
