@@ -144,6 +144,65 @@ START_TEST(quit_asks_with_unsaved_work)
 }
 END_TEST
 
+/*
+ * The window manager's close (app_close) is a Quit by the same rule: with
+ * unsaved work it asks, saying how to confirm; a second close, or Ctrl+Q,
+ * as the next input quits; a key between lets the question lapse; with no
+ * work it quits at once; over the help overlay it asks in the status line.
+ */
+START_TEST(close_asks_with_unsaved_work)
+{
+	Canvas c;
+	App *a = run("lines", "click 1 10 10\nclick 1 50 50", &c);
+	app_close(a);
+	ck_assert(!app_quit_requested(a));
+	ck_assert(app_quit_asked(a));
+	char st[300];
+	app_status(a, st, sizeof st);
+	ck_assert_str_eq(st, "Work in 1 lab not saved: closing again quits, Ctrl+P prints, other keys go on");
+	app_event(a, &(Event){.type = EV_MOTION, .x = 5, .y = 5}); /* motion is no answer */
+	app_close(a);
+	ck_assert(app_quit_requested(a));
+	app_free(a);
+	canvas_free(&c);
+	a = run("lines", "click 1 10 10\nclick 1 50 50", &c);
+	app_close(a);
+	app_event(a, &(Event){.type = EV_KEY, .key = 'd'}); /* another key: the question lapses */
+	app_close(a);
+	ck_assert(!app_quit_requested(a));
+	app_event(a, &(Event){.type = EV_KEY, .key = 'q', .mods = MOD_CTRL}); /* Ctrl+Q confirms a close */
+	ck_assert(app_quit_requested(a));
+	app_free(a);
+	canvas_free(&c);
+	a = run("lines", "click 1 10 10\nclick 1 50 50\nkey ctrl+q", &c);
+	app_close(a); /* and a close confirms Ctrl+Q */
+	ck_assert(app_quit_requested(a));
+	app_free(a);
+	canvas_free(&c);
+	a = run("lines", "click 1 10 10\nclick 1 50 50\nkey h", &c);
+	app_close(a);
+	ck_assert(!app_quit_requested(a));
+	Canvas asked;
+	ck_assert(canvas_new(&asked, W, H));
+	app_draw(a, &asked);
+	app_free(a);
+	canvas_free(&c);
+	a = run("lines", "click 1 10 10\nclick 1 50 50", &c);
+	app_close(a);
+	app_draw(a, &c);
+	ck_assert_msg(memcmp(asked.pixels, c.pixels, (size_t)W * H * 4) == 0,
+	              "a close over the help overlay is not the question alone");
+	app_free(a);
+	canvas_free(&c);
+	canvas_free(&asked);
+	a = run("lines", "click 1 10 10\nclick 1 50 50\nkey Delete", &c);
+	app_close(a); /* cleared: nothing to lose */
+	ck_assert(app_quit_requested(a));
+	app_free(a);
+	canvas_free(&c);
+}
+END_TEST
+
 /* A lab just opened has no work: after a key it ignores, Quit quits at once in every lab. */
 START_TEST(fresh_lab_quits_at_once)
 {
@@ -457,6 +516,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, help_overlay_toggles);
 	tcase_add_test(t, clear_and_quit);
 	tcase_add_test(t, quit_asks_with_unsaved_work);
+	tcase_add_test(t, close_asks_with_unsaved_work);
 	tcase_add_test(t, fresh_lab_quits_at_once);
 	tcase_add_test(t, home_escape_never_quits);
 	tcase_add_test(t, extreme_sizes_and_coordinates);

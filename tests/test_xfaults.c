@@ -1,6 +1,7 @@
 /*
  * The real window when things go wrong, under a private Xvfb: closed by the
- * window manager or destroyed by another client, its display gone, killed,
+ * window manager (asking first with work not saved) or destroyed by another
+ * client, its display gone, killed,
  * resized beyond any memory, out of memory, MIT-SHM refused.  Each ends
  * with the status the manual documents and no shared segment left behind.
  * Skips (exit 77) without Xvfb.
@@ -75,6 +76,35 @@ START_TEST(wm_delete_exits_cleanly)
 	ck_assert_int_eq(segments_left(pid), 0);
 	canvas_free(&want);
 	app_free(a);
+}
+END_TEST
+
+/*
+ * The window manager's close with work not saved asks, as Ctrl+Q does: the
+ * window shows what the headless shell shows after the same clicks and a
+ * close (app_close: the question in the status line), and cglab goes on; a
+ * second close quits with status 0.
+ */
+START_TEST(wm_delete_asks_with_unsaved_work)
+{
+	static const char *const line = "click 1 100 100\nclick 1 300 200\n";
+	Run r = {0};
+	run_start(&r, "lines", NULL);
+	inject(&r, "lines", line);
+	Canvas want;
+	App *a = render("lines", line, &want);
+	ck_assert_int_eq(wait_for_picture(&r, &want, 30000), 0);
+	run_send_delete(&r);
+	app_close(a);
+	ck_assert(app_quit_asked(a));
+	app_draw(a, &want);
+	ck_assert_msg(wait_for_picture(&r, &want, 30000) == 0, "the window does not show the question");
+	ck_assert_int_eq(waitpid(r.pid, NULL, WNOHANG), 0); /* the session goes on */
+	run_send_delete(&r);
+	run_expect_exit(run_wait(&r, 120000), 0, "closed again after the question");
+	canvas_free(&want);
+	app_free(a);
+	run_release(&r);
 }
 END_TEST
 
@@ -255,7 +285,7 @@ START_TEST(allocation_failure_keeps_session)
 	canvas_free(&got);
 	app_free(a);
 	pid_t pid = r.pid;
-	run_send_delete(&r);
+	run_send_delete_twice(&r);
 	int status = run_wait(&r, 120000);
 	char err[1024];
 	read_stderr(&r, err, sizeof err);
@@ -340,7 +370,7 @@ START_TEST(shm_attach_refused_falls_back)
 	App *a = render("lines", scene, &want);
 	ck_assert_int_eq(wait_for_picture(&r, &want, 30000), 0);
 	ck_assert_int_eq(segments_of(r.pid), 0);
-	run_send_delete(&r);
+	run_send_delete_twice(&r);
 	int status = run_wait(&r, 120000);
 	char err[1024];
 	read_stderr(&r, err, sizeof err);
@@ -360,6 +390,7 @@ Suite *make_suite(void)
 	/* depth24 is also run with cglab under valgrind by make check-valgrind. */
 	TCase *t = xrun_case("depth24", xrun_start_24);
 	tcase_add_test(t, wm_delete_exits_cleanly);
+	tcase_add_test(t, wm_delete_asks_with_unsaved_work);
 	tcase_add_test(t, destroyed_by_other_client_exits_zero);
 	tcase_add_test(t, display_gone_exits_one);
 	tcase_add_test(t, no_display_exits_one);

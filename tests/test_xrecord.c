@@ -214,17 +214,27 @@ static long wait_for_picture(Run *r, const Canvas *want, int ms, Canvas *got)
 	}
 }
 
+/* The window gone before the second close reached it: nothing left to close. */
+static int ignore_bad_window(Display *dpy, XErrorEvent *e)
+{
+	(void)dpy;
+	if (e->error_code != BadWindow)
+		abort();
+	return 0;
+}
+
 /*
  * Ends the session (with Ctrl+Q, or as a window manager closes it, with
  * WM_DELETE_WINDOW: no input event at all), expects status 0, and renders
- * the record headless into c.
+ * the record headless into c.  With work not saved the first Quit asks
+ * (not recorded), the second quits.
  */
 static void quit_and_replay(Run *r, const char *lab, bool ctrl_q, Canvas *c)
 {
 	if (ctrl_q) {
-		/* With work not saved the first Ctrl+Q asks (not recorded), the second quits. */
 		fake_key(r->dpy, XK_q, true);
 		fake_key(r->dpy, XK_q, true);
+		XSync(r->dpy, False);
 	} else {
 		XEvent ev = {0};
 		ev.xclient.type = ClientMessage;
@@ -232,9 +242,12 @@ static void quit_and_replay(Run *r, const char *lab, bool ctrl_q, Canvas *c)
 		ev.xclient.message_type = XInternAtom(r->dpy, "WM_PROTOCOLS", False);
 		ev.xclient.format = 32;
 		ev.xclient.data.l[0] = (long)XInternAtom(r->dpy, "WM_DELETE_WINDOW", False);
+		int (*old)(Display *, XErrorEvent *) = XSetErrorHandler(ignore_bad_window);
 		XSendEvent(r->dpy, r->win, False, NoEventMask, &ev);
+		XSendEvent(r->dpy, r->win, False, NoEventMask, &ev);
+		XSync(r->dpy, False);
+		XSetErrorHandler(old);
 	}
-	XSync(r->dpy, False);
 	ck_assert_int_eq(xd_wait_exit(r->pid, 10000), 0);
 	XCloseDisplay(r->dpy);
 	char record[300], out[300];

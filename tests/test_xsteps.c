@@ -172,7 +172,7 @@ static bool read_until(Run *r, Canvas *got, Point p, uint32_t c)
 /* Closes the window as its window manager would: cglab exits 1 (a case failed). */
 static void show_close(Run *r)
 {
-	run_send_delete(r);
+	run_send_delete_twice(r);
 	run_expect_exit(run_wait(r, 60000), 1, "--check --show closed");
 	char err[512];
 	read_stderr(r, err, sizeof err);

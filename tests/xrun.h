@@ -81,8 +81,16 @@ void run_expect_exit(int status, int want, const char *how);
 void run_send_delete(Run *r);
 
 /*
- * run_close ends cglab as a user does (WM_DELETE_WINDOW), asserts exit
- * status 0 (under valgrind, 99 means a memory error) and frees the run.
+ * run_send_delete_twice closes the window twice in a row, as a user
+ * answering cglab's question about unsaved work by closing again; without
+ * unsaved work the first close quits and the second finds no window.
+ */
+void run_send_delete_twice(Run *r);
+
+/*
+ * run_close ends cglab as a user does (closing the window, twice:
+ * run_send_delete_twice), asserts exit status 0 (under valgrind, 99 means a
+ * memory error) and frees the run.
  */
 void run_close(Run *r);
 

@@ -595,8 +595,12 @@ static int unsaved_labs(const App *a)
 	return labs;
 }
 
-/* Quit: at once without unsaved work, else only when asked twice in a row. */
-static void quit(App *a)
+/*
+ * Quit: at once without unsaved work, else only when asked twice in a row.
+ * The question names how to confirm (again: "Ctrl+Q again", "closing
+ * again"); any Quit confirms it, however it was asked.
+ */
+static void quit(App *a, const char *again)
 {
 	int labs = unsaved_labs(a);
 	if (labs == 0 || a->quit_armed) {
@@ -605,8 +609,8 @@ static void quit(App *a)
 	}
 	a->quit_asked = true;
 	snprintf(a->notice, sizeof a->notice,
-	         "Work in %d lab%s not saved: Ctrl+Q again quits, Ctrl+P prints, other keys go on",
-	         labs, labs == 1 ? "" : "s");
+	         "Work in %d lab%s not saved: %s quits, Ctrl+P prints, other keys go on", labs,
+	         labs == 1 ? "" : "s", again);
 }
 
 Trace *app_trace(App *a)
@@ -776,7 +780,7 @@ static void perform(App *a, Action act)
 		a->help_page = 0;
 		break;
 	case ACT_QUIT:
-		quit(a);
+		quit(a, "Ctrl+Q again");
 		break;
 	case ACT_ZOOM:
 		stepping_toggle_zoom(&a->steps, a->pointer_x, a->pointer_y);
@@ -864,14 +868,29 @@ void app_notice(App *a, const char *text)
 	a->dirty = true;
 }
 
+/* An input that answers the quit question: only the input right after it confirms. */
+static void answer_quit_question(App *a)
+{
+	a->quit_armed = a->quit_asked;
+	a->quit_asked = false;
+}
+
+void app_close(App *a)
+{
+	answer_quit_question(a);
+	a->notice[0] = 0;
+	a->help = false; /* the question is read in the status line */
+	quit(a, "closing again");
+	a->dirty = true;
+	build_menu(a);
+}
+
 void app_event(App *a, const Event *ev)
 {
 	/* A modifier alone (X's Shift_L .. Hyper_R, as Ctrl before the q) answers nothing. */
 	bool modifier = ev->type == EV_KEY && ev->key >= 0xffe1 && ev->key <= 0xffee;
-	if ((ev->type == EV_KEY || ev->type == EV_PRESS || ev->type == EV_MENU) && !modifier) {
-		a->quit_armed = a->quit_asked; /* only the input right after the question confirms */
-		a->quit_asked = false;
-	}
+	if ((ev->type == EV_KEY || ev->type == EV_PRESS || ev->type == EV_MENU) && !modifier)
+		answer_quit_question(a);
 	if (a->notice[0] && ev->type != EV_MOTION && ev->type != EV_TICK) {
 		a->notice[0] = 0; /* the user has read it, or the resize it was about took */
 		a->dirty = true;

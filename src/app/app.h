@@ -106,6 +106,13 @@ bool app_menu_key(const App *a, int index, unsigned *key, unsigned *mods);
 void app_size(const App *a, int *width, int *height);
 
 bool app_animating(const App *a);
+/*
+ * app_close is the window manager's close (WM_DELETE_WINDOW): a Quit, by
+ * the same rule as Ctrl+Q -- at once without unsaved work, else it asks in
+ * the status line, and a second close (or any Quit) as the next input
+ * quits.  It is no input event: a recording leaves it out.
+ */
+void app_close(App *a);
 bool app_quit_requested(const App *a);
 /*
  * app_quit_asked tells whether the last input was a Quit that only asked

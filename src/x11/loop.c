@@ -11,8 +11,10 @@
  * (the first picture) or while it is hidden is kept until it can be shown,
  * so the first MapNotify always brings the picture, with no input needed.
  *
- * The window ends by WM_DELETE_WINDOW, the shell's quit, or another client
- * destroying it (DestroyNotify, or an error naming it first): all status 0.
+ * The window ends by the shell's quit (Ctrl+Q, the menu's Quit, or
+ * WM_DELETE_WINDOW, each asking first when work is not saved), or another
+ * client destroying it (DestroyNotify, or an error naming it first): all
+ * status 0.
  */
 
 #include <errno.h>
@@ -228,11 +230,19 @@ static bool visible(const X *x)
 	return x->mapped && !x->obscured && !x->window_gone;
 }
 
+/*
+ * WM_DELETE_WINDOW, the window manager's close: the shell's Quit (app_close),
+ * which with unsaved work only asks, so that a second close quits; run()
+ * ends when it quits.  An open menu closes first, so the question is seen.
+ */
 static void on_client_message(X *x, XEvent *ev)
 {
-	if (ev->xclient.message_type == x->top.wm_protocols &&
-	    (Atom)ev->xclient.data.l[0] == x->top.wm_delete)
-		x->running = false;
+	if (ev->xclient.message_type != x->top.wm_protocols ||
+	    (Atom)ev->xclient.data.l[0] != x->top.wm_delete)
+		return;
+	if (x->menu.open)
+		menuwin_close(&x->menu);
+	app_close(x->app);
 }
 
 static void handle(X *x, XEvent *ev)
@@ -431,7 +441,7 @@ static int wait_for_input(X *x)
 static int run(X *x)
 {
 	while (x->running) {
-		while (XPending(x->dpy) && x->running) {
+		while (XPending(x->dpy) && x->running && !app_quit_requested(x->app)) {
 			XEvent ev;
 			XNextEvent(x->dpy, &ev);
 			handle(x, &ev);
