@@ -267,6 +267,19 @@ tests_test_xclipping_CPPFLAGS = $(X_SKIP_CPPFLAGS)
 tests_test_xclipping_LDADD =
 endif
 
+## Typed inputs in the window: keys typed through XTest draw what the clicks draw.
+X_SUITES += tests/test_xtyped
+if HAVE_XTST
+tests_test_xtyped_SOURCES = tests/test_xtyped.c
+tests_test_xtyped_CPPFLAGS = $(AM_CPPFLAGS)
+tests_test_xtyped_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
+tests_test_xtyped_LDADD = $(X_RUN_LIBS)
+else
+tests_test_xtyped_SOURCES = tests/skip.c
+tests_test_xtyped_CPPFLAGS = $(X_SKIP_CPPFLAGS)
+tests_test_xtyped_LDADD =
+endif
+
 ## The desktop suites: the interface scale, small windows, and the window on
 ## small and HiDPI screens (an X suite, built from tests/skip.c without XTest).
 UNIT_SUITES += tests/test_uiscale tests/test_smallwin

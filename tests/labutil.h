@@ -63,6 +63,23 @@ static inline void lab_runs_free(App *const *apps, Canvas *const *frames, size_t
 	}
 }
 
+/*
+ * lab_type_text appends to script (of size bytes) the key lines that type
+ * text into a prompt, one key a character (space, minus and period by their
+ * key names), then Return.
+ */
+static inline void lab_type_text(char *script, size_t size, const char *text)
+{
+	size_t len = strlen(script);
+	for (const char *c = text; *c && len < size; c++) {
+		const char *name = *c == ' ' ? "space" : *c == '-' ? "minus" : *c == '.' ? "period" : NULL;
+		len += (size_t)snprintf(script + len, size - len, "key %s%.*s\n", name ? name : "",
+		                        name ? 0 : 1, c);
+	}
+	if (len < size)
+		snprintf(script + len, size - len, "key Return\n");
+}
+
 /* Counts the pixels of colour in the rectangle r. */
 static inline long count_color(const Canvas *c, Rect r, uint32_t color)
 {

@@ -38,13 +38,7 @@ static Point world_at(int x, int y)
 /* Appends to script the key lines that type text, then Return. */
 static void type_text(char *script, const char *text)
 {
-	size_t len = strlen(script);
-	for (const char *c = text; *c; c++) {
-		const char *name = *c == ' ' ? "space" : *c == '-' ? "minus" : *c == '.' ? "period" : NULL;
-		len += (size_t)snprintf(script + len, SCRIPT_MAX - len, "key %s%.*s\n", name ? name : "",
-		                        name ? 0 : 1, c);
-	}
-	snprintf(script + len, SCRIPT_MAX - len, "key Return\n");
+	lab_type_text(script, SCRIPT_MAX, text);
 }
 
 /* Appends a formatted line to script. */
