@@ -21,6 +21,8 @@ UNIT_SUITES = tests/test_canvas tests/test_circle tests/test_clip tests/test_cur
 	tests/test_pipeline tests/test_lab_pipeline
 UNIT_SUITES += tests/test_png tests/test_recorder tests/test_resources
 UNIT_SUITES += tests/test_lab_runview
+## Undo's history: repeats as one entry, the log bounded.
+UNIT_SUITES += tests/test_history
 ## SIGTERM at each point of a snapshot's writing leaves no file (open and
 ## fclose interposed by the test itself, the real ones found with dlsym).
 UNIT_SUITES += tests/test_snapshot_signals

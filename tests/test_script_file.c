@@ -275,16 +275,16 @@ START_TEST(line_limit)
 }
 END_TEST
 
-/* cglab's peak resident memory (KiB) replaying bytes bytes of "motion 1 1" lines. */
-static long replay_rss(size_t bytes)
+/* cglab's peak resident memory (KiB) replaying bytes bytes of line (with its newline) in Lines. */
+static long replay_rss(const char *line, size_t bytes)
 {
 	char path[4200], out[4200];
 	snprintf(path, sizeof path, "%s/keys.txt", scratch);
 	snprintf(out, sizeof out, "%s/keys.ppm", scratch);
 	FILE *f = fopen(path, "w");
 	ck_assert_ptr_nonnull(f);
-	for (size_t n = 0; n + 11 <= bytes; n += 11)
-		fputs("motion 1 1\n", f);
+	for (size_t n = 0; n + strlen(line) <= bytes; n += strlen(line))
+		fputs(line, f);
 	ck_assert_int_eq(fclose(f), 0);
 	const char *cglab = getenv("CGLAB");
 	ck_assert_ptr_nonnull(cglab);
@@ -317,10 +317,27 @@ enum { REPLAY_SLACK_KIB = 4096 };
 
 START_TEST(replay_memory_bounded)
 {
-	long small = replay_rss(1 << 20), big = replay_rss(64 << 20);
+	long small = replay_rss("motion 1 1\n", 1 << 20), big = replay_rss("motion 1 1\n", 64 << 20);
 	printf("peak resident memory: %ld KiB replaying 1 MiB, %ld KiB replaying 64 MiB\n", small,
 	       big);
 	ck_assert_msg(big - small < REPLAY_SLACK_KIB, "%ld KiB for 1 MiB, %ld KiB for 64 MiB", small,
+	              big);
+}
+END_TEST
+
+/*
+ * The same key pressed again and again (8 MiB of "key a", 1.4 million
+ * choices of the Accumulating DDA) is one entry of the Lines lab's Undo
+ * history (src/app/history.h), so the replay's memory is that of 1 MiB:
+ * when each was an entry of 64 bytes, 8 MiB took 60 MiB more (78 MiB
+ * against 18 MiB).
+ */
+START_TEST(repeated_key_memory_bounded)
+{
+	long small = replay_rss("key a\n", 1 << 20), big = replay_rss("key a\n", 8 << 20);
+	printf("peak resident memory: %ld KiB replaying 1 MiB of key a, %ld KiB replaying 8 MiB\n",
+	       small, big);
+	ck_assert_msg(big - small < REPLAY_SLACK_KIB, "%ld KiB for 1 MiB, %ld KiB for 8 MiB", small,
 	              big);
 }
 END_TEST
@@ -341,6 +358,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, bad_line_refused);
 	tcase_add_test(tc, line_limit);
 	tcase_add_test(tc, replay_memory_bounded);
+	tcase_add_test(tc, repeated_key_memory_bounded);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -72,7 +72,7 @@ struct App {
 	/* Quitting with unsaved work asks once: the next quit, right after, quits. */
 	bool quit_asked;   /* the last input was a quit that asked */
 	bool quit_armed;   /* quit_asked before this input */
-	size_t saved_at;   /* the labs' inputs (history lengths, summed) when last saved or printed */
+	size_t saved_at;   /* the labs' inputs (History.inputs, summed) when last saved or printed */
 };
 
 static size_t inputs_total(const App *a);
@@ -208,8 +208,8 @@ bool app_open(App *a, const Lab *lab)
 			history_start(&k->history, a->width, lab_height(a));
 		} else if (k->width != a->width || k->height != lab_height(a)) {
 			history_feed(&k->history, lab, k->state,
-			             (Input){INPUT_EVENT, {.type = EV_RESIZE, .width = a->width,
-			                                   .height = lab_height(a)}, 0, LAB_SETTLED});
+			             (Input){.kind = INPUT_EVENT,
+			                     .ev = {.type = EV_RESIZE, .width = a->width, .height = lab_height(a)}});
 		}
 		k->width = a->width;
 		k->height = lab_height(a);
@@ -395,7 +395,7 @@ static bool feed_input(App *a, Input in)
  */
 static void feed_lab(App *a, const Event *ev)
 {
-	if (feed_input(a, (Input){INPUT_EVENT, *ev, 0, LAB_SETTLED}))
+	if (feed_input(a, (Input){.kind = INPUT_EVENT, .ev = *ev}))
 		a->dirty = true;
 	const char *failed = a->lab->failure ? a->lab->failure(a->state) : NULL;
 	if (failed && !a->failure[0])
@@ -566,12 +566,12 @@ static void save_picture(App *a, bool with_table)
 
 static void draw_frame(App *a, Canvas *c, bool help);
 
-/* The inputs every lab has had (their histories' lengths), the stamp of a save. */
+/* The inputs every lab has had (History.inputs), the stamp of a save. */
 static size_t inputs_total(const App *a)
 {
 	size_t n = 0;
 	for (size_t i = 0; i < lab_count() && i < MAX_LABS; i++)
-		n += a->kept[i].history.n;
+		n += a->kept[i].history.inputs;
 	return n;
 }
 
@@ -586,6 +586,10 @@ static int unsaved_labs(const App *a)
 	int labs = 0;
 	for (size_t i = 0; i < lab_count() && i < MAX_LABS; i++) {
 		const History *h = &a->kept[i].history;
+		if (h->lost) { /* what was done since is not in the log */
+			labs++;
+			continue;
+		}
 		for (size_t k = h->n; k-- > 0 && h->log[k].kind != INPUT_CLEAR;)
 			if (h->log[k].progress == LAB_COMPLETED) {
 				labs++;
@@ -738,8 +742,8 @@ static void step_history(App *a, bool undo)
 	int w, h;
 	history_size(&k->history, &w, &h);
 	if (w != a->width || h != lab_height(a))
-		feed_input(a, (Input){INPUT_EVENT, {.type = EV_RESIZE, .width = a->width,
-		                                    .height = lab_height(a)}, 0, LAB_SETTLED});
+		feed_input(a, (Input){.kind = INPUT_EVENT,
+		                     .ev = {.type = EV_RESIZE, .width = a->width, .height = lab_height(a)}});
 }
 
 static void perform(App *a, Action act)
@@ -747,7 +751,7 @@ static void perform(App *a, Action act)
 	switch (act.kind) {
 	case ACT_LAB_ITEM:
 		if (a->lab) {
-			feed_input(a, (Input){INPUT_CHOICE, {0}, act.arg, LAB_SETTLED});
+			feed_input(a, (Input){.kind = INPUT_CHOICE, .choice = act.arg});
 			view_changed(a);
 		}
 		break;
@@ -759,7 +763,7 @@ static void perform(App *a, Action act)
 		break;
 	case ACT_CLEAR:
 		if (a->lab) {
-			feed_input(a, (Input){INPUT_CLEAR, {0}, 0, LAB_SETTLED});
+			feed_input(a, (Input){.kind = INPUT_CLEAR});
 			view_changed(a);
 		}
 		break;

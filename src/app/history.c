@@ -6,7 +6,7 @@
 
 void history_start(History *h, int width, int height)
 {
-	*h = (History){.width = width, .height = height};
+	*h = (History){.max = HISTORY_MAX_ENTRIES, .width = width, .height = height};
 }
 
 void history_free(History *h)
@@ -44,52 +44,96 @@ static bool passive(const Input *in)
 	return in->kind == INPUT_EVENT && in->ev.type != EV_PRESS && in->ev.type != EV_KEY;
 }
 
+/* The inputs an entry stands for. */
+static size_t times(const Input *in)
+{
+	return in->repeats + 1;
+}
+
+/* Whether a and b are the same input with the same result (repeats aside). */
+static bool same_input(const Input *a, const Input *b)
+{
+	if (a->kind != b->kind || a->choice != b->choice || a->progress != b->progress)
+		return false;
+	const Event *x = &a->ev, *y = &b->ev;
+	return a->kind != INPUT_EVENT ||
+	       (x->type == y->type && x->x == y->x && x->y == y->y && x->button == y->button &&
+	        x->key == y->key && x->mods == y->mods && x->id == y->id && x->width == y->width &&
+	        x->height == y->height && x->ms == y->ms && x->wall == y->wall);
+}
+
+/* Appends one input to the log, as a repeat of the last entry when it is the same. */
 static void record(History *h, Input in)
 {
+	if (h->n > 0 && same_input(&h->log[h->n - 1], &in)) {
+		h->log[h->n - 1].repeats++;
+		return;
+	}
+	if (h->n >= h->max) {
+		h->lost = "cannot undo: the lab's history is full (2^20 entries)";
+		return;
+	}
 	Input *log = lab_grow(h->log, &h->cap, h->n, sizeof *log);
 	if (!log) {
-		h->lost = true;
+		h->lost = "cannot undo: memory ran out for the history";
 		return;
 	}
 	h->log = log;
+	in.repeats = 0;
 	h->log[h->n++] = in;
 }
 
-bool history_feed(History *h, const Lab *lab, void *state, Input in)
+/* Feeds in to the lab and records it (unless the history is lost); true when the picture changed. */
+static bool feed(History *h, const Lab *lab, void *state, Input in)
 {
 	bool changed = apply(lab, state, &in);
 	in.progress = progress(lab, state, &in);
-	if (!passive(&in))
-		h->nredo = 0; /* something new: what was undone stays undone */
+	h->inputs++;
 	if (!h->lost)
 		record(h, in);
 	return changed;
 }
 
-/* A fresh lab fed log[0..n); NULL if out of memory. */
+bool history_feed(History *h, const Lab *lab, void *state, Input in)
+{
+	if (!passive(&in))
+		h->nredo = 0; /* something new: what was undone stays undone */
+	return feed(h, lab, state, in);
+}
+
+/* A fresh lab fed log[0..n), each entry as many times as it stands for; NULL if out of memory. */
 static void *replay(const History *h, const Lab *lab, size_t n)
 {
 	void *state = lab->create(h->width, h->height);
-	for (size_t i = 0; state && i < n; i++) {
-		apply(lab, state, &h->log[i]);
-		progress(lab, state, &h->log[i]); /* the lab forgets what it reported, as then */
-	}
+	for (size_t i = 0; state && i < n; i++)
+		for (size_t r = 0; r < times(&h->log[i]); r++) {
+			apply(lab, state, &h->log[i]);
+			progress(lab, state, &h->log[i]); /* the lab forgets what it reported, as then */
+		}
 	return state;
 }
 
+/*
+ * The undone input is the entry log[k] that completed the last action, the
+ * half-done input before it and everything after it.  When log[k] stands
+ * for repeats, only its last one is undone: the one before it completed an
+ * action too, so nothing half done precedes the last.
+ */
 const char *history_undo(History *h, const Lab *lab, void **state)
 {
 	if (h->lost)
-		return "cannot undo: memory ran out for the history";
+		return h->lost;
 	size_t k = h->n;
 	while (k > 0 && h->log[k - 1].progress != LAB_COMPLETED)
 		k--;
 	if (k == 0)
 		return "nothing to undo";
 	k--; /* log[k] completed the last action, which began after the last settled point */
-	while (k > 0 && h->log[k - 1].progress == LAB_HALFWAY)
-		k--;
-	size_t moved = h->n - k;
+	bool split = h->log[k].repeats > 0;
+	if (!split)
+		while (k > 0 && h->log[k - 1].progress == LAB_HALFWAY)
+			k--;
+	size_t moved = h->n - k; /* entries; with split, log[k] is moved as one input */
 	Input *redo = h->redo;
 	size_t cap = h->redo_cap;
 	if (h->nredo + moved > cap) {
@@ -100,17 +144,46 @@ const char *history_undo(History *h, const Lab *lab, void **state)
 		h->redo = redo;
 		h->redo_cap = cap;
 	}
-	void *fresh = replay(h, lab, k);
-	if (!fresh)
+	if (split)
+		h->log[k].repeats--;
+	void *fresh = replay(h, lab, split ? k + 1 : k);
+	if (!fresh) {
+		if (split)
+			h->log[k].repeats++;
 		return "cannot undo: out of memory";
+	}
 	/* The undone input goes before what was undone earlier: it is redone first. */
 	memmove(h->redo + moved, h->redo, h->nredo * sizeof *h->redo);
 	memcpy(h->redo, h->log + k, moved * sizeof *h->log);
+	if (split)
+		h->redo[0].repeats = 0;
 	h->nredo += moved;
-	h->n = k;
+	for (size_t i = 0; i < moved; i++)
+		h->inputs -= times(&h->redo[i]);
+	h->n = split ? k + 1 : k;
 	lab->destroy(*state);
 	*state = fresh;
 	return NULL;
+}
+
+/* Feeds the first input of redo[i] again; true when that was the entry's last. */
+static bool redo_one(History *h, const Lab *lab, void *state, size_t i)
+{
+	Input in = h->redo[i];
+	in.repeats = 0;
+	feed(h, lab, state, in);
+	if (h->redo[i].repeats == 0)
+		return true;
+	h->redo[i].repeats--;
+	return false;
+}
+
+/* Feeds redo[from..to) again, each entry whole. */
+static void redo_whole(History *h, const Lab *lab, void *state, size_t from, size_t to)
+{
+	for (size_t i = from; i < to; i++)
+		while (!redo_one(h, lab, state, i))
+			;
 }
 
 const char *history_redo(History *h, const Lab *lab, void **state)
@@ -120,16 +193,13 @@ const char *history_redo(History *h, const Lab *lab, void **state)
 	size_t upto = 0;
 	while (upto < h->nredo && h->redo[upto].progress != LAB_COMPLETED)
 		upto++;
-	if (upto < h->nredo)
-		upto++; /* through the input that completed the action, */
-	while (upto < h->nredo && passive(&h->redo[upto]))
-		upto++; /* and what only followed it */
-	for (size_t i = 0; i < upto; i++) {
-		Input in = h->redo[i];
-		apply(lab, *state, &in);
-		in.progress = progress(lab, *state, &in);
-		if (!h->lost)
-			record(h, in);
+	redo_whole(h, lab, *state, 0, upto);
+	/* Through one input that completed the action, and what only followed it. */
+	if (upto < h->nredo && redo_one(h, lab, *state, upto)) {
+		size_t from = ++upto;
+		while (upto < h->nredo && passive(&h->redo[upto]))
+			upto++;
+		redo_whole(h, lab, *state, from, upto);
 	}
 	memmove(h->redo, h->redo + upto, (h->nredo - upto) * sizeof *h->redo);
 	h->nredo -= upto;

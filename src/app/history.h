@@ -15,9 +15,17 @@
  * before the action stay, and half-done input after it goes too.  Redo
  * feeds the undone input again through the next completed action and what
  * passively followed it (motion, time).  A new press, key or choice forgets
- * what could be redone.  The log is bounded only by memory; if it cannot
- * grow, the history is lost and Undo says so.
+ * what could be redone.
+ *
+ * The log is bounded: an input fed again at once (the same key, choice or
+ * tick, with the same result) is counted in the entry of the first, and
+ * the log holds at most HISTORY_MAX_ENTRIES entries (64 bytes each, so
+ * 64 MiB).  Past that, or when memory runs out, the history is lost and
+ * Undo says so.  (Dropping the oldest entries instead would need the lab as
+ * it was after them, and a lab cannot be copied: Undo rebuilds it from its
+ * creation.)
  */
+#define HISTORY_MAX_ENTRIES ((size_t)1 << 20)
 
 #include "labs/lab.h"
 
@@ -28,13 +36,16 @@ typedef struct {
 	Event ev;             /* INPUT_EVENT */
 	int choice;           /* INPUT_CHOICE: the index in the lab's table */
 	LabProgress progress; /* as the lab reported it after this input */
+	size_t repeats;       /* in a log: fed that many more times in a row (0: once) */
 } Input;
 
 typedef struct {
 	Input *log, *redo; /* redo: undone input, the next to redo first */
-	size_t n, cap, nredo, redo_cap;
+	size_t n, cap, nredo, redo_cap; /* entries */
+	size_t inputs;     /* the inputs fed, each repeat counted, less those undone */
+	size_t max;        /* entries the log may hold: HISTORY_MAX_ENTRIES */
 	int width, height; /* the lab's size when it was created */
-	bool lost;         /* memory ran out: nothing can be undone */
+	const char *lost;  /* why nothing can be undone (past max, out of memory), or NULL */
 } History;
 
 /* history_start begins the history of a lab created at width x height. */

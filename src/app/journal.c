@@ -133,12 +133,15 @@ void journal_inputs(const History *h, const Lab *lab, char *out, size_t len)
 	Point drag = {0, 0};
 	for (size_t i = 0; i < h->n; i++) {
 		const Input *in = &h->log[i];
+		char times[40] = ""; /* an entry of repeats: how many */
+		if (in->repeats)
+			snprintf(times, sizeof times, " (%zu times)", in->repeats + 1);
 		if (in->kind == INPUT_CLEAR) {
-			add_line(&l, "clear");
+			add_line(&l, "clear%s", times);
 			continue;
 		}
 		if (in->kind == INPUT_CHOICE) {
-			add_line(&l, "choose %s", lab->menu[in->choice].label);
+			add_line(&l, "choose %s%s", lab->menu[in->choice].label, times);
 			continue;
 		}
 		const Event *ev = &in->ev;
@@ -155,25 +158,27 @@ void journal_inputs(const History *h, const Lab *lab, char *out, size_t len)
 		char key[40];
 		switch (ev->type) {
 		case EV_PRESS:
-			if (next && next->kind == INPUT_EVENT && next->ev.type == EV_RELEASE &&
-			    next->ev.x == ev->x && next->ev.y == ev->y) {
+			if (!in->repeats && next && !next->repeats && next->kind == INPUT_EVENT &&
+			    next->ev.type == EV_RELEASE && next->ev.x == ev->x && next->ev.y == ev->y) {
 				add_line(&l, "click (%d, %d)", ev->x, ev->y);
 				i++;
 			} else {
-				add_line(&l, "press (%d, %d)", ev->x, ev->y);
+				add_line(&l, "press (%d, %d)%s", ev->x, ev->y, times);
 			}
 			break;
-		case EV_RELEASE: add_line(&l, "release (%d, %d)", ev->x, ev->y); break;
+		case EV_RELEASE: add_line(&l, "release (%d, %d)%s", ev->x, ev->y, times); break;
 		case EV_KEY:
 			key_label(ev->key, ev->mods, key, sizeof key);
-			add_line(&l, "key %s", key);
+			add_line(&l, "key %s%s", key, times);
 			break;
-		case EV_RESIZE: add_line(&l, "resize to %d x %d", ev->width, ev->height); break;
+		case EV_RESIZE:
+			add_line(&l, "resize to %d x %d%s", ev->width, ev->height, times);
+			break;
 		case EV_TICK: { /* the ticks in a row as one line */
-			unsigned long ms = ev->ms;
+			unsigned long long ms = (unsigned long long)ev->ms * (in->repeats + 1);
 			for (; next && next < end && next->kind == INPUT_EVENT && next->ev.type == EV_TICK; next++, i++)
-				ms += next->ev.ms;
-			add_line(&l, "%lu ms of animation time", ms);
+				ms += (unsigned long long)next->ev.ms * (next->repeats + 1);
+			add_line(&l, "%llu ms of animation time", ms);
 			break;
 		}
 		default: break;
