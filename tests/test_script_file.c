@@ -9,6 +9,7 @@
 #define _DEFAULT_SOURCE /* wait4 */
 
 #include <dirent.h>
+#include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -181,6 +182,42 @@ START_TEST(pipe_copied_without_a_name)
 	int status;
 	waitpid(pid, &status, 0);
 	ck_assert(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+	ck_assert_int_eq(entries(scratch), 0);
+	free(text);
+}
+END_TEST
+
+/*
+ * The copy of a pipe that cannot be written (a file size limit of 64 KiB,
+ * SIGXFSZ ignored, 300 KiB of script) fails with the write's own reason.
+ */
+START_TEST(copy_write_error_reason)
+{
+	size_t cap = 300 * 1024, len = 0;
+	char *text = malloc(cap);
+	for (int i = 0; len + 64 < cap; i++)
+		len += (size_t)snprintf(text + len, cap - len, "click 1 %d %d\n", i, -i);
+	int fds[2];
+	ck_assert_int_eq(pipe(fds), 0);
+	pid_t pid = fork();
+	if (pid == 0) {
+		close(fds[0]);
+		_exit(write(fds[1], text, len) == (ssize_t)len ? 0 : 1);
+	}
+	close(fds[1]);
+	signal(SIGXFSZ, SIG_IGN);
+	struct rlimit fsize = {64 << 10, 64 << 10};
+	ck_assert_int_eq(setrlimit(RLIMIT_FSIZE, &fsize), 0);
+	char path[64], want[128];
+	snprintf(path, sizeof path, "/dev/fd/%d", fds[0]);
+	snprintf(want, sizeof want, "%s: cannot keep a copy of the script: %s", path, strerror(EFBIG));
+	ScriptFile sf;
+	char err[512];
+	ck_assert_int_eq(script_file_open(&sf, path, NULL, NULL, err, sizeof err), SCRIPT_ERR_RUNTIME);
+	ck_assert_str_eq(err, want);
+	close(fds[0]);
+	kill(pid, SIGKILL);
+	waitpid(pid, NULL, 0);
 	ck_assert_int_eq(entries(scratch), 0);
 	free(text);
 }
@@ -360,5 +397,9 @@ Suite *make_suite(void)
 	tcase_add_test(tc, replay_memory_bounded);
 	tcase_add_test(tc, repeated_key_memory_bounded);
 	suite_add_tcase(s, tc);
+	TCase *errors = tcase_create("write_errors");
+	tcase_add_checked_fixture(errors, scratch_setup, scratch_teardown);
+	tcase_add_test(errors, copy_write_error_reason);
+	suite_add_tcase(s, errors);
 	return s;
 }

@@ -24,6 +24,16 @@ enum { BLOCK = 64 << 10 };
 
 static const char too_big[] = "larger than the 64 MiB a script may have";
 
+/*
+ * The reason a stdio call failed: e, the errno it left (errno cleared just
+ * before the call, so that an older errno is not taken for its reason), or
+ * EIO when it set none.
+ */
+static const char *io_reason(int e)
+{
+	return strerror(e ? e : EIO);
+}
+
 /* What a line read becomes in the pass reading it: a status, msg without the line number. */
 typedef ScriptStatus (*LineFn)(void *ctx, const char *line, size_t len, int lineno, char *msg,
                                size_t msglen);
@@ -53,10 +63,12 @@ static ScriptStatus read_lines(FILE *f, const char *name, long long limit, FILE 
 		size_t want = BLOCK;
 		if (limit >= 0 && limit - *total < BLOCK)
 			want = (size_t)(limit - *total);
+		errno = 0;
 		size_t got = want ? fread(block, 1, want, f) : 0;
+		int read_errno = errno;
 		if (got < want || want == 0) {
 			if (ferror(f)) {
-				snprintf(err, errlen, "%s: %s", name, strerror(errno ? errno : EIO));
+				snprintf(err, errlen, "%s: %s", name, io_reason(read_errno));
 				st = SCRIPT_ERR_RUNTIME;
 				break;
 			}
@@ -68,9 +80,12 @@ static ScriptStatus read_lines(FILE *f, const char *name, long long limit, FILE 
 			st = SCRIPT_ERR_RUNTIME;
 			break;
 		}
-		if (copy && got && fwrite(block, 1, got, copy) != got) {
+		errno = 0;
+		bool copied = !copy || !got || (fwrite(block, 1, got, copy) == got && !ferror(copy));
+		int write_errno = errno;
+		if (!copied) {
 			snprintf(err, errlen, "%s: cannot keep a copy of the script: %s", name,
-			         strerror(errno ? errno : EIO));
+			         io_reason(write_errno));
 			st = SCRIPT_ERR_RUNTIME;
 			break;
 		}
@@ -189,9 +204,10 @@ ScriptStatus script_file_open(ScriptFile *sf, const char *path, ScriptLineSink s
 		Check c = {sink, ctx};
 		st = read_lines(f, sf->name, -1, copy, check_line, &c, &sf->bytes, err, errlen);
 	}
+	errno = 0;
 	if (st == SCRIPT_OK && copy && fflush(copy) != 0) {
 		snprintf(err, errlen, "%s: cannot keep a copy of the script: %s", sf->name,
-		         strerror(errno));
+		         io_reason(errno));
 		st = SCRIPT_ERR_RUNTIME;
 	}
 	if (copy) {
