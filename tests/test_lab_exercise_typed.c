@@ -481,6 +481,38 @@ START_TEST(de_casteljau_levels)
 }
 END_TEST
 
+/*
+ * The scan-line fill of the triangle (100, 100) (300, 100) (100, 300):
+ * its horizontal edge is never active; the other two are on scan lines
+ * 100 <= y < 300, the vertical one at x = 100, the slanted one at
+ * x = 300 - (y - 100).  Line 100 crosses them at 100 and 300, its span
+ * ceil(100) .. ceil(300) - 1 = 100..299; line 101 at 100 and 299, its span
+ * 100..298.
+ */
+START_TEST(scan_line_crossings_and_spans)
+{
+	char script[8192] = "key Delete\nclick 1 100 100\nclick 1 300 100\nclick 1 100 300\n"
+	                    "key Return\nkey s\nclick 1 150 150\nkey e\n";
+	type(script, sizeof script, "100 300\n100..299\n100 300");
+	Canvas c;
+	App *a = lab_run("fill", script, &c);
+	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
+	ck_assert(panel_has(&c, "Not 100 300: try again with the hint.", THEME_ERROR));
+	ck_assert(panel_has(&c, "Hint: an edge is active on scan lines y_top <= y < y_max", THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "100, 299\n100..299\n100..299");
+	a = lab_run("fill", script, &c);
+	status_has(a, "exercise: 3 of 4 right, 1 after a hint");
+	yours_is(a, 0, "100 300 | 100..299 right");
+	yours_is(a, 1, "100, 299 | 100..299 wrong (1 of 2 right)");
+	ck_assert(panel_has(&c, "Wrong: its spans (x0..x1 each) is 100..298.", THEME_ERROR));
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_exercise_typed");
@@ -497,6 +529,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, cyrus_beck_t0_t1);
 	tcase_add_test(t, sutherland_hodgman_output_list);
 	tcase_add_test(t, de_casteljau_levels);
+	tcase_add_test(t, scan_line_crossings_and_spans);
 	suite_add_tcase(s, t);
 	return s;
 }

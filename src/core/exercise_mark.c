@@ -79,7 +79,11 @@ Trace *exercise_marker_key(ExerciseMarker *m)
 	return m->key;
 }
 
-/* A cell's next token: a number (sign, digits, a point, an exponent) or one other character. */
+/*
+ * A cell's next token: a number (sign, digits, a point, an exponent), a
+ * range's ".." (a span's "100..298" is 100, .., 298, not 100. and .298,
+ * which would match .299 within the tolerance) or one other character.
+ */
 typedef struct {
 	bool number;
 	double value;
@@ -93,6 +97,10 @@ static const char *next_token(const char *s, Token *t)
 		s++;
 	if (!*s)
 		return NULL;
+	if (s[0] == '.' && s[1] == '.') {
+		*t = (Token){.number = false, .c = '.'};
+		return s + 2;
+	}
 	const char *p = s;
 	if (*p == '+' || *p == '-')
 		p++;
@@ -100,7 +108,7 @@ static const char *next_token(const char *s, Token *t)
 	for (; isdigit((unsigned char)*p); p++)
 		ndigits++;
 	bool integer = true;
-	if (*p == '.') {
+	if (*p == '.' && p[1] != '.') {
 		integer = false;
 		for (p++; isdigit((unsigned char)*p); p++)
 			ndigits++;
