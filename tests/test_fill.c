@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include "cglab/fill.h"
+#include "cglab/trace_fill.h"
 #include "testutil.h"
 
 enum { BG = 0x000000, WALL = 0xffffff, PAINT = 0xff0000 };
@@ -294,6 +295,108 @@ START_TEST(teaching_order_and_depth)
 }
 END_TEST
 
+/* A pixel the teaching fill set and the depth it was set at. */
+typedef struct {
+	int x, y;
+	size_t depth;
+} Visit;
+
+typedef struct {
+	Visit v[16];
+	int n;
+} Visits;
+
+static void keep(void *ctx, int x, int y, size_t depth)
+{
+	Visits *o = ctx;
+	if (o->n < 16)
+		o->v[o->n] = (Visit){x, y, depth};
+	o->n++;
+}
+
+/* A 7x7 canvas of WALL with the n pixels px BG: the region, walled on every side. */
+static void walled_region(Canvas *c, const Point *px, int n)
+{
+	ck_assert(canvas_new(c, 7, 7));
+	canvas_clear(c, WALL);
+	for (int i = 0; i < n; i++)
+		c->pixels[px[i].y * c->stride + px[i].x] = BG;
+}
+
+/*
+ * Fills the region from seed with the flood and the boundary teaching fills
+ * and the seed-fill stepper (trace_fill.h, the Fill lab's table), and
+ * asserts each visits exactly want, in order, at want's depths.
+ */
+static void visits_in_order(const Point *region, int n, Point seed, Connectivity conn,
+                            const Visit *want)
+{
+	for (int kind = 0; kind < 3; kind++) {
+		static const char *const names[] = {"flood", "boundary", "stepper"};
+		Canvas c;
+		walled_region(&c, region, n);
+		Visits got = {0};
+		if (kind == 0) {
+			fill_flood_teaching(&c, seed.x, seed.y, PAINT, conn, keep, &got, NULL);
+		} else if (kind == 1) {
+			fill_boundary_teaching(&c, seed.x, seed.y, PAINT, WALL, conn, keep, &got, NULL);
+		} else {
+			SeedTrace t;
+			ck_assert(seed_trace_init(&t, &c, seed.x, seed.y, PAINT, false, WALL, conn));
+			SeedStep st;
+			while (seed_trace_next(&t, &st))
+				keep(&got, st.pixel.x, st.pixel.y, st.depth);
+			seed_trace_free(&t);
+		}
+		ck_assert_msg(got.n == n, "%s, %d-connected: %d pixels set, not %d", names[kind],
+		              (int)conn, got.n, n);
+		for (int i = 0; i < n; i++)
+			ck_assert_msg(got.v[i].x == want[i].x && got.v[i].y == want[i].y &&
+			                  got.v[i].depth == want[i].depth,
+			              "%s, %d-connected: pixel %d is (%d, %d) at depth %zu, the book's (%d, "
+			              "%d) at depth %zu",
+			              names[kind], (int)conn, i + 1, got.v[i].x, got.v[i].y, got.v[i].depth,
+			              want[i].x, want[i].y, want[i].depth);
+		canvas_free(&c);
+	}
+}
+
+/*
+ * The textbook's order of neighbours, worked by hand on two small regions.
+ * Hearn & Baker's boundaryFill4 recurses on (x+1, y), (x-1, y), (x, y+1),
+ * (x, y-1) -- right, left, down, up, y down the screen -- and the 8-connected
+ * fill then on (x+1, y+1), (x-1, y+1), (x+1, y-1), (x-1, y-1).
+ *
+ * A 3x3 block, x and y 2..4, filled 4-connected from its centre (3, 3):
+ *   (3,3) sets, tries right: (4,3) sets (depth 2);
+ *   (4,3): right (5,3) wall, left (3,3) done, down: (4,4) sets (3);
+ *   (4,4): right wall, left: (3,4) sets (4);
+ *   (3,4): right done, left: (2,4) sets (5);
+ *   (2,4): right done, left wall, down wall, up: (2,3) sets (6);
+ *   (2,3): right (3,3) done, left wall, down done, up: (2,2) sets (7);
+ *   (2,2): right: (3,2) sets (8);
+ *   (3,2): right: (4,2) sets (9); then every frame returns.
+ * One chain, 9 deep.  Up before down would go (4,3), (4,2), (3,2), ...;
+ * left before right (2,3), ...
+ *
+ * An X of five pixels, the centre (3, 3) and its four diagonal neighbours,
+ * filled 8-connected from the centre: the four straight neighbours are wall,
+ * so the diagonals are tried in the book's order, each a leaf at depth 2:
+ * (4,4), (2,4), (4,2), (2,2).
+ */
+START_TEST(teaching_order_worked_by_hand)
+{
+	static const Point block[] = {{2, 2}, {3, 2}, {4, 2}, {2, 3}, {3, 3},
+	                              {4, 3}, {2, 4}, {3, 4}, {4, 4}};
+	static const Visit block4[] = {{3, 3, 1}, {4, 3, 2}, {4, 4, 3}, {3, 4, 4}, {2, 4, 5},
+	                               {2, 3, 6}, {2, 2, 7}, {3, 2, 8}, {4, 2, 9}};
+	visits_in_order(block, 9, (Point){3, 3}, FILL_4, block4);
+	static const Point cross[] = {{3, 3}, {2, 2}, {4, 2}, {2, 4}, {4, 4}};
+	static const Visit cross8[] = {{3, 3, 1}, {4, 4, 2}, {2, 4, 2}, {4, 2, 2}, {2, 2, 2}};
+	visits_in_order(cross, 5, (Point){3, 3}, FILL_8, cross8);
+}
+END_TEST
+
 /* Builds a serpentine maze of 1-pixel walls with 3-pixel corridors. */
 static void serpentine(Canvas *c)
 {
@@ -343,6 +446,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, reads_about_once);
 	tcase_add_test(t, trivial_seeds);
 	tcase_add_test(t, teaching_order_and_depth);
+	tcase_add_test(t, teaching_order_worked_by_hand);
 	suite_add_tcase(s, t);
 	t = tcase_create("limits");
 	tcase_add_test(t, huge_region_small_stack);
