@@ -182,25 +182,7 @@ START_TEST(session_as_xclock)
 		ck_assert_str_eq(argv[i], want_argv[i]);
 	XFreeStringList(argv);
 
-	XTextProperty tp;
-	ck_assert(XGetWMClientMachine(lab.dpy, lab.win, &tp));
-	char host[256] = "";
-	gethostname(host, sizeof host);
-	ck_assert_int_eq(tp.nitems, strlen(host));
-	ck_assert(!memcmp(tp.value, host, tp.nitems));
-	XFree(tp.value);
-
-	Atom type;
-	int format;
-	unsigned long n, after;
-	unsigned char *pid = NULL;
-	ck_assert_int_eq(XGetWindowProperty(lab.dpy, lab.win, XInternAtom(lab.dpy, "_NET_WM_PID", 0),
-	                                    0, 1, False, XA_CARDINAL, &type, &format, &n, &after,
-	                                    &pid),
-	                 Success);
-	ck_assert(pid && n == 1 && format == 32);
-	ck_assert_int_eq(*(long *)(void *)pid, lab.pid);
-	XFree(pid);
+	xd_assert_host_and_pid(lab.dpy, lab.win, lab.pid);
 	xd_run_stop(&lab);
 	free(want_locale);
 	free(locale);

@@ -10,13 +10,11 @@
  * no Xvfb is installed.
  */
 
-#include <errno.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/select.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 #include <X11/Xatom.h>
 #include <X11/Xlib.h>
@@ -26,6 +24,7 @@
 
 #include "cglab/ppm.h"
 #include "testutil.h"
+#include "xdrive.h"
 #include "xvfb.h"
 
 enum { WIN_W = 320, WIN_H = 200 };
@@ -41,20 +40,6 @@ static void start_server(void)
 }
 
 static void stop_server(void) { xvfb_stop(&server); }
-
-static int64_t now_ms(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (int64_t)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
-}
-
-static void sleep_ms(int ms)
-{
-	struct timespec ts = {ms / 1000, (long)(ms % 1000) * 1000000L};
-	while (nanosleep(&ts, &ts) != 0 && errno == EINTR)
-		;
-}
 
 static const char *program(void)
 {
@@ -97,28 +82,28 @@ static void start(Prog *p, const char *mode)
 	close(out[1]);
 	p->in_fd = in[1];
 	p->out_fd = out[0];
-	int64_t end = now_ms() + 10000;
-	while (now_ms() < end) {
+	int64_t end = xd_now_ms() + 10000;
+	while (xd_now_ms() < end) {
 		XEvent ev;
 		if (XCheckTypedEvent(p->dpy, MapNotify, &ev)) {
 			p->win = ev.xmap.window;
 			return;
 		}
-		sleep_ms(5);
+		xd_sleep_ms(5);
 	}
 	ck_abort_msg("the program's window never mapped");
 }
 
 static int finish(Prog *p, int ms)
 {
-	int64_t end = now_ms() + ms;
+	int64_t end = xd_now_ms() + ms;
 	int status = -1;
-	while (now_ms() < end) {
+	while (xd_now_ms() < end) {
 		if (waitpid(p->pid, &status, WNOHANG) == p->pid) {
 			p->pid = 0;
 			return status;
 		}
-		sleep_ms(10);
+		xd_sleep_ms(10);
 	}
 	kill(p->pid, SIGKILL);
 	waitpid(p->pid, &status, 0);
@@ -142,8 +127,8 @@ static void stop(Prog *p)
 static bool read_line(Prog *p, char *buf, size_t len, int ms)
 {
 	size_t n = 0;
-	int64_t end = now_ms() + ms;
-	while (n + 1 < len && now_ms() < end) {
+	int64_t end = xd_now_ms() + ms;
+	while (n + 1 < len && xd_now_ms() < end) {
 		fd_set rd;
 		FD_ZERO(&rd);
 		FD_SET(p->out_fd, &rd);
@@ -163,13 +148,15 @@ static bool read_line(Prog *p, char *buf, size_t len, int ms)
 	return false;
 }
 
-/* The program's next line on stdout is want (within 10 s). */
-static void expect_line(Prog *p, const char *want)
+/* The program's next line on stdout is want (within ms). */
+static void expect_line_within(Prog *p, const char *want, int ms)
 {
 	char line[64];
-	ck_assert_msg(read_line(p, line, sizeof line, 10000), "no line '%s' from the program", want);
+	ck_assert_msg(read_line(p, line, sizeof line, ms), "no line '%s' from the program", want);
 	ck_assert_str_eq(line, want);
 }
+
+static void expect_line(Prog *p, const char *want) { expect_line_within(p, want, 10000); }
 
 /* The program exits by itself within 10 s, with status code. */
 static void expect_exit(Prog *p, int code)
@@ -217,9 +204,9 @@ static long differences(Prog *p, const Canvas *want)
 static long wait_for_picture(Prog *p, const Canvas *want, int ms)
 {
 	long diff;
-	int64_t end = now_ms() + ms;
-	while ((diff = differences(p, want)) != 0 && now_ms() < end)
-		sleep_ms(20);
+	int64_t end = xd_now_ms() + ms;
+	while ((diff = differences(p, want)) != 0 && xd_now_ms() < end)
+		xd_sleep_ms(20);
 	return diff;
 }
 
@@ -232,17 +219,23 @@ static void key(Prog *p, KeySym ks)
 	XFlush(p->dpy);
 }
 
-static void close_window(Prog *p)
+static void close_window(Prog *p) { xd_send_delete(p->dpy, p->win); }
+
+/* start_shown starts the program in mode and waits for the window to show *want, the headless picture. */
+static void start_shown(Prog *p, const char *mode, Canvas *want)
 {
-	XEvent ev = {0};
-	ev.xclient.type = ClientMessage;
-	ev.xclient.window = p->win;
-	ev.xclient.message_type = XInternAtom(p->dpy, "WM_PROTOCOLS", False);
-	ev.xclient.format = 32;
-	ev.xclient.data.l[0] = (long)XInternAtom(p->dpy, "WM_DELETE_WINDOW", False);
-	ev.xclient.data.l[1] = CurrentTime;
-	XSendEvent(p->dpy, p->win, False, NoEventMask, &ev);
-	XSync(p->dpy, False);
+	headless_picture(want);
+	start(p, mode);
+	ck_assert_int_eq(wait_for_picture(p, want, 10000), 0);
+}
+
+/* end_at_eof closes the program's stdin, expects it to exit with status 0, and frees the run. */
+static void end_at_eof(Prog *p)
+{
+	close(p->in_fd);
+	p->in_fd = -1;
+	expect_exit(p, 0);
+	stop(p);
 }
 
 /*
@@ -253,10 +246,8 @@ static void close_window(Prog *p)
 START_TEST(window_shows_and_repaints)
 {
 	Canvas want;
-	headless_picture(&want);
 	Prog p = {0};
-	start(&p, "scanf");
-	ck_assert_int_eq(wait_for_picture(&p, &want, 10000), 0);
+	start_shown(&p, "scanf", &want);
 	/* Cover the window with a white one, then uncover it: Expose must repaint. */
 	Window cover = XCreateSimpleWindow(p.dpy, DefaultRootWindow(p.dpy), 0, 0, WIN_W, WIN_H, 0,
 	                                   0, WhitePixel(p.dpy, DefaultScreen(p.dpy)));
@@ -264,7 +255,7 @@ START_TEST(window_shows_and_repaints)
 	XChangeWindowAttributes(p.dpy, cover, CWOverrideRedirect, &wa);
 	XMapRaised(p.dpy, cover);
 	XSync(p.dpy, False);
-	sleep_ms(100);
+	xd_sleep_ms(100);
 	XDestroyWindow(p.dpy, cover);
 	XSync(p.dpy, False);
 	ck_assert_int_eq(wait_for_picture(&p, &want, 10000), 0);
@@ -339,15 +330,12 @@ START_TEST(pages_in_the_window)
 	start(&p, "pages");
 	expect_line(&p, "hidden");
 	ck_assert_int_eq(wait_for_picture(&p, &scene, 10000), 0);
-	sleep_ms(200); /* the window thread's presents go on: still the visual page */
+	xd_sleep_ms(200); /* the window thread's presents go on: still the visual page */
 	ck_assert_int_eq(differences(&p, &scene), 0);
 	ck_assert_int_eq(write(p.in_fd, "\n", 1), 1);
 	expect_line(&p, "shown");
 	ck_assert_int_eq(wait_for_picture(&p, &page1, 10000), 0);
-	close(p.in_fd);
-	p.in_fd = -1;
-	expect_exit(&p, 0);
-	stop(&p);
+	end_at_eof(&p);
 	canvas_free(&page1);
 	canvas_free(&scene);
 }
@@ -368,13 +356,11 @@ END_TEST
 START_TEST(idle_uses_no_cpu)
 {
 	Canvas want;
-	headless_picture(&want);
 	Prog p = {0};
-	start(&p, "getch");
-	ck_assert_int_eq(wait_for_picture(&p, &want, 10000), 0);
+	start_shown(&p, "getch", &want);
 	char state;
 	long before = test_cpu_ticks(p.pid, &state);
-	sleep_ms(1000);
+	xd_sleep_ms(1000);
 	long after = test_cpu_ticks(p.pid, &state);
 	ck_assert_int_ge(before, 0);
 	ck_assert_int_eq(after, before);
@@ -387,10 +373,8 @@ END_TEST
 START_TEST(destroyed_by_another_client)
 {
 	Canvas want;
-	headless_picture(&want);
 	Prog p = {0};
-	start(&p, "getch");
-	ck_assert_int_eq(wait_for_picture(&p, &want, 10000), 0);
+	start_shown(&p, "getch", &want);
 	XDestroyWindow(p.dpy, p.win);
 	XSync(p.dpy, False);
 	expect_exit(&p, 0);
@@ -447,23 +431,7 @@ START_TEST(window_tells_the_session)
 	ck_assert_str_eq(h.res_class, "CglabGraphics");
 	XFree(h.res_name);
 	XFree(h.res_class);
-	XTextProperty tp;
-	ck_assert(XGetWMClientMachine(p.dpy, p.win, &tp));
-	char host[256] = "";
-	gethostname(host, sizeof host);
-	ck_assert_int_eq(tp.nitems, strlen(host));
-	ck_assert(!memcmp(tp.value, host, tp.nitems));
-	XFree(tp.value);
-	Atom type;
-	int format;
-	unsigned long n, after;
-	unsigned char *pid = NULL;
-	ck_assert_int_eq(XGetWindowProperty(p.dpy, p.win, XInternAtom(p.dpy, "_NET_WM_PID", False), 0,
-	                                    1, False, XA_CARDINAL, &type, &format, &n, &after, &pid),
-	                 Success);
-	ck_assert(pid && n == 1);
-	ck_assert_int_eq(*(long *)(void *)pid, p.pid);
-	XFree(pid);
+	xd_assert_host_and_pid(p.dpy, p.win, p.pid);
 	stop(&p);
 }
 END_TEST
@@ -511,23 +479,18 @@ START_TEST(frames_drawn_while_presenting)
 			XUngrabServer(p.dpy);
 			XSync(p.dpy, False);
 		}
-		ck_assert_msg(read_line(&p, line, sizeof line, 30000), "no frame %d", f);
 		char expect[32];
 		snprintf(expect, sizeof expect, "frame %d", f);
-		ck_assert_str_eq(line, expect);
+		expect_line_within(&p, expect, 30000);
 		frame_picture(&want, f);
 		long diff = differences(&p, &want);
 		ck_assert_msg(diff == 0, "frame %d shown at delay(0): %ld pixels differ", f, diff);
 	}
 	ck_assert_int_eq(write(p.in_fd, "\n", 1), 1);
-	ck_assert(read_line(&p, line, sizeof line, 30000));
-	ck_assert_str_eq(line, "drawn");
+	expect_line_within(&p, "drawn", 30000);
 	frame_picture(&want, 6);
 	ck_assert_int_eq(wait_for_picture(&p, &want, 10000), 0);
-	close(p.in_fd);
-	p.in_fd = -1;
-	expect_exit(&p, 0);
-	stop(&p);
+	end_at_eof(&p);
 	canvas_free(&want);
 }
 END_TEST
@@ -547,15 +510,10 @@ START_TEST(store_racing_a_present_is_shown)
 	want.pixels[190 * (size_t)want.stride + 300] = ega[13]; /* the late pixel, LIGHTMAGENTA */
 	Prog p = {0};
 	start(&p, "late");
-	char line[64];
-	ck_assert_msg(read_line(&p, line, sizeof line, 30000), "no line from the program");
-	ck_assert_str_eq(line, "shown");
+	expect_line_within(&p, "shown", 30000);
 	long diff = differences(&p, &want);
 	ck_assert_msg(diff == 0, "the window after delay(0): %ld pixels differ", diff);
-	close(p.in_fd);
-	p.in_fd = -1;
-	expect_exit(&p, 0);
-	stop(&p);
+	end_at_eof(&p);
 	canvas_free(&want);
 }
 END_TEST

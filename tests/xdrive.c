@@ -214,3 +214,37 @@ void xd_keep_stop(Xvfb *server, Display *keeper)
 	XCloseDisplay(keeper);
 	xvfb_stop(server);
 }
+
+void xd_send_delete(Display *dpy, Window win)
+{
+	XEvent ev = {0};
+	ev.xclient.type = ClientMessage;
+	ev.xclient.window = win;
+	ev.xclient.message_type = XInternAtom(dpy, "WM_PROTOCOLS", False);
+	ev.xclient.format = 32;
+	ev.xclient.data.l[0] = (long)XInternAtom(dpy, "WM_DELETE_WINDOW", False);
+	ev.xclient.data.l[1] = CurrentTime;
+	XSendEvent(dpy, win, False, NoEventMask, &ev);
+	XSync(dpy, False);
+}
+
+void xd_assert_host_and_pid(Display *dpy, Window win, pid_t pid)
+{
+	XTextProperty tp;
+	ck_assert(XGetWMClientMachine(dpy, win, &tp));
+	char host[256] = "";
+	gethostname(host, sizeof host);
+	ck_assert_int_eq(tp.nitems, strlen(host));
+	ck_assert(!memcmp(tp.value, host, tp.nitems));
+	XFree(tp.value);
+	Atom type;
+	int format;
+	unsigned long n, after;
+	unsigned char *data = NULL;
+	ck_assert_int_eq(XGetWindowProperty(dpy, win, XInternAtom(dpy, "_NET_WM_PID", False), 0, 1,
+	                                    False, XA_CARDINAL, &type, &format, &n, &after, &data),
+	                 Success);
+	ck_assert(data && n == 1 && format == 32);
+	ck_assert_int_eq(*(long *)(void *)data, pid);
+	XFree(data);
+}

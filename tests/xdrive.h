@@ -86,6 +86,16 @@ void xd_run_start_env(XdRun *r, const char *bin, const char *display, const char
 /* xd_run_stop ends it with SIGTERM, reads its stderr into r->err and closes r->dpy. */
 void xd_run_stop(XdRun *r);
 
+/* xd_send_delete sends win WM_DELETE_WINDOW, as a window manager's close button does. */
+void xd_send_delete(Display *dpy, Window win);
+
+/*
+ * xd_assert_host_and_pid asserts what a window tells the session of its
+ * process (ICCCM and EWMH): WM_CLIENT_MACHINE is this host's name and
+ * _NET_WM_PID one 32-bit CARDINAL, pid.
+ */
+void xd_assert_host_and_pid(Display *dpy, Window win, pid_t pid);
+
 /* xd_lines counts the lines of s. */
 int xd_lines(const char *s);
 

@@ -122,7 +122,7 @@ if HAVE_XTST
 check_PROGRAMS += tests/test_xgraphics
 TESTS += tests/test_xgraphics
 tests_test_xgraphics_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS) $(XTST_CFLAGS)
-tests_test_xgraphics_LDADD = $(TEST_LIBS) $(X11_LIBS) $(XTST_LIBS)
+tests_test_xgraphics_LDADD = tests/libxdrive.a $(TEST_LIBS) $(X11_LIBS) $(XTST_LIBS)
 endif
 endif
 
