@@ -219,6 +219,15 @@ static void key(Prog *p, KeySym ks)
 	XFlush(p->dpy);
 }
 
+/* click_at moves the pointer to (x, y) on the screen and clicks button 1 there. */
+static void click_at(Prog *p, int x, int y)
+{
+	XTestFakeMotionEvent(p->dpy, DefaultScreen(p->dpy), x, y, 0);
+	XTestFakeButtonEvent(p->dpy, 1, True, 0);
+	XTestFakeButtonEvent(p->dpy, 1, False, 0);
+	XFlush(p->dpy);
+}
+
 static void close_window(Prog *p) { xd_send_delete(p->dpy, p->win); }
 
 /* start_shown starts the program in mode and waits for the window to show *want, the headless picture. */
@@ -227,6 +236,15 @@ static void start_shown(Prog *p, const char *mode, Canvas *want)
 	headless_picture(want);
 	start(p, mode);
 	ck_assert_int_eq(wait_for_picture(p, want, 10000), 0);
+}
+
+/* exits_by_itself starts the program in mode, its window mapped, and expects it to exit with status 0. */
+static void exits_by_itself(const char *mode)
+{
+	Prog p = {0};
+	start(&p, mode);
+	expect_exit(&p, 0);
+	stop(&p);
 }
 
 /* end_at_eof closes the program's stdin, expects it to exit with status 0, and frees the run. */
@@ -271,19 +289,14 @@ START_TEST(keys_clicks_and_stdin)
 {
 	Prog p = {0};
 	start(&p, "keys");
-	XTestFakeMotionEvent(p.dpy, DefaultScreen(p.dpy), 50, 60, 0);
-	XTestFakeButtonEvent(p.dpy, 1, True, 0);
-	XTestFakeButtonEvent(p.dpy, 1, False, 0);
+	click_at(&p, 50, 60);
 	key(&p, XK_a);
 	key(&p, XK_Up);
 	key(&p, XK_Return);
 	key(&p, XK_q);
-	char line[64];
 	static const char *const want[] = {"97", "0", "72", "13", "click 50 60"};
-	for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
-		ck_assert_msg(read_line(&p, line, sizeof line, 10000), "no line %zu from the program", i);
-		ck_assert_str_eq(line, want[i]);
-	}
+	for (size_t i = 0; i < sizeof want / sizeof want[0]; i++)
+		expect_line(&p, want[i]);
 	ck_assert_int_eq(write(p.in_fd, "7\n", 2), 2);
 	expect_exit(&p, 7);
 	stop(&p);
@@ -300,10 +313,7 @@ START_TEST(mouse_polled_and_cleared)
 {
 	Prog p = {0};
 	start(&p, "mouse");
-	XTestFakeMotionEvent(p.dpy, DefaultScreen(p.dpy), 70, 80, 0);
-	XTestFakeButtonEvent(p.dpy, 1, True, 0);
-	XTestFakeButtonEvent(p.dpy, 1, False, 0);
-	XFlush(p.dpy);
+	click_at(&p, 70, 80);
 	expect_line(&p, "click 1 70 80");
 	expect_line(&p, "cleared 0 -1 -1");
 	XTestFakeMotionEvent(p.dpy, DefaultScreen(p.dpy), 120, 30, 0);
@@ -390,20 +400,14 @@ END_TEST
  */
 START_TEST(destroyed_as_the_thread_sleeps)
 {
-	Prog p = {0};
-	start(&p, "asleep");
-	expect_exit(&p, 0);
-	stop(&p);
+	exits_by_itself("asleep");
 }
 END_TEST
 
 /* A program that never waits still maps its window and exits normally at closegraph. */
 START_TEST(no_wait_exits_normally)
 {
-	Prog p = {0};
-	start(&p, "nowait");
-	expect_exit(&p, 0);
-	stop(&p);
+	exits_by_itself("nowait");
 }
 END_TEST
 
