@@ -136,6 +136,8 @@ tests_test_xoracle_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
 tests_test_xoracle_LDADD = $(X_TEST_LIBS)
 
 ## The suites for pictures, records and resources (xdrive.c: cglab as a child process).
+## tests/pngdecode.c: libpng's reader, the oracle of test_png and test_xrecord.
+tests_test_png_SOURCES = tests/test_png.c tests/pngdecode.c tests/pngdecode.h
 tests_test_png_CFLAGS = $(AM_CFLAGS) $(PNG_CFLAGS)
 tests_libxdrive_a_SOURCES = tests/xdrive.c tests/xdrive.h
 tests_libxdrive_a_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
@@ -165,7 +167,7 @@ tests_libxrun_a_CPPFLAGS = $(X_RUN_CPPFLAGS)
 tests_libxrun_a_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
 ## The compiler builds it directly, not libtool: libtool refuses any shared
 ## object when configured with --disable-shared.
-tests/libxfault.so: tests/xfault.c
+tests/libxfault.so: tests/xfault.c tests/plantlist.h
 	$(AM_V_CCLD)$(MKDIR_P) tests && \
 	$(CC) -std=c99 $(WARN_CFLAGS) $(X11_CFLAGS) $(CPPFLAGS) $(CFLAGS) -fPIC -shared $(LDFLAGS) \
 		-o $@ $(srcdir)/tests/xfault.c $(X11_LIBS) $(DL_LIBS)
@@ -176,12 +178,12 @@ EXTRA_DIST += tests/xfault.c tests/lsan.supp
 ## cglab's own calls (the uid drop, the undumpable flag, the limits, the
 ## program's output on /dev/null), taken out from outside by
 ## tests/test_check_attacks.sh.  Built the same way, without the sanitizers.
-tests/libsandboxfault.so: tests/sandboxfault.c
+tests/libsandboxfault.so: tests/sandboxfault.c tests/plantlist.h
 	$(AM_V_CCLD)$(MKDIR_P) tests && \
 	$(CC) -std=c99 $(WARN_CFLAGS) $(CPPFLAGS) $(CFLAGS) -fPIC -shared $(LDFLAGS) \
 		-o $@ $(srcdir)/tests/sandboxfault.c $(DL_LIBS)
 CLEANFILES += tests/libsandboxfault.so
-EXTRA_DIST += tests/sandboxfault.c
+EXTRA_DIST += tests/sandboxfault.c tests/plantlist.h
 
 ## The suites that drive the window through XTest, each built from its
 ## source with libXtst, or from tests/skip.c (a skip naming the reason)
@@ -207,7 +209,7 @@ tests_test_xfaults_SOURCES = tests/test_xfaults.c
 tests_test_xfaults_CPPFLAGS = $(AM_CPPFLAGS)
 tests_test_xfaults_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
 tests_test_xfaults_LDADD = $(X_RUN_LIBS)
-tests_test_xrecord_SOURCES = tests/test_xrecord.c
+tests_test_xrecord_SOURCES = tests/test_xrecord.c tests/pngdecode.c tests/pngdecode.h
 tests_test_xrecord_CPPFLAGS = $(X_DRIVE_CPPFLAGS)
 tests_test_xrecord_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS) $(PNG_CFLAGS)
 tests_test_xrecord_LDADD = tests/libxdrive.a $(X_TEST_LIBS) $(XTST_LIBS)

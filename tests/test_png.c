@@ -6,7 +6,6 @@
  */
 
 #include <fcntl.h>
-#include <png.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -16,6 +15,7 @@
 #include "app/snapshot.h"
 #include "cglab/ppm.h"
 #include "labutil.h"
+#include "pngdecode.h"
 
 typedef struct {
 	char *data;
@@ -37,41 +37,7 @@ static Buf encode(const Canvas *c, ImageFormat fmt, const ImageText *t, size_t n
 /* Decodes a PNG with libpng into a new canvas; texts (if not NULL) gets key=value lines. */
 static void decode(const Buf *b, Canvas *out, char *texts, size_t textlen)
 {
-	FILE *f = fmemopen(b->data, b->len, "rb");
-	ck_assert_ptr_nonnull(f);
-	png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-	png_infop info = png_create_info_struct(png);
-	ck_assert(png && info);
-	ck_assert_msg(setjmp(png_jmpbuf(png)) == 0, "libpng could not read the PNG");
-	png_init_io(png, f);
-	png_read_info(png, info);
-	ck_assert_int_eq(png_get_bit_depth(png, info), 8);
-	ck_assert_int_eq(png_get_color_type(png, info), PNG_COLOR_TYPE_RGB);
-	int w = (int)png_get_image_width(png, info), h = (int)png_get_image_height(png, info);
-	ck_assert(canvas_new(out, w, h));
-	unsigned char *row = malloc((size_t)w * 3);
-	for (int y = 0; y < h; y++) {
-		png_read_row(png, row, NULL);
-		for (int x = 0; x < w; x++)
-			out->pixels[y * w + x] = rgb(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
-	}
-	png_read_end(png, info);
-	png_timep when;
-	ck_assert_msg(!png_get_tIME(png, info, &when), "the PNG has a tIME chunk");
-	if (texts) {
-		png_textp t;
-		int n = 0;
-		png_get_text(png, info, &t, &n);
-		size_t len = 0;
-		texts[0] = 0;
-		for (int i = 0; i < n; i++) {
-			ck_assert_int_eq(t[i].compression, PNG_TEXT_COMPRESSION_NONE);
-			len += (size_t)snprintf(texts + len, textlen - len, "%s=%s\n", t[i].key, t[i].text);
-		}
-	}
-	free(row);
-	png_destroy_read_struct(&png, &info, NULL);
-	fclose(f);
+	png_decode(fmemopen(b->data, b->len, "rb"), "the PNG", out, texts, textlen);
 }
 
 /* Whether the bytes needle[0..n) occur in b. */

@@ -8,7 +8,6 @@
 
 #include <dirent.h>
 #include <errno.h>
-#include <png.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,6 +24,7 @@
 
 #include "app/replay.h"
 #include "cglab/ppm.h"
+#include "pngdecode.h"
 #include "testutil.h"
 #include "xdrive.h"
 #include "xvfb.h"
@@ -258,16 +258,26 @@ static void quit_and_replay(Run *r, const char *lab, bool ctrl_q, Canvas *c)
 	ck_assert_int_eq(ppm_load(out, c), PPM_OK);
 }
 
-/* Reads the record into buf. */
-static void read_record(char *buf, size_t len)
+/* A piece of text the record must hold (kept) or must not, and what its absence (presence) means. */
+typedef struct {
+	const char *text;
+	bool kept;
+	const char *says;
+} RecordText;
+
+/* expect_record reads the record and asserts each of want's n texts is in it or not, as kept says. */
+static void expect_record(const RecordText *want, size_t n)
 {
-	char record[300];
+	char record[300], rec[65536];
 	snprintf(record, sizeof record, "%s/rec.txt", dir);
 	FILE *f = fopen(record, "r");
 	ck_assert_ptr_nonnull(f);
-	size_t n = fread(buf, 1, len - 1, f);
-	buf[n] = 0;
+	size_t len = fread(rec, 1, sizeof rec - 1, f);
+	rec[len] = 0;
 	fclose(f);
+	for (size_t i = 0; i < n; i++)
+		ck_assert_msg((strstr(rec, want[i].text) != NULL) == want[i].kept, "%s:\n%s",
+		              want[i].says, rec);
 }
 
 /*
@@ -304,11 +314,12 @@ START_TEST(record_replays_lines)
 	                            "motion 300 200\nclick 1 300 200\nkey d\nmenu Dashed\n"
 	                            "click 1 120 300\nmotion 250 330\nmotion 400 350\n",
 	                   false);
-	char rec[8192];
-	read_record(rec, sizeof rec);
-	ck_assert_msg(strstr(rec, "menu Dashed\n") != NULL, "no menu line in:\n%s", rec);
-	ck_assert_msg(strstr(rec, "motion 250 330") == NULL, "a plain motion was kept:\n%s", rec);
-	ck_assert_msg(strstr(rec, "motion 400 350\n") != NULL, "the last motion was lost:\n%s", rec);
+	static const RecordText want[] = {
+		{"menu Dashed\n", true, "no menu line in"},
+		{"motion 250 330", false, "a plain motion was kept"},
+		{"motion 400 350\n", true, "the last motion was lost"},
+	};
+	expect_record(want, sizeof want / sizeof want[0]);
 	remove_dir();
 }
 END_TEST
@@ -321,12 +332,13 @@ START_TEST(record_replays_drag_and_resize)
 	                             "motion 260 200\nrelease 1 260 200\nresize 560 400\n"
 	                             "click 1 520 380\nmotion 30 30\n",
 	                   true);
-	char rec[8192];
-	read_record(rec, sizeof rec);
-	ck_assert_msg(strstr(rec, "motion 220 140\n") != NULL, "a drag's motion was lost:\n%s", rec);
-	ck_assert_msg(strstr(rec, "resize 560 400\n") != NULL, "the resize was lost:\n%s", rec);
-	ck_assert_msg(strstr(rec, "key ctrl+q") == NULL, "the quit was recorded:\n%s", rec);
-	ck_assert_msg(strstr(rec, "motion 30 30\n") != NULL, "the last motion was lost:\n%s", rec);
+	static const RecordText want[] = {
+		{"motion 220 140\n", true, "a drag's motion was lost"},
+		{"resize 560 400\n", true, "the resize was lost"},
+		{"key ctrl+q", false, "the quit was recorded"},
+		{"motion 30 30\n", true, "the last motion was lost"},
+	};
+	expect_record(want, sizeof want / sizeof want[0]);
 	remove_dir();
 }
 END_TEST
@@ -365,10 +377,11 @@ START_TEST(record_replays_animation)
 	quit_and_replay(&r, "anim", false, &replayed);
 	ck_assert_msg(xd_differences(&got, &replayed) == 0,
 	              "the replayed record differs from the window");
-	char rec[65536];
-	read_record(rec, sizeof rec);
-	ck_assert_msg(strstr(rec, "\ntick ") != NULL, "no tick was recorded:\n%s", rec);
-	ck_assert_msg(strstr(rec, "key space\n") != NULL, "no pause was recorded:\n%s", rec);
+	static const RecordText want[] = {
+		{"\ntick ", true, "no tick was recorded"},
+		{"key space\n", true, "no pause was recorded"},
+	};
+	expect_record(want, sizeof want / sizeof want[0]);
 	canvas_free(&got);
 	canvas_free(&prev);
 	canvas_free(&replayed);
@@ -408,29 +421,6 @@ START_TEST(record_replays_in_a_window_of_another_size)
 }
 END_TEST
 
-/* Decodes a PNG file with libpng into a new canvas. */
-static void load_png(const char *path, Canvas *out)
-{
-	FILE *f = fopen(path, "rb");
-	ck_assert_ptr_nonnull(f);
-	png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-	png_infop info = png_create_info_struct(png);
-	ck_assert_msg(setjmp(png_jmpbuf(png)) == 0, "libpng could not read %s", path);
-	png_init_io(png, f);
-	png_read_info(png, info);
-	ck_assert_int_eq(png_get_color_type(png, info), PNG_COLOR_TYPE_RGB);
-	int w = (int)png_get_image_width(png, info), h = (int)png_get_image_height(png, info);
-	ck_assert(canvas_new(out, w, h));
-	unsigned char *row = malloc((size_t)w * 3);
-	for (int y = 0; y < h; y++) {
-		png_read_row(png, row, NULL);
-		for (int x = 0; x < w; x++)
-			out->pixels[y * w + x] = rgb(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
-	}
-	free(row);
-	png_destroy_read_struct(&png, &info, NULL);
-	fclose(f);
-}
 
 /* Ctrl+S in the window saves, in $XDG_PICTURES_DIR, the picture the window showed. */
 START_TEST(ctrl_s_saves_the_window)
@@ -460,7 +450,7 @@ START_TEST(ctrl_s_saves_the_window)
 	canvas_free(&got);
 	quit_and_replay(&r, "lines", false, &got); /* the file is complete once cglab has quit */
 	canvas_free(&got);
-	load_png(path, &saved);
+	png_decode(fopen(path, "rb"), path, &saved, NULL, 0);
 	ck_assert_msg(xd_differences(&want, &saved) == 0, "the saved picture differs from the window");
 	canvas_free(&want);
 	canvas_free(&saved);
