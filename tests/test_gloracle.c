@@ -145,18 +145,34 @@ static void tie_edge(const Case *c, size_t a, size_t b)
 				care[y * W + x] = false;
 }
 
-/* Filled primitives: every edge (and diagonal) of every piece is a possible tie. */
-static void tie_area(const Case *c)
+/* A filled piece as its vertex numbers: imm_assemble's idx, or 0 .. n - 1 for the whole list. */
+typedef struct {
+	size_t n;
+	size_t v[MAXV];
+} Piece;
+
+/* case_pieces cuts the case's vertices into out's pieces (MAXV * 2 of room), returning how many. */
+static size_t case_pieces(const Case *c, Piece *out)
 {
 	ImmPiece pieces[MAXV * 2];
 	size_t np = imm_assemble(c->prim, c->n, pieces, MAXV * 2);
 	for (size_t k = 0; k < np; k++) {
-		size_t cnt = pieces[k].count ? pieces[k].count : c->n;
-		for (size_t i = 0; i < cnt; i++)
-			for (size_t j = i + 1; j < cnt; j++)
-				tie_edge(c, pieces[k].count ? pieces[k].idx[i] : i,
-				         pieces[k].count ? pieces[k].idx[j] : j);
+		out[k].n = pieces[k].count ? pieces[k].count : c->n;
+		for (size_t i = 0; i < out[k].n; i++)
+			out[k].v[i] = pieces[k].count ? pieces[k].idx[i] : i;
 	}
+	return np;
+}
+
+/* Filled primitives: every edge (and diagonal) of every piece is a possible tie. */
+static void tie_area(const Case *c)
+{
+	Piece pieces[MAXV * 2];
+	size_t np = case_pieces(c, pieces);
+	for (const Piece *p = pieces; p < pieces + np; p++)
+		for (size_t i = 0; i < p->n; i++)
+			for (size_t j = i + 1; j < p->n; j++)
+				tie_edge(c, p->v[i], p->v[j]);
 }
 
 /*
@@ -421,20 +437,14 @@ static double altitude(const Case *c, size_t a, size_t b, size_t d)
 /* Whether every triangle Mesa may split the case's pieces into is at least MIN_ALT high. */
 static bool stout(const Case *c)
 {
-	ImmPiece pieces[MAXV * 2];
-	size_t np = imm_assemble(c->prim, c->n, pieces, MAXV * 2);
-	for (size_t k = 0; k < np; k++) {
-		size_t cnt = pieces[k].count ? pieces[k].count : c->n;
-		for (size_t i = 0; i < cnt; i++)
-			for (size_t j = i + 1; j < cnt; j++)
-				for (size_t l = j + 1; l < cnt; l++) {
-					size_t a = pieces[k].count ? pieces[k].idx[i] : i;
-					size_t b = pieces[k].count ? pieces[k].idx[j] : j;
-					size_t d = pieces[k].count ? pieces[k].idx[l] : l;
-					if (altitude(c, a, b, d) < MIN_ALT)
+	Piece pieces[MAXV * 2];
+	size_t np = case_pieces(c, pieces);
+	for (const Piece *p = pieces; p < pieces + np; p++)
+		for (size_t i = 0; i < p->n; i++)
+			for (size_t j = i + 1; j < p->n; j++)
+				for (size_t l = j + 1; l < p->n; l++)
+					if (altitude(c, p->v[i], p->v[j], p->v[l]) < MIN_ALT)
 						return false;
-				}
-	}
 	return true;
 }
 
