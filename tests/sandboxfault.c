@@ -50,15 +50,7 @@
 #include <time.h>
 #include <unistd.h>
 
-static bool planted(const char *fault)
-{
-	const char *all = getenv("CGLAB_FAULT");
-	size_t n = strlen(fault);
-	for (const char *p = all; p && *p; p = strchr(p, ',') ? strchr(p, ',') + 1 : NULL)
-		if (strncmp(p, fault, n) == 0 && (p[n] == ',' || p[n] == 0))
-			return true;
-	return false;
-}
+#include "plantlist.h"
 
 __attribute__((constructor)) static void unload_from_children(void)
 {

@@ -26,19 +26,12 @@
 #include <X11/Xlib.h>
 #include <X11/extensions/XShm.h>
 
+#include "plantlist.h"
+
 /* Prototypes for the interposed functions (-Wmissing-prototypes). */
 Display *XOpenDisplay(_Xconst char *name);
 Bool XShmAttach(Display *dpy, XShmSegmentInfo *seg);
 
-static bool planted(const char *fault)
-{
-	const char *all = getenv("CGLAB_FAULT");
-	size_t n = strlen(fault);
-	for (const char *p = all; p && *p; p = strchr(p, ',') ? strchr(p, ',') + 1 : NULL)
-		if (strncmp(p, fault, n) == 0 && (p[n] == ',' || p[n] == 0))
-			return true;
-	return false;
-}
 
 static void *real(const char *name)
 {
