@@ -9,16 +9,10 @@
 # (line_dda.c, line_cpp.cpp, line_noswap.c) are named as copies of none.
 # Every format says it: the text, the CSV's same_as column and the JSON's
 # same_as array.  Prints "N passed, N failed".
-set -u
-cglab=${CGLAB:-./cglab}
+. "$(dirname "$0")/harness.sh"
+cglab=$CGLAB
 srcdir=${top_srcdir:-.}
 dir="$srcdir/tests/check"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok: $1"; }
-bad() { failed=$((failed + 1)); echo "FAILED: $1"; }
 
 CGLAB_GRAPHICS_CFLAGS="-I$srcdir/src/graphics"
 export CGLAB_GRAPHICS_CFLAGS
@@ -107,5 +101,4 @@ grep -q "$(printf '\033')" "$tmp/out.text" "$tmp/out.csv" && bad "an ESC reached
 [ "$(sed -n 2p "$tmp/alone.csv" | sed 's/.*,//')" = "" ] && ok "a file checked alone: same_as empty" ||
 	bad "alone: $(cat "$tmp/alone.csv")"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary
