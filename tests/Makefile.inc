@@ -315,7 +315,7 @@ BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput
 	tests/bgi/dda tests/bgi/cohen tests/bgi/transform tests/bgi/bezier tests/bgi/analog tests/bgi/rain tests/bgi/solar \
 	tests/bgi/barchart tests/bgi/boundary tests/bgi/flood8 tests/bgi/midellipse tests/bgi/flag tests/bgi/hut \
 	tests/bgi/chess tests/bgi/sine tests/bgi/sierpinski tests/bgi/concentric tests/bgi/olympic tests/bgi/car tests/bgi/bounce \
-	tests/bgi/sysinfo tests/bgi/textgraph tests/bgi/siren
+	tests/bgi/sysinfo tests/bgi/textgraph tests/bgi/siren tests/bgi/drivers tests/bgi/scanfill tests/bgi/piefan
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -324,7 +324,7 @@ check_PROGRAMS += $(BGI_CORPUS) tests/test_bgi
 TESTS += tests/test_bgi
 tests_test_bgi_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"' \
 	-DHERSHEY_FONTS_DIR='"$(HERSHEY_FONTS_DIR)"'
-tests_test_bgi_SOURCES = tests/test_bgi.c tests/bgirun.h tests/bgirun.c
+tests_test_bgi_SOURCES = tests/test_bgi.c tests/bgioracle.h tests/bgioracle.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_LDADD = $(TEST_LIBS)
 ## Animated PNGs of the corpus's animations, read back with libpng;
 ## THICK_WIDTH arcs and pie slices.
@@ -479,6 +479,21 @@ tests_bgi_siren_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_siren_CFLAGS = $(BGI_CFLAGS)
 tests_bgi_siren_LDFLAGS = $(GFX_PROG_LINK)
 tests_bgi_siren_LDADD = $(BGI_LDADD)
+tests_bgi_drivers_SOURCES = tests/bgi/drivers.c
+tests_bgi_drivers_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_drivers_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_drivers_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_drivers_LDADD = $(BGI_LDADD)
+tests_bgi_scanfill_SOURCES = tests/bgi/scanfill.c
+tests_bgi_scanfill_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_scanfill_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_scanfill_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_scanfill_LDADD = $(BGI_LDADD)
+tests_bgi_piefan_SOURCES = tests/bgi/piefan.c
+tests_bgi_piefan_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_piefan_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_piefan_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_piefan_LDADD = $(BGI_LDADD)
 tests_bgi_bresenham_SOURCES = tests/bgi/bresenham.c
 tests_bgi_bresenham_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_bresenham_CFLAGS = $(BGI_CFLAGS)

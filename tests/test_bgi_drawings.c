@@ -6,11 +6,14 @@
  * core's fills), Hearn and Baker's float midpoint ellipse (the ellipse's
  * decision function evaluated whole), the Indian flag, a hut of
  * floodfills, a chessboard, sine and cosine waves, the Sierpinski
- * triangle, concentric circles and the Olympic rings.
+ * triangle, concentric circles, the Olympic rings, a student's scan-line
+ * polygon fill (exact crossings, each pixel decided by their parity) and a
+ * pie chart fanned of patterned pieslices.
  */
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "cglab/circle.h"
 #include "cglab/fill.h"
@@ -226,6 +229,81 @@ START_TEST(test_olympic_rings)
 }
 END_TEST
 
+/*
+ * A student's scan-line fill of a concave polygon (two peaks, a valley
+ * vertex, a horizontal bottom edge), typed in.  Row y's crossings are
+ * those of the edges with lower y <= y < upper y, at
+ * x1 + (y - y1)(x2 - x1)/(y2 - y1), which the program truncates (all are
+ * positive: floor).  Here that floor is exact, by integer division (the
+ * program's float is within 1/(y2 - y1) of it, never across an integer),
+ * and each pixel is decided on its own: lit when an odd number of floors
+ * lie left of it or one falls on it, which is the spans between sorted
+ * pairs, ends included.
+ */
+START_TEST(test_student_scanline_fill)
+{
+	static const int v[6][2] = {{100, 400}, {200, 100}, {330, 250}, {450, 100}, {560, 400}, {330, 400}};
+	Canvas want;
+	ck_assert(canvas_new(&want, 640, 480));
+	for (int y = 0; y < 480; y++) {
+		int floors[6], k = 0;
+		for (int i = 0; i < 6; i++) {
+			const int *p = v[i], *q = v[(i + 1) % 6];
+			if (p[1] > q[1]) {
+				const int *t = p;
+				p = q;
+				q = t;
+			}
+			if (y < p[1] || y >= q[1])
+				continue;
+			int64_t num = (int64_t)p[0] * (q[1] - p[1]) + (int64_t)(y - p[1]) * (q[0] - p[0]);
+			ck_assert(num >= 0);
+			floors[k++] = (int)(num / (q[1] - p[1]));
+		}
+		for (int x = 0; x < 640; x++) {
+			int left = 0;
+			bool on = false;
+			for (int i = 0; i < k; i++) {
+				left += floors[i] < x;
+				on |= floors[i] == x;
+			}
+			if (left % 2 || on)
+				canvas_put(&want, x, y, ega[14]);
+		}
+	}
+	expect_picture("scanfill", "6\n100 400\n200 100\n330 250\n450 100\n560 400\n330 400\n", &want);
+}
+END_TEST
+
+/*
+ * A pie chart of five marks fanned from 0 degrees, each pieslice with
+ * fill style i + 1 (SOLID_FILL to BKSLASH_FILL) in colour i + 9: each
+ * slice drawn over the last as Borland's masks and the circle's pixels
+ * give it (oracle_pieslice), the angles the program's integer shares of
+ * 360 (30, 20, 25, 15 and 10 of 100).
+ */
+START_TEST(test_pie_chart_fan)
+{
+	static const int marks[5] = {30, 20, 25, 15, 10};
+	Canvas want;
+	ck_assert(canvas_new(&want, 640, 480));
+	char out[128] = "";
+	for (int i = 0, st = 0; i < 5; i++) {
+		int end = st + marks[i] * 360 / 100;
+		oracle_pieslice(&want, 320, 240, st, end, 150, bgi_masks[i + 1], ega[i + 9], ega[15]);
+		snprintf(out + strlen(out), sizeof out - strlen(out), "%d %d\n", st, end);
+		st = end;
+	}
+	Run r;
+	run("piefan", &(RunOpts){0}, &r);
+	ck_assert_str_eq(r.out, out);
+	ck_assert(r.have_pic);
+	ck_assert(same(&r.pic, &want, true));
+	canvas_free(&want);
+	run_done(&r);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("bgi drawings");
@@ -240,6 +318,8 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_sierpinski_triangle);
 	tcase_add_test(tc, test_concentric_circles);
 	tcase_add_test(tc, test_olympic_rings);
+	tcase_add_test(tc, test_student_scanline_fill);
+	tcase_add_test(tc, test_pie_chart_fan);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -5,7 +5,8 @@
  * bell (tests/bgi/clock.c) on a terminal and nowhere else and nosound's end
  * of the tone (siren.c), restorecrtmode's text screen until setgraphmode
  * (textgraph.c), and the limits getmaxcolor, getpalettesize, getmaxmode
- * and getcolor against the state they report (sysinfo.c).
+ * and getcolor against the state they report (sysinfo.c), and in every
+ * driver's every mode against Borland's table (drivers.c).
  */
 
 #include <stdint.h>
@@ -106,9 +107,94 @@ START_TEST(test_limits_reflect_the_state)
 	                        "0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 \n"
 	                        "0 640 x 200 VGA 15|0 640 x 350 VGA 15|0 640 x 480 VGA 15|-10\n");
 	ck_assert(r.have_pic);
+	Canvas want;
+	ck_assert(canvas_new(&want, 640, 480));
 	for (int y = 0; y < 480; y++)
 		for (int x = 0; x < 640; x++)
-			ck_assert_uint_eq(canvas_get(&r.pic, x, y, 0), ega[x / 40]);
+			canvas_put(&want, x, y, ega[x / 40]);
+	ck_assert(same(&r.pic, &want, true));
+	canvas_free(&want);
+	run_done(&r);
+}
+END_TEST
+
+/*
+ * Turbo C's table of modes (its graphics.h and reference guide): each
+ * driver (CGA 1, MCGA 2, EGA 3, EGA64 4, EGAMONO 5, IBM8514 6, HERCMONO 7,
+ * ATT400 8, VGA 9, PC3270 10) with its modes' numbers, sizes and colours,
+ * and its BGI file.  The palette size is the number of colours, as the
+ * EGA's 16.
+ */
+static const struct {
+	int driver, mode, width, height, colors;
+	const char *file; /* NULL: a 256-colour mode */
+} borland_modes[] = {
+	{1, 0, 320, 200, 4, "CGA"},       {1, 1, 320, 200, 4, "CGA"},     {1, 2, 320, 200, 4, "CGA"},
+	{1, 3, 320, 200, 4, "CGA"},       {1, 4, 640, 200, 2, "CGA"},     {2, 0, 320, 200, 4, "CGA"},
+	{2, 1, 320, 200, 4, "CGA"},       {2, 2, 320, 200, 4, "CGA"},     {2, 3, 320, 200, 4, "CGA"},
+	{2, 4, 640, 200, 2, "CGA"},       {2, 5, 640, 480, 2, "CGA"},     {3, 0, 640, 200, 16, "EGAVGA"},
+	{3, 1, 640, 350, 16, "EGAVGA"},   {4, 0, 640, 200, 16, "EGAVGA"}, {4, 1, 640, 350, 4, "EGAVGA"},
+	{5, 3, 640, 350, 2, "EGAVGA"},    {6, 0, 640, 480, 256, NULL},    {6, 1, 1024, 768, 256, NULL},
+	{7, 0, 720, 348, 2, "HERC"},      {8, 0, 320, 200, 4, "ATT"},     {8, 1, 320, 200, 4, "ATT"},
+	{8, 2, 320, 200, 4, "ATT"},       {8, 3, 320, 200, 4, "ATT"},     {8, 4, 640, 200, 2, "ATT"},
+	{8, 5, 640, 400, 2, "ATT"},       {9, 0, 640, 200, 16, "EGAVGA"}, {9, 1, 640, 350, 16, "EGAVGA"},
+	{9, 2, 640, 480, 16, "EGAVGA"},   {10, 0, 720, 350, 2, "PC3270"},
+};
+enum { NOT_DETECTED = -2, INVALID_DRIVER = -4, INVALID_MODE = -10 }; /* Borland's grNotDetected, ... */
+
+/* The driver's last mode in the table. */
+static int last_mode(int driver)
+{
+	int last = -1;
+	for (size_t i = 0; i < sizeof borland_modes / sizeof borland_modes[0]; i++)
+		if (borland_modes[i].driver == driver)
+			last = borland_modes[i].mode;
+	return last;
+}
+
+/*
+ * initgraph in each driver's every mode: the size, getmaxcolor and
+ * getpalettesize of Borland's table, getmaxmode the driver's last mode,
+ * getdrivername its BGI file and getmodename the mode's size first (its
+ * rest is free); the 256-colour IBM 8514 is not detected (*graphdriver and
+ * graphresult grNotDetected), a mode past a driver's range is
+ * grInvalidMode and a driver past PC3270 grInvalidDriver.  The picture is
+ * CGAC1's bars of colours 0..3 and 6, shown in palette 1 (black, light
+ * cyan, light magenta, white), 6 as 6 & 3.
+ */
+START_TEST(test_every_driver_and_mode)
+{
+	Run r;
+	run("drivers", &(RunOpts){0}, &r);
+	ck_assert_int_eq(r.status, 0);
+	const char *got = r.out;
+	for (size_t i = 0; i < sizeof borland_modes / sizeof borland_modes[0]; i++) {
+		char want[160];
+		int d = borland_modes[i].driver, m = borland_modes[i].mode;
+		int w = borland_modes[i].width, h = borland_modes[i].height, k = borland_modes[i].colors;
+		if (borland_modes[i].file)
+			snprintf(want, sizeof want, "%d %d: %d %d %d %d %d %s %d x %d ", d, m, w - 1, h - 1, k - 1, k,
+			         last_mode(d), borland_modes[i].file, w, h);
+		else
+			snprintf(want, sizeof want, "%d %d: %d %d\n", d, m, NOT_DETECTED, NOT_DETECTED);
+		ck_assert_msg(strncmp(got, want, strlen(want)) == 0, "got \"%.60s\", want \"%s\"", got, want);
+		got = strchr(got, '\n');
+		ck_assert_ptr_nonnull(got);
+		got++;
+	}
+	char tail[32];
+	snprintf(tail, sizeof tail, "%d %d\n", INVALID_MODE, INVALID_DRIVER);
+	ck_assert_str_eq(got, tail);
+
+	ck_assert(r.have_pic);
+	const uint32_t shown[5] = {ega[0], ega[11], ega[13], ega[15], ega[13]};
+	Canvas want;
+	ck_assert(canvas_new(&want, 320, 200));
+	for (int y = 0; y < 200; y++)
+		for (int x = 0; x < 320; x++)
+			canvas_put(&want, x, y, shown[x / 64]);
+	ck_assert(same(&r.pic, &want, true));
+	canvas_free(&want);
 	run_done(&r);
 }
 END_TEST
@@ -122,6 +208,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_nosound_ends_the_tone);
 	tcase_add_test(tc, test_restorecrtmode_and_back);
 	tcase_add_test(tc, test_limits_reflect_the_state);
+	tcase_add_test(tc, test_every_driver_and_mode);
 	suite_add_tcase(s, tc);
 	return s;
 }

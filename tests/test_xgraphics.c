@@ -307,7 +307,9 @@ END_TEST
  * WinBGIm's polled mouse: ismouseclick sees a queued click, mousex and
  * mousey the pointer where XTest put it, clearmouseclick empties the
  * queue (ismouseclick false, getmouseclick -1 -1), and a motion moves
- * mousex and mousey.
+ * mousex and mousey.  The pointer's y is never its x, and both change
+ * ((70, 80), then (120, 30)), so a mousey that returned mousex, or kept
+ * the y it first read, fails.
  */
 START_TEST(mouse_polled_and_cleared)
 {

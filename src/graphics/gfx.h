@@ -66,6 +66,18 @@ typedef struct {
 	unsigned x0, y0, w, h;
 } GfxBox;
 
+/*
+ * A mode of a Borland driver (modes.c): getmodename's name, the device's
+ * size, the highest colour number, and for a four-colour mode C0..C3 the
+ * EGA colours that its colours 1..3 show by default (else zeros).
+ */
+typedef struct {
+	const char *name;
+	short width, height;
+	unsigned char maxcolor;
+	signed char cga[3];
+} GfxMode;
+
 typedef struct {
 	/* The pixel path, read by every putpixel and getpixel: first, together. */
 	uint32_t *origin;    /* the canvas pixel at the viewport's origin */
@@ -99,7 +111,9 @@ typedef struct {
 	int usersize;        /* setusercharsize as an integer scale, for the bitmap font */
 	int user[4];         /* setusercharsize's multx, divx, multy, divy, for stroked fonts */
 	int xasp, yasp;      /* setaspectratio */
+	int driver;          /* initgraph's driver (VGA for initwindow and DETECT); 0 before */
 	int graphmode;       /* getgraphmode */
+	const GfxMode *mode; /* the driver's mode graphmode; NULL before initgraph */
 	int arc[6];          /* getarccoords: x, y, xstart, ystart, xend, yend */
 	signed char pal[GFX_COLORS]; /* the palette: a DAC register for each colour number */
 	uint32_t dac[256];   /* the DAC registers, RGB */
@@ -143,7 +157,17 @@ static inline void gfx_end(void)
  */
 void gfx_defaults(void);
 
-/* gfx_palette_defaults resets the palette and the DAC (palette.c). */
+/* gfx_mode is the current mode (VGAHI before initgraph). */
+const GfxMode *gfx_mode(void);
+
+/*
+ * gfx_choose_mode makes driver's mode the current one (DETECT: VGA's
+ * VGAHI) and returns grOk, or returns grInvalidDriver, grInvalidMode or,
+ * for a 256-colour mode, grNotDetected, the state unchanged.
+ */
+int gfx_choose_mode(int driver, int mode);
+
+/* gfx_palette_defaults resets the palette and the DAC to the mode's (palette.c). */
 void gfx_palette_defaults(void);
 
 /*

@@ -42,12 +42,33 @@ extern "C" {
 #endif
 
 
-/* Drivers and modes are accepted and ignored: every mode is 640x480, 16 colours. */
+/*
+ * Borland's drivers and their modes: initgraph opens the device at the
+ * mode's size, and the mode's colours are getmaxcolor + 1 (modes.c).
+ */
 enum graphics_drivers {
 	DETECT, CGA, MCGA, EGA, EGA64, EGAMONO, IBM8514, HERCMONO, ATT400, VGA, PC3270,
 	CURRENT_DRIVER = -128
 };
-enum graphics_modes { VGALO = 0, VGAMED = 1, VGAHI = 2 };
+enum graphics_modes {
+	CGAC0 = 0, CGAC1, CGAC2, CGAC3, CGAHI,
+	MCGAC0 = 0, MCGAC1, MCGAC2, MCGAC3, MCGAMED, MCGAHI,
+	EGALO = 0, EGAHI,
+	EGA64LO = 0, EGA64HI,
+	EGAMONOHI = 3,
+	HERCMONOHI = 0,
+	ATT400C0 = 0, ATT400C1, ATT400C2, ATT400C3, ATT400MED, ATT400HI,
+	VGALO = 0, VGAMED, VGAHI,
+	PC3270HI = 0,
+	IBM8514LO = 0, IBM8514HI
+};
+/* The colours 1..3 of the four-colour modes C0..C3 (palettes 0 to 3). */
+enum CGA_COLORS {
+	CGA_LIGHTGREEN = 1, CGA_LIGHTRED = 2, CGA_YELLOW = 3,
+	CGA_LIGHTCYAN = 1, CGA_LIGHTMAGENTA = 2, CGA_WHITE = 3,
+	CGA_GREEN = 1, CGA_RED = 2, CGA_BROWN = 3,
+	CGA_CYAN = 1, CGA_MAGENTA = 2, CGA_LIGHTGRAY = 3
+};
 
 enum graphics_errors {
 	grOk = 0, grNoInitGraph = -1, grNotDetected = -2, grFileNotFound = -3,

@@ -6,6 +6,12 @@
  * rgbRGB (the capitals 2/3 of full intensity, the small letters 1/3), and
  * the colour numbers name the EGA's default registers 0, 1, 2, 3, 4, 5,
  * 20 (brown), 7, 56..63, as Borland's VGA driver set them.
+ *
+ * A mode of fewer colours has getmaxcolor + 1 palette entries: colour 1
+ * of a two-colour mode is white, colours 1..3 of a C0..C3 mode are its
+ * CGA palette's (C0 light green, light red, yellow; C1 light cyan, light
+ * magenta, white; C2 green, red, brown; C3 cyan, magenta, light grey),
+ * and the other four-colour mode (EGA64HI) has the EGA's first four.
  */
 
 #include <string.h>
@@ -13,8 +19,25 @@
 #include "graphics/gfx.h"
 #include "graphics/graphics.h"
 
-static const signed char default_pal[GFX_COLORS] = {0,  1,  2,  3,  4,  5,  20, 7,
-                                                     56, 57, 58, 59, 60, 61, 62, 63};
+static const signed char ega_pal[GFX_COLORS] = {0,  1,  2,  3,  4,  5,  20, 7,
+                                                56, 57, 58, 59, 60, 61, 62, 63};
+
+/* The mode's default palette, in colors[0..size - 1] (entries beyond it the EGA's). */
+static void mode_palette(struct palettetype *p)
+{
+	const GfxMode *m = gfx_mode();
+	memcpy(p->colors, ega_pal, GFX_COLORS);
+	p->size = (unsigned char)(m->maxcolor + 1);
+	if (m->maxcolor == 1)
+		p->colors[1] = ega_pal[WHITE];
+	for (int i = 0; i < 3 && m->cga[0]; i++)
+		p->colors[i + 1] = ega_pal[m->cga[i]];
+}
+
+static int palette_size(void)
+{
+	return gfx_mode()->maxcolor + 1;
+}
 
 /* The EGA's colour c (0..63): rgbRGB. */
 static uint32_t ega_rgb(int c)
@@ -28,7 +51,9 @@ static uint32_t ega_rgb(int c)
 void gfx_palette_defaults(void)
 {
 	Gfx *g = gfx();
-	memcpy(g->pal, default_pal, sizeof g->pal);
+	struct palettetype def;
+	mode_palette(&def);
+	memcpy(g->pal, def.colors, sizeof g->pal);
 	for (int i = 0; i < 256; i++)
 		g->dac[i] = i < 64 ? ega_rgb(i) : 0;
 }
@@ -42,7 +67,7 @@ static void palette_changed(void)
 
 void setpalette(int colornum, int color)
 {
-	if (colornum < 0 || colornum >= GFX_COLORS || color < 0 || color > 63) {
+	if (colornum < 0 || colornum >= palette_size() || color < 0 || color > 63) {
 		gfx()->result = grError;
 		return;
 	}
@@ -54,8 +79,8 @@ void setallpalette(const struct palettetype *palette)
 {
 	if (!palette)
 		return;
-	/* Entries of -1 stay as they are; the size is the device's, whatever the struct says. */
-	for (int i = 0; i < GFX_COLORS; i++)
+	/* Entries of -1 stay as they are; the size is the mode's, whatever the struct says. */
+	for (int i = 0; i < palette_size(); i++)
 		if (palette->colors[i] >= 0)
 			gfx()->pal[i] = (signed char)(palette->colors[i] & 63);
 	palette_changed();
@@ -65,21 +90,21 @@ void getpalette(struct palettetype *palette)
 {
 	if (!palette)
 		return;
-	palette->size = GFX_COLORS;
-	memcpy(palette->colors, gfx()->pal, GFX_COLORS);
+	memset(palette->colors, 0, sizeof palette->colors);
+	palette->size = (unsigned char)palette_size();
+	memcpy(palette->colors, gfx()->pal, (size_t)palette->size);
 }
 
 struct palettetype *getdefaultpalette(void)
 {
 	static struct palettetype def;
-	def.size = GFX_COLORS;
-	memcpy(def.colors, default_pal, GFX_COLORS);
+	mode_palette(&def);
 	return &def;
 }
 
 int getpalettesize(void)
 {
-	return GFX_COLORS;
+	return palette_size();
 }
 
 /* Each component's top six bits of its lower byte, as the VGA's DAC takes them, widened to 8. */

@@ -24,7 +24,9 @@ Gfx gfx_state = {
 uint32_t gfx_rgb(int k)
 {
 	/* Colour 0 shows the colour number setbkcolor chose (palette.c has the palette). */
-	int entry = k == 0 ? state.bkcolor : gfx_color(k);
+	/* A mode of fewer colours shows a number's low bits, as its bit planes kept them. */
+	int n = gfx_color(k) & gfx_mode()->maxcolor;
+	int entry = n == 0 ? state.bkcolor : n;
 	return state.dac[(unsigned char)state.pal[entry]];
 }
 
@@ -119,10 +121,11 @@ void gfx_pixel_path(void)
 
 void gfx_defaults(void)
 {
-	state.color = WHITE;
+	/* Borland's default drawing and fill colour is the mode's highest (WHITE with 16). */
+	state.color = gfx_mode()->maxcolor;
 	state.bkcolor = BLACK;
 	state.fillpattern = SOLID_FILL;
-	state.fillcolor = WHITE;
+	state.fillcolor = gfx_mode()->maxcolor;
 	state.linestyle = SOLID_LINE;
 	state.upattern = 0xffffu;
 	state.thickness = NORM_WIDTH;
@@ -182,7 +185,6 @@ static int open_device(int width, int height, const char *title, int left, int t
 	}
 	gfx_pages_open();
 	gfx_defaults();
-	state.graphmode = VGAHI;
 	state.text_mode = false;
 	const char *out = getenv("CGLAB_GRAPHICS_OUTPUT");
 	state.headless = out != NULL;
@@ -212,11 +214,21 @@ static int open_device(int width, int height, const char *title, int left, int t
 void initgraph(int *graphdriver, int *graphmode, const char *pathtodriver)
 {
 	(void)pathtodriver;
-	if (graphdriver && *graphdriver == DETECT)
-		*graphdriver = VGA;
+	int driver = graphdriver ? *graphdriver : DETECT;
+	int mode = graphmode && driver != DETECT ? *graphmode : VGAHI;
+	int err = gfx_choose_mode(driver, mode);
+	if (err != grOk) {
+		/* Borland's way: the error in *graphdriver, and for graphresult. */
+		state.result = err;
+		if (graphdriver)
+			*graphdriver = err;
+		return;
+	}
+	if (graphdriver)
+		*graphdriver = state.driver;
 	if (graphmode)
-		*graphmode = VGAHI;
-	open_device(GFX_DEFAULT_W, GFX_DEFAULT_H, "graphics", 0, 0);
+		*graphmode = state.graphmode;
+	open_device(state.mode->width, state.mode->height, "graphics", 0, 0);
 }
 
 int initwindow(int width, int height, const char *title, int left, int top)
@@ -225,6 +237,7 @@ int initwindow(int width, int height, const char *title, int left, int top)
 		state.result = grInvalidMode;
 		return -1;
 	}
+	gfx_choose_mode(VGA, VGAHI);
 	return open_device(width, height, title ? title : "graphics", left, top);
 }
 
@@ -246,6 +259,7 @@ const char *grapherrormsg(int errorcode)
 	case grOk: return "No error";
 	case grNoInitGraph: return "(BGI) graphics not installed (use initgraph)";
 	case grNotDetected: return "Graphics hardware not detected (no X display?)";
+	case grInvalidDriver: return "Invalid device driver";
 	case grNoLoadMem: return "Not enough memory to load driver";
 	case grNoFloodMem: return "Out of memory in flood fill";
 	case grInvalidMode: return "Invalid graphics mode for selected driver";
@@ -266,7 +280,7 @@ int getmaxy(void)
 
 int getmaxcolor(void)
 {
-	return GFX_COLORS - 1;
+	return gfx_mode()->maxcolor;
 }
 
 void cleardevice(void)
