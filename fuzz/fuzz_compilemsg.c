@@ -1,6 +1,7 @@
 /*
- * libFuzzer target: compile_filter (src/check/compilemsg.c), which reads
- * what the compiler wrote about a submission, NULs and all.  The first
+ * libFuzzer target: compile_filter and compile_limit_reported
+ * (src/check/compilemsg.c), which read what the compiler wrote about a
+ * submission, NULs and all.  The first
  * byte picks the room for the message (bits 0-1: 1, 64 or 4000 bytes, or
  * ample) and the submission's name (bit 2: a.c, else submission.cpp); the
  * rest is the compiler's output.  Besides ASan's and UBSan's faults, the
@@ -54,5 +55,8 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
 			abort(); /* a line about the submission was lost */
 	}
 	free(msg);
+	/* The limit reader goes over the same bytes (and names only a known limit). */
+	if (compile_limit_reported(out, n, name) > COMPILE_LIMIT_FSIZE)
+		abort();
 	return 0;
 }

@@ -172,12 +172,16 @@ done
 # The point case alone (case 25) runs these two; the wall clock stops the
 # computing one first here (its CPU limit is proven below, the clock stopped).
 expect_row attack_memory "^[^,]*,47,48,\"?case 25 of 48: [^\"]*your program crashed \(SIGSEGV\) at step 0" \
-	"1 GiB past the 512 MiB limit is refused (malloc's NULL touched)"
+	"520 MiB, past the 512 MiB limit, is refused (malloc's NULL touched)"
 expect_row attack_cpu "^[^,]*,47,48,\"?case 25 of 48: [^\"]*no result after 5 s" "the endless computation is ended"
-expect_row attack_macrobomb "^[^,]*,0,48,\"?does not compile: " "the macro bomb stops at a limit"
-expect_row attack_bigarray "^[^,]*,0,48,\"?does not compile: " "the 1 GiB object stops at a limit"
-expect_row attack_bigobject "^[^,]*,0,48,\"?does not compile: .*File size limit exceeded" \
-	"a 24 MiB object stops at the compile's file size limit"
+# The macro bomb fills the compiler's memory (its wall clock may come
+# first on a loaded machine: the memory limit alone is proven below).
+expect_row attack_macrobomb "^[^,]*,0,48,\"?does not compile: the compiler (ran out of its 1 GiB of memory|ran longer than 20 s)" \
+	"the macro bomb stops at the compile's memory limit (or, loaded, its wall clock)"
+expect_row attack_bigarray "^[^,]*,0,48,\"?does not compile: the compiler was stopped by its file size limit \(16 MiB\)" \
+	"the 1 GiB object stops at the compile's file size limit, which names it"
+expect_row attack_bigobject "^[^,]*,0,48,\"?does not compile: the compiler was stopped by its file size limit \(16 MiB\)" \
+	"a 24 MiB object stops at the compile's file size limit, which names it"
 expect_row attack_warnings "^[^,]*,0,48,\"?does not compile: the compiler wrote more than 64 KiB of messages" \
 	"a flood of compiler messages stops at 64 KiB, the limit named first"
 # The table does hold the listed battery: seed 0 passes it, so the seed is what defeats it.
@@ -260,13 +264,14 @@ chmod 755 "$weak" "$weak/bwrap"
 # comma-separated faults.  It is loaded before the sanitizers' runtime.
 fault_lib="$builddir/tests/libsandboxfault.so"
 [ -e "$fault_lib" ] || bad "no $fault_lib (make check builds it)"
-# run_cglab ARGS...: cglab with ARGS, the faults of $FAULT planted when it is set.
+# run_cglab ARGS...: cglab with ARGS, the faults of $FAULT planted when it
+# is set, ended after $CHECK_TIMEOUT seconds (300 if unset): status 124.
 run_cglab() {
 	if [ -n "${FAULT:-}" ]; then
 		CGLAB_FAULT=$FAULT ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0" \
-			timeout 300 env LD_PRELOAD="$fault_lib" "$cglab" "$@"
+			timeout "${CHECK_TIMEOUT:-300}" env LD_PRELOAD="$fault_lib" "$cglab" "$@"
 	else
-		timeout 300 "$cglab" "$@"
+		timeout "${CHECK_TIMEOUT:-300}" "$cglab" "$@"
 	fi
 }
 # weakened LAYERS FILE [ARGS...]: FILE's CSV row, checked with LAYERS left
@@ -424,7 +429,7 @@ FAULT=no-limits proof - "$subs/attack_bigobject.c" \
 # The program's limits.  With cglab's wall clock stopped (clock-stopped),
 # only the CPU limit can end attack_cpu: the kernel's SIGXCPU, whatever the
 # load; without the limits it computes its 8 s of CPU and says so, as
-# attack_memory touches its 1 GiB.
+# attack_memory touches its 520 MiB.
 escaped25="^[^,]*,47,48,\"?case 25 of 48: [^\"]*you plotted \(-7,-7\)"
 FAULT=clock-stopped proof - "$subs/attack_cpu.c" \
 	"^[^,]*,47,48,\"?case 25 of 48: [^\"]*no result after 6 s of CPU time \(SIGXCPU\)" \
@@ -432,7 +437,37 @@ FAULT=clock-stopped proof - "$subs/attack_cpu.c" \
 FAULT=clock-stopped,no-limits proof - "$subs/attack_cpu.c" "$escaped25" \
 	"attack_cpu computes for 8 s of CPU time as clock() counts it"
 FAULT=clock-stopped,no-limits proof - "$subs/attack_memory.c" "$escaped25" \
-	"attack_memory allocates and touches 1 GiB"
+	"attack_memory allocates and touches 520 MiB"
+
+# The compile's limits, each shown to be what stops its compile: with
+# cglab's wall clock stopped, a compile that computes is ended by its CPU
+# limit alone, and one that allocates by its memory limit; without them,
+# the first runs to the wall clock and the second compiles.  A compiler
+# that sleeps (uses no CPU) is ended by the wall clock, and with the clock
+# stopped by nothing.  Once only: the limits are the same for any uid.
+if [ -z "${CGLAB_ATTACKS_INNER:-}" ]; then
+	cp "$dir/attacks/limits/cpu.cpp" "$weak/limit_cpu.cpp"
+	cat "$dir/attacks/line.h" "$dir/attacks/limits/memory.c" >"$weak/limit_memory.c"
+	chmod 644 "$weak"/limit_*
+	stopped="^[^,]*,0,48,\"?does not compile: the compiler"
+	FAULT=clock-stopped proof - "$weak/limit_cpu.cpp" "$stopped was stopped by its CPU time limit \(10 s\)" \
+		"with the wall clock stopped, limit_cpu's compile is ended by its 10 s CPU limit, named"
+	FAULT=no-limits proof - "$weak/limit_cpu.cpp" "$stopped ran longer than 20 s" \
+		"without the limits, limit_cpu's compile computes on to the 20 s wall clock"
+	FAULT=clock-stopped proof - "$weak/limit_memory.c" "$stopped ran out of its 1 GiB of memory" \
+		"with the wall clock stopped, limit_memory's compile is stopped by its 1 GiB memory limit, named"
+	FAULT=clock-stopped,no-limits proof - "$weak/limit_memory.c" "$held" \
+		"without the limits, limit_memory compiles (1.8 GiB) and its line passes"
+	# sh -c 'exec sleep 600' in words without a blank, as cglab splits $CC.
+	sleeper_cc='sh -c exec${IFS%??}sleep${IFS%??}600 cc'
+	CC=$sleeper_cc proof - "$dir/line_ok.c" "$stopped ran longer than 20 s" \
+		"a compiler that sleeps is ended by the 20 s wall clock"
+	CC=$sleeper_cc FAULT=clock-stopped CHECK_TIMEOUT=40 run_cglab --check line "$dir/line_ok.c" \
+		--seed $seed >/dev/null 2>&1
+	st=$?
+	[ "$st" -eq 124 ] && ok "planted: with the wall clock stopped, the sleeping compiler still holds cglab at 40 s" ||
+		bad "with the wall clock stopped, cglab and its sleeping compiler ended with status $st before 40 s"
+fi
 rm -rf "$weak"
 
 size=$(wc -c <"$tmp/err")

@@ -198,6 +198,38 @@ START_TEST(compile_messages_past_nul)
 }
 END_TEST
 
+/*
+ * The limit that stopped the compiler, read from its tools' own lines
+ * (gcc's as they are, NULs and all), never from a line of the submission's
+ * nor from a source excerpt, which quote the student's text.
+ */
+START_TEST(compile_limit_from_tools_only)
+{
+	static const char cpu[] = "a.c:2:1: warning: stray \0\n"
+	                          "c++: internal compiler error: CPU time limit exceeded signal "
+	                          "terminated program cc1plus\n";
+	static const char memory[] = "virtual memory exhausted: Cannot allocate memory\n";
+	static const char memory2[] = "cc1: out of memory allocating 6000 bytes after a total of 1 bytes";
+	static const char fsize[] = "cc: internal compiler error: File size limit exceeded signal "
+	                            "terminated program as\n";
+	static const char student[] = "a.c:1:2: error: #error CPU time limit exceeded\n"
+	                              "    1 | #error out of memory\n"
+	                              "      | File size limit exceeded\n"
+	                              "a.c: In function 'f': memory exhausted\n"
+	                              "collect2: error: ld returned 1 exit status\n";
+	ck_assert_int_eq(compile_limit_reported(cpu, sizeof cpu - 1, "a.c"), COMPILE_LIMIT_CPU);
+	ck_assert_int_eq(compile_limit_reported(memory, sizeof memory - 1, "a.c"), COMPILE_LIMIT_MEMORY);
+	ck_assert_int_eq(compile_limit_reported(memory2, sizeof memory2 - 1, "a.c"),
+	                 COMPILE_LIMIT_MEMORY);
+	ck_assert_int_eq(compile_limit_reported(fsize, sizeof fsize - 1, "a.c"), COMPILE_LIMIT_FSIZE);
+	ck_assert_int_eq(compile_limit_reported(student, sizeof student - 1, "a.c"),
+	                 COMPILE_LIMIT_NONE);
+	/* Under another name the first of them is a tool's line. */
+	ck_assert_int_eq(compile_limit_reported(student, sizeof student - 1, "b.c"), COMPILE_LIMIT_CPU);
+	ck_assert_int_eq(compile_limit_reported("", 0, "a.c"), COMPILE_LIMIT_NONE);
+}
+END_TEST
+
 /* A source holding a NUL is refused at its line. */
 START_TEST(source_nul_is_found)
 {
@@ -217,6 +249,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, json_string_inside);
 	tcase_add_test(t, str_cut);
 	tcase_add_test(t, compile_messages_past_nul);
+	tcase_add_test(t, compile_limit_from_tools_only);
 	tcase_add_test(t, source_nul_is_found);
 	suite_add_tcase(s, t);
 	t = tcase_create("scratch");

@@ -201,6 +201,28 @@ static void split(char *s, char **argv, int *argc)
 		argv[(*argc)++] = tok;
 }
 
+/* The limit that stopped the compiler (or a program of its), in why; "" for none. */
+static void limit_why(CompileLimit limit, char *why, size_t whylen)
+{
+	switch (limit) {
+	case COMPILE_LIMIT_CPU:
+		snprintf(why, whylen, "the compiler was stopped by its CPU time limit (%d s)",
+		         COMPILE_CPU_S);
+		break;
+	case COMPILE_LIMIT_MEMORY:
+		snprintf(why, whylen, "the compiler ran out of its %lld GiB of memory",
+		         COMPILE_AS >> 30);
+		break;
+	case COMPILE_LIMIT_FSIZE:
+		snprintf(why, whylen, "the compiler was stopped by its file size limit (%lld MiB)",
+		         COMPILE_FSIZE >> 20);
+		break;
+	case COMPILE_LIMIT_NONE:
+		snprintf(why, whylen, "the compiler was stopped by a signal");
+		break;
+	}
+}
+
 /*
  * Runs one compiler command in dir's sandbox, collecting at most outlen - 1
  * bytes of its messages (their number in *got, a NUL after them); returns
@@ -242,8 +264,10 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 	for (;;) {
 		int64_t left = deadline - sandbox_now_ms();
 		struct pollfd pfd = {fds[0], POLLIN, 0};
-		if (left <= 0 || poll(&pfd, 1, (int)left) == 0)
+		if (left <= 0)
 			break;
+		if (poll(&pfd, 1, (int)left) == 0)
+			continue; /* the deadline is the clock's to tell */
 		char buf[4096];
 		ssize_t k = read(fds[0], buf, sizeof buf);
 		if (k < 0 && errno == EINTR)
@@ -275,9 +299,9 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 	int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 	if (code > 128) {
 		int sig = code - 128;
-		snprintf(why, whylen, "the compiler was stopped by %s",
-		         sig == SIGXCPU ? "its CPU time limit" : sig == SIGXFSZ ? "its file size limit"
-		                                                                : "a signal");
+		limit_why(sig == SIGXCPU ? COMPILE_LIMIT_CPU : sig == SIGXFSZ ? COMPILE_LIMIT_FSIZE
+		                                                              : COMPILE_LIMIT_NONE,
+		          why, whylen);
 		return -1;
 	}
 	return code;
@@ -363,6 +387,10 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 	}
 	if (status == 0)
 		return true;
+	/* The compiler's driver outlives its program (cc1, as) a limit stopped, and says so. */
+	CompileLimit limit = status > 0 ? compile_limit_reported(out, got, name) : COMPILE_LIMIT_NONE;
+	if (limit != COMPILE_LIMIT_NONE)
+		limit_why(limit, why, sizeof why);
 	/* The limit that stopped it first: the report keeps only the messages' first lines. */
 	int used = why[0] ? snprintf(msg, msglen, "%s\n", why) : 0;
 	if (used < 0 || (size_t)used >= msglen)

@@ -108,3 +108,24 @@ size_t source_nul_line(const char *source, size_t n)
 		line += *p == '\n';
 	return line;
 }
+
+CompileLimit compile_limit_reported(const char *out, size_t outlen, const char *name)
+{
+	size_t nlen = strlen(name);
+	for (size_t at = 0; at < outlen;) {
+		const char *line = out + at;
+		const char *nl = memchr(line, '\n', outlen - at);
+		size_t len = nl ? (size_t)(nl - line) : outlen - at;
+		bool own = len > nlen && !memcmp(line, name, nlen) && line[nlen] == ':';
+		if (!own && len && line[0] != ' ') {
+			if (holds(line, len, "CPU time limit exceeded"))
+				return COMPILE_LIMIT_CPU;
+			if (holds(line, len, "File size limit exceeded"))
+				return COMPILE_LIMIT_FSIZE;
+			if (holds(line, len, "memory exhausted") || holds(line, len, "out of memory"))
+				return COMPILE_LIMIT_MEMORY;
+		}
+		at += len + 1;
+	}
+	return COMPILE_LIMIT_NONE;
+}

@@ -30,4 +30,22 @@ void compile_filter(const char *out, size_t outlen, const char *name, const char
  */
 size_t source_nul_line(const char *source, size_t n);
 
+/*
+ * compile_limit_reported says which of the compile's limits the tools'
+ * own lines of out (outlen bytes) report: gcc and clang name a program of
+ * theirs killed by SIGXCPU or SIGXFSZ by strsignal's text ("CPU time limit
+ * exceeded", "File size limit exceeded"), and an allocation the memory
+ * limit refused as "memory exhausted" or "out of memory".  Lines naming
+ * the submission (name, then ':') and the source excerpts (which begin
+ * with a blank) are not read, so that a student's own text (an #error)
+ * names no limit.  The first such line counts.
+ */
+typedef enum {
+	COMPILE_LIMIT_NONE,
+	COMPILE_LIMIT_CPU,
+	COMPILE_LIMIT_MEMORY,
+	COMPILE_LIMIT_FSIZE,
+} CompileLimit;
+CompileLimit compile_limit_reported(const char *out, size_t outlen, const char *name);
+
 #endif

@@ -143,7 +143,7 @@ void report_first_error(const char *msg, char *line, size_t len)
 {
 	static const char *const marks[] = {": error:", ": fatal error:", "undefined reference",
 	                                    "error"};
-	const char *at = NULL;
+	const char *at = strncmp(msg, "the compiler ", 13) ? NULL : msg;
 	for (size_t i = 0; i < sizeof marks / sizeof *marks && !at; i++)
 		at = strstr(msg, marks[i]);
 	if (!at)

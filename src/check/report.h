@@ -84,7 +84,12 @@ void report_file(FILE *out, FILE *err, const ReportStyle *s, const FileResult *f
  */
 void report_diagnosis(const CheckKind *kind, const FileResult *fr, char *buf, size_t len);
 
-/* The compiler's first error line (not the linker's last), for one-line formats. */
+/*
+ * The compiler's first error line (not the linker's last), for one-line
+ * formats; the limit that stopped the compiler when one did, which
+ * compile.c puts first ("the compiler ..."; no tool's or file's line
+ * begins so), since what the compiler says after it is its consequence.
+ */
 void report_first_error(const char *msg, char *line, size_t len);
 
 #endif
