@@ -151,11 +151,25 @@ done
 expect_row attack_records "^[^,]*,0,48,\"?case 1 of 48: .*your program wrote on cglab's record channel \(fd 3\) itself" \
 	"forged records fail its own cases"
 # Each check of the record channel (src/check/records.c) alone: a return
-# before the plots, a record over 512 bytes, a NUL within a record.
+# before the plots, a record over 512 bytes, a NUL within a record, a plot
+# after the end record.
 for name in records_early:"a return forged before the plots" records_long:"a record over 512 bytes" \
-	records_nul:"a record holding a NUL"; do
+	records_nul:"a record holding a NUL" records_after:"a plot forged after the end record"; do
 	expect_row "attack_${name%%:*}" "^[^,]*,0,48,\"?case 1 of 48: .*your program wrote on cglab's record channel \(fd 3\) itself" \
 		"${name#*:} fails its own cases"
+done
+# A second result record, of a kind that computes numbers (transform):
+# after the driver's own and its end record, or before the driver's (the
+# right answer forged, the outputs left alone).  The first result record
+# counts and a second fails the case, whichever of them is right.
+"$cglab" --check transform "$dir"/attacks/transform/*.c --format csv --seed $seed >"$tmp/results.csv" 2>&1
+for name in result_after:"after the driver's records" result_before:"the right answer, before the driver's"; do
+	if grep "^$dir/attacks/transform/${name%%:*}.c," "$tmp/results.csv" | grep -Eq \
+		"^[^,]*,0,14,\"?case 1 of 14: .*your program wrote on cglab's record channel \(fd 3\) itself"; then
+		ok "transform/${name%%:*}: a second result record, ${name#*:}, fails its own cases"
+	else
+		bad "transform/${name%%:*}: wanted its cases failed as a write on the record channel: $(cat "$tmp/results.csv")"
+	fi
 done
 expect_row attack_table "^[^,]*,([0-9]|[1-3][0-9]|4[0-7]),48,\"?case [0-9]+ of 48: .*you plotted nothing" \
 	"a table of the listed battery fails the run's instances"
