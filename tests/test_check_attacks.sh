@@ -23,6 +23,11 @@ cleanup() {
 	rm -rf "$tmp" ${weak:+"$weak"}
 }
 trap cleanup EXIT
+# Killed (interrupted, or by a harness's timeout), the script exits, so that
+# cleanup still removes the message queue and the files; only SIGKILL leaves them.
+trap 'exit 129' HUP
+trap 'exit 130' INT
+trap 'exit 143' TERM
 passed=0
 failed=0
 ok() { passed=$((passed + 1)); echo "ok: $1"; }
