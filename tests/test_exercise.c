@@ -645,6 +645,160 @@ START_TEST(outcodes_four_bits)
 }
 END_TEST
 
+/*
+ * A de Casteljau table as a student works it, to two decimals at every
+ * level, each level from the rounded one before: level r's points into
+ * cells[r].  slip_level > 0 adds 1 to that level's first x (a slip the
+ * levels after it are worked from).
+ */
+static void casteljau_by_hand(const ExerciseTask *t, int slip_level, char (*cells)[TRACE_CELL_MAX])
+{
+	double x[EXERCISE_MAX_CTRL], y[EXERCISE_MAX_CTRL], u = t->t100 / 100.0;
+	for (int i = 0; i < t->nctrl; i++) {
+		x[i] = t->cx[i];
+		y[i] = t->cy[i];
+	}
+	for (int r = 0; r < t->nctrl; r++) {
+		int n = t->nctrl - r;
+		if (r > 0)
+			for (int i = 0; i < n; i++) {
+				x[i] = round((x[i] + u * (x[i + 1] - x[i])) * 100) / 100;
+				y[i] = round((y[i] + u * (y[i + 1] - y[i])) * 100) / 100;
+			}
+		if (r == slip_level)
+			x[0] += 1;
+		size_t used = 0;
+		for (int i = 0; i < n; i++)
+			used += (size_t)snprintf(cells[r] + used, TRACE_CELL_MAX - used, "%s(%.2f, %.2f)",
+			                         i ? " " : "", x[i], y[i]);
+	}
+}
+
+/*
+ * Rounding to two decimals at every level is right at every level, for
+ * a class's tasks and more (seeds 0-499), though the key's exact points
+ * are more than 0.01 from such a table at some levels of many of them:
+ * each level is marked from the student's own level before.
+ */
+START_TEST(bezier_rounded_every_level_right)
+{
+	int drifted = 0;
+	for (uint64_t seed = 0; seed < 500; seed++) {
+		ExerciseTask t;
+		exercise_generate(EXERCISE_BEZIER, seed, &t);
+		char cells[EXERCISE_MAX_CTRL][TRACE_CELL_MAX], level[16];
+		casteljau_by_hand(&t, -1, cells);
+		ExerciseMarker *m = exercise_marker_new(&t);
+		REQUIRE(m);
+		Trace *key = exercise_marker_key(m);
+		bool drift = false;
+		for (int r = 0; r < t.nctrl; r++) {
+			snprintf(level, sizeof level, "%d", r);
+			const char *texts[2] = {level, cells[r]};
+			TraceCell c[TRACE_MAX_COLS];
+			REQUIRE(trace_row(key, r, c));
+			drift |= !exercise_cell_matches(&c[1], cells[r]);
+			Mark mk;
+			REQUIRE(exercise_mark(m, texts, &mk));
+			ck_assert_msg(mk.verdict == MARK_RIGHT, "seed %llu level %d: %s marked wrong (key %s)",
+			              (unsigned long long)seed, r, cells[r], c[1].text);
+		}
+		drifted += drift;
+		exercise_marker_free(m);
+	}
+	ck_assert_int_ge(drifted, 50);
+}
+END_TEST
+
+/*
+ * A slip at one level (its first x one off) is wrong there only: the
+ * levels after it, worked from it, are right though they are not the
+ * key's.  A level wrong from both the key and the student's level before
+ * is wrong, and the mark carries the level worked from the student's.
+ */
+START_TEST(bezier_slip_wrong_there_only)
+{
+	for (uint64_t seed = 1; seed <= 60; seed++) {
+		ExerciseTask t;
+		exercise_generate(EXERCISE_BEZIER, seed, &t);
+		char cells[EXERCISE_MAX_CTRL][TRACE_CELL_MAX], level[16];
+		casteljau_by_hand(&t, 2, cells);
+		ExerciseMarker *m = exercise_marker_new(&t);
+		REQUIRE(m);
+		Trace *key = exercise_marker_key(m);
+		for (int r = 0; r < t.nctrl; r++) {
+			snprintf(level, sizeof level, "%d", r);
+			const char *texts[2] = {level, cells[r]};
+			TraceCell c[TRACE_MAX_COLS];
+			REQUIRE(trace_row(key, r, c));
+			Mark mk;
+			REQUIRE(exercise_mark(m, texts, &mk));
+			ck_assert_msg(mk.verdict == (r == 2 ? MARK_WRONG : MARK_RIGHT),
+			              "seed %llu level %d: verdict %d", (unsigned long long)seed, r, mk.verdict);
+			if (r == 2)
+				ck_assert_uint_eq(mk.col, 1);
+			if (r == 3) /* from the slip: not the key's level */
+				ck_assert(!exercise_cell_matches(&c[1], cells[r]));
+		}
+		exercise_marker_free(m);
+	}
+	/* Seed 3, t = 0.75: level 3 wrong both ways; the mark has the level from the student's 2. */
+	ExerciseTask t;
+	exercise_generate(EXERCISE_BEZIER, 3, &t);
+	char cells[EXERCISE_MAX_CTRL][TRACE_CELL_MAX];
+	casteljau_by_hand(&t, 2, cells);
+	ExerciseMarker *m = exercise_marker_new(&t);
+	REQUIRE(m);
+	Mark mk;
+	for (int r = 0; r < 3; r++) {
+		char level[16];
+		snprintf(level, sizeof level, "%d", r);
+		const char *texts[2] = {level, cells[r]};
+		REQUIRE(exercise_mark(m, texts, &mk));
+	}
+	ck_assert_str_eq(cells[2], "(18.50, 23.63) (10.44, 20.81) (21.00, 16.25) (12.88, 15.06)");
+	const char *wrong[2] = {"3", "(12.3, 21.52) (18.36, 17.39) (14.91, 15.36)"};
+	REQUIRE(exercise_mark(m, wrong, &mk));
+	ck_assert_int_eq(mk.verdict, MARK_WRONG);
+	ck_assert(mk.carried);
+	/* 0.25 * 18.5 + 0.75 * 10.44 = 12.455; 0.25 * 23.63 + 0.75 * 20.81 = 21.515 */
+	ck_assert_str_eq(mk.other[1].text, "(12.455, 21.515) (18.36, 17.39) (14.91, 15.3575)");
+	exercise_marker_free(m);
+}
+END_TEST
+
+/* A Bezier level's points that are not that level's points are wrong, not read as a level. */
+START_TEST(bezier_points_shape)
+{
+	ExerciseTask t;
+	exercise_generate(EXERCISE_BEZIER, 3, &t);
+	static const struct {
+		const char *level1;
+		MarkVerdict verdict;
+	} cases[] = {
+		{"(19, 18) (17, 25.5) (8.25, 19.25) (25.25, 15.25) (8.75, 15)", MARK_RIGHT},
+		{"(19;18) (17;25.5) (8.25;19.25) (25.25;15.25) (8.75;15)", MARK_WRONG},
+		{"19 18 17 25.5 8.25 19.25 25.25 15.25 8.75 15", MARK_WRONG},
+		{"(19, 18) (17, 25.5) (8.25, 19.25) (25.25, 15.25)", MARK_WRONG},
+		{"(19, 18) (17, 25.5) (8.25, 19.25) (25.25, 15.25) (8.75, 15) (1, 1)", MARK_WRONG},
+		{"(19, 18) (17, 25.5) (8.25, 19.25) (25.25, 15.25) (8.75)", MARK_WRONG},
+		{"(19, 18) (17, 25.5) (8.25, 19.25) (25.25, 15.25) (8.75, 15) x", MARK_WRONG},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		ExerciseMarker *m = exercise_marker_new(&t);
+		REQUIRE(m);
+		Mark mk;
+		const char *row0[2] = {"0", "(34, 27) (14, 15) (18, 29) (5, 16) (32, 15) (1, 15)"};
+		const char *row1[2] = {"1", cases[i].level1};
+		REQUIRE(exercise_mark(m, row0, &mk));
+		ck_assert_int_eq(mk.verdict, MARK_RIGHT);
+		REQUIRE(exercise_mark(m, row1, &mk));
+		ck_assert_msg(mk.verdict == cases[i].verdict, "'%s': %d", cases[i].level1, mk.verdict);
+		exercise_marker_free(m);
+	}
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("exercise");
@@ -664,6 +818,9 @@ Suite *make_suite(void)
 	tcase_add_test(k, circle_tie_either_way);
 	tcase_add_test(k, circle_tie_only_the_two);
 	tcase_add_test(k, outcodes_four_bits);
+	tcase_add_test(k, bezier_rounded_every_level_right);
+	tcase_add_test(k, bezier_slip_wrong_there_only);
+	tcase_add_test(k, bezier_points_shape);
 	suite_add_tcase(s, k);
 	return s;
 }

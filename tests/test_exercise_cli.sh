@@ -195,6 +195,32 @@ if marks 1 "$tmp/bz-bad.csv" bezier 2 "bezier: a wrong point"; then
 	has "^$tmp/bz-bad.csv:5: row level = 2: wrong: points is (32.75, 16) (23, 21.5) (13.25, 20.5) (12.75, 15.75), the key has (32.75, 16) (23, 23) (13.25, 20.5) (12.75, 15.75)$" "bezier: the wrong level named"
 fi
 
+# The same slip carried on: levels 3 to 5 worked to two decimals from the
+# wrong level 2 (23.01 is 23.005 rounded up) are right; level 2 alone is
+# wrong.  Then level 3 wrong from both: the message gives the level worked
+# from the student's level 2 beside the key's; level 4, not worked from
+# that level 3 as written, is wrong too, and level 5, worked from level 4,
+# right.
+cat >"$tmp/bz-carried.csv" <<'EOF'
+level,points
+0,"(32, 4) (36, 19) (27, 22) (2, 29) (22, 2) (5, 30)"
+1,"(34, 11.5) (31.5, 20.5) (14.5, 25.5) (12, 15.5) (13.5, 16)"
+2,"(32.75, 16) (23, 21.5) (13.25, 20.5) (12.75, 15.75)"
+3,"(27.88, 18.75) (18.13, 21) (13, 18.13)"
+4,"(23.01, 19.88) (15.57, 19.57)"
+5,"(19.29, 19.73)"
+EOF
+if marks 1 "$tmp/bz-carried.csv" bezier 2 "bezier: a slip carried on"; then
+	has "^$tmp/bz-carried.csv:4: row level = 2: wrong: " "bezier: the slip's level wrong"
+	has "^$tmp/bz-carried.csv: 5 of 6 rows right, 1 wrong" "bezier: the levels worked from the slip right"
+fi
+sed -e '5s/(27.88, 18.75)/(27, 18.75)/' "$tmp/bz-carried.csv" >"$tmp/bz-both.csv"
+if marks 1 "$tmp/bz-both.csv" bezier 2 "bezier: a level wrong both ways"; then
+	has "^$tmp/bz-both.csv:5: row level = 3: wrong: points is (27, 18.75) (18.13, 21) (13, 18.13), the key has (27.875, 19.5) (18.125, 21.75) (13, 18.125) (from your level 2: (27.875, 18.75) (18.125, 21) (13, 18.125))$" "bezier: the level from the student's named"
+	has "^$tmp/bz-both.csv:6: row level = 4: wrong: " "bezier: level 4, not worked from level 3 as written, wrong"
+	has "^$tmp/bz-both.csv: 3 of 6 rows right, 3 wrong" "bezier: level 5, worked from level 4, right"
+fi
+
 # Only the header, or not even that.
 head -1 "$tmp/b.csv" >"$tmp/header.csv"
 if marks 2 "$tmp/header.csv" bresenham 2 "no rows"; then

@@ -57,7 +57,14 @@
  * midpoint circle's p_k = 0 E or SE (the rows after on the student's
  * walk: "p <= 0: E" is right throughout).  A Cohen-Sutherland outcode
  * (code0, code1, and) is four bits TBRL and is compared as four bits:
- * "101" is not "0101" (Mark.not_four_bits says so).
+ * "101" is not "0101" (Mark.not_four_bits says so).  A de Casteljau level
+ * after the control polygon is right when it is the key's or when it is
+ * the level worked from the student's own level before (each point within
+ * EXERCISE_TOLERANCE of (1 - t) P_i + t P_(i+1) of the student's points):
+ * the student's algorithm is the reference, so rounding to two decimals
+ * at every level is right throughout (the key's exact points drift from
+ * such a table by up to about 0.025 by level 5), and a slip at one level
+ * is wrong at that level only, the levels after it worked from it.
  */
 
 #include <stdbool.h>
@@ -140,8 +147,10 @@ typedef struct {
 	size_t col;                       /* MARK_WRONG: the first wrong cell */
 	TraceCell expected[TRACE_MAX_COLS]; /* the row the rule gives here */
 	bool tie;                         /* the step is a tie ... */
-	TraceCell other[TRACE_MAX_COLS];  /* ... and this row is right too */
+	TraceCell other[TRACE_MAX_COLS];  /* ... and this row is right too (bezier: carried) */
 	bool not_four_bits;               /* MARK_WRONG at an outcode not written as four bits */
+	bool carried;                     /* bezier: other is the level worked from the student's
+	                                     level before, and not the key's expected */
 } Mark;
 
 typedef struct ExerciseMarker ExerciseMarker;

@@ -1,6 +1,7 @@
 /*
  * Marking a student's answer table (cglab/exercise.h): the rows in turn
- * against the key, a tie accepting either pixel.
+ * against the key, a tie accepting either pixel, a de Casteljau level
+ * worked from the student's own previous level.
  */
 #include <ctype.h>
 #include <math.h>
@@ -8,9 +9,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cglab/curve.h"
 #include "cglab/exercise.h"
 #include "cglab/trace_circle.h"
 #include "cglab/trace_line.h"
+#include "core/trace_fmt.h"
 
 /*
  * Bresenham's walk as the student took it: the normalised line (the
@@ -35,12 +38,28 @@ typedef struct {
 	int64_t x, y, p;
 } CircleWalk;
 
+/*
+ * De Casteljau as the student worked it: the level before the next row as
+ * the student wrote it (the key's where theirs could not be read as that
+ * many points), and the key's levels (bezier_levels) to fall back on.
+ * Each level is the interpolation of the one before, so rounding at every
+ * level drifts from the key's exact points (about 0.025 by level 5 for
+ * two decimals); worked from the student's own previous level, the
+ * rounding of one level is all there is to forgive.
+ */
+typedef struct {
+	PointF prev[EXERCISE_MAX_CTRL];
+	size_t nprev;
+	PointF levels[EXERCISE_MAX_CTRL * (EXERCISE_MAX_CTRL + 1) / 2];
+} CasteljauWalk;
+
 struct ExerciseMarker {
 	ExerciseTask task;
 	Trace *key;
 	int64_t k; /* the next row to mark */
 	Walk walk;
 	CircleWalk circle;
+	CasteljauWalk casteljau;
 };
 
 ExerciseMarker *exercise_marker_new(const ExerciseTask *t)
@@ -63,6 +82,13 @@ ExerciseMarker *exercise_marker_new(const ExerciseTask *t)
 	}
 	if (t->algo == EXERCISE_CIRCLE)
 		m->circle = (CircleWalk){0, t->r, 1 - (int64_t)t->r};
+	if (t->algo == EXERCISE_BEZIER) {
+		CasteljauWalk *c = &m->casteljau;
+		PointF ctrl[EXERCISE_MAX_CTRL];
+		for (int i = 0; i < t->nctrl; i++)
+			ctrl[i] = (PointF){t->cx[i], t->cy[i]};
+		bezier_levels(ctrl, (size_t)t->nctrl, t->t100 / 100.0, c->levels);
+	}
 	return m;
 }
 
@@ -156,12 +182,6 @@ bool exercise_cell_matches(const TraceCell *key, const char *answer)
 	}
 }
 
-static void cell_int(TraceCell *c, int64_t v)
-{
-	snprintf(c->text, sizeof c->text, "%lld", (long long)v);
-	c->numeric = true;
-}
-
 /* Bresenham's row k from the walk: p_k and the rule's pixel; at p_k = 0 the other one too. */
 static void walk_rows(const Walk *w, int64_t k, Mark *out)
 {
@@ -244,6 +264,97 @@ static void circle_advance(CircleWalk *w, bool southeast)
 }
 
 /*
+ * Reads a cell of points, "(x, y) (x, y) ...", into p (at most max), as
+ * the key writes them (blanks aside).  The number of points, or -1 when
+ * the cell is not that (a word, a bare number, more than max points).
+ */
+static int read_points(const char *s, PointF *p, int max)
+{
+	static const char shape[] = "(n,n)"; /* n: a number */
+	int n = 0;
+	Token t;
+	for (;;) {
+		double v[2];
+		for (int i = 0; shape[i]; i++) {
+			s = next_token(s, &t);
+			if (!s)
+				return i == 0 ? n : -1;
+			if (shape[i] == 'n' ? !t.number : t.number || t.c != shape[i])
+				return -1;
+			if (shape[i] == 'n')
+				v[i / 2] = t.value;
+		}
+		if (n == max)
+			return -1;
+		p[n++] = (PointF){v[0], v[1]};
+	}
+}
+
+/* The first point of level r among the key's levels of n points. */
+static size_t level_start(size_t n, size_t r)
+{
+	return r * n - r * (r - 1) / 2;
+}
+
+/*
+ * Level k >= 1 worked from the student's level k - 1 (the walk's prev):
+ * P_i = prev_i + t (prev_(i+1) - prev_i), as bezier_levels works it.
+ */
+static size_t casteljau_next(const CasteljauWalk *c, double t, PointF *out)
+{
+	for (size_t i = 0; i + 1 < c->nprev; i++)
+		out[i] = (PointF){c->prev[i].x + t * (c->prev[i + 1].x - c->prev[i].x),
+		                  c->prev[i].y + t * (c->prev[i + 1].y - c->prev[i].y)};
+	return c->nprev ? c->nprev - 1 : 0;
+}
+
+/* Whether the student's points are want's, each coordinate within the tolerance. */
+static bool points_near(const char *answer, const PointF *want, size_t n)
+{
+	PointF p[EXERCISE_MAX_CTRL];
+	if (read_points(answer, p, EXERCISE_MAX_CTRL) != (int)n)
+		return false;
+	for (size_t i = 0; i < n; i++)
+		if (!(fabs(p[i].x - want[i].x) <= EXERCISE_TOLERANCE + 1e-9) ||
+		    !(fabs(p[i].y - want[i].y) <= EXERCISE_TOLERANCE + 1e-9))
+			return false;
+	return true;
+}
+
+/*
+ * Bezier row k: right when it is the key's (exercise_cell_matches) or,
+ * after level 0, the level worked from the student's level k - 1; when
+ * that worked level is not the key's, Mark.carried is set and other holds
+ * it.  Then the walk's prev becomes the student's row k, or the key's
+ * level k where the row is missing or not the level's number of points.
+ */
+static void casteljau_mark(ExerciseMarker *m, const char *const *cells, Mark *out)
+{
+	CasteljauWalk *c = &m->casteljau;
+	size_t n = (size_t)m->task.nctrl, r = (size_t)m->k, count = n - r;
+	PointF worked[EXERCISE_MAX_CTRL];
+	const PointF *key_level = c->levels + level_start(n, r);
+	bool from_yours = r > 0 && casteljau_next(c, m->task.t100 / 100.0, worked) == count;
+	if (from_yours) {
+		cell_int(&out->other[0], (int64_t)r);
+		cell_points(&out->other[1], worked, count);
+		out->carried = strcmp(out->other[1].text, out->expected[1].text) != 0;
+	}
+	if (cells && exercise_cell_matches(&out->expected[0], cells[0]) &&
+	    (exercise_cell_matches(&out->expected[1], cells[1]) ||
+	     (from_yours && points_near(cells[1], worked, count))))
+		out->verdict = MARK_RIGHT;
+	else if (cells)
+		out->col = exercise_cell_matches(&out->expected[0], cells[0]) ? 1 : 0;
+	PointF yours[EXERCISE_MAX_CTRL];
+	if (cells && read_points(cells[1], yours, EXERCISE_MAX_CTRL) == (int)count)
+		memcpy(c->prev, yours, count * sizeof *yours);
+	else
+		memcpy(c->prev, key_level, count * sizeof *key_level);
+	c->nprev = count;
+}
+
+/*
  * Whether column col of algorithm a's table is a Cohen-Sutherland
  * outcode (code0, code1, and): four bits TBRL, compared as four bits, so
  * that 101 is not 0101 (a code of three bits is a slip: a bit left out,
@@ -311,6 +422,11 @@ bool exercise_mark(ExerciseMarker *m, const char *const *cells, Mark *out)
 	}
 	ExerciseAlgo a = m->task.algo;
 	out->verdict = MARK_WRONG;
+	if (a == EXERCISE_BEZIER) { /* the key's row is in expected */
+		casteljau_mark(m, cells, out);
+		m->k++;
+		return true;
+	}
 	if (cells && row_matches(a, out->expected, cells, ncols, &out->col))
 		out->verdict = MARK_RIGHT;
 	else if (cells && out->tie && row_matches(a, out->other, cells, ncols, NULL))

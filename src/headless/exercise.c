@@ -170,6 +170,9 @@ static bool mark_rows(ExerciseMarker *m, Answer *answers, Tally *tally)
 			       mk.tie ? mk.other[mk.col].text : "");
 			if (mk.tie)
 				fputs(")", stdout);
+			if (mk.carried)
+				printf(" (from your %s %s: %s)", k_name, tally->labels[k - 1],
+				       mk.other[mk.col].text);
 			if (mk.not_four_bits)
 				fputs(" (an outcode is four bits, TBRL)", stdout);
 			fputs("\n", stdout);
