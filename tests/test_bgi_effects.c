@@ -166,7 +166,9 @@ START_TEST(test_every_driver_and_mode)
 {
 	Run r;
 	run("drivers", &(RunOpts){0}, &r);
-	ck_assert_int_eq(r.status, 0);
+	/* drivers.c's main is void, so its exit status is undefined (as
+	 * cglab-graphics(3) says; it is not 0 in the sanitizer build): that
+	 * it ran to its end is its whole output and its picture. */
 	const char *got = r.out;
 	for (size_t i = 0; i < sizeof borland_modes / sizeof borland_modes[0]; i++) {
 		char want[160];
