@@ -125,7 +125,7 @@ void exmode_ask(ExerciseMode *e, int64_t j, const StepQuestion *q)
 	e->hint[0] = 0;
 	StepAnswer *a = j >= 0 && j < e->cap ? &e->answers[j] : NULL;
 	if (a && a->mark == ANSWER_OPEN) /* texts typed to another question */
-		*a = (StepAnswer){ANSWER_OPEN};
+		*a = (StepAnswer){.mark = ANSWER_OPEN};
 }
 
 const QuestionCell *exmode_cell(const ExerciseMode *e, int64_t j, const StepQuestion *q)
