@@ -121,10 +121,13 @@ for target in script events ppm raster graphics check compilemsg; do
 		exit 1
 	fi
 	# A run writes in its working directory only its log (the replays write in
-	# a directory of their own, fuzz_replay.h): anything else is a bug.
+	# a directory of their own, fuzz_replay.h) and what libFuzzer itself keeps
+	# of an input slower than 10 s (slow-unit-SHA1, not a failure): anything
+	# else is a bug.
 	left=
 	for f in fuzz-build/* fuzz-build/.[!.]*; do
 		name=${f#fuzz-build/}
+		case $name in slow-unit-*) continue ;; esac
 		if [ -e "$f" ] && [ "$name" != "fuzz_$target.log" ] &&
 			! printf '%s\n' "$before" | grep -qxF "$name"; then
 			left="$left $name"
