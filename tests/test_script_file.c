@@ -149,26 +149,40 @@ START_TEST(regular_file)
 END_TEST
 
 /*
+ * A pipe fed by a child with about 300 KiB of clicks (more than a block of
+ * 64 KiB): *text is what the child writes (free it), *pid the child, and
+ * the pipe's read end is returned.
+ */
+static int pipe_of_clicks(char **text, pid_t *pid)
+{
+	size_t cap = 300 * 1024, len = 0;
+	*text = malloc(cap);
+	ck_assert_ptr_nonnull(*text);
+	for (int i = 0; len + 64 < cap; i++)
+		len += (size_t)snprintf(*text + len, cap - len, "click 1 %d %d\n", i, -i);
+	int fds[2];
+	ck_assert_int_eq(pipe(fds), 0);
+	*pid = fork();
+	if (*pid == 0) {
+		close(fds[0]);
+		_exit(write(fds[1], *text, len) == (ssize_t)len ? 0 : 1);
+	}
+	close(fds[1]);
+	return fds[0];
+}
+
+/*
  * A pipe fed by a child with more than a block (64 KiB) of lines, read as
  * /dev/fd/N (as a process substitution is): both passes give its steps and
  * no file is left in TMPDIR, even while the copy is open.
  */
 START_TEST(pipe_copied_without_a_name)
 {
-	size_t cap = 300 * 1024, len = 0;
-	char *text = malloc(cap);
-	for (int i = 0; len + 64 < cap; i++)
-		len += (size_t)snprintf(text + len, cap - len, "click 1 %d %d\n", i, -i);
-	int fds[2];
-	ck_assert_int_eq(pipe(fds), 0);
-	pid_t pid = fork();
-	if (pid == 0) {
-		close(fds[0]);
-		_exit(write(fds[1], text, len) == (ssize_t)len ? 0 : 1);
-	}
-	close(fds[1]);
+	char *text;
+	pid_t pid;
+	int in = pipe_of_clicks(&text, &pid);
 	char path[64];
-	snprintf(path, sizeof path, "/dev/fd/%d", fds[0]);
+	snprintf(path, sizeof path, "/dev/fd/%d", in);
 	ScriptFile sf;
 	char err[512];
 	ck_assert_int_eq(script_file_open(&sf, path, NULL, NULL, err, sizeof err), SCRIPT_OK);
@@ -178,7 +192,7 @@ START_TEST(pipe_copied_without_a_name)
 	same_steps(text, &got);
 	script_free(&got);
 	script_file_close(&sf);
-	close(fds[0]);
+	close(in);
 	int status;
 	waitpid(pid, &status, 0);
 	ck_assert(WIFEXITED(status) && WEXITSTATUS(status) == 0);
@@ -193,29 +207,20 @@ END_TEST
  */
 START_TEST(copy_write_error_reason)
 {
-	size_t cap = 300 * 1024, len = 0;
-	char *text = malloc(cap);
-	for (int i = 0; len + 64 < cap; i++)
-		len += (size_t)snprintf(text + len, cap - len, "click 1 %d %d\n", i, -i);
-	int fds[2];
-	ck_assert_int_eq(pipe(fds), 0);
-	pid_t pid = fork();
-	if (pid == 0) {
-		close(fds[0]);
-		_exit(write(fds[1], text, len) == (ssize_t)len ? 0 : 1);
-	}
-	close(fds[1]);
+	char *text;
+	pid_t pid;
+	int in = pipe_of_clicks(&text, &pid);
 	signal(SIGXFSZ, SIG_IGN);
 	struct rlimit fsize = {64 << 10, 64 << 10};
 	ck_assert_int_eq(setrlimit(RLIMIT_FSIZE, &fsize), 0);
 	char path[64], want[128];
-	snprintf(path, sizeof path, "/dev/fd/%d", fds[0]);
+	snprintf(path, sizeof path, "/dev/fd/%d", in);
 	snprintf(want, sizeof want, "%s: cannot keep a copy of the script: %s", path, strerror(EFBIG));
 	ScriptFile sf;
 	char err[512];
 	ck_assert_int_eq(script_file_open(&sf, path, NULL, NULL, err, sizeof err), SCRIPT_ERR_RUNTIME);
 	ck_assert_str_eq(err, want);
-	close(fds[0]);
+	close(in);
 	kill(pid, SIGKILL);
 	waitpid(pid, NULL, 0);
 	ck_assert_int_eq(entries(scratch), 0);
