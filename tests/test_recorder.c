@@ -38,13 +38,22 @@ static void session_start(Session *s, const char *lab)
 	append(s, lines);
 }
 
+/* As the window does (x11/loop.c): a Quit that quits or only asked leaves its own line out. */
 static void feed(Session *s, Event ev)
 {
 	char lines[1024];
 	size_t own;
 	recorder_event(&s->rec, s->app, &ev, lines, sizeof lines, &own);
-	append(s, lines);
 	app_event(s->app, &ev);
+	if (app_quit_requested(s->app) || app_quit_asked(s->app))
+		lines[own] = 0;
+	append(s, lines);
+}
+
+/* The window manager's close, which the window gives the shell unrecorded. */
+static void wm_close(Session *s)
+{
+	app_close(s->app);
 }
 
 static void session_finish(Session *s)
@@ -139,6 +148,67 @@ START_TEST(recorded_session_replays)
 }
 END_TEST
 
+/*
+ * The session lived and its recording replayed draw the same window, the
+ * help overlay with them, at the end.
+ */
+static void replays_as_lived(Session *s, const char *lab)
+{
+	session_finish(s);
+	Canvas lived, replayed;
+	ck_assert(canvas_new(&lived, LAB_W, LAB_H));
+	app_draw(s->app, &lived);
+	App *b = lab_run(lab, s->text, &replayed);
+	size_t n = (size_t)LAB_W * LAB_H, i = 0;
+	while (i < n && lived.pixels[i] == replayed.pixels[i])
+		i++;
+	ck_assert_msg(i == n, "the replay of\n%s\ndiffers from the window first at (%zu, %zu)",
+	              s->text, i % LAB_W, i / LAB_W);
+	canvas_free(&lived);
+	canvas_free(&replayed);
+	app_free(b);
+	app_free(s->app);
+}
+
+/*
+ * A close that asks and a Ctrl+Q that asks are left out of the recording,
+ * and the replay still draws what the window drew: over the help overlay
+ * (h, a close that asks, then a click, which closes the help in both and
+ * reaches no lab), and without it (a close, then a click that draws).
+ */
+START_TEST(unrecorded_close_replays)
+{
+	Session s;
+	session_start(&s, "lines");
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 100, .y = 140});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 100, .y = 140});
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 300, .y = 200});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 300, .y = 200});
+	feed(&s, (Event){.type = EV_KEY, .key = 'h'});
+	wm_close(&s);
+	ck_assert(app_quit_asked(s.app));
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 200, .y = 300});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 200, .y = 300});
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 400, .y = 100});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 400, .y = 100});
+	ck_assert(!app_quit_requested(s.app));
+	replays_as_lived(&s, "lines");
+
+	session_start(&s, "lines");
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 100, .y = 140});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 100, .y = 140});
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 250, .y = 60});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 250, .y = 60});
+	feed(&s, (Event){.type = EV_KEY, .key = 'q', .mods = MOD_CTRL});
+	ck_assert(app_quit_asked(s.app));
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 300, .y = 200});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 300, .y = 200});
+	wm_close(&s);
+	feed(&s, (Event){.type = EV_KEY, .key = 'h'});
+	replays_as_lived(&s, "lines");
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("recorder");
@@ -146,6 +216,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, motions_kept_and_dropped);
 	tcase_add_test(t, keys_and_menus);
 	tcase_add_test(t, recorded_session_replays);
+	tcase_add_test(t, unrecorded_close_replays);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -179,19 +179,25 @@ START_TEST(close_asks_with_unsaved_work)
 	ck_assert(app_quit_requested(a));
 	app_free(a);
 	canvas_free(&c);
+	/* Over the help: the help stays, drawn as before, the question below it. */
 	a = run("lines", "click 1 10 10\nclick 1 50 50\nkey h", &c);
 	app_close(a);
 	ck_assert(!app_quit_requested(a));
+	app_status(a, st, sizeof st);
+	ck_assert_str_eq(st, "Work in 1 lab not saved: closing again quits, other input closes the help");
 	Canvas asked;
 	ck_assert(canvas_new(&asked, W, H));
 	app_draw(a, &asked);
-	app_free(a);
-	canvas_free(&c);
-	a = run("lines", "click 1 10 10\nclick 1 50 50", &c);
+	size_t above = (size_t)W * (H - THEME_STATUS_H) * 4;
+	ck_assert_msg(memcmp(asked.pixels, c.pixels, above) == 0,
+	              "a close over the help overlay changes more than the status line");
+	ck_assert_msg(memcmp(asked.pixels, c.pixels, (size_t)W * H * 4) != 0,
+	              "a close over the help overlay does not ask in the status line");
+	app_event(a, &(Event){.type = EV_KEY, .key = 'q', .mods = MOD_CTRL}); /* closes the help */
+	ck_assert(!app_quit_requested(a));
 	app_close(a);
-	app_draw(a, &c);
-	ck_assert_msg(memcmp(asked.pixels, c.pixels, (size_t)W * H * 4) == 0,
-	              "a close over the help overlay is not the question alone");
+	app_close(a);
+	ck_assert(app_quit_requested(a));
 	app_free(a);
 	canvas_free(&c);
 	canvas_free(&asked);

@@ -601,10 +601,10 @@ static int unsaved_labs(const App *a)
 
 /*
  * Quit: at once without unsaved work, else only when asked twice in a row.
- * The question names how to confirm (again: "Ctrl+Q again", "closing
- * again"); any Quit confirms it, however it was asked.
+ * The question says what each answer does (answers: "Ctrl+Q again quits,
+ * ..."); any Quit confirms it, however it was asked.
  */
-static void quit(App *a, const char *again)
+static void quit(App *a, const char *answers)
 {
 	int labs = unsaved_labs(a);
 	if (labs == 0 || a->quit_armed) {
@@ -612,9 +612,8 @@ static void quit(App *a, const char *again)
 		return;
 	}
 	a->quit_asked = true;
-	snprintf(a->notice, sizeof a->notice,
-	         "Work in %d lab%s not saved: %s quits, Ctrl+P prints, other keys go on", labs,
-	         labs == 1 ? "" : "s", again);
+	snprintf(a->notice, sizeof a->notice, "Work in %d lab%s not saved: %s", labs,
+	         labs == 1 ? "" : "s", answers);
 }
 
 Trace *app_trace(App *a)
@@ -784,7 +783,7 @@ static void perform(App *a, Action act)
 		a->help_page = 0;
 		break;
 	case ACT_QUIT:
-		quit(a, "Ctrl+Q again");
+		quit(a, "Ctrl+Q again quits, Ctrl+P prints, other keys go on");
 		break;
 	case ACT_ZOOM:
 		stepping_toggle_zoom(&a->steps, a->pointer_x, a->pointer_y);
@@ -879,12 +878,18 @@ static void answer_quit_question(App *a)
 	a->quit_asked = false;
 }
 
+/*
+ * The close changes nothing but the status line, so that a recording,
+ * which leaves it out, replays to what the window shows: over the help
+ * overlay the question is asked below it and the help stays (the input
+ * after it closes the help, as it would without the close).
+ */
 void app_close(App *a)
 {
 	answer_quit_question(a);
 	a->notice[0] = 0;
-	a->help = false; /* the question is read in the status line */
-	quit(a, "closing again");
+	quit(a, a->help ? "closing again quits, other input closes the help"
+	                : "closing again quits, Ctrl+P prints, other keys go on");
 	a->dirty = true;
 	build_menu(a);
 }

@@ -110,7 +110,10 @@ bool app_animating(const App *a);
  * app_close is the window manager's close (WM_DELETE_WINDOW): a Quit, by
  * the same rule as Ctrl+Q -- at once without unsaved work, else it asks in
  * the status line, and a second close (or any Quit) as the next input
- * quits.  It is no input event: a recording leaves it out.
+ * quits.  It is no input event and changes nothing but the status line
+ * (over the help overlay the help stays, the question below it, and only a
+ * second close quits: a key there closes the help as it always does), so
+ * a recording leaves it out and still replays to the same picture.
  */
 void app_close(App *a);
 bool app_quit_requested(const App *a);
