@@ -10,6 +10,7 @@
 
 #include "labutil.h"
 #include "cglab/imm.h"
+#include "cglab/textlog.h"
 #include "app/shellkeys.h"
 #include "ui/keys.h"
 #include "ui/theme.h"
@@ -204,6 +205,65 @@ START_TEST(close_asks_with_unsaved_work)
 	a = run("lines", "click 1 10 10\nclick 1 50 50\nkey Delete", &c);
 	app_close(a); /* cleared: nothing to lose */
 	ck_assert(app_quit_requested(a));
+	app_free(a);
+	canvas_free(&c);
+}
+END_TEST
+
+/*
+ * The status line at 640x480 as drawn (its text log) holds the whole text
+ * of app_status, on one line inside the window, without "...".
+ */
+static void status_shows_whole(App *a, const char *what)
+{
+	enum { SW = 640, SH = 480 };
+	Canvas c;
+	ck_assert(canvas_new(&c, SW, SH));
+	TextLog log = {0};
+	textlog_start(&log, &c);
+	app_draw(a, &c);
+	char st[300];
+	app_status(a, st, sizeof st);
+	bool whole = false;
+	for (size_t i = 0; i < log.n; i++) {
+		const TextBox *b = &log.boxes[i];
+		if (b->kind == TEXT_INK && b->box.y0 >= SH - THEME_STATUS_H && !strcmp(b->text, st))
+			whole = !b->clipped && b->box.x0 >= 0 && b->box.x1 <= SW;
+	}
+	ck_assert_msg(whole, "%s: the status line at %dx%d does not show the whole \"%s\"", what, SW,
+	              SH, st);
+	textlog_free(&log);
+	canvas_free(&c);
+}
+
+/*
+ * The quit questions, the longest status texts, fit the narrowest window
+ * of the layout tests: Ctrl+Q's and the close's with work in two labs (a
+ * plural; one digit, as any count of labs up to the eight has), and the
+ * close's over the help overlay.
+ */
+START_TEST(quit_questions_fit_640)
+{
+	static const char work[] = "click 1 10 10\nclick 1 50 50\nkey F4\nclick 1 300 200\nclick 1 340 200\n";
+	char script[256];
+	Canvas c;
+	snprintf(script, sizeof script, "%skey ctrl+q", work);
+	App *a = lab_run_size("lines", script, 640, 480, &c);
+	ck_assert(app_quit_asked(a));
+	status_shows_whole(a, "Ctrl+Q");
+	app_free(a);
+	canvas_free(&c);
+	a = lab_run_size("lines", work, 640, 480, &c);
+	app_close(a);
+	ck_assert(app_quit_asked(a));
+	status_shows_whole(a, "the close");
+	app_free(a);
+	canvas_free(&c);
+	snprintf(script, sizeof script, "%skey h", work);
+	a = lab_run_size("lines", script, 640, 480, &c);
+	app_close(a);
+	ck_assert(app_quit_asked(a));
+	status_shows_whole(a, "the close over the help");
 	app_free(a);
 	canvas_free(&c);
 }
@@ -523,6 +583,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, clear_and_quit);
 	tcase_add_test(t, quit_asks_with_unsaved_work);
 	tcase_add_test(t, close_asks_with_unsaved_work);
+	tcase_add_test(t, quit_questions_fit_640);
 	tcase_add_test(t, fresh_lab_quits_at_once);
 	tcase_add_test(t, home_escape_never_quits);
 	tcase_add_test(t, extreme_sizes_and_coordinates);
