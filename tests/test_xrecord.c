@@ -214,15 +214,6 @@ static long wait_for_picture(Run *r, const Canvas *want, int ms, Canvas *got)
 	}
 }
 
-/* The window gone before the second close reached it: nothing left to close. */
-static int ignore_bad_window(Display *dpy, XErrorEvent *e)
-{
-	(void)dpy;
-	if (e->error_code != BadWindow)
-		abort();
-	return 0;
-}
-
 /*
  * Ends the session (with Ctrl+Q, or as a window manager closes it, with
  * WM_DELETE_WINDOW: no input event at all), expects status 0, and renders
@@ -236,17 +227,7 @@ static void quit_and_replay(Run *r, const char *lab, bool ctrl_q, Canvas *c)
 		fake_key(r->dpy, XK_q, true);
 		XSync(r->dpy, False);
 	} else {
-		XEvent ev = {0};
-		ev.xclient.type = ClientMessage;
-		ev.xclient.window = r->win;
-		ev.xclient.message_type = XInternAtom(r->dpy, "WM_PROTOCOLS", False);
-		ev.xclient.format = 32;
-		ev.xclient.data.l[0] = (long)XInternAtom(r->dpy, "WM_DELETE_WINDOW", False);
-		int (*old)(Display *, XErrorEvent *) = XSetErrorHandler(ignore_bad_window);
-		XSendEvent(r->dpy, r->win, False, NoEventMask, &ev);
-		XSendEvent(r->dpy, r->win, False, NoEventMask, &ev);
-		XSync(r->dpy, False);
-		XSetErrorHandler(old);
+		xd_send_delete_twice(r->dpy, r->win);
 	}
 	ck_assert_int_eq(xd_wait_exit(r->pid, 10000), 0);
 	XCloseDisplay(r->dpy);

@@ -215,7 +215,8 @@ void xd_keep_stop(Xvfb *server, Display *keeper)
 	xvfb_stop(server);
 }
 
-void xd_send_delete(Display *dpy, Window win)
+/* Queues one WM_DELETE_WINDOW for win (sent at the next flush). */
+static void queue_delete(Display *dpy, Window win)
 {
 	XEvent ev = {0};
 	ev.xclient.type = ClientMessage;
@@ -225,7 +226,33 @@ void xd_send_delete(Display *dpy, Window win)
 	ev.xclient.data.l[0] = (long)XInternAtom(dpy, "WM_DELETE_WINDOW", False);
 	ev.xclient.data.l[1] = CurrentTime;
 	XSendEvent(dpy, win, False, NoEventMask, &ev);
+}
+
+void xd_send_delete(Display *dpy, Window win)
+{
+	queue_delete(dpy, win);
 	XSync(dpy, False);
+}
+
+/* The window gone before the second close reached it: that close had nothing left to do. */
+static int ignore_bad_window(Display *dpy, XErrorEvent *e)
+{
+	(void)dpy;
+	if (e->error_code != BadWindow) {
+		fprintf(stderr, "X error %d (request %d) closing cglab's window\n", e->error_code,
+		        e->request_code);
+		abort();
+	}
+	return 0;
+}
+
+void xd_send_delete_twice(Display *dpy, Window win)
+{
+	int (*old)(Display *, XErrorEvent *) = XSetErrorHandler(ignore_bad_window);
+	queue_delete(dpy, win);
+	queue_delete(dpy, win);
+	XSync(dpy, False);
+	XSetErrorHandler(old);
 }
 
 void xd_assert_host_and_pid(Display *dpy, Window win, pid_t pid)

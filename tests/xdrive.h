@@ -90,6 +90,14 @@ void xd_run_stop(XdRun *r);
 void xd_send_delete(Display *dpy, Window win);
 
 /*
+ * xd_send_delete_twice closes win twice in a row, as a user answering
+ * cglab's question about unsaved work by closing again; without unsaved
+ * work the first close quits and the second finds no window (its BadWindow
+ * is ignored; any other X error aborts).
+ */
+void xd_send_delete_twice(Display *dpy, Window win);
+
+/*
  * xd_assert_host_and_pid asserts what a window tells the session of its
  * process (ICCCM and EWMH): WM_CLIENT_MACHINE is this host's name and
  * _NET_WM_PID one 32-bit CARDINAL, pid.

@@ -155,45 +155,9 @@ void run_expect_exit(int status, int want, const char *how)
 	              WEXITSTATUS(status) == 99 ? " (99: valgrind found a memory error)" : "");
 }
 
-/* Queues one WM_DELETE_WINDOW for r's window (sent at the next flush). */
-static void queue_delete(Run *r)
-{
-	XEvent ev = {0};
-	ev.xclient.type = ClientMessage;
-	ev.xclient.window = r->win;
-	ev.xclient.message_type = XInternAtom(r->dpy, "WM_PROTOCOLS", False);
-	ev.xclient.format = 32;
-	ev.xclient.data.l[0] = (long)XInternAtom(r->dpy, "WM_DELETE_WINDOW", False);
-	ev.xclient.data.l[1] = CurrentTime;
-	XSendEvent(r->dpy, r->win, False, NoEventMask, &ev);
-}
+void run_send_delete(Run *r) { xd_send_delete(r->dpy, r->win); }
 
-void run_send_delete(Run *r)
-{
-	queue_delete(r);
-	XSync(r->dpy, False);
-}
-
-/* The window gone before the second close reached it: that close had nothing left to do. */
-static int ignore_bad_window(Display *dpy, XErrorEvent *e)
-{
-	(void)dpy;
-	if (e->error_code != BadWindow) {
-		fprintf(stderr, "X error %d (request %d) closing cglab's window\n", e->error_code,
-		        e->request_code);
-		abort();
-	}
-	return 0;
-}
-
-void run_send_delete_twice(Run *r)
-{
-	int (*old)(Display *, XErrorEvent *) = XSetErrorHandler(ignore_bad_window);
-	queue_delete(r);
-	queue_delete(r);
-	XSync(r->dpy, False);
-	XSetErrorHandler(old);
-}
+void run_send_delete_twice(Run *r) { xd_send_delete_twice(r->dpy, r->win); }
 
 void run_release(Run *r)
 {
