@@ -246,8 +246,11 @@ typedef struct {
 	const char *says;
 } RecordText;
 
-/* expect_record reads the record and asserts each of want's n texts is in it or not, as kept says. */
-static void expect_record(const RecordText *want, size_t n)
+/*
+ * expect_record reads the record and asserts each of want's texts (up to
+ * the first NULL text) is in it or not, as kept says.
+ */
+static void expect_record(const RecordText *want)
 {
 	char record[300], rec[65536];
 	snprintf(record, sizeof record, "%s/rec.txt", dir);
@@ -256,22 +259,31 @@ static void expect_record(const RecordText *want, size_t n)
 	size_t len = fread(rec, 1, sizeof rec - 1, f);
 	rec[len] = 0;
 	fclose(f);
-	for (size_t i = 0; i < n; i++)
-		ck_assert_msg((strstr(rec, want[i].text) != NULL) == want[i].kept, "%s:\n%s",
-		              want[i].says, rec);
+	for (; want->text; want++)
+		ck_assert_msg((strstr(rec, want->text) != NULL) == want->kept, "%s:\n%s", want->says,
+		              rec);
 }
 
+/* A session recorded and replayed: what is injected where, how it ends, what its record holds. */
+typedef struct {
+	const char *lab;
+	const char *script;
+	bool ctrl_q;        /* ended by Ctrl+Q (twice), else by two window manager closes */
+	RecordText want[5]; /* up to a NULL text */
+} RecordCase;
+
 /*
- * Records script in lab, checks the window against the headless render of
- * the script, then the replayed record against the window.
+ * Records rc's script in its lab, checks the window against the headless
+ * render of the script, then the replayed record against the window, then
+ * the record's texts.
  */
-static void record_and_compare(const char *lab, const char *script, bool ctrl_q)
+static void record_and_compare(const RecordCase *rc)
 {
 	make_dir();
 	Run r = {0};
-	run_start(&r, lab);
-	inject(&r, lab, script);
-	App *a = replay(lab, script, (size_t)-1);
+	run_start(&r, rc->lab);
+	inject(&r, rc->lab, rc->script);
+	App *a = replay(rc->lab, rc->script, (size_t)-1);
 	int w, h;
 	app_size(a, &w, &h);
 	Canvas want, got, replayed;
@@ -279,48 +291,50 @@ static void record_and_compare(const char *lab, const char *script, bool ctrl_q)
 	app_draw(a, &want);
 	ck_assert_msg(wait_for_picture(&r, &want, 10000, &got) == 0,
 	              "the window differs from the render of the injected script");
-	quit_and_replay(&r, lab, ctrl_q, &replayed);
+	quit_and_replay(&r, rc->lab, rc->ctrl_q, &replayed);
 	ck_assert_msg(xd_differences(&got, &replayed) == 0,
 	              "the replayed record differs from the window");
 	canvas_free(&want);
 	canvas_free(&got);
 	canvas_free(&replayed);
 	app_free(a);
+	expect_record(rc->want);
+	remove_dir();
 }
 
 /* Clicks, a rubber band to the last pointer position, a key and a menu choice replay exactly. */
+static const RecordCase lines_case = {
+	"lines",
+	"motion 100 100\nclick 1 100 100\nmotion 200 150\nmotion 300 200\nclick 1 300 200\n"
+	"key d\nmenu Dashed\nclick 1 120 300\nmotion 250 330\nmotion 400 350\n",
+	false,
+	{{"menu Dashed\n", true, "no menu line in"},
+	 {"motion 250 330", false, "a plain motion was kept"},
+	 {"motion 400 350\n", true, "the last motion was lost"}},
+};
+
 START_TEST(record_replays_lines)
 {
-	record_and_compare("lines", "motion 100 100\nclick 1 100 100\nmotion 200 150\n"
-	                            "motion 300 200\nclick 1 300 200\nkey d\nmenu Dashed\n"
-	                            "click 1 120 300\nmotion 250 330\nmotion 400 350\n",
-	                   false);
-	static const RecordText want[] = {
-		{"menu Dashed\n", true, "no menu line in"},
-		{"motion 250 330", false, "a plain motion was kept"},
-		{"motion 400 350\n", true, "the last motion was lost"},
-	};
-	expect_record(want, sizeof want / sizeof want[0]);
-	remove_dir();
+	record_and_compare(&lines_case);
 }
 END_TEST
 
 /* A drag (press, motions, release) and a window resize replay exactly. */
+static const RecordCase drag_and_resize_case = {
+	"curves",
+	"click 1 100 300\nclick 1 200 100\nclick 1 400 120\nclick 1 500 320\npress 1 200 100\n"
+	"motion 220 140\nmotion 260 200\nrelease 1 260 200\nresize 560 400\nclick 1 520 380\n"
+	"motion 30 30\n",
+	true,
+	{{"motion 220 140\n", true, "a drag's motion was lost"},
+	 {"resize 560 400\n", true, "the resize was lost"},
+	 {"key ctrl+q", false, "the quit was recorded"},
+	 {"motion 30 30\n", true, "the last motion was lost"}},
+};
+
 START_TEST(record_replays_drag_and_resize)
 {
-	record_and_compare("curves", "click 1 100 300\nclick 1 200 100\nclick 1 400 120\n"
-	                             "click 1 500 320\npress 1 200 100\nmotion 220 140\n"
-	                             "motion 260 200\nrelease 1 260 200\nresize 560 400\n"
-	                             "click 1 520 380\nmotion 30 30\n",
-	                   true);
-	static const RecordText want[] = {
-		{"motion 220 140\n", true, "a drag's motion was lost"},
-		{"resize 560 400\n", true, "the resize was lost"},
-		{"key ctrl+q", false, "the quit was recorded"},
-		{"motion 30 30\n", true, "the last motion was lost"},
-	};
-	expect_record(want, sizeof want / sizeof want[0]);
-	remove_dir();
+	record_and_compare(&drag_and_resize_case);
 }
 END_TEST
 
@@ -361,8 +375,9 @@ START_TEST(record_replays_animation)
 	static const RecordText want[] = {
 		{"\ntick ", true, "no tick was recorded"},
 		{"key space\n", true, "no pause was recorded"},
+		{NULL, false, NULL},
 	};
-	expect_record(want, sizeof want / sizeof want[0]);
+	expect_record(want);
 	canvas_free(&got);
 	canvas_free(&prev);
 	canvas_free(&replayed);
