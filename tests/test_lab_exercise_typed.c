@@ -327,6 +327,43 @@ START_TEST(question_changed_half_answered)
 }
 END_TEST
 
+/*
+ * Half of the new endpoint typed, "(0, 6", when the window is retyped as
+ * in question_changed_half_answered: the re-asked code0 starts with
+ * nothing typed, and "0001" then is code0's whole answer (with the
+ * half answer kept it would read "(0, 60001").
+ */
+START_TEST(question_changed_half_typed)
+{
+	char script[8192];
+	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
+	lines(script, sizeof script, "key e\n");
+	type(script, sizeof script, "0001\n1000\nclip\nleft");
+	type(script, sizeof script, "(0, 6");
+	script[strlen(script) - strlen("key Return\n")] = 0; /* typed, not marked */
+	Canvas c;
+	App *a = lab_run("clipping", script, &c);
+	ck_assert(panel_has(&c, "> (0, 6_", THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	lines(script, sizeof script, "menu Type window\n");
+	type(script, sizeof script, "10 10 100 100");
+	a = lab_run("clipping", script, &c);
+	ck_assert(panel_has(&c, "Exercise, step 1 of 3: code0, p0's outcode (four bits, TBRL)?",
+	                    THEME_ACCENT));
+	ck_assert(panel_has(&c, "> _", THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "0001");
+	a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 5 of 5 right, 0 after a hint");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
 /* Types text into the exercise's panel as keys, then marks it (Return). */
 static bool answer(ExerciseMode *e, int64_t j, const StepQuestion *q, const char *text)
 {
@@ -525,6 +562,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, koch_segments_and_length);
 	tcase_add_test(t, typed_keys_are_the_answers);
 	tcase_add_test(t, question_changed_half_answered);
+	tcase_add_test(t, question_changed_half_typed);
 	tcase_add_test(t, question_shrinks_half_answered);
 	tcase_add_test(t, cyrus_beck_t0_t1);
 	tcase_add_test(t, sutherland_hodgman_output_list);

@@ -123,6 +123,8 @@ void exmode_ask(ExerciseMode *e, int64_t j, const StepQuestion *q)
 	e->cell = 0;
 	e->hinted = e->step_hinted = e->step_wrong = false;
 	e->hint[0] = 0;
+	e->typing = false; /* half an answer to the old question is no answer to the new */
+	e->typed[0] = 0;
 	StepAnswer *a = j >= 0 && j < e->cap ? &e->answers[j] : NULL;
 	if (a && a->mark == ANSWER_OPEN) /* texts typed to another question */
 		*a = (StepAnswer){.mark = ANSWER_OPEN};

@@ -95,8 +95,8 @@ void exmode_give(ExerciseMode *e, int64_t j);
  * exmode_ask tells e that step j asks q now (its typed cells' texts filled
  * in from the run's tables).  The same step asking the same question
  * (question_same) goes on where it is; any other question starts at its
- * first cell, its hints and the step's record of texts dropped (cells
- * marked before stay in the score: they were asked).  The stepper calls it
+ * first cell, its hints, the text typed so far and the step's record of
+ * texts dropped (cells marked before stay in the score: they were asked).  The stepper calls it
  * wherever it poses a question; the calls below make it too.
  */
 void exmode_ask(ExerciseMode *e, int64_t j, const StepQuestion *q);
