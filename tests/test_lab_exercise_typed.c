@@ -364,6 +364,14 @@ START_TEST(question_changed_half_typed)
 }
 END_TEST
 
+/* A table of one column, "k", its rows numbered. */
+static bool one_row(Trace *t, int64_t k, TraceCell *cells)
+{
+	(void)t;
+	snprintf(cells[0].text, sizeof cells[0].text, "%lld", (long long)k);
+	return true;
+}
+
 /* Types text into the exercise's panel as keys, then marks it (Return). */
 static bool answer(ExerciseMode *e, int64_t j, const StepQuestion *q, const char *text)
 {
@@ -409,6 +417,45 @@ START_TEST(question_shrinks_half_answered)
 	char score[96];
 	exmode_score(&e, score, sizeof score);
 	ck_assert_str_eq(score, "7 of 7 right, 0 after a hint");
+	exmode_stop(&e);
+}
+END_TEST
+
+/*
+ * Three cells of 200 characters each are longer together than the record
+ * of texts: it holds what fits and ends in "...", and the mark follows it
+ * whole in the column.
+ */
+START_TEST(record_of_long_texts_cut_visibly)
+{
+	ExerciseMode e = {0};
+	ck_assert(exmode_start(&e, "a run", 1));
+	StepQuestion q = {0};
+	char text[201];
+	memset(text, 'x', 200);
+	text[200] = 0;
+	for (int i = 0; i < 3; i++)
+		snprintf(question_cell(&q, 0, 0, -1, 0, NULL, "cell %d", i)->text, QUESTION_TEXT_MAX,
+		         "%s", text);
+	exmode_ask(&e, 0, &q);
+	ck_assert(!answer(&e, 0, &q, text));
+	ck_assert(!answer(&e, 0, &q, text));
+	ck_assert(answer(&e, 0, &q, text));
+	const char *rec = e.answers[0].text;
+	ck_assert_uint_eq(strlen(rec), EXERCISE_ANSWER_MAX - 1);
+	ck_assert_str_eq(rec + strlen(rec) - 3, "...");
+	ck_assert(!strncmp(rec, text, 200) && !strncmp(rec + 200, " | ", 3));
+	/* The column: the record, then its mark. */
+	static const char *const headers[] = {"k"};
+	static const TraceOps numbered = {1, headers, one_row, NULL};
+	Trace *t = exmode_table(&e, trace_new(&numbered, NULL, 1));
+	ck_assert_ptr_nonnull(t);
+	TraceCell cells[TRACE_MAX_COLS];
+	ck_assert(trace_row(t, 0, cells));
+	char want[TRACE_CELL_MAX];
+	snprintf(want, sizeof want, "%s right", rec);
+	ck_assert_str_eq(cells[1].text, want);
+	trace_free(t);
 	exmode_stop(&e);
 }
 END_TEST
@@ -484,6 +531,45 @@ START_TEST(sutherland_hodgman_output_list)
 	yours_is(a, 1, "20 0 40 0 80 40 20 40 right");
 	canvas_free(&c);
 	app_free(a);
+}
+END_TEST
+
+/*
+ * A long output list reaches the column and the export whole: 24 vertices
+ * zigzagging inside the window 0 0 .. 400 400, v_i = (110 + 10 i, 300 or
+ * 200), are all inside the bottom edge, so its output is the same list,
+ * v0 first (s = v23 before it: in-in emits p).  Typed as the table writes
+ * it, it is 263 characters; the column held 191 before.
+ */
+START_TEST(sutherland_hodgman_long_list_exported)
+{
+	char polygon[256] = "", list[512] = "";
+	for (int i = 0; i < 24; i++) {
+		int x = 110 + 10 * i, y = i % 2 ? 200 : 300;
+		snprintf(polygon + strlen(polygon), sizeof polygon - strlen(polygon), "%s%d %d",
+		         i ? " " : "", x, y);
+		snprintf(list + strlen(list), sizeof list - strlen(list), "%s(%d, %d)", i ? " " : "", x, y);
+	}
+	ck_assert_uint_eq(strlen(list), 263);
+	char script[16384];
+	clipping_line(script, sizeof script, "0 0 400 400", "-20 40 60 120");
+	lines(script, sizeof script, "key G\n");
+	type(script, sizeof script, polygon);
+	lines(script, sizeof script, "key e\n");
+	type(script, sizeof script, list);
+	Canvas c;
+	App *a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 1 of 1 right, 0 after a hint");
+	char want[600];
+	snprintf(want, sizeof want, "%s right", list);
+	yours_is(a, 0, want);
+	canvas_free(&c);
+	app_free(a);
+
+	static char csv[1 << 16];
+	lab_table_csv("clipping", script, csv, sizeof csv);
+	snprintf(want, sizeof want, ",\"%s right\"\n", list);
+	ck_assert_msg(strstr(csv, want) != NULL, "%s lacks %s", csv, want);
 }
 END_TEST
 
@@ -564,8 +650,10 @@ Suite *make_suite(void)
 	tcase_add_test(t, question_changed_half_answered);
 	tcase_add_test(t, question_changed_half_typed);
 	tcase_add_test(t, question_shrinks_half_answered);
+	tcase_add_test(t, record_of_long_texts_cut_visibly);
 	tcase_add_test(t, cyrus_beck_t0_t1);
 	tcase_add_test(t, sutherland_hodgman_output_list);
+	tcase_add_test(t, sutherland_hodgman_long_list_exported);
 	tcase_add_test(t, de_casteljau_levels);
 	tcase_add_test(t, scan_line_crossings_and_spans);
 	suite_add_tcase(s, t);

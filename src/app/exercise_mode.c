@@ -212,11 +212,13 @@ bool exmode_text_matches(const char *expected, const char *typed, bool outcode)
 	return exercise_cell_matches(&key, answer);
 }
 
-/* Appends typed to the step's record of texts, " | " between. */
+/* Appends typed to the step's record of texts, " | " between; a record cut ends in "...". */
 static void record_text(StepAnswer *a, const char *typed)
 {
-	size_t n = strlen(a->text);
-	snprintf(a->text + n, sizeof a->text - n, "%s%s", n ? " | " : "", typed[0] ? typed : "-");
+	size_t n = strlen(a->text), room = sizeof a->text - n;
+	int need = snprintf(a->text + n, room, "%s%s", n ? " | " : "", typed[0] ? typed : "-");
+	if (need < 0 || (size_t)need >= room)
+		memcpy(a->text + sizeof a->text - sizeof "...", "...", sizeof "...");
 }
 
 bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const char *notes)
@@ -359,6 +361,11 @@ typedef struct {
 	const ExerciseMode *e;
 	const char *headers[TRACE_MAX_COLS];
 } Answered;
+
+/* The longest mark after a record of texts fits the room the column leaves it. */
+_Static_assert(QUESTION_CELLS_MAX < 10 && sizeof " wrong (9 of 9 right)" <= EXERCISE_MARK_MAX &&
+               sizeof " right after a hint" <= EXERCISE_MARK_MAX,
+               "a step's mark fits after its record in a cell of the column");
 
 static bool answered_row(Trace *t, int64_t k, TraceCell *cells)
 {

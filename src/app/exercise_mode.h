@@ -31,7 +31,18 @@
 #include "cglab/trace.h"
 #include "ui/question.h"
 
-enum { EXERCISE_ANSWER_MAX = 192 };
+/*
+ * A step's answer is one cell of the table's column "yours"
+ * (TRACE_CELL_MAX bytes, NUL included): its record of texts, then its
+ * mark, at most EXERCISE_MARK_MAX bytes (" wrong (8 of 8 right)", " right
+ * after a hint").  EXERCISE_ANSWER_MAX, the record, is the rest, and a
+ * typed answer may be as long (EXERCISE_TYPED_MAX below), so one cell's
+ * answer reaches the column and its export whole.  Texts of several cells
+ * longer together end the record in "...".  A key's cell longer than that
+ * (a list of 40 vertices and more) is typed without its brackets and
+ * commas, a third shorter: they are only separators.
+ */
+enum { EXERCISE_MARK_MAX = 32, EXERCISE_ANSWER_MAX = TRACE_CELL_MAX - EXERCISE_MARK_MAX };
 
 typedef enum {
 	ANSWER_OPEN,       /* not answered yet */
@@ -54,10 +65,10 @@ typedef struct {
 /*
  * EXERCISE_TYPED_MAX bounds the text typed into the panel, for both of its
  * uses: a pixel question's value (p_k, after p) and a typed cell's answer,
- * which may be as long as a cell of the table (a Sutherland-Hodgman output
- * list, a scan line's spans), so it is a cell's size.
+ * which may be nearly as long as a cell of the table (a Sutherland-Hodgman
+ * output list, a scan line's spans): as long as the record of texts holds.
  */
-enum { EXERCISE_TYPED_MAX = TRACE_CELL_MAX, EXERCISE_SAID_MAX = 256 };
+enum { EXERCISE_TYPED_MAX = EXERCISE_ANSWER_MAX, EXERCISE_SAID_MAX = 256 };
 
 typedef struct {
 	bool on;
