@@ -767,6 +767,49 @@ START_TEST(bezier_slip_wrong_there_only)
 }
 END_TEST
 
+/*
+ * A level whose number cell is the wrong one names no level worked from
+ * the student's (the number has no second answer): Mark.carried is set
+ * only when the points are what is wrong.  Seed 3, t = 0.75, the slip at
+ * level 2 as in bezier_slip_wrong_there_only; level 3 wrong both ways.
+ */
+START_TEST(bezier_wrong_level_number_not_carried)
+{
+	ExerciseTask t;
+	exercise_generate(EXERCISE_BEZIER, 3, &t);
+	char cells[EXERCISE_MAX_CTRL][TRACE_CELL_MAX];
+	casteljau_by_hand(&t, 2, cells);
+	static const struct {
+		const char *level, *points;
+		size_t col;
+		bool carried;
+	} cases[] = {
+		{"4", "(12.3, 21.52) (18.36, 17.39) (14.91, 15.36)", 0, false},
+		{"4", "(12.46, 21.52) (18.36, 17.39) (14.91, 15.36)", 0, false},
+		{"3", "(12.3, 21.52) (18.36, 17.39) (14.91, 15.36)", 1, true},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		ExerciseMarker *m = exercise_marker_new(&t);
+		REQUIRE(m);
+		Mark mk;
+		for (int r = 0; r < 3; r++) {
+			char level[16];
+			snprintf(level, sizeof level, "%d", r);
+			const char *texts[2] = {level, cells[r]};
+			REQUIRE(exercise_mark(m, texts, &mk));
+		}
+		const char *row3[2] = {cases[i].level, cases[i].points};
+		REQUIRE(exercise_mark(m, row3, &mk));
+		ck_assert_int_eq(mk.verdict, MARK_WRONG);
+		ck_assert_msg(mk.col == cases[i].col && mk.carried == cases[i].carried,
+		              "level '%s' '%s': col %zu, carried %d", cases[i].level, cases[i].points,
+		              mk.col, mk.carried);
+		ck_assert_str_eq(mk.expected[0].text, "3");
+		exercise_marker_free(m);
+	}
+}
+END_TEST
+
 /* A Bezier level's points that are not that level's points are wrong, not read as a level. */
 START_TEST(bezier_points_shape)
 {
@@ -821,6 +864,7 @@ Suite *make_suite(void)
 	tcase_add_test(k, bezier_rounded_every_level_right);
 	tcase_add_test(k, bezier_slip_wrong_there_only);
 	tcase_add_test(k, bezier_points_shape);
+	tcase_add_test(k, bezier_wrong_level_number_not_carried);
 	suite_add_tcase(s, k);
 	return s;
 }

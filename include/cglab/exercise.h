@@ -149,8 +149,9 @@ typedef struct {
 	bool tie;                         /* the step is a tie ... */
 	TraceCell other[TRACE_MAX_COLS];  /* ... and this row is right too (bezier: carried) */
 	bool not_four_bits;               /* MARK_WRONG at an outcode not written as four bits */
-	bool carried;                     /* bezier: other is the level worked from the student's
-	                                     level before, and not the key's expected */
+	bool carried;                     /* bezier: MARK_WRONG at the points (col 1), and other
+	                                     is the level worked from the student's level before,
+	                                     not the key's expected: both are answers to name */
 } Mark;
 
 typedef struct ExerciseMarker ExerciseMarker;

@@ -323,9 +323,9 @@ static bool points_near(const char *answer, const PointF *want, size_t n)
 
 /*
  * Bezier row k: right when it is the key's (exercise_cell_matches) or,
- * after level 0, the level worked from the student's level k - 1; when
- * that worked level is not the key's, Mark.carried is set and other holds
- * it.  Then the walk's prev becomes the student's row k, or the key's
+ * after level 0, the level worked from the student's level k - 1; other
+ * holds that worked level, and Mark.carried is set when the row's points
+ * are wrong and the worked level is not the key's.  Then the walk's prev becomes the student's row k, or the key's
  * level k where the row is missing or not the level's number of points.
  */
 static void casteljau_mark(ExerciseMarker *m, const char *const *cells, Mark *out)
@@ -338,7 +338,6 @@ static void casteljau_mark(ExerciseMarker *m, const char *const *cells, Mark *ou
 	if (from_yours) {
 		cell_int(&out->other[0], (int64_t)r);
 		cell_points(&out->other[1], worked, count);
-		out->carried = strcmp(out->other[1].text, out->expected[1].text) != 0;
 	}
 	if (cells && exercise_cell_matches(&out->expected[0], cells[0]) &&
 	    (exercise_cell_matches(&out->expected[1], cells[1]) ||
@@ -346,6 +345,9 @@ static void casteljau_mark(ExerciseMarker *m, const char *const *cells, Mark *ou
 		out->verdict = MARK_RIGHT;
 	else if (cells)
 		out->col = exercise_cell_matches(&out->expected[0], cells[0]) ? 1 : 0;
+	/* Only the points have a second answer: a wrong level number has none to name. */
+	out->carried = from_yours && cells && out->verdict == MARK_WRONG && out->col == 1 &&
+	               strcmp(out->other[1].text, out->expected[1].text) != 0;
 	PointF yours[EXERCISE_MAX_CTRL];
 	if (cells && read_points(cells[1], yours, EXERCISE_MAX_CTRL) == (int)count)
 		memcpy(c->prev, yours, count * sizeof *yours);
