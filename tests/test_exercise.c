@@ -389,6 +389,37 @@ START_TEST(cells_match)
 }
 END_TEST
 
+/*
+ * A span's ".." is one token and its ends whole numbers: "100..298" is
+ * 100, .., 298, so an end one off is wrong (read as "100." and ".299" it
+ * would be within 0.01 of ".298"), and a span written another way, or a
+ * span list with a span more or less, is wrong.
+ */
+START_TEST(spans_match)
+{
+	TraceCell one = {"100..298", false}, two = {"7..9 12..15", false}, none = {"-", false};
+	ck_assert(exercise_cell_matches(&one, "100..298"));
+	ck_assert(!exercise_cell_matches(&one, "100..299"));
+	ck_assert(exercise_cell_matches(&one, " 100 .. 298 "));
+	ck_assert(!exercise_cell_matches(&one, "100..297"));
+	ck_assert(!exercise_cell_matches(&one, "101..298"));
+	ck_assert(!exercise_cell_matches(&one, "99..298"));
+	ck_assert(!exercise_cell_matches(&one, "100.298"));
+	ck_assert(!exercise_cell_matches(&one, "100...298"));
+	ck_assert(!exercise_cell_matches(&one, "100-298"));
+	ck_assert(!exercise_cell_matches(&one, "100 298"));
+	ck_assert(!exercise_cell_matches(&one, "100.."));
+	ck_assert(!exercise_cell_matches(&one, "..298"));
+	ck_assert(!exercise_cell_matches(&one, "100..298.5"));
+	ck_assert(exercise_cell_matches(&two, "7..9 12..15"));
+	ck_assert(!exercise_cell_matches(&two, "7..9"));
+	ck_assert(!exercise_cell_matches(&two, "7..9 12..16"));
+	ck_assert(!exercise_cell_matches(&two, "7..9 12..15 18..20"));
+	ck_assert(exercise_cell_matches(&none, "-"));
+	ck_assert(!exercise_cell_matches(&none, "7..9"));
+}
+END_TEST
+
 /* The texts of row k of t's key, for marking. */
 typedef struct {
 	TraceCell c[TRACE_MAX_COLS];
@@ -854,6 +885,7 @@ Suite *make_suite(void)
 	suite_add_tcase(s, g);
 	TCase *k = tcase_create("mark");
 	tcase_add_test(k, cells_match);
+	tcase_add_test(k, spans_match);
 	tcase_add_test(k, key_is_right_and_a_change_is_wrong);
 	tcase_add_test(k, bresenham_tie_either_way);
 	tcase_add_test(k, bresenham_missing_row_follows_key);
