@@ -207,6 +207,22 @@ START_TEST(transform_pivot_typed_as_clicked)
 END_TEST
 
 /*
+ * Transform: a mirror line's two points typed are the two clicked, and so
+ * are the clicks after Enter with nothing typed.
+ */
+START_TEST(transform_mirror_typed_as_clicked)
+{
+	char typed[SCRIPT_MAX] = "key l\n", clicked[SCRIPT_MAX] = "key l\n";
+	type_text(typed, "-40 -30 50 60");
+	two_clicks(clicked, -40, -30, 50, 60);
+	same_frames("transform", typed, clicked);
+	char entered[SCRIPT_MAX] = "key l\nkey Return\n";
+	two_clicks(entered, -40, -30, 50, 60);
+	same_frames("transform", typed, entered);
+}
+END_TEST
+
+/*
  * A bad answer keeps the prompt open with the message drawn in its second
  * line, and after Escape the frame is the untouched lab's: nothing changed.
  */
@@ -260,6 +276,9 @@ START_TEST(bad_answers_refused)
 	refused("clipping", "", "key K\n", "0 0 10 10 20 20", "not a window: the vertices are on one line");
 	refused("transform", "", "key p\n", "90 5", "expected 1 number, or 3 with the point px py; got 2");
 	refused("transform", "", "key f\n", "2 2 1 1 1", "expected 2 numbers, or 4 with the point px py");
+	refused("transform", "", "key l\n", "10 -20 30",
+	        "expected x1 y1 x2 y2, or nothing to click the points; got 3 numbers");
+	refused("transform", "", "key l\n", "7 -7 7 -7", "the two points must differ");
 }
 END_TEST
 
@@ -291,6 +310,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, fill_typed_as_clicked);
 	tcase_add_test(t, clipping_typed_as_clicked);
 	tcase_add_test(t, transform_pivot_typed_as_clicked);
+	tcase_add_test(t, transform_mirror_typed_as_clicked);
 	tcase_add_test(t, bad_answers_refused);
 	tcase_add_test(t, typed_input_undone);
 	suite_add_tcase(s, t);

@@ -61,6 +61,7 @@ static const struct {
 	{"transform", "key t"},
 	{"transform", "key r"},
 	{"transform", "key v"},
+	{"transform", "key l"},
 	{"transform", "key g\nclick 1 @400,400\nclick 1 @600,400\nclick 1 @500,600"},
 	{"transform", "key t\nkey 4\nkey 0\nkey space\nkey 2\nkey 0\nkey Return"},
 	{"curves", "key b\nclick 1 @100,800\nclick 1 @500,100\nclick 1 @900,800\nkey c\nkey Right\nkey T"},

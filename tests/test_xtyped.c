@@ -90,6 +90,16 @@ START_TEST(transform_fixed_point_typed)
 }
 END_TEST
 
+/* Transform: a mirror line's two points typed (negative ones too) are two clicks on it. */
+START_TEST(transform_mirror_line_typed)
+{
+	char clicked[SCRIPT_MAX] = "key l\n";
+	click_at(clicked, -40, -30);
+	click_at(clicked, 50, 60);
+	typed_shows_clicked("transform", "key l\n", "-40 -30 50 60", clicked);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	xrun_skip_without_xvfb();
@@ -98,6 +108,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, lines_endpoints_typed);
 	tcase_add_test(t, circle_centre_radius_typed);
 	tcase_add_test(t, transform_fixed_point_typed);
+	tcase_add_test(t, transform_mirror_line_typed);
 	suite_add_tcase(s, t);
 	return s;
 }

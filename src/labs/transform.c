@@ -39,8 +39,9 @@
 static const char help[] =
 	"Numbers go into the prompt at the bottom (Enter applies, Escape cancels);\n"
 	"a pivot or fixed point is typed after the numbers (px py) or clicked next,\n"
-	"mirror lines are clicked.  Steps compose: the matrix shown is\n"
-	"the product, the last step on the left.  Positive angles turn anticlockwise.";
+	"a mirror line's two points typed (x1 y1 x2 y2) or clicked.  Steps compose:\n"
+	"the matrix shown is the product, the last step on the left.  Positive\n"
+	"angles turn anticlockwise.";
 
 enum {
 	MAX_OPS = 64,
@@ -86,7 +87,8 @@ typedef enum {
 	X(XS_REFLECT_ORIGIN, "Reflect about origin", 'o', NULL, 0, PICK_NONE)                   \
 	X(XS_REFLECT_DIAGONAL, "Reflect about y = x", 'd', NULL, 0, PICK_NONE)                  \
 	X(XS_REFLECT_ANTIDIAGONAL, "Reflect about y = -x", 'D', NULL, 0, PICK_NONE)             \
-	X(XS_REFLECT_LINE, "Reflect about a line", 'l', NULL, 0, PICK_LINE)                     \
+	X(XS_REFLECT_LINE, "Reflect about a line", 'l',                                         \
+	  "Mirror line through x1 y1 x2 y2 (or click its two points):", 0, PICK_LINE)           \
 	X(XS_SHEAR_X, "Shear x", 'k', "Shear x: shx and the reference line y = yref (shx yref):", \
 	  2, PICK_NONE)                                                                         \
 	X(XS_SHEAR_Y, "Shear y", 'j', "Shear y: shy and the reference line x = xref (shy xref):", \
@@ -276,10 +278,10 @@ static void begin(Transform *s, XformKind kind)
 	abandon(s);
 	s->message[0] = 0;
 	s->pending = (XformStep){kind, {0}};
-	/* A step that picks a point takes it typed too, after its numbers: any count, checked when done. */
+	/* A step that picks takes its points typed too, after its numbers: any count, checked when done. */
 	if (op_info[kind].question)
 		open_prompt(s, op_info[kind].question,
-		            op_info[kind].pick == PICK_POINT ? PROMPT_ANY : op_info[kind].numbers, (int)kind);
+		            op_info[kind].pick != PICK_NONE ? PROMPT_ANY : op_info[kind].numbers, (int)kind);
 	else if (op_info[kind].pick != PICK_NONE)
 		start_pick(s, op_info[kind].pick);
 	else
@@ -287,9 +289,34 @@ static void begin(Transform *s, XformKind kind)
 }
 
 /*
- * The prompt's answer: the vertices, or a step's numbers, which a step
- * that picks a point may follow with the point typed (px py); without it
- * the point is clicked next.
+ * The mirror line's answer: its two points x1 y1 x2 y2, which must differ,
+ * or nothing, and the points are clicked next.
+ */
+static bool line_typed(Transform *s, Prompt *p)
+{
+	if (p->count != 0 && p->count != 4) {
+		snprintf(p->error, sizeof p->error,
+		         "expected x1 y1 x2 y2, or nothing to click the points; got %d number%s", p->count,
+		         p->count == 1 ? "" : "s");
+		return false;
+	}
+	const double *v = p->values;
+	if (p->count == 4 && v[0] == v[2] && v[1] == v[3]) {
+		snprintf(p->error, sizeof p->error, "the two points must differ");
+		return false;
+	}
+	s->mode = MODE_CHOOSING;
+	if (p->count == 0)
+		start_pick(s, PICK_LINE);
+	else
+		apply(s, (XformStep){XS_REFLECT_LINE, {v[0], v[1], v[2], v[3]}});
+	return true;
+}
+
+/*
+ * The prompt's answer: the vertices, the mirror line, or a step's numbers,
+ * which a step that picks a point may follow with the point typed (px py);
+ * without it the point is clicked next.
  */
 static bool prompt_done(void *self, Prompt *p)
 {
@@ -307,6 +334,8 @@ static bool prompt_done(void *self, Prompt *p)
 		reset_object(s, v, n);
 		return true;
 	}
+	if (op_info[s->pending.kind].pick == PICK_LINE)
+		return line_typed(s, p);
 	int numbers = op_info[s->pending.kind].numbers;
 	bool picks = op_info[s->pending.kind].pick == PICK_POINT;
 	if (picks && p->count != numbers && p->count != numbers + 2) {
@@ -448,6 +477,11 @@ static const Choice menu[] = {
 static bool press(void *self, int x, int y)
 {
 	Transform *s = self;
+	/* The mirror line's prompt with nothing typed yet: a click is its first point. */
+	if (s->mode == MODE_PROMPT && s->prompt.tag == XS_REFLECT_LINE && s->prompt.len == 0) {
+		s->prompt.active = false;
+		start_pick(s, PICK_LINE);
+	}
 	if (s->mode == MODE_PROMPT)
 		return false;
 	s->view.pointer = plane_to_lab(&s->view.plane, x, y);
