@@ -164,15 +164,33 @@ static size_t case_pieces(const Case *c, Piece *out)
 	return np;
 }
 
-/* Filled primitives: every edge (and diagonal) of every piece is a possible tie. */
-static void tie_area(const Case *c)
+/*
+ * each_pair calls visit(c, p, i, j) for every pair of positions i < j in
+ * every filled piece p of c; it stops at the first visit that returns
+ * false, and returns whether none did.
+ */
+static bool each_pair(const Case *c, bool (*visit)(const Case *, const Piece *, size_t, size_t))
 {
 	Piece pieces[MAXV * 2];
 	size_t np = case_pieces(c, pieces);
 	for (const Piece *p = pieces; p < pieces + np; p++)
 		for (size_t i = 0; i < p->n; i++)
 			for (size_t j = i + 1; j < p->n; j++)
-				tie_edge(c, p->v[i], p->v[j]);
+				if (!visit(c, p, i, j))
+					return false;
+	return true;
+}
+
+static bool tie_pair(const Case *c, const Piece *p, size_t i, size_t j)
+{
+	tie_edge(c, p->v[i], p->v[j]);
+	return true;
+}
+
+/* Filled primitives: every edge (and diagonal) of every piece is a possible tie. */
+static void tie_area(const Case *c)
+{
+	each_pair(c, tie_pair);
 }
 
 /*
@@ -434,18 +452,19 @@ static double altitude(const Case *c, size_t a, size_t b, size_t d)
 	return longest > 0 ? area2 / longest : 0;
 }
 
+/* Whether each triangle of p with positions i < j as two corners is at least MIN_ALT high. */
+static bool stout_pair(const Case *c, const Piece *p, size_t i, size_t j)
+{
+	for (size_t l = j + 1; l < p->n; l++)
+		if (altitude(c, p->v[i], p->v[j], p->v[l]) < MIN_ALT)
+			return false;
+	return true;
+}
+
 /* Whether every triangle Mesa may split the case's pieces into is at least MIN_ALT high. */
 static bool stout(const Case *c)
 {
-	Piece pieces[MAXV * 2];
-	size_t np = case_pieces(c, pieces);
-	for (const Piece *p = pieces; p < pieces + np; p++)
-		for (size_t i = 0; i < p->n; i++)
-			for (size_t j = i + 1; j < p->n; j++)
-				for (size_t l = j + 1; l < p->n; l++)
-					if (altitude(c, p->v[i], p->v[j], p->v[l]) < MIN_ALT)
-						return false;
-	return true;
+	return each_pair(c, stout_pair);
 }
 
 /* A convex polygon of n vertices about a random centre: for quads and GL_POLYGON. */
