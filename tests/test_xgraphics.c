@@ -96,19 +96,10 @@ static void start(Prog *p, const char *mode)
 
 static int finish(Prog *p, int ms)
 {
-	int64_t end = xd_now_ms() + ms;
-	int status = -1;
-	while (xd_now_ms() < end) {
-		if (waitpid(p->pid, &status, WNOHANG) == p->pid) {
-			p->pid = 0;
-			return status;
-		}
-		xd_sleep_ms(10);
-	}
-	kill(p->pid, SIGKILL);
-	waitpid(p->pid, &status, 0);
+	int status;
+	bool exited = xd_reap(p->pid, ms, &status);
 	p->pid = 0;
-	ck_abort_msg("the program did not exit");
+	ck_assert_msg(exited, "the program did not exit");
 	return status;
 }
 

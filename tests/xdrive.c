@@ -76,19 +76,24 @@ pid_t xd_spawn(const char *const *argv, const char *const *env, int *err_fd)
 	return pid;
 }
 
-int xd_wait_exit(pid_t pid, int ms)
+bool xd_reap(pid_t pid, int ms, int *status)
 {
 	int64_t end = xd_now_ms() + ms;
-	int status;
 	while (xd_now_ms() < end) {
-		if (waitpid(pid, &status, WNOHANG) == pid)
-			return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+		if (waitpid(pid, status, WNOHANG) == pid)
+			return true;
 		xd_sleep_ms(10);
 	}
 	kill(pid, SIGKILL);
-	waitpid(pid, &status, 0);
-	ck_abort_msg("a cglab did not exit");
-	return -1;
+	waitpid(pid, status, 0);
+	return false;
+}
+
+int xd_wait_exit(pid_t pid, int ms)
+{
+	int status;
+	ck_assert_msg(xd_reap(pid, ms, &status), "a cglab did not exit");
+	return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 void xd_read_all(int fd, char *buf, size_t len)

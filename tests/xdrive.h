@@ -34,6 +34,12 @@ bool xd_wait_event(Display *dpy, int type, Window win, int ms, XEvent *out);
  */
 pid_t xd_spawn(const char *const *argv, const char *const *env, int *err_fd);
 
+/*
+ * xd_reap waits up to ms for pid to exit and stores its wait status; past
+ * ms it kills pid with SIGKILL, reaps it and returns false.
+ */
+bool xd_reap(pid_t pid, int ms, int *status);
+
 /* Waits up to ms for pid to exit: its exit status, or -1 if killed by a signal. */
 int xd_wait_exit(pid_t pid, int ms);
 

@@ -128,20 +128,10 @@ void run_start(Run *r, const char *lab, const char *extra)
 
 int run_wait(Run *r, int ms)
 {
-	int64_t end = xd_now_ms() + ms;
-	int status = -1;
-	while (xd_now_ms() < end) {
-		pid_t p = waitpid(r->pid, &status, WNOHANG);
-		if (p == r->pid) {
-			r->pid = 0;
-			return status;
-		}
-		xd_sleep_ms(10);
-	}
-	kill(r->pid, SIGKILL);
-	waitpid(r->pid, &status, 0);
+	int status;
+	bool exited = xd_reap(r->pid, ms, &status);
 	r->pid = 0;
-	ck_abort_msg("cglab did not exit within %d ms", ms);
+	ck_assert_msg(exited, "cglab did not exit within %d ms", ms);
 	return status;
 }
 
