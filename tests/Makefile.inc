@@ -136,7 +136,7 @@ tests_test_xoracle_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
 tests_test_xoracle_LDADD = $(X_TEST_LIBS)
 
 ## The suites for pictures, records and resources (xdrive.c: cglab as a child process).
-## tests/pngdecode.c: libpng's reader, the oracle of test_png and test_xrecord.
+## tests/pngdecode.c: libpng's reader, the oracle of test_png, test_xrecord and test_bgi_anim.
 tests_test_png_SOURCES = tests/test_png.c tests/pngdecode.c tests/pngdecode.h
 tests_test_png_CFLAGS = $(AM_CFLAGS) $(PNG_CFLAGS)
 tests_libxdrive_a_SOURCES = tests/xdrive.c tests/xdrive.h
@@ -527,7 +527,8 @@ tests_bgi_smiley_LDADD = $(BGI_LDADD)
 tests_test_bgi_arcs_SOURCES = tests/test_bgi_arcs.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_arcs_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_arcs_LDADD = $(TEST_LIBS)
-tests_test_bgi_anim_SOURCES = tests/test_bgi_anim.c tests/bgirun.h tests/bgirun.c
+tests_test_bgi_anim_SOURCES = tests/test_bgi_anim.c tests/bgirun.h tests/bgirun.c \
+	tests/pngdecode.c tests/pngdecode.h
 tests_test_bgi_anim_CPPFLAGS = $(AM_CPPFLAGS) $(PNG_CFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_anim_LDADD = $(TEST_LIBS)
 tests_bgi_thickarcs_SOURCES = tests/bgi/thickarcs.c

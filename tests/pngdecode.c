@@ -4,13 +4,18 @@
 #include "pngdecode.h"
 #include "testutil.h"
 
-void png_decode(FILE *f, const char *name, Canvas *out, char *texts, size_t textlen)
+void png_decode(FILE *f, const char *name, DecodeCrc crc, Canvas *out, char *texts,
+                size_t textlen)
 {
 	ck_assert_ptr_nonnull(f);
 	png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
 	png_infop info = png_create_info_struct(png);
 	ck_assert(png && info);
 	ck_assert_msg(setjmp(png_jmpbuf(png)) == 0, "libpng could not read %s", name);
+	if (crc == DECODE_CRC_ALL)
+		png_set_crc_action(png, PNG_CRC_ERROR_QUIT, PNG_CRC_ERROR_QUIT);
+	else if (crc == DECODE_CRC_NONE)
+		png_set_crc_action(png, PNG_CRC_QUIET_USE, PNG_CRC_QUIET_USE);
 	png_init_io(png, f);
 	png_read_info(png, info);
 	ck_assert_int_eq(png_get_bit_depth(png, info), 8);

@@ -9,12 +9,12 @@
  * headless clock's rules (vclock.h).
  */
 
-#include <png.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cglab/circle.h"
 #include "bgirun.h"
+#include "pngdecode.h"
 #include "testutil.h"
 
 typedef struct {
@@ -98,43 +98,6 @@ static void read_apng(const char *path, Apng *a)
 	ck_assert(!want_fdat);
 }
 
-/*
- * Decodes a PNG in memory with libpng into a new canvas.  check_crc: every
- * chunk's CRC, ancillary ones too (acTL, fcTL, fdAT), must be right;
- * otherwise none is checked (a frame rebuilt by the test carries none).
- */
-static void decode(const unsigned char *png, size_t len, bool check_crc, Canvas *out)
-{
-	FILE *f = fmemopen((void *)png, len, "rb");
-	ck_assert_ptr_nonnull(f);
-	png_structp p = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-	png_infop info = png_create_info_struct(p);
-	ck_assert(p && info);
-	ck_assert_msg(setjmp(png_jmpbuf(p)) == 0, "libpng could not read the PNG");
-	if (check_crc)
-		png_set_crc_action(p, PNG_CRC_ERROR_QUIT, PNG_CRC_ERROR_QUIT);
-	else
-		png_set_crc_action(p, PNG_CRC_QUIET_USE, PNG_CRC_QUIET_USE);
-	png_init_io(p, f);
-	png_read_info(p, info);
-	ck_assert_int_eq(png_get_bit_depth(p, info), 8);
-	ck_assert_int_eq(png_get_color_type(p, info), PNG_COLOR_TYPE_RGB);
-	int w = (int)png_get_image_width(p, info), h = (int)png_get_image_height(p, info);
-	ck_assert(canvas_new(out, w, h));
-	unsigned char *row = malloc((size_t)w * 3);
-	ck_assert_ptr_nonnull(row);
-	for (int y = 0; y < h; y++) {
-		png_read_row(p, row, NULL);
-		for (int x = 0; x < w; x++)
-			out->pixels[(size_t)y * (size_t)w + (size_t)x] =
-			    rgb(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
-	}
-	png_read_end(p, info);
-	free(row);
-	png_destroy_read_struct(&p, &info, NULL);
-	fclose(f);
-}
-
 static void put32(unsigned char *p, size_t v)
 {
 	p[0] = (unsigned char)(v >> 24);
@@ -161,14 +124,14 @@ static void decode_frame(const Apng *a, size_t i, Canvas *out)
 	put32(p, 0);
 	memcpy(p + 4, "IEND", 4);
 	put32(p + 8, 0);
-	decode(png, n, false, out);
+	png_decode(fmemopen(png, n, "rb"), "a frame", DECODE_CRC_NONE, out, NULL, 0);
 	free(png);
 }
 
 /* The still image: the whole file through libpng, every CRC checked. */
 static void decode_still(const Apng *a, Canvas *out)
 {
-	decode(a->file, a->len, true, out);
+	png_decode(fmemopen(a->file, a->len, "rb"), "the APNG", DECODE_CRC_ALL, out, NULL, 0);
 }
 
 /* Every frame covers the whole image, replaces it (blend source) and stays (dispose none). */
@@ -241,11 +204,7 @@ static void decode_numbered(const Run *r, int n, Canvas *out)
 {
 	char path[512];
 	snprintf(path, sizeof path, "%s/frames/frame-%06d.png", r->dir, n);
-	size_t len;
-	unsigned char *png = (unsigned char *)test_read_file(path, &len);
-	ck_assert_msg(png != NULL, "%s", path);
-	decode(png, len, true, out);
-	free(png);
+	png_decode(fopen(path, "rb"), path, DECODE_CRC_ALL, out, NULL, 0);
 }
 
 /*

@@ -37,7 +37,8 @@ static Buf encode(const Canvas *c, ImageFormat fmt, const ImageText *t, size_t n
 /* Decodes a PNG with libpng into a new canvas; texts (if not NULL) gets key=value lines. */
 static void decode(const Buf *b, Canvas *out, char *texts, size_t textlen)
 {
-	png_decode(fmemopen(b->data, b->len, "rb"), "the PNG", out, texts, textlen);
+	png_decode(fmemopen(b->data, b->len, "rb"), "the PNG", DECODE_CRC_DEFAULT, out, texts,
+	           textlen);
 }
 
 /* Whether the bytes needle[0..n) occur in b. */

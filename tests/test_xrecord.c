@@ -446,7 +446,7 @@ START_TEST(ctrl_s_saves_the_window)
 	canvas_free(&got);
 	quit_and_replay(&r, "lines", false, &got); /* the file is complete once cglab has quit */
 	canvas_free(&got);
-	png_decode(fopen(path, "rb"), path, &saved, NULL, 0);
+	png_decode(fopen(path, "rb"), path, DECODE_CRC_DEFAULT, &saved, NULL, 0);
 	ck_assert_msg(xd_differences(&want, &saved) == 0, "the saved picture differs from the window");
 	canvas_free(&want);
 	canvas_free(&saved);
