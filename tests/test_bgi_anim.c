@@ -153,6 +153,18 @@ static void apng_free(Apng *a)
 	free(a->file);
 }
 
+/* A test's end: the still image is want (the last frame); frees want, a and r. */
+static void expect_still_and_finish(Run *r, Apng *a, Canvas *want)
+{
+	Canvas got;
+	decode_still(a, &got);
+	ck_assert(same(&got, want, true));
+	canvas_free(&got);
+	canvas_free(want);
+	apng_free(a);
+	run_done(r);
+}
+
 static void pic_path(const Run *r, char *path, size_t n)
 {
 	snprintf(path, n, "%s/pic.png", r->dir);
@@ -190,12 +202,7 @@ START_TEST(test_flipbook_animates)
 		ck_assert_msg(same(&got, &want, true), "frame %d", i);
 		canvas_free(&got);
 	}
-	decode_still(&a, &got);
-	ck_assert(same(&got, &want, true));
-	canvas_free(&got);
-	canvas_free(&want);
-	apng_free(&a);
-	run_done(&r);
+	expect_still_and_finish(&r, &a, &want);
 }
 END_TEST
 
@@ -243,12 +250,7 @@ START_TEST(test_kbhit_loop_animates_as_its_frames)
 	}
 	ck_assert(canvas_new(&want, 640, 480));
 	circle_draw(&want, x, 240, 30, ega[14]);
-	decode_still(&a, &got);
-	ck_assert(same(&got, &want, true));
-	canvas_free(&got);
-	canvas_free(&want);
-	apng_free(&a);
-	run_done(&r);
+	expect_still_and_finish(&r, &a, &want);
 }
 END_TEST
 
