@@ -55,15 +55,19 @@ static void rows_of(const Grid *g, int x0, int x1, int y0, int y1, char *out)
 
 static RasterVertex at(double x, double y, uint32_t c) { return raster_vertex(x, y, c); }
 
-/*
- * The line a-b alone, drawn white with s on g made fresh (its fragments
- * added to *counter): rows_of(g, x0, x1, y0, y1) in out, which it returns.
- */
+/* The line a-b alone, drawn in color with s on g made fresh (its fragments added to *counter). */
+static void fresh_line(const RasterState *s, Grid *g, int64_t *counter, RasterVertex a,
+		       RasterVertex b, uint32_t color)
+{
+	RasterSink k = grid_sink(g);
+	raster_line(s, &k, counter, &a, &b, color);
+}
+
+/* fresh_line's line a-b in white: rows_of(g, x0, x1, y0, y1) in out, which it returns. */
 static const char *line_rows(const RasterState *s, Grid *g, int64_t *counter, RasterVertex a,
 			     RasterVertex b, int x0, int x1, int y0, int y1, char *out)
 {
-	RasterSink k = grid_sink(g);
-	raster_line(s, &k, counter, &a, &b, 0xffffff);
+	fresh_line(s, g, counter, a, b, 0xffffff);
 	rows_of(g, x0, x1, y0, y1, out);
 	return out;
 }
@@ -321,10 +325,8 @@ START_TEST(wide_lines)
 		raster_defaults(&s);
 		s.line_width = w;
 		Grid g;
-		RasterSink k = grid_sink(&g);
 		int64_t counter = 0;
-		RasterVertex a = at(4.5, 20.5, 0), b = at(30.5, 20.5, 0);
-		raster_line(&s, &k, &counter, &a, &b, 0xffffff);
+		fresh_line(&s, &g, &counter, at(4.5, 20.5, 0), at(30.5, 20.5, 0), 0xffffff);
 		int lo = 20 - w / 2;
 		for (int y = 0; y < H; y++)
 			for (int x = 0; x < W; x++) {
@@ -333,14 +335,11 @@ START_TEST(wide_lines)
 			}
 		/* y-major: each fragment of the thin line moved left becomes a row of w. */
 		Grid thin;
-		RasterSink t = grid_sink(&thin);
 		RasterState one;
 		raster_defaults(&one);
-		RasterVertex c = at(20.5 - (w - 1) / 2.0, 2.5, 0), d = at(25.5 - (w - 1) / 2.0, 35.5, 0);
-		raster_line(&one, &t, &counter, &c, &d, 0xffffff);
-		k = grid_sink(&g);
-		RasterVertex e = at(20.5, 2.5, 0), f = at(25.5, 35.5, 0);
-		raster_line(&s, &k, &counter, &e, &f, 0xffffff);
+		fresh_line(&one, &thin, &counter, at(20.5 - (w - 1) / 2.0, 2.5, 0),
+			   at(25.5 - (w - 1) / 2.0, 35.5, 0), 0xffffff);
+		fresh_line(&s, &g, &counter, at(20.5, 2.5, 0), at(25.5, 35.5, 0), 0xffffff);
 		for (int y = 0; y < H; y++)
 			for (int x = 0; x < W; x++) {
 				bool want = false;
@@ -366,10 +365,8 @@ START_TEST(wu_coverage)
 		raster_defaults(&s);
 		s.line_smooth = true;
 		Grid g;
-		RasterSink k = grid_sink(&g);
 		int64_t counter = 0;
-		RasterVertex a = at(L[0], L[1], 0xffffff), b = at(L[2], L[3], 0xffffff);
-		raster_line(&s, &k, &counter, &a, &b, 0xffffff);
+		fresh_line(&s, &g, &counter, at(L[0], L[1], 0xffffff), at(L[2], L[3], 0xffffff), 0xffffff);
 		bool xmajor = fabs(L[2] - L[0]) >= fabs(L[3] - L[1]);
 		int columns = 0;
 		for (int u = 0; u < (xmajor ? W : H); u++) {
@@ -455,10 +452,9 @@ START_TEST(smooth_line_colours)
 	raster_defaults(&s);
 	s.shade = RASTER_SMOOTH;
 	Grid g;
-	RasterSink k = grid_sink(&g);
 	int64_t counter = 0;
 	RasterVertex a = at(0.5, 5.5, 0x000000), b = at(8.5, 5.5, 0xff0010);
-	raster_line(&s, &k, &counter, &a, &b, 0);
+	fresh_line(&s, &g, &counter, a, b, 0);
 	/* 255 x / 8 and 16 x / 8, rounded halves up; the end x = 8 is the next segment's. */
 	static const uint32_t want[8] = {0x000000, 0x200002, 0x400004, 0x600006,
 	                                 0x800008, 0x9f000a, 0xbf000c, 0xdf000e};
@@ -468,8 +464,7 @@ START_TEST(smooth_line_colours)
 	/* With w: the perspective-correct mix ((1 - t) c_a / w_a + t c_b / w_b) / ((1 - t) / w_a + t / w_b). */
 	a.w = 1;
 	b.w = 3;
-	k = grid_sink(&g);
-	raster_line(&s, &k, &counter, &a, &b, 0);
+	fresh_line(&s, &g, &counter, a, b, 0);
 	double t = 4 / 8.0, red = (t * 255 / 3) / ((1 - t) / 1 + t / 3);
 	ck_assert(fabs(g.rgb[5][4][0] - red) < 1e-9);
 }
