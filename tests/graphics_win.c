@@ -33,6 +33,17 @@
  *           is waiting on its socket: an event that came between the drain
  *           of the queue and the sleep.  The program must end, status 0
  *           (5 if stdin closed first).
+ *   palettes changes the mode (setgraphmode of its own mode, which clears the
+ *           screen and restores the palette), the background, the palette
+ *           and the DAC PALETTE_ROUNDS times with no wait, so that the
+ *           window's periodic presents convert the canvas while they
+ *           change; then, each time with no wait, prints a line and waits
+ *           for one on stdin after each of: setgraphmode and the scene
+ *           again ("mode"), setpalette(YELLOW, 36) ("palette"),
+ *           setrgbpalette(36, 0x40, 0x80, 0xc0) ("dac") and
+ *           setbkcolor(BLUE) ("background"); then blocks in fgets until
+ *           stdin closes.  Under ThreadSanitizer the rounds are where the
+ *           window thread's reads meet the program's writes.
  */
 
 #include <graphics.h>
@@ -115,6 +126,44 @@ static void mouse(void)
 		delay(10);
 	printf("moved %d %d\n", mousex(), mousey());
 	fflush(stdout);
+}
+
+enum { PALETTE_ROUNDS = 4000 };
+
+/* Prints what and waits for a line on stdin; false when stdin closed. */
+static bool told(const char *what)
+{
+	char line[64];
+	printf("%s\n", what);
+	fflush(stdout);
+	return fgets(line, sizeof line, stdin) != NULL;
+}
+
+static void palettes(void)
+{
+	for (int i = 0; i < PALETTE_ROUNDS; i++) {
+		if (i % 200 == 0)
+			setgraphmode(getgraphmode());
+		setbkcolor(i % 16);
+		setpalette(1 + i % 15, i % 64);
+		setrgbpalette(i % 64, i % 256, 255 - i % 256, i % 128);
+	}
+	setgraphmode(getgraphmode());
+	scene();
+	if (!told("mode"))
+		return;
+	setpalette(YELLOW, 36);
+	if (!told("palette"))
+		return;
+	setrgbpalette(36, 0x40, 0x80, 0xc0);
+	if (!told("dac"))
+		return;
+	setbkcolor(BLUE);
+	char line[64];
+	printf("background\n");
+	fflush(stdout);
+	while (fgets(line, sizeof line, stdin))
+		;
 }
 
 static void pages(void)
@@ -202,6 +251,11 @@ int main(int argc, char **argv)
 	}
 	if (strcmp(mode, "mouse") == 0 || strcmp(mode, "pages") == 0) {
 		(strcmp(mode, "mouse") == 0 ? mouse : pages)();
+		closegraph();
+		return 0;
+	}
+	if (strcmp(mode, "palettes") == 0) {
+		palettes();
 		closegraph();
 		return 0;
 	}

@@ -10,6 +10,7 @@
  * no Xvfb is installed.
  */
 
+#include <fcntl.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -157,8 +158,8 @@ static void expect_exit(Prog *p, int code)
 	ck_assert_int_eq(WEXITSTATUS(status), code);
 }
 
-/* The headless picture of the same program: the oracle for the window. */
-static void headless_picture(Canvas *c)
+/* The headless picture of the program in mode, its stdin empty: the oracle for the window. */
+static void headless_picture_of(const char *mode, Canvas *c)
 {
 	char dir[] = "/tmp/cglab-xgraphics-XXXXXX";
 	ck_assert_ptr_nonnull(mkdtemp(dir));
@@ -167,7 +168,10 @@ static void headless_picture(Canvas *c)
 	pid_t pid = fork();
 	if (pid == 0) {
 		setenv("CGLAB_GRAPHICS_OUTPUT", ppm, 1);
-		execl(program(), program(), "nowait", (char *)NULL);
+		int null = open("/dev/null", O_RDONLY);
+		if (null < 0 || dup2(null, 0) < 0)
+			_exit(126);
+		execl(program(), program(), mode, (char *)NULL);
 		_exit(127);
 	}
 	int status;
@@ -177,6 +181,9 @@ static void headless_picture(Canvas *c)
 	unlink(ppm);
 	rmdir(dir);
 }
+
+/* The headless picture of the scene alone. */
+static void headless_picture(Canvas *c) { headless_picture_of("nowait", c); }
 
 /* Counts pixels of the window that differ from want (24-bit TrueColor server). */
 static long differences(Prog *p, const Canvas *want)
@@ -515,6 +522,55 @@ START_TEST(store_racing_a_present_is_shown)
 }
 END_TEST
 
+/* Every pixel of c in colour from becomes colour to. */
+static void recolour(Canvas *c, uint32_t from, uint32_t to)
+{
+	for (int y = 0; y < c->height; y++)
+		for (int x = 0; x < c->width; x++)
+			if (c->pixels[(size_t)y * (size_t)c->stride + (size_t)x] == from)
+				c->pixels[(size_t)y * (size_t)c->stride + (size_t)x] = to;
+}
+
+/*
+ * Mode, palette, DAC and background changes reach the window, each the
+ * last change made (graphics_win palettes, after thousands of them made
+ * while the window presented): setgraphmode restores the default palette
+ * (the scene as the headless run draws it); setpalette(YELLOW, 36) shows
+ * the EGA's colour 36 (rgbRGB 100100: 0xff0000) where yellow was;
+ * setrgbpalette(36, 0x40, 0x80, 0xc0) the six bits the VGA's DAC keeps,
+ * widened (0x41, 0x82, 0xc3); setbkcolor(BLUE) turns the black background
+ * 0x0000aa.  A change whose colours the window thread never gets (not
+ * published, gfx.h Threads) leaves the window in the colours before it.
+ */
+START_TEST(palette_changes_reach_the_window)
+{
+	static const struct {
+		const char *line;
+		uint32_t from, to;
+	} steps[] = {
+		{"mode", 0, 0},
+		{"palette", 0xffff55u, 0xff0000u},
+		{"dac", 0xff0000u, 0x4182c3u},
+		{"background", 0x000000u, 0x0000aau},
+	};
+	Canvas want;
+	headless_picture(&want);
+	Prog p = {0};
+	start(&p, "palettes");
+	for (size_t i = 0; i < sizeof steps / sizeof steps[0]; i++) {
+		expect_line_within(&p, steps[i].line, 30000);
+		if (steps[i].from != steps[i].to)
+			recolour(&want, steps[i].from, steps[i].to);
+		long diff = wait_for_picture(&p, &want, 10000);
+		ck_assert_msg(diff == 0, "the window after the %s change: %ld pixels differ",
+		              steps[i].line, diff);
+		ck_assert_int_eq(write(p.in_fd, "\n", 1), 1);
+	}
+	end_at_eof(&p);
+	canvas_free(&want);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	xvfb_require();
@@ -535,6 +591,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, window_tells_the_session);
 	tcase_add_test(t, frames_drawn_while_presenting);
 	tcase_add_test(t, store_racing_a_present_is_shown);
+	tcase_add_test(t, palette_changes_reach_the_window);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -33,6 +33,20 @@
  * on the program's own thread when it keeps a shown frame, and setting it
  * again wakes nothing.
  *
+ * Everything else of the state is the program's thread's alone, the
+ * colours included: the mode, the palette, the background and the DAC
+ * are written by initgraph, setgraphmode, setpalette, setbkcolor, ...
+ * with plain stores, and no other thread reads them.  What the window
+ * thread (and the headless signal thread) needs of them is `colors`, the
+ * RGB of each colour number, which the program's thread computes and
+ * publishes under `colors_lock` whenever one of the four changes
+ * (gfx_publish_colors, before it marks the canvas dirty), and gfx_to_rgb
+ * copies under the same lock: a present shows the colours of one moment,
+ * and the lock hands them over whole.  (ThreadSanitizer, run by
+ * tools/tsan-window.sh on the stress of tests/graphics_win.c's palettes,
+ * reported these reads racing setgraphmode's and setpalette's writes
+ * before; it reports only the canvas's deliberate race now.)
+ *
  * The viewport (setviewport): drawing coordinates are relative to its
  * origin (ox, oy), and with clipping on only its rectangle is written.  The
  * core draws in device coordinates into `canvas`, whose clip rectangle is
@@ -45,6 +59,7 @@
  * the one shown and written (gfx_to_rgb, gfx_visual_page).
  */
 
+#include <pthread.h>
 #include <stdatomic.h>
 #include <stdbool.h>
 #include <stddef.h>
@@ -117,6 +132,8 @@ typedef struct {
 	int arc[6];          /* getarccoords: x, y, xstart, ystart, xend, yend */
 	signed char pal[GFX_COLORS]; /* the palette: a DAC register for each colour number */
 	uint32_t dac[256];   /* the DAC registers, RGB */
+	pthread_mutex_t colors_lock; /* guards colors */
+	uint32_t colors[GFX_COLORS]; /* gfx_rgb of each number, published for the other threads */
 } Gfx;
 
 /*
@@ -182,20 +199,31 @@ enum { GFX_FILL_MARK = 0x100 };
 uint32_t gfx_fill_value(void);
 void gfx_fill_finish(Rect box);
 
-/* gfx_rgb is colour number k (0..15) in RGB, colour 0 being the background. */
+/*
+ * gfx_rgb is colour number k (0..15) in RGB, colour 0 being the background
+ * (the program's thread only: it reads the mode, palette, background and DAC).
+ */
 uint32_t gfx_rgb(int k);
+
+/*
+ * gfx_publish_colors makes the colours of the moment the ones other
+ * threads see (Threads above): every change of the mode, the palette, the
+ * background or the DAC calls it before it marks the canvas changed.
+ */
+void gfx_publish_colors(void);
 
 /* gfx_color maps any colour number into 0..15, as BGI does (modulo 16). */
 static inline int gfx_color(int k) { return k & (GFX_COLORS - 1); }
 
 /*
- * gfx_to_rgb converts the whole canvas into dst (same size).  It only
- * reads the canvas, so the window thread may call it while the program
+ * gfx_to_rgb converts the whole visual page into dst (same size) in the
+ * published colours.  It only reads the canvas and takes the colours
+ * under their lock, so the window thread may call it while the program
  * draws (see Threads above).
  */
 void gfx_to_rgb(Canvas *dst);
 
-/* gfx_palette_map is the RGB of every colour number under the palette of the moment. */
+/* gfx_palette_map is the RGB of every colour number under the palette of the moment (the program's thread). */
 void gfx_palette_map(uint32_t map[GFX_COLORS]);
 
 /* gfx_numbers_to_rgb converts a canvas of colour numbers into dst through map. */

@@ -61,6 +61,7 @@ void gfx_palette_defaults(void)
 /* The palette changes what every pixel of its colours shows, at once. */
 static void palette_changed(void)
 {
+	gfx_publish_colors();
 	if (gfx_begin())
 		gfx_end();
 }

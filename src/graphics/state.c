@@ -16,6 +16,7 @@
 
 Gfx gfx_state = {
 	.result = grOk,
+	.colors_lock = PTHREAD_MUTEX_INITIALIZER,
 };
 
 /* This file's short name for the state. */
@@ -46,10 +47,21 @@ void gfx_numbers_to_rgb(const Canvas *src, const uint32_t map[GFX_COLORS], Canva
 	}
 }
 
-void gfx_to_rgb(Canvas *dst)
+void gfx_publish_colors(void)
 {
 	uint32_t map[GFX_COLORS];
 	gfx_palette_map(map);
+	pthread_mutex_lock(&state.colors_lock);
+	memcpy(state.colors, map, sizeof map);
+	pthread_mutex_unlock(&state.colors_lock);
+}
+
+void gfx_to_rgb(Canvas *dst)
+{
+	uint32_t map[GFX_COLORS];
+	pthread_mutex_lock(&state.colors_lock);
+	memcpy(map, state.colors, sizeof map);
+	pthread_mutex_unlock(&state.colors_lock);
 	gfx_numbers_to_rgb(gfx_visual_page(), map, dst);
 }
 
@@ -146,6 +158,7 @@ void gfx_defaults(void)
 		state.user[i] = 1;
 	memset(state.arc, 0, sizeof state.arc);
 	gfx_palette_defaults();
+	gfx_publish_colors();
 	if (state.open)
 		gfx_pixel_path();
 }
@@ -360,6 +373,7 @@ void setbkcolor(int color)
 		return;
 	}
 	state.bkcolor = gfx_color(color);
+	gfx_publish_colors();
 	gfx_end();
 }
 
