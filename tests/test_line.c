@@ -69,35 +69,46 @@ START_TEST(direction_independent)
 }
 END_TEST
 
-/* Clipping keeps exactly the visible subset of the unclipped line's pixels. */
-START_TEST(clip_is_exact_subset)
+/*
+ * Draws lines random lines with draw, their ends up to margin outside a
+ * side x side canvas, unclipped and clipped to a random rectangle holding
+ * the centre: the clipped picture must be exactly the unclipped one's
+ * visible subset.
+ */
+static void expect_clip_is_subset(void (*draw)(Canvas *, int, int, int, int, uint32_t),
+                                  int side, int margin, unsigned long long seed, int lines)
 {
-	enum { N = 160 };
 	Canvas big, small;
-	canvas_new(&big, N, N);
-	canvas_new(&small, N, N);
-	unsigned long long seed = 5;
-	for (int i = 0; i < 3000; i++) {
-		int x0 = test_range(&seed, -40, N + 40), y0 = test_range(&seed, -40, N + 40);
-		int x1 = test_range(&seed, -40, N + 40), y1 = test_range(&seed, -40, N + 40);
-		Rect clip = {test_range(&seed, 0, N / 2), test_range(&seed, 0, N / 2),
-		             test_range(&seed, N / 2, N), test_range(&seed, N / 2, N)};
+	canvas_new(&big, side, side);
+	canvas_new(&small, side, side);
+	int lo = -margin, hi = side + margin;
+	for (int i = 0; i < lines; i++) {
+		int x0 = test_range(&seed, lo, hi), y0 = test_range(&seed, lo, hi);
+		int x1 = test_range(&seed, lo, hi), y1 = test_range(&seed, lo, hi);
+		Rect clip = {test_range(&seed, 0, side / 2), test_range(&seed, 0, side / 2),
+		             test_range(&seed, side / 2, side), test_range(&seed, side / 2, side)};
 		canvas_clear(&big, 0);
 		canvas_clear(&small, 0);
-		line_draw(&big, x0, y0, x1, y1, 1);
+		draw(&big, x0, y0, x1, y1, 1);
 		canvas_set_clip(&small, clip);
-		line_draw(&small, x0, y0, x1, y1, 1);
+		draw(&small, x0, y0, x1, y1, 1);
 		/* Mask the unclipped picture by the clip rectangle and compare whole. */
-		for (int y = 0; y < N; y++)
-			for (int x = 0; x < N; x++)
+		for (int y = 0; y < side; y++)
+			for (int x = 0; x < side; x++)
 				if (!rect_contains(clip, x, y))
-					big.pixels[y * N + x] = 0;
-		ck_assert_msg(memcmp(big.pixels, small.pixels, N * N * 4) == 0,
+					big.pixels[y * side + x] = 0;
+		ck_assert_msg(memcmp(big.pixels, small.pixels, (size_t)side * side * 4) == 0,
 		              "(%d,%d)-(%d,%d) clipped to [%d,%d)x[%d,%d)", x0, y0, x1, y1, clip.x0,
 		              clip.x1, clip.y0, clip.y1);
 	}
 	canvas_free(&big);
 	canvas_free(&small);
+}
+
+/* Clipping keeps exactly the visible subset of the unclipped line's pixels. */
+START_TEST(clip_is_exact_subset)
+{
+	expect_clip_is_subset(line_draw, 160, 40, 5, 3000);
 }
 END_TEST
 
@@ -375,29 +386,7 @@ END_TEST
 /* The DDA clips its walk: the visible pixels of a clipped line are a subset. */
 START_TEST(dda_clip_subset)
 {
-	enum { N = 120 };
-	Canvas big, small;
-	canvas_new(&big, N, N);
-	canvas_new(&small, N, N);
-	unsigned long long seed = 8;
-	for (int i = 0; i < 2000; i++) {
-		int x0 = test_range(&seed, -60, N + 60), y0 = test_range(&seed, -60, N + 60);
-		int x1 = test_range(&seed, -60, N + 60), y1 = test_range(&seed, -60, N + 60);
-		Rect clip = {test_range(&seed, 0, 60), test_range(&seed, 0, 60), test_range(&seed, 60, N),
-		             test_range(&seed, 60, N)};
-		canvas_clear(&big, 0);
-		canvas_clear(&small, 0);
-		line_dda_draw(&big, x0, y0, x1, y1, 1);
-		canvas_set_clip(&small, clip);
-		line_dda_draw(&small, x0, y0, x1, y1, 1);
-		for (int y = 0; y < N; y++)
-			for (int x = 0; x < N; x++)
-				if (!rect_contains(clip, x, y))
-					big.pixels[y * N + x] = 0;
-		ck_assert(memcmp(big.pixels, small.pixels, N * N * 4) == 0);
-	}
-	canvas_free(&big);
-	canvas_free(&small);
+	expect_clip_is_subset(line_dda_draw, 120, 60, 8, 2000);
 	Canvas c;
 	canvas_new(&c, 50, 50);
 	line_dda_draw(&c, INT_MIN, INT_MIN, INT_MAX, INT_MAX, 1); /* safe, and quick */
