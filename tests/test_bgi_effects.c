@@ -123,22 +123,32 @@ END_TEST
  * driver (CGA 1, MCGA 2, EGA 3, EGA64 4, EGAMONO 5, IBM8514 6, HERCMONO 7,
  * ATT400 8, VGA 9, PC3270 10) with its modes' numbers, sizes and colours,
  * and its BGI file.  The palette size is the number of colours, as the
- * EGA's 16.
+ * EGA's 16.  The mode names: the CGA's, EGA's, EGA64's, VGA's and MCGAHI's,
+ * and HERCMONOHI's "720 x 348 HERCULES", as Free Pascal's Graph unit (which
+ * keeps Borland's names) and another BGI library name them; the MCGA's
+ * four-colour modes (Graph calls them "CGA C0"..) and the ATT's, EGAMONO's
+ * and PC3270's are in Borland's pattern, not found in a reference.
  */
 static const struct {
 	int driver, mode, width, height, colors;
 	const char *file; /* NULL: a 256-colour mode */
+	const char *name;
 } borland_modes[] = {
-	{1, 0, 320, 200, 4, "CGA"},       {1, 1, 320, 200, 4, "CGA"},     {1, 2, 320, 200, 4, "CGA"},
-	{1, 3, 320, 200, 4, "CGA"},       {1, 4, 640, 200, 2, "CGA"},     {2, 0, 320, 200, 4, "CGA"},
-	{2, 1, 320, 200, 4, "CGA"},       {2, 2, 320, 200, 4, "CGA"},     {2, 3, 320, 200, 4, "CGA"},
-	{2, 4, 640, 200, 2, "CGA"},       {2, 5, 640, 480, 2, "CGA"},     {3, 0, 640, 200, 16, "EGAVGA"},
-	{3, 1, 640, 350, 16, "EGAVGA"},   {4, 0, 640, 200, 16, "EGAVGA"}, {4, 1, 640, 350, 4, "EGAVGA"},
-	{5, 3, 640, 350, 2, "EGAVGA"},    {6, 0, 640, 480, 256, NULL},    {6, 1, 1024, 768, 256, NULL},
-	{7, 0, 720, 348, 2, "HERC"},      {8, 0, 320, 200, 4, "ATT"},     {8, 1, 320, 200, 4, "ATT"},
-	{8, 2, 320, 200, 4, "ATT"},       {8, 3, 320, 200, 4, "ATT"},     {8, 4, 640, 200, 2, "ATT"},
-	{8, 5, 640, 400, 2, "ATT"},       {9, 0, 640, 200, 16, "EGAVGA"}, {9, 1, 640, 350, 16, "EGAVGA"},
-	{9, 2, 640, 480, 16, "EGAVGA"},   {10, 0, 720, 350, 2, "PC3270"},
+	{1, 0, 320, 200, 4, "CGA", "320 x 200 CGA C0"},      {1, 1, 320, 200, 4, "CGA", "320 x 200 CGA C1"},
+	{1, 2, 320, 200, 4, "CGA", "320 x 200 CGA C2"},      {1, 3, 320, 200, 4, "CGA", "320 x 200 CGA C3"},
+	{1, 4, 640, 200, 2, "CGA", "640 x 200 CGA"},         {2, 0, 320, 200, 4, "CGA", "320 x 200 MCGA C0"},
+	{2, 1, 320, 200, 4, "CGA", "320 x 200 MCGA C1"},     {2, 2, 320, 200, 4, "CGA", "320 x 200 MCGA C2"},
+	{2, 3, 320, 200, 4, "CGA", "320 x 200 MCGA C3"},     {2, 4, 640, 200, 2, "CGA", "640 x 200 MCGA"},
+	{2, 5, 640, 480, 2, "CGA", "640 x 480 MCGA"},        {3, 0, 640, 200, 16, "EGAVGA", "640 x 200 EGA"},
+	{3, 1, 640, 350, 16, "EGAVGA", "640 x 350 EGA"},     {4, 0, 640, 200, 16, "EGAVGA", "640 x 200 EGA64"},
+	{4, 1, 640, 350, 4, "EGAVGA", "640 x 350 EGA64"},    {5, 3, 640, 350, 2, "EGAVGA", "640 x 350 EGAMONO"},
+	{6, 0, 640, 480, 256, NULL, NULL},                   {6, 1, 1024, 768, 256, NULL, NULL},
+	{7, 0, 720, 348, 2, "HERC", "720 x 348 HERCULES"},   {8, 0, 320, 200, 4, "ATT", "320 x 200 ATT C0"},
+	{8, 1, 320, 200, 4, "ATT", "320 x 200 ATT C1"},      {8, 2, 320, 200, 4, "ATT", "320 x 200 ATT C2"},
+	{8, 3, 320, 200, 4, "ATT", "320 x 200 ATT C3"},      {8, 4, 640, 200, 2, "ATT", "640 x 200 ATT"},
+	{8, 5, 640, 400, 2, "ATT", "640 x 400 ATT"},         {9, 0, 640, 200, 16, "EGAVGA", "640 x 200 VGA"},
+	{9, 1, 640, 350, 16, "EGAVGA", "640 x 350 VGA"},     {9, 2, 640, 480, 16, "EGAVGA", "640 x 480 VGA"},
+	{10, 0, 720, 350, 2, "PC3270", "720 x 350 PC3270"},
 };
 enum { NOT_DETECTED = -2, INVALID_DRIVER = -4, INVALID_MODE = -10 }; /* Borland's grNotDetected, ... */
 
@@ -155,8 +165,7 @@ static int last_mode(int driver)
 /*
  * initgraph in each driver's every mode: the size, getmaxcolor and
  * getpalettesize of Borland's table, getmaxmode the driver's last mode,
- * getdrivername its BGI file and getmodename the mode's size first (its
- * rest is free); the 256-colour IBM 8514 is not detected (*graphdriver and
+ * getdrivername its BGI file and getmodename the mode's name; the 256-colour IBM 8514 is not detected (*graphdriver and
  * graphresult grNotDetected), a mode past a driver's range is
  * grInvalidMode and a driver past PC3270 grInvalidDriver.  The picture is
  * CGAC1's bars of colours 0..3 and 6, shown in palette 1 (black, light
@@ -175,8 +184,8 @@ START_TEST(test_every_driver_and_mode)
 		int d = borland_modes[i].driver, m = borland_modes[i].mode;
 		int w = borland_modes[i].width, h = borland_modes[i].height, k = borland_modes[i].colors;
 		if (borland_modes[i].file)
-			snprintf(want, sizeof want, "%d %d: %d %d %d %d %d %s %d x %d ", d, m, w - 1, h - 1, k - 1, k,
-			         last_mode(d), borland_modes[i].file, w, h);
+			snprintf(want, sizeof want, "%d %d: %d %d %d %d %d %s %s\n", d, m, w - 1, h - 1, k - 1, k,
+			         last_mode(d), borland_modes[i].file, borland_modes[i].name);
 		else
 			snprintf(want, sizeof want, "%d %d: %d %d\n", d, m, NOT_DETECTED, NOT_DETECTED);
 		ck_assert_msg(strncmp(got, want, strlen(want)) == 0, "got \"%.60s\", want \"%s\"", got, want);

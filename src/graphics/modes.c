@@ -41,7 +41,7 @@ static const GfxMode egamono_modes[] = {{"640 x 350 EGAMONO", 640, 350, 1, {0}}}
 static const GfxMode ibm8514_modes[] = {
 	{"640 x 480 IBM8514", 640, 480, 255, {0}}, {"1024 x 768 IBM8514", 1024, 768, 255, {0}},
 };
-static const GfxMode herc_modes[] = {{"720 x 348 HERC", 720, 348, 1, {0}}};
+static const GfxMode herc_modes[] = {{"720 x 348 HERCULES", 720, 348, 1, {0}}};
 static const GfxMode att_modes[] = {
 	{"320 x 200 ATT C0", 320, 200, 3, C0}, {"320 x 200 ATT C1", 320, 200, 3, C1},
 	{"320 x 200 ATT C2", 320, 200, 3, C2}, {"320 x 200 ATT C3", 320, 200, 3, C3},
