@@ -79,6 +79,37 @@ START_TEST(wm_delete_exits_cleanly)
 }
 END_TEST
 
+/* The run whose window wait_for_asked reads. */
+static Run *asking;
+
+/*
+ * Xlib's handler while the question is awaited: an error reading the
+ * window means the window has gone, so cglab quit at the first close
+ * instead of asking; that is said, with how cglab ended, where Xlib's
+ * default handler would only end the test with status 1.
+ */
+static int window_vanished(Display *dpy, XErrorEvent *e)
+{
+	(void)dpy;
+	int status = run_wait(asking, 120000);
+	ck_abort_msg("the window vanished before the question was seen (X error %d reading it): "
+	             "cglab %s %d at the first close instead of asking",
+	             e->error_code, WIFEXITED(status) ? "exited with status" : "was killed by signal",
+	             WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status));
+	return 0;
+}
+
+/* wait_for_picture of the question, saying so if the window vanished instead. */
+static long wait_for_asked(Run *r, Canvas *want)
+{
+	asking = r;
+	int (*old)(Display *, XErrorEvent *) = XSetErrorHandler(window_vanished);
+	long diff = wait_for_picture(r, want, 30000);
+	XSync(r->dpy, False);
+	XSetErrorHandler(old);
+	return diff;
+}
+
 /*
  * The window manager's close with work not saved asks, as Ctrl+Q does: the
  * window shows what the headless shell shows after the same clicks and a
@@ -98,8 +129,8 @@ START_TEST(wm_delete_asks_with_unsaved_work)
 	app_close(a);
 	ck_assert(app_quit_asked(a));
 	app_draw(a, &want);
-	ck_assert_msg(wait_for_picture(&r, &want, 30000) == 0, "the window does not show the question");
-	ck_assert_int_eq(waitpid(r.pid, NULL, WNOHANG), 0); /* the session goes on */
+	ck_assert_msg(wait_for_asked(&r, &want) == 0, "the window does not show the question");
+	ck_assert_msg(waitpid(r.pid, NULL, WNOHANG) == 0, "cglab ended after showing the question");
 	run_send_delete(&r);
 	run_expect_exit(run_wait(&r, 120000), 0, "closed again after the question");
 	canvas_free(&want);
