@@ -315,7 +315,8 @@ BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput
 	tests/bgi/dda tests/bgi/cohen tests/bgi/transform tests/bgi/bezier tests/bgi/analog tests/bgi/rain tests/bgi/solar \
 	tests/bgi/barchart tests/bgi/boundary tests/bgi/flood8 tests/bgi/midellipse tests/bgi/flag tests/bgi/hut \
 	tests/bgi/chess tests/bgi/sine tests/bgi/sierpinski tests/bgi/concentric tests/bgi/olympic tests/bgi/car tests/bgi/bounce \
-	tests/bgi/sysinfo tests/bgi/textgraph tests/bgi/siren tests/bgi/drivers tests/bgi/scanfill tests/bgi/piefan
+	tests/bgi/sysinfo tests/bgi/textgraph tests/bgi/siren tests/bgi/drivers tests/bgi/scanfill tests/bgi/piefan \
+	tests/bgi/fanspin
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -494,6 +495,11 @@ tests_bgi_piefan_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_piefan_CFLAGS = $(BGI_CFLAGS)
 tests_bgi_piefan_LDFLAGS = $(GFX_PROG_LINK)
 tests_bgi_piefan_LDADD = $(BGI_LDADD)
+tests_bgi_fanspin_SOURCES = tests/bgi/fanspin.c
+tests_bgi_fanspin_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_fanspin_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_fanspin_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_fanspin_LDADD = $(BGI_LDADD)
 tests_bgi_bresenham_SOURCES = tests/bgi/bresenham.c
 tests_bgi_bresenham_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_bresenham_CFLAGS = $(BGI_CFLAGS)
@@ -528,7 +534,7 @@ tests_test_bgi_arcs_SOURCES = tests/test_bgi_arcs.c tests/bgirun.h tests/bgirun.
 tests_test_bgi_arcs_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_arcs_LDADD = $(TEST_LIBS)
 tests_test_bgi_anim_SOURCES = tests/test_bgi_anim.c tests/bgirun.h tests/bgirun.c \
-	tests/pngdecode.c tests/pngdecode.h
+	tests/pngdecode.c tests/pngdecode.h tests/bgioracle.h tests/bgioracle.c
 tests_test_bgi_anim_CPPFLAGS = $(AM_CPPFLAGS) $(PNG_CFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_anim_LDADD = $(TEST_LIBS)
 tests_bgi_thickarcs_SOURCES = tests/bgi/thickarcs.c

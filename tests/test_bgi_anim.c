@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "cglab/circle.h"
+#include "bgioracle.h"
 #include "bgirun.h"
 #include "pngdecode.h"
 #include "testutil.h"
@@ -254,6 +255,43 @@ START_TEST(test_kbhit_loop_animates_as_its_frames)
 }
 END_TEST
 
+/*
+ * fanspin.c's fan, turned 15 degrees a frame (modulo 90) until the key at
+ * 0.3 s: its numbered frames are the empty screen of the first kbhit, then
+ * one a delay, frame k + 2 the three blades (each 40 degrees, 120 apart,
+ * of radius 100 about (319, 239), LIGHTGREEN, LIGHTCYAN, LIGHTRED, white edges) at 15k
+ * degrees, as the pieslice oracle draws them; the cleared screen before
+ * each poll is never a frame.
+ */
+START_TEST(test_fan_of_pieslices_turns)
+{
+	Run r;
+	run("fanspin", &(RunOpts){.seconds = "0.3", .frames = true, .png = true}, &r);
+	int frames;
+	ck_assert_int_eq(sscanf(r.out, "%d", &frames), 1);
+	ck_assert_int_ge(frames, 3);
+	ck_assert(frame_written(r.dir, frames + 1));
+	ck_assert(!frame_written(r.dir, frames + 2));
+	Canvas got, want;
+	decode_numbered(&r, 1, &got);
+	ck_assert(canvas_new(&want, 640, 480));
+	ck_assert(same(&got, &want, true));
+	canvas_free(&got);
+	for (int k = 0; k < frames; k++) {
+		canvas_clear(&want, 0);
+		int angle = 15 * k % 90;
+		for (int blade = 0; blade < 3; blade++)
+			oracle_pieslice(&want, 319, 239, angle + blade * 120, angle + blade * 120 + 40, 100,
+			                bgi_masks[1], ega[10 + blade], ega[15]);
+		decode_numbered(&r, k + 2, &got);
+		ck_assert_msg(same(&got, &want, true), "frame %d (the fan at %d degrees)", k + 2, angle);
+		canvas_free(&got);
+	}
+	canvas_free(&want);
+	run_done(&r);
+}
+END_TEST
+
 /* A program that shows one picture (lineinput.c waits once, at getch) writes a plain PNG. */
 START_TEST(test_one_frame_is_a_plain_png)
 {
@@ -281,6 +319,7 @@ Suite *make_suite(void)
 	TCase *t = tcase_create("animated PNG");
 	tcase_add_test(t, test_flipbook_animates);
 	tcase_add_test(t, test_kbhit_loop_animates_as_its_frames);
+	tcase_add_test(t, test_fan_of_pieslices_turns);
 	tcase_add_test(t, test_one_frame_is_a_plain_png);
 	suite_add_tcase(s, t);
 	return s;
