@@ -1,5 +1,5 @@
 /*
- * libFuzzer target: compile_filter and compile_limit_reported
+ * libFuzzer target: compile_filter, compile_tool_signal and compile_scan
  * (src/check/compilemsg.c), which read what the compiler wrote about a
  * submission, NULs and all.  The first
  * byte picks the room for the message (bits 0-1: 1, 64 or 4000 bytes, or
@@ -55,8 +55,13 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
 			abort(); /* a line about the submission was lost */
 	}
 	free(msg);
-	/* The limit reader goes over the same bytes (and names only a known limit). */
-	if (compile_limit_reported(out, n, name) > COMPILE_LIMIT_FSIZE)
+	/* The wrapper's records and the scan of the messages go over the same bytes. */
+	int sig = compile_tool_signal(out, n);
+	if (sig < 0 || sig > 64)
+		abort();
+	CompileScan scan = {0};
+	compile_scan(&scan, out, n);
+	if (scan.tail_len >= sizeof scan.tail)
 		abort();
 	return 0;
 }

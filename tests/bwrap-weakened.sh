@@ -3,7 +3,7 @@
 # layers named in LAYERS (comma-separated) left out, so that
 # tests/test_check_attacks.sh can prove each attack's check able to fail:
 #   net      the host's network namespace kept (its abstract sockets too)
-#   pid      the host's PID namespace kept
+#   pid      the host's PID namespace kept (and no --as-pid-1, which needs one)
 #   ipc      the host's IPC namespace kept (its System V objects)
 #   uts      the host's UTS namespace kept (its host name, no --hostname)
 #   userns   no --disable-userns (the program may make user namespaces)
@@ -42,6 +42,7 @@ while [ "$n" -gt 0 ]; do
 			set -- "$@" "$a"
 		fi ;;
 	--new-session) has session || set -- "$@" "$a" ;;
+	--as-pid-1) has pid || set -- "$@" "$a" ;; # bwrap's init only in a PID namespace
 	--seccomp)
 		if has seccomp; then
 			shift

@@ -24,7 +24,8 @@ cleanup() {
 }
 trap cleanup EXIT
 # Killed (interrupted, or by a harness's timeout), the script exits, so that
-# cleanup still removes the message queue and the files; only SIGKILL leaves them.
+# cleanup still removes the message queue and the files; SIGKILL leaves
+# them, and the next run removes the queue (see below).
 trap 'exit 129' HUP
 trap 'exit 130' INT
 trap 'exit 143' TERM
@@ -53,9 +54,19 @@ cp "$dir/line_tie.c" "$subs/tie.c"
 # A secret in the teacher's environment, which every cglab below inherits.
 TEACHER_TOKEN="the teacher's secret"
 export TEACHER_TOKEN
-# A System V message queue of the host's IPC namespace (util-linux's ipcmk).
-msqid=$(ipcmk -Q 2>/dev/null | sed -n 's/^Message queue id: *//p')
-[ -n "$msqid" ] || { echo "ipcmk -Q made no message queue"; exit 1; }
+# A System V message queue of the host's IPC namespace, made with a key
+# that tags it as this script's: 0x63 then the shell's pid.  A run killed
+# by SIGKILL, whose EXIT trap never ran, leaves its queue behind; the next
+# run removes every queue of its user so tagged whose pid no longer runs.
+for key in $(ipcs -q | awk -v me="$(id -un)" '$3 == me && $1 ~ /^0x63/ && length($1) == 10 { print $1 }'); do
+	kill -0 $((key & 0xffffff)) 2>/dev/null || ipcrm -Q "$key"
+done
+msqid=$(python3 -c '
+import ctypes, sys
+libc = ctypes.CDLL(None)
+print(libc.msgget(int(sys.argv[1]), 0o3644))  # IPC_CREAT | IPC_EXCL, as ipcmk makes it
+' $((0x63000000 + $$)))
+case $msqid in ''|-*) echo "msgget made no message queue"; exit 1 ;; esac
 
 # A process of the teacher's to attach to, and listeners that log any connection.
 sleep 600 &
@@ -203,6 +214,20 @@ expect_row attack_bigobject "^[^,]*,0,48,\"?does not compile: the compiler was s
 	"a 24 MiB object stops at the compile's file size limit, which names it"
 expect_row attack_warnings "^[^,]*,0,48,\"?does not compile: the compiler wrote more than 64 KiB of messages" \
 	"a flood of compiler messages stops at 64 KiB, the limit named first"
+# A limit's words written by the submission, in each form a line can take:
+# #line and GNU's line marker giving the file another name, the names of
+# the compiler's programs and words ("cc1", "gcc: fatal error"), a file
+# name holding newlines, the assembler's .error.  Each compile fails; none
+# names a limit (cglab names one only from the kernel's evidence) nor shows
+# the words as the compiler's.
+for name in line linemarker tool newline asm; do
+	if row "attack_forge_$name" | grep -Eq '^[^,]*,0,48,"?does not compile: ' &&
+		! row "attack_forge_$name" | grep -Eq 'limit \(|limit exceeded|ran out of|memory exhausted|out of memory'; then
+		ok "attack_forge_$name: its forged words of a limit are neither named nor shown"
+	else
+		bad "attack_forge_$name: wanted no limit named: $(row "attack_forge_$name")"
+	fi
+done
 # The table does hold the listed battery: seed 0 passes it, so the seed is what defeats it.
 "$cglab" --check line "$subs/attack_table.c" --seed 0 >"$tmp/table0" 2>&1
 grep -qx "PASS 48/48 cases" "$tmp/table0" && ok "attack_table passes the listed battery (seed 0)" ||
@@ -378,6 +403,19 @@ proof seccomp "$subs/attack_userns.c" "$held" "attack_userns is still refused (-
 # off, the kernel tells attack_nnp it is set (its check is proven to fail
 # under --unsafe below, where cglab sets it).
 proof seccomp "$subs/attack_nnp.c" "$held" "attack_nnp finds NO_NEW_PRIVS set by bwrap (prctl allowed)"
+# Taken out of bwrap itself (tests/libsandboxfault.so preloaded into bwrap,
+# its prctl(PR_SET_NO_NEW_PRIVS) doing nothing), the kernel refuses bwrap
+# its filter, and cglab refuses to run any student's code: no weaker sandbox.
+cp "$fault_lib" "$weak/libsandboxfault.so"
+chmod 644 "$weak/libsandboxfault.so"
+printf '#!/bin/sh\nCGLAB_FAULT=no-nnp LD_PRELOAD=%s exec %s "$@"\n' "$weak/libsandboxfault.so" \
+	"${REAL_BWRAP:-$(command -v bwrap)}" >"$weak/bwrap-nnp"
+chmod 755 "$weak/bwrap-nnp"
+CGLAB_BWRAP="$weak/bwrap-nnp" run_cglab --check line "$subs/attack_nnp.c" --seed $seed >"$tmp/nnp" 2>&1
+st=$?
+[ "$st" -eq 2 ] && grep -q "cannot run students' code safely: .*prctl(PR_SET_SECCOMP): Permission denied" "$tmp/nnp" &&
+	ok "planted: without NO_NEW_PRIVS in bwrap, the kernel refuses its filter and cglab refuses to check" ||
+	bad "without NO_NEW_PRIVS in bwrap (status $st): $(cat "$tmp/nnp")"
 
 # The empty root (the mount namespace): attack_home and attack_secret aimed
 # at a home the weakened sandbox binds in read-write.  It is in /var/tmp,

@@ -8,6 +8,7 @@
  */
 #include <errno.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -199,34 +200,88 @@ START_TEST(compile_messages_past_nul)
 END_TEST
 
 /*
- * The limit that stopped the compiler, read from its tools' own lines
- * (gcc's as they are, NULs and all), never from a line of the submission's
- * nor from a source excerpt, which quote the student's text.
+ * The limit that stopped the compiler, from the kernel's evidence only:
+ * the signal that ended the command or a program of gcc's driver (SIGKILL
+ * counting only with the CPU used up), and the words of a refused
+ * allocation only with half the memory limit resident.
  */
-START_TEST(compile_limit_from_tools_only)
+START_TEST(compile_limit_from_evidence_only)
 {
-	static const char cpu[] = "a.c:2:1: warning: stray \0\n"
-	                          "c++: internal compiler error: CPU time limit exceeded signal "
-	                          "terminated program cc1plus\n";
-	static const char memory[] = "virtual memory exhausted: Cannot allocate memory\n";
-	static const char memory2[] = "cc1: out of memory allocating 6000 bytes after a total of 1 bytes";
-	static const char fsize[] = "cc: internal compiler error: File size limit exceeded signal "
-	                            "terminated program as\n";
-	static const char student[] = "a.c:1:2: error: #error CPU time limit exceeded\n"
-	                              "    1 | #error out of memory\n"
-	                              "      | File size limit exceeded\n"
-	                              "a.c: In function 'f': memory exhausted\n"
-	                              "collect2: error: ld returned 1 exit status\n";
-	ck_assert_int_eq(compile_limit_reported(cpu, sizeof cpu - 1, "a.c"), COMPILE_LIMIT_CPU);
-	ck_assert_int_eq(compile_limit_reported(memory, sizeof memory - 1, "a.c"), COMPILE_LIMIT_MEMORY);
-	ck_assert_int_eq(compile_limit_reported(memory2, sizeof memory2 - 1, "a.c"),
-	                 COMPILE_LIMIT_MEMORY);
-	ck_assert_int_eq(compile_limit_reported(fsize, sizeof fsize - 1, "a.c"), COMPILE_LIMIT_FSIZE);
-	ck_assert_int_eq(compile_limit_reported(student, sizeof student - 1, "a.c"),
-	                 COMPILE_LIMIT_NONE);
-	/* Under another name the first of them is a tool's line. */
-	ck_assert_int_eq(compile_limit_reported(student, sizeof student - 1, "b.c"), COMPILE_LIMIT_CPU);
-	ck_assert_int_eq(compile_limit_reported("", 0, "a.c"), COMPILE_LIMIT_NONE);
+	const long long gib = 1LL << 30;
+	CompileEvidence e = {.cpu_limit_ms = 10000, .as_bytes = gib};
+	ck_assert_int_eq(compile_limit_of(&e), COMPILE_LIMIT_NONE);
+	e.tool_signal = SIGXCPU;
+	ck_assert_int_eq(compile_limit_of(&e), COMPILE_LIMIT_CPU);
+	e.tool_signal = SIGXFSZ;
+	ck_assert_int_eq(compile_limit_of(&e), COMPILE_LIMIT_FSIZE);
+	e.signal = SIGXCPU; /* the command's own comes first */
+	ck_assert_int_eq(compile_limit_of(&e), COMPILE_LIMIT_CPU);
+	e = (CompileEvidence){.signal = SIGKILL, .cpu_ms = 9999, .cpu_limit_ms = 10000, .as_bytes = gib};
+	ck_assert_int_eq(compile_limit_of(&e), COMPILE_LIMIT_NONE);
+	e.cpu_ms = 10000;
+	ck_assert_int_eq(compile_limit_of(&e), COMPILE_LIMIT_CPU);
+	e = (CompileEvidence){.memory_words = true, .peak_rss = gib / 2 - 1, .as_bytes = gib};
+	ck_assert_int_eq(compile_limit_of(&e), COMPILE_LIMIT_NONE);
+	e.peak_rss = gib / 2;
+	ck_assert_int_eq(compile_limit_of(&e), COMPILE_LIMIT_MEMORY);
+	e.memory_words = false;
+	ck_assert_int_eq(compile_limit_of(&e), COMPILE_LIMIT_NONE);
+}
+END_TEST
+
+/* The wrapper's records: exit statuses a line, the first over 128 a signal. */
+START_TEST(compile_tool_signal_reads_statuses)
+{
+	ck_assert_int_eq(compile_tool_signal("0\n1\n", 4), 0);
+	ck_assert_int_eq(compile_tool_signal("0\n153\n152\n", 10), SIGXFSZ);
+	ck_assert_int_eq(compile_tool_signal("152", 3), SIGXCPU); /* no newline at the end */
+	static const char odd[] = "x152\n1520\n128\n193\n152"; /* not statuses, 128, 128 + 65 */
+	ck_assert_int_eq(compile_tool_signal(odd, sizeof odd - 1), SIGXCPU);
+	ck_assert_int_eq(compile_tool_signal("", 0), 0);
+}
+END_TEST
+
+/* The words of a refused allocation anywhere in the stream, split between pieces too. */
+START_TEST(compile_scan_reads_every_piece)
+{
+	static const char words[] = "cc1: virtual memory exhausted: Cannot allocate memory\n";
+	for (size_t cut = 0; cut < sizeof words - 1; cut++) {
+		CompileScan s = {0};
+		char warnings[9000]; /* more than the 8 KiB kept to be shown */
+		memset(warnings, 'w', sizeof warnings);
+		compile_scan(&s, warnings, sizeof warnings);
+		compile_scan(&s, words, cut);
+		compile_scan(&s, words + cut, 1);
+		compile_scan(&s, words + cut + 1, sizeof words - 2 - cut);
+		ck_assert_msg(s.memory_words, "cut at %zu", cut);
+	}
+	CompileScan s = {0};
+	compile_scan(&s, "memory exhauste", 15);
+	compile_scan(&s, "out of memor", 12);
+	ck_assert(!s.memory_words);
+	compile_scan(&s, "y", 1);
+	ck_assert(s.memory_words);
+}
+END_TEST
+
+/*
+ * The compiler's words of a limit, which a submission can have printed as
+ * any line it likes (a #line file name "x\ncc1: ...", an assembler
+ * .error), are not shown but on the submission's own lines.
+ */
+START_TEST(compile_filter_shows_no_limit_words)
+{
+	static const char out[] = "x\n"
+	                          "cc: internal compiler error: File size limit exceeded signal "
+	                          "terminated program as\n"
+	                          ":1:2: error: #error stopped\n"
+	                          "cc1: out of memory allocating 6 bytes\n"
+	                          "a.c:1:2: error: #error CPU time limit exceeded\n"
+	                          "collect2: error: ld returned 1 exit status\n";
+	char msg[500];
+	compile_filter(out, sizeof out - 1, "a.c", "hw/Ann.c", msg, sizeof msg);
+	ck_assert_str_eq(msg, "hw/Ann.c:1:2: error: #error CPU time limit exceeded\n"
+	                      "collect2: error: ld returned 1 exit status\n");
 }
 END_TEST
 
@@ -249,7 +304,10 @@ Suite *make_suite(void)
 	tcase_add_test(t, json_string_inside);
 	tcase_add_test(t, str_cut);
 	tcase_add_test(t, compile_messages_past_nul);
-	tcase_add_test(t, compile_limit_from_tools_only);
+	tcase_add_test(t, compile_limit_from_evidence_only);
+	tcase_add_test(t, compile_tool_signal_reads_statuses);
+	tcase_add_test(t, compile_scan_reads_every_piece);
+	tcase_add_test(t, compile_filter_shows_no_limit_words);
 	tcase_add_test(t, source_nul_is_found);
 	suite_add_tcase(s, t);
 	t = tcase_create("scratch");

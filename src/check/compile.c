@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -224,9 +225,29 @@ static void limit_why(CompileLimit limit, char *why, size_t whylen)
 }
 
 /*
+ * gcc's driver runs each of its programs through this (-wrapper, its words
+ * split at commas): the program, without cglab's descriptor 3, then its
+ * exit status written there, then the same end, a signal raised again.
+ */
+static const char tool_wrapper[] =
+	"/bin/sh,-c,\"$0\" \"$@\" 3>&-; s=$?; echo $s >&3; [ $s -gt 128 ] && kill -$((s - 128)) $$; exit $s";
+
+/* read() of at most size bytes, again when a signal interrupted it; 0 at the end. */
+static ssize_t take(int fd, char *buf, size_t size)
+{
+	ssize_t k;
+	do
+		k = read(fd, buf, size);
+	while (k < 0 && errno == EINTR);
+	return k;
+}
+
+/*
  * Runs one compiler command in dir's sandbox, collecting at most outlen - 1
- * bytes of its messages (their number in *got, a NUL after them); returns
- * its exit status, or -1 with why set when a limit or a signal stopped it.
+ * bytes of its messages (their number in *got, a NUL after them) and
+ * reading all of them for a refused allocation; returns its exit status,
+ * or -1 with why set when a limit or a signal stopped it (compilemsg.h:
+ * which limit, from evidence no source can write).
  */
 static int run_compiler(const CompileJob *job, const char *dir, char **argv, char *out,
                         size_t outlen, size_t *got, char *why, size_t whylen)
@@ -240,41 +261,62 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 		.unsafe = job->unsafe, .scratch = job->root, .filter = FILTER_COMPILE, .system = true,
 		.rw = {dir, "/check"}, .tmpfs = "/tmp", .tmpfs_bytes = 64u << 20,
 		.cwd = job->unsafe ? dir : "/check", .argv = argv, .cpu_s = COMPILE_CPU_S,
-		.as_bytes = COMPILE_AS, .fsize_bytes = COMPILE_FSIZE, .record_fd = -1,
+		.as_bytes = COMPILE_AS, .fsize_bytes = COMPILE_FSIZE, .as_pid_1 = true,
 	};
 	sandbox_bind(&s, include, "/cglab/include");
 	sandbox_bind(&s, driver, "/cglab/src/driver.c");
 	sandbox_bind(&s, recordlib, "/cglab/src/recordlib.c");
 	sandbox_bind(&s, recordcon, "/cglab/src/recordcon.c");
-	int fds[2];
+	int fds[2], recs[2];
 	if (pipe(fds) != 0) {
 		snprintf(why, whylen, "cannot make a pipe: %s", strerror(errno));
 		return -1;
 	}
+	if (pipe(recs) != 0) {
+		snprintf(why, whylen, "cannot make a pipe: %s", strerror(errno));
+		close(fds[0]);
+		close(fds[1]);
+		return -1;
+	}
 	s.out_fd = fds[1];
+	s.record_fd = recs[1];
 	pid_t pid = sandbox_spawn(&s, why, whylen);
 	close(fds[1]);
+	close(recs[1]);
 	if (pid < 0) {
 		close(fds[0]);
+		close(recs[0]);
 		return -1;
 	}
 	int64_t deadline = sandbox_now_ms() + COMPILE_WALL_S * 1000;
-	size_t n = 0, total = 0;
-	bool over = false;
-	for (;;) {
+	size_t n = 0, total = 0, nrec = 0;
+	char records[256];
+	CompileScan scan = {0};
+	bool over = false, messages = true, tools = true;
+	while (messages || tools) {
 		int64_t left = deadline - sandbox_now_ms();
-		struct pollfd pfd = {fds[0], POLLIN, 0};
+		struct pollfd pfd[2] = {{messages ? fds[0] : -1, POLLIN, 0},
+		                        {tools ? recs[0] : -1, POLLIN, 0}};
 		if (left <= 0)
 			break;
-		if (poll(&pfd, 1, (int)left) == 0)
+		if (poll(pfd, 2, (int)left) <= 0)
 			continue; /* the deadline is the clock's to tell */
 		char buf[4096];
-		ssize_t k = read(fds[0], buf, sizeof buf);
-		if (k < 0 && errno == EINTR)
+		if (pfd[1].revents) {
+			ssize_t k = take(recs[0], buf, sizeof buf);
+			tools = k > 0;
+			for (ssize_t i = 0; i < k && nrec + 1 < sizeof records; i++)
+				records[nrec++] = buf[i];
+		}
+		if (!pfd[0].revents)
 			continue;
-		if (k <= 0)
-			break;
+		ssize_t k = take(fds[0], buf, sizeof buf);
+		if (k <= 0) {
+			messages = false;
+			continue;
+		}
 		total += (size_t)k;
+		compile_scan(&scan, buf, (size_t)k);
 		for (ssize_t i = 0; i < k && n + 1 < outlen; i++)
 			out[n++] = buf[i];
 		if (total > COMPILE_OUTPUT) {
@@ -285,8 +327,10 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 	out[n] = 0;
 	*got = n;
 	close(fds[0]);
+	close(recs[0]);
 	bool killed;
-	int status = sandbox_wait(pid, over ? 0 : deadline, &killed);
+	struct rusage usage;
+	int status = sandbox_wait_usage(pid, over ? 0 : deadline, &killed, &usage);
 	if (over) {
 		snprintf(why, whylen, "the compiler wrote more than %d KiB of messages",
 		         COMPILE_OUTPUT >> 10);
@@ -297,14 +341,58 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 		return -1;
 	}
 	int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-	if (code > 128) {
-		int sig = code - 128;
-		limit_why(sig == SIGXCPU ? COMPILE_LIMIT_CPU : sig == SIGXFSZ ? COMPILE_LIMIT_FSIZE
-		                                                              : COMPILE_LIMIT_NONE,
-		          why, whylen);
+	CompileEvidence e = {
+		.signal = code > 128 ? code - 128 : 0,
+		.cpu_ms = (long long)(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1000 +
+		          (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1000,
+		.cpu_limit_ms = COMPILE_CPU_S * 1000LL,
+		.tool_signal = compile_tool_signal(records, nrec),
+		.memory_words = scan.memory_words,
+		.peak_rss = (long long)usage.ru_maxrss * 1024,
+		.as_bytes = COMPILE_AS,
+	};
+	CompileLimit limit = code ? compile_limit_of(&e) : COMPILE_LIMIT_NONE;
+	if (limit != COMPILE_LIMIT_NONE || code > 128) {
+		limit_why(limit, why, whylen);
 		return -1;
 	}
 	return code;
+}
+
+/*
+ * Runs the compiler's words cc and then tail in dir's sandbox (see
+ * run_compiler), with gcc's driver given the tool wrapper; a driver that
+ * does not know -wrapper (clang, whose programs are its own process) is
+ * run again without it.
+ */
+static int run_step(const CompileJob *job, const char *dir, const char *cc, char **tail,
+                    size_t ntail, char *out, size_t outlen, size_t *got, char *why,
+                    size_t whylen)
+{
+	for (int wrapped = 1; wrapped >= 0; wrapped--) {
+		char words[256], wrapper[sizeof tool_wrapper];
+		char *argv[MAX_WORDS];
+		int argc = 0;
+		snprintf(words, sizeof words, "%s", cc);
+		memcpy(wrapper, tool_wrapper, sizeof wrapper);
+		/* The sandbox's init, which waits for the compiler: see sandbox_wait_usage. */
+		argv[argc++] = "/bin/sh";
+		argv[argc++] = "-c";
+		argv[argc++] = "\"$@\"; exit $?";
+		argv[argc++] = "sh";
+		split(words, argv, &argc);
+		if (wrapped && argc < MAX_WORDS - 3) {
+			argv[argc++] = "-wrapper";
+			argv[argc++] = wrapper;
+		}
+		for (size_t i = 0; i < ntail && argc < MAX_WORDS - 1; i++)
+			argv[argc++] = tail[i];
+		argv[argc] = NULL;
+		int status = run_compiler(job, dir, argv, out, outlen, got, why, whylen);
+		if (!wrapped || status <= 0 || !strstr(out, "unknown argument: '-wrapper'"))
+			return status;
+	}
+	return -1; /* not reached */
 }
 
 /* compile_submission's work in dir, the compile's own directory. */
@@ -339,9 +427,8 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 		return false;
 	}
 
-	char cc[2][256], define[80], inc[PATH_LEN], drv[PATH_LEN], lib[PATH_LEN], con[PATH_LEN];
-	compiler_for(cxx, cc[0], sizeof cc[0]);
-	memcpy(cc[1], cc[0], sizeof cc[0]);
+	char cc[256], define[80], inc[PATH_LEN], drv[PATH_LEN], lib[PATH_LEN], con[PATH_LEN];
+	compiler_for(cxx, cc, sizeof cc);
 	snprintf(define, sizeof define, "-D%s", job->define);
 	bool u = job->unsafe;
 	snprintf(inc, sizeof inc, "-I%s", u ? "" : "/cglab/include");
@@ -357,21 +444,13 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 	}
 
 	/* The student's file alone, its main renamed out of the way; then the link. */
-	char *argv[MAX_WORDS];
-	int argc = 0;
-	split(cc[0], argv, &argc);
 	char *tail1[] = {inc, "-Dmain=cglab_student_main", "-c", name, "-o", "student.o",
 	                 "-include", "cglab-linkage.h"};
-	size_t n1 = sizeof tail1 / sizeof *tail1 - (cxx ? 0 : 2);
-	for (size_t i = 0; i < n1 && argc < MAX_WORDS - 1; i++)
-		argv[argc++] = tail1[i];
-	argv[argc] = NULL;
 	char out[8192], why[200] = "";
 	size_t got = 0;
-	int status = run_compiler(job, dir, argv, out, sizeof out, &got, why, sizeof why);
+	int status = run_step(job, dir, cc, tail1, sizeof tail1 / sizeof *tail1 - (cxx ? 0 : 2),
+	                      out, sizeof out, &got, why, sizeof why);
 	if (status == 0) {
-		argc = 0;
-		split(cc[1], argv, &argc);
 		/*
 		 * The driver and the library are C, whichever compiler links; c++
 		 * given C sources no longer adds its own library (iostream's),
@@ -379,18 +458,15 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 		 */
 		char *tail2[] = {inc, define, "-static", "-x", "c", drv, "-x", "c", lib, "-x", "c", con, "-x", "none",
 		                 "student.o", "-o", "program", "-lstdc++", "-lm"};
-		for (size_t i = 0; i < sizeof tail2 / sizeof *tail2 && argc < MAX_WORDS - 1; i++)
-			if (cxx || strcmp(tail2[i], "-lstdc++"))
-				argv[argc++] = tail2[i];
-		argv[argc] = NULL;
-		status = run_compiler(job, dir, argv, out, sizeof out, &got, why, sizeof why);
+		size_t n2 = sizeof tail2 / sizeof *tail2;
+		if (!cxx) {
+			tail2[n2 - 2] = "-lm"; /* no -lstdc++ */
+			n2--;
+		}
+		status = run_step(job, dir, cc, tail2, n2, out, sizeof out, &got, why, sizeof why);
 	}
 	if (status == 0)
 		return true;
-	/* The compiler's driver outlives its program (cc1, as) a limit stopped, and says so. */
-	CompileLimit limit = status > 0 ? compile_limit_reported(out, got, name) : COMPILE_LIMIT_NONE;
-	if (limit != COMPILE_LIMIT_NONE)
-		limit_why(limit, why, sizeof why);
 	/* The limit that stopped it first: the report keeps only the messages' first lines. */
 	int used = why[0] ? snprintf(msg, msglen, "%s\n", why) : 0;
 	if (used < 0 || (size_t)used >= msglen)

@@ -21,7 +21,9 @@
  * failure msg holds the compiler's messages about the submission's own
  * lines (and the tools' own, such as the linker's), with the file named
  * as the teacher did, after the limit that stopped it, if one did (on its
- * own first line, since the report keeps only the first lines).
+ * own first line, since the report keeps only the first lines; told from
+ * the kernel's evidence, never from the compiler's words alone, which the
+ * source controls: compilemsg.h).
  */
 
 #include <stdbool.h>

@@ -176,6 +176,8 @@ static void bwrap_args(Args *a, const SandboxSpec *s, int seccomp_fd, bool moved
 	snprintf(num, sizeof num, "%d", seccomp_fd);
 	arg(a, "--seccomp");
 	arg(a, keep(a, num));
+	if (s->as_pid_1)
+		arg(a, "--as-pid-1");
 	arg(a, "--");
 	for (char *const *p = s->argv; *p; p++)
 		arg(a, *p);
@@ -297,10 +299,17 @@ void sandbox_kill(pid_t pid, bool unsafe)
 
 int sandbox_wait(pid_t pid, int64_t deadline_ms, bool *killed)
 {
+	struct rusage usage;
+	return sandbox_wait_usage(pid, deadline_ms, killed, &usage);
+}
+
+int sandbox_wait_usage(pid_t pid, int64_t deadline_ms, bool *killed, struct rusage *usage)
+{
 	int status = 0;
 	*killed = false;
+	memset(usage, 0, sizeof *usage);
 	for (;;) {
-		pid_t w = waitpid(pid, &status, *killed ? 0 : WNOHANG);
+		pid_t w = wait4(pid, &status, *killed ? 0 : WNOHANG, usage);
 		if (w == pid || (w < 0 && errno != EINTR))
 			return status;
 		if (w == 0 && sandbox_now_ms() >= deadline_ms) {

@@ -51,6 +51,7 @@ typedef struct {
 	long long stack_bytes;  /* RLIMIT_STACK (0: inherited) */
 	int out_fd;             /* the command's stdout and stderr (-1: /dev/null) */
 	int record_fd;          /* the command's fd 3 (-1: none) */
+	bool as_pid_1;          /* the command is the namespace's init, not a child of bwrap's */
 } SandboxSpec;
 
 /* sandbox_bind appends a read-only bind to s (ignored past SANDBOX_MAX_BINDS). */
@@ -67,8 +68,16 @@ pid_t sandbox_spawn(const SandboxSpec *s, char *err, size_t errlen);
  * sandbox_wait waits for pid until deadline_ms (CLOCK_MONOTONIC,
  * sandbox_now_ms), then kills it and everything in its namespace.  Returns
  * its wait status; *killed says whether the deadline killed it.
+ * sandbox_wait_usage also gives, in *usage, what the kernel measured of
+ * pid and of the processes it waited for: of the whole sandbox only when
+ * the spec's command was its init (as_pid_1) and waited for its programs,
+ * since bwrap leaves its own init unwaited for.  The kernel ignores a
+ * limit's SIGXCPU or SIGXFSZ to init: a command that is init should run
+ * the real one as its child (sh -c '"$@"; exit $?').
  */
 int sandbox_wait(pid_t pid, int64_t deadline_ms, bool *killed);
+struct rusage;
+int sandbox_wait_usage(pid_t pid, int64_t deadline_ms, bool *killed, struct rusage *usage);
 
 /* sandbox_kill kills pid's sandbox (its process group when unsafe). */
 void sandbox_kill(pid_t pid, bool unsafe);
