@@ -31,6 +31,13 @@ static const char help[] =
 
 enum {
 	FRAME_MS_NUM = 1000, FRAME_MS_DEN = 60, /* '.' steps one 60 Hz frame */
+	/*
+	 * Scene time is counted in units of 1/480 ms: a tick of ms at a speed
+	 * of 2^k (k = -3..3) is ms * 2^k * 480 of them and a frame 1000 * 2^k * 8,
+	 * whole numbers both, so that ticks of a and b ms leave what one of
+	 * a + b does, to the bit (lab.h).
+	 */
+	UNITS_PER_MS = 8 * FRAME_MS_DEN,
 };
 
 typedef enum { SCENE_CLOCK, SCENE_FLAG, SCENE_BOAT, SCENE_DROP, SCENE_KALEIDO, SCENE_COUNT } Scene;
@@ -41,7 +48,8 @@ typedef struct {
 	int pattern;     /* kaleidoscope pattern 0..2 */
 	bool paused;
 	double speed;    /* scene seconds per real second */
-	double t;        /* scene time, seconds */
+	uint64_t units;  /* scene time, in 1/UNITS_PER_MS ms */
+	double t;        /* the same in seconds, for the drawing: set by advance */
 	double wall;     /* the last known local time of day, or -1 */
 } Anim;
 
@@ -65,11 +73,23 @@ static void destroy(void *self)
 	free(self);
 }
 
+/*
+ * Scene time goes on by eighths units at x1/8: times the speed in eighths
+ * (1 .. 64), a whole number of units.
+ */
+static void advance(Anim *s, uint64_t eighths)
+{
+	s->units += eighths * (uint64_t)(s->speed * 8);
+	s->t = (double)s->units / UNITS_PER_MS / 1000;
+}
+
 /* A scene chosen starts from its beginning. */
 static void restart(void *self, int unused)
 {
 	(void)unused;
-	((Anim *)self)->t = 0;
+	Anim *s = self;
+	s->units = 0;
+	s->t = 0;
 }
 
 static void next_pattern(void *self, int unused)
@@ -99,7 +119,7 @@ static void step(void *self, int unused)
 	Anim *s = self;
 	(void)unused;
 	s->paused = true;
-	s->t += (double)FRAME_MS_NUM / FRAME_MS_DEN / 1000.0 * s->speed;
+	advance(s, (uint64_t)FRAME_MS_NUM * UNITS_PER_MS / FRAME_MS_DEN / 8);
 }
 
 /* The lab's menu and keys, one row an item; rows alike by design (choice.h). */
@@ -122,7 +142,7 @@ static bool tick(void *self, unsigned ms, double wall)
 	Anim *s = self;
 	if (s->paused)
 		return false;
-	s->t += ms / 1000.0 * s->speed;
+	advance(s, (uint64_t)ms * UNITS_PER_MS / 8);
 	s->wall = wall;
 	return true;
 }

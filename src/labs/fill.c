@@ -58,7 +58,16 @@ typedef struct {
 	bool rows;              /* scan-line: reveal rows of `image` */
 	SeedVisit *visits;      /* seed fills: pixels in visiting order (trace_fill.h) */
 	size_t n, shown;
-	double rate, elapsed_ms;
+	double rate;            /* pixels (or rows) a second at x1 */
+	/*
+	 * The time shown so far, elapsed(): from_ms (0, or set by a step) plus
+	 * ticked eighths of a millisecond (ms times the speed, a power of two
+	 * from 1/8, is a whole number of them), so that ticks of a and b ms
+	 * leave what one of a + b does, to the bit (lab.h).
+	 */
+	double from_ms;
+	uint64_t ticked;
+
 	uint32_t color;
 	Canvas image;           /* scan-line: the filled result */
 	int row0, row1;         /* rows of image that change */
@@ -387,7 +396,8 @@ static bool animate_run(Fill *s)
 	a->rows = false;
 	a->color = s->run.color;
 	a->rate = anim_rate(n);
-	a->elapsed_ms = 0;
+	a->from_ms = 0;
+	a->ticked = 0;
 	s->last = (FillStats){.pixels = n};
 	for (size_t k = 0; k < n; k++)
 		if (v[k].depth > s->last.max_depth)
@@ -532,21 +542,27 @@ static void scanline_fill(Fill *s, int x, int y)
 		s->anim.rate = anim_rate(s->anim.n) / 20;
 		if (s->anim.rate < 30)
 			s->anim.rate = 30;
-		s->anim.elapsed_ms = 0;
+		s->anim.from_ms = 0;
+		s->anim.ticked = 0;
 	} else if (animate) {
 		canvas_free(&s->anim.image);
 	}
 	s->filled_once = hit > 0;
 }
 
-/* Copies the revealed part of the animation onto the paper. */
+/* The animation time elapsed, in milliseconds. */
+static double elapsed(const Anim *a)
+{
+	return a->from_ms + (double)a->ticked / 8;
+}
+
+/* Copies the part of the animation ms more milliseconds reveal onto the paper. */
 static void anim_advance(Fill *s, unsigned ms)
 {
 	Anim *a = &s->anim;
-	a->elapsed_ms += ms * s->speed;
-	size_t want = (size_t)(a->elapsed_ms * a->rate / 1000.0);
-	if (want > a->n)
-		want = a->n;
+	a->ticked += (uint64_t)ms * (uint64_t)(s->speed * 8);
+	double due = elapsed(a) * a->rate / 1000.0;
+	size_t want = due < (double)a->n ? (size_t)due : a->n;
 	for (; a->shown < want; a->shown++) {
 		if (a->rows) {
 			int y = a->row0 + (int)a->shown;
@@ -597,7 +613,8 @@ static void anim_step(void *self, int unused)
 	if (!s->anim.on || s->anim.rate <= 0)
 		return;
 	/* Time enough for the next pixel: elapsed * rate / 1000 just past shown + 1. */
-	s->anim.elapsed_ms = ((double)s->anim.shown + 1.5) * 1000.0 / s->anim.rate;
+	s->anim.from_ms = ((double)s->anim.shown + 1.5) * 1000.0 / s->anim.rate;
+	s->anim.ticked = 0;
 	anim_advance(s, 0);
 }
 

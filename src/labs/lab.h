@@ -121,6 +121,14 @@ typedef struct Lab {
 	bool (*release)(void *self, int x, int y);
 	bool (*motion)(void *self, int x, int y);
 	bool (*key)(void *self, unsigned key, unsigned mods);
+	/*
+	 * tick: ms milliseconds of animation time passed.  Ticks add up
+	 * exactly: a tick of a ms then one of b ms (wall b's) leave the lab
+	 * as one tick of a + b ms (with that wall) does, to the bit, so that
+	 * Undo's history keeps a run of ticks as one (app/history.h).  Keep
+	 * time in whole numbers (ms, ms times a power-of-two speed), not in
+	 * sums of fractions of a second.
+	 */
 	bool (*tick)(void *self, unsigned ms, double wall);
 	bool (*resize)(void *self, int width, int height);
 	bool (*clear)(void *self);

@@ -103,7 +103,7 @@ typedef struct {
 	XformStep ops[MAX_OPS];
 	size_t nops;
 	bool animate;
-	double anim_t; /* 0..1 through the last op; 1 when still */
+	unsigned anim_ms; /* into the last op's ANIM_MS of animation; ANIM_MS when still */
 	int mode;      /* Mode */
 	Prompt prompt; /* active exactly in MODE_PROMPT */
 	XformStep pending; /* waiting for its numbers or point(s) */
@@ -178,7 +178,7 @@ static Mat3 product(const Transform *s, size_t n, bool animated)
 {
 	Mat3 m = xf_identity();
 	for (size_t i = 0; i < n; i++) {
-		double t = animated && i + 1 == s->nops ? s->anim_t : 1;
+		double t = animated && i + 1 == s->nops ? (double)s->anim_ms / ANIM_MS : 1;
 		m = xf_mul(op_matrix(&s->ops[i], t), m);
 	}
 	return m;
@@ -198,7 +198,7 @@ static void reset_object(Transform *s, PointF *v, size_t n)
 	s->nbase = n;
 	s->done = true;
 	s->nops = 0;
-	s->anim_t = 1;
+	s->anim_ms = ANIM_MS;
 }
 
 /* The house, the object a new lab starts with; false if out of memory. */
@@ -247,7 +247,7 @@ static void apply(Transform *s, XformStep o)
 	}
 	s->ops[s->nops++] = o;
 	s->done = true;
-	s->anim_t = s->animate ? 0 : 1;
+	s->anim_ms = s->animate ? 0 : ANIM_MS;
 }
 
 /* Leaves whatever was half done (a prompt, a pick, a polygon being drawn). */
@@ -431,7 +431,7 @@ static void undo(void *self, int unused)
 	s->message[0] = 0;
 	if (s->nops)
 		s->nops--;
-	s->anim_t = 1;
+	s->anim_ms = ANIM_MS;
 	s->done = true;
 }
 
@@ -501,15 +501,14 @@ static bool on_key(void *self, unsigned key, unsigned mods)
 	return take_key(self, key);
 }
 
+/* Whole milliseconds, clamped: ticks of a and b ms leave what one of a + b does (lab.h). */
 static bool tick(void *self, unsigned ms, double wall)
 {
 	Transform *s = self;
 	(void)wall;
-	if (s->anim_t >= 1)
+	if (s->anim_ms >= ANIM_MS)
 		return false;
-	s->anim_t += (double)ms / ANIM_MS;
-	if (s->anim_t > 1)
-		s->anim_t = 1;
+	s->anim_ms = ms >= ANIM_MS - s->anim_ms ? ANIM_MS : s->anim_ms + ms;
 	return true;
 }
 
@@ -530,7 +529,7 @@ static bool clear(void *self)
 
 static bool animating(const void *self)
 {
-	return ((const Transform *)self)->anim_t < 1;
+	return ((const Transform *)self)->anim_ms < ANIM_MS;
 }
 
 static bool captures_keys(const void *self)
