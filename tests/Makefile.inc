@@ -69,6 +69,8 @@ SCRIPT_TESTS += tests/test_api_docs.sh
 SCRIPT_TESTS += tests/test_graphics_plt.sh
 ## The journal page, read back with poppler (pdftotext, pdfinfo, pdfimages).
 SCRIPT_TESTS += tests/test_journal_cli.sh
+## A lab's Undo history filled (CGLAB_HISTORY_MAX): Undo says so, the work goes on.
+SCRIPT_TESTS += tests/test_undo_full.sh
 SCRIPT_TESTS += tests/test_exercise_cli.sh
 SCRIPT_TESTS += tests/test_exercise_sheet.sh
 X_SUITES += tests/test_xrecord tests/test_xresources

@@ -155,18 +155,18 @@ START_TEST(inputs_as_lines)
 			dda = (int)i;
 	ck_assert_int_ge(dda, 0);
 	Input log[] = {
-		{INPUT_EVENT, {.type = EV_PRESS, .x = 10, .y = 20, .button = 1}, 0, LAB_HALFWAY, 0},
-		{INPUT_EVENT, {.type = EV_RELEASE, .x = 10, .y = 20, .button = 1}, 0, LAB_HALFWAY, 0},
-		{INPUT_EVENT, {.type = EV_MOTION, .x = 11, .y = 21}, 0, LAB_HALFWAY, 0},
-		{INPUT_EVENT, {.type = EV_PRESS, .x = 30, .y = 40, .button = 1}, 0, LAB_HALFWAY, 0},
-		{INPUT_EVENT, {.type = EV_MOTION, .x = 31, .y = 41, .button = 1}, 0, LAB_HALFWAY, 0},
-		{INPUT_EVENT, {.type = EV_MOTION, .x = 50, .y = 60, .button = 1}, 0, LAB_HALFWAY, 0},
-		{INPUT_EVENT, {.type = EV_RELEASE, .x = 50, .y = 60, .button = 1}, 0, LAB_COMPLETED, 0},
-		{INPUT_CHOICE, {0}, dda, LAB_SETTLED, 0},
-		{INPUT_EVENT, {.type = EV_KEY, .key = 'x'}, 0, LAB_SETTLED, 0},
-		{INPUT_EVENT, {.type = EV_TICK, .ms = 16}, 0, LAB_SETTLED, 0},
-		{INPUT_EVENT, {.type = EV_TICK, .ms = 17}, 0, LAB_SETTLED, 0},
-		{INPUT_CLEAR, {0}, 0, LAB_SETTLED, 0},
+		{INPUT_EVENT, 0, {.type = EV_PRESS, .x = 10, .y = 20, .button = 1}, 0, LAB_HALFWAY},
+		{INPUT_EVENT, 0, {.type = EV_RELEASE, .x = 10, .y = 20, .button = 1}, 0, LAB_HALFWAY},
+		{INPUT_EVENT, 0, {.type = EV_MOTION, .x = 11, .y = 21}, 0, LAB_HALFWAY},
+		{INPUT_EVENT, 0, {.type = EV_PRESS, .x = 30, .y = 40, .button = 1}, 0, LAB_HALFWAY},
+		{INPUT_EVENT, 0, {.type = EV_MOTION, .x = 31, .y = 41, .button = 1}, 0, LAB_HALFWAY},
+		{INPUT_EVENT, 0, {.type = EV_MOTION, .x = 50, .y = 60, .button = 1}, 0, LAB_HALFWAY},
+		{INPUT_EVENT, 0, {.type = EV_RELEASE, .x = 50, .y = 60, .button = 1}, 0, LAB_COMPLETED},
+		{INPUT_CHOICE, 0, {0}, dda, LAB_SETTLED},
+		{INPUT_EVENT, 0, {.type = EV_KEY, .key = 'x'}, 0, LAB_SETTLED},
+		{INPUT_EVENT, 0, {.type = EV_TICK, .ms = 16}, 0, LAB_SETTLED},
+		{INPUT_EVENT, 0, {.type = EV_TICK, .ms = 17}, 0, LAB_SETTLED},
+		{INPUT_CLEAR, 0, {0}, 0, LAB_SETTLED},
 	};
 	History h = {.log = log, .n = sizeof log / sizeof log[0]};
 	char out[1024];

@@ -46,6 +46,7 @@ struct App {
 	const Lab *lab; /* NULL: the home screen */
 	void *state;    /* the current lab's, one of kept[] */
 	Kept kept[MAX_LABS];
+	size_t history_max; /* entries each lab's history may hold (history_max) */
 	bool help, quit, dirty;
 	int help_page;     /* the help's page on show (helpview.h) */
 	TextBoxes text;    /* where the last frame's home screen or help put its text */
@@ -158,6 +159,20 @@ static void build_menu(App *a)
 	         a->lab ? a->lab->title : "");
 }
 
+/*
+ * The entries each lab's history may hold: HISTORY_MAX_ENTRIES, or fewer
+ * when CGLAB_HISTORY_MAX says so (a test's way to fill it: cglab(1)).
+ */
+static size_t history_max(void)
+{
+	const char *env = getenv("CGLAB_HISTORY_MAX");
+	char *end = NULL;
+	errno = 0;
+	unsigned long n = env && *env >= '0' && *env <= '9' ? strtoul(env, &end, 10) : 0;
+	return n > 0 && errno == 0 && *end == 0 && n < HISTORY_MAX_ENTRIES ? (size_t)n
+	                                                                   : HISTORY_MAX_ENTRIES;
+}
+
 App *app_new(int width, int height)
 {
 	App *a = calloc(1, sizeof *a);
@@ -168,6 +183,7 @@ App *app_new(int width, int height)
 	a->dirty = true;
 	a->scale = 1;
 	a->max_rows = TRACE_DEFAULT_MAX_ROWS;
+	a->history_max = history_max();
 	stepping_init(&a->steps);
 	build_menu(a);
 	return a;
@@ -205,7 +221,7 @@ bool app_open(App *a, const Lab *lab)
 		if (!k->state) {
 			if (!(k->state = lab->create(a->width, lab_height(a))))
 				return false;
-			history_start(&k->history, a->width, lab_height(a));
+			history_start(&k->history, a->width, lab_height(a), a->history_max);
 		} else if (k->width != a->width || k->height != lab_height(a)) {
 			history_feed(&k->history, lab, k->state,
 			             (Input){.kind = INPUT_EVENT,

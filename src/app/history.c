@@ -1,12 +1,19 @@
+#include <limits.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "app/history.h"
 #include "ui/grow.h"
 
-void history_start(History *h, int width, int height)
+/* The bound history.h states: an entry is at most 64 bytes (C99 has no _Static_assert). */
+typedef char history_entry_fits_in_64_bytes[sizeof(Input) <= 64 ? 1 : -1];
+
+void history_start(History *h, int width, int height, size_t max)
 {
-	*h = (History){.max = HISTORY_MAX_ENTRIES, .width = width, .height = height};
+	if (max == 0 || max > HISTORY_MAX_ENTRIES)
+		max = HISTORY_MAX_ENTRIES;
+	*h = (History){.max = max, .width = width, .height = height};
 }
 
 void history_free(History *h)
@@ -47,7 +54,18 @@ static bool passive(const Input *in)
 /* The inputs an entry stands for. */
 static size_t times(const Input *in)
 {
-	return in->repeats + 1;
+	return (size_t)in->repeats + 1;
+}
+
+static bool is_tick(const Input *in)
+{
+	return in->kind == INPUT_EVENT && in->ev.type == EV_TICK;
+}
+
+/* How many times a replay feeds the entry in: a run of ticks once, as one tick of their total. */
+static size_t feeds(const Input *in)
+{
+	return is_tick(in) ? 1 : times(in);
 }
 
 /* Whether a and b are the same input with the same result (repeats aside). */
@@ -62,15 +80,38 @@ static bool same_input(const Input *a, const Input *b)
 	        x->height == y->height && x->ms == y->ms && x->wall == y->wall);
 }
 
-/* Appends one input to the log, as a repeat of the last entry when it is the same. */
+/*
+ * Whether in, fed right after the entry last, joins it.  Ticks join ticks
+ * of any length with the same result, unless they completed an action
+ * (each is then one to undo) or their total would not fit; other input
+ * joins the same input.  No entry stands for more than 2^32 inputs.
+ */
+static bool joins(const Input *last, const Input *in)
+{
+	if (in->repeats >= UINT32_MAX - last->repeats)
+		return false;
+	if (is_tick(last) && is_tick(in))
+		return last->progress == in->progress && in->progress != LAB_COMPLETED &&
+		       in->ev.ms <= UINT_MAX - last->ev.ms;
+	return same_input(last, in);
+}
+
+/* Appends in (an input, or a run of ticks) to the log, joining the last entry when it can. */
 static void record(History *h, Input in)
 {
-	if (h->n > 0 && same_input(&h->log[h->n - 1], &in)) {
-		h->log[h->n - 1].repeats++;
+	if (h->n > 0 && joins(&h->log[h->n - 1], &in)) {
+		Input *last = &h->log[h->n - 1];
+		if (is_tick(last)) {
+			last->ev.ms += in.ev.ms;
+			last->ev.wall = in.ev.wall;
+		}
+		last->repeats += in.repeats + 1;
 		return;
 	}
 	if (h->n >= h->max) {
-		h->lost = "cannot undo: the lab's history is full (2^20 entries)";
+		snprintf(h->full, sizeof h->full, "cannot undo: the lab's history is full (%zu entries)",
+		         h->max);
+		h->lost = h->full;
 		return;
 	}
 	Input *log = lab_grow(h->log, &h->cap, h->n, sizeof *log);
@@ -79,16 +120,18 @@ static void record(History *h, Input in)
 		return;
 	}
 	h->log = log;
-	in.repeats = 0;
 	h->log[h->n++] = in;
 }
 
-/* Feeds in to the lab and records it (unless the history is lost); true when the picture changed. */
+/*
+ * Feeds in (an input, or an entry of ticks) to the lab and records it
+ * (unless the history is lost); true when the picture changed.
+ */
 static bool feed(History *h, const Lab *lab, void *state, Input in)
 {
 	bool changed = apply(lab, state, &in);
 	in.progress = progress(lab, state, &in);
-	h->inputs++;
+	h->inputs += times(&in);
 	if (!h->lost)
 		record(h, in);
 	return changed;
@@ -96,17 +139,18 @@ static bool feed(History *h, const Lab *lab, void *state, Input in)
 
 bool history_feed(History *h, const Lab *lab, void *state, Input in)
 {
+	in.repeats = 0;
 	if (!passive(&in))
 		h->nredo = 0; /* something new: what was undone stays undone */
 	return feed(h, lab, state, in);
 }
 
-/* A fresh lab fed log[0..n), each entry as many times as it stands for; NULL if out of memory. */
+/* A fresh lab fed log[0..n), each entry as it stands for its inputs; NULL if out of memory. */
 static void *replay(const History *h, const Lab *lab, size_t n)
 {
 	void *state = lab->create(h->width, h->height);
 	for (size_t i = 0; state && i < n; i++)
-		for (size_t r = 0; r < times(&h->log[i]); r++) {
+		for (size_t r = 0; r < feeds(&h->log[i]); r++) {
 			apply(lab, state, &h->log[i]);
 			progress(lab, state, &h->log[i]); /* the lab forgets what it reported, as then */
 		}
@@ -117,7 +161,8 @@ static void *replay(const History *h, const Lab *lab, size_t n)
  * The undone input is the entry log[k] that completed the last action, the
  * half-done input before it and everything after it.  When log[k] stands
  * for repeats, only its last one is undone: the one before it completed an
- * action too, so nothing half done precedes the last.
+ * action too, so nothing half done precedes the last.  (An entry of ticks
+ * that completed an action stands for one tick: joins.)
  */
 const char *history_undo(History *h, const Lab *lab, void **state)
 {
@@ -166,10 +211,17 @@ const char *history_undo(History *h, const Lab *lab, void **state)
 	return NULL;
 }
 
-/* Feeds the first input of redo[i] again; true when that was the entry's last. */
+/*
+ * Feeds the first input of redo[i] again (an entry of ticks whole, as
+ * replay does); true when that was the entry's last.
+ */
 static bool redo_one(History *h, const Lab *lab, void *state, size_t i)
 {
 	Input in = h->redo[i];
+	if (is_tick(&in)) {
+		feed(h, lab, state, in);
+		return true;
+	}
 	in.repeats = 0;
 	feed(h, lab, state, in);
 	if (h->redo[i].repeats == 0)

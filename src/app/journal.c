@@ -135,7 +135,7 @@ void journal_inputs(const History *h, const Lab *lab, char *out, size_t len)
 		const Input *in = &h->log[i];
 		char times[40] = ""; /* an entry of repeats: how many */
 		if (in->repeats)
-			snprintf(times, sizeof times, " (%zu times)", in->repeats + 1);
+			snprintf(times, sizeof times, " (%lu times)", (unsigned long)in->repeats + 1);
 		if (in->kind == INPUT_CLEAR) {
 			add_line(&l, "clear%s", times);
 			continue;
@@ -174,10 +174,10 @@ void journal_inputs(const History *h, const Lab *lab, char *out, size_t len)
 		case EV_RESIZE:
 			add_line(&l, "resize to %d x %d%s", ev->width, ev->height, times);
 			break;
-		case EV_TICK: { /* the ticks in a row as one line */
-			unsigned long long ms = (unsigned long long)ev->ms * (in->repeats + 1);
+		case EV_TICK: { /* the ticks in a row as one line (an entry's ms is its ticks' total) */
+			unsigned long long ms = ev->ms;
 			for (; next && next < end && next->kind == INPUT_EVENT && next->ev.type == EV_TICK; next++, i++)
-				ms += (unsigned long long)next->ev.ms * (next->repeats + 1);
+				ms += next->ev.ms;
 			add_line(&l, "%llu ms of animation time", ms);
 			break;
 		}
@@ -186,6 +186,8 @@ void journal_inputs(const History *h, const Lab *lab, char *out, size_t len)
 	}
 	if (dragging)
 		add_line(&l, "drag to (%d, %d)", drag.x, drag.y);
+	if (h->lost) /* the log stopped there */
+		add_line(&l, "the input after this is not kept (%s)", h->lost);
 	if (l.left_out)
 		snprintf(out + l.used, len - l.used, "... and %zu more inputs, left out here\n", l.left_out);
 }
