@@ -204,21 +204,44 @@ END_TEST
 /*
  * The copy of a pipe that cannot be written (a file size limit of 64 KiB,
  * SIGXFSZ ignored, 300 KiB of script) fails with the write's own reason.
+ * The limit and the ignored signal are a child's, so that they never
+ * outlast the test (the test's own process with CK_FORK=no): it sends its
+ * error back on a pipe.
  */
 START_TEST(copy_write_error_reason)
 {
 	char *text;
 	pid_t pid;
 	int in = pipe_of_clicks(&text, &pid);
-	signal(SIGXFSZ, SIG_IGN);
-	struct rlimit fsize = {64 << 10, 64 << 10};
-	ck_assert_int_eq(setrlimit(RLIMIT_FSIZE, &fsize), 0);
 	char path[64], want[128];
 	snprintf(path, sizeof path, "/dev/fd/%d", in);
 	snprintf(want, sizeof want, "%s: cannot keep a copy of the script: %s", path, strerror(EFBIG));
-	ScriptFile sf;
+	int back[2];
+	ck_assert_int_eq(pipe(back), 0);
+	pid_t opener = fork();
+	ck_assert_int_ge(opener, 0);
+	if (opener == 0) {
+		close(back[0]);
+		signal(SIGXFSZ, SIG_IGN);
+		struct rlimit fsize = {64 << 10, 64 << 10};
+		ScriptFile sf;
+		char err[512] = "";
+		if (setrlimit(RLIMIT_FSIZE, &fsize) != 0)
+			_exit(3);
+		if (script_file_open(&sf, path, NULL, NULL, err, sizeof err) != SCRIPT_ERR_RUNTIME)
+			_exit(4);
+		size_t len = strlen(err);
+		_exit(write(back[1], err, len) == (ssize_t)len ? 0 : 5);
+	}
+	close(back[1]);
 	char err[512];
-	ck_assert_int_eq(script_file_open(&sf, path, NULL, NULL, err, sizeof err), SCRIPT_ERR_RUNTIME);
+	ssize_t got = read(back[0], err, sizeof err - 1);
+	close(back[0]);
+	int status;
+	ck_assert_int_eq(waitpid(opener, &status, 0), opener);
+	ck_assert_msg(WIFEXITED(status) && WEXITSTATUS(status) == 0, "the opener ended: %d", status);
+	ck_assert_int_ge(got, 0);
+	err[got] = 0;
 	ck_assert_str_eq(err, want);
 	close(in);
 	kill(pid, SIGKILL);
@@ -371,8 +394,8 @@ END_TEST
  * The same key pressed again and again (8 MiB of "key a", 1.4 million
  * choices of the Accumulating DDA) is one entry of the Lines lab's Undo
  * history (src/app/history.h), so the replay's memory is that of 1 MiB:
- * when each was an entry of 64 bytes, 8 MiB took 60 MiB more (78 MiB
- * against 18 MiB).
+ * when each was an entry of its own (64 bytes), 8 MiB took 60 MiB
+ * more (78 MiB against 18 MiB).
  */
 START_TEST(repeated_key_memory_bounded)
 {
