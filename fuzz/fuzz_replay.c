@@ -3,7 +3,9 @@
 #include "fuzz_replay.h"
 
 #include <dirent.h>
+#include <errno.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,6 +38,39 @@ static void remove_workdir(void)
 }
 
 /*
+ * A child removes the directory once the fuzzer has ended, however it
+ * ends: a crash, a timeout or "file size exceeded" ends libFuzzer by _Exit
+ * (no atexit), a signal by itself.  The child waits for the end of a pipe
+ * only the fuzzer holds (close-on-exec, so a program it runs does not keep
+ * it), ignoring the signals that would stop both.  False if it cannot start.
+ */
+static bool remove_workdir_at_end(void)
+{
+	int fds[2];
+	if (pipe(fds) != 0 || fcntl(fds[1], F_SETFD, FD_CLOEXEC) != 0)
+		return false;
+	pid_t pid = fork();
+	if (pid < 0)
+		return false;
+	if (pid == 0) {
+		signal(SIGINT, SIG_IGN);
+		signal(SIGTERM, SIG_IGN);
+		signal(SIGHUP, SIG_IGN);
+		close(fds[1]);
+		int null = open("/dev/null", O_RDWR); /* nor hold the fuzzer's output open */
+		for (int fd = 0; fd < 3 && null >= 0; fd++)
+			dup2(null, fd);
+		char c;
+		while (read(fds[0], &c, 1) > 0 || errno == EINTR)
+			errno = 0;
+		remove_workdir();
+		_exit(0);
+	}
+	close(fds[0]);
+	return true;
+}
+
+/*
  * argv with -artifact_prefix=DIR/ added, DIR the working directory, unless
  * an -artifact_prefix is given already (libFuzzer reads its flags after
  * LLVMFuzzerInitialize).
@@ -64,10 +99,9 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 	struct rlimit fsize = {FUZZ_MAX_FILE, FUZZ_MAX_FILE};
 	artifacts_where_started(argc, argv);
 	started_in = open(".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-	if (started_in < 0 || !mkdtemp(workdir) || setenv("XDG_PICTURES_DIR", workdir, 1) != 0 ||
-	    setrlimit(RLIMIT_FSIZE, &fsize) != 0)
+	if (started_in < 0 || !mkdtemp(workdir) || !remove_workdir_at_end() ||
+	    setenv("XDG_PICTURES_DIR", workdir, 1) != 0 || setrlimit(RLIMIT_FSIZE, &fsize) != 0)
 		abort();
-	atexit(remove_workdir);
 	return 0;
 }
 

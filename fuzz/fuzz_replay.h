@@ -10,7 +10,8 @@
 
 /*
  * A target that calls fuzz_replay gets its libFuzzer LLVMFuzzerInitialize
- * from fuzz_replay.c.  It makes a directory of its own, removed at exit, and
+ * from fuzz_replay.c.  It makes a directory of its own, removed when the
+ * fuzzer ends however it ends (a crash included: fuzz_replay.c), and
  * aborts if it cannot: the labs' saves (Ctrl+S, Ctrl+Shift+S, Ctrl+P:
  * XDG_PICTURES_DIR) go there, and so does Ctrl+E's export, the replay being
  * run in it as its working directory.  A crash's input is still written
