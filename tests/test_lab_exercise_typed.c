@@ -605,6 +605,62 @@ START_TEST(de_casteljau_levels)
 END_TEST
 
 /*
+ * A student who rounds to two decimals (half up) at every level, each
+ * level worked from the rounded one before, on six control points at
+ * t = 0.5 (worked exactly in the comments).  Levels, rounded:
+ * 1: (211.5, 214) (318.5, 312.5) (335.5, 343.5) (347.5, 294) (348, 189);
+ * 2: (265, 263.25) (327, 328) (341.5, 318.75) (347.75, 241.5);
+ * 3: (296, 295.625 -> 295.63) (334.25, 323.375 -> 323.38)
+ *    (344.625 -> 344.63, 280.125 -> 280.13);
+ * 4: ((296 + 334.25) / 2 = 315.125 -> 315.13, (295.63 + 323.38) / 2 =
+ *    309.505 -> 309.51) (339.44, 301.755 -> 301.76);
+ * 5: ((315.13 + 339.44) / 2 = 327.285 -> 327.29, 305.635 -> 305.64).
+ * The exact level 5 is (327.28125, 305.625): 305.64 is 0.015 from it, so
+ * only the level worked from the student's level 4 takes it, as
+ * --answers does.
+ */
+START_TEST(de_casteljau_rounded_every_level_right)
+{
+	char script[8192] = "key b\nclick 1 286 155\nclick 1 137 273\nclick 1 500 352\n"
+	                    "click 1 171 335\nclick 1 524 253\nclick 1 172 125\nkey e\n";
+	type(script, sizeof script, "211.5 214 318.5 312.5 335.5 343.5 347.5 294 348 189\n"
+	                            "265 263.25 327 328 341.5 318.75 347.75 241.5\n"
+	                            "296 295.63 334.25 323.38 344.63 280.13\n"
+	                            "315.13 309.51 339.44 301.76\n327.29 305.64");
+	Canvas c;
+	App *a = lab_run("curves", script, &c);
+	status_has(a, "exercise: 5 of 5 right, 0 after a hint");
+	yours_is(a, 5, "327.29 305.64 right");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * A slip at level 1 is wrong there only: on the control points of
+ * de_casteljau_levels, level 1 typed (150, 200) (300, 110) (450, 200),
+ * twice; level 2 worked from it is (225, 155) (375, 155), level 3
+ * (300, 155), both right (the key's are (225, 150) (375, 150) and
+ * (300, 150), right too, as the key's always are).
+ */
+START_TEST(de_casteljau_slip_wrong_there_only)
+{
+	char script[8192] = "key b\nclick 1 100 300\nclick 1 200 100\nclick 1 400 100\n"
+	                    "click 1 500 300\nkey e\n";
+	type(script, sizeof script, "150 200 300 110 450 200\n(150, 200) (300, 110) (450, 200)");
+	type(script, sizeof script, "225 155 375 155\n300 155");
+	Canvas c;
+	App *a = lab_run("curves", script, &c);
+	status_has(a, "exercise: 2 of 3 right, 0 after a hint");
+	yours_is(a, 1, "(150, 200) (300, 110) (450, 200) wrong (0 of 1 right)");
+	yours_is(a, 2, "225 155 375 155 right");
+	yours_is(a, 3, "300 155 right");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
  * The scan-line fill of the triangle (100, 100) (300, 100) (100, 300):
  * its horizontal edge is never active; the other two are on scan lines
  * 100 <= y < 300, the vertical one at x = 100, the slanted one at
@@ -655,6 +711,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, sutherland_hodgman_output_list);
 	tcase_add_test(t, sutherland_hodgman_long_list_exported);
 	tcase_add_test(t, de_casteljau_levels);
+	tcase_add_test(t, de_casteljau_rounded_every_level_right);
+	tcase_add_test(t, de_casteljau_slip_wrong_there_only);
 	tcase_add_test(t, scan_line_crossings_and_spans);
 	suite_add_tcase(s, t);
 	return s;

@@ -71,6 +71,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "cglab/geom.h"
 #include "cglab/trace.h"
 
 typedef enum {
@@ -178,5 +179,30 @@ bool exercise_cell_matches(const TraceCell *key, const char *answer);
  * exercise_mark marks Cohen-Sutherland's outcode columns.
  */
 bool exercise_outcode_matches(const TraceCell *key, const char *answer);
+
+/*
+ * exercise_read_points reads a cell of points into p (at most max): "(x,
+ * y) (x, y) ..." as the key writes them, blanks aside, or with bare "x y x
+ * y ..." (a text typed in the window, its brackets and commas made
+ * blanks).  The number of points, or -1 when the text is not that.
+ */
+int exercise_read_points(const char *text, bool bare, PointF *p, int max);
+
+/* The most points of a level exercise_level_worked reads (a typed text holds fewer). */
+enum { EXERCISE_LEVEL_MAX = 128 };
+
+/*
+ * exercise_level_worked is the de Casteljau rule (see Marking above) by
+ * which --answers (exercise_mark) and the window's exercise alike take a
+ * level after the control polygon that is not the key's: answer (points,
+ * read as exercise_read_points reads them) is right when it is the level
+ * worked at t from prev, the level before (nprev points: the student's
+ * own, or the key's where the student's is not that many points), each
+ * coordinate within EXERCISE_TOLERANCE of prev_i + t (prev_(i+1) -
+ * prev_i).  answer may be NULL (false).  worked, if not NULL, receives
+ * the level worked, nprev - 1 points.
+ */
+bool exercise_level_worked(const PointF *prev, size_t nprev, double t, const char *answer,
+                           bool bare, PointF *worked);
 
 #endif

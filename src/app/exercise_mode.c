@@ -212,6 +212,33 @@ bool exmode_text_matches(const char *expected, const char *typed, bool outcode)
 	return exercise_cell_matches(&key, answer);
 }
 
+/*
+ * Whether typed is a de Casteljau level worked from the level before
+ * (exercise_level_worked, the rule --answers marks by): the student's
+ * answer to step j - 1 when it is one cell of one point more than typed
+ * needs, else the key's level before (c->before), every text read with
+ * its brackets and commas as blanks.
+ */
+static bool level_worked(const ExerciseMode *e, int64_t j, const QuestionCell *c,
+                         const char *typed)
+{
+	PointF key[EXERCISE_LEVEL_MAX + 1], yours[EXERCISE_LEVEL_MAX + 1];
+	char text[QUESTION_TEXT_MAX];
+	loosen(c->before, text, sizeof text);
+	int n = exercise_read_points(text, true, key, EXERCISE_LEVEL_MAX + 1);
+	if (n < 2)
+		return false;
+	const PointF *before = key;
+	const StepAnswer *a = j > 0 && j - 1 < e->cap ? &e->answers[j - 1] : NULL;
+	if (a && a->cells == 1) {
+		loosen(a->text, text, sizeof text);
+		if (exercise_read_points(text, true, yours, n) == n)
+			before = yours;
+	}
+	loosen(typed, text, sizeof text);
+	return exercise_level_worked(before, (size_t)n, c->t, text, true, NULL);
+}
+
 /* Appends typed to the step's record of texts, " | " between; a record cut ends in "...". */
 static void record_text(StepAnswer *a, const char *typed)
 {
@@ -232,7 +259,8 @@ bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const
 	char typed[EXERCISE_TYPED_MAX];
 	snprintf(typed, sizeof typed, "%s", e->typed);
 	e->typed[0] = 0;
-	bool right = typed[0] && exmode_text_matches(expected, typed, c->outcode);
+	bool right = typed[0] && (exmode_text_matches(expected, typed, c->outcode) ||
+	                          (c->level && level_worked(e, j, c, typed)));
 	if (!right && !e->hinted) {
 		e->hinted = true;
 		rule_line(notes, c->rule, e->hint, sizeof e->hint);

@@ -140,22 +140,19 @@ Trace *stepping_trace(Stepping *s, const Lab *lab, void *state)
 static TableSource table_source(Stepping *s, const Trace *t);
 
 /*
- * The answer of the typed cell c, read from the run's tables into c->text
- * (a cell the lab words, col < 0, has its own); "?" when the table has no
- * such cell or memory runs out.
+ * The text of row's cells col .. col + count - 1 of the run's table
+ * (0 the run's, 1 the one after it ...), ", " between, with part of it
+ * kept; "?" when the table has no such cell or memory runs out.
  */
-static void cell_expected(Stepping *s, const Lab *lab, void *state, QuestionCell *c)
+static void table_text(Stepping *s, const Lab *lab, void *state, const QuestionCell *c,
+                       int64_t row, char *buf, size_t len)
 {
-	if (c->col < 0)
-		return;
-	char *buf = c->text;
-	size_t len = sizeof c->text;
 	buf[0] = 0;
 	Trace *t = stepping_trace(s, lab, state);
 	for (int i = 0; t && i < c->table; i++)
 		t = t->next;
 	TraceCell *cells = t ? malloc(TRACE_MAX_COLS * sizeof *cells) : NULL;
-	bool ok = cells && c->col + c->count <= (int)trace_cols(t) && trace_row(t, c->row, cells);
+	bool ok = cells && c->col + c->count <= (int)trace_cols(t) && trace_row(t, row, cells);
 	size_t used = 0;
 	for (int i = 0; ok && i < c->count && used < len; i++)
 		used += (size_t)snprintf(buf + used, len - used, "%s%s", i ? ", " : "",
@@ -172,6 +169,20 @@ static void cell_expected(Stepping *s, const Lab *lab, void *state, QuestionCell
 	memmove(buf, from, strlen(from) + 1);
 	if (c->part == QUESTION_FIRST_WORD)
 		buf[strcspn(buf, " ")] = 0;
+}
+
+/*
+ * The answer of the typed cell c, read from the run's tables into c->text
+ * (a cell the lab words, col < 0, has its own), and for a level the key's
+ * level before into c->before.
+ */
+static void cell_expected(Stepping *s, const Lab *lab, void *state, QuestionCell *c)
+{
+	if (c->col < 0)
+		return;
+	table_text(s, lab, state, c, c->row, c->text, sizeof c->text);
+	if (c->level)
+		table_text(s, lab, state, c, c->row - 1, c->before, sizeof c->before);
 }
 
 /*

@@ -263,26 +263,22 @@ static void circle_advance(CircleWalk *w, bool southeast)
 	w->p += 2 * w->x + 1 - (southeast ? 2 * w->y : 0);
 }
 
-/*
- * Reads a cell of points, "(x, y) (x, y) ...", into p (at most max), as
- * the key writes them (blanks aside).  The number of points, or -1 when
- * the cell is not that (a word, a bare number, more than max points).
- */
-static int read_points(const char *s, PointF *p, int max)
+int exercise_read_points(const char *text, bool bare, PointF *p, int max)
 {
-	static const char shape[] = "(n,n)"; /* n: a number */
+	const char *shape = bare ? "nn" : "(n,n)"; /* n: a number */
 	int n = 0;
 	Token t;
 	for (;;) {
 		double v[2];
+		int nv = 0;
 		for (int i = 0; shape[i]; i++) {
-			s = next_token(s, &t);
-			if (!s)
+			text = next_token(text, &t);
+			if (!text)
 				return i == 0 ? n : -1;
 			if (shape[i] == 'n' ? !t.number : t.number || t.c != shape[i])
 				return -1;
 			if (shape[i] == 'n')
-				v[i / 2] = t.value;
+				v[nv++] = t.value;
 		}
 		if (n == max)
 			return -1;
@@ -296,29 +292,23 @@ static size_t level_start(size_t n, size_t r)
 	return r * n - r * (r - 1) / 2;
 }
 
-/*
- * Level k >= 1 worked from the student's level k - 1 (the walk's prev):
- * P_i = prev_i + t (prev_(i+1) - prev_i), as bezier_levels works it.
- */
-static size_t casteljau_next(const CasteljauWalk *c, double t, PointF *out)
+bool exercise_level_worked(const PointF *prev, size_t nprev, double t, const char *answer,
+                           bool bare, PointF *worked)
 {
-	for (size_t i = 0; i + 1 < c->nprev; i++)
-		out[i] = (PointF){c->prev[i].x + t * (c->prev[i + 1].x - c->prev[i].x),
-		                  c->prev[i].y + t * (c->prev[i + 1].y - c->prev[i].y)};
-	return c->nprev ? c->nprev - 1 : 0;
-}
-
-/* Whether the student's points are want's, each coordinate within the tolerance. */
-static bool points_near(const char *answer, const PointF *want, size_t n)
-{
-	PointF p[EXERCISE_MAX_CTRL];
-	if (read_points(answer, p, EXERCISE_MAX_CTRL) != (int)n)
-		return false;
-	for (size_t i = 0; i < n; i++)
-		if (!(fabs(p[i].x - want[i].x) <= EXERCISE_TOLERANCE + 1e-9) ||
-		    !(fabs(p[i].y - want[i].y) <= EXERCISE_TOLERANCE + 1e-9))
-			return false;
-	return true;
+	PointF p[EXERCISE_LEVEL_MAX];
+	size_t count = nprev ? nprev - 1 : 0;
+	bool near = answer && count > 0 && count <= EXERCISE_LEVEL_MAX &&
+	            exercise_read_points(answer, bare, p, EXERCISE_LEVEL_MAX) == (int)count;
+	for (size_t i = 0; i < count; i++) {
+		/* P_i = prev_i + t (prev_(i+1) - prev_i), as bezier_levels works it. */
+		PointF w = {prev[i].x + t * (prev[i + 1].x - prev[i].x),
+		            prev[i].y + t * (prev[i + 1].y - prev[i].y)};
+		if (worked)
+			worked[i] = w;
+		near = near && fabs(p[i].x - w.x) <= EXERCISE_TOLERANCE + 1e-9 &&
+		       fabs(p[i].y - w.y) <= EXERCISE_TOLERANCE + 1e-9;
+	}
+	return near;
 }
 
 /*
@@ -334,14 +324,15 @@ static void casteljau_mark(ExerciseMarker *m, const char *const *cells, Mark *ou
 	size_t n = (size_t)m->task.nctrl, r = (size_t)m->k, count = n - r;
 	PointF worked[EXERCISE_MAX_CTRL];
 	const PointF *key_level = c->levels + level_start(n, r);
-	bool from_yours = r > 0 && casteljau_next(c, m->task.t100 / 100.0, worked) == count;
+	bool from_yours = r > 0 && c->nprev == count + 1;
+	bool worked_right = from_yours && exercise_level_worked(c->prev, c->nprev, m->task.t100 / 100.0,
+	                                                        cells ? cells[1] : NULL, false, worked);
 	if (from_yours) {
 		cell_int(&out->other[0], (int64_t)r);
 		cell_points(&out->other[1], worked, count);
 	}
 	if (cells && exercise_cell_matches(&out->expected[0], cells[0]) &&
-	    (exercise_cell_matches(&out->expected[1], cells[1]) ||
-	     (from_yours && points_near(cells[1], worked, count))))
+	    (exercise_cell_matches(&out->expected[1], cells[1]) || worked_right))
 		out->verdict = MARK_RIGHT;
 	else if (cells)
 		out->col = exercise_cell_matches(&out->expected[0], cells[0]) ? 1 : 0;
@@ -349,7 +340,7 @@ static void casteljau_mark(ExerciseMarker *m, const char *const *cells, Mark *ou
 	out->carried = from_yours && cells && out->verdict == MARK_WRONG && out->col == 1 &&
 	               strcmp(out->other[1].text, out->expected[1].text) != 0;
 	PointF yours[EXERCISE_MAX_CTRL];
-	if (cells && read_points(cells[1], yours, EXERCISE_MAX_CTRL) == (int)count)
+	if (cells && exercise_read_points(cells[1], false, yours, EXERCISE_MAX_CTRL) == (int)count)
 		memcpy(c->prev, yours, count * sizeof *yours);
 	else
 		memcpy(c->prev, key_level, count * sizeof *key_level);

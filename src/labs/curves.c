@@ -636,7 +636,8 @@ static void steps_overlay(const void *self, const ZoomView *v, Canvas *c, int64_
 
 /*
  * The questions of step j (question.h), typed: the points of the de
- * Casteljau level it computes (level 0, the control points, is given);
+ * Casteljau level it computes (level 0, the control points, is given),
+ * also right as worked from the student's level before (QuestionCell.level);
  * Koch's segments and total length at depth j (depth 0 is given).
  */
 static bool steps_question(const void *self, int64_t j, StepQuestion *q)
@@ -646,9 +647,13 @@ static bool steps_question(const void *self, int64_t j, StepQuestion *q)
 	*q = (StepQuestion){0};
 	if (j == 0 || r.kind == RUN_NONE)
 		return false;
-	if (r.kind == RUN_BEZIER)
-		return question_cell(q, 0, j, 1, 1, "P_i^r", "the points of level %lld (x, y each)",
-		                     (long long)j);
+	if (r.kind == RUN_BEZIER) {
+		QuestionCell *c = question_cell(q, 0, j, 1, 1, "P_i^r",
+		                                "the points of level %lld (x, y each)", (long long)j);
+		c->level = true;
+		c->t = ((const Curves *)self)->t;
+		return true;
+	}
 	question_cell(q, 0, j, 1, 1, "each segment", "the number of segments at depth %lld",
 	              (long long)j);
 	question_cell(q, 0, j, 3, 1, "each segment", "the total length at depth %lld", (long long)j);

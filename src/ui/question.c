@@ -22,7 +22,8 @@ static bool cell_same(const QuestionCell *a, const QuestionCell *b)
 {
 	return !strcmp(a->label, b->label) && !strcmp(a->text, b->text) && a->outcode == b->outcode &&
 	       a->table == b->table && a->row == b->row && a->col == b->col && a->count == b->count &&
-	       a->part == b->part;
+	       a->part == b->part && a->level == b->level &&
+	       (!a->level || (a->t == b->t && !strcmp(a->before, b->before)));
 }
 
 bool question_same(const StepQuestion *a, const StepQuestion *b)

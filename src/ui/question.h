@@ -57,6 +57,15 @@ typedef struct {
 	                                   reads it from the cell when it asks (stepping.c) */
 	const char *rule;               /* the trace notes' line of its rule starts so */
 	bool outcode;                   /* right only as the key's four bits (exercise_outcode_matches) */
+	/*
+	 * A de Casteljau level after the control polygon, at t: also right as
+	 * the level worked from the level before (exercise_level_worked), the
+	 * student's answer to the step before, or where that is no such level
+	 * the key's, before: the text of the cell a row up, as text is read.
+	 */
+	bool level;
+	double t;
+	char before[QUESTION_TEXT_MAX];
 } QuestionCell;
 
 typedef struct StepQuestion {
