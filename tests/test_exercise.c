@@ -198,7 +198,8 @@ static bool concave(const ExerciseTask *t)
  * against the walk's direction, some falling, and some have a tie.  Over
  * the 2000 seeds the ties are sought: without the seek 796 Bresenham and
  * 653 DDA tasks have one, with it 953 and 793 (a DDA line of odd length
- * has none).
+ * has none).  The midpoint circle's p_k = 0 is sought too: without the
+ * seek 38 of seeds 1..60 and 1242 of the 2000 meet it, with it 46 and 1628.
  */
 START_TEST(tasks_sized_and_varied)
 {
@@ -222,12 +223,12 @@ START_TEST(tasks_sized_and_varied)
 			} else if (t.npoly) {
 				(void)concave(&t);
 			}
-			if (line) {
+			if (line || a == EXERCISE_CIRCLE) {
 				TraceCell c[TRACE_MAX_COLS];
 				bool tie = false;
 				for (int64_t k = 0; k < rows; k++) {
 					REQUIRE(trace_row(key, k, c));
-					tie |= row_is_tie((ExerciseAlgo)a, c);
+					tie |= line ? row_is_tie((ExerciseAlgo)a, c) : !strcmp(c[1].text, "0");
 				}
 				all_ties += tie;
 				ties += tie && seed >= 1 && seed <= 60;
@@ -249,6 +250,9 @@ START_TEST(tasks_sized_and_varied)
 			ck_assert_msg(all_ties >= (a == EXERCISE_BRESENHAM ? 900 : 750),
 			              "%s: %d of 2000 tasks with a tie", exercise_name((ExerciseAlgo)a),
 			              all_ties);
+		if (a == EXERCISE_CIRCLE)
+			ck_assert_msg(ties >= 40 && all_ties >= 1500,
+			              "circle: %d of seeds 1-60 and %d of 2000 with p = 0", ties, all_ties);
 	}
 }
 END_TEST

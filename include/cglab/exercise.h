@@ -17,7 +17,9 @@
  *     DDA: a minor value exactly half way, .5), where the line's lengths
  *     allow one;
  *   circles (circle, bresenham-circle): a radius whose first octant takes
- *     10-20 rows;
+ *     10-20 rows; for the midpoint circle, with probability 1/2 one whose
+ *     walk meets p_k = 0 (a tie of the rule; the Bresenham circle's d_k is
+ *     odd, never 0);
  *   scanline: a triangle or quadrilateral of 10-20 scan lines, its
  *     vertices in turn in different quadrants about a centre (a simple
  *     polygon), with probability 1/2 a concave quadrilateral.

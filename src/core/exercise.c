@@ -99,7 +99,28 @@ static int64_t circle_rows(ExerciseAlgo a, int r)
 	return c.n;
 }
 
-/* A circle whose first octant takes 10-20 rows: one draw among those radii (1..100). */
+/*
+ * Whether the midpoint circle of radius r meets p_k = 0 in its first
+ * octant, read from its key's p column (the tie of the rule: "p < 0: E"
+ * or "p <= 0: E").  false also when memory runs out.
+ */
+static bool circle_has_tie(int r)
+{
+	Trace *key = trace_circle(r);
+	TraceCell c[TRACE_MAX_COLS];
+	bool tie = false;
+	for (int64_t k = 0; key && !tie && k < trace_rows(key); k++)
+		tie = trace_row(key, k, c) && !strcmp(c[1].text, "0");
+	trace_free(key);
+	return tie;
+}
+
+/*
+ * A circle whose first octant takes 10-20 rows: one draw among those radii
+ * (1..100); then, for the midpoint circle, whether to seek a tie (then the
+ * first of those radii from the drawn one on, cyclically, whose walk meets
+ * p_k = 0).  The Bresenham circle's d_k is odd, never 0: it has no tie.
+ */
 static void generate_circle(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 {
 	int fit[100], nfit = 0;
@@ -108,7 +129,14 @@ static void generate_circle(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 		if (rows >= EXERCISE_MIN_ROWS && rows <= EXERCISE_MAX_ROWS)
 			fit[nfit++] = r;
 	}
-	t->r = fit[prng_below(g, (uint64_t)nfit)];
+	int i = (int)prng_below(g, (uint64_t)nfit);
+	t->r = fit[i];
+	if (a == EXERCISE_CIRCLE && prng_below(g, 2))
+		for (int j = 0; j < nfit; j++)
+			if (circle_has_tie(fit[(i + j) % nfit])) {
+				t->r = fit[(i + j) % nfit];
+				break;
+			}
 }
 
 /*
