@@ -6,6 +6,8 @@
  * margins; the raster has the figure's pixels.
  */
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -141,6 +143,59 @@ START_TEST(test_long_table_over_pages)
 }
 END_TEST
 
+static bool word_row(void *ctx, int64_t k, PageCell *cells)
+{
+	(void)ctx;
+	snprintf(cells[0].text, sizeof cells[0].text, "row%lld", (long long)k);
+	cells[0].numeric = false;
+	return true;
+}
+
+/*
+ * The tops of the words row0 .. row(n - 1) of a one-column table whose
+ * rows are at least row_height high, read back with pdftotext -bbox.
+ */
+static void row_tops(double row_height, int n, double *top)
+{
+	static const char *const HEAD[] = {"cell"};
+	Page *p = page_new("Rows", NULL, NULL);
+	ck_assert_ptr_nonnull(p);
+	PageTable t = {.ncols = 1, .headers = HEAD, .nrows = n, .row = word_row,
+	               .row_height = row_height};
+	ck_assert_msg(page_table(p, &t), "%s", page_error(p));
+	char *path = write_pdf(p);
+	char *box = run("pdftotext -bbox '%s' -", path);
+	for (int k = 0; k < n; k++) {
+		char word[32];
+		snprintf(word, sizeof word, ">row%d</word>", k);
+		const char *at = strstr(box, word);
+		ck_assert_msg(at != NULL, "%s is missing", word);
+		while (at > box && strncmp(at, "<word ", 6))
+			at--;
+		double x0;
+		ck_assert_int_eq(sscanf(at, "<word xMin=\"%lf\" yMin=\"%lf\"", &x0, &top[k]), 2);
+	}
+	unlink(path);
+	free(box);
+	free(path);
+	page_free(p);
+}
+
+/* Rows given a height to write in (an exercise sheet's) are that far apart; others a line. */
+START_TEST(test_rows_to_write_in)
+{
+	double tall[5], plain[5];
+	row_tops(PAGE_WRITING_PT, 5, tall);
+	row_tops(0, 5, plain);
+	for (int k = 1; k < 5; k++) {
+		ck_assert_msg(fabs(tall[k] - tall[k - 1] - PAGE_WRITING_PT) < 0.5,
+		              "rows to write in %g apart", tall[k] - tall[k - 1]);
+		ck_assert_msg(plain[k] - plain[k - 1] < PAGE_WRITING_PT / 1.5,
+		              "rows of one line %g apart", plain[k] - plain[k - 1]);
+	}
+}
+END_TEST
+
 /* No word of a wide table, a paragraph or fields lies outside the margins (pdftotext's boxes). */
 START_TEST(test_words_inside_margins)
 {
@@ -239,6 +294,7 @@ Suite *make_suite(void)
 	TCase *tc = tcase_create("page");
 	tcase_add_test(tc, test_long_table_over_pages);
 	tcase_add_test(tc, test_words_inside_margins);
+	tcase_add_test(tc, test_rows_to_write_in);
 	tcase_add_test(tc, test_raster_has_figure);
 	tcase_add_test(tc, test_failures);
 	suite_add_tcase(s, tc);

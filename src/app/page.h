@@ -105,7 +105,12 @@ typedef struct {
 	bool (*row)(void *ctx, int64_t k, PageCell *cells);
 	void *ctx;
 	const char *last_note;       /* a line under the table (a cut table says so), or NULL */
+	double row_height;           /* a row's least height in points (0: its lines'), e.g.
+	                                PAGE_WRITING_PT for rows a hand fills in */
 } PageTable;
+
+/* A ruled line of an exercise book, 8 mm: room to write a row's cells by hand. */
+#define PAGE_WRITING_PT 22.68
 
 bool page_table(Page *p, const PageTable *t);
 

@@ -140,6 +140,8 @@ static void lay_row(TableLayout *L, const PageCell *cells, const char *const *te
 			most = r->lines[j];
 	}
 	r->height = (double)most * L->lh + 2 * CELL_PAD;
+	if (cells && r->height < L->t->row_height)
+		r->height = L->t->row_height; /* a data row, not the header */
 }
 
 /* The table's width: its columns'. */
@@ -220,6 +222,8 @@ static bool table_rows(TableLayout *L)
 	double caption_h = t->title ? page_line_height(FONT_BOLD) + 2 : 0;
 	/* The caption, the header and the first row together. */
 	double first = t->nrows > 0 ? L->lh + 2 * CELL_PAD : 0;
+	if (t->nrows > 0 && first < t->row_height)
+		first = t->row_height;
 	if (!(ok = page_room(p, caption_h + head->height + first)))
 		goto out;
 	draw_header(L, head, false);

@@ -16,7 +16,8 @@
 typedef struct {
 	Trace *t;
 	TraceCell *cells; /* room for TRACE_MAX_COLS cells, the caller's */
-	bool blank;       /* only each row's first cell (its k), the others a dozen spaces */
+	bool blank;       /* only each row's first cell (its k), the others blank, as wide as
+	                     the answer written by hand (two spaces a character, 12 at least) */
 } PageTraceSource;
 
 /* page_trace_row is a PageTable's row: ctx is a PageTraceSource. */

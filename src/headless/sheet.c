@@ -68,6 +68,7 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 		.title = answers ? "The trace table" : "Fill in the trace table",
 		.ncols = trace_cols(key), .headers = headers, .nrows = trace_rows(key),
 		.row = page_trace_row, .ctx = &src, .last_note = NULL,
+		.row_height = answers ? 0 : PAGE_WRITING_PT,
 	};
 	bool ok = page_break(p) && page_heading(p, 1, heading) &&
 	          page_fields(p, answers ? fields + 1 : fields, answers ? 2 : 3) &&
