@@ -45,8 +45,7 @@ static void feed(Session *s, Event ev)
 	size_t own;
 	recorder_event(&s->rec, s->app, &ev, lines, sizeof lines, &own);
 	app_event(s->app, &ev);
-	if (app_quit_requested(s->app) || app_quit_asked(s->app))
-		lines[own] = 0;
+	recorder_drop_quit(&s->rec, s->app, lines, own);
 	append(s, lines);
 }
 
@@ -206,6 +205,62 @@ START_TEST(unrecorded_close_replays)
 	wm_close(&s);
 	feed(&s, (Event){.type = EV_KEY, .key = 'h'});
 	replays_as_lived(&s, "lines");
+	ck_assert_msg(!strstr(body(&s), "ctrl+q"), "the Ctrl+Q that asked is recorded:\n%s", s.text);
+}
+END_TEST
+
+/* The keys of an animated translation in the Transformations lab (test_lab_transform). */
+static const Event animated_step[] = {
+	{.type = EV_KEY, .key = 'a'}, {.type = EV_KEY, .key = 't'}, {.type = EV_KEY, .key = '2'},
+	{.type = EV_KEY, .key = '0'}, {.type = EV_KEY, .key = '0'}, {.type = EV_KEY, .key = ' '},
+	{.type = EV_KEY, .key = '0'}, {.type = EV_KEY, .key = KEY_RETURN},
+};
+
+/*
+ * While the question a close asked stands, the window goes on living:
+ * the ticks of an animation, and a drag's motions and release, neither
+ * answer it nor are left out with it.  An animated translation (800 ms)
+ * closed 160 ms in, then 60 ticks and a click, replays to the animation's
+ * end; a press in Curves, a close, then the drag and its release, replays
+ * to the point moved, and the click after it adds a point (not the one a
+ * drag never released would move there).
+ */
+START_TEST(question_keeps_ticks_and_drags)
+{
+	Session s;
+	session_start(&s, "transform");
+	for (size_t i = 0; i < sizeof animated_step / sizeof *animated_step; i++)
+		feed(&s, animated_step[i]);
+	for (int i = 0; i < 10; i++)
+		feed(&s, (Event){.type = EV_TICK, .ms = 16});
+	ck_assert(app_animating(s.app));
+	wm_close(&s);
+	ck_assert(app_quit_asked(s.app));
+	for (int i = 0; i < 60; i++)
+		feed(&s, (Event){.type = EV_TICK, .ms = 16});
+	ck_assert(!app_animating(s.app));
+	ck_assert(app_quit_asked(s.app));
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 500, .y = 100});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 500, .y = 100});
+	replays_as_lived(&s, "transform");
+
+	session_start(&s, "curves");
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 100, .y = 300});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 100, .y = 300});
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 300, .y = 300});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 300, .y = 300});
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 200, .y = 100});
+	wm_close(&s);
+	ck_assert(app_quit_asked(s.app));
+	feed(&s, (Event){.type = EV_MOTION, .x = 250, .y = 150, .button = 1});
+	feed(&s, (Event){.type = EV_MOTION, .x = 320, .y = 120, .button = 1});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 320, .y = 120});
+	ck_assert(app_quit_asked(s.app));
+	feed(&s, (Event){.type = EV_MOTION, .x = 400, .y = 400});
+	feed(&s, (Event){.type = EV_PRESS, .button = 1, .x = 400, .y = 400});
+	feed(&s, (Event){.type = EV_RELEASE, .button = 1, .x = 400, .y = 400});
+	ck_assert(!app_quit_asked(s.app));
+	replays_as_lived(&s, "curves");
 }
 END_TEST
 
@@ -217,6 +272,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, keys_and_menus);
 	tcase_add_test(t, recorded_session_replays);
 	tcase_add_test(t, unrecorded_close_replays);
+	tcase_add_test(t, question_keeps_ticks_and_drags);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -418,6 +418,54 @@ START_TEST(record_replays_in_a_window_of_another_size)
 END_TEST
 
 
+/*
+ * A window manager's close that asks in the middle of a drag in Curves is
+ * left out of the record, and the rest of the drag is not: its motions and
+ * release (which do not answer the question) replay to the point moved.
+ */
+START_TEST(record_keeps_a_drag_past_a_close_that_asks)
+{
+	static const char before[] = "click 1 100 300\nclick 1 300 300\npress 1 200 100\n",
+	                  after[] = "motion 250 150\nmotion 320 120\nrelease 1 320 120\n";
+	make_dir();
+	Run r = {0};
+	run_start(&r, "curves");
+	inject(&r, "curves", before);
+	xd_send_delete(r.dpy, r.win);
+	App *asked = replay("curves", before, (size_t)-1);
+	app_close(asked);
+	ck_assert(app_quit_asked(asked));
+	Canvas want, got, replayed;
+	canvas_new(&want, WIN_W, WIN_H);
+	app_draw(asked, &want);
+	ck_assert_msg(wait_for_picture(&r, &want, 10000, &got) == 0,
+	              "the window does not show the close's question");
+	canvas_free(&got);
+	inject(&r, "curves", after);
+	char script[256];
+	snprintf(script, sizeof script, "%s%s", before, after);
+	App *a = replay("curves", script, (size_t)-1);
+	app_draw(a, &want);
+	ck_assert_msg(wait_for_picture(&r, &want, 10000, &got) == 0,
+	              "the window differs from the render of the injected script");
+	quit_and_replay(&r, "curves", false, &replayed);
+	ck_assert_msg(xd_differences(&got, &replayed) == 0,
+	              "the replayed record differs from the window");
+	static const RecordText want_record[] = {
+		{"motion 320 120\n", true, "the drag after the close was lost"},
+		{"release 1 320 120\n", true, "the release after the close was lost"},
+		{NULL, false, NULL},
+	};
+	expect_record(want_record);
+	canvas_free(&want);
+	canvas_free(&got);
+	canvas_free(&replayed);
+	app_free(asked);
+	app_free(a);
+	remove_dir();
+}
+END_TEST
+
 /* Ctrl+S in the window saves, in $XDG_PICTURES_DIR, the picture the window showed. */
 START_TEST(ctrl_s_saves_the_window)
 {
@@ -466,6 +514,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, record_replays_lines);
 	tcase_add_test(t, record_replays_drag_and_resize);
 	tcase_add_test(t, record_replays_animation);
+	tcase_add_test(t, record_keeps_a_drag_past_a_close_that_asks);
 	tcase_add_test(t, record_replays_in_a_window_of_another_size);
 	tcase_add_test(t, ctrl_s_saves_the_window);
 	suite_add_tcase(s, t);

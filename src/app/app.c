@@ -71,7 +71,7 @@ struct App {
 	bool refusal_new;  /* not yet taken by app_take_refusal */
 	Stepping steps;    /* zoom, stepper and trace table (stepping.h) */
 	/* Quitting with unsaved work asks once: the next quit, right after, quits. */
-	bool quit_asked;   /* the last input was a quit that asked */
+	bool quit_asked;   /* a quit asked, and no key, press or menu choice answered yet */
 	bool quit_armed;   /* quit_asked before this input */
 	size_t saved_at;   /* the labs' inputs (History.inputs, summed) when last saved or printed */
 };

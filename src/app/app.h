@@ -118,9 +118,11 @@ bool app_animating(const App *a);
 void app_close(App *a);
 bool app_quit_requested(const App *a);
 /*
- * app_quit_asked tells whether the last input was a Quit that only asked
- * (unsaved work): it changed nothing but the status line, and a recording
- * leaves it out as it leaves out the Quit that quits.
+ * app_quit_asked tells whether the question of a Quit that only asked
+ * (unsaved work) stands: no key, press or menu choice has answered it yet
+ * (ticks, motions and releases do not).  The Quit that asked changed
+ * nothing but the status line, and a recording leaves it out as it leaves
+ * out the Quit that quits (recorder_drop_quit), but not what comes after.
  */
 bool app_quit_asked(const App *a);
 /*

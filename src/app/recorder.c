@@ -77,6 +77,7 @@ void recorder_event(Recorder *r, const App *app, const Event *ev, char *out, siz
 	size_t used = 0;
 	out[0] = 0;
 	*own = 0;
+	r->asked = app_quit_asked(app);
 	if (ev->type == EV_MOTION && r->buttons == 0) {
 		r->pending = true;
 		r->px = ev->x;
@@ -113,6 +114,12 @@ void recorder_event(Recorder *r, const App *app, const Event *ev, char *out, siz
 		put(out, len, &used, "tick %u\n", ev->ms);
 		break;
 	}
+}
+
+void recorder_drop_quit(const Recorder *r, const App *app, char *out, size_t own)
+{
+	if (app_quit_requested(app) || (app_quit_asked(app) && !r->asked))
+		out[own] = 0;
 }
 
 void recorder_finish(Recorder *r, char *out, size_t len)

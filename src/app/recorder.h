@@ -32,6 +32,7 @@ typedef struct {
 	bool pending; /* a plain motion not yet written */
 	int px, py;
 	int buttons;  /* bit b-1 set while button b is held */
+	bool asked;   /* app_quit_asked as the event being recorded came */
 } Recorder;
 
 /*
@@ -46,11 +47,22 @@ void recorder_start(Recorder *r, const App *app, char *out, size_t len);
  * recorder_event writes the lines for ev, which the shell app is about to
  * receive (EV_MENU's index is resolved against app's current menu): first
  * the held-back motion if ev ends its wait, then ev's own line from
- * out[*own] on (a frontend that drops ev, such as the key that quits,
- * writes only out[0..*own)).  out gets "" for a held-back or dropped event.
+ * out[*own] on (a frontend that drops ev writes only out[0..*own)).  out
+ * gets "" for a held-back or dropped event.
  */
 void recorder_event(Recorder *r, const App *app, const Event *ev, char *out, size_t len,
                     size_t *own);
+
+/*
+ * recorder_drop_quit, once app has received the event recorder_event wrote
+ * into out, cuts that event's own line (out[own] on) if it is the Quit that
+ * quits (the replay in the window would close it) or a Quit that only
+ * asked, the question not standing before it (it changed nothing but the
+ * status line).  Every other event is kept, those that come while the
+ * question stands too: ticks, motions and releases do not answer it, and
+ * they change what is drawn (an animation goes on, a drag moves a point).
+ */
+void recorder_drop_quit(const Recorder *r, const App *app, char *out, size_t own);
 
 /* recorder_finish writes what is held back (the last plain motion). */
 void recorder_finish(Recorder *r, char *out, size_t len);

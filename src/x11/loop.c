@@ -143,8 +143,9 @@ static void record_write(X *x, const char *text)
 }
 
 /*
- * Gives ev to the shell, and to the --record file unless it quits (so that
- * the recorded script, replayed in the window, does not close it).
+ * Gives ev to the shell, and to the --record file unless it is the Quit
+ * that quits (so that the recorded script, replayed in the window, does not
+ * close it) or one that only asked (recorder_drop_quit).
  */
 static void feed(X *x, Event ev)
 {
@@ -154,8 +155,7 @@ static void feed(X *x, Event ev)
 		recorder_event(&x->recorder, x->app, &ev, lines, sizeof lines, &own);
 	app_event(x->app, &ev);
 	if (x->record) {
-		if (app_quit_requested(x->app) || app_quit_asked(x->app))
-			lines[own] = 0; /* the Quit that quits, or that only asked */
+		recorder_drop_quit(&x->recorder, x->app, lines, own);
 		record_write(x, lines);
 	}
 }
