@@ -38,21 +38,23 @@ for s in $sources tests/graphics_win.c; do
 done
 clang -fsanitize=thread -pthread $objs $libs -o "$work/graphics_win"
 
-display=:$(( $$ % 400 + 300 ))
-Xvfb "$display" -screen 0 640x480x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+# The server picks a free display and writes its number (DESIGN.md: -displayfd).
+Xvfb -displayfd 5 -screen 0 640x480x24 -nolisten tcp 5>"$work/display" >"$work/xvfb.log" 2>&1 &
 xvfb_pid=$!
 tries=0
-until DISPLAY=$display xdpyinfo >/dev/null 2>&1; do
+until [ -n "$(cat "$work/display" 2>/dev/null)" ]; do
 	tries=$((tries + 1))
-	[ "$tries" -lt 100 ] || { echo "tsan-window: Xvfb $display did not start" >&2; exit 1; }
+	[ "$tries" -lt 100 ] || { echo "tsan-window: Xvfb did not start" >&2; exit 1; }
 	sleep 0.1
 done
+display=:$(cat "$work/display")
 
 echo 'race:gfx_numbers_to_rgb' >"$work/tsan.supp"
 status=0
-echo | DISPLAY=$display TSAN_OPTIONS="suppressions=$work/tsan.supp exitcode=66" \
+# One answer to each of the program's four lines; "background" is its last.
+printf '\n\n\n\n' | DISPLAY=$display TSAN_OPTIONS="suppressions=$work/tsan.supp exitcode=66" \
 	"$work/graphics_win" palettes >"$work/out" 2>"$work/err" || status=$?
-if [ "$status" -ne 0 ] || ! grep -qx changed "$work/out"; then
+if [ "$status" -ne 0 ] || ! grep -qx background "$work/out"; then
 	cat "$work/err" >&2
 	echo "tsan-window: FAIL (status $status)" >&2
 	exit 1
