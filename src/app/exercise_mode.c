@@ -390,10 +390,13 @@ typedef struct {
 	const char *headers[TRACE_MAX_COLS];
 } Answered;
 
-/* The longest mark after a record of texts fits the room the column leaves it. */
-_Static_assert(QUESTION_CELLS_MAX < 10 && sizeof " wrong (9 of 9 right)" <= EXERCISE_MARK_MAX &&
-               sizeof " right after a hint" <= EXERCISE_MARK_MAX,
-               "a step's mark fits after its record in a cell of the column");
+/*
+ * The longest mark after a record of texts fits the room the column leaves
+ * it (C99 has no _Static_assert: the array's size is -1 when it does not).
+ */
+typedef char exercise_mark_fits_after_its_record
+	[QUESTION_CELLS_MAX < 10 && sizeof " wrong (9 of 9 right)" <= EXERCISE_MARK_MAX &&
+	 sizeof " right after a hint" <= EXERCISE_MARK_MAX ? 1 : -1];
 
 static bool answered_row(Trace *t, int64_t k, TraceCell *cells)
 {
