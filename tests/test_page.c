@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include "app/page.h"
+#include "app/page_trace.h"
+#include "cglab/exercise.h"
 #include "testutil.h"
 
 /* A temporary file name in $TMPDIR (or /tmp), the file created empty. */
@@ -196,6 +198,52 @@ START_TEST(test_rows_to_write_in)
 }
 END_TEST
 
+/*
+ * A blank sheet's cell is as wide in every row of its column, the column's
+ * longest answer twice over (12 spaces at least): its width tells nothing of
+ * its own row's answer.  Sutherland-Hodgman's seed 2 has output lists of
+ * different lengths, the longest over six characters (so wider than the
+ * 12 spaces every cell has at least), checked here first.
+ */
+START_TEST(test_blank_cells_one_width)
+{
+	ExerciseTask task;
+	exercise_generate(EXERCISE_SUTHERLAND_HODGMAN, 2, &task);
+	Trace *key = exercise_key(&task);
+	TraceCell *cells = calloc(TRACE_MAX_COLS, sizeof *cells);
+	ck_assert(key && cells);
+	PageTraceSource s = {.t = key, .cells = cells, .blank = true};
+	ck_assert(page_trace_blank_widths(&s));
+	size_t cols = trace_cols(key), longest[TRACE_MAX_COLS] = {0}, shortest[TRACE_MAX_COLS];
+	for (size_t j = 0; j < cols; j++)
+		shortest[j] = (size_t)-1;
+	for (int64_t k = 0; k < trace_rows(key); k++) {
+		ck_assert(trace_row(key, k, cells));
+		for (size_t j = 1; j < cols; j++) {
+			size_t n = strlen(cells[j].text);
+			longest[j] = n > longest[j] ? n : longest[j];
+			shortest[j] = n < shortest[j] ? n : shortest[j];
+		}
+	}
+	bool varied = false;
+	for (size_t j = 1; j < cols; j++)
+		varied = varied || (longest[j] > 6 && shortest[j] < longest[j]);
+	ck_assert_msg(varied, "no column has answers of different lengths over six characters: the test proves nothing");
+	PageCell row[TRACE_MAX_COLS];
+	for (int64_t k = 0; k < trace_rows(key); k++) {
+		ck_assert(page_trace_row(&s, k, row));
+		for (size_t j = 1; j < cols; j++) {
+			size_t want = 2 * longest[j] < 12 ? 12 : 2 * longest[j];
+			ck_assert_msg(strlen(row[j].text) == want && strspn(row[j].text, " ") == want,
+			              "row %lld, column %zu: %zu characters, not %zu blanks", (long long)k,
+			              j, strlen(row[j].text), want);
+		}
+	}
+	free(cells);
+	trace_free(key);
+}
+END_TEST
+
 /* No word of a wide table, a paragraph or fields lies outside the margins (pdftotext's boxes). */
 START_TEST(test_words_inside_margins)
 {
@@ -295,6 +343,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_long_table_over_pages);
 	tcase_add_test(tc, test_words_inside_margins);
 	tcase_add_test(tc, test_rows_to_write_in);
+	tcase_add_test(tc, test_blank_cells_one_width);
 	tcase_add_test(tc, test_raster_has_figure);
 	tcase_add_test(tc, test_failures);
 	suite_add_tcase(s, tc);

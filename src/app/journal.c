@@ -20,7 +20,7 @@ static bool add_table(Page *p, Trace *t, int64_t max_rows, TraceCell *cells, boo
 	size_t ncols = trace_cols(t);
 	for (size_t j = 0; j < ncols; j++)
 		headers[j] = trace_header(t, j);
-	PageTraceSource src = {t, cells, false};
+	PageTraceSource src = {.t = t, .cells = cells, .blank = false};
 	int64_t rows = trace_rows(t);
 	char note[240] = "", title[TRACE_TITLE_MAX + 16];
 	if (rows > max_rows || t->more) {

@@ -16,9 +16,18 @@
 typedef struct {
 	Trace *t;
 	TraceCell *cells; /* room for TRACE_MAX_COLS cells, the caller's */
-	bool blank;       /* only each row's first cell (its k), the others blank, as wide as
-	                     the answer written by hand (two spaces a character, 12 at least) */
+	bool blank;       /* only each row's first cell (its k), the others blank */
+	/* A blank column's width in spaces, the same in every row so that a blank
+	 * cell tells nothing of its own answer: page_trace_blank_widths sets it. */
+	size_t width[TRACE_MAX_COLS];
 } PageTraceSource;
+
+/*
+ * For a blank table: each column as wide as its longest answer written by
+ * hand (two spaces a character, a space being about half a digit wide; 12
+ * at least), read from every row of s->t.  False if memory ran out.
+ */
+bool page_trace_blank_widths(PageTraceSource *s);
 
 /* page_trace_row is a PageTable's row: ctx is a PageTraceSource. */
 bool page_trace_row(void *ctx, int64_t k, PageCell *cells);

@@ -63,7 +63,11 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 	const char *headers[TRACE_MAX_COLS];
 	for (size_t j = 0; j < trace_cols(key); j++)
 		headers[j] = trace_header(key, j);
-	PageTraceSource src = {key, cells, !answers};
+	PageTraceSource src = {.t = key, .cells = cells, .blank = !answers};
+	if (src.blank && !page_trace_blank_widths(&src)) {
+		trace_free(key);
+		return false;
+	}
 	PageTable table = {
 		.title = answers ? "The trace table" : "Fill in the trace table",
 		.ncols = trace_cols(key), .headers = headers, .nrows = trace_rows(key),
