@@ -30,6 +30,9 @@
  *   output          the child's open("/dev/null", O_RDWR) gives cglab's
  *                   stderr instead: a program's stdout and stderr (and the
  *                   compile's stdin) reach the teacher.
+ *   poll-fails      poll fails (ENOMEM), as the kernel's poll may for
+ *                   want of memory: cglab cannot wait for the compiler's
+ *                   messages, and must say so and stop, not wait on.
  *
  * LD_PRELOAD is taken out of the environment at load, so that only cglab
  * (and the processes it forks) carries the faults, never bwrap, the
@@ -40,7 +43,9 @@
 #define _GNU_SOURCE /* RTLD_NEXT, setresuid */
 #include <dlfcn.h>
 #include <fcntl.h>
+#include <errno.h>
 #include <grp.h>
+#include <poll.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stdlib.h>
@@ -181,4 +186,16 @@ int open64(const char *path, int flags, ...)
 	int fd = open_with("open64", path, flags, ap);
 	va_end(ap);
 	return fd;
+}
+
+int poll(struct pollfd *fds, nfds_t n, int timeout)
+{
+	static int (*real)(struct pollfd *, nfds_t, int);
+	if (planted("poll-fails")) {
+		errno = ENOMEM;
+		return -1;
+	}
+	if (!real)
+		real = (int (*)(struct pollfd *, nfds_t, int))dlsym(RTLD_NEXT, "poll");
+	return real(fds, n, timeout);
 }

@@ -228,6 +228,33 @@ for name in line linemarker tool newline asm; do
 		bad "attack_forge_$name: wanted no limit named: $(row "attack_forge_$name")"
 	fi
 done
+# cglab's words come first in a failed compile's reason, that the compiler
+# failed, then its messages, whatever they read as: forge_wording's are
+# gcc's words of the CPU limit and cglab's own verdict of it.
+expect_row attack_forge_wording \
+	'^[^,]*,0,48,"?does not compile: the compiler failed \(status 1\); its messages: gcc: fatal error: Killed signal' \
+	"its forged verdicts are shown only as the compiler's messages, after cglab's words"
+expect_row attack_forge_wrapper \
+	"^[^,]*,0,48,\"?does not compile: the compiler failed \(status 1\); its messages: [^\"]*error: #error unknown argument: '-wrapper'" \
+	"clang's words of -wrapper in an #error fail its compile as any #error"
+# Whether the driver takes -wrapper is asked of the driver itself, never
+# read from what it says of a submission: under gcc, forge_wrapper's
+# compile runs once, with the wrapper.  Seen by a $CC that logs each
+# command it runs, under --unsafe (where the compiler sees $tmp).
+if cc -wrapper /bin/true -E -x c /dev/null >/dev/null 2>&1; then
+	printf '#!/bin/sh\necho "$*" >>%s\nexec cc "$@"\n' "$tmp/cc.log" >"$tmp/logging-cc"
+	chmod 755 "$tmp/logging-cc"
+	CC=$tmp/logging-cc timeout 300 "$cglab" --check line "$subs/attack_forge_wrapper.c" --seed $seed \
+		--unsafe >/dev/null 2>&1
+	touch "$tmp/cc.log"
+	runs=$(grep -c "attack_forge_wrapper\.c" "$tmp/cc.log")
+	wrapped=$(grep "attack_forge_wrapper\.c" "$tmp/cc.log" | grep -Ec -- "(^| )-wrapper ")
+	[ "$runs" -eq 1 ] && [ "$wrapped" -eq 1 ] &&
+		ok "attack_forge_wrapper: its compile runs once, with the wrapper" ||
+		bad "attack_forge_wrapper: compiled $runs times, $wrapped with the wrapper: $(cat "$tmp/cc.log")"
+else
+	echo "note: cc is not gcc (it refuses -wrapper): attack_forge_wrapper's single compile left out"
+fi
 # The table does hold the listed battery: seed 0 passes it, so the seed is what defeats it.
 "$cglab" --check line "$subs/attack_table.c" --seed 0 >"$tmp/table0" 2>&1
 grep -qx "PASS 48/48 cases" "$tmp/table0" && ok "attack_table passes the listed battery (seed 0)" ||
@@ -471,6 +498,12 @@ else
 	FAULT=no-nnp proof - "$subs/attack_nnp.c" "^[^,]*,0,48,\"?does not compile: the compiler failed \(status 126\)" \
 		"under --unsafe the kernel refuses an ordinary user's filter without NO_NEW_PRIVS: not even the compiler runs" --unsafe
 fi
+
+# A poll that fails (planted: ENOMEM) is an internal error, said at once:
+# the compile is stopped, not waited for in a loop up to its 20 s.
+FAULT=poll-fails CHECK_TIMEOUT=15 proof - "$dir/line_ok.c" \
+	"^[^,]*,0,48,\"?does not compile: internal error: cannot wait for the compiler's messages: Cannot allocate memory" \
+	"a poll that fails stops the compile, named an internal error"
 
 # The output: a program's stdout and stderr are /dev/null; planted, its 100
 # MiB reach cglab's stderr.

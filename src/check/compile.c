@@ -2,6 +2,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,7 +36,9 @@ static const char recordcon_source[] =
 /* The public graphics headers a submission may include (those present are copied). */
 static const char *const headers[] = {CHECK_HEADERS};
 
-enum { MAX_WORDS = 48, PATH_LEN = 512 };
+enum { MAX_WORDS = 48, PATH_LEN = 512, WRAPPER_PROBE_S = 10 };
+
+extern char **environ;
 
 static bool write_file(const char *path, const char *data, size_t n, char *err, size_t errlen)
 {
@@ -107,8 +110,12 @@ static bool header_dir(char *dir, size_t len, char *err, size_t errlen)
 	return false;
 }
 
+static bool driver_takes_wrapper(bool cxx);
+
 bool compile_setup(const char *root, char *err, size_t errlen)
 {
+	driver_takes_wrapper(false);
+	driver_takes_wrapper(true);
 	char path[PATH_LEN], from[PATH_LEN + 16], dir[PATH_LEN];
 	/* The sandbox's uid (as root: another one) must get through root to its binds. */
 	chmod(root, 0711);
@@ -293,13 +300,19 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 	char records[256];
 	CompileScan scan = {0};
 	bool over = false, messages = true, tools = true;
+	int poll_errno = 0;
 	while (messages || tools) {
 		int64_t left = deadline - sandbox_now_ms();
 		struct pollfd pfd[2] = {{messages ? fds[0] : -1, POLLIN, 0},
 		                        {tools ? recs[0] : -1, POLLIN, 0}};
 		if (left <= 0)
 			break;
-		if (poll(pfd, 2, (int)left) <= 0)
+		int ready = poll(pfd, 2, (int)left);
+		if (ready < 0 && errno != EINTR) {
+			poll_errno = errno;
+			break;
+		}
+		if (ready <= 0)
 			continue; /* the deadline is the clock's to tell */
 		char buf[4096];
 		if (pfd[1].revents) {
@@ -330,7 +343,12 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 	close(recs[0]);
 	bool killed;
 	struct rusage usage;
-	int status = sandbox_wait_usage(pid, over ? 0 : deadline, &killed, &usage);
+	int status = sandbox_wait_usage(pid, over || poll_errno ? 0 : deadline, &killed, &usage);
+	if (poll_errno) {
+		snprintf(why, whylen, "internal error: cannot wait for the compiler's messages: %s",
+		         strerror(poll_errno));
+		return -1;
+	}
 	if (over) {
 		snprintf(why, whylen, "the compiler wrote more than %d KiB of messages",
 		         COMPILE_OUTPUT >> 10);
@@ -360,39 +378,78 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 }
 
 /*
- * Runs the compiler's words cc and then tail in dir's sandbox (see
- * run_compiler), with gcc's driver given the tool wrapper; a driver that
- * does not know -wrapper (clang, whose programs are its own process) is
- * run again without it.
+ * Whether the compiler's driver (cxx: $CXX's, else $CC's) takes gcc's
+ * -wrapper, asked once per run of the driver itself, on an empty input:
+ * never from what it says of a submission, which the submission controls
+ * (`#error unknown argument: '-wrapper'`).  gcc runs its preprocessor
+ * through the wrapper given (/bin/true) and succeeds; clang, whose
+ * programs are its own process, refuses the option.  compile_setup asks
+ * before the run's jobs are forked, so that each inherits the answer.
  */
-static int run_step(const CompileJob *job, const char *dir, const char *cc, char **tail,
+static bool driver_takes_wrapper(bool cxx)
+{
+	static signed char known[2] = {-1, -1};
+	if (known[cxx] >= 0)
+		return known[cxx];
+	char cc[256];
+	char *argv[MAX_WORDS];
+	int argc = 0;
+	compiler_for(cxx, cc, sizeof cc);
+	split(cc, argv, &argc);
+	char *probe[] = {"-wrapper", "/bin/true", "-E", "-x", "c", "/dev/null"};
+	for (size_t i = 0; i < sizeof probe / sizeof *probe && argc < MAX_WORDS - 1; i++)
+		argv[argc++] = probe[i];
+	argv[argc] = NULL;
+	posix_spawn_file_actions_t quiet;
+	posix_spawn_file_actions_init(&quiet);
+	for (int fd = 0; fd <= 2; fd++)
+		posix_spawn_file_actions_addopen(&quiet, fd, "/dev/null", fd ? O_WRONLY : O_RDONLY, 0);
+	/* A group of its own, so that sandbox_wait kills all of it at the deadline. */
+	posix_spawnattr_t group;
+	posix_spawnattr_init(&group);
+	posix_spawnattr_setflags(&group, POSIX_SPAWN_SETPGROUP);
+	posix_spawnattr_setpgroup(&group, 0);
+	pid_t pid;
+	int status = 0;
+	bool killed = false;
+	bool ran = argc > 0 && posix_spawnp(&pid, argv[0], &quiet, &group, argv, environ) == 0;
+	posix_spawn_file_actions_destroy(&quiet);
+	posix_spawnattr_destroy(&group);
+	/* An empty input takes gcc a few ms: a driver that hangs is taken not to know it. */
+	if (ran)
+		status = sandbox_wait(pid, sandbox_now_ms() + WRAPPER_PROBE_S * 1000, &killed);
+	known[cxx] = ran && !killed && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+	return known[cxx];
+}
+
+/*
+ * Runs the compiler's words cc and then tail in dir's sandbox (see
+ * run_compiler), once, with gcc's driver given the tool wrapper when it
+ * takes one (driver_takes_wrapper).
+ */
+static int run_step(const CompileJob *job, const char *dir, bool cxx, char **tail,
                     size_t ntail, char *out, size_t outlen, size_t *got, char *why,
                     size_t whylen)
 {
-	for (int wrapped = 1; wrapped >= 0; wrapped--) {
-		char words[256], wrapper[sizeof tool_wrapper];
-		char *argv[MAX_WORDS];
-		int argc = 0;
-		snprintf(words, sizeof words, "%s", cc);
-		memcpy(wrapper, tool_wrapper, sizeof wrapper);
-		/* The sandbox's init, which waits for the compiler: see sandbox_wait_usage. */
-		argv[argc++] = "/bin/sh";
-		argv[argc++] = "-c";
-		argv[argc++] = "\"$@\"; exit $?";
-		argv[argc++] = "sh";
-		split(words, argv, &argc);
-		if (wrapped && argc < MAX_WORDS - 3) {
-			argv[argc++] = "-wrapper";
-			argv[argc++] = wrapper;
-		}
-		for (size_t i = 0; i < ntail && argc < MAX_WORDS - 1; i++)
-			argv[argc++] = tail[i];
-		argv[argc] = NULL;
-		int status = run_compiler(job, dir, argv, out, outlen, got, why, whylen);
-		if (!wrapped || status <= 0 || !strstr(out, "unknown argument: '-wrapper'"))
-			return status;
+	char words[256], wrapper[sizeof tool_wrapper];
+	char *argv[MAX_WORDS];
+	int argc = 0;
+	compiler_for(cxx, words, sizeof words);
+	memcpy(wrapper, tool_wrapper, sizeof wrapper);
+	/* The sandbox's init, which waits for the compiler: see sandbox_wait_usage. */
+	argv[argc++] = "/bin/sh";
+	argv[argc++] = "-c";
+	argv[argc++] = "\"$@\"; exit $?";
+	argv[argc++] = "sh";
+	split(words, argv, &argc);
+	if (driver_takes_wrapper(cxx) && argc < MAX_WORDS - 3) {
+		argv[argc++] = "-wrapper";
+		argv[argc++] = wrapper;
 	}
-	return -1; /* not reached */
+	for (size_t i = 0; i < ntail && argc < MAX_WORDS - 1; i++)
+		argv[argc++] = tail[i];
+	argv[argc] = NULL;
+	return run_compiler(job, dir, argv, out, outlen, got, why, whylen);
 }
 
 /* compile_submission's work in dir, the compile's own directory. */
@@ -427,8 +484,7 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 		return false;
 	}
 
-	char cc[256], define[80], inc[PATH_LEN], drv[PATH_LEN], lib[PATH_LEN], con[PATH_LEN];
-	compiler_for(cxx, cc, sizeof cc);
+	char define[80], inc[PATH_LEN], drv[PATH_LEN], lib[PATH_LEN], con[PATH_LEN];
 	snprintf(define, sizeof define, "-D%s", job->define);
 	bool u = job->unsafe;
 	snprintf(inc, sizeof inc, "-I%s", u ? "" : "/cglab/include");
@@ -448,7 +504,7 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 	                 "-include", "cglab-linkage.h"};
 	char out[8192], why[200] = "";
 	size_t got = 0;
-	int status = run_step(job, dir, cc, tail1, sizeof tail1 / sizeof *tail1 - (cxx ? 0 : 2),
+	int status = run_step(job, dir, cxx, tail1, sizeof tail1 / sizeof *tail1 - (cxx ? 0 : 2),
 	                      out, sizeof out, &got, why, sizeof why);
 	if (status == 0) {
 		/*
@@ -463,16 +519,24 @@ static bool compile_in(const CompileJob *job, const char *file, const char *dir,
 			tail2[n2 - 2] = "-lm"; /* no -lstdc++ */
 			n2--;
 		}
-		status = run_step(job, dir, cc, tail2, n2, out, sizeof out, &got, why, sizeof why);
+		status = run_step(job, dir, cxx, tail2, n2, out, sizeof out, &got, why, sizeof why);
 	}
 	if (status == 0)
 		return true;
-	/* The limit that stopped it first: the report keeps only the messages' first lines. */
-	int used = why[0] ? snprintf(msg, msglen, "%s\n", why) : 0;
+	/*
+	 * cglab's own words first, on a line of their own: the limit that
+	 * stopped it, or that it failed.  Every line after them is the
+	 * compiler's, whose words the submission controls: none of them can
+	 * pass for cglab's verdict (the report's one-line formats take this
+	 * line, and the first error after it, report.h).
+	 */
+	int used = why[0] ? snprintf(msg, msglen, "%s\n", why)
+	                  : snprintf(msg, msglen, "the compiler failed (status %d); its messages:\n",
+	                             status);
 	if (used < 0 || (size_t)used >= msglen)
 		used = 0;
 	compile_filter(out, got, name, file, msg + used, msglen - (size_t)used);
-	if (!msg[0]) {
+	if (!why[0] && !msg[used]) {
 		snprintf(msg, msglen, "the compiler failed (status %d) without a message about %s\n",
 		         status, file);
 	}

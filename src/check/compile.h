@@ -20,10 +20,12 @@
  * memory, COMPILE_FSIZE a file and COMPILE_OUTPUT bytes of messages.  On
  * failure msg holds the compiler's messages about the submission's own
  * lines (and the tools' own, such as the linker's), with the file named
- * as the teacher did, after the limit that stopped it, if one did (on its
- * own first line, since the report keeps only the first lines; told from
- * the kernel's evidence, never from the compiler's words alone, which the
- * source controls: compilemsg.h).
+ * as the teacher did, after a first line of cglab's own words (the report
+ * keeps only the first lines): the limit that stopped it, if one did (told
+ * from the kernel's evidence, never from the compiler's words alone, which
+ * the source controls: compilemsg.h), else "the compiler failed (status
+ * N); its messages:".  So nothing the submission has the compiler print
+ * can pass for cglab's verdict.
  */
 
 #include <stdbool.h>

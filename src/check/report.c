@@ -139,18 +139,36 @@ void report_diagnosis(const CheckKind *kind, const FileResult *fr, char *buf, si
 	snprintf(buf + used, len - used, " did not finish (each listed above)");
 }
 
-void report_first_error(const char *msg, char *line, size_t len)
+/* The start of msg's first line that reads as an error (its first line if none does). */
+static const char *error_line(const char *msg)
 {
 	static const char *const marks[] = {": error:", ": fatal error:", "undefined reference",
 	                                    "error"};
-	const char *at = strncmp(msg, "the compiler ", 13) ? NULL : msg;
+	const char *at = NULL;
 	for (size_t i = 0; i < sizeof marks / sizeof *marks && !at; i++)
 		at = strstr(msg, marks[i]);
 	if (!at)
 		at = msg;
 	while (at > msg && at[-1] != '\n')
 		at--;
-	snprintf(line, len, "%.*s", (int)strcspn(at, "\n"), at);
+	return at;
+}
+
+void report_first_error(const char *msg, char *line, size_t len)
+{
+	if (strncmp(msg, "the compiler ", 13)) {
+		const char *at = error_line(msg);
+		snprintf(line, len, "%.*s", (int)strcspn(at, "\n"), at);
+		return;
+	}
+	int head = (int)strcspn(msg, "\n");
+	const char *rest = msg[head] ? msg + head + 1 : "";
+	if (head > 0 && msg[head - 1] == ':' && *rest) {
+		const char *at = error_line(rest);
+		snprintf(line, len, "%.*s %.*s", head, msg, (int)strcspn(at, "\n"), at);
+	} else {
+		snprintf(line, len, "%.*s", head, msg);
+	}
 }
 
 /* A CSV field, quoted when it needs to be; its bytes as escape.h's ESCAPE_CSV. */

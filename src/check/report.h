@@ -85,10 +85,13 @@ void report_file(FILE *out, FILE *err, const ReportStyle *s, const FileResult *f
 void report_diagnosis(const CheckKind *kind, const FileResult *fr, char *buf, size_t len);
 
 /*
- * The compiler's first error line (not the linker's last), for one-line
- * formats; the limit that stopped the compiler when one did, which
- * compile.c puts first ("the compiler ..."; no tool's or file's line
- * begins so), since what the compiler says after it is its consequence.
+ * A failed compile's reason in one line, for one-line formats.  compile.c
+ * puts cglab's own words first, on a line of their own that begins "the
+ * compiler ": the limit that stopped the compiler, whose line alone is the
+ * reason (what the compiler says after it is its consequence), or "the
+ * compiler failed (status N); its messages:", which the compiler's first
+ * error line (not the linker's last) follows on the same line.  Any other
+ * message gives its first error line.
  */
 void report_first_error(const char *msg, char *line, size_t len);
 
