@@ -2,10 +2,10 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -400,21 +400,25 @@ static bool driver_takes_wrapper(bool cxx)
 	for (size_t i = 0; i < sizeof probe / sizeof *probe && argc < MAX_WORDS - 1; i++)
 		argv[argc++] = probe[i];
 	argv[argc] = NULL;
-	posix_spawn_file_actions_t quiet;
-	posix_spawn_file_actions_init(&quiet);
-	for (int fd = 0; fd <= 2; fd++)
-		posix_spawn_file_actions_addopen(&quiet, fd, "/dev/null", fd ? O_WRONLY : O_RDONLY, 0);
-	/* A group of its own, so that sandbox_wait kills all of it at the deadline. */
-	posix_spawnattr_t group;
-	posix_spawnattr_init(&group);
-	posix_spawnattr_setflags(&group, POSIX_SPAWN_SETPGROUP);
-	posix_spawnattr_setpgroup(&group, 0);
-	pid_t pid;
+	/*
+	 * A group of its own, so that sandbox_wait kills all of it at the
+	 * deadline, and a death signal, so that a cglab killed while it asks
+	 * (SIGKILL, or SIGTERM before the jobs start) leaves no driver running.
+	 */
+	pid_t parent = getpid(), pid = argc > 0 ? fork() : -1;
+	if (pid == 0) {
+		setpgid(0, 0);
+		if (prctl(PR_SET_PDEATHSIG, SIGKILL, 0, 0, 0) != 0 || getppid() != parent)
+			_exit(126);
+		int null = open("/dev/null", O_RDWR);
+		for (int fd = 0; null >= 0 && fd <= 2; fd++)
+			dup2(null, fd);
+		execvp(argv[0], argv);
+		_exit(127);
+	}
 	int status = 0;
 	bool killed = false;
-	bool ran = argc > 0 && posix_spawnp(&pid, argv[0], &quiet, &group, argv, environ) == 0;
-	posix_spawn_file_actions_destroy(&quiet);
-	posix_spawnattr_destroy(&group);
+	bool ran = pid > 0;
 	/* An empty input takes gcc a few ms: a driver that hangs is taken not to know it. */
 	if (ran)
 		status = sandbox_wait(pid, sandbox_now_ms() + WRAPPER_PROBE_S * 1000, &killed);
