@@ -116,20 +116,27 @@ static ScriptStatus read_lines(FILE *f, const char *name, long long limit, FILE 
 	return st;
 }
 
-/* The first pass: each line handed to the sink, then parsed and forgotten. */
+/*
+ * Both passes read a line the same way: the first hands it to the sink (when
+ * there is one), parses it and forgets the step; the second hands each step
+ * that is not blank to each, then frees it.  A pass sets one of sink, each.
+ */
 typedef struct {
 	ScriptLineSink sink;
+	ScriptStepFn each;
 	void *ctx;
-} Check;
+} Pass;
 
-static ScriptStatus check_line(void *ctx, const char *line, size_t len, int lineno, char *msg,
-                               size_t msglen)
+static ScriptStatus pass_line(void *ctx, const char *line, size_t len, int lineno, char *msg,
+                              size_t msglen)
 {
-	Check *c = ctx;
-	if (c->sink)
-		c->sink(c->ctx, line, len);
+	Pass *p = ctx;
+	if (p->sink)
+		p->sink(p->ctx, line, len);
 	ScriptStep st;
 	ScriptStatus status = script_parse_step(line, len, lineno, &st, msg, msglen);
+	if (status == SCRIPT_OK && p->each && st.kind != STEP_NONE && !p->each(p->ctx, &st, msg, msglen))
+		status = SCRIPT_ERR_BAD;
 	script_step_free(&st);
 	return status;
 }
@@ -201,8 +208,8 @@ ScriptStatus script_file_open(ScriptFile *sf, const char *path, ScriptLineSink s
 		st = SCRIPT_ERR_RUNTIME;
 	}
 	if (st == SCRIPT_OK) {
-		Check c = {sink, ctx};
-		st = read_lines(f, sf->name, -1, copy, check_line, &c, &sf->bytes, err, errlen);
+		Pass c = {sink, NULL, ctx};
+		st = read_lines(f, sf->name, -1, copy, pass_line, &c, &sf->bytes, err, errlen);
 	}
 	errno = 0;
 	if (st == SCRIPT_OK && copy && fflush(copy) != 0) {
@@ -225,24 +232,6 @@ ScriptStatus script_file_open(ScriptFile *sf, const char *path, ScriptLineSink s
 	return st;
 }
 
-/* The second pass: each line's step to each, then freed. */
-typedef struct {
-	ScriptStepFn each;
-	void *ctx;
-} Replay;
-
-static ScriptStatus replay_line(void *ctx, const char *line, size_t len, int lineno, char *msg,
-                                size_t msglen)
-{
-	Replay *r = ctx;
-	ScriptStep st;
-	ScriptStatus status = script_parse_step(line, len, lineno, &st, msg, msglen);
-	if (status == SCRIPT_OK && st.kind != STEP_NONE && !r->each(r->ctx, &st, msg, msglen))
-		status = SCRIPT_ERR_BAD;
-	script_step_free(&st);
-	return status;
-}
-
 ScriptStatus script_file_replay(ScriptFile *sf, ScriptStepFn each, void *ctx, char *err,
                                 size_t errlen)
 {
@@ -250,9 +239,9 @@ ScriptStatus script_file_replay(ScriptFile *sf, ScriptStepFn each, void *ctx, ch
 		snprintf(err, errlen, "%s: %s", sf->name, strerror(errno));
 		return SCRIPT_ERR_RUNTIME;
 	}
-	Replay r = {each, ctx};
+	Pass r = {NULL, each, ctx};
 	long long total;
-	return read_lines(sf->f, sf->name, sf->bytes, NULL, replay_line, &r, &total, err, errlen);
+	return read_lines(sf->f, sf->name, sf->bytes, NULL, pass_line, &r, &total, err, errlen);
 }
 
 void script_file_close(ScriptFile *sf)
