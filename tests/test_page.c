@@ -284,6 +284,63 @@ START_TEST(test_words_inside_margins)
 }
 END_TEST
 
+/* The top of the word in pdftotext's boxes (the first such word). */
+static double word_top(const char *box, const char *word)
+{
+	char tail[64];
+	snprintf(tail, sizeof tail, "\">%s</word>", word);
+	const char *end = strstr(box, tail);
+	ck_assert_msg(end != NULL, "no word %s on the page", word);
+	const char *at = end;
+	while (at > box && strncmp(at, "<word ", 6) != 0)
+		at--;
+	double x0 = 0, y0 = 0;
+	ck_assert_int_eq(sscanf(at, "<word xMin=\"%lf\" yMin=\"%lf\"", &x0, &y0), 2);
+	return y0;
+}
+
+/*
+ * A paragraph and a preformatted block leave a gap below them: the next
+ * block starts lower than the next line of a block would (the line step
+ * measured between a wrapped paragraph's first two lines).
+ */
+START_TEST(test_blocks_leave_a_gap)
+{
+	Page *p = page_new("Gaps", NULL, NULL);
+	char wrapped[2048] = "first";
+	while (strlen(wrapped) < 600)
+		strcat(wrapped, " filler");
+	strcat(wrapped, " second");
+	ck_assert(page_paragraph(p, wrapped));
+	ck_assert(page_paragraph(p, "afterparagraph"));
+	ck_assert(page_preformatted(p, "pre1\npre2"));
+	ck_assert(page_preformatted(p, "afterpre"));
+	char *path = write_pdf(p);
+	char *box = run("pdftotext -bbox '%s' -", path);
+	double first = word_top(box, "first"), filler = first;
+	/* The body's line step: the first word below the first line. */
+	for (const char *at = box; (at = strstr(at, "<word xMin=\"")) != NULL; at++) {
+		double x0 = 0, y0 = 0;
+		ck_assert_int_eq(sscanf(at, "<word xMin=\"%lf\" yMin=\"%lf\"", &x0, &y0), 2);
+		if (y0 > first + 1) {
+			filler = y0;
+			break;
+		}
+	}
+	double body_step = filler - first;
+	ck_assert_double_gt(body_step, 5);
+	double last_line = word_top(box, "second");
+	ck_assert_double_gt(word_top(box, "afterparagraph") - last_line, body_step + 3);
+	double pre_step = word_top(box, "pre2") - word_top(box, "pre1");
+	ck_assert_double_gt(pre_step, 5);
+	ck_assert_double_gt(word_top(box, "afterpre") - word_top(box, "pre2"), pre_step + 3);
+	free(box);
+	unlink(path);
+	free(path);
+	page_free(p);
+}
+END_TEST
+
 /* The figure's pixels are on the page, scaled, and a table's numbers are right-aligned. */
 START_TEST(test_raster_has_figure)
 {
@@ -344,6 +401,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_words_inside_margins);
 	tcase_add_test(tc, test_rows_to_write_in);
 	tcase_add_test(tc, test_blank_cells_one_width);
+	tcase_add_test(tc, test_blocks_leave_a_gap);
 	tcase_add_test(tc, test_raster_has_figure);
 	tcase_add_test(tc, test_failures);
 	suite_add_tcase(s, tc);

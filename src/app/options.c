@@ -143,6 +143,19 @@ static bool whole_number(const char *s, long lo, long hi, int *out)
 	return true;
 }
 
+/*
+ * An option's value as a whole number from 1 to hi into *out; false with
+ * "bad OPTION 'VALUE': expected ..." in err when it is not one.
+ */
+static bool whole_option(const char *option, const char *v, int hi, int *out, char *err,
+                         size_t errlen)
+{
+	if (whole_number(v, 1, hi, out))
+		return true;
+	snprintf(err, errlen, "bad %s '%s': expected a whole number from 1 to %d", option, v, hi);
+	return false;
+}
+
 bool parse_size(const char *s, int *w, int *h)
 {
 	Geometry g;
@@ -376,11 +389,8 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 			o->size_given = true;
 			break;
 		case OPT_SCALE:
-			if (!whole_number(v, 1, MAX_SCALE, &o->scale)) {
-				snprintf(err, errlen, "bad -scale '%s': expected a whole number from 1 to %d", v,
-				         MAX_SCALE);
+			if (!whole_option("-scale", v, MAX_SCALE, &o->scale, err, errlen))
 				return false;
-			}
 			o->scale_given = true;
 			break;
 		case OPT_MAX_ROWS:
@@ -393,19 +403,13 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 		case OPT_OUTPUT: o->output = v; break;
 		case OPT_JOURNAL: o->journal = v; break;
 		case OPT_FPS:
-			if (!whole_number(v, 1, MAX_FPS, &o->fps)) {
-				snprintf(err, errlen, "bad --fps '%s': expected a whole number from 1 to %d", v,
-				         MAX_FPS);
+			if (!whole_option("--fps", v, MAX_FPS, &o->fps, err, errlen))
 				return false;
-			}
 			o->fps_given = true;
 			break;
 		case OPT_FRAMES:
-			if (!whole_number(v, 1, MAX_FRAMES, &o->frames)) {
-				snprintf(err, errlen, "bad --frames '%s': expected a whole number from 1 to %d", v,
-				         MAX_FRAMES);
+			if (!whole_option("--frames", v, MAX_FRAMES, &o->frames, err, errlen))
 				return false;
-			}
 			break;
 		case OPT_FRAME_LOG: o->frame_log = v; break;
 		case OPT_FORMAT:

@@ -309,24 +309,25 @@ bool page_heading(Page *p, int level, const char *text)
 	return page_check(p);
 }
 
-bool page_paragraph(Page *p, const char *text)
+/* A block of text across the column in font, then the gap below a block. */
+static bool flow_block(Page *p, const char *text, Font font)
 {
 	if (p->error[0])
 		return false;
-	if (!page_flow_text(p, text, FONT_BODY, LEFT, RIGHT - LEFT))
+	if (!page_flow_text(p, text, font, LEFT, RIGHT - LEFT))
 		return false;
 	p->y += BLOCK_GAP;
 	return true;
 }
 
+bool page_paragraph(Page *p, const char *text)
+{
+	return flow_block(p, text, FONT_BODY);
+}
+
 bool page_preformatted(Page *p, const char *text)
 {
-	if (p->error[0])
-		return false;
-	if (!page_flow_text(p, text, FONT_PRE, LEFT, RIGHT - LEFT))
-		return false;
-	p->y += BLOCK_GAP;
-	return true;
+	return flow_block(p, text, FONT_PRE);
 }
 
 bool page_fields(Page *p, const PageField *fields, size_t n)

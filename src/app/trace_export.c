@@ -181,6 +181,23 @@ static void header_texts(Trace *t, size_t n, const char **text)
 		text[i] = trace_header(t, i);
 }
 
+/*
+ * A RowWriter for the formats whose rows are lines like their header's (CSV,
+ * Markdown): ctx is a LineOf, the format's writer of one line of n texts.
+ */
+typedef void LineFn(FILE *f, size_t n, const char *const *text);
+typedef struct {
+	LineFn *line;
+} LineOf;
+
+static void line_row(Writer *w, size_t n, void *ctx)
+{
+	const LineOf *of = ctx;
+	const char *text[TRACE_MAX_COLS];
+	row_texts(w, n, text);
+	of->line(w->f, n, text);
+}
+
 /* One CSV line of n texts: the header and every row. */
 static void csv_line(FILE *f, size_t n, const char *const *text)
 {
@@ -190,14 +207,6 @@ static void csv_line(FILE *f, size_t n, const char *const *text)
 		csv_cell(f, text[i]);
 	}
 	fputc('\n', f);
-}
-
-static void csv_row(Writer *w, size_t n, void *ctx)
-{
-	(void)ctx;
-	const char *text[TRACE_MAX_COLS];
-	row_texts(w, n, text);
-	csv_line(w->f, n, text);
 }
 
 static void csv_cut(Writer *w, size_t n, const char *msg, void *ctx)
@@ -215,7 +224,7 @@ static void write_csv(Writer *w, Trace *t)
 	const char *text[TRACE_MAX_COLS];
 	header_texts(t, n, text);
 	csv_line(w->f, n, text);
-	write_rows(w, t, csv_row, csv_cut, NULL);
+	write_rows(w, t, line_row, csv_cut, &(LineOf){csv_line});
 }
 
 /* Which columns hold numbers (aligned right), judged by the first row. */
@@ -243,14 +252,6 @@ static void md_line(FILE *f, size_t n, const char *const *text)
 		fputs(" |", f);
 	}
 	fputc('\n', f);
-}
-
-static void md_row(Writer *w, size_t n, void *ctx)
-{
-	(void)ctx;
-	const char *text[TRACE_MAX_COLS];
-	row_texts(w, n, text);
-	md_line(w->f, n, text);
 }
 
 static void md_cut(Writer *w, size_t n, const char *msg, void *ctx)
@@ -283,7 +284,7 @@ static void write_md(Writer *w, Trace *t)
 	for (size_t i = 0; i < n; i++)
 		fputs(numeric[i] ? "---:|" : "---|", f);
 	fputc('\n', f);
-	write_rows(w, t, md_row, md_cut, NULL);
+	write_rows(w, t, line_row, md_cut, &(LineOf){md_line});
 }
 
 /* One aligned text cell: numbers to the right, the last text column unpadded. */
