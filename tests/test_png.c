@@ -304,6 +304,20 @@ START_TEST(pictures_dir_from_environment)
 }
 END_TEST
 
+/* Without a clock to name the file by, Ctrl+S and Ctrl+P say so, each in its own words. */
+START_TEST(no_clock_is_reported)
+{
+	enter_workdir();
+	char status[512];
+	lab_status("lines", "key ctrl+s\n", status, sizeof status);
+	ck_assert_msg(strstr(status, "Cannot save: no clock to name the picture by") != NULL, "%s",
+	              status);
+	lab_status("lines", "key ctrl+p\n", status, sizeof status);
+	ck_assert_msg(strstr(status, "Cannot print: no clock to name the page by") != NULL, "%s",
+	              status);
+}
+END_TEST
+
 /* A directory that cannot be written: the status line says so and no file is made. */
 START_TEST(unwritable_dir_is_reported)
 {
@@ -429,6 +443,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, ctrl_s_saves_the_picture);
 	tcase_add_test(t, saving_never_overwrites);
 	tcase_add_test(t, pictures_dir_from_environment);
+	tcase_add_test(t, no_clock_is_reported);
 	tcase_add_test(t, unwritable_dir_is_reported);
 	tcase_add_test(t, notice_lasts_until_input);
 	tcase_add_test(t, ctrl_shift_s_saves_the_table_beside);

@@ -521,6 +521,27 @@ static void export_trace(App *a)
 }
 
 /*
+ * What a file saved now is named by and where it goes, for Ctrl+S and
+ * Ctrl+P: the time of day into now, the pictures directory into dir; false
+ * with "Cannot VERB: ..." (the file called what) in the status line when
+ * either is missing.
+ */
+static bool name_and_place(App *a, const char *verb, const char *what, struct tm *now, char *dir,
+                           size_t dirlen)
+{
+	if (!a->clock || !a->clock(a->clock_ctx, now)) {
+		snprintf(a->notice, sizeof a->notice, "Cannot %s: no clock to name the %s by", verb,
+		         what);
+		return false;
+	}
+	if (!snapshot_dir(dir, dirlen)) {
+		snprintf(a->notice, sizeof a->notice, "Cannot %s: no directory for pictures", verb);
+		return false;
+	}
+	return true;
+}
+
+/*
  * Ctrl+S: the picture as PNG in the pictures directory (as the window shows
  * it, at the interface scale), and its path in the status line.  With_table
  * (Ctrl+Shift+S), a trace table on show is saved beside it as CSV under the
@@ -531,14 +552,8 @@ static void save_picture(App *a, bool with_table)
 	struct tm now;
 	char dir[4096], path[4200], table[4200] = "", err[512], cut[200] = "";
 	Canvas pic, shown;
-	if (!a->clock || !a->clock(a->clock_ctx, &now)) {
-		snprintf(a->notice, sizeof a->notice, "Cannot save: no clock to name the picture by");
+	if (!name_and_place(a, "save", "picture", &now, dir, sizeof dir))
 		return;
-	}
-	if (!snapshot_dir(dir, sizeof dir)) {
-		snprintf(a->notice, sizeof a->notice, "Cannot save: no directory for pictures");
-		return;
-	}
 	if (!canvas_new(&pic, a->width, a->height)) {
 		snprintf(a->notice, sizeof a->notice, "Cannot save: out of memory");
 		return;
@@ -703,14 +718,8 @@ static void save_journal(App *a)
 {
 	struct tm now;
 	char dir[4096], path[4200], err[300];
-	if (!a->clock || !a->clock(a->clock_ctx, &now)) {
-		snprintf(a->notice, sizeof a->notice, "Cannot print: no clock to name the page by");
+	if (!name_and_place(a, "print", "page", &now, dir, sizeof dir))
 		return;
-	}
-	if (!snapshot_dir(dir, sizeof dir)) {
-		snprintf(a->notice, sizeof a->notice, "Cannot print: no directory for pictures");
-		return;
-	}
 	Page *p = app_journal(a, NULL, err, sizeof err);
 	if (!p) {
 		snprintf(a->notice, sizeof a->notice, "Cannot print: %s", err);
