@@ -270,6 +270,7 @@ out:
 
 enum { CC_ZERO, CC_SMALL, CC_LARGE, CC_OFF, CC_COUNT };
 
+/* The classes, one row a class: alike in every kind by design (kinds.h). */
 static const CaseClass classes[CC_COUNT] = {
 	[CC_ZERO] = {"radius 0", "fails only radius 0: a circle of radius 0 is its centre pixel"},
 	[CC_SMALL] = {"small radii", "fails only the small radii (1 to 9)"},
@@ -302,6 +303,7 @@ static const char *checked_as(const CheckState *st)
 	       "pixels)";
 }
 
+/* The kind's entry of the table: alike in every kind by design (kinds.h). */
 const CheckKind check_circle_kind = {
 	"circle", "CHECK_CIRCLE", "void draw_circle(int xc, int yc, int r)",
 	"the midpoint circle (p0 = 1 - r, 8-way symmetry): radii 0 up to 239, off-canvas "

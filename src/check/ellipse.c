@@ -670,6 +670,7 @@ out:
 
 enum { EC_POINT, EC_SMALL, EC_CIRCLE, EC_WIDE, EC_TALL, EC_OFF, EC_COUNT };
 
+/* The classes, one row a class: alike in every kind by design (kinds.h). */
 static const CaseClass classes[EC_COUNT] = {
 	[EC_POINT] = {"degenerate", "fails only rx = 0 (a point or a vertical line): the walk "
 	              "still starts at (0, ry) and region 2 draws the line"},
@@ -707,6 +708,7 @@ static const char *checked_as(const CheckState *st)
 	return variant_names[st->variant >= 0 && st->variant < EV_COUNT ? st->variant : 0];
 }
 
+/* The kind's entry of the table: alike in every kind by design (kinds.h). */
 const CheckKind check_ellipse_kind = {
 	"ellipse", "CHECK_ELLIPSE", "void draw_ellipse(int xc, int yc, int rx, int ry)",
 	"the midpoint ellipse (two regions, 4-way symmetry, the variant your pixels follow): "

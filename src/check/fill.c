@@ -289,7 +289,7 @@ static bool judge_boundary(int k, const RunResult *r, CheckState *st, char *msg,
 enum { SC_RECT, SC_CONCAVE, SC_HOLE, SC_DIAGONAL, SC_COLOURS, SC_LARGE, SC_BOUNDARY,
        SC_CORRIDOR, SC_SCREEN, SC_COUNT };
 
-/* One class a case, in seed_cases' order. */
+/* One class a case, in seed_cases' order: alike in every kind by design (kinds.h). */
 static const CaseClass seed_classes[SC_COUNT] = {
 	[SC_RECT] = {"rectangle", "fails only the rectangle, the simplest region"},
 	[SC_CONCAVE] = {"concave", "fails only the concave U: a fill must turn corners back "
@@ -316,6 +316,7 @@ static unsigned seed_classes_of(int k, const CheckState *st)
 	return 1u << k;
 }
 
+/* The kind's entry of the table: alike in every kind by design (kinds.h). */
 const CheckKind check_flood_kind = {
 	"flood-fill", "CHECK_FLOOD", "void flood_fill(int x, int y, int fill_color, int old_color)",
 	"flood fill (--conn 4 or 8) on prepared canvases and a whole screen: the final image, "
@@ -324,6 +325,7 @@ const CheckKind check_flood_kind = {
 	seed_classes, SC_COUNT, seed_classes_of, NULL, NULL,
 };
 
+/* The kind's entry of the table: alike in every kind by design (kinds.h). */
 const CheckKind check_boundary_kind = {
 	"boundary-fill", "CHECK_BOUNDARY",
 	"void boundary_fill(int x, int y, int fill_color, int boundary_color)",
@@ -411,6 +413,7 @@ static bool judge_poly(int k, const RunResult *r, CheckState *st, char *msg, siz
 enum { PC_CONVEX, PC_HORIZONTAL, PC_CONCAVE, PC_CROSSING, PC_PEAKS, PC_THIN, PC_OFF,
        PC_COUNT };
 
+/* The classes, one row a class: alike in every kind by design (kinds.h). */
 static const CaseClass poly_classes[PC_COUNT] = {
 	[PC_CONVEX] = {"convex", "fails only convex polygons"},
 	[PC_HORIZONTAL] = {"horizontal", "fails only the rectangle's horizontal edges: leave "
@@ -439,6 +442,7 @@ static unsigned poly_classes_of(int k, const CheckState *st)
 	return poly_class_of[k];
 }
 
+/* The kind's entry of the table: alike in every kind by design (kinds.h). */
 const CheckKind check_scanline_kind = {
 	"scanline-fill", "CHECK_SCANLINE", "void fill_polygon(int n, int *points)",
 	"scan-line polygon fill, even-odd, left/top edges in and right/bottom out (points: x0, y0, "

@@ -53,6 +53,10 @@ typedef struct {
  * gives each its verdict, and when the failing cases are exactly one or a
  * few whole classes, their diagnoses ("fails every steep line: y is never
  * the driving axis").
+ *
+ * Every kind writes its classes, and its CheckKind below, as a table of this
+ * shape: the kinds' tables are alike line for line by design (data, one row
+ * a class), which duplicate finders report; there is no code to fold.
  */
 typedef struct {
 	const char *name;       /* "steep": a word or two, also the CSV column */

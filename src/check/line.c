@@ -443,6 +443,7 @@ enum {
 	LC_POINT, LC_TIES, LC_LONG, LC_OFF, LC_COUNT
 };
 
+/* The classes, one row a class: alike in every kind by design (kinds.h). */
 static const CaseClass classes[LC_COUNT] = {
 	[LC_SHALLOW] = {"shallow", "fails every shallow line (|dx| > |dy|): x is never the "
 	                "driving axis"},
@@ -521,6 +522,7 @@ static StudentRun *show(int k, const RunResult *r, const CheckState *st)
 	return run;
 }
 
+/* The kind's entry of the table: alike in every kind by design (kinds.h). */
 const CheckKind check_line_kind = {
 	"line", "CHECK_LINE", "void draw_line(int x0, int y0, int x1, int y1)",
 	"Bresenham, the exact DDA or the accumulating DDA in float or double (--algo, by default "

@@ -134,6 +134,7 @@ static bool judge_clip(int k, const RunResult *r, CheckState *st, char *msg, siz
 enum { CL_INSIDE, CL_REJECT, CL_ONE, CL_TWO, CL_CORNER, CL_AXIS, CL_POINT, CL_REVERSED,
        CL_COUNT };
 
+/* The classes, one row a class: alike in every kind by design (kinds.h). */
 static const CaseClass clip_classes[CL_COUNT] = {
 	[CL_INSIDE] = {"inside", "fails only lines wholly inside: accept when both outcodes are 0, "
 	               "endpoints unchanged"},
@@ -166,6 +167,7 @@ static unsigned clip_classes_of(int k, const CheckState *st)
 	return clip_class_of[k];
 }
 
+/* The kind's entry of the table: alike in every kind by design (kinds.h). */
 const CheckKind check_clip_kind = {
 	"cohen-sutherland", "CHECK_CLIP",
 	"int clip_line(double xmin, double ymin, double xmax, double ymax, double *x0, double *y0, "
@@ -274,6 +276,7 @@ static bool judge_xf(int k, const RunResult *r, CheckState *st, char *msg, size_
 
 enum { XC_MOVE, XC_SCALE, XC_ROTATE, XC_ABOUT, XC_REFLECT, XC_SHEAR, XC_COMPOSITE, XC_COUNT };
 
+/* The classes, one row a class: alike in every kind by design (kinds.h). */
 static const CaseClass xf_classes[XC_COUNT] = {
 	[XC_MOVE] = {"translation", "fails only the identity and translations"},
 	[XC_SCALE] = {"scaling", "fails only scalings: x' = sx x, y' = sy y"},
@@ -301,6 +304,7 @@ static unsigned xf_classes_of(int k, const CheckState *st)
 	}
 }
 
+/* The kind's entry of the table: alike in every kind by design (kinds.h). */
 const CheckKind check_transform_kind = {
 	"transform", "CHECK_TRANSFORM",
 	"void transform_point(double m[3][3], double x, double y, double *xp, double *yp)",
@@ -376,6 +380,7 @@ static bool judge_bezier(int k, const RunResult *r, CheckState *st, char *msg, s
 
 enum { BC_LOW, BC_QUADRATIC, BC_CUBIC, BC_HIGHER, BC_ENDS, BC_COUNT };
 
+/* The classes, one row a class: alike in every kind by design (kinds.h). */
 static const CaseClass bezier_classes[BC_COUNT] = {
 	[BC_LOW] = {"n = 1, 2", "fails only a single point and a line: n control points make a "
 	            "curve of degree n - 1"},
@@ -396,6 +401,7 @@ static unsigned bezier_classes_of(int k, const CheckState *st)
 	return m | (b->t == 0 || b->t == 1 ? 1u << BC_ENDS : 0);
 }
 
+/* The kind's entry of the table: alike in every kind by design (kinds.h). */
 const CheckKind check_bezier_kind = {
 	"bezier", "CHECK_BEZIER",
 	"void bezier_point(double t, int n, const double *points, double *x, double *y)",

@@ -56,6 +56,7 @@ typedef struct {
 static const char *const scene_names[SCENE_COUNT] = {"pendulum clock", "flag hoisting",
                                                      "boat and sun", "water drop", "kaleidoscope"};
 
+/* The Lab callbacks from here open as every lab's do, by design (lab.h). */
 static void *create(int width, int height)
 {
 	Anim *s = calloc(1, sizeof *s);

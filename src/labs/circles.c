@@ -68,6 +68,7 @@ typedef struct {
 
 static const char *const kind_names[] = {"circle", "triangle with circles", "concentric circles"};
 
+/* The Lab callbacks from here open as every lab's do, by design (lab.h). */
 static void *create(int width, int height)
 {
 	Circles *s = calloc(1, sizeof *s);

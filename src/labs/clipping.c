@@ -244,6 +244,7 @@ static void destroy(void *self)
 	free(s);
 }
 
+/* The Lab callbacks from here open as every lab's do, by design (lab.h). */
 static void *create(int width, int height)
 {
 	Clipping *s = calloc(1, sizeof *s);

@@ -73,6 +73,7 @@ typedef struct {
 static const char *const mode_names[] = {"demo", "Bezier", "Koch", "terrain", "fern"};
 static const char *const shape_names[] = {"curve", "snowflake", "anti-snowflake"};
 
+/* The Lab callbacks from here open as every lab's do, by design (lab.h). */
 static void *create(int width, int height)
 {
 	Curves *s = calloc(1, sizeof *s);

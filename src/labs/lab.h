@@ -9,6 +9,13 @@
  * status line; origin top-left, y down), and draws its whole picture on
  * request.  It never sees X, never prints and never exits, so the window and
  * the headless renderer drive it identically.
+ *
+ * Alike by design: every lab writes its callbacks on its own state, so their
+ * openings repeat from lab to lab (create's calloc and view size, destroy's
+ * frees, on_key handing keys to an active prompt, captures_keys, refusal,
+ * progress, steps_draw, the menu table) with the lab's type and fields in
+ * them.  A shared helper would save a line or two each and hide which of
+ * the lab's fields a callback reads; duplicate finders report the repeat.
  */
 
 #include <stddef.h>

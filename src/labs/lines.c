@@ -85,6 +85,7 @@ static LineStyle current_style(const Lines *s)
 	return st;
 }
 
+/* The Lab callbacks from here open as every lab's do, by design (lab.h). */
 static void *create(int width, int height)
 {
 	Lines *s = calloc(1, sizeof *s);

@@ -98,6 +98,7 @@ static bool is_area(ImmPrim p)
 	return p >= IMM_TRIANGLES;
 }
 
+/* The Lab callbacks from here open as every lab's do, by design (lab.h). */
 static void *create(int width, int height)
 {
 	Primitives *s = calloc(1, sizeof *s);

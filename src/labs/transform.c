@@ -214,6 +214,7 @@ static bool house_object(Transform *s)
 	return true;
 }
 
+/* The Lab callbacks from here open as every lab's do, by design (lab.h). */
 static void *create(int width, int height)
 {
 	Transform *s = calloc(1, sizeof *s);
