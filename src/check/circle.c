@@ -57,6 +57,7 @@ static CircleCase instance(int k, const CheckState *st)
 	return c;
 }
 
+/* kinds.h's prepare: it opens as every kind's (case k's instance, then its call). */
 static bool prepare(int k, const CheckState *st, const char *dir, CheckCase *c)
 {
 	(void)dir;
@@ -94,6 +95,9 @@ static Point unfold(Point p, int sym)
 	return q;
 }
 
+/* Alike in shape to core/circle_bresenham.c's walk, on purpose: this is the
+ * lab manual's midpoint circle (p_0 = 1 - r), the reference for students, and
+ * that is the Bresenham circle (d_0 = 3 - 2r) cglab draws; they differ in d. */
 /* The midpoint decision parameter before step k (k >= 1): p_0 = 1 - r, then the walk's updates. */
 static long decision(int r, int k)
 {

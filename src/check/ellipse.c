@@ -121,6 +121,7 @@ static EllipseCase instance(int k, const CheckState *st)
 	return c;
 }
 
+/* kinds.h's prepare: it opens as every kind's (case k's instance, then its call). */
 static bool prepare(int k, const CheckState *st, const char *dir, CheckCase *c)
 {
 	(void)dir;

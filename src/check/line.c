@@ -195,6 +195,8 @@ static LineAlgo core_algo(CheckAlgo a)
 	}
 }
 
+/* A plot callback and its context, the shape of every LinePlot user
+ * (core/line_dda_acc.c's plot_solid too): each keeps what it plots its own way. */
 typedef struct {
 	Point *p;
 	int64_t n;

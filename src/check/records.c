@@ -54,6 +54,8 @@ static bool add_plot(RunResult *r, Plot p, size_t max_plots)
 		size_t cap = r->cap ? 2 * r->cap : 1024;
 		if (cap > max_plots)
 			cap = max_plots;
+		/* Grown by hand as core/fill.c grows its stack: capped at max_plots, and
+		 * a failure is a truncated record, not a refusal (ui/grow.h is the labs'). */
 		Plot *np = realloc(r->plots, cap * sizeof *np);
 		if (!np) {
 			r->truncated = true;

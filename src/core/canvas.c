@@ -129,6 +129,8 @@ enum { STREAM_MIN_PIXELS = 1 << 18 }; /* 1 MiB */
 #if defined(CANVAS_AVX2)
 /* n >= 16.  The head store covers p up to the next 32-byte boundary (1 to 8
  * pixels on, as p is 4-byte aligned); the tail stores end exactly at p + n. */
+/* The SSE2 path of canvas_fill_span repeats this loop with 16-byte stores:
+ * one loop an instruction set, written twice on purpose. */
 __attribute__((target("avx2"))) static void fill32_avx2(uint32_t *p, size_t n, uint32_t color)
 {
 	__m256i v = _mm256_set1_epi32((int)color);

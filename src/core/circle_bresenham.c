@@ -9,6 +9,8 @@
  * that no intermediate leaves int64 (|p| < 1.5 r^2); at x = 0 it is the
  * manual's d_0 = 3 - 2r.
  */
+/* check/circle.c's decision walks the midpoint circle alike in shape, with
+ * p_0 = 1 - r: the two circles are different algorithms (see there). */
 static void walk(Canvas *c, int64_t cx, int64_t cy, int64_t r, int64_t xa, int64_t xb,
                  uint32_t color)
 {

@@ -75,6 +75,8 @@ int64_t line_dda_accumulating_double_walk(Rect clip, int x0, int y0, int x1, int
 	return walk(clip, x0, y0, x1, y1, false, plot, ctx);
 }
 
+/* A plot callback and its context, the shape of every LinePlot user
+ * (check/line.c's collect too): each keeps what it plots its own way. */
 typedef struct {
 	Canvas *c;
 	uint32_t color;

@@ -15,6 +15,7 @@ typedef struct {
 	double *binom;  /* C(n-1, k) */
 } BezierState;
 
+/* Frees each array the state owns, then the state: every destructor's shape. */
 static void bezier_destroy(void *state)
 {
 	BezierState *s = state;

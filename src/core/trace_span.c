@@ -39,6 +39,8 @@ static void queue(SpanTrace *t, SpanOp op, SpanSegment seg)
 {
 	if (t->failed)
 		return;
+	/* Grown as push grows the stack, by hand: core has no grow helper (ui/grow.h
+	 * is the labs'), and the two arrays differ in type and first size. */
 	if (t->queued == t->qcap) {
 		size_t cap = t->qcap ? 2 * t->qcap : 64;
 		SpanStep *q = realloc(t->queue, cap * sizeof *q);
@@ -64,6 +66,7 @@ static void push(SpanTrace *t, SpanSegment seg)
 		seg.hi = clip->x1 - 1;
 	if (seg.lo > seg.hi)
 		return;
+	/* Grown as queue grows the steps, by hand (see there). */
 	if (t->depth == t->cap) {
 		size_t cap = t->cap ? 2 * t->cap : 256;
 		SpanSegment *s = realloc(t->stack, cap * sizeof *s);

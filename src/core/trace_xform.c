@@ -91,6 +91,7 @@ typedef struct {
 	size_t nv;
 } XformState;
 
+/* Frees each array the state owns, then the state: every destructor's shape. */
 static void xform_destroy(void *state)
 {
 	XformState *s = state;

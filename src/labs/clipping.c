@@ -187,6 +187,7 @@ Rect clipping_label_box(Rect bounds, Point anchor, int gap, int w, int h)
 /* Records that an item of kind was added; false if memory runs out. */
 static bool note_item(Clipping *s, ItemKind kind)
 {
+	/* lab_grow's push, as every caller writes it (grow.h): typed, so not folded. */
 	ItemKind *o = lab_grow(s->order, &s->order_cap, s->nitems, sizeof *o);
 	if (!o)
 		return false;

@@ -20,6 +20,7 @@ PolyEditStep polyedit_click(PolyEdit *e, Point p)
 {
 	if (polyedit_closable(e) && (near(e->v[0], p) || near(e->v[e->n - 1], p)))
 		return POLYEDIT_CLOSE;
+	/* lab_grow's push, as every caller writes it (grow.h): typed, so not folded. */
 	Point *v = lab_grow(e->v, &e->cap, e->n, sizeof *v);
 	if (!v)
 		return POLYEDIT_NOMEM;

@@ -46,6 +46,7 @@ StudentRun *studentrun_copy(const StudentRun *run)
 	return c;
 }
 
+/* Frees each array the state owns, then the state: every destructor's shape. */
 void studentrun_free(StudentRun *run)
 {
 	if (!run)
