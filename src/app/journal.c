@@ -192,6 +192,11 @@ void journal_inputs(const History *h, const Lab *lab, char *out, size_t len)
 		snprintf(out + l.used, len - l.used, "... and %zu more inputs, left out here\n", l.left_out);
 }
 
+/*
+ * The free name is sought as snapshot_save_beside seeks one (snapshot.c),
+ * written apart on purpose: a page has no companion file and no temporary
+ * to track, which are most of that loop.
+ */
 bool journal_save(Page *p, const char *dir, const char *lab, const struct tm *when, char *path,
                   size_t pathlen, char *err, size_t errlen)
 {

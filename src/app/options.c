@@ -362,6 +362,8 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 			snprintf(err, errlen, "option '%s' needs a value, not an empty one", a);
 			return false;
 		}
+		/* One case an option, alike in shape by design: read the value, refuse
+		 * it in the option's own words, note that it was given. */
 		switch (id) {
 		case OPT_HELP:
 		case OPT_VERSION:

@@ -45,6 +45,7 @@ static bool companion_name(const char *path, const char *ext, char *buf, size_t 
 	return r > 0 && (size_t)r < len;
 }
 
+/* journal_save seeks its free name alike, written apart on purpose (see there). */
 bool snapshot_save_beside(const char *dir, const char *lab, const struct tm *when,
                           const Canvas *c, const ImageText *texts, size_t ntexts, const char *ext,
                           char *path, size_t pathlen, char *companion, size_t companionlen,
