@@ -197,6 +197,49 @@ START_TEST(seed_fill_next_pixel)
 END_TEST
 
 /*
+ * The span fill (Flood fill, not animated) of the square (100, 100) ..
+ * (300, 300) from (200, 200), 4-connected: step 0 pushes the seed, line
+ * 200 over 200..200, going down, its parent run empty.  Its pop (1) and
+ * fill (2: the run 101..299 between the outline's columns 100 and 300)
+ * are shown, not asked; then, by the rule "after a fill: push line y + dir
+ * over the run, and the leaks past the parent on line y - dir": 201 over
+ * 101..299 (3), then the leaks on line 199 left of the parent, 101..200
+ * (4), and right of it, 201..299 (5).  Answers: step 0 and 3 right; step
+ * 4 with the whole run, wrong (the hint), then right after it; step 5
+ * wrong twice (the answer shown).
+ */
+START_TEST(span_fill_next_span_pushed)
+{
+	char script[4096] = "key Delete\nclick 1 100 100\nclick 1 300 100\nclick 1 300 300\n"
+	                    "click 1 100 300\nkey Return\nkey f\nclick 1 200 200\nkey e\n";
+	type(script, sizeof script, "200 200 200\n201 101 299\n199 101 299");
+	Canvas c;
+	App *a = lab_run("fill", script, &c);
+	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
+	ck_assert(panel_has(&c, "Not 199 101 299: try again with the hint.", THEME_ERROR));
+	ck_assert(panel_has(&c,
+	                    "Hint: after a fill: push line y + dir over the run, and the leaks past "
+	                    "the parent on line y - dir",
+	                    THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "199 101 200\n199 200 299\n199 200 299");
+	a = lab_run("fill", script, &c);
+	status_has(a, "exercise: 3 of 4 right, 1 after a hint");
+	yours_is(a, 0, "200 200 200 right");
+	yours_is(a, 1, "given"); /* the pop, shown */
+	yours_is(a, 3, "201 101 299 right");
+	yours_is(a, 4, "199 101 200 right after a hint");
+	yours_is(a, 5, "199 200 299 wrong (0 of 1 right)");
+	ck_assert(panel_has(&c, "Wrong: the next span pushed: y, x0, x1 is 199, 201, 299.",
+	                    THEME_ERROR));
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
  * Translate by (45, 30), then scale by 2 about the origin: the products
  * are T = [1 0 45; 0 1 30; 0 0 1] and S T = [2 0 90; 0 2 60; 0 0 1]; a
  * vertex (x, y) goes to (2x + 90, 2y + 60).
@@ -700,6 +743,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, outcode_typed_as_four_bits);
 	tcase_add_test(t, liang_barsky_u1_u2);
 	tcase_add_test(t, seed_fill_next_pixel);
+	tcase_add_test(t, span_fill_next_span_pushed);
 	tcase_add_test(t, transform_products_and_vertices);
 	tcase_add_test(t, koch_segments_and_length);
 	tcase_add_test(t, typed_keys_are_the_answers);

@@ -466,6 +466,92 @@ START_TEST(record_keeps_a_drag_past_a_close_that_asks)
 }
 END_TEST
 
+/* The text of file dir/name into buf (len bytes at most, 0-terminated); the test fails without it. */
+static void read_text(const char *name, char *buf, size_t len)
+{
+	char path[512];
+	snprintf(path, sizeof path, "%s/%s", dir, name);
+	FILE *f = fopen(path, "rb");
+	ck_assert_msg(f != NULL, "%s was not written", path);
+	size_t n = fread(buf, 1, len - 1, f);
+	buf[n] = 0;
+	fclose(f);
+}
+
+/* Makes dir/name and works there: the directory of the programs started next. */
+static void work_in(const char *name)
+{
+	char path[512];
+	snprintf(path, sizeof path, "%s/%s", dir, name);
+	ck_assert(mkdir(path, 0700) == 0 || errno == EEXIST);
+	ck_assert(chdir(path) == 0);
+}
+
+/*
+ * An exercise session in the window, recorded and replayed headless: the
+ * score line and the answers column are the window's.  Bresenham from
+ * (100, 100) to (110, 95) in window pixels: dx = 10, dy = 5 (the line
+ * rises), so the exact line is half a pixel up at step 1, a tie (p0 =
+ * 2dy - dx = 0), and a whole pixel up at step 2.  The panel's candidates
+ * are 1: x + 1, same y and 2: x + 1, y + 1 from the pixel the key plotted
+ * last (the diagonal at the tie, p >= 0).  Step 1: 1, the start's row, is
+ * right (tie), and that walk goes on with p1 = 0 + 2dy = 10, the
+ * diagonal, to the row one up, the key's row: 1 at step 2 is right, and 2
+ * is wrong (the hint) first.  p2 = 10 + 2dy - 2dx = 0 in both walks: step
+ * 3 with p typed, 0, and 2, right.  p3 = 0 + 2dy - 2dx = -10 < 0: step 4
+ * is straight on, and 2, 2 is wrong twice (shown wrong).  Score: 3 of 4
+ * right, 1 after a hint.  Ctrl+E exports the table with its answers as
+ * cglab-lines-1.csv in the working directory: the window's in win/, the
+ * headless replay's of the record in replay/ (the in-process render of
+ * the script writes its own in here/).  The two tables must be equal, as
+ * the two pictures (the status line with its score among them) are.
+ * Right, held while step 5 is asked, only clears Ctrl+E's notice from
+ * the status line, so that it shows the score again.
+ */
+START_TEST(record_replays_an_exercise)
+{
+	static const char script[] =
+		"key b\nclick 1 100 100\nclick 1 110 95\nkey e\nkey 1\nkey 2\nkey 1\n"
+		"key p\nkey 0\nkey Return\nkey 2\nkey 2\nkey 2\nkey ctrl+e\nkey Right\nmotion 320 240\n";
+	make_dir();
+	char cwd[4096];
+	ck_assert(getcwd(cwd, sizeof cwd) != NULL);
+	Run r = {0};
+	work_in("win");
+	run_start(&r, "lines");
+	inject(&r, "lines", script);
+	work_in("here");
+	App *a = replay("lines", script, (size_t)-1);
+	char st[512];
+	app_status(a, st, sizeof st);
+	ck_assert_msg(strstr(st, "exercise: 3 of 4 right, 1 after a hint") != NULL, "%s", st);
+	Canvas want, got, replayed;
+	canvas_new(&want, WIN_W, WIN_H);
+	app_draw(a, &want);
+	ck_assert_msg(wait_for_picture(&r, &want, 10000, &got) == 0,
+	              "the window differs from the render of the injected script");
+	work_in("replay");
+	quit_and_replay(&r, "lines", true, &replayed);
+	ck_assert(chdir(cwd) == 0);
+	ck_assert_msg(xd_differences(&got, &replayed) == 0,
+	              "the replayed record differs from the window (its score line among it)");
+	char window_csv[8192], replayed_csv[8192];
+	read_text("win/cglab-lines-1.csv", window_csv, sizeof window_csv);
+	read_text("replay/cglab-lines-1.csv", replayed_csv, sizeof replayed_csv);
+	ck_assert_msg(strstr(window_csv, "right (tie)") && strstr(window_csv, "right after a hint") &&
+	                  strstr(window_csv, " 0 right") && strstr(window_csv, "wrong"),
+	              "the window's answers column lacks an answer:\n%s", window_csv);
+	ck_assert_msg(!strcmp(window_csv, replayed_csv),
+	              "the replayed answers differ from the window's:\n%s\nreplayed:\n%s", window_csv,
+	              replayed_csv);
+	canvas_free(&want);
+	canvas_free(&got);
+	canvas_free(&replayed);
+	app_free(a);
+	remove_dir();
+}
+END_TEST
+
 /* Ctrl+S in the window saves, in $XDG_PICTURES_DIR, the picture the window showed. */
 START_TEST(ctrl_s_saves_the_window)
 {
@@ -517,6 +603,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, record_keeps_a_drag_past_a_close_that_asks);
 	tcase_add_test(t, record_replays_in_a_window_of_another_size);
 	tcase_add_test(t, ctrl_s_saves_the_window);
+	tcase_add_test(t, record_replays_an_exercise);
 	suite_add_tcase(s, t);
 	return s;
 }
