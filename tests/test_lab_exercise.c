@@ -253,6 +253,37 @@ START_TEST(new_run_and_labs_without_questions)
 }
 END_TEST
 
+/*
+ * Alt+e starts the exercise in every lab (or says why not), before the
+ * lab's own keys: in Transformations too, where e stays Rotate clockwise.
+ * There a translation by (45, 30) drawn, Alt+e asks its first matrix,
+ * and e opens the rotation's prompt instead.
+ */
+START_TEST(alt_e_in_every_lab)
+{
+	for (size_t i = 0; i < lab_count(); i++) {
+		char st[512];
+		lab_status(lab_at(i)->name, "key alt+e", st, sizeof st);
+		ck_assert_msg(strstr(st, "xercise") != NULL, "%s: Alt+e gives '%s'", lab_at(i)->name, st);
+	}
+	const char *translate = "key t\nkey 4\nkey 5\nkey space\nkey 3\nkey 0\nkey Return\n";
+	char script[512];
+	snprintf(script, sizeof script, "%skey alt+e\n", translate);
+	Canvas c;
+	App *a = lab_run("transform", script, &c);
+	status_has(a, "exercise: 0 of 0 right");
+	canvas_free(&c);
+	app_free(a);
+	snprintf(script, sizeof script, "%skey e\n", translate);
+	a = lab_run("transform", script, &c);
+	char st[512];
+	app_status(a, st, sizeof st);
+	ck_assert_msg(strstr(st, "exercise") == NULL, "e started the exercise: %s", st);
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
 /* Ctrl+E exports the table with the answers column. */
 START_TEST(export_has_the_answers)
 {
@@ -298,6 +329,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, circle_session_e_or_se);
 	tcase_add_test(t, stepper_held_while_asked);
 	tcase_add_test(t, new_run_and_labs_without_questions);
+	tcase_add_test(t, alt_e_in_every_lab);
 	tcase_add_test(t, export_has_the_answers);
 	tcase_add_test(t, exercise_on_a_run_of_billions_of_steps);
 	suite_add_tcase(s, t);

@@ -13,8 +13,14 @@ const ShellKey shell_keys[] = {
 	{"Clear", KEY_DELETE, 0, 0, ACT_CLEAR, KEYS_IN_LAB, KEYS_BEFORE_LAB},
 	{"Zoom", 'z', 0, C | A, ACT_ZOOM, KEYS_IN_LAB, KEYS_AFTER_LAB},
 	{"Trace table", 'T', 0, C | A, ACT_TABLE, KEYS_IN_LAB, KEYS_AFTER_LAB},
-	/* After the lab's keys: the transformations' e (rotate clockwise) keeps its meaning. */
-	{"Exercise", 'e', 0, C | A, ACT_EXERCISE, KEYS_IN_LAB, KEYS_AFTER_LAB},
+	/*
+	 * Alt+e, before the lab's keys, which no lab takes: the exercise in every
+	 * lab, and the key the menu and the help show for it.  e alone comes
+	 * after the lab's keys: the transformations' e (rotate clockwise) keeps
+	 * its meaning there, and e starts the exercise everywhere else.
+	 */
+	{"Exercise", 'e', A, C | A, ACT_EXERCISE, KEYS_IN_LAB, KEYS_BEFORE_LAB},
+	{NULL, 'e', 0, C | A, ACT_EXERCISE, KEYS_IN_LAB, KEYS_AFTER_LAB},
 	{"Export trace table", 'e', C, C, ACT_EXPORT, KEYS_IN_LAB, KEYS_AFTER_LAB},
 	{NULL, 'E', C, C, ACT_EXPORT, KEYS_IN_LAB, KEYS_AFTER_LAB},
 	{"Save picture", 's', C, C | A | S, ACT_SAVE, KEYS_ANYWHERE, KEYS_BEFORE_LAB},
