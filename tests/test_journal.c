@@ -21,10 +21,7 @@ static char workdir[256];
 /* Runs the test in a fresh directory under $TMPDIR, where the pages go. */
 static void enter_workdir(void)
 {
-	test_make_tmpdir(workdir, sizeof workdir, "cglab-journal");
-	ck_assert_int_eq(chdir(workdir), 0);
-	unsetenv("XDG_PICTURES_DIR");
-	setenv("XDG_CONFIG_HOME", workdir, 1); /* no user-dirs.dirs: the user's own is not read */
+	test_enter_workdir(workdir, sizeof workdir, "cglab-journal");
 }
 
 static void leave_workdir(void)

@@ -65,6 +65,14 @@ void test_make_tmpdir(char *dir, size_t n, const char *prefix)
 	ck_assert_ptr_nonnull(mkdtemp(dir));
 }
 
+void test_enter_workdir(char *dir, size_t n, const char *prefix)
+{
+	test_make_tmpdir(dir, n, prefix);
+	ck_assert_int_eq(chdir(dir), 0);
+	unsetenv("XDG_PICTURES_DIR");
+	setenv("XDG_CONFIG_HOME", dir, 1);
+}
+
 void test_remove_tree(const char *dir)
 {
 	chmod(dir, 0755);

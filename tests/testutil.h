@@ -34,6 +34,14 @@ void test_make_tmpdir(char *dir, size_t n, const char *prefix);
 void test_remove_tree(const char *dir);
 
 /*
+ * test_enter_workdir makes a fresh directory as test_make_tmpdir does and
+ * works in it: the current directory (where pictures and pages are saved
+ * without XDG_PICTURES_DIR, which it unsets) and XDG_CONFIG_HOME (so that
+ * no user-dirs.dirs of the user's own is read).
+ */
+void test_enter_workdir(char *dir, size_t n, const char *prefix);
+
+/*
  * test_cpu_ticks reads the CPU time pid has used (utime + stime, in clock
  * ticks) and its state letter (into *state) from /proc; -1 if it cannot.
  */
