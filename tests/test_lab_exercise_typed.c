@@ -13,6 +13,7 @@
 #include "app/exercise_mode.h"
 #include "ui/keys.h"
 #include "ui/theme.h"
+#include "ui/zoom.h"
 #include "labutil.h"
 
 /* Appends to script the keys that type text, then Return (a "\n" in text is Return too). */
@@ -191,6 +192,36 @@ START_TEST(seed_fill_next_pixel)
 	yours_is(a, 2, "(202, 200) right");
 	yours_is(a, 3, "200 201 wrong (0 of 1 right)");
 	ck_assert(panel_has(&c, "Wrong: the next pixel set (x, y) is 203, 200.", THEME_ERROR));
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * The seed fill's next pixel answered by a click in the magnifier, which
+ * follows the pixel set last (the seed (200, 200) while step 1 is asked).
+ * The fill of seed_fill_next_pixel: step 1 sets (201, 200), step 2 (202,
+ * 200).  A click on (201, 200) is right; one on (200, 201) at step 2
+ * wrong (the hint), then one on (202, 200) right after it.
+ */
+START_TEST(seed_fill_pixel_clicked)
+{
+	Rect panel = zoom_panel(LAB_W, LAB_H - THEME_STATUS_H);
+	int f = ZOOM_DEFAULT, cols = (panel.x1 - panel.x0) / f, rows = (panel.y1 - panel.y0) / f;
+	char script[4096] = "key Delete\nclick 1 100 100\nclick 1 300 100\nclick 1 300 300\n"
+	                    "click 1 100 300\nkey Return\nkey a\nkey f\nclick 1 200 200\nkey e\n";
+	/* The magnifier's pixel (x, y) seen around the focus (fx, fy): where to click it. */
+#define CLICK(fx, fy, x, y)                                                                    \
+	panel.x0 + ((x) - ((fx) - cols / 2)) * f + f / 2, panel.y0 + ((y) - ((fy) - rows / 2)) * f + f / 2
+	size_t n = strlen(script);
+	snprintf(script + n, sizeof script - n, "click 1 %d %d\nclick 1 %d %d\nclick 1 %d %d\n",
+	         CLICK(200, 200, 201, 200), CLICK(201, 200, 200, 201), CLICK(201, 200, 202, 200));
+#undef CLICK
+	Canvas c;
+	App *a = lab_run("fill", script, &c);
+	status_has(a, "exercise: 2 of 2 right, 1 after a hint");
+	yours_is(a, 1, "201, 200 right");
+	yours_is(a, 2, "202, 200 right after a hint");
 	canvas_free(&c);
 	app_free(a);
 }
@@ -744,6 +775,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, liang_barsky_u1_u2);
 	tcase_add_test(t, seed_fill_next_pixel);
 	tcase_add_test(t, span_fill_next_span_pushed);
+	tcase_add_test(t, seed_fill_pixel_clicked);
 	tcase_add_test(t, transform_products_and_vertices);
 	tcase_add_test(t, koch_segments_and_length);
 	tcase_add_test(t, typed_keys_are_the_answers);

@@ -457,6 +457,14 @@ bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev,
 		exercise_answer(s, lab, state, &q, pixel);
 		return true;
 	}
+	/* A typed cell that is a pixel: the click types "x, y" for it and marks it. */
+	if (ev->type == EV_PRESS && ev->button == 1 && asking(s, lab, state, &q) && q.ncells &&
+	    q.cell[s->exercise.cell].point &&
+	    zoom_pixel(s, lab, state, ev->x, ev->y, width, height, &pixel)) {
+		snprintf(s->exercise.typed, sizeof s->exercise.typed, "%d, %d", pixel.x, pixel.y);
+		exercise_answer_text(s, lab, state, &q);
+		return true;
+	}
 	/* A row's click would show its step before it is answered. */
 	if (in_table && ev->type == EV_PRESS && ev->button == 1 && asking(s, lab, state, &q)) {
 		snprintf(s->said, sizeof s->said, "answer the step in the magnifier first");

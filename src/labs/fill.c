@@ -905,8 +905,14 @@ static bool steps_question(const void *self, int64_t j, StepQuestion *q)
 	const LastFill *r = &((const Fill *)self)->run;
 	*q = (StepQuestion){0};
 	switch (r->kind) {
-	case LAST_SEED:
-		return j > 0 && question_cell(q, 0, j, 1, 2, "fill(x, y)", "the next pixel set (x, y)");
+	case LAST_SEED: {
+		QuestionCell *c = j > 0 ? question_cell(q, 0, j, 1, 2, "fill(x, y)",
+		                                        "the next pixel set (x, y)")
+		                        : NULL;
+		if (c)
+			c->point = true; /* the seed table's x, y are canvas pixels */
+		return c != NULL;
+	}
 	case LAST_SPAN:
 		return r->span.step[j].op == SPAN_PUSH &&
 		       question_cell(q, 0, j, 2, 3, "after a fill", "the next span pushed: y, x0, x1");

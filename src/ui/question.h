@@ -58,6 +58,11 @@ typedef struct {
 	const char *rule;               /* the trace notes' line of its rule starts so */
 	bool outcode;                   /* right only as the key's four bits (exercise_outcode_matches) */
 	/*
+	 * A canvas pixel, its two columns x and y in canvas coordinates: a
+	 * click in the magnifier answers it too, as "x, y" typed.
+	 */
+	bool point;
+	/*
 	 * A de Casteljau level after the control polygon, at t: also right as
 	 * the level worked from the level before (exercise_level_worked), the
 	 * student's answer to the step before, or where that is no such level
