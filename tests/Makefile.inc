@@ -308,7 +308,7 @@ endif
 ## void main's silenced (VOID_MAIN_CFLAGS), linked with the library.  tests/test_bgi runs each
 ## one headless and asserts its picture and output.  tests/bgi/README says
 ## why the programs repeat each other.
-EXTRA_DIST += tests/bgi/README
+EXTRA_DIST += tests/bgi/README tests/test_check_modes.sh
 BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput tests/bgi/winbgim tests/bgi/clock tests/bgi/randoms tests/bgi/flipbook \
 	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles \
 	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen tests/bgi/walker \
@@ -329,6 +329,8 @@ tests_test_bgi_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/
 	-DHERSHEY_FONTS_DIR='"$(HERSHEY_FONTS_DIR)"'
 tests_test_bgi_SOURCES = tests/test_bgi.c tests/bgioracle.h tests/bgioracle.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_LDADD = $(TEST_LIBS)
+## --check's record library against the library: drivers.c's every mode.
+TESTS += tests/test_check_modes.sh
 ## Animated PNGs of the corpus's animations, read back with libpng;
 ## THICK_WIDTH arcs and pie slices.
 check_PROGRAMS += tests/test_bgi_anim tests/test_bgi_arcs

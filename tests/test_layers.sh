@@ -25,7 +25,7 @@ x11: core ui labs app xlib
 main: core ui labs app headless x11 check
 xlib: core
 graphics: core xlib
-check: core ui
+check: core ui graphics/modetable.h
 '
 X11_LAYERS='x11 xlib graphics'
 # The rasterizer: imm.h and pipeline.h show their users only the state

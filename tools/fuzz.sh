@@ -68,8 +68,8 @@ if [ "$seconds" = seeds ]; then
 		define=$(fuzz-build/fuzz_check_seeds define "$kind")
 		work=fuzz-build/seedwork/$name
 		"$cc" -w -I"$srcdir/src/graphics" -Dmain=cglab_student_main -c -o "$work.o" "$fixture"
-		"$cc" -w -I"$srcdir/src/graphics" -D"$define" -o "$work" "$srcdir/src/check/driver.c" \
-			"$srcdir/src/check/recordlib.c" "$srcdir/src/check/recordcon.c" \
+		"$cc" -w -I"$srcdir/src/graphics" -I"$srcdir/src" -D"$define" -o "$work" "$srcdir/src/check/driver.c" \
+			"$srcdir/src/check/recordlib.c" "$srcdir/src/graphics/modetable.c" "$srcdir/src/check/recordcon.c" \
 			"$srcdir/src/graphics/random.c" "$work.o" -lm
 		fuzz-build/fuzz_check_seeds make "$kind" "$conn" "$PWD/$work" "$seeds/$kind.$name"
 	done

@@ -12,6 +12,12 @@
  * plots with putpixel.  Starting, colours, the current position and the
  * sizes behave as in cglab-graphics(3); the mouse reports no click.
  * conio.h, dos.h, windows.h and random are recordcon.c's.
+ *
+ * The drivers and modes (sizes, colours, names, default palettes) are
+ * the library's own table: the build puts src/graphics/modetable.h in
+ * place of its #include below and src/graphics/modetable.c after this
+ * file (src/graphics/Makefile.inc), so the embedded source has no copy
+ * of its own to drift.
  */
 
 #include <graphics.h>
@@ -19,6 +25,8 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "graphics/modetable.h"
 
 enum { DEFAULT_W = 640, DEFAULT_H = 480, MAX_SIDE = 4096 };
 
@@ -33,23 +41,30 @@ static struct linesettingstype lines = {SOLID_LINE, 0xffff, NORM_WIDTH};
 static struct fillsettingstype fills = {SOLID_FILL, WHITE};
 static struct textsettingstype text = {DEFAULT_FONT, HORIZ_DIR, 1, LEFT_TEXT, TOP_TEXT};
 static char fill_pattern[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
-static int xaspect = 10000, yaspect = 10000, mode = VGAHI;
-/* The EGA's colours in the VGA's DAC, as cglab-graphics(3) starts with. */
-#define DEFAULT_PALETTE {0, 1, 2, 3, 4, 5, 20, 7, 56, 57, 58, 59, 60, 61, 62, 63}
-static const signed char default_palette[MAXCOLORS + 1] = DEFAULT_PALETTE;
-static struct palettetype palette = {MAXCOLORS + 1, DEFAULT_PALETTE};
+static int xaspect = 10000, yaspect = 10000;
+/* The driver and mode initgraph chose (initwindow and the driver's canvas: VGA's VGAHI). */
+static int driver = VGA, mode = VGAHI;
+static const GfxMode *mode_info;
+static struct palettetype palette; /* size 0: the mode's default, not yet set */
 
-void cglab_putpixel_hook(void (*hook)(void *ctx, int x, int y, int color), void *ctx)
+/* current_mode is the mode's entry in the table (VGAHI's before any initgraph). */
+static const GfxMode *current_mode(void)
 {
-	putpixel_hook = hook;
-	hook_ctx = ctx;
+	return mode_info ? mode_info : gfx_find_mode(VGA, VGAHI);
 }
 
-int initwindow(int w, int h, const char *title, int left, int top)
+/* choose_mode makes the table's m the current mode, with its default palette and colours. */
+static void choose_mode(int d, int m, const GfxMode *info)
 {
-	(void)title;
-	(void)left;
-	(void)top;
+	driver = d;
+	mode = m;
+	mode_info = info;
+	gfx_mode_palette(info, &palette);
+}
+
+/* open_canvas replaces the canvas by a cleared one of w x h: 0, or -1 and graphresult's error. */
+static int open_canvas(int w, int h)
+{
 	if (w < 1 || h < 1 || w > MAX_SIDE || h > MAX_SIDE) {
 		result = grError;
 		return -1;
@@ -67,14 +82,47 @@ int initwindow(int w, int h, const char *title, int left, int top)
 	return 0;
 }
 
+void cglab_putpixel_hook(void (*hook)(void *ctx, int x, int y, int color), void *ctx)
+{
+	putpixel_hook = hook;
+	hook_ctx = ctx;
+}
+
+int initwindow(int w, int h, const char *title, int left, int top)
+{
+	(void)title;
+	(void)left;
+	(void)top;
+	int err = open_canvas(w, h);
+	if (err == 0) {
+		choose_mode(VGA, VGAHI, gfx_find_mode(VGA, VGAHI));
+		graphdefaults();
+	}
+	return err;
+}
+
+/* As the library's: the mode asked for (DETECT: VGAHI), or Borland's error in *graphdriver. */
 void initgraph(int *graphdriver, int *graphmode, const char *pathtodriver)
 {
 	(void)pathtodriver;
+	int d = graphdriver ? *graphdriver : DETECT;
+	int m = graphmode && d != DETECT ? *graphmode : VGAHI;
+	const GfxMode *info;
+	int err = gfx_pick_mode(&d, &m, &info);
+	if (err != grOk) {
+		result = err;
+		if (graphdriver)
+			*graphdriver = err;
+		return;
+	}
 	if (graphdriver)
-		*graphdriver = VGA;
+		*graphdriver = d;
 	if (graphmode)
-		*graphmode = VGAHI;
-	initwindow(DEFAULT_W, DEFAULT_H, "", 0, 0);
+		*graphmode = m;
+	if (open_canvas(info->width, info->height) == 0) {
+		choose_mode(d, m, info);
+		graphdefaults();
+	}
 }
 
 void closegraph(void) {}
@@ -91,7 +139,7 @@ const char *grapherrormsg(int errorcode)
 
 int getmaxx(void) { return width - 1; }
 int getmaxy(void) { return height - 1; }
-int getmaxcolor(void) { return 15; }
+int getmaxcolor(void) { return current_mode()->maxcolor; }
 void cleardevice(void)
 {
 	if (pixels)
@@ -237,9 +285,9 @@ void setusercharsize(int mx, int dx, int my, int dy) { (void)mx; (void)dx; (void
 void graphdefaults(void)
 {
 	lines = (struct linesettingstype){SOLID_LINE, 0xffff, NORM_WIDTH};
-	fills = (struct fillsettingstype){SOLID_FILL, WHITE};
+	fills = (struct fillsettingstype){SOLID_FILL, current_mode()->maxcolor};
 	text = (struct textsettingstype){DEFAULT_FONT, HORIZ_DIR, 1, LEFT_TEXT, TOP_TEXT};
-	color = WHITE;
+	color = current_mode()->maxcolor;
 	bkcolor = BLACK;
 	cur_x = cur_y = 0;
 	viewport = (struct viewporttype){0, 0, width - 1, height - 1, 1};
@@ -253,55 +301,78 @@ void detectgraph(int *driver, int *m)
 		*m = VGAHI;
 }
 int getgraphmode(void) { return mode; }
+/* A mode of the driver, on a cleared canvas of its size, with the defaults; else grInvalidMode. */
 void setgraphmode(int m)
 {
-	mode = m;
-	graphdefaults();
-	cleardevice();
+	const GfxMode *info = gfx_find_mode(driver, m);
+	if (!info) {
+		result = grInvalidMode;
+		return;
+	}
+	if (open_canvas(info->width, info->height) == 0) {
+		choose_mode(driver, m, info);
+		graphdefaults();
+	}
 }
 void restorecrtmode(void) {}
-int getmaxmode(void) { return VGAHI; }
-const char *getdrivername(void) { return "EGAVGA"; }
+int getmaxmode(void)
+{
+	const GfxDriver *d = gfx_find_driver(driver);
+	return d->lo + d->count - 1;
+}
+const char *getdrivername(void) { return gfx_find_driver(driver)->file; }
 const char *getmodename(int m)
 {
-	return m == VGALO ? "640 x 200 VGA" : m == VGAMED ? "640 x 350 VGA"
-	       : m == VGAHI ? "640 x 480 VGA" : "Invalid mode";
+	const GfxMode *info = gfx_find_mode(driver, m);
+	return info ? info->name : "Invalid mode";
 }
-void getmoderange(int driver, int *lo, int *hi)
+void getmoderange(int graphdriver, int *lo, int *hi)
 {
-	(void)driver;
+	if (graphdriver == CURRENT_DRIVER)
+		graphdriver = driver;
+	if (graphdriver == DETECT)
+		graphdriver = VGA;
+	const GfxDriver *d = gfx_find_driver(graphdriver);
+	if (!d)
+		result = grInvalidDriver;
 	if (lo)
-		*lo = VGALO;
+		*lo = d ? d->lo : -1;
 	if (hi)
-		*hi = VGAHI;
+		*hi = d ? d->lo + d->count - 1 : -1;
 }
 void setactivepage(int page) { (void)page; }
 void setvisualpage(int page) { (void)page; }
 
+/* the_palette is the palette, the mode's default until a set...palette call. */
+static struct palettetype *the_palette(void)
+{
+	if (!palette.size)
+		gfx_mode_palette(current_mode(), &palette);
+	return &palette;
+}
 void setpalette(int n, int c)
 {
 	if (n >= 0 && n <= MAXCOLORS)
-		palette.colors[n] = (signed char)c;
+		the_palette()->colors[n] = (signed char)c;
 }
 void setallpalette(const struct palettetype *p)
 {
 	for (int i = 0; p && i <= MAXCOLORS && i < p->size; i++)
 		if (p->colors[i] >= 0)
-			palette.colors[i] = p->colors[i];
+			the_palette()->colors[i] = p->colors[i];
 }
 void getpalette(struct palettetype *p)
 {
 	if (p)
-		*p = palette;
+		*p = *the_palette();
 }
 struct palettetype *getdefaultpalette(void)
 {
 	static struct palettetype def;
-	def.size = MAXCOLORS + 1;
-	memcpy(def.colors, default_palette, sizeof def.colors);
+	gfx_mode_palette(current_mode(), &def);
 	return &def;
 }
-int getpalettesize(void) { return MAXCOLORS + 1; }
+int getpalettesize(void) { return current_mode()->maxcolor + 1; }
 void setrgbpalette(int n, int r, int g, int b) { (void)n; (void)r; (void)g; (void)b; }
 
 /*

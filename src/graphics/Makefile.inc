@@ -33,7 +33,7 @@ GRAPHICS_SOURCES = \
 	src/graphics/dos.c \
 	src/graphics/random.c \
 	src/graphics/winapi.c \
-	src/graphics/modes.c \
+	src/graphics/modes.c src/graphics/modetable.h src/graphics/modetable.c \
 	src/graphics/palette.c \
 	src/graphics/fillstyle.c \
 	src/graphics/shapes.c \
@@ -160,21 +160,32 @@ cglab_CFLAGS += $(SECCOMP_CFLAGS)
 cglab_LDADD += $(SECCOMP_LIBS)
 EXTRA_DIST += src/check/driver.c src/check/recordlib.c src/check/recordcon.c
 AM_CPPFLAGS += -I$(top_builddir)/src
-BUILT_SOURCES = src/check/driver.inc src/check/recordlib.inc src/check/recordcon.inc src/check/paths.inc
+BUILT_SOURCES = src/check/driver.inc src/check/recordlib.source src/check/recordlib.inc \
+	src/check/recordcon.inc src/check/paths.inc
 ## BUILT_SOURCES serve only all, check and install: `make cglab` (as
 ## tools/check-reproducible.sh runs it) needs the object's own prerequisites.
 src/check/cglab-compile.$(OBJEXT): src/check/driver.inc src/check/recordlib.inc src/check/recordcon.inc \
 	src/check/paths.inc
-MOSTLYCLEANFILES = src/check/driver.inc src/check/recordlib.inc src/check/recordcon.inc \
-	src/check/paths.inc
+MOSTLYCLEANFILES = src/check/driver.inc src/check/recordlib.source src/check/recordlib.inc \
+	src/check/recordcon.inc src/check/paths.inc
 ## A C source as one string literal, line by line.
 SOURCE_AS_STRING = sed -e 's/\\/\\\\/g' -e 's/"/\\"/g' -e 's/^/"/' -e 's/$$/\\n"/'
 src/check/driver.inc: src/check/driver.c
 	$(AM_V_GEN)$(MKDIR_P) src/check && \
 	$(SOURCE_AS_STRING) $(srcdir)/src/check/driver.c >$@-t && mv $@-t $@
-src/check/recordlib.inc: src/check/recordlib.c
+## The record library as the sandbox compiles it: recordlib.c with the
+## library's mode table in place of its #include of modetable.h, and
+## modetable.c (its own includes dropped: graphics.h is included above it).
+## tests/test_check_modes.sh compiles this file too.
+src/check/recordlib.source: src/check/recordlib.c src/graphics/modetable.h src/graphics/modetable.c
 	$(AM_V_GEN)$(MKDIR_P) src/check && \
-	$(SOURCE_AS_STRING) $(srcdir)/src/check/recordlib.c >$@-t && mv $@-t $@
+	sed -e '/^#include "graphics\/modetable\.h"$$/{' -e 'r $(srcdir)/src/graphics/modetable.h' \
+		-e 'd' -e '}' $(srcdir)/src/check/recordlib.c >$@-t && \
+	sed -e '/^#include "graphics\//d' $(srcdir)/src/graphics/modetable.c >>$@-t && \
+	if grep -n '^#include "' $@-t; then echo "$@: an include the sandbox cannot resolve" >&2; exit 1; fi && \
+	mv $@-t $@
+src/check/recordlib.inc: src/check/recordlib.source
+	$(AM_V_GEN)$(SOURCE_AS_STRING) src/check/recordlib.source >$@-t && mv $@-t $@
 src/check/recordcon.inc: src/check/recordcon.c src/graphics/random.c
 	$(AM_V_GEN)$(MKDIR_P) src/check && \
 	$(SOURCE_AS_STRING) $(srcdir)/src/check/recordcon.c $(srcdir)/src/graphics/random.c >$@-t && \

@@ -67,6 +67,7 @@
 
 #include "cglab/canvas.h"
 #include "cglab/line.h"
+#include "graphics/modetable.h"
 
 enum { GFX_COLORS = 16, GFX_DEFAULT_W = 640, GFX_DEFAULT_H = 480 };
 
@@ -81,17 +82,7 @@ typedef struct {
 	unsigned x0, y0, w, h;
 } GfxBox;
 
-/*
- * A mode of a Borland driver (modes.c): getmodename's name, the device's
- * size, the highest colour number, and for a four-colour mode C0..C3 the
- * EGA colours that its colours 1..3 show by default (else zeros).
- */
-typedef struct {
-	const char *name;
-	short width, height;
-	unsigned char maxcolor;
-	signed char cga[3];
-} GfxMode;
+/* GfxMode, a mode of a Borland driver, is modetable.h's. */
 
 typedef struct {
 	/* The pixel path, read by every putpixel and getpixel: first, together. */

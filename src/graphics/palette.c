@@ -19,19 +19,10 @@
 #include "graphics/gfx.h"
 #include "graphics/graphics.h"
 
-static const signed char ega_pal[GFX_COLORS] = {0,  1,  2,  3,  4,  5,  20, 7,
-                                                56, 57, 58, 59, 60, 61, 62, 63};
-
 /* The mode's default palette, in colors[0..size - 1] (entries beyond it the EGA's). */
 static void mode_palette(struct palettetype *p)
 {
-	const GfxMode *m = gfx_mode();
-	memcpy(p->colors, ega_pal, GFX_COLORS);
-	p->size = (unsigned char)(m->maxcolor + 1);
-	if (m->maxcolor == 1)
-		p->colors[1] = ega_pal[WHITE];
-	for (int i = 0; i < 3 && m->cga[0]; i++)
-		p->colors[i + 1] = ega_pal[m->cga[i]];
+	gfx_mode_palette(gfx_mode(), p);
 }
 
 static int palette_size(void)
