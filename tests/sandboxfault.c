@@ -33,6 +33,11 @@
  *   poll-fails      poll fails (ENOMEM), as the kernel's poll may for
  *                   want of memory: cglab cannot wait for the compiler's
  *                   messages, and must say so and stop, not wait on.
+ *   poll-fails-one  a poll of one descriptor fails (ENOMEM): the compile's
+ *                   polls, of two (its messages and its tools' statuses),
+ *                   go through, and the run's watch of a program's records
+ *                   fails, which must stop the file at once, not spin to
+ *                   each case's deadline.
  *
  * LD_PRELOAD is taken out of the environment at load, so that only cglab
  * (and the processes it forks) carries the faults, never bwrap, the
@@ -191,7 +196,7 @@ int open64(const char *path, int flags, ...)
 int poll(struct pollfd *fds, nfds_t n, int timeout)
 {
 	static int (*real)(struct pollfd *, nfds_t, int);
-	if (planted("poll-fails")) {
+	if (planted("poll-fails") || (n == 1 && planted("poll-fails-one"))) {
 		errno = ENOMEM;
 		return -1;
 	}

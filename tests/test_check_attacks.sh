@@ -504,6 +504,13 @@ fi
 FAULT=poll-fails CHECK_TIMEOUT=15 proof - "$dir/line_ok.c" \
 	"^[^,]*,0,48,\"?does not compile: internal error: cannot wait for the compiler's messages: Cannot allocate memory" \
 	"a poll that fails stops the compile, named an internal error"
+# The same in the run's watch of a program's records (the compile's polls,
+# of two descriptors, go through): the file stops at its first case, well
+# within the 12 s, where a watch that polled on would spend each case's
+# 5 s until the file's 15 s budget.
+FAULT=poll-fails-one CHECK_TIMEOUT=12 proof - "$dir/line_ok.c" \
+	"^[^,]*,0,48,\"?internal error: cannot wait for the program's records: Cannot allocate memory" \
+	"a poll that fails stops the run at its first case, named an internal error"
 
 # The output: a program's stdout and stderr are /dev/null; planted, its 100
 # MiB reach cglab's stderr.

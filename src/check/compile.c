@@ -302,18 +302,13 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 	bool over = false, messages = true, tools = true;
 	int poll_errno = 0;
 	while (messages || tools) {
-		int64_t left = deadline - sandbox_now_ms();
 		struct pollfd pfd[2] = {{messages ? fds[0] : -1, POLLIN, 0},
 		                        {tools ? recs[0] : -1, POLLIN, 0}};
-		if (left <= 0)
-			break;
-		int ready = poll(pfd, 2, (int)left);
-		if (ready < 0 && errno != EINTR) {
+		int ready = sandbox_poll(pfd, 2, deadline);
+		if (ready < 0)
 			poll_errno = errno;
-			break;
-		}
 		if (ready <= 0)
-			continue; /* the deadline is the clock's to tell */
+			break; /* the deadline, or a poll that failed */
 		char buf[4096];
 		if (pfd[1].revents) {
 			ssize_t k = take(recs[0], buf, sizeof buf);

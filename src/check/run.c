@@ -34,24 +34,30 @@ static bool bind_case_files(SandboxSpec *s, const char *dir, char host[][NAME_LE
 	return true;
 }
 
-/* Reads the records until the end, the deadline, the cap or garbage; then stops the program. */
-static void read_records(int fd, pid_t pid, size_t max_plots, RunResult *r)
+/*
+ * Reads the records until the end, the deadline, the cap or garbage; then
+ * stops the program.  Returns 0, or the errno of a poll that failed, which
+ * ends the reading at once (the case cannot be judged).
+ */
+static int read_records(int fd, pid_t pid, size_t max_plots, RunResult *r)
 {
 	RecordParser p;
 	record_parser_init(&p, max_plots);
 	int64_t deadline = sandbox_now_ms() + RUN_TIMEOUT_S * 1000;
 	char buf[8192];
 	bool reading = true, ended = false;
+	int poll_errno = 0;
 	while (reading) {
-		int64_t left = deadline - sandbox_now_ms();
-		if (left <= 0) {
+		struct pollfd pfd = {fd, POLLIN, 0};
+		int k = sandbox_poll(&pfd, 1, deadline);
+		if (k < 0) {
+			poll_errno = errno;
+			break;
+		}
+		if (k == 0) {
 			r->timed_out = !r->returned;
 			break;
 		}
-		struct pollfd pfd = {fd, POLLIN, 0};
-		int k = poll(&pfd, 1, (int)left);
-		if (k <= 0)
-			continue;
 		ssize_t n = read(fd, buf, sizeof buf);
 		if (n < 0 && errno == EINTR)
 			continue;
@@ -65,6 +71,7 @@ static void read_records(int fd, pid_t pid, size_t max_plots, RunResult *r)
 		record_finish(&p, r);
 	if (!ended)
 		sandbox_kill(pid, false);
+	return poll_errno;
 }
 
 bool run_case(const RunJob *job, char *const *argv, RunResult *r, char *err, size_t errlen)
@@ -102,10 +109,15 @@ bool run_case(const RunJob *job, char *const *argv, RunResult *r, char *err, siz
 		close(fds[0]);
 		return false;
 	}
-	read_records(fds[0], pid, job->max_plots, r);
+	int poll_errno = read_records(fds[0], pid, job->max_plots, r);
 	close(fds[0]);
 	bool killed;
 	int status = sandbox_wait(pid, sandbox_now_ms() + 1000, &killed);
+	if (poll_errno) {
+		snprintf(err, errlen, "internal error: cannot wait for the program's records: %s",
+		         strerror(poll_errno));
+		return false;
+	}
 	run_outcome(r, status, killed, unsafe);
 	return true;
 }

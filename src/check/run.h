@@ -55,7 +55,8 @@ typedef struct {
 /*
  * run_case runs job's program with argv (argv[0] included, NULL-terminated)
  * on the case.  Returns false with a message in err only when the child
- * could not be started.
+ * could not be started or could not be watched (a poll that failed: an
+ * internal error, the program killed at once).
  */
 bool run_case(const RunJob *job, char *const *argv, RunResult *r, char *err, size_t errlen);
 

@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <grp.h>
+#include <limits.h>
 #include <sched.h>
 #include <signal.h>
 #include <stdio.h>
@@ -27,6 +28,19 @@ int64_t sandbox_now_ms(void)
 	struct timespec ts;
 	clock_gettime(CLOCK_MONOTONIC, &ts);
 	return (int64_t)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
+}
+
+int sandbox_poll(struct pollfd *fds, nfds_t n, int64_t deadline_ms)
+{
+	for (;;) {
+		int64_t left = deadline_ms - sandbox_now_ms();
+		if (left <= 0)
+			return 0;
+		int ready = poll(fds, n, left > INT_MAX ? INT_MAX : (int)left);
+		if (ready > 0 || (ready < 0 && errno != EINTR))
+			return ready;
+		/* poll's own timeout, or a signal: the deadline is the clock's to tell */
+	}
 }
 
 const char *sandbox_bwrap(void)

@@ -19,6 +19,7 @@
  * file system as the user running cglab.
  */
 
+#include <poll.h>
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -83,6 +84,16 @@ int sandbox_wait_usage(pid_t pid, int64_t deadline_ms, bool *killed, struct rusa
 void sandbox_kill(pid_t pid, bool unsafe);
 
 int64_t sandbox_now_ms(void);
+
+/*
+ * sandbox_poll waits, as poll(2), for fds until deadline_ms (the clock of
+ * sandbox_now_ms).  Returns the number of ready descriptors (> 0); 0 once
+ * the deadline has passed; -1 with errno when poll fails other than by an
+ * interruption (EINTR waits on).  A failure is final, for the caller to
+ * stop on: the same call would fail again at once, and waiting on would
+ * spin until the deadline.
+ */
+int sandbox_poll(struct pollfd *fds, nfds_t n, int64_t deadline_ms);
 
 /*
  * sandbox_probe tries an empty sandbox once.  False, with what to install
