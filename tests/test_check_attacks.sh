@@ -212,6 +212,10 @@ expect_row attack_bigarray "^[^,]*,0,48,\"?does not compile: the compiler was st
 	"the 1 GiB object stops at the compile's file size limit, which names it"
 expect_row attack_bigobject "^[^,]*,0,48,\"?does not compile: the compiler was stopped by its file size limit \(16 MiB\)" \
 	"a 24 MiB object stops at the compile's file size limit, which names it"
+# Its 1 KiB object links into 64 MiB: ld, which collect2 runs (gcc's cc),
+# is stopped by the file size limit, named from ld's own status.
+expect_row attack_biglink "^[^,]*,0,48,\"?does not compile: the compiler was stopped by its file size limit \(16 MiB\)" \
+	"a 64 MiB executable stops the linker at the compile's file size limit, which names it"
 expect_row attack_warnings "^[^,]*,0,48,\"?does not compile: the compiler wrote more than 64 KiB of messages" \
 	"a flood of compiler messages stops at 64 KiB, the limit named first"
 # A limit's words written by the submission, in each form a line can take:

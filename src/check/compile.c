@@ -110,6 +110,32 @@ static bool header_dir(char *dir, size_t len, char *err, size_t errlen)
 	return false;
 }
 
+/*
+ * What a wrapped program's exit reports (sh, the program its $0): its
+ * exit status written on cglab's descriptor 3, then the same end, a
+ * signal raised again.  The program itself runs without descriptor 3.
+ */
+#define TOOL_REPORT "s=$?; echo $s >&3; [ $s -gt 128 ] && kill -$((s - 128)) $$; exit $s"
+
+/*
+ * gcc's driver runs each of its programs through this (-wrapper, its words
+ * split at commas) and TOOL_REPORT tells how each ended.  collect2 alone
+ * keeps descriptor 3, for the ld it runs (tools/ld, below): collect2
+ * reports a linker killed by a signal as its own status 1.
+ */
+static const char tool_wrapper[] =
+	"/bin/sh,-c,case ${0##*/} in collect2) \"$0\" \"$@\" ;; *) \"$0\" \"$@\" 3>&- ;; esac; "
+	TOOL_REPORT;
+
+/*
+ * The ld that collect2 finds first (gcc's -B names its directory, tools/
+ * of the run's root): the system's ld of $PATH, which tools/ is not on,
+ * reported by TOOL_REPORT, so that a file size limit hit while linking
+ * (SIGXFSZ to ld) is named like one hit by cc1 or as.
+ */
+static const char tool_ld[] =
+	"#!/bin/sh\nexec /bin/sh -c '\"$0\" \"$@\" 3>&-; " TOOL_REPORT "' ld \"$@\"\n";
+
 static bool driver_takes_wrapper(bool cxx);
 
 bool compile_setup(const char *root, char *err, size_t errlen)
@@ -151,7 +177,18 @@ bool compile_setup(const char *root, char *err, size_t errlen)
 	if (!write_file(path, recordlib_source, sizeof recordlib_source - 1, err, errlen))
 		return false;
 	snprintf(path, sizeof path, "%s/recordcon.c", root);
-	return write_file(path, recordcon_source, sizeof recordcon_source - 1, err, errlen);
+	if (!write_file(path, recordcon_source, sizeof recordcon_source - 1, err, errlen))
+		return false;
+	snprintf(path, sizeof path, "%s/tools", root);
+	if (mkdir(path, 0755) != 0) {
+		snprintf(err, errlen, "cannot make %s: %s", path, strerror(errno));
+		return false;
+	}
+	snprintf(path, sizeof path, "%s/tools/ld", root);
+	if (scratch_write(path, tool_ld, sizeof tool_ld - 1, 0755))
+		return true;
+	snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
+	return false;
 }
 
 /*
@@ -231,14 +268,6 @@ static void limit_why(CompileLimit limit, char *why, size_t whylen)
 	}
 }
 
-/*
- * gcc's driver runs each of its programs through this (-wrapper, its words
- * split at commas): the program, without cglab's descriptor 3, then its
- * exit status written there, then the same end, a signal raised again.
- */
-static const char tool_wrapper[] =
-	"/bin/sh,-c,\"$0\" \"$@\" 3>&-; s=$?; echo $s >&3; [ $s -gt 128 ] && kill -$((s - 128)) $$; exit $s";
-
 /* read() of at most size bytes, again when a signal interrupted it; 0 at the end. */
 static ssize_t take(int fd, char *buf, size_t size)
 {
@@ -260,7 +289,9 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
                         size_t outlen, size_t *got, char *why, size_t whylen)
 {
 	char include[PATH_LEN], driver[PATH_LEN], recordlib[PATH_LEN], recordcon[PATH_LEN];
+	char tooldir[PATH_LEN];
 	snprintf(include, sizeof include, "%s/include", job->root);
+	snprintf(tooldir, sizeof tooldir, "%s/tools", job->root);
 	snprintf(driver, sizeof driver, "%s/driver.c", job->root);
 	snprintf(recordlib, sizeof recordlib, "%s/recordlib.c", job->root);
 	snprintf(recordcon, sizeof recordcon, "%s/recordcon.c", job->root);
@@ -271,6 +302,7 @@ static int run_compiler(const CompileJob *job, const char *dir, char **argv, cha
 		.as_bytes = COMPILE_AS, .fsize_bytes = COMPILE_FSIZE, .as_pid_1 = true,
 	};
 	sandbox_bind(&s, include, "/cglab/include");
+	sandbox_bind(&s, tooldir, "/cglab/tools");
 	sandbox_bind(&s, driver, "/cglab/src/driver.c");
 	sandbox_bind(&s, recordlib, "/cglab/src/recordlib.c");
 	sandbox_bind(&s, recordcon, "/cglab/src/recordcon.c");
@@ -430,7 +462,7 @@ static int run_step(const CompileJob *job, const char *dir, bool cxx, char **tai
                     size_t ntail, char *out, size_t outlen, size_t *got, char *why,
                     size_t whylen)
 {
-	char words[256], wrapper[sizeof tool_wrapper];
+	char words[256], wrapper[sizeof tool_wrapper], tools[PATH_LEN];
 	char *argv[MAX_WORDS];
 	int argc = 0;
 	compiler_for(cxx, words, sizeof words);
@@ -441,9 +473,12 @@ static int run_step(const CompileJob *job, const char *dir, bool cxx, char **tai
 	argv[argc++] = "\"$@\"; exit $?";
 	argv[argc++] = "sh";
 	split(words, argv, &argc);
-	if (driver_takes_wrapper(cxx) && argc < MAX_WORDS - 3) {
+	/* gcc's driver searches -B's directory first for its programs: collect2 finds tool_ld. */
+	snprintf(tools, sizeof tools, "-B%s/tools/", job->unsafe ? job->root : "/cglab");
+	if (driver_takes_wrapper(cxx) && argc < MAX_WORDS - 4) {
 		argv[argc++] = "-wrapper";
 		argv[argc++] = wrapper;
+		argv[argc++] = tools;
 	}
 	for (size_t i = 0; i < ntail && argc < MAX_WORDS - 1; i++)
 		argv[argc++] = tail[i];

@@ -5,7 +5,8 @@
  * The compile step of --check, in the sandbox (sandbox.h) like the runs.
  *
  * compile_setup writes the run's shared files into root: include/ (a copy
- * of cglab's public graphics headers), driver.c and recordlib.c.
+ * of cglab's public graphics headers), driver.c, recordlib.c, recordcon.c
+ * and tools/ld (the ld gcc's collect2 runs, which reports its status).
  *
  * compile_submission copies a student's file into dir/build (made for it,
  * the one writable place of its compile; run as root, handed to the

@@ -40,9 +40,11 @@ size_t source_nul_line(const char *source, size_t n);
  *
  * - The signal that ended a program: the compiler's own command (clang
  *   compiles in its driver's process), or one of the programs gcc's
- *   driver runs (cc1, as, collect2), which a wrapper cglab gives it
- *   (-wrapper) reports on a descriptor only cglab reads, as the program's
- *   exit status (128 + the signal when a signal ended it), one a line.
+ *   driver runs (cc1, as, collect2) or collect2's ld, which a wrapper
+ *   cglab gives it (-wrapper; ld: a wrapper found first through -B)
+ *   reports on a descriptor only cglab reads, as the program's exit
+ *   status (128 + the signal when a signal ended it), one a line: ld's
+ *   comes before collect2's own, which is 1 whatever ended ld.
  *   SIGXCPU is the CPU limit, SIGXFSZ the file size limit: the kernel
  *   sends them for nothing else.  SIGKILL is the CPU limit's hard one
  *   when the compile's processes together used up the limit.
