@@ -1,7 +1,10 @@
 #!/bin/sh
 # Renders the README's screenshots with cglab --render, so they always show
 # the current program.  cglab writes PNG itself (by the extension), and its
-# PNGs carry no timestamp, so an unchanged picture gives unchanged bytes.
+# PNGs carry no timestamp, so an unchanged picture gives unchanged bytes
+# from the same version of cglab (each PNG names it, in a Software text
+# chunk); the journal page shows the date it was rendered on, so it changes
+# with every run.
 # Usage: tools/screenshots.sh [path/to/cglab]
 set -e
 cglab=${1:-./cglab}
