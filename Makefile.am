@@ -23,6 +23,7 @@ libcgcore_a_SOURCES = \
 	include/cglab/clip.h src/core/clip.c src/core/clip_convex.c \
 	include/cglab/curve.h src/core/curve.c \
 	include/cglab/fill.h src/core/fill.c \
+	include/cglab/fill_order.h src/core/fill_order.c \
 	include/cglab/font.h src/core/font.c src/core/font_glyphs.h src/core/font_unicode.h \
 	include/cglab/utf8.h src/core/utf8.c \
 	include/cglab/textlog.h src/core/textlog.c \

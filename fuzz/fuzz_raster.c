@@ -111,8 +111,11 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
 			Connectivity k = u32(&in) & 1 ? FILL_8 : FILL_4;
 			if (u32(&in) & 1)
 				fill_flood(&c, x, y, u32(&in) & 7, k, NULL);
-			else
-				fill_boundary_teaching(&c, x, y, u32(&in) & 7, 1, k, NULL, NULL, NULL);
+			else {
+				uint32_t colour = u32(&in) & 7;
+				FillOrder o = (FillOrder)(u32(&in) % FILL_ORDERS);
+				fill_boundary_teaching(&c, x, y, colour, 1, k, o, NULL, NULL, NULL);
+			}
 			break;
 		}
 		case 8: {

@@ -111,13 +111,15 @@ static void compare_with_reference(Kind kind, int percent, bool boundary_mode, b
 		canvas_set_clip(&b, clip);
 		int sx = test_range(&seed, 0, W - 1), sy = test_range(&seed, 0, H - 1);
 		Connectivity conn = iter % 2 ? FILL_8 : FILL_4;
+		FillOrder order = (FillOrder)(iter / 2 % FILL_ORDERS); /* the teaching fills' */
 		FillStats st;
 		FillStatus r;
 		if (boundary_mode)
-			r = teaching ? fill_boundary_teaching(&a, sx, sy, PAINT, WALL, conn, NULL, NULL, &st)
+			r = teaching ? fill_boundary_teaching(&a, sx, sy, PAINT, WALL, conn, order, NULL,
+			                                      NULL, &st)
 			             : fill_boundary(&a, sx, sy, PAINT, WALL, conn, &st);
 		else
-			r = teaching ? fill_flood_teaching(&a, sx, sy, PAINT, conn, NULL, NULL, &st)
+			r = teaching ? fill_flood_teaching(&a, sx, sy, PAINT, conn, order, NULL, NULL, &st)
 			             : fill_flood(&a, sx, sy, PAINT, conn, &st);
 		ck_assert_int_eq(r, FILL_OK);
 		reference_fill(&b, sx, sy, PAINT, boundary_mode, WALL, conn);
@@ -285,7 +287,7 @@ START_TEST(teaching_order_and_depth)
 	canvas_new(&c, 30, 20);
 	Order o = {0};
 	FillStats st;
-	fill_flood_teaching(&c, 10, 10, PAINT, FILL_4, record, &o, &st);
+	fill_flood_teaching(&c, 10, 10, PAINT, FILL_4, FILL_ORDER_FLOOD, record, &o, &st);
 	ck_assert_int_eq(o.n, 600);
 	ck_assert(o.first_x == 10 && o.first_y == 10);
 	ck_assert(o.second_x == 11 && o.second_y == 10);
@@ -325,11 +327,12 @@ static void walled_region(Canvas *c, const Point *px, int n)
 
 /*
  * Fills the region from seed with the flood and the boundary teaching fills
- * and the seed-fill stepper (trace_fill.h, the Fill lab's table), and
- * asserts each visits exactly want, in order, at want's depths.
+ * and the seed-fill stepper (trace_fill.h, the Fill lab's table), trying
+ * neighbours in order, and asserts each visits exactly want, in order, at
+ * want's depths.
  */
 static void visits_in_order(const Point *region, int n, Point seed, Connectivity conn,
-                            const Visit *want)
+                            FillOrder order, const Visit *want)
 {
 	for (int kind = 0; kind < 3; kind++) {
 		static const char *const names[] = {"flood", "boundary", "stepper"};
@@ -337,25 +340,27 @@ static void visits_in_order(const Point *region, int n, Point seed, Connectivity
 		walled_region(&c, region, n);
 		Visits got = {0};
 		if (kind == 0) {
-			fill_flood_teaching(&c, seed.x, seed.y, PAINT, conn, keep, &got, NULL);
+			fill_flood_teaching(&c, seed.x, seed.y, PAINT, conn, order, keep, &got, NULL);
 		} else if (kind == 1) {
-			fill_boundary_teaching(&c, seed.x, seed.y, PAINT, WALL, conn, keep, &got, NULL);
+			fill_boundary_teaching(&c, seed.x, seed.y, PAINT, WALL, conn, order, keep, &got,
+			                       NULL);
 		} else {
 			SeedTrace t;
-			ck_assert(seed_trace_init(&t, &c, seed.x, seed.y, PAINT, false, WALL, conn));
+			ck_assert(seed_trace_init(&t, &c, seed.x, seed.y, PAINT, false, WALL, conn, order));
 			SeedStep st;
 			while (seed_trace_next(&t, &st))
 				keep(&got, st.pixel.x, st.pixel.y, st.depth);
 			seed_trace_free(&t);
 		}
-		ck_assert_msg(got.n == n, "%s, %d-connected: %d pixels set, not %d", names[kind],
-		              (int)conn, got.n, n);
+		const char *ow = fill_orders[order].word;
+		ck_assert_msg(got.n == n, "%s, %d-connected, %s: %d pixels set, not %d", names[kind],
+		              (int)conn, ow, got.n, n);
 		for (int i = 0; i < n; i++)
 			ck_assert_msg(got.v[i].x == want[i].x && got.v[i].y == want[i].y &&
 			                  got.v[i].depth == want[i].depth,
-			              "%s, %d-connected: pixel %d is (%d, %d) at depth %zu, the book's (%d, "
-			              "%d) at depth %zu",
-			              names[kind], (int)conn, i + 1, got.v[i].x, got.v[i].y, got.v[i].depth,
+			              "%s, %d-connected, %s: pixel %d is (%d, %d) at depth %zu, the book's "
+			              "(%d, %d) at depth %zu",
+			              names[kind], (int)conn, ow, i + 1, got.v[i].x, got.v[i].y, got.v[i].depth,
 			              want[i].x, want[i].y, want[i].depth);
 		canvas_free(&c);
 	}
@@ -390,10 +395,58 @@ START_TEST(teaching_order_worked_by_hand)
 	                              {4, 3}, {2, 4}, {3, 4}, {4, 4}};
 	static const Visit block4[] = {{3, 3, 1}, {4, 3, 2}, {4, 4, 3}, {3, 4, 4}, {2, 4, 5},
 	                               {2, 3, 6}, {2, 2, 7}, {3, 2, 8}, {4, 2, 9}};
-	visits_in_order(block, 9, (Point){3, 3}, FILL_4, block4);
+	visits_in_order(block, 9, (Point){3, 3}, FILL_4, FILL_ORDER_FLOOD, block4);
 	static const Point cross[] = {{3, 3}, {2, 2}, {4, 2}, {2, 4}, {4, 4}};
 	static const Visit cross8[] = {{3, 3, 1}, {4, 4, 2}, {2, 4, 2}, {4, 2, 2}, {2, 2, 2}};
-	visits_in_order(cross, 5, (Point){3, 3}, FILL_8, cross8);
+	visits_in_order(cross, 5, (Point){3, 3}, FILL_8, FILL_ORDER_FLOOD, cross8);
+}
+END_TEST
+
+/*
+ * The regions that tell the orders apart, worked by hand: a plus and the X
+ * above, each pixel of the plus a neighbour of its centre and of no other
+ * pixel 4-connected, so each is a leaf at depth 2 and the pixels come in
+ * the order the centre tries them.
+ *
+ * The plus, the centre (3, 3) and (4, 3), (2, 3), (3, 4), (3, 2):
+ *   manual-flood (FloodFill4: x+1, x-1, y+1, y-1), 4-connected:
+ *     (3,3); (4,3), (2,3), (3,4), (3,2), each at depth 2;
+ *   manual-boundary (boundaryFill4: x+1, y+1, x-1, y-1), 4-connected:
+ *     (3,3); (4,3), (3,4), (2,3), (3,2).
+ * 8-connected the arms touch at their corners, so the plus becomes a chain:
+ *   manual-flood (then x+1 y+1, x-1 y+1, x+1 y-1, x-1 y-1):
+ *     (3,3) 1; right (4,3) 2; its edges are wall or done, right-down
+ *     (5,4) wall, left-down (3,4) 3; its edges done or wall, right-down,
+ *     left-down wall, right-up (4,3) done, left-up (2,3) 4; its right-up
+ *     (3,2) 5;
+ *   manual-boundary (boundaryFill8: then x-1 y-1, x-1 y+1, x+1 y-1,
+ *     x+1 y+1): (3,3) 1; right (4,3) 2; its left-up (3,2) 3; its edges
+ *     wall or done, left-up (2,1) wall, left-down (2,3) 4; its left-up
+ *     (1,2), left-down (1,4) wall, right-up (3,2) done, right-down (3,4) 5.
+ * The X 8-connected, manual-boundary: the diagonals in boundaryFill8's
+ * order, (2,2), (2,4), (4,2), (4,4), each at depth 2.
+ * The 3x3 block 4-connected goes as manual-flood does: from each pixel of
+ * its chain the next is the first of right, down, left, up not yet done.
+ */
+START_TEST(orders_worked_by_hand)
+{
+	static const Point plus[] = {{3, 3}, {4, 3}, {2, 3}, {3, 4}, {3, 2}};
+	static const Visit flood4[] = {{3, 3, 1}, {4, 3, 2}, {2, 3, 2}, {3, 4, 2}, {3, 2, 2}};
+	static const Visit boundary4[] = {{3, 3, 1}, {4, 3, 2}, {3, 4, 2}, {2, 3, 2}, {3, 2, 2}};
+	static const Visit flood8[] = {{3, 3, 1}, {4, 3, 2}, {3, 4, 3}, {2, 3, 4}, {3, 2, 5}};
+	static const Visit boundary8[] = {{3, 3, 1}, {4, 3, 2}, {3, 2, 3}, {2, 3, 4}, {3, 4, 5}};
+	visits_in_order(plus, 5, (Point){3, 3}, FILL_4, FILL_ORDER_FLOOD, flood4);
+	visits_in_order(plus, 5, (Point){3, 3}, FILL_4, FILL_ORDER_BOUNDARY, boundary4);
+	visits_in_order(plus, 5, (Point){3, 3}, FILL_8, FILL_ORDER_FLOOD, flood8);
+	visits_in_order(plus, 5, (Point){3, 3}, FILL_8, FILL_ORDER_BOUNDARY, boundary8);
+	static const Point cross[] = {{3, 3}, {2, 2}, {4, 2}, {2, 4}, {4, 4}};
+	static const Visit cross8[] = {{3, 3, 1}, {2, 2, 2}, {2, 4, 2}, {4, 2, 2}, {4, 4, 2}};
+	visits_in_order(cross, 5, (Point){3, 3}, FILL_8, FILL_ORDER_BOUNDARY, cross8);
+	static const Point block[] = {{2, 2}, {3, 2}, {4, 2}, {2, 3}, {3, 3},
+	                              {4, 3}, {2, 4}, {3, 4}, {4, 4}};
+	static const Visit block4[] = {{3, 3, 1}, {4, 3, 2}, {4, 4, 3}, {3, 4, 4}, {2, 4, 5},
+	                               {2, 3, 6}, {2, 2, 7}, {3, 2, 8}, {4, 2, 9}};
+	visits_in_order(block, 9, (Point){3, 3}, FILL_4, FILL_ORDER_BOUNDARY, block4);
 }
 END_TEST
 
@@ -425,7 +478,8 @@ START_TEST(huge_region_small_stack)
 	ck_assert_int_eq(fill_flood(&c, 0, 0, PAINT, FILL_4, &st), FILL_OK);
 	ck_assert_uint_eq(st.pixels, 4096u * 4096u - 1024u * (4096u - 3u));
 	canvas_clear(&c, BG);
-	ck_assert_int_eq(fill_boundary_teaching(&c, 1, 1, PAINT, WALL, FILL_4, NULL, NULL, &st),
+	ck_assert_int_eq(fill_boundary_teaching(&c, 1, 1, PAINT, WALL, FILL_4, FILL_ORDER_FLOOD, NULL,
+	                                        NULL, &st),
 	                 FILL_OK);
 	ck_assert_uint_eq(st.pixels, 4096u * 4096u);
 	canvas_free(&c);
@@ -447,6 +501,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, trivial_seeds);
 	tcase_add_test(t, teaching_order_and_depth);
 	tcase_add_test(t, teaching_order_worked_by_hand);
+	tcase_add_test(t, orders_worked_by_hand);
 	suite_add_tcase(s, t);
 	t = tcase_create("limits");
 	tcase_add_test(t, huge_region_small_stack);

@@ -117,6 +117,44 @@ START_TEST(zoom_marks_span_step)
 }
 END_TEST
 
+/*
+ * The neighbour order chooses the pixels drawn at a step, worked by hand.
+ * The animated flood fill of the square (interior 101..299 both ways) from
+ * (200, 200) goes right in both orders: steps 0..99 set row 200 from x =
+ * 200 to 299, where right is the outline; down comes before up in both, so
+ * step 100 sets (299, 201).  There right is the outline again, and the
+ * orders part: FloodFill4 (n) tries left next and sets (298, 201) at step
+ * 101, boundaryFill4 (N) tries down and sets (299, 202).  After 102 steps
+ * the picture shows exactly one of the two, and the caption names the
+ * boundaryFill order.
+ */
+START_TEST(order_chooses_the_drawn_pixels)
+{
+	for (int boundary_order = 0; boundary_order < 2; boundary_order++) {
+		char script[4096];
+		int len = snprintf(script, sizeof script, "%skey a\nkey f\n%sclick 1 200 200\n", square,
+		                   boundary_order ? "key N\n" : "");
+		for (int k = 0; k < 102; k++)
+			len += snprintf(script + len, sizeof script - (size_t)len, "key Right\n");
+		snprintf(script + len, sizeof script - (size_t)len, "motion 0 470");
+		Canvas c;
+		App *a = lab_run("fill", script, &c);
+		status_shows(a, "step 102 of 39601", true);
+		ck_assert_uint_eq(at(&c, 299, 200), RED);
+		ck_assert_uint_eq(at(&c, 299, 201), RED);
+		ck_assert_uint_eq(at(&c, 298, 201), boundary_order ? THEME_BG : RED);
+		ck_assert_uint_eq(at(&c, 299, 202), boundary_order ? RED : THEME_BG);
+		ck_assert_uint_eq(at(&c, 297, 201), THEME_BG);
+		ck_assert(text_shown(&c, THEME_CAPTION_X + 18, THEME_CAPTION_Y,
+		                     boundary_order ? "flood fill, 4-connected, boundaryFill order, red"
+		                                    : "flood fill, 4-connected, red",
+		                     THEME_ACCENT));
+		canvas_free(&c);
+		app_free(a);
+	}
+}
+END_TEST
+
 /* The picture of the lab (the window minus the status line). */
 static Canvas picture_after(const char *script, App **app)
 {
@@ -147,6 +185,7 @@ START_TEST(steps_are_exact)
 {
 	const char *const runs[] = {
 		"key H\nkey a\nkey b\nkey 4\nclick 1 320 150\ntick 60000",
+		"key H\nkey a\nkey N\nkey f\nkey 8\nclick 1 320 150\ntick 60000",
 		"key H\nkey f\nkey 8\nkey o\nclick 1 320 150",
 		"key H\nkey s\nclick 1 320 150",
 		"key H\nkey s\nkey w\nclick 1 320 150",
@@ -202,28 +241,36 @@ START_TEST(table_is_trace)
 	const char *tmp = getenv("TMPDIR");
 	ck_assert(tmp && getcwd(cwd, sizeof cwd) && chdir(tmp) == 0);
 	static const struct {
+		bool on_square;
 		const char *setup, *seed;
 		const char *argv[16];
 	} cases[] = {
-		{"key a\nkey f\n", "click 1 200 200\n",
+		{true, "key a\nkey f\n", "click 1 200 200\n",
 		 {"flood-fill", "before.ppm", "200", "200", "4", "e6194b", "--format", "csv", "-o",
 		  "trace.csv"}},
-		{"key H\nkey b\nkey 8\nkey o\n", "click 1 320 150\n",
+		{true, "key a\nkey N\nkey b\nkey 8\n", "click 1 200 200\n",
+		 {"boundary-fill", "manual-boundary", "before.ppm", "200", "200", "e8eef2", "8", "e6194b",
+		  "--format", "csv", "-o", "trace.csv"}},
+		{true, "key a\nkey N\nkey n\nkey f\nkey 8\n", "click 1 200 200\n",
+		 {"flood-fill", "manual-flood", "before.ppm", "200", "200", "8", "e6194b", "--format",
+		  "csv", "-o", "trace.csv"}},
+		{false, "key H\nkey b\nkey 8\nkey o\n", "click 1 320 150\n",
 		 {"span-boundary-fill", "before.ppm", "320", "150", "e8eef2", "8", "e6194b", "--format",
 		  "csv", "-o", "trace.csv"}},
-		{"key Delete\nclick 1 50 60\nclick 1 400 90\nclick 1 250 400\nclick 1 120 300\nkey Return\n"
+		{false, "key Delete\nclick 1 50 60\nclick 1 400 90\nclick 1 250 400\nclick 1 120 300\nkey Return\n"
 		 "key s\n", "click 1 200 200\n",
 		 {"scanline", "50", "60", "400", "90", "250", "400", "120", "300", "--format", "csv", "-o",
 		  "trace.csv"}},
 	};
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
 		char script[512];
-		snprintf(script, sizeof script, "%s%smotion 0 470", i == 0 ? square : "", cases[i].setup);
+		const char *start = cases[i].on_square ? square : "";
+		snprintf(script, sizeof script, "%s%smotion 0 470", start, cases[i].setup);
 		Canvas before;
 		App *a = lab_run("fill", script, &before);
 		ck_assert(ppm_save("before.ppm", &before) == PPM_OK);
-		snprintf(script, sizeof script, "%s%s%skey ctrl+e\nmotion 0 470", i == 0 ? square : "",
-		         cases[i].setup, cases[i].seed);
+		snprintf(script, sizeof script, "%s%s%skey ctrl+e\nmotion 0 470", start, cases[i].setup,
+		         cases[i].seed);
 		Canvas after;
 		App *b = lab_run("fill", script, &after);
 		int argc = 0;
@@ -291,6 +338,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, zoom_marks_seed_step);
 	tcase_add_test(t, zoom_marks_span_step);
 	tcase_add_test(t, steps_are_exact);
+	tcase_add_test(t, order_chooses_the_drawn_pixels);
 	tcase_add_test(t, table_is_trace);
 	tcase_add_test(t, animation_keys_keep_meaning);
 	tcase_add_test(t, huge_polygon_steps_the_canvas_lines);

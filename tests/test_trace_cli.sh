@@ -109,6 +109,13 @@ EOF2
 "$CGLAB" --trace flood-fill "$tmp/box.ppm" 1 0 --format csv >"$tmp/fill"
 [ "$(sed -n 2p "$tmp/fill")" = "0,1,0,1,\"(1, 0)\"" ] && [ "$(wc -l <"$tmp/fill")" -eq 4 ] &&
 	ok "flood fill of the box: 3 pixels" || bad "flood fill: $(cat "$tmp/fill")"
+# The order word: named in the title and a note (the orders themselves: test_fill, test_trace_more).
+"$CGLAB" --trace boundary-fill manual-boundary "$tmp/box.ppm" 1 0 ffffff 8 >"$tmp/order"
+head -n 1 "$tmp/order" | grep -q "^Boundary fill, 8-connected, manual-boundary order, seed (1, 0)" &&
+	grep -q "^  neighbour order manual-boundary: the manual's boundaryFill8" "$tmp/order" &&
+	ok "boundary fill in the manual-boundary order" || bad "order: $(cat "$tmp/order")"
+fails 2 "expected .manual-flood|manual-boundary. PPM X Y " "an order word alone" -- \
+	"$CGLAB" --trace flood-fill manual-boundary
 
 fails 2 "unknown algorithm 'zigzag'" "an unknown algorithm" -- "$CGLAB" --trace zigzag 1 2
 fails 2 "needs an algorithm" "no algorithm" -- "$CGLAB" --trace

@@ -219,6 +219,7 @@ typedef struct {
 	int x, y;
 	bool boundary; /* to the white boundary, else a flood of the seed's colour */
 	Connectivity conn;
+	FillOrder order;
 } FillCase;
 
 /*
@@ -233,7 +234,10 @@ static void random_walls(unsigned long long *seed, Canvas *c, int wall_percent, 
 		                       : odd_colour && !test_range(seed, 0, 9) ? 0x123456 : 0;
 }
 
-/* Case n's seed drawn in w x h (x first), a boundary fill for odd n, 4-connected for n % 4 < 2. */
+/*
+ * Case n's seed drawn in w x h (x first), a boundary fill for odd n,
+ * 4-connected for n % 4 < 2, each order of neighbours in turn every four.
+ */
 static FillCase fill_case(unsigned long long *seed, int w, int h, int n)
 {
 	FillCase f;
@@ -241,6 +245,7 @@ static FillCase fill_case(unsigned long long *seed, int w, int h, int n)
 	f.y = test_range(seed, 0, h - 1);
 	f.boundary = n % 2;
 	f.conn = n % 4 < 2 ? FILL_4 : FILL_8;
+	f.order = (FillOrder)(n / 4 % FILL_ORDERS);
 	return f;
 }
 
@@ -267,8 +272,9 @@ START_TEST(seed_record_is_the_stepper)
 		FillCase f = fill_case(&seed, W, H, n);
 		SeedTrace t;
 		SeedRecord r;
-		REQUIRE(seed_trace_init(&t, &c, f.x, f.y, 0xff0000, f.boundary, 0xffffff, f.conn));
-		REQUIRE(seed_record(&r, &c, f.x, f.y, 0xff0000, f.boundary, 0xffffff, f.conn));
+		REQUIRE(seed_trace_init(&t, &c, f.x, f.y, 0xff0000, f.boundary, 0xffffff, f.conn,
+		                        f.order));
+		REQUIRE(seed_record(&r, &c, f.x, f.y, 0xff0000, f.boundary, 0xffffff, f.conn, f.order));
 		SeedStep s;
 		int64_t k = 0;
 		while (seed_trace_next(&t, &s)) {
@@ -307,11 +313,13 @@ START_TEST(seed_fill_steps_are_the_fills)
 		copy_picture(&want, &c);
 		v.n = 0;
 		if (f.boundary)
-			fill_boundary_teaching(&want, f.x, f.y, 0xff0000, 0xffffff, f.conn, visit, &v, NULL);
+			fill_boundary_teaching(&want, f.x, f.y, 0xff0000, 0xffffff, f.conn, f.order, visit,
+			                       &v, NULL);
 		else
-			fill_flood_teaching(&want, f.x, f.y, 0xff0000, f.conn, visit, &v, NULL);
+			fill_flood_teaching(&want, f.x, f.y, 0xff0000, f.conn, f.order, visit, &v, NULL);
 		SeedTrace t;
-		REQUIRE(seed_trace_init(&t, &c, f.x, f.y, 0xff0000, f.boundary, 0xffffff, f.conn));
+		REQUIRE(seed_trace_init(&t, &c, f.x, f.y, 0xff0000, f.boundary, 0xffffff, f.conn,
+		                        f.order));
 		SeedStep s;
 		size_t k = 0;
 		while (seed_trace_next(&t, &s)) {
@@ -387,7 +395,7 @@ START_TEST(seed_fill_table)
 	Canvas c;
 	canvas_new(&c, 5, 4);
 	canvas_from_grid(&c, rows, legend);
-	Trace *t = trace_seed_fill(&c, 1, 1, 0xff0000, false, 0, FILL_4, INT64_MAX);
+	Trace *t = trace_seed_fill(&c, 1, 1, 0xff0000, false, 0, FILL_4, FILL_ORDER_FLOOD, INT64_MAX);
 	ck_assert_int_eq(trace_rows(t), 5);
 	/* Right, right, down, then back to (1, 1) and down: the textbook order by hand. */
 	ck_assert_str_eq(cell(t, 3, 4), "(3, 2) (3, 1) (2, 1) (1, 1)");
@@ -397,6 +405,60 @@ START_TEST(seed_fill_table)
 	ck_assert_str_eq(cell(t, 0, 4), "(1, 1)");
 	ck_assert_str_eq(cell(t, 3, 4), "(3, 2) (3, 1) (2, 1) (1, 1)");
 	trace_free(t);
+	canvas_free(&c);
+}
+END_TEST
+
+/*
+ * The table follows the order chosen, worked by hand on
+ *     #####
+ *     #..##     from the seed (2, 1), whose right is wall:
+ *     #...#
+ *     #####
+ * manual-flood (right, left, down, up) goes left to (1, 1), down to (1, 2),
+ * right to (2, 2) and (3, 2): one chain, depths 1 to 5.  manual-boundary
+ * (right, down, left, up) goes down to (2, 2), right to (3, 2) (a dead
+ * end), then from (2, 2) left to (1, 2) at depth 3 and up to (1, 1) at 4.
+ * The title names an order other than the default, a note names the order
+ * in every case.
+ */
+START_TEST(seed_fill_table_orders)
+{
+	static const char *const rows[] = {"#####", "#..##", "#...#", "#####"};
+	static const uint32_t legend[256] = {['#'] = 0xffffff};
+	static const int want[2][5][3] = {
+		{{2, 1, 1}, {1, 1, 2}, {1, 2, 3}, {2, 2, 4}, {3, 2, 5}},
+		{{2, 1, 1}, {2, 2, 2}, {3, 2, 3}, {1, 2, 3}, {1, 1, 4}},
+	};
+	/* boundaryFill8 goes as boundaryFill4 here: no diagonal is open before (1, 1). */
+	static const Connectivity conn[2] = {FILL_4, FILL_8};
+	Canvas c;
+	canvas_new(&c, 5, 4);
+	canvas_from_grid(&c, rows, legend);
+	for (int o = 0; o < FILL_ORDERS; o++) {
+		Trace *t = trace_seed_fill(&c, 2, 1, 0xff0000, false, 0, conn[o], (FillOrder)o, INT64_MAX);
+		ck_assert_int_eq(trace_rows(t), 5);
+		for (int k = 0; k < 5; k++) {
+			int x = want[o][k][0], y = want[o][k][1];
+			char sx[8], sy[8], sd[8];
+			snprintf(sx, sizeof sx, "%d", x);
+			snprintf(sy, sizeof sy, "%d", y);
+			snprintf(sd, sizeof sd, "%d", want[o][k][2]);
+			ck_assert_msg(!strcmp(cell(t, k, 1), sx) && !strcmp(cell(t, k, 2), sy) &&
+			                  !strcmp(cell(t, k, 3), sd),
+			              "%s: row %d is (%s, %s) at depth %s, not (%d, %d) at %d",
+			              fill_orders[o].word, k, cell(t, k, 1), cell(t, k, 2), cell(t, k, 3), x,
+			              y, want[o][k][2]);
+		}
+		ck_assert_msg((strstr(t->title, "manual-boundary order") != NULL) == (o == 1), "%s",
+		              t->title);
+		ck_assert_msg(strstr(t->notes, o ? "right, down, left, up, left-up, left-down, right-up, "
+		                                   "right-down"
+		                                 : "right, left, down, up (") != NULL &&
+		                  strstr(t->notes, o ? "boundaryFill8" : "FloodFill4") != NULL,
+		              "%s", t->notes);
+		trace_free(t);
+	}
 	canvas_free(&c);
 }
 END_TEST
@@ -550,6 +612,7 @@ Suite *make_suite(void)
 	tcase_add_test(f, scanline_spans_are_poly_fill);
 	tcase_add_test(f, seed_fill_steps_are_the_fills);
 	tcase_add_test(f, seed_record_is_the_stepper);
+	tcase_add_test(f, seed_fill_table_orders);
 	tcase_add_test(f, seed_fill_table);
 	tcase_add_test(f, span_fill_steps_are_the_fills);
 	suite_add_tcase(s, f);

@@ -21,14 +21,17 @@
  * if memory runs out the fill stops and says so.
  *
  * The teaching fills visit pixels in the textbook recursive order,
- * fill(x, y) then its neighbours (right, left, down, up, and for 8 the
- * diagonals), from an explicit stack of frames, reporting each pixel and
- * the stack depth at which it is set.  They reach the same final image.
+ * fill(x, y) then its neighbours in the order chosen (fill_order.h: the
+ * manual's FloodFill4, right, left, down, up, or its boundaryFill4/8,
+ * right, down, left, up), from an explicit stack of frames, reporting each
+ * pixel and the stack depth at which it is set.  They reach the same final
+ * image in every order; the order in which they set the pixels differs.
  */
 
 #include <stddef.h>
 
 #include "cglab/canvas.h"
+#include "cglab/fill_order.h"
 
 typedef enum {
 	FILL_4 = 4,
@@ -55,9 +58,9 @@ FillStatus fill_boundary(Canvas *c, int x, int y, uint32_t color, uint32_t bound
                          Connectivity conn, FillStats *stats);
 
 FillStatus fill_flood_teaching(Canvas *c, int x, int y, uint32_t color, Connectivity conn,
-                               FillVisit visit, void *ctx, FillStats *stats);
+                               FillOrder order, FillVisit visit, void *ctx, FillStats *stats);
 FillStatus fill_boundary_teaching(Canvas *c, int x, int y, uint32_t color, uint32_t boundary,
-                                  Connectivity conn, FillVisit visit, void *ctx,
-                                  FillStats *stats);
+                                  Connectivity conn, FillOrder order, FillVisit visit,
+                                  void *ctx, FillStats *stats);
 
 #endif

@@ -4,9 +4,10 @@
 /*
  * Step recorder of the teaching seed fills (fill.h): flood fill and
  * boundary fill in the textbook recursive order, fill(x, y) = set the
- * pixel, then fill each neighbour in turn (right, left, down, up, then for
- * 8-connectivity the diagonals right-down, left-down, right-up, left-up),
- * kept on an explicit stack of frames as fill_flood_teaching does.  One
+ * pixel, then fill each neighbour in turn in the order chosen
+ * (fill_order.h: FloodFill4's right, left, down, up, or boundaryFill4's
+ * right, down, left, up; for 8-connectivity then the diagonals), kept on
+ * an explicit stack of frames as fill_flood_teaching does.  One
  * step is one pixel set: its order (0 first), the pixel, the stack depth at
  * which it was set, and the stack's top frames.
  *
@@ -32,6 +33,7 @@ typedef struct {
 
 typedef struct {
 	FillRun run;
+	FillOrder order;    /* the order in which a frame tries its neighbours */
 	SeedFrame *frame;
 	size_t depth, cap;
 	int64_t set;        /* pixels set so far */
@@ -48,10 +50,10 @@ typedef struct {
 /*
  * seed_trace_init copies c and prepares the fill from (x, y): a flood fill
  * of the seed's colour, or (boundary_mode) a boundary fill up to pixels of
- * colour boundary.  False if memory runs out.
+ * colour boundary, trying neighbours in order.  False if memory runs out.
  */
 bool seed_trace_init(SeedTrace *t, const Canvas *c, int x, int y, uint32_t color,
-                     bool boundary_mode, uint32_t boundary, Connectivity conn);
+                     bool boundary_mode, uint32_t boundary, Connectivity conn, FillOrder order);
 void seed_trace_free(SeedTrace *t);
 
 /* seed_trace_rewind goes back to the canvas as it was. */
@@ -85,19 +87,21 @@ typedef struct {
 	uint32_t color, boundary;
 	bool boundary_mode;
 	Connectivity conn;
+	FillOrder order;
 	bool more;          /* seed_record_at_most stopped with pixels still to set */
 } SeedRecord;
 
 /* seed_record runs the fill to the end and records it; false if memory runs out. */
 bool seed_record(SeedRecord *r, const Canvas *c, int x, int y, uint32_t color,
-                 bool boundary_mode, uint32_t boundary, Connectivity conn);
+                 bool boundary_mode, uint32_t boundary, Connectivity conn, FillOrder order);
 /*
  * seed_record_at_most records the first max steps only (so the memory is
  * 16 bytes a step and the stack of those steps, whatever the picture), and
  * sets r->more when the fill would go on.
  */
 bool seed_record_at_most(SeedRecord *r, const Canvas *c, int x, int y, uint32_t color,
-                         bool boundary_mode, uint32_t boundary, Connectivity conn, int64_t max);
+                         bool boundary_mode, uint32_t boundary, Connectivity conn, FillOrder order,
+                         int64_t max);
 void seed_record_free(SeedRecord *r);
 /* seed_record_copy makes dst a copy of src; false if memory runs out. */
 bool seed_record_copy(SeedRecord *dst, const SeedRecord *src);
@@ -107,10 +111,12 @@ size_t seed_record_stack(const SeedRecord *r, int64_t k, Point *out, size_t cap)
 
 /*
  * The table "order,x,y,depth,stack (top first)" of the first max_rows steps
- * (the trace's more is set when the fill goes on).
+ * (the trace's more is set when the fill goes on); its title names the
+ * neighbour order when it is not the first (FILL_ORDER_FLOOD), a note
+ * always does.
  */
 Trace *trace_seed_fill(const Canvas *c, int x, int y, uint32_t color, bool boundary_mode,
-                       uint32_t boundary, Connectivity conn, int64_t max_rows);
+                       uint32_t boundary, Connectivity conn, FillOrder order, int64_t max_rows);
 /*
  * trace_seed_record is the same table of a fill already recorded; it takes
  * r (on the heap), which is freed with the trace, or at once if there is

@@ -5,6 +5,7 @@
 #endif
 
 #include "cglab/fill.h"
+#include "cglab/fill_order.h"
 
 /*
  * Which pixels belong to the region.  Flood: the seed's old colour.
@@ -360,13 +361,11 @@ typedef struct {
 	int next;
 } Frame;
 
-/* The textbook order of neighbours: right, left, down, up, then diagonals. */
-static const int nb_dx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
-static const int nb_dy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
-
-static FillStatus teaching_fill(Region *g, int x, int y, Connectivity conn, FillVisit visit,
-                                void *ctx, FillStats *stats)
+/* Neighbour k of a frame is fill_orders[order]'s k-th (fill_order.h). */
+static FillStatus teaching_fill(Region *g, int x, int y, Connectivity conn, FillOrder order,
+                                FillVisit visit, void *ctx, FillStats *stats)
 {
+	const int *nb_dx = fill_orders[order].dx, *nb_dy = fill_orders[order].dy;
 	FillStats local = {0};
 	if (!stats)
 		stats = &local;
@@ -419,18 +418,18 @@ static FillStatus teaching_fill(Region *g, int x, int y, Connectivity conn, Fill
 }
 
 FillStatus fill_flood_teaching(Canvas *c, int x, int y, uint32_t color, Connectivity conn,
-                               FillVisit visit, void *ctx, FillStats *stats)
+                               FillOrder order, FillVisit visit, void *ctx, FillStats *stats)
 {
 	Region g;
 	return flood_region(c, x, y, color, stats, &g)
-	           ? teaching_fill(&g, x, y, conn, visit, ctx, stats)
+	           ? teaching_fill(&g, x, y, conn, order, visit, ctx, stats)
 	           : FILL_OK;
 }
 
 FillStatus fill_boundary_teaching(Canvas *c, int x, int y, uint32_t color, uint32_t boundary,
-                                  Connectivity conn, FillVisit visit, void *ctx,
-                                  FillStats *stats)
+                                  Connectivity conn, FillOrder order, FillVisit visit,
+                                  void *ctx, FillStats *stats)
 {
 	Region g = {c, true, 0, boundary, color, 0};
-	return teaching_fill(&g, x, y, conn, visit, ctx, stats);
+	return teaching_fill(&g, x, y, conn, order, visit, ctx, stats);
 }

@@ -5,14 +5,11 @@
 #include "cglab/trace_fill.h"
 #include "core/trace_fmt.h"
 
-/* fill.c's textbook order of neighbours. */
-static const int nb_dx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
-static const int nb_dy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
-
 bool seed_trace_init(SeedTrace *t, const Canvas *c, int x, int y, uint32_t color,
-                     bool boundary_mode, uint32_t boundary, Connectivity conn)
+                     bool boundary_mode, uint32_t boundary, Connectivity conn, FillOrder order)
 {
 	memset(t, 0, sizeof *t);
+	t->order = order;
 	return fill_run_init(&t->run, c, x, y, color, boundary_mode, boundary, conn);
 }
 
@@ -70,7 +67,7 @@ bool seed_trace_next(SeedTrace *t, SeedStep *out)
 			continue;
 		}
 		int k = top->next++;
-		int nx = top->x + nb_dx[k], ny = top->y + nb_dy[k];
+		int nx = top->x + fill_orders[t->order].dx[k], ny = top->y + fill_orders[t->order].dy[k];
 		if (inside(t, nx, ny))
 			return enter(t, nx, ny, out);
 	}
@@ -88,18 +85,20 @@ size_t seed_trace_stack(const SeedTrace *t, Point *out, size_t cap)
 static const uint32_t NO_PARENT = UINT32_MAX;
 
 bool seed_record(SeedRecord *r, const Canvas *c, int x, int y, uint32_t color,
-                 bool boundary_mode, uint32_t boundary, Connectivity conn)
+                 bool boundary_mode, uint32_t boundary, Connectivity conn, FillOrder order)
 {
-	return seed_record_at_most(r, c, x, y, color, boundary_mode, boundary, conn, INT64_MAX);
+	return seed_record_at_most(r, c, x, y, color, boundary_mode, boundary, conn, order,
+	                           INT64_MAX);
 }
 
 bool seed_record_at_most(SeedRecord *r, const Canvas *c, int x, int y, uint32_t color,
-                         bool boundary_mode, uint32_t boundary, Connectivity conn, int64_t max)
+                         bool boundary_mode, uint32_t boundary, Connectivity conn, FillOrder order,
+                         int64_t max)
 {
 	*r = (SeedRecord){.x = x, .y = y, .color = color, .boundary = boundary,
-	                  .boundary_mode = boundary_mode, .conn = conn};
+	                  .boundary_mode = boundary_mode, .conn = conn, .order = order};
 	SeedTrace t;
-	if (!seed_trace_init(&t, c, x, y, color, boundary_mode, boundary, conn))
+	if (!seed_trace_init(&t, c, x, y, color, boundary_mode, boundary, conn, order))
 		return false;
 	r->old = t.run.old;
 	size_t cap = 0;
@@ -188,10 +187,11 @@ static bool seed_row(Trace *tr, int64_t k, TraceCell *cells)
 static const TraceOps seed_ops = {5, seed_headers, seed_row, seed_destroy};
 
 Trace *trace_seed_fill(const Canvas *c, int x, int y, uint32_t color, bool boundary_mode,
-                       uint32_t boundary, Connectivity conn, int64_t max_rows)
+                       uint32_t boundary, Connectivity conn, FillOrder order, int64_t max_rows)
 {
 	SeedRecord *r = malloc(sizeof *r);
-	if (!r || !seed_record_at_most(r, c, x, y, color, boundary_mode, boundary, conn, max_rows)) {
+	if (!r ||
+	    !seed_record_at_most(r, c, x, y, color, boundary_mode, boundary, conn, order, max_rows)) {
 		free(r);
 		return NULL;
 	}
@@ -205,15 +205,22 @@ Trace *trace_seed_record(SeedRecord *r)
 	if (!t)
 		return NULL;
 	t->more = f.more;
-	snprintf(t->title, sizeof t->title, "%s fill, %d-connected, seed (%d, %d), fill #%06x",
-	         f.boundary_mode ? "Boundary" : "Flood", (int)f.conn, f.x, f.y, (unsigned)f.color);
+	const FillOrderInfo *o = &fill_orders[f.order];
+	char order[40] = "";
+	if (f.order != FILL_ORDER_FLOOD)
+		snprintf(order, sizeof order, ", %s order", o->word);
+	snprintf(t->title, sizeof t->title, "%s fill, %d-connected%s, seed (%d, %d), fill #%06x",
+	         f.boundary_mode ? "Boundary" : "Flood", (int)f.conn, order, f.x, f.y,
+	         (unsigned)f.color);
 	if (f.boundary_mode)
 		trace_note(t, "region: pixels neither the boundary #%06x nor the fill colour",
 		           (unsigned)f.boundary);
 	else
 		trace_note(t, "region: pixels of the seed's colour #%06x", (unsigned)f.old);
-	trace_note(t, "fill(x, y): set it, then fill right, left, down, up%s (device y down)",
-	           f.conn == FILL_8 ? ", right-down, left-down, right-up, left-up" : "");
+	bool eight = f.conn == FILL_8;
+	trace_note(t, "fill(x, y): set it, then fill %s%s%s (device y down)", o->names4,
+	           eight ? ", " : "", eight ? o->names8 : "");
+	trace_note(t, "neighbour order %s: the manual's %s", o->word, eight ? o->source8 : o->source4);
 	trace_note(t, "depth: the frames on the stack once the pixel is set; %s%lld pixels in all",
 	           f.more ? "more than " : "", (long long)f.n);
 	return t;

@@ -335,13 +335,22 @@ static bool arg_color(char **argv, int i, const char *what, uint32_t *out, Build
 	return true;
 }
 
-/* PPM X Y [BOUNDARY] [4|8] [FILL]: a teaching seed fill on a picture. */
+/*
+ * [ORDER] PPM X Y [BOUNDARY] [4|8] [FILL]: a teaching seed fill on a
+ * picture, its neighbours tried in the order named by an optional first
+ * word (fill_order.h; the span fills, whose order is their own, take none).
+ */
 static Trace *build_seed(int argc, char **argv, Build *b, bool boundary_mode, bool span)
 {
+	FillOrder order = FILL_ORDER_FLOOD;
+	if (!span && argc > 0 && fill_order_lookup(argv[0], &order)) {
+		argc--;
+		argv++;
+	}
 	int fixed = boundary_mode ? 4 : 3;
 	if (argc < fixed || argc > fixed + 2) {
-		snprintf(b->err, sizeof b->err, "expected PPM X Y%s [4|8] [FILL]",
-		         boundary_mode ? " BOUNDARY" : "");
+		snprintf(b->err, sizeof b->err, "expected %sPPM X Y%s [4|8] [FILL]",
+		         span ? "" : "[manual-flood|manual-boundary] ", boundary_mode ? " BOUNDARY" : "");
 		return NULL;
 	}
 	int x, y, conn = 4;
@@ -373,7 +382,7 @@ static Trace *build_seed(int argc, char **argv, Build *b, bool boundary_mode, bo
 	}
 	Connectivity cn = conn == 8 ? FILL_8 : FILL_4;
 	Trace *t = nomem(span ? trace_span_fill(&c, x, y, fill, boundary_mode, boundary, cn)
-	                      : trace_seed_fill(&c, x, y, fill, boundary_mode, boundary, cn,
+	                      : trace_seed_fill(&c, x, y, fill, boundary_mode, boundary, cn, order,
 	                                        b->max_rows), b);
 	canvas_free(&c);
 	return t;
@@ -803,9 +812,12 @@ static const Algo algos[] = {
 	 "Cyrus-Beck against a convex clipper: p, q, r, t0, t1 per edge", build_cyrus_beck},
 	{"scanline", "[even-odd|nonzero] X1 Y1 X2 Y2 X3 Y3 ...",
 	 "scan-line fill (device y down): entering edges, AEL, crossings, spans", build_scanline},
-	{"flood-fill", "PPM X Y [4|8] [FILL]",
-	 "teaching flood fill of a P6 picture from seed (X, Y): order, pixel, stack", build_flood},
-	{"boundary-fill", "PPM X Y BOUNDARY [4|8] [FILL]",
+	{"flood-fill", "[manual-flood|manual-boundary] PPM X Y [4|8] [FILL]",
+	 "teaching flood fill of a P6 picture from seed (X, Y): order, pixel, stack;\n"
+	 "                       neighbours right, left, down, up (manual-flood, the default:\n"
+	 "                       the manual's FloodFill4) or right, down, left, up\n"
+	 "                       (manual-boundary: its boundaryFill4 and boundaryFill8)", build_flood},
+	{"boundary-fill", "[manual-flood|manual-boundary] PPM X Y BOUNDARY [4|8] [FILL]",
 	 "teaching boundary fill up to colour BOUNDARY (RRGGBB)", build_boundary},
 	{"span-flood-fill", "PPM X Y [4|8] [FILL]",
 	 "the fast span flood fill: each segment pushed and popped, each run filled",

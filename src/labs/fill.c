@@ -40,7 +40,8 @@ static const char help[] =
 	"closes (or type them, t: x1 y1 x2 y2 ... in pixels from the top-left; i types\n"
 	"a seed point).  Flood fill recolours the seed's colour; boundary fill stops at\n"
 	"the outline colour.  Animate plays a seed fill in the textbook recursive\n"
-	"order (scan-line: row by row); here Space, +, - and . pause, speed and step\n"
+	"order, its neighbours as the manual's FloodFill4 (n) or boundaryFill (N) try\n"
+	"them (scan-line: row by row); here Space, +, - and . pause, speed and step\n"
 	"that animation, not the stepper: step with Right and Left.  Escape cancels.";
 
 enum {
@@ -78,6 +79,7 @@ typedef struct {
 	Canvas paper;
 	int tool;             /* Tool */
 	int conn;             /* Connectivity */
+	int order;            /* FillOrder: the animated (teaching) fill's neighbour order */
 	bool animate, nonzero;
 	bool outline4;        /* outlines are drawn 4-connected (line_draw4), else 8 */
 	bool paused;          /* the animation waits (space), or steps ('.') */
@@ -422,7 +424,7 @@ static void seed_fill(Fill *s, int x, int y)
 	canvas_copy(&before, &s->paper, before.clip);
 	bool kept = last_fill_seed(&s->run, &before, x, y, theme_fill_colours[s->colour],
 	                           s->tool == TOOL_BOUNDARY, BOUNDARY, (Connectivity)s->conn,
-	                           s->animate);
+	                           (FillOrder)s->order, s->animate);
 	FillStatus st = FILL_OK;
 	if (s->animate) {
 		if (!kept || !animate_run(s))
@@ -703,6 +705,10 @@ static const Choice menu[] = {
 	SEPARATOR,
 	{"4-connected", '4', 0, RADIO(Fill, conn, FILL_4)},
 	{"8-connected", '8', 0, RADIO(Fill, conn, FILL_8)},
+	{"Neighbours right, left, down, up (FloodFill4)", 'n', 0,
+	 RADIO(Fill, order, FILL_ORDER_FLOOD)},
+	{"Neighbours right, down, left, up (boundaryFill)", 'N', 0,
+	 RADIO(Fill, order, FILL_ORDER_BOUNDARY)},
 	{"Animate", 'a', 0, TOGGLE(Fill, animate)},
 	{"Non-zero winding", 'w', 0, TOGGLE(Fill, nonzero)},
 	{"4-connected boundaries", 'o', 0, TOGGLE_THEN(Fill, outline4, redraw_outlines)},
@@ -796,10 +802,11 @@ static void draw_from(Fill *s, Canvas *c, const Canvas *picture, bool outlines)
 		Point q = {s->anim.visits[s->anim.shown - 1].x, s->anim.visits[s->anim.shown - 1].y};
 		canvas_frame(c, (Rect){q.x - 3, q.y - 3, q.x + 4, q.y + 4}, THEME_ACCENT);
 	}
-	char title[128];
-	char conn[24] = "";
-	if (s->tool != TOOL_SCANLINE) /* connectivity is the seed fills' */
-		snprintf(conn, sizeof conn, ", %d-connected", s->conn);
+	char title[160];
+	char conn[48] = "";
+	if (s->tool != TOOL_SCANLINE) /* connectivity and order are the seed fills' */
+		snprintf(conn, sizeof conn, ", %d-connected%s", s->conn,
+		         s->order == FILL_ORDER_BOUNDARY ? ", boundaryFill order" : "");
 	char speed[16] = "", animated[48] = "";
 	if (s->speed != 1)
 		snprintf(speed, sizeof speed, " x%g", s->speed);

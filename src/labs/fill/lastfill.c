@@ -38,13 +38,15 @@ static bool keep_pictures(LastFill *r, const Canvas *before)
 }
 
 bool last_fill_seed(LastFill *r, const Canvas *before, int x, int y, uint32_t color,
-                    bool boundary_mode, uint32_t boundary, Connectivity conn, bool teaching)
+                    bool boundary_mode, uint32_t boundary, Connectivity conn, FillOrder order,
+                    bool teaching)
 {
 	last_fill_free(r);
 	*r = (LastFill){.kind = teaching ? LAST_SEED : LAST_SPAN, .x = x, .y = y, .color = color,
 	                .boundary = boundary, .boundary_mode = boundary_mode, .conn = conn};
 	bool ok = keep_pictures(r, before) &&
-	          (teaching ? seed_record(&r->seed, before, x, y, color, boundary_mode, boundary, conn)
+	          (teaching ? seed_record(&r->seed, before, x, y, color, boundary_mode, boundary, conn,
+	                                  order)
 	                    : span_record(&r->span, before, x, y, color, boundary_mode, boundary, conn));
 	if (!ok)
 		last_fill_free(r);

@@ -51,11 +51,13 @@ void last_fill_free(LastFill *r);
 
 /*
  * last_fill_seed keeps the seed fill from (x, y) of before: a teaching
- * fill (pixel steps) or a fast one (span steps).  False, with no run, if
- * memory runs out.
+ * fill (pixel steps, its neighbours tried in order) or a fast one (span
+ * steps, which have their own order).  False, with no run, if memory runs
+ * out.
  */
 bool last_fill_seed(LastFill *r, const Canvas *before, int x, int y, uint32_t color,
-                    bool boundary_mode, uint32_t boundary, Connectivity conn, bool teaching);
+                    bool boundary_mode, uint32_t boundary, Connectivity conn, FillOrder order,
+                    bool teaching);
 
 /* last_fill_scan keeps the scan-line fill of the contours (poly_fill_contours' arguments). */
 bool last_fill_scan(LastFill *r, const Canvas *before, const Point *pts, const size_t *counts,
