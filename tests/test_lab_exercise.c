@@ -7,6 +7,7 @@
  */
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "ui/theme.h"
@@ -136,6 +137,52 @@ START_TEST(clicks_in_the_zoom_answer)
 	a = lab_run("lines", script, &c);
 	status_has(a, "exercise: 2 of 3 right, 1 after a hint");
 	yours_is(a, 2, "(-216, 134) wrong");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * While a pixel is asked the magnifier marks its two candidates in the
+ * accent colour: hollow squares (a quarter of the square in from its
+ * edges), or, where a digit fits (13x and more), their keys 1 and 2.
+ * bresenham_line's first decision, from the start (100, 100) that the
+ * magnifier follows: (101, 100), same y, or (101, 101), the diagonal down
+ * in window pixels.
+ */
+START_TEST(zoom_marks_the_candidates)
+{
+	Rect panel = zoom_panel(LAB_W, LAB_H - THEME_STATUS_H);
+	int f = ZOOM_DEFAULT, cols = (panel.x1 - panel.x0) / f, rows = (panel.y1 - panel.y0) / f;
+	int left = 100 - cols / 2, top = 100 - rows / 2;
+	Canvas c;
+	App *a = lab_run("lines", bresenham_line, &c);
+	const int ys[2] = {100, 101};
+	for (int i = 0; i < 2; i++) {
+		int x = panel.x0 + (101 - left) * f + f / 4, y = panel.y0 + (ys[i] - top) * f + f / 4;
+		ck_assert_msg(c.pixels[(size_t)y * (size_t)c.stride + (size_t)x] == THEME_ACCENT,
+		              "candidate (101, %d) not marked at (%d, %d)", ys[i], x, y);
+	}
+	canvas_free(&c);
+	app_free(a);
+	/* One factor up (] works while a step is asked), the candidates are their keys, 1 and 2. */
+	char script[512], st[512];
+	snprintf(script, sizeof script, "%skey bracketright\n", bresenham_line);
+	a = lab_run("lines", script, &c);
+	app_status(a, st, sizeof st);
+	const char *z = strstr(st, "zoom ");
+	ck_assert_ptr_nonnull(z);
+	f = atoi(z + 5);
+	ck_assert_int_gt(f, ZOOM_DEFAULT);
+	cols = (panel.x1 - panel.x0) / f;
+	rows = (panel.y1 - panel.y0) / f;
+	left = 100 - cols / 2;
+	top = 100 - rows / 2;
+	for (int i = 0; i < 2; i++)
+		ck_assert_msg(text_shown(&c, panel.x0 + (101 - left) * f + (f - FONT_CELL_W) / 2,
+		                         panel.y0 + (ys[i] - top) * f + (f - FONT_CELL_H) / 2,
+		                         i == 0 ? "1" : "2", THEME_ACCENT),
+		              "no key %d in candidate (101, %d) at %dx", i + 1, ys[i], f);
 	canvas_free(&c);
 	app_free(a);
 }
@@ -325,6 +372,7 @@ Suite *make_suite(void)
 	TCase *t = tcase_create("exercise");
 	tcase_add_test(t, bresenham_session_marks_and_scores);
 	tcase_add_test(t, clicks_in_the_zoom_answer);
+	tcase_add_test(t, zoom_marks_the_candidates);
 	tcase_add_test(t, dda_tie_takes_either_pixel);
 	tcase_add_test(t, circle_session_e_or_se);
 	tcase_add_test(t, stepper_held_while_asked);

@@ -550,6 +550,28 @@ static const Canvas *magnified(Stepping *s, const Lab *lab, void *state, const C
 	return &s->picture;
 }
 
+/*
+ * The candidates of the pixel question asked, in the magnifier, in the
+ * accent colour: each its answer key (1, 2) where its square is wholly in
+ * the panel and tall enough for a digit, else a hollow square.
+ */
+static void draw_candidates(const ZoomView *v, Canvas *c, const StepQuestion *q)
+{
+	int f = v->factor, cols, rows;
+	zoom_cells(v, &cols, &rows);
+	for (int i = 0; i < 2; i++) {
+		Point p = q->pixel[i];
+		int64_t col = (int64_t)p.x - v->left, row = (int64_t)p.y - v->top;
+		if (f < FONT_CELL_H + 2 || col < 0 || col >= cols || row < 0 || row >= rows) {
+			zoom_mark(v, c, p.x, p.y, ZOOM_REJECTED, THEME_ACCENT);
+			continue;
+		}
+		int x = v->panel.x0 + (int)col * f + (f - FONT_CELL_W) / 2,
+		    y = v->panel.y0 + (int)row * f + (f - FONT_CELL_H) / 2;
+		font_draw(c, x, y, i == 0 ? "1" : "2", THEME_ACCENT, 1);
+	}
+}
+
 static void draw_zoom(Stepping *s, const Lab *lab, void *state, Canvas *c, int64_t n)
 {
 	const LabSteps *st = lab->steps;
@@ -571,6 +593,9 @@ static void draw_zoom(Stepping *s, const Lab *lab, void *state, Canvas *c, int64
 	zoom_draw_pixels(&v, magnified(s, lab, state, c, &v, n), s->scratch, c);
 	if (st && n > 0)
 		st->overlay(state, &v, c, s->stepper.active ? s->stepper.k : -1);
+	StepQuestion q;
+	if (st && n > 0 && asking(s, lab, state, &q) && !q.ncells)
+		draw_candidates(&v, c, &q);
 }
 
 void stepping_draw(Stepping *s, const Lab *lab, void *state, Canvas *c)
