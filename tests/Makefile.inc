@@ -318,7 +318,7 @@ BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput
 	tests/bgi/barchart tests/bgi/boundary tests/bgi/flood8 tests/bgi/midellipse tests/bgi/flag tests/bgi/hut \
 	tests/bgi/chess tests/bgi/sine tests/bgi/sierpinski tests/bgi/concentric tests/bgi/olympic tests/bgi/car tests/bgi/bounce \
 	tests/bgi/sysinfo tests/bgi/textgraph tests/bgi/siren tests/bgi/drivers tests/bgi/scanfill tests/bgi/piefan \
-	tests/bgi/fanspin
+	tests/bgi/fanspin tests/bgi/crtmode
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
 BGI_LDADD = libcglab-graphics.la
@@ -479,6 +479,11 @@ tests_bgi_textgraph_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_textgraph_CFLAGS = $(BGI_CFLAGS)
 tests_bgi_textgraph_LDFLAGS = $(GFX_PROG_LINK)
 tests_bgi_textgraph_LDADD = $(BGI_LDADD)
+tests_bgi_crtmode_SOURCES = tests/bgi/crtmode.c
+tests_bgi_crtmode_CPPFLAGS = $(BGI_CPPFLAGS)
+tests_bgi_crtmode_CFLAGS = $(BGI_CFLAGS)
+tests_bgi_crtmode_LDFLAGS = $(GFX_PROG_LINK)
+tests_bgi_crtmode_LDADD = $(BGI_LDADD)
 tests_bgi_siren_SOURCES = tests/bgi/siren.c
 tests_bgi_siren_CPPFLAGS = $(BGI_CPPFLAGS)
 tests_bgi_siren_CFLAGS = $(BGI_CFLAGS)

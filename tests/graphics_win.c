@@ -44,6 +44,10 @@
  *           setbkcolor(BLUE) ("background"); then blocks in fgets until
  *           stdin closes.  Under ThreadSanitizer the rounds are where the
  *           window thread's reads meet the program's writes.
+ *   crtmode restorecrtmode, prints "text" and waits for a line on stdin;
+ *           then setgraphmode(VGALO), the scene again, prints "graphics",
+ *           waits for a line and exits 0 (an empty stdin goes straight
+ *           through: the headless picture is VGALO's 640x200 scene).
  */
 
 #include <graphics.h>
@@ -256,6 +260,15 @@ int main(int argc, char **argv)
 	}
 	if (strcmp(mode, "palettes") == 0) {
 		palettes();
+		closegraph();
+		return 0;
+	}
+	if (strcmp(mode, "crtmode") == 0) {
+		restorecrtmode();
+		told("text");
+		setgraphmode(VGALO);
+		scene();
+		told("graphics");
 		closegraph();
 		return 0;
 	}

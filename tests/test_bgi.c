@@ -566,12 +566,18 @@ START_TEST(test_modes_and_settings)
 	         jhf_width("timesrb", "ab", 5, 2));
 	ck_assert_str_eq(r.out, want_out);
 	ck_assert(r.have_pic);
-	/* setgraphmode cleared the screen: the circle of radius 20, and an aspect-ratio 1:2 ellipse. */
+	/*
+	 * setgraphmode cleared the screen and made it VGAMED's 640x350: the
+	 * circle of radius 20, and an aspect-ratio 1:2 ellipse; restorecrtmode
+	 * showed it as the program left it.
+	 */
+	ck_assert_int_eq(r.pic.width, 640);
+	ck_assert_int_eq(r.pic.height, 350);
 	Canvas want;
-	ck_assert(canvas_new(&want, 640, 480));
+	ck_assert(canvas_new(&want, 640, 350));
 	circle_draw(&want, 100, 100, 20, ega[15]);
 	Rect ell = {279, 219, 362, 262};
-	for (int y = 0; y < 480; y++)
+	for (int y = 0; y < 350; y++)
 		for (int x = 0; x < 640; x++)
 			if (!rect_contains(ell, x, y))
 				ck_assert_uint_eq(r.pic.pixels[(size_t)y * (size_t)r.pic.stride + (size_t)x],

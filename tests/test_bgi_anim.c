@@ -313,6 +313,42 @@ START_TEST(test_one_frame_is_a_plain_png)
 }
 END_TEST
 
+/*
+ * crtmode.c draws a yellow circle (640x480, delay), goes to the text
+ * screen (restorecrtmode), draws a bar there and delays, then comes back
+ * in VGALO (setgraphmode) and draws a green circle (delay).  The text
+ * screen shows no frame: the numbered frames are the two circles only,
+ * the bar in neither; setgraphmode gave the screen VGALO's 640x200
+ * (getmaxx, getmaxy, the second frame's size), so the picture written is
+ * a plain PNG of the green circle (an animated PNG has one size).
+ */
+START_TEST(test_text_screen_shows_no_frame)
+{
+	Run r;
+	run("crtmode", &(RunOpts){.frames = true, .png = true}, &r);
+	ck_assert_str_eq(r.out, "639 199\n");
+	Canvas got, want;
+	decode_numbered(&r, 1, &got);
+	ck_assert(canvas_new(&want, 640, 480));
+	circle_draw(&want, 320, 240, 100, ega[14]);
+	ck_assert_msg(same(&got, &want, true), "frame 1");
+	canvas_free(&got);
+	canvas_free(&want);
+	decode_numbered(&r, 2, &got);
+	ck_assert(canvas_new(&want, 640, 200));
+	circle_draw(&want, 320, 100, 50, ega[10]);
+	ck_assert_msg(same(&got, &want, true), "frame 2");
+	canvas_free(&got);
+	ck_assert(!frame_written(r.dir, 3));
+	char path[512];
+	pic_path(&r, path, sizeof path);
+	Apng a;
+	read_apng(path, &a);
+	ck_assert(!a.animated);
+	expect_still_and_finish(&r, &a, &want);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("bgi animations");
@@ -321,6 +357,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, test_kbhit_loop_animates_as_its_frames);
 	tcase_add_test(t, test_fan_of_pieslices_turns);
 	tcase_add_test(t, test_one_frame_is_a_plain_png);
+	tcase_add_test(t, test_text_screen_shows_no_frame);
 	suite_add_tcase(s, t);
 	return s;
 }

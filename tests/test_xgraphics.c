@@ -571,6 +571,48 @@ START_TEST(palette_changes_reach_the_window)
 }
 END_TEST
 
+/*
+ * restorecrtmode closes the window, as the graphics screen went away;
+ * setgraphmode(VGALO) maps a new one of VGALO's size, 640x200, showing
+ * the scene drawn again, as the headless run's picture has it.
+ */
+START_TEST(text_screen_closes_the_window)
+{
+	Canvas want, got;
+	headless_picture_of("crtmode", &want);
+	ck_assert_int_eq(want.width, 640);
+	ck_assert_int_eq(want.height, 200);
+	Prog p = {0};
+	start(&p, "crtmode");
+	Window first = p.win;
+	expect_line(&p, "text");
+	XEvent ev;
+	ck_assert_msg(xd_wait_event(p.dpy, DestroyNotify, first, 10000, &ev),
+	              "restorecrtmode left the window");
+	ck_assert_int_eq(write(p.in_fd, "\n", 1), 1);
+	expect_line(&p, "graphics");
+	ck_assert_msg(xd_wait_event(p.dpy, MapNotify, 0, 10000, &ev), "setgraphmode mapped no window");
+	p.win = ev.xmap.window;
+	XWindowAttributes wa;
+	ck_assert(XGetWindowAttributes(p.dpy, p.win, &wa));
+	ck_assert_int_eq(wa.width, 640);
+	ck_assert_int_eq(wa.height, 200);
+	ck_assert(canvas_new(&got, 640, 200));
+	long diff = 1;
+	for (int64_t end = xd_now_ms() + 10000; diff && xd_now_ms() < end; xd_sleep_ms(20)) {
+		xd_read_window(p.dpy, p.win, 640, 200, &got);
+		diff = 0;
+		for (int y = 0; y < 200; y++)
+			for (int x = 0; x < 640; x++)
+				diff += got.pixels[y * got.stride + x] != want.pixels[y * want.stride + x];
+	}
+	ck_assert_msg(diff == 0, "the new window: %ld pixels differ from the headless picture", diff);
+	canvas_free(&got);
+	canvas_free(&want);
+	end_at_eof(&p);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	xvfb_require();
@@ -592,6 +634,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, frames_drawn_while_presenting);
 	tcase_add_test(t, store_racing_a_present_is_shown);
 	tcase_add_test(t, palette_changes_reach_the_window);
+	tcase_add_test(t, text_screen_closes_the_window);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -97,6 +97,10 @@ typedef struct {
 	bool open;           /* between initgraph/initwindow and closegraph */
 	bool headless;       /* CGLAB_GRAPHICS_OUTPUT was set */
 	bool text_mode;      /* restorecrtmode until setgraphmode: keys come from the terminal */
+	bool window_closed;  /* restorecrtmode closed the window; setgraphmode opens one */
+	char title[128];     /* the window's title and place, for setgraphmode's window */
+	int left, top;
+	int own_w, own_h;    /* initwindow's size, its mode VGAHI's from then on; 0 after initgraph */
 	const char *output;  /* where the headless picture goes ("" or NULL: nowhere) */
 	Canvas canvas;       /* the active page (colour numbers); clip = the viewport or the screen */
 	Canvas pages[2];     /* own the pixels; page 1 empty until first named */
@@ -164,6 +168,16 @@ static inline void gfx_end(void)
  * fill and text settings and the write mode.
  */
 void gfx_defaults(void);
+
+/*
+ * gfx_new_screen is setgraphmode's screen (state.c): the canvas made
+ * width x height (when it is not), shown in a window of that size (a new
+ * one when the size changed or restorecrtmode closed the window) or,
+ * headless, as the picture of that size (vclock_resize).  0, or -1 with
+ * graphresult's error and the device closed.  The caller clears it and
+ * restores the defaults.
+ */
+int gfx_new_screen(int width, int height);
 
 /* gfx_mode is the current mode (VGAHI before initgraph). */
 const GfxMode *gfx_mode(void);

@@ -14,6 +14,7 @@
 
 #include "graphics/gfx.h"
 #include "graphics/graphics.h"
+#include "graphics/vclock.h"
 #include "graphics/xwin.h"
 
 const GfxMode *gfx_mode(void)
@@ -101,6 +102,10 @@ void setgraphmode(int mode)
 		g->result = grInvalidMode;
 		return;
 	}
+	/* initwindow's size is its mode's (VGAHI's); every other mode has its own size. */
+	bool own = g->own_w && g->driver == VGA && mode == VGAHI;
+	if (gfx_new_screen(own ? g->own_w : m->width, own ? g->own_h : m->height) != 0)
+		return;
 	g->text_mode = false;
 	g->graphmode = mode;
 	g->mode = m;
@@ -114,13 +119,19 @@ void restorecrtmode(void)
 	 * Back to the text screen, which is the terminal, there all along
 	 * (conio.h writes to it in either mode): until setgraphmode, getch
 	 * and kbhit read the terminal's keys, not the window's or the
-	 * headless clock's.  The window stays, shown as it was.
+	 * headless clock's.  The window closes, as the graphics screen went
+	 * away (its last picture presented first); headless, the picture is
+	 * shown as a frame now and not again until setgraphmode (no delay
+	 * makes it one, vclock.h).  The canvas stays, drawn on unseen; setgraphmode
+	 * shows it again (cleared) in a new window.
 	 */
 	Gfx *g = gfx();
-	if (!g->open)
+	if (!g->open || g->text_mode)
 		return;
-	if (!g->headless)
-		xwin_flush();
+	if (g->headless)
+		vclock_show();
+	else if (xwin_close())
+		g->window_closed = true;
 	g->text_mode = true;
 }
 

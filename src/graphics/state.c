@@ -182,6 +182,48 @@ static void at_exit(void)
 	gfx_shutdown();
 }
 
+/* Closes a device whose screen could not be made (the picture so far written headless). */
+static int lose_device(int error)
+{
+	if (state.headless)
+		vclock_finish();
+	else
+		xwin_close();
+	state.open = false;
+	gfx_pixel_path();
+	gfx_pages_free();
+	canvas_free(&state.mask);
+	state.result = error;
+	return -1;
+}
+
+int gfx_new_screen(int width, int height)
+{
+	bool resize = state.pages[0].width != width || state.pages[0].height != height;
+	bool new_window = !state.headless && (resize || state.window_closed);
+	if (new_window && !state.window_closed)
+		xwin_close();
+	state.window_closed = false;
+	if (resize) {
+		gfx_pages_free();
+		canvas_free(&state.mask);
+		if (!canvas_new_window(&state.pages[0], width, height))
+			return lose_device(grNoLoadMem);
+		gfx_pages_open();
+		gfx_pixel_path();
+		if (state.headless && !vclock_resize())
+			return lose_device(grNoLoadMem);
+	}
+	if (new_window) {
+		char err[256];
+		if (!xwin_open(width, height, state.title, state.left, state.top, err, sizeof err)) {
+			fprintf(stderr, "graphics: %s\n", err);
+			return lose_device(grNotDetected);
+		}
+	}
+	return 0;
+}
+
 /* Opens the device at width x height; the common part of initgraph and initwindow. */
 static int open_device(int width, int height, const char *title, int left, int top)
 {
@@ -199,6 +241,10 @@ static int open_device(int width, int height, const char *title, int left, int t
 	gfx_pages_open();
 	gfx_defaults();
 	state.text_mode = false;
+	state.window_closed = false;
+	snprintf(state.title, sizeof state.title, "%s", title);
+	state.left = left;
+	state.top = top;
 	const char *out = getenv("CGLAB_GRAPHICS_OUTPUT");
 	state.headless = out != NULL;
 	state.output = out;
@@ -242,6 +288,7 @@ void initgraph(int *graphdriver, int *graphmode, const char *pathtodriver)
 	if (graphmode)
 		*graphmode = state.graphmode;
 	open_device(state.mode->width, state.mode->height, "graphics", 0, 0);
+	state.own_w = state.own_h = 0;
 }
 
 int initwindow(int width, int height, const char *title, int left, int top)
@@ -251,7 +298,11 @@ int initwindow(int width, int height, const char *title, int left, int top)
 		return -1;
 	}
 	gfx_choose_mode(VGA, VGAHI);
-	return open_device(width, height, title ? title : "graphics", left, top);
+	if (open_device(width, height, title ? title : "graphics", left, top) != 0)
+		return -1;
+	state.own_w = width;
+	state.own_h = height;
+	return 0;
 }
 
 void closegraph(void)

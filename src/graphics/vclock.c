@@ -162,10 +162,14 @@ static bool blank(const Canvas *c)
  * Two frames are the same when their colour numbers and the RGB of those
  * numbers are (a palette change alone is a new frame, as on the screen).
  * A blank picture (a cleardevice just before the poll, as in
- * `draw; delay; cleardevice; while (!kbhit())`) never replaces a frame.
+ * `draw; delay; cleardevice; while (!kbhit())`) never replaces a frame,
+ * and nothing is shown in text mode.
  */
 static void show(void)
 {
+	/* restorecrtmode's text screen shows text: the picture is not a frame until setgraphmode. */
+	if (gfx()->text_mode)
+		return;
 	/* Headless no other thread presents, so the flag is this file's to clear. */
 	bool changed = atomic_exchange(&gfx()->dirty, false) || !vc.any_shown;
 	if (!changed)
@@ -272,24 +276,48 @@ static uint64_t bound_ms(void)
 	return (uint64_t)(v * 1000.0 + 0.5);
 }
 
-bool vclock_start(void)
+/*
+ * The last frame shown and its RGB made the canvas's size, no frame shown
+ * yet (the lock held); false, with a message, when out of memory.
+ */
+static bool new_pictures(void)
 {
-	uint64_t bound = bound_ms();
-	if (!bound)
-		return false;
 	const Canvas *c = &gfx()->canvas;
-	pthread_mutex_lock(&vc.lock);
 	canvas_free(&vc.shown);
 	canvas_free(&vc.rgb);
 	/* The canvas's own geometry (canvas_new_window), so that a show copies one run. */
 	bool ok = canvas_new_window(&vc.shown, c->width, c->height) &&
 	          vc.shown.stride == c->stride && canvas_new(&vc.rgb, c->width, c->height);
 	vc.any_shown = false;
-	pthread_mutex_unlock(&vc.lock);
-	if (!ok) {
+	if (!ok)
 		fprintf(stderr, "graphics: out of memory for a %dx%d picture\n", c->width, c->height);
-		return false;
+	return ok;
+}
+
+bool vclock_resize(void)
+{
+	pthread_mutex_lock(&vc.lock);
+	bool ok = new_pictures();
+	/* An animated PNG has one size: frames of the old one end it. */
+	if (vc.animating && vc.anim.count) {
+		fprintf(stderr, "graphics: no animation is written: setgraphmode changed the picture's size\n");
+		vc.animating = false;
+		apngout_free(&vc.anim);
 	}
+	pthread_mutex_unlock(&vc.lock);
+	return ok;
+}
+
+bool vclock_start(void)
+{
+	uint64_t bound = bound_ms();
+	if (!bound)
+		return false;
+	pthread_mutex_lock(&vc.lock);
+	bool ok = new_pictures();
+	pthread_mutex_unlock(&vc.lock);
+	if (!ok)
+		return false;
 	vc.now_ms = 0;
 	clock_gettime(CLOCK_REALTIME, &vc.wall);
 	vc.press_ms = bound;
@@ -313,6 +341,11 @@ void vclock_delay(unsigned milliseconds)
 	vc.now_ms += milliseconds;
 	if (vc.now_ms >= vc.limit_ms)
 		stop();
+}
+
+void vclock_show(void)
+{
+	show();
 }
 
 void vclock_poll(void)

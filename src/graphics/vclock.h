@@ -19,7 +19,9 @@
  * once the Escape has been taken (the next key would come only then).
  *
  * Frames: every delay, getch and kbhit shows the picture, as the window
- * would, except a blank one (every pixel colour 0) once a frame was shown,
+ * would, except in restorecrtmode's text mode (the screen shows text
+ * then: delay only advances the clock) and a blank picture (every pixel
+ * colour 0) once a frame was shown,
  * so that `draw; delay; cleardevice; while (!kbhit())` keeps its drawn
  * frames (as CGLAB_GRAPHICS_FRAMES does).  The picture written at the end is the current one, unless it is
  * blank (every pixel colour 0: the program had just cleared it) and a frame
@@ -43,6 +45,9 @@ void vclock_delay(unsigned milliseconds);
 int vclock_getch(void);
 bool vclock_kbhit(void);
 
+/* vclock_show shows the picture now (restorecrtmode: the screen as the program left it). */
+void vclock_show(void);
+
 /* vclock_poll shows the picture and lets a poll's 1 ms pass (kbhit and GetAsyncKeyState). */
 void vclock_poll(void);
 
@@ -55,6 +60,15 @@ bool vclock_escape_down(void);
  */
 struct timespec;
 void vclock_realtime(struct timespec *ts);
+
+/*
+ * vclock_resize follows setgraphmode's new canvas size: no frame of the
+ * old size is shown any more (the picture written is one of the new
+ * size), and an animation with frames kept is dropped (an animated PNG has
+ * one size; a line on stderr says so).  False (and a message) when out of
+ * memory.
+ */
+bool vclock_resize(void);
 
 /* vclock_finish writes the final picture and ends the run (at closegraph or exit). */
 void vclock_finish(void);
