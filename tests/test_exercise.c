@@ -113,10 +113,15 @@ START_TEST(seed_table)
 		{EXERCISE_BEZIER, 2, "0.5 32 4 36 19 27 22 2 29 22 2 5 30"},
 		{EXERCISE_BEZIER, 60, "0.75 29 24 32 0 27 3 36 23 12 1"},
 		{EXERCISE_BEZIER, 2147483647, "0.5 33 19 24 6 40 30 8 3 26 20"},
+		{EXERCISE_TRANSFORM, 0, "scale -1 3 translate -6 0 rotate-cw 270 rotate 90 9 7 9 9 3 9 6 7"},
+		{EXERCISE_TRANSFORM, 1, "reflect-origin reflect-diagonal 12 13 3 11 3 8 13 6"},
+		{EXERCISE_TRANSFORM, 2, "scale-about 0.5 -1 0 2 scale-about 0.5 3 6 4 rotate 270 reflect-line 11 0 11 1 6 12 4 9 13 6"},
+		{EXERCISE_TRANSFORM, 60, "shear-x -1 -2 shear-y 1 1 4 4 13 3 14 10 8 7"},
+		{EXERCISE_TRANSFORM, 2147483647, "rotate-cw 270 reflect-diagonal translate 2 7 6 5 10 7 12 11"},
 	};
 	for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
 		ExerciseTask t;
-		char args[128];
+		char args[256];
 		exercise_generate(table[i].algo, table[i].seed, &t);
 		exercise_args(&t, args, sizeof args);
 		ck_assert_msg(!strcmp(args, table[i].args), "%s seed %llu: '%s', expected '%s'",
@@ -139,8 +144,9 @@ static bool row_is_tie(ExerciseAlgo a, const TraceCell *c)
  * The steps a student takes in a task's table, counted here from the
  * table's own cells: the questions of a row that the sheet asks (the
  * clippers' outcodes, boundary, new endpoint and verdict; p, q, r, u1, u2;
- * each edge's case and the output list; Koch's four counts after depth 0),
- * else one a row.
+ * each edge's case and the output list; Koch's four counts after depth 0;
+ * a transform step's matrix and product, a vertex's x' and y'), else one
+ * a row.
  */
 static int64_t steps_of(ExerciseAlgo a, Trace *key)
 {
@@ -169,9 +175,19 @@ static int64_t steps_of(ExerciseAlgo a, Trace *key)
 			for (const char *p = c[1].text; k && (p = strchr(p, '(')); p++)
 				steps++;
 			break;
+		case EXERCISE_TRANSFORM: /* the step's matrix and the product: two '[' */
+			for (const char *p = c[2].text; (p = strchr(p, '[')); p++)
+				steps++;
+			steps += strchr(c[3].text, '[') != NULL;
+			break;
 		default:
 			steps++;
 		}
+	}
+	/* The vertices after the steps: x' and y' of each. */
+	for (int64_t k = 0; a == EXERCISE_TRANSFORM && key->next && k < trace_rows(key->next); k++) {
+		REQUIRE(trace_row(key->next, k, c));
+		steps += (c[3].text[0] != 0) + (c[4].text[0] != 0);
 	}
 	return steps;
 }
@@ -257,6 +273,17 @@ START_TEST(tasks_sized_and_varied)
 }
 END_TEST
 
+/* Whether a cell has a number with more than 4 digits after its point. */
+static bool short_decimals_exceeded(const char *s)
+{
+	for (const char *p = s; (p = strchr(p, '.')); p++) {
+		size_t n = strspn(p + 1, "0123456789");
+		if (n > 4)
+			return true;
+	}
+	return false;
+}
+
 /* The last row's cell col of key (the verdict, the note, ...), copied into out. */
 static void last_cell(Trace *key, size_t col, char *out, size_t len)
 {
@@ -285,6 +312,7 @@ START_TEST(other_tasks_varied)
 	int cs_out = 0, cs_accept = 0, cs_reject = 0, lb_out = 0, lb_visible = 0, lb_reject = 0;
 	int sh_cut_twice = 0, scan_concave = 0, scan_convex = 0, scan_tri = 0, scan_quad = 0;
 	int koch_depth[6] = {0}, bezier_half = 0, bezier_other = 0;
+	int xform_about = 0, xform_on_vertex = 0, xform_reflect = 0;
 	char cell[TRACE_CELL_MAX];
 	for (uint64_t seed = 1; seed <= 60; seed++) {
 		ExerciseTask t;
@@ -336,6 +364,31 @@ START_TEST(other_tasks_varied)
 				bezier_half += t.t100 == 50;
 				bezier_other += t.t100 != 50;
 				break;
+			case EXERCISE_TRANSFORM: {
+				/* Two tables, the steps' and the vertices'. */
+				REQUIRE(key->next && trace_rows(key) == t.nxform && t.nxform >= 2 &&
+				        t.nxform <= EXERCISE_MAX_XFORM && trace_rows(key->next) == t.npoly);
+				(void)concave(&t);
+				for (int i = 0; i < t.nxform; i++) {
+					const XformStep *st = &t.xform[i];
+					bool pivot = st->kind == XS_ROTATE_ABOUT || st->kind == XS_SCALE_ABOUT;
+					size_t at = st->kind == XS_ROTATE_ABOUT ? 1 : 2;
+					for (int v = 0; pivot && v < t.npoly; v++)
+						xform_on_vertex += st->p[at] == t.px[v] && st->p[at + 1] == t.py[v];
+					xform_about += pivot;
+					xform_reflect += st->kind >= XS_REFLECT_X && st->kind <= XS_REFLECT_LINE;
+				}
+				/* Every product and vertex a short decimal: at most 4 digits after the point. */
+				TraceCell c[TRACE_MAX_COLS];
+				for (Trace *tb = key; tb; tb = tb->next)
+					for (int64_t k = 0; k < trace_rows(tb); k++) {
+						REQUIRE(trace_row(tb, k, c));
+						for (size_t col = 1; col < trace_cols(tb); col++)
+							ck_assert_msg(!short_decimals_exceeded(c[col].text), "transform seed %llu: %s",
+							            (unsigned long long)seed, c[col].text);
+					}
+				break;
+			}
 			default: { /* koch */
 				REQUIRE(t.depth >= 3 && t.depth <= 5);
 				int third = t.length;
@@ -364,6 +417,9 @@ START_TEST(other_tasks_varied)
 	              koch_depth[3], koch_depth[4], koch_depth[5]);
 	ck_assert_msg(bezier_half >= 20 && bezier_other >= 20, "bezier: %d at t = 0.5, %d other",
 	              bezier_half, bezier_other);
+	ck_assert_msg(xform_about >= 20 && xform_on_vertex >= 8 && xform_reflect >= 30,
+	              "transform: %d steps about a pivot, %d of them a vertex, %d reflections",
+	              xform_about, xform_on_vertex, xform_reflect);
 }
 END_TEST
 

@@ -12,7 +12,7 @@ task_args() {
 
 # The key of each task of a class of 60 equals cglab --trace's CSV of that task.
 for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky \
-	sutherland-hodgman scanline koch bezier; do
+	sutherland-hodgman scanline koch bezier transform; do
 	differ=""
 	for seed in $(seq 1 60); do
 		args=$(task_args "$algo" "$seed")
@@ -219,6 +219,59 @@ if marks 1 "$tmp/bz-both.csv" bezier 2 "bezier: a level wrong both ways"; then
 	has "^$tmp/bz-both.csv:5: row level = 3: wrong: points is (27, 18.75) (18.13, 21) (13, 18.13), the key has (27.875, 19.5) (18.125, 21.75) (13, 18.125) (from your level 2: (27.875, 18.75) (18.125, 21) (13, 18.125))$" "bezier: the level from the student's named"
 	has "^$tmp/bz-both.csv:6: row level = 4: wrong: " "bezier: level 4, not worked from level 3 as written, wrong"
 	has "^$tmp/bz-both.csv: 3 of 6 rows right, 3 wrong" "bezier: level 5, worked from level 4, right"
+fi
+
+# Transform, seed 2: four steps on a triangle, two tables in one file (the
+# steps' matrices, then the vertices), the columns as --task gives them.
+"$CGLAB" --exercise transform --seed 2 --task >"$tmp/t.task"
+check "transform seed 2 is the task above, its two tables' columns given" \
+	'grep -q "^Transform the polygon (6, 12), (4, 9), (13, 6) by scale-about 0.5 -1 0 2, then scale-about 0.5 3 6 4, then rotate 270, then reflect-line 11 0 11 1: " "$tmp/t.task" &&
+	 grep -q "^4 rows (14 steps): k,step,matrix,product; then 3 rows: i,x,y,x'"'"',y'"'"'$" "$tmp/t.task"'
+"$CGLAB" --exercise transform --seed 2 --key >"$tmp/t.csv"
+if marks 0 "$tmp/t.csv" transform 2 "transform: the key itself"; then
+	has "^$tmp/t.csv: 7 of 7 rows right, 0 wrong, 0 missing, 0 malformed$" "transform: every step and vertex right"
+fi
+# Typed by hand: no blank line between the tables, the matrices spaced
+# otherwise, -4.5 as -4.50, the headers in capitals, the vertices in
+# reverse order.
+cat >"$tmp/t-hand.csv" <<'EOF'
+k,step,matrix,product
+1,"scale-about 0.5 -1 about (0, 2) = T(0, 2) S(0.5, -1) T(0, -2)","[ 0.5 0 0 ; 0 -1 4 ; 0 0 1 ]",[0.5 0 0; 0 -1 4; 0 0 1]
+2,"scale-about 0.5 3 about (6, 4) = T(6, 4) S(0.5, 3) T(-6, -4)",[0.5 0 3; 0 3 -8; 0 0 1],[0.25 0 3; 0 -3 4; 0 0 1]
+3,rotate 270,[0 1 0; -1 0 0; 0 0 1],[0 -3 4; -0.25 0 -3; 0 0 1]
+4,"reflect-line through (11, 0) and (11, 1)",[-1 0 22; 0 1 0; 0 0 1],[0 3 18; -0.25 0 -3; 0 0 1]
+I,X,Y,X',Y'
+3,13,6,36,-6.25
+2,4,9,45,-4
+1,6,12,54,-4.50
+EOF
+if marks 0 "$tmp/t-hand.csv" transform 2 "transform: a hand-typed right file"; then
+	has "^$tmp/t-hand.csv: 7 of 7 rows right, 0 wrong, 0 missing, 0 malformed$" "transform: the hand-typed file all right"
+fi
+# A product's entry wrong (step 3's -0.25 as 0.25) and a vertex's y' wrong.
+sed -e '4s/,\[0 -3 4; -0.25 0 -3; 0 0 1\]$/,[0 -3 4; 0.25 0 -3; 0 0 1]/' -e 's/^2,4,9,45,-4$/2,4,9,45,4/' \
+	"$tmp/t.csv" >"$tmp/t-wrong.csv"
+if marks 1 "$tmp/t-wrong.csv" transform 2 "transform: a wrong product and a wrong vertex"; then
+	has "^$tmp/t-wrong.csv:4: row k = 3: wrong: product is \[0 -3 4; 0.25 0 -3; 0 0 1\], the key has \[0 -3 4; -0.25 0 -3; 0 0 1\]$" "transform: the wrong product named"
+	has "^$tmp/t-wrong.csv:9: row i = 2: wrong: y' is 4, the key has -4$" "transform: the wrong vertex named"
+	has "^$tmp/t-wrong.csv: 5 of 7 rows right, 2 wrong, 0 missing, 0 malformed$" "transform: the wrong rows counted"
+fi
+# The vertices' header written wrong (the rows after it still read as
+# vertices), a vertex row of four cells, a step row missing.
+sed -e '3d' -e "s/^i,x,y,x',y'\$/i,x,y,x1,y1/" -e 's/^3,13,6,36,-6.25$/3,13,6,36/' \
+	"$tmp/t.csv" >"$tmp/t-bad.csv"
+if marks 2 "$tmp/t-bad.csv" transform 2 "transform: a header written wrong, a short row, a missing step"; then
+	has "^$tmp/t-bad.csv:6: malformed: expected the header i,x,y,x',y', the key's next table's columns$" "transform: the vertices' header named"
+	has "^$tmp/t-bad.csv:9: malformed: row i = 3: expected 5 cells (i,x,y,x',y'), got 4$" "transform: the short vertex row named"
+	has "^$tmp/t-bad.csv: row k = 2 is missing$" "transform: the missing step named"
+	has "^$tmp/t-bad.csv: 5 of 7 rows right, 0 wrong, 1 missing, 2 malformed$" "transform: the summary"
+fi
+# The steps' table alone: the vertices' table named missing, and each of its rows.
+sed '/^$/,$d' "$tmp/t.csv" >"$tmp/t-steps.csv"
+if marks 2 "$tmp/t-steps.csv" transform 2 "transform: no vertices"; then
+	has "^$tmp/t-steps.csv: the table i,x,y,x',y' is missing (no header)$" "transform: the vertices' table named missing"
+	has "^$tmp/t-steps.csv: row i = 3 is missing$" "transform: a vertex named missing"
+	has "^$tmp/t-steps.csv: 4 of 7 rows right, 0 wrong, 3 missing, 0 malformed$" "transform: the vertices counted missing"
 fi
 
 # Only the header, or not even that.

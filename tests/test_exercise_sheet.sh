@@ -38,7 +38,7 @@ pages() {
 }
 
 for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky \
-	sutherland-hodgman scanline koch bezier; do
+	sutherland-hodgman scanline koch bezier transform; do
 	if ! exits 0 "$algo: the sheet of seeds 7-9" "$CGLAB" --exercise-sheet "$algo" --seeds 7-9 -o "$tmp/sheet.pdf" ||
 		! exits 0 "$algo: the key of seeds 7-9" "$CGLAB" --exercise-sheet "$algo" --seeds 7-9 --answers -o "$tmp/key.pdf"; then
 		continue
@@ -47,15 +47,27 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 	pdftotext -raw "$tmp/sheet.pdf" "$tmp/sheet.txt"
 	pdftotext -raw "$tmp/key.pdf" "$tmp/key.txt"
 	words "$tmp/sheet.txt" >"$tmp/sheet.words"
-	: >"$tmp/statements" && : >"$tmp/keys" && : >"$tmp/labels"
+	: >"$tmp/statements" && : >"$tmp/keys" && : >"$tmp/labels" && : >"$tmp/notes"
 	for seed in 7 8 9; do
 		"$CGLAB" --exercise "$algo" --seed "$seed" --task | head -1 >"$tmp/statement"
 		echo "Seed $seed" >>"$tmp/statements"
 		cat "$tmp/statement" >>"$tmp/statements"
+		# The key's notes: --trace's of the task, the lines under its title
+		# (indented two spaces) up to the first blank line.
+		args=$("$CGLAB" --exercise "$algo" --seed "$seed" --task | sed -n 's/^(cglab --trace [a-z-]* \(.*\))$/\1/p')
+		# shellcheck disable=SC2086 # the arguments are words
+		"$CGLAB" --trace "$algo" $args | sed -n '2,/^$/s/^  \(..*\)/\1/p' >"$tmp/n.txt"
+		if [ -s "$tmp/n.txt" ]; then
+			cat "$tmp/statement" "$tmp/n.txt" >>"$tmp/notes"
+		else
+			echo "(no notes for seed $seed)" >>"$tmp/notes"
+		fi
 		"$CGLAB" --exercise "$algo" --seed "$seed" --key >"$tmp/k.csv"
 		cat "$tmp/statement" "$tmp/k.csv" >>"$tmp/keys"
-		# The sheet's table: the header, then each row's first cell alone.
-		{ cat "$tmp/statement"; head -1 "$tmp/k.csv"; sed 1d "$tmp/k.csv" | sed 's/,.*//'; } >>"$tmp/labels"
+		# The sheet's tables (transform: two, a blank line between): each
+		# header, then each row's first cell alone.
+		{ cat "$tmp/statement"; awk 'BEGIN { h = 1 } $0 == "" { h = 1; next } h { print; h = 0; next }
+			{ sub(/,.*/, ""); print }' "$tmp/k.csv"; } >>"$tmp/labels"
 	done
 	words "$tmp/statements" >"$tmp/want"
 	check "$algo: each page the seed's task, in order" 'in_order "$tmp/want" "$tmp/sheet.words"'
@@ -64,13 +76,17 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 	# Blank: the words of the sheet are the statements', the tables' labels and the page's own.
 	words "$tmp/labels" | sort -u >"$tmp/allowed"
 	printf '%s\n' Exercise "$algo" seed Name Seed Steps Fill in the trace table sheet seeds 7-9 \
-		page of >>"$tmp/allowed"
+		page of Vertices before and after all steps >>"$tmp/allowed"
 	"$CGLAB" --version | head -1 | tr ' ' '\n' >>"$tmp/allowed"
 	sort -u "$tmp/allowed" -o "$tmp/allowed"
 	sort -u "$tmp/sheet.words" | comm -23 - "$tmp/allowed" | grep -v '^[0-9.]*$' >"$tmp/extra" || :
 	check "$algo: the sheet gives no answer (extra words: $(tr '\n' ' ' <"$tmp/extra"))" '[ ! -s "$tmp/extra" ]'
 	words "$tmp/keys" >"$tmp/want"
 	check "$algo: the key has every cell of --key, in order" 'in_text "$tmp/want" "$tmp/key.txt"'
+	# Each page of the key: the statement, then the notes of that seed's --trace.
+	tr -d ' \t' <"$tmp/notes" >"$tmp/want"
+	check "$algo: the key has each seed's --trace notes under its statement" \
+		'in_text "$tmp/want" "$tmp/key.txt"'
 done
 
 # Bresenham seed 2's sheet holds none of its p_k column; its key all of them.

@@ -43,7 +43,17 @@
  *     polygon (n (n - 1) / 2 of n points): 5 or 6 control points in
  *     [0, 40] x [0, 30], t = 0.5 half the time (the exam's), else 0.25,
  *     0.75, 0.4 or 0.6.  The key is --trace bezier's first table, the
- *     levels; the Bernstein table after it is a check, not a question.
+ *     levels; the Bernstein table after it is a check, not a question;
+ *   transform: 2 a step (its matrix, the product so far) and 2 a vertex
+ *     (x', y'), on two tables, the steps' then the vertices': 2 to 4
+ *     steps, each of the 14 kinds of trace_xform.h with probability 1/14,
+ *     on a triangle or quadrilateral in [1, 15] x [1, 15] (10 to 16
+ *     steps in all; the polygon is drawn first, then the number of steps,
+ *     then each step's kind and numbers).  The numbers keep every entry a short decimal:
+ *     angles 90, 180 or 270 degrees, factors 2, 3, 0.5 or -1 (scales) and
+ *     1, 2, 0.5 or -1 (shears), whole translations, pivots and mirror
+ *     lines, a pivot half the time one of the polygon's vertices (the
+ *     exam's "about the vertex A").
  * A candidate that does not fit is drawn again, so the draws of a seed
  * are still fixed.
  * The drawing order of the draws is part of the contract (the test pins a
@@ -75,6 +85,7 @@
 
 #include "cglab/geom.h"
 #include "cglab/trace.h"
+#include "cglab/trace_xform.h"
 
 typedef enum {
 	EXERCISE_BRESENHAM,
@@ -87,6 +98,7 @@ typedef enum {
 	EXERCISE_SCANLINE,
 	EXERCISE_KOCH,
 	EXERCISE_BEZIER,
+	EXERCISE_TRANSFORM,
 	EXERCISE_ALGO_COUNT,
 } ExerciseAlgo;
 
@@ -95,6 +107,7 @@ enum {
 	EXERCISE_MAX_ROWS = 20,
 	EXERCISE_MAX_POLY = 4,
 	EXERCISE_MAX_CTRL = 6,
+	EXERCISE_MAX_XFORM = 4,
 };
 
 /* Reals of the key are accepted this close (two decimals, rounded or cut). */
@@ -112,6 +125,8 @@ typedef struct {
 	int nctrl;                  /* bezier: the control points, and t in hundredths */
 	int cx[EXERCISE_MAX_CTRL], cy[EXERCISE_MAX_CTRL];
 	int t100;
+	int nxform;                 /* transform: the steps, then the polygon's vertices */
+	XformStep xform[EXERCISE_MAX_XFORM];
 } ExerciseTask;
 
 /* exercise_name is the algorithm's --trace name ("bresenham", ...). */
@@ -166,9 +181,11 @@ void exercise_marker_free(ExerciseMarker *m);
 Trace *exercise_marker_key(ExerciseMarker *m);
 
 /*
- * exercise_mark marks row k = 0, 1, ... in turn: cells are the student's
- * ncols texts, or NULL for a missing row (the walk then goes on as the
- * key does).  false only when memory ran out.
+ * exercise_mark marks row k = 0, 1, ... in turn, of the key's first table
+ * and then of each table after it (transform: the steps, then the
+ * vertices): cells are the student's texts, as many as that table's
+ * columns, or NULL for a missing row (the walk then goes on as the key
+ * does).  false only when memory ran out.
  */
 bool exercise_mark(ExerciseMarker *m, const char *const *cells, Mark *out);
 

@@ -20,6 +20,7 @@ static const char *const names[EXERCISE_ALGO_COUNT] = {
 	[EXERCISE_SCANLINE] = "scanline",
 	[EXERCISE_KOCH] = "koch",
 	[EXERCISE_BEZIER] = "bezier",
+	[EXERCISE_TRANSFORM] = "transform",
 };
 
 const char *exercise_name(ExerciseAlgo a)
@@ -195,6 +196,88 @@ static void draw_polygon(Prng *g, ExerciseTask *t, int cx, int cy, int r)
 	}
 }
 
+/* A draw among the n values of v. */
+static double pick(Prng *g, const double *v, int n)
+{
+	return v[prng_below(g, (uint64_t)n)];
+}
+
+/*
+ * A pivot or a mirror's point: with probability 1/2 one of the polygon's
+ * vertices (drawn), else a point in [0, 15] x [0, 15].
+ */
+static void draw_pivot(Prng *g, const ExerciseTask *t, double *x, double *y)
+{
+	if (prng_below(g, 2)) {
+		int i = (int)prng_below(g, (uint64_t)t->npoly);
+		*x = t->px[i];
+		*y = t->py[i];
+	} else {
+		*x = prng_range(g, 0, 15);
+		*y = prng_range(g, 0, 15);
+	}
+}
+
+/*
+ * One step of a composite: its kind, each of the 14 with probability
+ * 1/14, then its numbers in the order of its parameters (trace_xform.h):
+ * translations in [-8, 8] (not both 0), angles 90, 180, 270, factors of
+ * scales 2, 3, 0.5, -1, of shears 1, 2, 0.5, -1 with the reference line
+ * in [-3, 3]; a mirror line y = x + c (c in [-4, 4]), x = a or y = b
+ * (a, b in [0, 15]), each with probability 1/3.
+ */
+static void draw_xform_step(Prng *g, const ExerciseTask *t, XformStep *s)
+{
+	static const double angles[] = {90, 180, 270}, scales[] = {2, 3, 0.5, -1},
+	                    shears[] = {1, 2, 0.5, -1};
+	*s = (XformStep){(XformKind)prng_below(g, XS_COUNT), {0}};
+	double *p = s->p;
+	switch (s->kind) {
+	case XS_TRANSLATE:
+		do {
+			p[0] = prng_range(g, -8, 8);
+			p[1] = prng_range(g, -8, 8);
+		} while (p[0] == 0 && p[1] == 0);
+		break;
+	case XS_SCALE:
+	case XS_SCALE_ABOUT:
+		p[0] = pick(g, scales, 4);
+		p[1] = pick(g, scales, 4);
+		if (s->kind == XS_SCALE_ABOUT)
+			draw_pivot(g, t, &p[2], &p[3]);
+		break;
+	case XS_ROTATE:
+	case XS_ROTATE_CW:
+	case XS_ROTATE_ABOUT:
+		p[0] = pick(g, angles, 3);
+		if (s->kind == XS_ROTATE_ABOUT)
+			draw_pivot(g, t, &p[1], &p[2]);
+		break;
+	case XS_REFLECT_LINE: {
+		int form = prng_range(g, 0, 2);
+		if (form == 0) { /* y = x + c: through (0, c) and (1, 1 + c) */
+			p[1] = prng_range(g, -4, 4);
+			p[2] = 1;
+			p[3] = 1 + p[1];
+		} else if (form == 1) { /* x = a: through (a, 0) and (a, 1) */
+			p[0] = p[2] = prng_range(g, 0, 15);
+			p[3] = 1;
+		} else { /* y = b: through (0, b) and (1, b) */
+			p[1] = p[3] = prng_range(g, 0, 15);
+			p[2] = 1;
+		}
+		break;
+	}
+	case XS_SHEAR_X:
+	case XS_SHEAR_Y:
+		p[0] = pick(g, shears, 4);
+		p[1] = prng_range(g, -3, 3);
+		break;
+	default: /* the reflections about an axis, the origin or a diagonal: no numbers */
+		break;
+	}
+}
+
 /* Draws a candidate task of a (neither a line nor a circle) from g. */
 static void draw_candidate(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 {
@@ -229,6 +312,13 @@ static void draw_candidate(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 		}
 		break;
 	}
+	case EXERCISE_TRANSFORM:
+		/* The polygon first, so that a pivot can be one of its vertices. */
+		draw_polygon(g, t, prng_range(g, 6, 10), prng_range(g, 6, 10), 5);
+		t->nxform = prng_range(g, 2, EXERCISE_MAX_XFORM);
+		for (int i = 0; i < t->nxform; i++)
+			draw_xform_step(g, t, &t->xform[i]);
+		break;
 	default: /* EXERCISE_KOCH */
 		t->depth = prng_range(g, 3, 5);
 		t->length = prng_range(g, 1, 2);
@@ -344,6 +434,8 @@ int64_t exercise_steps(ExerciseAlgo a, const Trace *key)
 		return 4 * (rows - 1);
 	case EXERCISE_BEZIER: /* level r has rows - r points */
 		return rows * (rows - 1) / 2;
+	case EXERCISE_TRANSFORM: /* matrix and product a step; x' and y' a vertex */
+		return 2 * rows + (key->next ? 2 * trace_rows(key->next) : 0);
 	case EXERCISE_SUTHERLAND_HODGMAN: {
 		/* Each boundary: one case per input edge (column 3), and the output list. */
 		int64_t steps = 0;
@@ -373,6 +465,27 @@ static void polygon_text(const ExerciseTask *t, const char *fmt, const char *sep
 	}
 }
 
+/*
+ * Writes the composite's steps at buf as --trace transform takes them
+ * ("rotate-about 90 3 4"), sep between them and each name after prefix.
+ */
+static void xform_steps_text(const ExerciseTask *t, const char *prefix, const char *sep,
+                             char *buf, size_t len)
+{
+	size_t used = 0;
+	buf[0] = 0;
+	for (int i = 0; i < t->nxform && used < len; i++) {
+		const XformStep *s = &t->xform[i];
+		int n = snprintf(buf + used, len - used, "%s%s%s", i ? sep : "", prefix,
+		                 xform_step_name(s->kind));
+		used += n > 0 ? (size_t)n : 0;
+		for (int j = 0; j < xform_step_params(s->kind) && used < len; j++) {
+			n = snprintf(buf + used, len - used, " %g", s->p[j]);
+			used += n > 0 ? (size_t)n : 0;
+		}
+	}
+}
+
 void exercise_args(const ExerciseTask *t, char *buf, size_t len)
 {
 	char poly[128];
@@ -396,6 +509,12 @@ void exercise_args(const ExerciseTask *t, char *buf, size_t len)
 	case EXERCISE_KOCH:
 		snprintf(buf, len, "%d %d", t->depth, t->length);
 		break;
+	case EXERCISE_TRANSFORM: {
+		char steps[256];
+		xform_steps_text(t, "", " ", steps, sizeof steps);
+		snprintf(buf, len, "%s %s", steps, poly);
+		break;
+	}
 	case EXERCISE_BEZIER: {
 		size_t used = (size_t)snprintf(buf, len, "%g", t->t100 / 100.0);
 		for (int i = 0; i < t->nctrl && used < len; i++)
@@ -451,6 +570,13 @@ void exercise_statement(const ExerciseTask *t, char *buf, size_t len)
 		         t->t100 / 100.0, ctrl);
 		break;
 	}
+	case EXERCISE_TRANSFORM: {
+		char steps[256];
+		xform_steps_text(t, "", ", then ", steps, sizeof steps);
+		snprintf(buf, len, "Transform the polygon %s by %s: each step's matrix and the product "
+		         "so far, then the vertices after all the steps.", poly, steps);
+		break;
+	}
 	default: /* EXERCISE_KOCH */
 		snprintf(buf, len, "Trace the Koch curve on a segment of length %d to depth %d.",
 		         t->length, t->depth);
@@ -495,6 +621,12 @@ Trace *exercise_key(const ExerciseTask *t)
 			levels->next = NULL;
 		}
 		return levels;
+	}
+	case EXERCISE_TRANSFORM: {
+		PointF p[EXERCISE_MAX_POLY];
+		for (int i = 0; i < t->npoly; i++)
+			p[i] = (PointF){t->px[i], t->py[i]};
+		return trace_transform(t->xform, (size_t)t->nxform, p, (size_t)t->npoly);
 	}
 	default: /* EXERCISE_KOCH */
 		return trace_koch(t->depth, t->length);

@@ -56,7 +56,8 @@ typedef struct {
 struct ExerciseMarker {
 	ExerciseTask task;
 	Trace *key;
-	int64_t k; /* the next row to mark */
+	Trace *table; /* the key's table being marked: key, then the tables after it */
+	int64_t k;    /* the next row of table to mark */
 	Walk walk;
 	CircleWalk circle;
 	CasteljauWalk casteljau;
@@ -68,7 +69,7 @@ ExerciseMarker *exercise_marker_new(const ExerciseTask *t)
 	if (!m)
 		return NULL;
 	m->task = *t;
-	m->key = exercise_key(t);
+	m->key = m->table = exercise_key(t);
 	if (!m->key) {
 		free(m);
 		return NULL;
@@ -400,7 +401,12 @@ static bool row_matches(ExerciseAlgo a, const TraceCell *key, const char *const 
 
 bool exercise_mark(ExerciseMarker *m, const char *const *cells, Mark *out)
 {
-	size_t ncols = trace_cols(m->key);
+	/* A table's last row marked: the next table's first (transform: the vertices). */
+	if (m->k == trace_rows(m->table) && m->table->next) {
+		m->table = m->table->next;
+		m->k = 0;
+	}
+	size_t ncols = trace_cols(m->table);
 	memset(out, 0, sizeof *out);
 	if (m->task.algo == EXERCISE_BRESENHAM) {
 		walk_rows(&m->walk, m->k, out);
@@ -408,7 +414,7 @@ bool exercise_mark(ExerciseMarker *m, const char *const *cells, Mark *out)
 		if (m->k >= trace_rows(m->key) || !circle_rows(&m->circle, m->key, m->k, out))
 			return false;
 	} else {
-		if (!trace_row(m->key, m->k, out->expected))
+		if (!trace_row(m->table, m->k, out->expected))
 			return false;
 		if (m->task.algo == EXERCISE_DDA)
 			dda_other(&m->task, m->k, out, ncols);

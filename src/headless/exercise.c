@@ -29,17 +29,31 @@ typedef struct {
 	bool bad;                /* malformed or given twice: not marked */
 } Answer;
 
+/*
+ * One table of the key (most keys have one; transform's two, the steps'
+ * and the vertices') and the student's rows of it.
+ */
+typedef struct {
+	Trace *key;
+	int64_t rows;
+	Answer *answers;                 /* by k */
+	char (*labels)[TRACE_CELL_MAX];  /* the key's first cell of each row: its k, iter, y, ... */
+	bool numeric[TRACE_MAX_COLS];    /* the columns that need a number */
+	long header;                     /* the line of its header, 0 when not read */
+} Table;
+
 typedef struct {
 	const char *path;        /* as named in messages */
-	char (*labels)[TRACE_CELL_MAX]; /* the key's first cell of each row: its k, iter, y, ... */
 	int64_t right, ties, wrong, missing, malformed;
 } Tally;
 
-/* The row of the key whose first cell is label, or -1. */
-static int64_t row_of(const Tally *tally, int64_t rows, const char *label)
+enum { MAX_TABLES = 2 };
+
+/* The row of the table whose first cell is label, or -1. */
+static int64_t row_of(const Table *tb, const char *label)
 {
-	for (int64_t k = 0; k < rows; k++)
-		if (!strcmp(tally->labels[k], label))
+	for (int64_t k = 0; k < tb->rows; k++)
+		if (!strcmp(tb->labels[k], label))
 			return k;
 	return -1;
 }
@@ -72,13 +86,13 @@ static void write_header(FILE *f, const Trace *key)
 }
 
 /*
- * Reads one data line into answers (by its k); a malformed line is named
- * on stdout and counted.  numeric[i] tells whether the key's column i is
- * a number.  line (allocated) is kept in answers[k].text, or freed.
+ * Reads one data line of table tb into its answers (by its k); a
+ * malformed line is named on stdout and counted.  line (allocated) is
+ * kept in the answer's text, or freed.
  */
-static void read_row(char *line, long lineno, Trace *key, const bool *numeric, Answer *answers,
-                     Tally *tally)
+static void read_row(char *line, long lineno, Table *tb, Tally *tally)
 {
+	Trace *key = tb->key;
 	size_t ncols = trace_cols(key), n;
 	char *cells[TRACE_MAX_COLS], why[128];
 	const char *path = tally->path;
@@ -89,8 +103,9 @@ static void read_row(char *line, long lineno, Trace *key, const bool *numeric, A
 		return;
 	}
 	char *kt = csv_trim(cells[0]);
-	int64_t rows = trace_rows(key), k = row_of(tally, rows, kt);
+	int64_t k = row_of(tb, kt);
 	bool is_row = k >= 0;
+	Answer *answers = tb->answers;
 	if (n != ncols) {
 		/* Named once, as this row's when its k says which: not missing as well. */
 		printf("%s:%ld: malformed: ", path, lineno);
@@ -110,7 +125,7 @@ static void read_row(char *line, long lineno, Trace *key, const bool *numeric, A
 	}
 	if (!is_row) {
 		printf("%s:%ld: malformed: %s '%s' is not a row of this task (%s to %s)\n", path, lineno,
-		       trace_header(key, 0), kt, tally->labels[0], tally->labels[rows - 1]);
+		       trace_header(key, 0), kt, tb->labels[0], tb->labels[tb->rows - 1]);
 		tally->malformed++;
 		free(line);
 		return;
@@ -127,7 +142,7 @@ static void read_row(char *line, long lineno, Trace *key, const bool *numeric, A
 	answers[k].line = lineno;
 	for (size_t i = 1; i < ncols; i++) {
 		char *c = csv_trim(cells[i]);
-		if (!*c || (numeric[i] && !is_number(c))) {
+		if (!*c || (tb->numeric[i] && !is_number(c))) {
 			printf("%s:%ld: malformed: row %s = %s: %s %s%s%s\n", path, lineno,
 			       trace_header(key, 0), kt, trace_header(key, i), *c ? "'" : "is empty", c,
 			       *c ? "' is not a number" : "");
@@ -140,65 +155,121 @@ static void read_row(char *line, long lineno, Trace *key, const bool *numeric, A
 	memcpy(answers[k].cells, cells, sizeof cells);
 }
 
-/* Marks the rows in order of k: wrong and tie rows and missing ones named. */
-static bool mark_rows(ExerciseMarker *m, Answer *answers, Tally *tally)
+/*
+ * Marks the rows of each table in order of k, the tables in turn (as
+ * exercise_mark takes them): wrong and tie rows and missing ones named,
+ * and a table whose header never came.
+ */
+static bool mark_rows(ExerciseMarker *m, Table *tables, int ntables, Tally *tally)
 {
-	Trace *key = exercise_marker_key(m);
-	const char *k_name = trace_header(key, 0);
-	for (int64_t k = 0; k < trace_rows(key); k++) {
-		Answer *a = &answers[k];
-		Mark mk;
-		bool given = a->line && !a->bad;
-		if (!exercise_mark(m, given ? (const char *const *)a->cells : NULL, &mk))
-			return false;
-		if (a->bad)
-			continue; /* malformed, named already */
-		if (!a->line) {
-			printf("%s: row %s = %s is missing\n", tally->path, k_name, tally->labels[k]);
-			tally->missing++;
-		} else if (mk.verdict == MARK_RIGHT) {
-			tally->right++;
-		} else if (mk.verdict == MARK_RIGHT_TIE) {
-			printf("%s:%ld: row %s = %s: right, the tie taken the other way\n", tally->path,
-			       a->line, k_name, tally->labels[k]);
-			tally->right++;
-			tally->ties++;
-		} else {
-			printf("%s:%ld: row %s = %s: wrong: %s is %s, the key has %s%s%s", tally->path,
-			       a->line, k_name, tally->labels[k], trace_header(key, mk.col), a->cells[mk.col],
-			       mk.expected[mk.col].text, mk.tie ? " (a tie: or " : "",
-			       mk.tie ? mk.other[mk.col].text : "");
-			if (mk.tie)
-				fputs(")", stdout);
-			if (mk.carried)
-				printf(" (from your %s %s: %s)", k_name, tally->labels[k - 1],
-				       mk.other[mk.col].text);
-			if (mk.not_four_bits)
-				fputs(" (an outcode is four bits, TBRL)", stdout);
-			fputs("\n", stdout);
-			tally->wrong++;
+	for (int ti = 0; ti < ntables; ti++) {
+		Table *tb = &tables[ti];
+		Trace *key = tb->key;
+		const char *k_name = trace_header(key, 0);
+		if (!tb->header) {
+			printf("%s: the table ", tally->path);
+			write_header(stdout, key);
+			puts(" is missing (no header)");
+		}
+		for (int64_t k = 0; k < tb->rows; k++) {
+			Answer *a = &tb->answers[k];
+			Mark mk;
+			bool given = a->line && !a->bad;
+			if (!exercise_mark(m, given ? (const char *const *)a->cells : NULL, &mk))
+				return false;
+			if (a->bad)
+				continue; /* malformed, named already */
+			if (!a->line) {
+				printf("%s: row %s = %s is missing\n", tally->path, k_name, tb->labels[k]);
+				tally->missing++;
+			} else if (mk.verdict == MARK_RIGHT) {
+				tally->right++;
+			} else if (mk.verdict == MARK_RIGHT_TIE) {
+				printf("%s:%ld: row %s = %s: right, the tie taken the other way\n", tally->path,
+				       a->line, k_name, tb->labels[k]);
+				tally->right++;
+				tally->ties++;
+			} else {
+				printf("%s:%ld: row %s = %s: wrong: %s is %s, the key has %s%s%s", tally->path,
+				       a->line, k_name, tb->labels[k], trace_header(key, mk.col),
+				       a->cells[mk.col], mk.expected[mk.col].text, mk.tie ? " (a tie: or " : "",
+				       mk.tie ? mk.other[mk.col].text : "");
+				if (mk.tie)
+					fputs(")", stdout);
+				if (mk.carried)
+					printf(" (from your %s %s: %s)", k_name, tb->labels[k - 1],
+					       mk.other[mk.col].text);
+				if (mk.not_four_bits)
+					fputs(" (an outcode is four bits, TBRL)", stdout);
+				fputs("\n", stdout);
+				tally->wrong++;
+			}
 		}
 	}
 	return true;
 }
 
 /*
- * Reads the key's first cell of each row into labels, and which columns
- * need a number: those whose every row is one.  false when memory ran out.
+ * Prepares table tb for key: its rows' labels (the key's first cell of
+ * each row) and which columns need a number: those whose every row is
+ * one.  false when memory ran out.
  */
-static bool key_columns(Trace *key, char (*labels)[TRACE_CELL_MAX], bool *numeric)
+static bool table_init(Table *tb, Trace *key)
 {
 	TraceCell c[TRACE_MAX_COLS];
+	*tb = (Table){.key = key, .rows = trace_rows(key)};
+	tb->answers = calloc((size_t)tb->rows + 1, sizeof *tb->answers);
+	tb->labels = calloc((size_t)tb->rows + 1, sizeof *tb->labels);
+	if (!tb->answers || !tb->labels)
+		return false;
 	for (size_t i = 0; i < trace_cols(key); i++)
-		numeric[i] = true;
-	for (int64_t k = 0; k < trace_rows(key); k++) {
+		tb->numeric[i] = true;
+	for (int64_t k = 0; k < tb->rows; k++) {
 		if (!trace_row(key, k, c))
 			return false;
-		snprintf(labels[k], TRACE_CELL_MAX, "%s", c[0].text);
+		snprintf(tb->labels[k], TRACE_CELL_MAX, "%s", c[0].text);
 		for (size_t i = 0; i < trace_cols(key); i++)
-			numeric[i] = numeric[i] && c[i].numeric;
+			tb->numeric[i] = tb->numeric[i] && c[i].numeric;
 	}
 	return true;
+}
+
+static void table_free(Table *tb)
+{
+	for (int64_t k = 0; tb->answers && k < tb->rows; k++)
+		free(tb->answers[k].text);
+	free(tb->answers);
+	free(tb->labels);
+}
+
+/*
+ * What a line of the file is: the header of the table after cur that it
+ * names (its cells the header, or for the next table its first cell that
+ * header's first: a header written wrong, named and counted), or -1 for
+ * a row of table cur.
+ */
+static int header_of(char *text, const Table *tables, int ntables, int cur, long lineno,
+                     Tally *tally)
+{
+	char *cells[TRACE_MAX_COLS], why[128];
+	size_t n;
+	char *copy = strdup(text);
+	int found = -1;
+	if (copy && csv_split(copy, cells, TRACE_MAX_COLS, &n, why, sizeof why) && n <= TRACE_MAX_COLS) {
+		for (int ti = cur + 1; ti < ntables && found < 0; ti++)
+			if (header_matches(cells, n, tables[ti].key))
+				found = ti;
+		if (found < 0 && cur >= 0 && cur + 1 < ntables &&
+		    !strcasecmp(csv_trim(cells[0]), trace_header(tables[cur + 1].key, 0))) {
+			printf("%s:%ld: malformed: expected the header ", tally->path, lineno);
+			write_header(stdout, tables[cur + 1].key);
+			puts(", the key's next table's columns");
+			tally->malformed++;
+			found = cur + 1;
+		}
+	}
+	free(copy);
+	return found;
 }
 
 /* Marks the file at path (- for standard input); the exit status. */
@@ -211,25 +282,22 @@ static int mark_file(const ExerciseTask *task, const char *path)
 		return 2;
 	}
 	ExerciseMarker *m = exercise_marker_new(task);
-	Trace *key = m ? exercise_marker_key(m) : NULL;
-	int64_t rows = key ? trace_rows(key) : 0;
-	Answer *answers = key ? calloc((size_t)rows, sizeof *answers) : NULL;
-	Tally tally = {name, key ? calloc((size_t)rows, sizeof *tally.labels) : NULL, 0, 0, 0, 0, 0};
-	bool numeric[TRACE_MAX_COLS];
-	if (!answers || !tally.labels || !key_columns(key, tally.labels, numeric)) {
-		fprintf(stderr, "cglab: --exercise: out of memory\n");
-		free(answers);
-		free(tally.labels);
-		exercise_marker_free(m);
-		if (f != stdin)
-			fclose(f);
-		return 2;
+	Table tables[MAX_TABLES] = {{0}};
+	int ntables = 0;
+	int64_t rows = 0;
+	bool ready = m != NULL;
+	for (Trace *key = m ? exercise_marker_key(m) : NULL; ready && key && ntables < MAX_TABLES;
+	     key = key->next) {
+		ready = table_init(&tables[ntables], key);
+		rows += tables[ntables++].rows;
 	}
+	Tally tally = {name, 0, 0, 0, 0, 0};
 	char *line = NULL;
 	size_t cap = 0;
 	ssize_t got;
 	long lineno = 0;
-	bool header = false, nomem = false;
+	int cur = -1; /* the table whose rows are being read */
+	bool nomem = !ready;
 	while (!nomem && (got = getline(&line, &cap, f)) >= 0) {
 		lineno++;
 		if (got && line[got - 1] == '\n')
@@ -238,35 +306,34 @@ static int mark_file(const ExerciseTask *task, const char *path)
 		char *text = lineno == 1 && !strncmp(line, "\xef\xbb\xbf", 3) ? line + 3 : line;
 		if (!*csv_trim(text))
 			continue; /* a blank line */
-		if (!header) {
-			char *cells[TRACE_MAX_COLS], why[128];
-			size_t n;
-			if (!csv_split(text, cells, TRACE_MAX_COLS, &n, why, sizeof why) ||
-			    !header_matches(cells, n > TRACE_MAX_COLS ? 0 : n, key)) {
-				printf("%s:%ld: malformed: expected the header ", name, lineno);
-				write_header(stdout, key);
-				puts(", the key's columns");
-				tally.malformed++;
-				break;
-			}
-			header = true;
+		int h = header_of(text, tables, ntables, cur, lineno, &tally);
+		if (h >= 0) {
+			cur = h;
+			tables[cur].header = lineno;
 			continue;
+		}
+		if (cur < 0) {
+			printf("%s:%ld: malformed: expected the header ", name, lineno);
+			write_header(stdout, tables[0].key);
+			puts(", the key's columns");
+			tally.malformed++;
+			break;
 		}
 		char *copy = strdup(text);
 		if (!copy)
 			nomem = true;
 		else
-			read_row(copy, lineno, key, numeric, answers, &tally);
+			read_row(copy, lineno, &tables[cur], &tally);
 	}
 	int status = 2;
 	if (ferror(f)) {
 		fprintf(stderr, "cglab: --exercise: %s: %s\n", name, strerror(errno));
-	} else if (nomem || (header && !mark_rows(m, answers, &tally))) {
+	} else if (nomem || (cur >= 0 && !mark_rows(m, tables, ntables, &tally))) {
 		fprintf(stderr, "cglab: --exercise: out of memory\n");
 	} else {
-		if (!header && !tally.malformed) {
+		if (cur < 0 && !tally.malformed) {
 			printf("%s: malformed: empty, expected the header ", name);
-			write_header(stdout, key);
+			write_header(stdout, tables[0].key);
 			puts("");
 			tally.malformed++;
 		}
@@ -278,10 +345,8 @@ static int mark_file(const ExerciseTask *task, const char *path)
 		status = tally.missing || tally.malformed ? 2 : tally.wrong ? 1 : 0;
 	}
 	free(line);
-	for (int64_t k = 0; k < rows; k++)
-		free(answers[k].text);
-	free(answers);
-	free(tally.labels);
+	for (int ti = 0; ti < ntables; ti++)
+		table_free(&tables[ti]);
 	exercise_marker_free(m);
 	if (f != stdin)
 		fclose(f);
@@ -308,7 +373,7 @@ static int usage_error(const char *fmt, const char *what)
 
 static int print_task(const ExerciseTask *t)
 {
-	char statement[256], args[128];
+	char statement[512], args[256];
 	exercise_statement(t, statement, sizeof statement);
 	exercise_args(t, args, sizeof args);
 	Trace *key = exercise_key(t);
@@ -322,6 +387,11 @@ static int print_task(const ExerciseTask *t)
 		printf(" (%lld steps)", (long long)steps);
 	fputs(": ", stdout);
 	write_header(stdout, key);
+	/* The tables after the first (transform: the vertices), in the answers' order. */
+	for (Trace *next = key->next; next; next = next->next) {
+		printf("; then %lld rows: ", (long long)trace_rows(next));
+		write_header(stdout, next);
+	}
 	printf("\n(cglab --trace %s %s)\n", exercise_name(t->algo), args);
 	trace_free(key);
 	if (fflush(stdout) || ferror(stdout)) {

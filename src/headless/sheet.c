@@ -49,7 +49,7 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 	Trace *key = exercise_key(&t);
 	if (!key)
 		return false;
-	char heading[160], statement[256], seed_text[32], steps[64];
+	char heading[160], statement[512], seed_text[32], steps[64];
 	snprintf(heading, sizeof heading, "%s %s, seed %ld", answers ? "Answer key:" : "Exercise:",
 	         exercise_name(algo), seed);
 	exercise_statement(&t, statement, sizeof statement);
@@ -60,25 +60,29 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 		{"Seed", seed_text},
 		{"Steps", steps},
 	};
-	const char *headers[TRACE_MAX_COLS];
-	for (size_t j = 0; j < trace_cols(key); j++)
-		headers[j] = trace_header(key, j);
-	PageTraceSource src = {.t = key, .cells = cells, .blank = !answers};
-	if (src.blank && !page_trace_blank_widths(&src)) {
-		trace_free(key);
-		return false;
-	}
-	PageTable table = {
-		.title = answers ? "The trace table" : "Fill in the trace table",
-		.ncols = trace_cols(key), .headers = headers, .nrows = trace_rows(key),
-		.row = page_trace_row, .ctx = &src, .last_note = NULL,
-		.row_height = answers ? 0 : PAGE_WRITING_PT,
-	};
 	bool ok = page_break(p) && page_heading(p, 1, heading) &&
 	          page_fields(p, answers ? fields + 1 : fields, answers ? 2 : 3) &&
 	          page_paragraph(p, statement) &&
-	          (!answers || !key->notes[0] || page_preformatted(p, key->notes)) &&
-	          page_table(p, &table);
+	          (!answers || !key->notes[0] || page_preformatted(p, key->notes));
+	/* Each table of the key in turn (transform: the steps', then the vertices'). */
+	for (Trace *tb = key; ok && tb; tb = tb->next) {
+		const char *headers[TRACE_MAX_COLS];
+		for (size_t j = 0; j < trace_cols(tb); j++)
+			headers[j] = trace_header(tb, j);
+		PageTraceSource src = {.t = tb, .cells = cells, .blank = !answers};
+		char title[TRACE_TITLE_MAX + 16];
+		if (tb == key)
+			snprintf(title, sizeof title, "%s", answers ? "The trace table" : "Fill in the trace table");
+		else
+			snprintf(title, sizeof title, "%s%s", answers ? "" : "Fill in: ", tb->title);
+		PageTable table = {
+			.title = title,
+			.ncols = trace_cols(tb), .headers = headers, .nrows = trace_rows(tb),
+			.row = page_trace_row, .ctx = &src, .last_note = NULL,
+			.row_height = answers ? 0 : PAGE_WRITING_PT,
+		};
+		ok = (!src.blank || page_trace_blank_widths(&src)) && page_table(p, &table);
+	}
 	trace_free(key);
 	return ok;
 }
