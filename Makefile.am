@@ -118,7 +118,7 @@ libcgapp_a_SOURCES = \
 	src/app/script.h src/app/script.c src/app/script_file.h src/app/script_file.c \
 	src/app/stepping.h src/app/stepping.c \
 	src/app/exercise_mode.h src/app/exercise_mode.c \
-	src/app/shellkeys.h src/app/shellkeys.c \
+	src/app/shellkeys.h src/app/shellkeys.c src/app/shellkeys_doc.h src/app/shellkeys_doc.c \
 	src/app/snapshot.h src/app/snapshot.c \
 	src/app/userdirs.h src/app/userdirs.c \
 	src/app/trace_export.h src/app/trace_export.c \
@@ -152,7 +152,16 @@ cglab_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
 cglab_LDADD = libcgx11.a libcgheadless.a libcgapp.a libcgpage.a libcgpng.a libcgcore.a $(X11_LIBS) $(PNG_LIBS) $(CAIRO_LIBS) $(LIBS)
 
 ## Installed data: the man page, the desktop entry, the icon and the AppStream metadata.
+## The man page is config.status's cglab.1.sub with its KEYS IN EVERY LAB
+## written from the shell's key table by man-keys, a program for the build
+## machine; the page is in the tarball too.
 man_MANS = cglab.1
+EXTRA_DIST += cglab.1
+noinst_PROGRAMS = man-keys
+man_keys_SOURCES = tools/man-keys.c src/app/shellkeys.c src/app/shellkeys_doc.c src/ui/keys.c
+cglab.1: cglab.1.sub man-keys$(EXEEXT)
+	$(AM_V_GEN)./man-keys$(EXEEXT) cglab.1.sub >$@.tmp && mv $@.tmp $@
+DISTCLEANFILES = cglab.1
 desktopdir = $(datadir)/applications
 dist_desktop_DATA = data/cglab.desktop
 iconsdir = $(datadir)/icons/hicolor/scalable/apps

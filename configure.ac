@@ -222,5 +222,5 @@ AS_IF([${TAR-tar} --format=ustar --sort=name --owner=0 --group=0 --numeric-owner
 AC_SUBST([DIST_MTIME])
 
 dnl The man page carries the version and the date.
-AC_CONFIG_FILES([Makefile cglab.1])
+AC_CONFIG_FILES([Makefile cglab.1.sub:cglab.1.in])
 AC_OUTPUT

@@ -12,6 +12,7 @@
 #include "cglab/imm.h"
 #include "cglab/textlog.h"
 #include "app/shellkeys.h"
+#include "app/shellkeys_doc.h"
 #include "ui/keys.h"
 #include "ui/theme.h"
 #include "testutil.h"
@@ -436,14 +437,15 @@ static bool contains_folded(const char *hay, const char *needle)
 }
 
 /*
- * The man page documents every entry of the shell's key table: a .TP entry
- * whose text starts with the menu label and whose tag names its key, as
- * the menu shows it (Ctrl+S) or by its keysym's name (BackSpace).
+ * The man page, as the build writes it from the key tables (tools/man-keys.c),
+ * documents every entry of the shell's key table: a .TP entry whose text
+ * starts with the menu label and whose tag names its key, as the menu shows
+ * it (Ctrl+S) or by its keysym's name (BackSpace).
  */
 START_TEST(shell_keys_documented)
 {
-	char *man = test_read_source("cglab.1.in");
-	ck_assert_msg(man, "cglab.1.in not found (top_srcdir)");
+	char *man = test_read_built("cglab.1");
+	ck_assert_msg(man, "cglab.1 not found (top_builddir, top_srcdir)");
 	for (size_t i = 0; i < shell_keys_len; i++) {
 		const ShellKey *row = &shell_keys[i];
 		if (!row->label)
@@ -463,10 +465,10 @@ END_TEST
 
 /*
  * Whether the key the man page writes as name ("Ctrl+Shift+s", "BackSpace",
- * "T") is a row of the shell's table: its modifiers spelled out before its
- * keysym's name, matched as shell_key_find matches a key press.
+ * "T") is a row of the shell's table with action: its modifiers spelled out
+ * before its keysym's name, matched as shell_key_find matches a key press.
  */
-static bool is_shell_key(const char *name)
+static bool is_shell_key(const char *name, ActionKind action)
 {
 	static const struct {
 		const char *prefix;
@@ -481,52 +483,76 @@ static bool is_shell_key(const char *name)
 		}
 	unsigned key = key_from_name(name);
 	for (size_t i = 0; i < shell_keys_len; i++)
-		if (key && shell_keys[i].key == key && (mods & shell_keys[i].care) == shell_keys[i].mods)
+		if (key && shell_keys[i].action == action && shell_keys[i].key == key &&
+		    (mods & shell_keys[i].care) == shell_keys[i].mods)
 			return true;
 	return false;
 }
 
-/* The keys of KEYS IN EVERY LAB that are not the shell table's: the menu's button, the labs', the stepper's. */
-static bool not_in_shell_table(const char *key)
+/* Whether word is a word of tag, bounded by its ends, spaces or quotes. */
+static bool word_of(const char *tag, const char *word)
 {
-	return !strcmp(key, "right button") || !strcmp(key, "F2") || !strcmp(key, "F9") ||
-	       !strcmp(key, "Right");
+	for (const char *p = strstr(tag, word); p; p = strstr(p + 1, word))
+		if ((p == tag || strchr(" \"", p[-1])) && strchr(" \"", p[strlen(word)]))
+			return true;
+	return false;
 }
 
 /*
- * The other direction: every key a tag of the man page's KEYS IN EVERY LAB
- * names (a .TP entry's .B or .BR line: its bold words) is a row of the
- * shell's table, but for the three the table does not hold: the right
- * button (the menu), F2 .. F9 (the labs' keys, app.c) and Right (the
- * stepper, stepping.c).  So the section documents no key the shell does
- * not take, and with shell_keys_documented, every key it takes.
+ * Whether the tag of the man page's entry for doc may name key: a key of a
+ * row with doc's action, or, for keys that are no row of the shell's table
+ * (the menu's button, the labs' F2 .. F9, the stepper's keys), a word of
+ * the tag doc spells.
+ */
+static bool entry_names(const ShellKeyDoc *doc, const char *key)
+{
+	return doc->tag ? word_of(doc->tag, key) : is_shell_key(key, doc->action);
+}
+
+/*
+ * The other direction: the man page's KEYS IN EVERY LAB, as the build
+ * writes it, has one .TP entry for each of shell_key_docs, in order, its
+ * text the entry's, and every key its tag names (the .B or .BR line's bold words) is a key of a
+ * row of the shell's table with the entry's action, or a word of the tag
+ * the entry spells, as many as the action's rows with in_man.  So the
+ * section documents no key the shell does not take, none under another
+ * action, and with shell_keys_documented, every key it takes.
  */
 START_TEST(documented_keys_are_shell_keys)
 {
-	char *man = test_read_source("cglab.1.in");
-	ck_assert_msg(man, "cglab.1.in not found (top_srcdir)");
+	char *man = test_read_built("cglab.1");
+	ck_assert_msg(man, "cglab.1 not found (top_builddir, top_srcdir)");
 	char *from = strstr(man, "\n.SH KEYS IN EVERY LAB\n");
 	ck_assert_msg(from, "the man page has no KEYS IN EVERY LAB");
 	char *end = strstr(from + 1, "\n.SH ");
 	if (end)
-		*end = '\0';
-	int tags = 0;
+		end[1] = '\0'; /* the section, its last newline kept */
+	size_t tags = 0;
 	for (char *p = strstr(from, "\n.TP"); p; p = strstr(p + 1, "\n.TP")) {
 		char *tag = strchr(p + 1, '\n');
 		ck_assert_ptr_nonnull(tag);
 		char line[256];
 		snprintf(line, sizeof line, "%.*s", (int)strcspn(tag + 1, "\n"), tag + 1);
+		ck_assert_msg(tags < shell_key_docs_len, "more entries than shell_key_docs: %s", line);
+		const ShellKeyDoc *doc = &shell_key_docs[tags++];
+		const char *text = tag + 1 + strcspn(tag + 1, "\n"); /* the tag line's end */
+		ck_assert_msg(*text == '\n' && !strncmp(text + 1, doc->text, strlen(doc->text)),
+		              "the text under %s is not its entry's in shell_key_docs", line);
 		bool alternate = !strncmp(line, ".BR ", 4);
 		ck_assert_msg(alternate || !strncmp(line, ".B ", 3), "a tag not in bold: %s", line);
-		tags++;
+		size_t named = 0; /* the rows the tag should name: those with the action, in_man */
+		for (size_t i = 0; !doc->tag && i < shell_keys_len; i++)
+			named += shell_keys[i].action == doc->action && shell_keys[i].in_man;
 		if (!alternate) { /* one key, perhaps of two words */
 			const char *key = line + 3;
-			ck_assert_msg(not_in_shell_table(key) || is_shell_key(key),
-			              "the man page's %s is no key of the shell's table", key);
+			ck_assert_msg(entry_names(doc, key),
+			              "the man page's %s is no key of the shell's table for its entry", key);
+			ck_assert_msg(doc->tag || named == 1, "%s names 1 key, not %zu", line, named);
 			continue;
 		}
 		/* .BR's words alternate bold and roman: the keys, and what stands between them. */
 		char *w = line + 4;
+		size_t keys = 0;
 		for (int k = 0; *w; k++) {
 			char word[64];
 			size_t n;
@@ -540,12 +566,16 @@ START_TEST(documented_keys_are_shell_keys)
 				w += n;
 			}
 			w += strspn(w, " ");
-			if (k % 2 == 0)
-				ck_assert_msg(not_in_shell_table(word) || is_shell_key(word),
-				              "the man page's %s (%s) is no key of the shell's table", word, line);
+			if (k % 2 == 0) {
+				ck_assert_msg(entry_names(doc, word),
+				              "the man page's %s (%s) is no key of the shell's table for its entry",
+				              word, line);
+				keys++;
+			}
 		}
+		ck_assert_msg(doc->tag || keys == named, "%s names %zu keys, not %zu", line, keys, named);
 	}
-	ck_assert_int_gt(tags, 10);
+	ck_assert_uint_eq(tags, shell_key_docs_len);
 	free(man);
 }
 END_TEST

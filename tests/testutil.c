@@ -51,6 +51,15 @@ char *test_read_source(const char *name)
 	return test_read_file(path, NULL);
 }
 
+char *test_read_built(const char *name)
+{
+	const char *dir = getenv("top_builddir");
+	char path[1024];
+	snprintf(path, sizeof path, "%s/%s", dir ? dir : ".", name);
+	char *text = test_read_file(path, NULL);
+	return text ? text : test_read_source(name);
+}
+
 typedef struct {
 	Canvas *c;
 	uint32_t bits, color;

@@ -18,11 +18,14 @@ Suite *make_suite(void);
  * test_read_stream reads f from its start to its end, NUL-terminated, on the
  * heap, its length in *len unless len is NULL, and closes f; NULL if f is
  * NULL or cannot be read.  test_read_file does so for the file at path, and
- * test_read_source for a file of the source tree (name under $top_srcdir).
+ * test_read_source for a file of the source tree (name under $top_srcdir);
+ * test_read_built for a file the build makes (under $top_builddir, else,
+ * as a tarball ships it, under $top_srcdir).
  */
 char *test_read_stream(FILE *f, size_t *len);
 char *test_read_file(const char *path, size_t *len);
 char *test_read_source(const char *name);
+char *test_read_built(const char *name);
 
 /*
  * test_make_tmpdir creates a fresh directory $TMPDIR/PREFIX-XXXXXX (under

@@ -75,7 +75,7 @@ run() {
 	minimal)
 		(cd "$tree" && SOURCE_DATE_EPOCH=0 ./configure --disable-shared --without-check \
 			>configure.log 2>&1) || { echo "configure failed"; return 1; }
-		for page in cglab.1 cglab-graphics.3; do
+		for page in cglab.1.sub cglab-graphics.3; do # cglab.1.sub: cglab.1 before make writes its keys
 			head -n 1 "$tree/$page" | grep -q '"January 1970"' ||
 				{ echo "$page is not dated by SOURCE_DATE_EPOCH: $(head -n 1 "$tree/$page")"; return 1; }
 		done

@@ -4,9 +4,9 @@
 /*
  * The shell's keys and global menu entries, written once: the table drives
  * the menu's global part and its accelerator labels (app.c: build_menu),
- * which key does what (shell_key_find), and through the menu the help
- * overlay; tests/test_shell.c holds the man page's KEYS IN EVERY LAB to it
- * both ways (shell_keys_documented, documented_keys_are_shell_keys).
+ * which key does what (shell_key_find), through the menu the help overlay,
+ * and with shellkeys_doc.h the man page's KEYS IN EVERY LAB, which
+ * tools/man-keys.c writes from the two tables at build time.
  * Each lab's own keys are its Choice table (choice.h); the stepper's keys,
  * which act on a run, are stepping.c's.
  */
@@ -59,6 +59,12 @@ typedef struct {
 	ActionKind action;
 	KeysWhere where;
 	KeysOrder order;
+	/*
+	 * Whether the man page names this key in the tag of its action's entry
+	 * (shellkeys_doc.h); false for the case variants and for keys the
+	 * entry's text tells of (Ctrl+S, the home screen's q).
+	 */
+	bool in_man;
 } ShellKey;
 
 /* The rows, the labelled ones in the order of the menu's global part. */
