@@ -79,34 +79,43 @@ START_TEST(wm_delete_exits_cleanly)
 }
 END_TEST
 
-/* The run whose window wait_for_asked reads. */
-static Run *asking;
-
 /*
- * Xlib's handler while the question is awaited: an error reading the
- * window means the window has gone, so cglab quit at the first close
- * instead of asking; that is said, with how cglab ended, where Xlib's
- * default handler would only end the test with status 1.
+ * The first X error while the question is awaited (0: none).  Xlib calls its
+ * handler from inside a request, so the handler only records the error and
+ * returns: the test fails once Xlib has returned and the old handler is back,
+ * since leaving Xlib by a longjmp (ck_abort_msg under CK_FORK=no) would leave
+ * the connection in an undefined state.
  */
-static int window_vanished(Display *dpy, XErrorEvent *e)
+static int awaited_error;
+
+static int record_error(Display *dpy, XErrorEvent *e)
 {
 	(void)dpy;
-	int status = run_wait(asking, 120000);
-	ck_abort_msg("the window vanished before the question was seen (X error %d reading it): "
-	             "cglab %s %d at the first close instead of asking",
-	             e->error_code, WIFEXITED(status) ? "exited with status" : "was killed by signal",
-	             WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status));
+	if (!awaited_error)
+		awaited_error = e->error_code;
 	return 0;
 }
 
-/* wait_for_picture of the question, saying so if the window vanished instead. */
+/*
+ * wait_for_picture of the question.  An X error reading the window (which
+ * stops wait_for_picture's polls) means the window has gone, so cglab quit at
+ * the first close instead of asking: that is said, with how cglab ended,
+ * where Xlib's default handler would only end the test with status 1.
+ */
 static long wait_for_asked(Run *r, Canvas *want)
 {
-	asking = r;
-	int (*old)(Display *, XErrorEvent *) = XSetErrorHandler(window_vanished);
+	awaited_error = 0;
+	int (*old)(Display *, XErrorEvent *) = XSetErrorHandler(record_error);
 	long diff = wait_for_picture(r, want, 30000);
 	XSync(r->dpy, False);
 	XSetErrorHandler(old);
+	if (awaited_error) {
+		int status = run_wait(r, 120000);
+		ck_abort_msg("the window vanished before the question was seen (X error %d reading it): "
+		             "cglab %s %d at the first close instead of asking",
+		             awaited_error, WIFEXITED(status) ? "exited with status" : "was killed by signal",
+		             WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status));
+	}
 	return diff;
 }
 

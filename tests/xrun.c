@@ -325,23 +325,33 @@ static Channel channel_of(unsigned long m)
 	return k;
 }
 
-static void visual_masks(Run *r, Channel *red, Channel *green, Channel *blue)
+/*
+ * The channels of r's window's visual; false if the window cannot be asked
+ * (an X error: gone).  Under Xlib's default handler an X error ends the test
+ * process first, so false is seen only under a handler that returns.
+ */
+static bool window_channels(Run *r, Channel *red, Channel *green, Channel *blue)
 {
 	XWindowAttributes wa;
-	ck_assert(XGetWindowAttributes(r->dpy, r->win, &wa));
+	if (!XGetWindowAttributes(r->dpy, r->win, &wa))
+		return false;
 	ck_assert_int_eq(wa.visual->class, TrueColor);
 	*red = channel_of(wa.visual->red_mask);
 	*green = channel_of(wa.visual->green_mask);
 	*blue = channel_of(wa.visual->blue_mask);
+	return true;
 }
 
-void read_window(Run *r, Canvas *c)
+/* read_window but false, c unchanged, if the window cannot be read (window_channels). */
+static bool read_window_if_there(Run *r, Canvas *c)
 {
 	Channel red, green, blue;
-	visual_masks(r, &red, &green, &blue);
+	if (!window_channels(r, &red, &green, &blue))
+		return false;
 	XImage *img = XGetImage(r->dpy, r->win, 0, 0, (unsigned)c->width, (unsigned)c->height,
 	                        AllPlanes, ZPixmap);
-	ck_assert_ptr_nonnull(img);
+	if (!img)
+		return false;
 	r->read_ms = xd_now_ms();
 	for (int y = 0; y < c->height; y++)
 		for (int x = 0; x < c->width; x++) {
@@ -352,12 +362,18 @@ void read_window(Run *r, Canvas *c)
 			c->pixels[y * c->stride + x] = rv << 16 | gv << 8 | bv;
 		}
 	XDestroyImage(img);
+	return true;
 }
 
-void quantise(Run *r, Canvas *c)
+void read_window(Run *r, Canvas *c)
 {
-	Channel red, green, blue;
-	visual_masks(r, &red, &green, &blue);
+	ck_assert_msg(read_window_if_there(r, c), "window 0x%lx cannot be read: it is gone",
+	              (unsigned long)r->win);
+}
+
+/* quantise with the visual's channels. */
+static void quantise_to(Canvas *c, Channel red, Channel green, Channel blue)
+{
 	/* An 8-bit channel keeps its high bits on a narrower visual. */
 	for (int y = 0; y < c->height; y++)
 		for (int x = 0; x < c->width; x++) {
@@ -368,16 +384,31 @@ void quantise(Run *r, Canvas *c)
 		}
 }
 
+void quantise(Run *r, Canvas *c)
+{
+	Channel red, green, blue;
+	ck_assert_msg(window_channels(r, &red, &green, &blue),
+	              "window 0x%lx cannot be asked for its visual: it is gone",
+	              (unsigned long)r->win);
+	quantise_to(c, red, green, blue);
+}
+
 long wait_for_picture(Run *r, Canvas *want, int ms)
 {
+	Channel red, green, blue;
+	if (!window_channels(r, &red, &green, &blue))
+		return -1;
+	quantise_to(want, red, green, blue);
 	Canvas got;
 	ck_assert(canvas_new(&got, want->width, want->height));
-	quantise(r, want);
 	long diff = -1;
 	int first = -1;
 	int64_t end = xd_now_ms() + ms;
 	do {
-		read_window(r, &got);
+		if (!read_window_if_there(r, &got)) {
+			diff = -1;
+			break;
+		}
 		diff = 0;
 		first = -1;
 		for (int i = 0; i < want->width * want->height; i++)
@@ -392,7 +423,7 @@ long wait_for_picture(Run *r, Canvas *want, int ms)
 		}
 		xd_sleep_ms(20);
 	} while (xd_now_ms() < end);
-	if (diff)
+	if (diff > 0)
 		fprintf(stderr, "%ld pixels differ; first at (%d,%d): window %06x, expected %06x\n",
 		        diff, first % want->width, first / want->width, got.pixels[first],
 		        want->pixels[first]);

@@ -115,7 +115,8 @@ void inject(Run *r, const char *lab, const char *script);
 /*
  * read_window reads the window's top-left c->width x c->height pixels, each
  * channel at the visual's own precision (a 5-bit red stays 0..31), decoded
- * from the visual's red, green and blue masks.
+ * from the visual's red, green and blue masks; the test fails, saying so,
+ * if the window cannot be read (gone, under an X error handler that returns).
  */
 void read_window(Run *r, Canvas *c);
 
@@ -125,7 +126,10 @@ void quantise(Run *r, Canvas *c);
 /*
  * wait_for_picture polls until the window shows want (quantised in place)
  * or ms pass; returns the number of differing pixels and reports the first.
- * On success r->shown_ms is when the matching pixels were read.
+ * On success r->shown_ms is when the matching pixels were read.  -1 if the
+ * window cannot be read: an X error, which ends the test process under
+ * Xlib's default handler and returns here only under a handler that returns
+ * (the failure is then reported once the handler is restored, outside Xlib).
  */
 long wait_for_picture(Run *r, Canvas *want, int ms);
 
