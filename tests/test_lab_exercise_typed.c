@@ -766,6 +766,86 @@ START_TEST(scan_line_crossings_and_spans)
 }
 END_TEST
 
+/*
+ * The DDA's value typed with its pixel (v, then the number): the exact
+ * DDA from (100, 100) to (109, 97) in window pixels, (-220, 132) to
+ * (-211, 135) in the lab's, y up: dx = 9, dy = 3, so y_k = 132 + k/3 and
+ * the pixel floor(y_k + 1/2).  Step 1: y = 132.333... -> 132, straight on
+ * (1); step 2: 132.666... -> 133, the diagonal (2); step 3: 133 exactly,
+ * straight on; step 4: 133.333... -> 133, straight on.  A value is right
+ * within the step's precision, as --answers marks the column: 132.33 at
+ * step 1 (0.0033 off, under 0.01); 132.6 at step 2 is 0.067 off, wrong
+ * (the hint), then the pixel alone right after it; 133 at step 3; 133.3
+ * at step 4 (0.033 off) wrong, then 133.34 (0.0067 off) right after the
+ * hint.  (Row k of the table is step k + 1 on the panel: row 0, the
+ * start, is step 1.)
+ */
+START_TEST(dda_value_typed_within_precision)
+{
+	char script[4096] = "key d\nclick 1 100 100\nclick 1 109 97\nkey e\n";
+	Canvas c;
+	App *a = lab_run("lines", script, &c);
+	ck_assert(panel_has(&c, "1, 2 or a click in the zoom; v: type y_k first", THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "v132.33");
+	lines(script, sizeof script, "key 1\n");
+	type(script, sizeof script, "v132.6");
+	lines(script, sizeof script, "key 2\n");
+	a = lab_run("lines", script, &c);
+	ck_assert(panel_has(&c, "Not (-218, 133) with that value: try again with the hint.",
+	                    THEME_ERROR));
+	ck_assert(panel_has(&c, "Hint: plotted pixel: floor(v + 1/2)", THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	lines(script, sizeof script, "key 2\n");
+	a = lab_run("lines", script, &c);
+	ck_assert(panel_has(&c, "Right after the hint: step 3 plots (-218, 133), y_k = 132.666666666667.",
+	                    THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "v133");
+	lines(script, sizeof script, "key 1\n");
+	type(script, sizeof script, "v133.3");
+	lines(script, sizeof script, "key 1\n");
+	type(script, sizeof script, "v133.34");
+	lines(script, sizeof script, "key 1\n");
+	a = lab_run("lines", script, &c);
+	status_has(a, "exercise: 4 of 4 right, 2 after a hint");
+	yours_is(a, 0, "given");
+	yours_is(a, 1, "(-219, 132) 132.33 right");
+	yours_is(a, 2, "(-218, 133) right after a hint");
+	yours_is(a, 3, "(-217, 133) 133 right");
+	yours_is(a, 4, "(-216, 133) 133.34 right after a hint");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
+/*
+ * A y-major DDA types x_k: (100, 100) to (103, 91) in window pixels,
+ * (-220, 132) to (-217, 141), so x_k = -220 + k/3; step 1's x = -219.666...
+ * rounds to -220, straight up (1), and -219.67 is right.
+ */
+START_TEST(dda_value_y_major_is_x)
+{
+	char script[4096] = "key d\nclick 1 100 100\nclick 1 103 91\nkey e\n";
+	type(script, sizeof script, "v-219.67");
+	lines(script, sizeof script, "key 1\n");
+	Canvas c;
+	App *a = lab_run("lines", script, &c);
+	status_has(a, "exercise: 1 of 1 right, 0 after a hint");
+	yours_is(a, 1, "(-220, 133) -219.67 right");
+	ck_assert(panel_has(&c, "Right: step 2 plots (-220, 133), x_k = -219.666666666667.",
+	                    THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_exercise_typed");
@@ -790,6 +870,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, de_casteljau_rounded_every_level_right);
 	tcase_add_test(t, de_casteljau_slip_wrong_there_only);
 	tcase_add_test(t, scan_line_crossings_and_spans);
+	tcase_add_test(t, dda_value_typed_within_precision);
+	tcase_add_test(t, dda_value_y_major_is_x);
 	suite_add_tcase(s, t);
 	return s;
 }

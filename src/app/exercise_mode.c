@@ -103,12 +103,14 @@ static Point table_point(const StepQuestion *q, Point pixel)
 	               q->table[0].y - (pixel.y - q->pixel[0].y)};
 }
 
-/* "(24, 12), p_k = -4": what step j does. */
+/* "(24, 12), p_k = -4" or "(24, 12), y_k = 11.6": what step j does. */
 static void step_text(const StepQuestion *q, char *buf, size_t len)
 {
 	Point p = q->table[q->right];
 	if (q->has_value)
 		snprintf(buf, len, "(%d, %d), %s = %lld", p.x, p.y, q->value_name, (long long)q->value);
+	else if (q->has_real)
+		snprintf(buf, len, "(%d, %d), %s = %s", p.x, p.y, q->value_name, q->real_text);
 	else
 		snprintf(buf, len, "(%d, %d)", p.x, p.y);
 }
@@ -156,13 +158,16 @@ bool exmode_answer(ExerciseMode *e, int64_t j, const StepQuestion *q, Point pixe
 	exmode_ask(e, j, q);
 	a->chosen = table_point(q, pixel);
 	int64_t v = 0;
-	a->typed = typed_value(e, &v);
+	a->typed = q->has_value && typed_value(e, &v);
 	a->value = v;
+	/* The DDA's value is kept as typed ("11.6"): a pixel answer has no cells. */
+	snprintf(a->text, sizeof a->text, "%s", q->has_real ? e->typed : "");
 	bool is_right = pixel.x == q->pixel[q->right].x && pixel.y == q->pixel[q->right].y;
 	bool is_other = q->tie && pixel.x == q->pixel[1 - q->right].x &&
 	                pixel.y == q->pixel[1 - q->right].y;
-	/* Typed text that is no integer (a lone -) is a wrong value. */
-	bool value_ok = !e->typed[0] || (a->typed && q->has_value && v == q->value);
+	/* Typed text that is no number of the step (a lone -) is a wrong value. */
+	bool value_ok = !e->typed[0] || (a->typed && v == q->value) ||
+	                (q->has_real && exmode_text_matches(q->real_text, e->typed, false));
 	bool right = (is_right || is_other) && value_ok;
 	e->typed[0] = 0;
 	e->typing = false;
@@ -309,12 +314,12 @@ ExKey exmode_text_key(ExerciseMode *e, unsigned key, unsigned mods)
 	return EXKEY_USED; /* every other key is taken and ignored */
 }
 
-bool exmode_key(ExerciseMode *e, unsigned key, unsigned mods)
+bool exmode_key(ExerciseMode *e, const StepQuestion *q, unsigned key, unsigned mods)
 {
 	if (mods & (MOD_CTRL | MOD_ALT))
 		return false;
 	if (!e->typing) {
-		if (key != 'p')
+		if (!key || key != question_value_key(q))
 			return false;
 		e->typing = true;
 		e->typed[0] = 0;
@@ -329,7 +334,8 @@ bool exmode_key(ExerciseMode *e, unsigned key, unsigned mods)
 	} else if (key == KEY_BACKSPACE) {
 		if (n)
 			e->typed[n - 1] = 0;
-	} else if (((key >= '0' && key <= '9') || (key == '-' && n == 0)) &&
+	} else if (((key >= '0' && key <= '9') || (key == '-' && n == 0) ||
+	            (key == '.' && q->has_real && !strchr(e->typed, '.'))) &&
 	           n + 1 < sizeof e->typed) {
 		e->typed[n] = (char)key;
 		e->typed[n + 1] = 0;
@@ -368,11 +374,12 @@ void exmode_prompt(const ExerciseMode *e, int64_t j, const StepQuestion *q, char
 		else if (used < len && e->typed[0])
 			used += (size_t)snprintf(buf + used, len - used, "%s = %s; now 1, 2 or a click in the zoom",
 			                         q->value_name ? q->value_name : "value", e->typed);
+		else if (used < len && question_value_key(q))
+			used += (size_t)snprintf(buf + used, len - used,
+			                         "1, 2 or a click in the zoom; %c: type %s first",
+			                         (char)question_value_key(q), q->value_name);
 		else if (used < len)
-			used += (size_t)snprintf(buf + used, len - used, "1, 2 or a click in the zoom%s%s%s",
-			                         q->has_value ? "; p: type " : "",
-			                         q->has_value ? q->value_name : "",
-			                         q->has_value ? " first" : "");
+			used += (size_t)snprintf(buf + used, len - used, "1, 2 or a click in the zoom");
 		if (used < len)
 			used += (size_t)snprintf(buf + used, len - used, " | %s", score);
 	}
@@ -423,6 +430,9 @@ static bool answered_row(Trace *t, int64_t k, TraceCell *cells)
 	else if (a->mark != ANSWER_OPEN && a->typed)
 		snprintf(c->text, sizeof c->text, "(%d, %d) %lld %s", a->chosen.x, a->chosen.y,
 		         (long long)a->value, word[a->mark]);
+	else if (a->mark != ANSWER_OPEN && a->text[0]) /* the DDA's value typed */
+		snprintf(c->text, sizeof c->text, "(%d, %d) %s %s", a->chosen.x, a->chosen.y, a->text,
+		         word[a->mark]);
 	else if (a->mark != ANSWER_OPEN)
 		snprintf(c->text, sizeof c->text, "(%d, %d) %s", a->chosen.x, a->chosen.y, word[a->mark]);
 	return true;

@@ -10,9 +10,10 @@
  *
  * An answer is a pixel (a candidate's key, 1 or 2, or a click in the
  * magnifier) and, optionally typed before it, the step's decision
- * parameter (p_k, d_k) as an integer.  It is right when the pixel is the
- * one the step plots (either at a tie) and a typed value equals the
- * step's.  A wrong first answer gets one hint, the trace notes' line of
+ * parameter (p_k, d_k) as an integer, or the DDA's unrounded minor
+ * coordinate as a decimal (question.h).  It is right when the pixel is
+ * the one the step plots (either at a tie) and a typed value is the
+ * step's: an integer equal, a DDA value within the step's precision.  A wrong first answer gets one hint, the trace notes' line of
  * the step's rule, and the same step is asked again; a second wrong answer
  * is marked wrong and the step shown.  The score counts the steps asked:
  * "7 of 10 right, 2 after a hint" (the 7 include the 2).
@@ -56,15 +57,15 @@ typedef enum {
 typedef struct {
 	AnswerMark mark;
 	Point chosen;  /* the pixel answered last, in the table's coordinates */
-	bool typed;    /* a value was typed with it ... */
+	bool typed;    /* an integer value was typed with it ... */
 	int64_t value; /* ... this one */
 	int cells, cells_right;   /* typed cells: marked, right */
-	char text[EXERCISE_ANSWER_MAX]; /* the texts typed, " | " between */
+	char text[EXERCISE_ANSWER_MAX]; /* the texts typed, " | " between; a pixel's: the DDA value */
 } StepAnswer;
 
 /*
  * EXERCISE_TYPED_MAX bounds the text typed into the panel, for both of its
- * uses: a pixel question's value (p_k, after p) and a typed cell's answer,
+ * uses: a pixel question's value (p_k after p, the DDA's after v) and a typed cell's answer,
  * which may be nearly as long as a cell of the table (a Sutherland-Hodgman
  * output list, a scan line's spans): as long as the record of texts holds.
  */
@@ -87,7 +88,7 @@ typedef struct {
 	bool hinted;                  /* the question (typed: the cell) asked now has had its hint */
 	int cell;                     /* a typed question: the cell asked now, < its ncells */
 	bool step_hinted, step_wrong; /* a typed question: a cell of it had a hint, was wrong */
-	bool typing;                  /* a pixel question's value is being typed (after p) */
+	bool typing;                  /* a pixel question's value is being typed (after p or v) */
 	char typed[EXERCISE_TYPED_MAX]; /* the text typed so far, of the value or of the cell */
 	int asked, right, after_hint; /* steps marked, right (after a hint included), after a hint */
 	char said[EXERCISE_SAID_MAX]; /* the last verdict and the step shown */
@@ -125,11 +126,13 @@ bool exmode_answer(ExerciseMode *e, int64_t j, const StepQuestion *q, Point pixe
                    const char *notes);
 
 /*
- * exmode_key edits the typed value: p starts it, digits and - go in,
- * BackSpace takes one back, Return keeps it for the pixel answer, Escape
- * drops it.  true when it used the key.
+ * exmode_key edits the typed value of the pixel question q: its key
+ * (question_value_key: p, or v for the DDA's value) starts it, digits and
+ * a leading - go in (and one . for the DDA's value), BackSpace takes one
+ * back, Return keeps it for the pixel answer, Escape drops it.  true when
+ * it used the key.
  */
-bool exmode_key(ExerciseMode *e, unsigned key, unsigned mods);
+bool exmode_key(ExerciseMode *e, const StepQuestion *q, unsigned key, unsigned mods);
 
 /*
  * exmode_answer_text marks the text typed so far as the answer to the cell

@@ -25,6 +25,7 @@ static const struct {
 	{"wheel, [ ]", "zoom factor ([ ] unless the lab uses them)"},
 	{"Shift+arrows, middle drag", "pan; z twice follows again"},
 	{"exercise: 1, 2, click in zoom", "answer; p types p_k first; Escape leaves"},
+	{"exercise, the DDA", "v types the unrounded x or y first"},
 	{"exercise, a typed answer", "type it, Return marks it; Escape clears, then leaves"},
 };
 enum { HELP_LINE = 76 }; /* characters a help line may take */
@@ -188,8 +189,8 @@ static void cell_expected(Stepping *s, const Lab *lab, void *state, QuestionCell
 /*
  * The exercise.  The step asked is step j = k of the stepper (k steps
  * shown, the next one asked), while j < n and the lab poses it: q, its
- * typed cells' answers read from the tables, and the exercise told
- * (exmode_ask) so that a changed question is asked from its start.
+ * typed cells' answers and the DDA's value read from the tables, and the
+ * exercise told (exmode_ask) so that a changed question is asked from its start.
  */
 static bool asking(Stepping *s, const Lab *lab, void *state, StepQuestion *q)
 {
@@ -199,6 +200,10 @@ static bool asking(Stepping *s, const Lab *lab, void *state, StepQuestion *q)
 		return false;
 	for (int i = 0; i < q->ncells; i++)
 		cell_expected(s, lab, state, &q->cell[i]);
+	if (q->has_real) {
+		QuestionCell value = {.row = j, .col = q->real_col, .count = 1};
+		table_text(s, lab, state, &value, j, q->real_text, sizeof q->real_text);
+	}
 	exmode_ask(&s->exercise, j, q);
 	return true;
 }
@@ -314,7 +319,7 @@ bool stepping_exercise_key(Stepping *s, const Lab *lab, void *state, unsigned ke
 		return false;
 	if (key == 'p' && !q.has_value && !s->exercise.typing)
 		return true; /* no value to type; not the lab's p either while asked */
-	if (exmode_key(&s->exercise, key, mods))
+	if (exmode_key(&s->exercise, &q, key, mods))
 		return true;
 	if (key == '1' || key == '2') {
 		exercise_answer(s, lab, state, &q, q.pixel[key - '1']);

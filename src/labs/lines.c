@@ -700,8 +700,9 @@ static void pose(StepQuestion *q, const Run *r, bool xmajor, Point prev, Point r
 /*
  * Bresenham's step j decides by p_j between the walk's two candidates (a
  * tie at p_j = 0); the DDA's step j >= 1 plots the rounded minor value,
- * half way (.5 exactly, the exact DDA only) a tie.  The DDA's step 0 plots
- * the start, which the task gives.
+ * half way (.5 exactly, the exact DDA only) a tie, and that value
+ * unrounded (the table's column of the minor axis) may be typed with the
+ * pixel.  The DDA's step 0 plots the start, which the task gives.
  */
 static bool steps_question(const void *self, int64_t j, StepQuestion *q)
 {
@@ -731,6 +732,9 @@ static bool steps_question(const void *self, int64_t j, StepQuestion *q)
 		int64_t twice = 2 * dda.n, num = (2 * j * dda.db + dda.n) % twice;
 		q->tie = num == 0; /* floor(v + 1/2) of an exact v + 1/2 that is whole */
 	}
+	q->has_real = true;
+	q->real_col = dda.xmajor ? 2 : 1; /* the dda table's k, x, y, px, py */
+	q->value_name = dda.xmajor ? "y_k" : "x_k";
 	q->rule = "plotted pixel";
 	return true;
 }

@@ -41,5 +41,11 @@ bool question_same(const StepQuestion *a, const StepQuestion *b)
 		    a->table[i].x != b->table[i].x || a->table[i].y != b->table[i].y)
 			return false;
 	return a->right == b->right && a->tie == b->tie && a->has_value == b->has_value &&
-	       (!a->has_value || a->value == b->value);
+	       (!a->has_value || a->value == b->value) && a->has_real == b->has_real &&
+	       (!a->has_real || (a->real_col == b->real_col && !strcmp(a->real_text, b->real_text)));
+}
+
+unsigned question_value_key(const StepQuestion *q)
+{
+	return q->has_value ? 'p' : q->has_real ? 'v' : 0;
 }

@@ -5,7 +5,8 @@
  * One step's question in the exercise mode (app/exercise_mode.h), as a lab
  * that steps poses it (LabSteps.question in lab.h): which of two candidate
  * pixels the step plots, and, where the step decides by a parameter, its
- * value (Bresenham's p_k, the circles' p_k or d_k).
+ * value (Bresenham's p_k, the circles' p_k or d_k), or the DDA's unrounded
+ * minor coordinate, typed first after the key question_value_key names.
  *
  * The candidates come in a fixed order that does not give the answer away:
  * first the one that keeps the minor coordinate (a line's "x + 1, same y",
@@ -38,7 +39,7 @@
 
 /* QUESTION_TEXT_MAX holds a trace cell's text (TRACE_CELL_MAX, cglab/trace.h). */
 enum { QUESTION_NAME_MAX = 32, QUESTION_CELLS_MAX = 8, QUESTION_LABEL_MAX = 64,
-       QUESTION_TEXT_MAX = 512 };
+       QUESTION_TEXT_MAX = 512, QUESTION_REAL_MAX = 48 };
 
 /* The part of a cell's text that is asked. */
 typedef enum {
@@ -81,7 +82,19 @@ typedef struct StepQuestion {
 	bool tie;                            /* either candidate is right */
 	bool has_value;                      /* the step decides by a parameter ... */
 	int64_t value;                       /* ... of this value, */
-	const char *value_name;              /* called this ("p_k", "d_k") */
+	const char *value_name;              /* called this ("p_k", "d_k"; the DDA's "y_k") */
+	/*
+	 * Or the DDA's step: the minor coordinate it rounds, unrounded (has_real),
+	 * the text of column real_col of the step's row of the run's table, which
+	 * the stepper reads into real_text when it asks (the exact DDA's value
+	 * exact to 12 places, the accumulating DDA's sum as it holds it).  A value
+	 * typed is right within the step's precision, as --answers marks the
+	 * column (exercise_cell_matches: a whole number exactly, else within
+	 * EXERCISE_TOLERANCE).
+	 */
+	bool has_real;
+	int real_col;
+	char real_text[QUESTION_REAL_MAX];
 	const char *rule;                    /* the trace notes' line of the rule starts so */
 	int ncells;                          /* > 0: typed cells are asked, not a pixel */
 	QuestionCell cell[QUESTION_CELLS_MAX];
@@ -91,6 +104,13 @@ typedef struct StepQuestion {
 QuestionCell *question_cell(StepQuestion *q, int table, int64_t row, int col, int count,
                             const char *rule, const char *fmt, ...)
 	__attribute__((format(printf, 7, 8)));
+
+/*
+ * question_value_key is the key that starts typing q's value first: p for
+ * a decision parameter (has_value), v for the DDA's minor value (has_real,
+ * a key the lines lab leaves free), 0 when q has neither.
+ */
+unsigned question_value_key(const StepQuestion *q);
 
 /* question_same tells whether a and b ask the same: every field a question's answer depends on. */
 bool question_same(const StepQuestion *a, const StepQuestion *b);
