@@ -846,6 +846,50 @@ START_TEST(dda_value_y_major_is_x)
 }
 END_TEST
 
+/*
+ * A de Casteljau level's points clicked: on the control points of
+ * de_casteljau_levels (t = 0.5), level 1 is (150, 200) (300, 100)
+ * (450, 200), level 2 (225, 150) (375, 150).  A click on the canvas at
+ * (150, 200), left of the magnifier, types "(150, 200)"; the rest typed
+ * after it, the level is right.  At level 2 the magnifier (12x) follows
+ * level 1's middle point (300, 100): a click on the canvas at (225, 150)
+ * and one on the magnifier's pixel (310, 105) type "(225, 150), (310,
+ * 105)", wrong (the hint); the level typed then is right after it.
+ */
+START_TEST(de_casteljau_points_clicked)
+{
+	Rect panel = zoom_panel(LAB_W, LAB_H - THEME_STATUS_H);
+	int f = ZOOM_DEFAULT, cols = (panel.x1 - panel.x0) / f, rows = (panel.y1 - panel.y0) / f;
+	ck_assert_int_gt(panel.x0, 225); /* the canvas clicks miss the magnifier */
+	char script[8192] = "key b\nclick 1 100 300\nclick 1 200 100\nclick 1 400 100\n"
+	                    "click 1 500 300\nkey e\nclick 1 150 200\n";
+	type(script, sizeof script, ", (300, 100), (450, 200)");
+	size_t n = strlen(script);
+	snprintf(script + n, sizeof script - n, "click 1 225 150\nclick 1 %d %d\n",
+	         panel.x0 + (310 - (300 - cols / 2)) * f + f / 2,
+	         panel.y0 + (105 - (100 - rows / 2)) * f + f / 2);
+	Canvas c;
+	App *a = lab_run("curves", script, &c);
+	yours_is(a, 1, "(150, 200), (300, 100), (450, 200) right");
+	ck_assert(panel_has(&c, "> (225, 150), (310, 105)_", THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "");
+	a = lab_run("curves", script, &c);
+	ck_assert(panel_has(&c, "Not (225, 150), (310, 105): try again with the hint.", THEME_ERROR));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "225 150 375 150");
+	a = lab_run("curves", script, &c);
+	status_has(a, "exercise: 2 of 2 right, 1 after a hint");
+	yours_is(a, 2, "225 150 375 150 right after a hint");
+	canvas_free(&c);
+	app_free(a);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_exercise_typed");
@@ -872,6 +916,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, scan_line_crossings_and_spans);
 	tcase_add_test(t, dda_value_typed_within_precision);
 	tcase_add_test(t, dda_value_y_major_is_x);
+	tcase_add_test(t, de_casteljau_points_clicked);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -341,6 +341,16 @@ static bool zoom_pixel(Stepping *s, const Lab *lab, void *state, int x, int y, i
 	return zoom_pixel_at(&v, x, y, out);
 }
 
+/* The canvas pixel under (x, y): the magnifier's where it is, else the canvas's own. */
+static bool canvas_pixel(Stepping *s, const Lab *lab, void *state, int x, int y, int width,
+                         int height, Point *out)
+{
+	if (zoom_pixel(s, lab, state, x, y, width, height, out))
+		return true;
+	*out = (Point){x, y};
+	return x >= 0 && x < width && y >= 0 && y < height;
+}
+
 /* The exercise's panel along the bottom of the canvas: the question, the verdict, the hint. */
 static void draw_exercise(Stepping *s, const Lab *lab, void *state, Canvas *c)
 {
@@ -468,6 +478,19 @@ bool stepping_pointer(Stepping *s, const Lab *lab, void *state, const Event *ev,
 	    zoom_pixel(s, lab, state, ev->x, ev->y, width, height, &pixel)) {
 		snprintf(s->exercise.typed, sizeof s->exercise.typed, "%d, %d", pixel.x, pixel.y);
 		exercise_answer_text(s, lab, state, &q);
+		return true;
+	}
+	/*
+	 * A typed cell that is a list of points: the click adds the pixel under
+	 * it, in the magnifier or else on the canvas, to the text typed.
+	 */
+	if (ev->type == EV_PRESS && ev->button == 1 && !in_table && asking(s, lab, state, &q) &&
+	    q.ncells && q.cell[s->exercise.cell].points &&
+	    canvas_pixel(s, lab, state, ev->x, ev->y, width, height, &pixel)) {
+		char *typed = s->exercise.typed;
+		size_t n = strlen(typed);
+		snprintf(typed + n, sizeof s->exercise.typed - n, "%s(%d, %d)", n ? ", " : "", pixel.x,
+		         pixel.y);
 		return true;
 	}
 	/* A row's click would show its step before it is answered. */

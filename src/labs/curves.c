@@ -638,7 +638,8 @@ static void steps_overlay(const void *self, const ZoomView *v, Canvas *c, int64_
 /*
  * The questions of step j (question.h), typed: the points of the de
  * Casteljau level it computes (level 0, the control points, is given),
- * also right as worked from the student's level before (QuestionCell.level);
+ * also right as worked from the student's level before (QuestionCell.level),
+ * typed or clicked a point at a time (QuestionCell.points);
  * Koch's segments and total length at depth j (depth 0 is given).
  */
 static bool steps_question(const void *self, int64_t j, StepQuestion *q)
@@ -652,6 +653,7 @@ static bool steps_question(const void *self, int64_t j, StepQuestion *q)
 		QuestionCell *c = question_cell(q, 0, j, 1, 1, "P_i^r",
 		                                "the points of level %lld (x, y each)", (long long)j);
 		c->level = true;
+		c->points = true; /* the table's points are canvas coordinates, as clicked */
 		c->t = ((const Curves *)self)->t;
 		return true;
 	}

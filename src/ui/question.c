@@ -21,7 +21,7 @@ QuestionCell *question_cell(StepQuestion *q, int table, int64_t row, int col, in
 static bool cell_same(const QuestionCell *a, const QuestionCell *b)
 {
 	return !strcmp(a->label, b->label) && !strcmp(a->text, b->text) && a->outcode == b->outcode &&
-	       a->point == b->point &&
+	       a->point == b->point && a->points == b->points &&
 	       a->table == b->table && a->row == b->row && a->col == b->col && a->count == b->count &&
 	       a->part == b->part && a->level == b->level &&
 	       (!a->level || (a->t == b->t && !strcmp(a->before, b->before)));

@@ -64,6 +64,13 @@ typedef struct {
 	 */
 	bool point;
 	/*
+	 * A list of canvas points (a de Casteljau level): a click in the
+	 * magnifier, or on the canvas outside it, adds the pixel under it to
+	 * the text typed as "(x, y)", ", " after any text before; Return marks
+	 * the list.  A pixel is whole: a point between pixels is typed.
+	 */
+	bool points;
+	/*
 	 * A de Casteljau level after the control polygon, at t: also right as
 	 * the level worked from the level before (exercise_level_worked), the
 	 * student's answer to the step before, or where that is no such level
