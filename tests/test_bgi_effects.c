@@ -167,7 +167,9 @@ static int last_mode(int driver)
  * getpalettesize of Borland's table, getmaxmode the driver's last mode,
  * getdrivername its BGI file and getmodename the mode's name; the 256-colour IBM 8514 is not detected (*graphdriver and
  * graphresult grNotDetected), a mode past a driver's range is
- * grInvalidMode and a driver past PC3270 grInvalidDriver.  The picture is
+ * grInvalidMode and a driver past PC3270 grInvalidDriver.  After
+ * initwindow(300, 200), setgraphmode(getgraphmode()) keeps the window's
+ * size (its mode, VGAHI, is 640 x 480 elsewhere).  The picture is
  * CGAC1's bars of colours 0..3 and 6, shown in palette 1 (black, light
  * cyan, light magenta, white), 6 as 6 & 3.
  */
@@ -193,8 +195,8 @@ START_TEST(test_every_driver_and_mode)
 		ck_assert_ptr_nonnull(got);
 		got++;
 	}
-	char tail[32];
-	snprintf(tail, sizeof tail, "%d %d\n", INVALID_MODE, INVALID_DRIVER);
+	char tail[64];
+	snprintf(tail, sizeof tail, "%d %d\n%d %d\n", INVALID_MODE, INVALID_DRIVER, 300 - 1, 200 - 1);
 	ck_assert_str_eq(got, tail);
 
 	ck_assert(r.have_pic);

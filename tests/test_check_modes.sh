@@ -2,7 +2,8 @@
 # --check's record library knows Borland's drivers and modes as the library
 # does: tests/bgi/drivers.c (initgraph in every driver's every mode, then
 # its size, getmaxcolor, getpalettesize, getmaxmode, getdrivername and
-# getmodename, and the errors of a mode and a driver past the table) is
+# getmodename, the errors of a mode and a driver past the table, and the
+# size setgraphmode(getgraphmode()) keeps after initwindow) is
 # built as --check builds a student's file, against the record library's
 # embedded source (src/check/recordlib.source, the text cglab writes into
 # the sandbox) and the installed headers, and must print what the same
@@ -27,9 +28,9 @@ ok "drivers.c builds with the record library"
 CGLAB_GRAPHICS_OUTPUT=$tmp/library.png "$builddir/tests/bgi/drivers" \
 	>"$tmp/library.out" 2>"$tmp/library.err" </dev/null
 
-# One line a mode (29 in Borland's table), then the two errors' line.
+# One line a mode (29 in Borland's table), the two errors' line, initwindow's size.
 lines=$(wc -l <"$tmp/library.out")
-check "the library's drivers printed a line for each mode ($lines)" '[ "$lines" -ge 30 ]'
+check "the library's drivers printed a line for each mode ($lines)" '[ "$lines" -ge 31 ]'
 n=1
 while [ "$n" -le "$lines" ]; do
 	want=$(sed -n "${n}p" "$tmp/library.out")

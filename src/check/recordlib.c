@@ -44,6 +44,8 @@ static char fill_pattern[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
 static int xaspect = 10000, yaspect = 10000;
 /* The driver and mode initgraph chose (initwindow and the driver's canvas: VGA's VGAHI). */
 static int driver = VGA, mode = VGAHI;
+/* initwindow's size, which setgraphmode keeps for its mode (gfx_graphmode_size); 0 after initgraph. */
+static int own_w, own_h;
 static const GfxMode *mode_info;
 static struct palettetype palette; /* size 0: the mode's default, not yet set */
 
@@ -96,6 +98,8 @@ int initwindow(int w, int h, const char *title, int left, int top)
 	int err = open_canvas(w, h);
 	if (err == 0) {
 		choose_mode(VGA, VGAHI, gfx_find_mode(VGA, VGAHI));
+		own_w = w;
+		own_h = h;
 		graphdefaults();
 	}
 	return err;
@@ -121,6 +125,7 @@ void initgraph(int *graphdriver, int *graphmode, const char *pathtodriver)
 		*graphmode = m;
 	if (open_canvas(info->width, info->height) == 0) {
 		choose_mode(d, m, info);
+		own_w = own_h = 0;
 		graphdefaults();
 	}
 }
@@ -301,7 +306,7 @@ void detectgraph(int *driver, int *m)
 		*m = VGAHI;
 }
 int getgraphmode(void) { return mode; }
-/* A mode of the driver, on a cleared canvas of its size, with the defaults; else grInvalidMode. */
+/* A mode of the driver, on a cleared canvas of its size (gfx_graphmode_size's), with the defaults; else grInvalidMode. */
 void setgraphmode(int m)
 {
 	const GfxMode *info = gfx_find_mode(driver, m);
@@ -309,7 +314,9 @@ void setgraphmode(int m)
 		result = grInvalidMode;
 		return;
 	}
-	if (open_canvas(info->width, info->height) == 0) {
+	int w, h;
+	gfx_graphmode_size(driver, m, info, own_w, own_h, &w, &h);
+	if (open_canvas(w, h) == 0) {
 		choose_mode(driver, m, info);
 		graphdefaults();
 	}

@@ -102,9 +102,9 @@ void setgraphmode(int mode)
 		g->result = grInvalidMode;
 		return;
 	}
-	/* initwindow's size is its mode's (VGAHI's); every other mode has its own size. */
-	bool own = g->own_w && g->driver == VGA && mode == VGAHI;
-	if (gfx_new_screen(own ? g->own_w : m->width, own ? g->own_h : m->height) != 0)
+	int w, h;
+	gfx_graphmode_size(g->driver, mode, m, g->own_w, g->own_h, &w, &h);
+	if (gfx_new_screen(w, h) != 0)
 		return;
 	g->text_mode = false;
 	g->graphmode = mode;

@@ -96,6 +96,13 @@ int gfx_pick_mode(int *driver, int *mode, const GfxMode **m)
 	return grOk;
 }
 
+void gfx_graphmode_size(int driver, int mode, const GfxMode *m, int own_w, int own_h, int *w, int *h)
+{
+	int own = own_w > 0 && driver == VGA && mode == VGAHI;
+	*w = own ? own_w : m->width;
+	*h = own ? own_h : m->height;
+}
+
 /* The EGA's default palette registers of colour numbers 0..15, as Borland's VGA driver set them. */
 static const signed char ega_pal[MAXCOLORS + 1] = {0,  1,  2,  3,  4,  5,  20, 7,
                                                    56, 57, 58, 59, 60, 61, 62, 63};

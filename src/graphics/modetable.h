@@ -45,6 +45,15 @@ const GfxMode *gfx_find_mode(int driver, int mode);
 int gfx_pick_mode(int *driver, int *mode, const GfxMode **m);
 
 /*
+ * gfx_graphmode_size writes the size setgraphmode(mode) opens in driver,
+ * whose entry is m: the mode's own size, except that after initwindow
+ * (own_w x own_h its size; 0 x 0 after initgraph) VGA's VGAHI, which is
+ * initwindow's mode, keeps initwindow's size.  The library and --check's
+ * record library both ask it, so setgraphmode opens the same size in both.
+ */
+void gfx_graphmode_size(int driver, int mode, const GfxMode *m, int own_w, int own_h, int *w, int *h);
+
+/*
  * gfx_mode_palette writes the mode's default palette (cglab-graphics(3),
  * palette.c): size maxcolor + 1, every colour's entry the EGA's default
  * register, colour 1 white in a two-colour mode, colours 1..3 the CGA

@@ -1,4 +1,9 @@
-/* Every driver in every mode, as a lab's first program tries them: its size, colours and names; then the CGA's palette 1. */
+/*
+ * Every driver in every mode, as a lab's first program tries them: its
+ * size, colours and names; then setgraphmode(getgraphmode()) after
+ * initwindow(300, 200), which keeps the window's size; then the CGA's
+ * palette 1.
+ */
 #include <graphics.h>
 #include <conio.h>
 #include <stdio.h>
@@ -29,6 +34,11 @@ void main()
 	gm = 0;
 	initgraph(&gd, &gm, "");
 	printf("%d\n", gd);
+
+	initwindow(300, 200, "drivers", 0, 0);
+	setgraphmode(getgraphmode());
+	printf("%d %d\n", getmaxx(), getmaxy());
+	closegraph();
 
 	/* Palette 1: black, light cyan, light magenta, white; colour 6 shows as 6 & 3. */
 	gd = CGA;
