@@ -182,7 +182,11 @@ static void at_exit(void)
 	gfx_shutdown();
 }
 
-/* Closes a device whose screen could not be made (the picture so far written headless). */
+/*
+ * Closes a device whose screen could not be made.  Headless, the last
+ * frame shown is written (vclock_finish), or nothing when the out of
+ * memory was vclock_resize's: its pictures are gone with the old size.
+ */
 static int lose_device(int error)
 {
 	if (state.headless)

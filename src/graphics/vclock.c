@@ -175,6 +175,9 @@ static void show(void)
 	if (!changed)
 		return;
 	const Canvas *c = gfx_visual_page();
+	/* No picture to show into (new_pictures ran out of memory, the device is being lost): nothing is copied. */
+	if (!vc.shown.pixels || !c->pixels)
+		return;
 	if (vc.any_shown && blank(c))
 		return;
 	uint32_t map[GFX_COLORS];
@@ -278,7 +281,8 @@ static uint64_t bound_ms(void)
 
 /*
  * The last frame shown and its RGB made the canvas's size, no frame shown
- * yet (the lock held); false, with a message, when out of memory.
+ * yet (the lock held); false, with a message, when out of memory, and then
+ * neither is kept: show copies nothing and the end writes no picture.
  */
 static bool new_pictures(void)
 {
@@ -289,8 +293,11 @@ static bool new_pictures(void)
 	bool ok = canvas_new_window(&vc.shown, c->width, c->height) &&
 	          vc.shown.stride == c->stride && canvas_new(&vc.rgb, c->width, c->height);
 	vc.any_shown = false;
-	if (!ok)
+	if (!ok) {
 		fprintf(stderr, "graphics: out of memory for a %dx%d picture\n", c->width, c->height);
+		canvas_free(&vc.shown);
+		canvas_free(&vc.rgb);
+	}
 	return ok;
 }
 
@@ -403,7 +410,8 @@ void vclock_realtime(struct timespec *ts)
  * The end shows the picture once more, as closegraph presents it in the
  * window (so a picture drawn after the last wait is the last frame), and
  * writes the last frame shown: the picture, or the frame before it when
- * it is blank.
+ * it is blank.  After new_pictures ran out of memory there is no picture
+ * and nothing is written.
  */
 void vclock_finish(void)
 {
@@ -411,7 +419,7 @@ void vclock_finish(void)
 	atomic_store(&g->dirty, true);
 	show();
 	pthread_mutex_lock(&vc.lock);
-	if (g->output && *g->output) {
+	if (g->output && *g->output && vc.shown.pixels && vc.rgb.pixels) {
 		shown_to_rgb();
 		write_output(g->output);
 	}
