@@ -320,7 +320,8 @@ END_TEST
  * screen shows no frame: the numbered frames are the two circles only,
  * the bar in neither; setgraphmode gave the screen VGALO's 640x200
  * (getmaxx, getmaxy, the second frame's size), so the picture written is
- * a plain PNG of the green circle (an animated PNG has one size).
+ * a plain PNG of the green circle (an animated PNG has one size), and
+ * nothing is said of an animation: one frame of the old size was none.
  */
 START_TEST(test_text_screen_shows_no_frame)
 {
@@ -340,11 +341,44 @@ START_TEST(test_text_screen_shows_no_frame)
 	ck_assert_msg(same(&got, &want, true), "frame 2");
 	canvas_free(&got);
 	ck_assert(!frame_written(r.dir, 3));
+	ck_assert_msg(!strstr(r.err, "animation"), "standard error: %s", r.err);
 	char path[512];
 	pic_path(&r, path, sizeof path);
 	Apng a;
 	read_apng(path, &a);
 	ck_assert(!a.animated);
+	expect_still_and_finish(&r, &a, &want);
+}
+END_TEST
+
+/*
+ * With a key waiting, crtmode.c's green circle moves right once after
+ * setgraphmode(VGALO): the single 640x480 frame before is dropped and the
+ * animation starts again at 640x200, so the picture written is an
+ * animated PNG of the two green circles.
+ */
+START_TEST(test_animation_starts_again_at_the_new_size)
+{
+	Run r;
+	run("crtmode", &(RunOpts){.png = true, .keys = "m"}, &r);
+	ck_assert_str_eq(r.out, "639 199\n");
+	ck_assert_msg(!strstr(r.err, "animation"), "standard error: %s", r.err);
+	char path[512];
+	pic_path(&r, path, sizeof path);
+	Apng a;
+	read_apng(path, &a);
+	ck_assert(a.animated);
+	ck_assert_uint_eq(a.count, 2);
+	assert_whole_frames(&a);
+	Canvas want, got;
+	ck_assert(canvas_new(&want, 640, 200));
+	for (int i = 0; i < 2; i++) {
+		canvas_clear(&want, 0);
+		circle_draw(&want, 320 + 80 * i, 100, 50, ega[10]);
+		decode_frame(&a, (size_t)i, &got);
+		ck_assert_msg(same(&got, &want, true), "frame %d", i + 1);
+		canvas_free(&got);
+	}
 	expect_still_and_finish(&r, &a, &want);
 }
 END_TEST
@@ -358,6 +392,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, test_fan_of_pieslices_turns);
 	tcase_add_test(t, test_one_frame_is_a_plain_png);
 	tcase_add_test(t, test_text_screen_shows_no_frame);
+	tcase_add_test(t, test_animation_starts_again_at_the_new_size);
 	suite_add_tcase(s, t);
 	return s;
 }

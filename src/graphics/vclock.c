@@ -305,12 +305,17 @@ bool vclock_resize(void)
 {
 	pthread_mutex_lock(&vc.lock);
 	bool ok = new_pictures();
-	/* An animated PNG has one size: frames of the old one end it. */
-	if (vc.animating && vc.anim.count) {
+	/*
+	 * An animated PNG has one size: two or more frames of the old one
+	 * (an animation already) end it.  One frame alone would never have
+	 * been an animation (write_output): it is dropped and the animation
+	 * starts again at the new size.
+	 */
+	if (vc.animating && vc.anim.count >= 2) {
 		fprintf(stderr, "graphics: no animation is written: setgraphmode changed the picture's size\n");
 		vc.animating = false;
-		apngout_free(&vc.anim);
 	}
+	apngout_free(&vc.anim);
 	pthread_mutex_unlock(&vc.lock);
 	return ok;
 }

@@ -1,5 +1,11 @@
-/* Leaving graphics for the text screen a while and coming back in another mode: restorecrtmode, a delay, setgraphmode(VGALO). */
+/*
+ * Leaving graphics for the text screen a while and coming back in another
+ * mode: restorecrtmode, a delay, setgraphmode(VGALO).  With a key waiting
+ * (CGLAB_GRAPHICS_KEYS) the green circle then moves right once: a second
+ * frame of the new size.
+ */
 #include <graphics.h>
+#include <conio.h>
 #include <dos.h>
 #include <stdio.h>
 
@@ -20,5 +26,11 @@ void main()
 	setcolor(LIGHTGREEN);
 	circle(320, 100, 50);
 	delay(100);
+	if (kbhit()) {
+		getch();
+		cleardevice();
+		circle(400, 100, 50);
+		delay(100);
+	}
 	closegraph();
 }
