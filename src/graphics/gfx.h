@@ -170,14 +170,18 @@ static inline void gfx_end(void)
 void gfx_defaults(void);
 
 /*
- * gfx_new_screen is setgraphmode's screen (state.c): the canvas made
- * width x height (when it is not), shown in a window of that size (a new
- * one when the size changed or restorecrtmode closed the window) or,
- * headless, as the picture of that size (vclock_resize).  0, or -1 with
- * graphresult's error and the device closed.  The caller clears it and
- * restores the defaults.
+ * gfx_new_screen and gfx_show_screen are setgraphmode's screen (state.c),
+ * in two steps so that a new window never presents the canvas before it
+ * is cleared.  gfx_new_screen makes the canvas width x height (when it is
+ * not): headless, the picture of that size (vclock_resize); in a window,
+ * a window of the old size is closed.  The caller then clears the canvas
+ * and restores the defaults, and gfx_show_screen opens a window of the
+ * canvas's size when there is none (the size changed or restorecrtmode
+ * closed it); headless it does nothing.  Each is 0, or -1 with
+ * graphresult's error and the device closed.
  */
 int gfx_new_screen(int width, int height);
+int gfx_show_screen(void);
 
 /* gfx_mode is the current mode (VGAHI before initgraph). */
 const GfxMode *gfx_mode(void);

@@ -111,6 +111,8 @@ void setgraphmode(int mode)
 	g->mode = m;
 	gfx_defaults();
 	cleardevice();
+	/* Only now a window opens: it never presents what was drawn on the text screen. */
+	gfx_show_screen();
 }
 
 void restorecrtmode(void)

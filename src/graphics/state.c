@@ -204,10 +204,11 @@ static int lose_device(int error)
 int gfx_new_screen(int width, int height)
 {
 	bool resize = state.pages[0].width != width || state.pages[0].height != height;
-	bool new_window = !state.headless && (resize || state.window_closed);
-	if (new_window && !state.window_closed)
+	/* A window of the old size goes; gfx_show_screen opens the new one on the cleared canvas. */
+	if (!state.headless && resize && !state.window_closed) {
 		xwin_close();
-	state.window_closed = false;
+		state.window_closed = true;
+	}
 	if (resize) {
 		gfx_pages_free();
 		canvas_free(&state.mask);
@@ -218,12 +219,19 @@ int gfx_new_screen(int width, int height)
 		if (state.headless && !vclock_resize())
 			return lose_device(grNoLoadMem);
 	}
-	if (new_window) {
-		char err[256];
-		if (!xwin_open(width, height, state.title, state.left, state.top, err, sizeof err)) {
-			fprintf(stderr, "graphics: %s\n", err);
-			return lose_device(grNotDetected);
-		}
+	return 0;
+}
+
+int gfx_show_screen(void)
+{
+	if (state.headless || !state.window_closed)
+		return 0;
+	state.window_closed = false;
+	char err[256];
+	if (!xwin_open(state.pages[0].width, state.pages[0].height, state.title, state.left, state.top,
+	               err, sizeof err)) {
+		fprintf(stderr, "graphics: %s\n", err);
+		return lose_device(grNotDetected);
 	}
 	return 0;
 }
