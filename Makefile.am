@@ -153,14 +153,21 @@ cglab_LDADD = libcgx11.a libcgheadless.a libcgapp.a libcgpage.a libcgpng.a libcg
 
 ## Installed data: the man page, the desktop entry, the icon and the AppStream metadata.
 ## The man page is config.status's cglab.1.sub with its KEYS IN EVERY LAB
-## written from the shell's key table by man-keys, a program for the build
-## machine; the page is in the tarball too.
+## written from the shell's key table by man-keys; the page is in the
+## tarball too.  man-keys runs here, so it is built for the build machine
+## with $(CC_FOR_BUILD) (configure.ac), not as one of the host's programs.
 man_MANS = cglab.1
-EXTRA_DIST += cglab.1
-noinst_PROGRAMS = man-keys
-man_keys_SOURCES = tools/man-keys.c src/app/shellkeys.c src/app/shellkeys_doc.c src/ui/keys.c
-cglab.1: cglab.1.sub man-keys$(EXEEXT)
-	$(AM_V_GEN)./man-keys$(EXEEXT) cglab.1.sub >$@.tmp && mv $@.tmp $@
+EXTRA_DIST += cglab.1 tools/man-keys.c
+MAN_KEYS_C_FILES = $(top_srcdir)/tools/man-keys.c $(top_srcdir)/src/app/shellkeys.c \
+	$(top_srcdir)/src/app/shellkeys_doc.c $(top_srcdir)/src/ui/keys.c
+MAN_KEYS_H_FILES = $(top_srcdir)/src/app/shellkeys.h $(top_srcdir)/src/app/shellkeys_doc.h \
+	$(top_srcdir)/src/ui/keys.h
+man-keys: $(MAN_KEYS_C_FILES) $(MAN_KEYS_H_FILES)
+	$(AM_V_CCLD)$(CC_FOR_BUILD) -std=c99 $(WARN_CFLAGS) $(CFLAGS_FOR_BUILD) \
+		-I$(top_srcdir)/src -o $@ $(MAN_KEYS_C_FILES)
+cglab.1: cglab.1.sub man-keys
+	$(AM_V_GEN)./man-keys cglab.1.sub >$@.tmp && mv $@.tmp $@
+CLEANFILES += man-keys
 DISTCLEANFILES = cglab.1
 desktopdir = $(datadir)/applications
 dist_desktop_DATA = data/cglab.desktop

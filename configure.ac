@@ -11,6 +11,14 @@ AM_SILENT_RULES([yes])
 
 dnl A C99 compiler and the archiver for the core's convenience library.
 AC_PROG_CC
+dnl man-keys writes the man page's key table during the build, so it is
+dnl compiled for the build machine: $CC_FOR_BUILD, by default $CC where
+dnl configure could run what $CC makes, else cc (a cross build, or an i386
+dnl build on a kernel that runs no i386 programs).
+AC_ARG_VAR([CC_FOR_BUILD], [C compiler for the programs run during the build])
+AC_ARG_VAR([CFLAGS_FOR_BUILD], [flags for $CC_FOR_BUILD])
+AS_IF([test -z "$CC_FOR_BUILD"],
+      [AS_IF([test "x$cross_compiling" = xyes], [CC_FOR_BUILD=cc], [CC_FOR_BUILD=$CC])])
 AM_PROG_AR
 
 dnl graphics.h for students' programs: an installed libtool library
