@@ -248,6 +248,19 @@ EOF
 if marks 0 "$tmp/t-hand.csv" transform 2 "transform: a hand-typed right file"; then
 	has "^$tmp/t-hand.csv: 7 of 7 rows right, 0 wrong, 0 missing, 0 malformed$" "transform: the hand-typed file all right"
 fi
+# The step column is given, not asked: a step's cell empty, abbreviated
+# or anything is right when its matrix and product are; a wrong matrix
+# beside an abbreviated step still wrong.
+sed -e 's/^1,"[^"]*",/1,,/' -e 's/^2,"[^"]*",/2,scale-about,/' -e 's/^3,rotate 270,/3,  ,/' \
+	"$tmp/t.csv" >"$tmp/t-nosteps.csv"
+if marks 0 "$tmp/t-nosteps.csv" transform 2 "transform: the step cells empty or abbreviated"; then
+	has "^$tmp/t-nosteps.csv: 7 of 7 rows right, 0 wrong, 0 missing, 0 malformed$" "transform: the step column not marked"
+fi
+sed -e 's/^4,"[^"]*",\[-1 0 22;/4,reflect,[1 0 22;/' "$tmp/t.csv" >"$tmp/t-nostep-wrong.csv"
+if marks 1 "$tmp/t-nostep-wrong.csv" transform 2 "transform: an abbreviated step with a wrong matrix"; then
+	has "^$tmp/t-nostep-wrong.csv:5: row k = 4: wrong: matrix is \[1 0 22; 0 1 0; 0 0 1\], the key has \[-1 0 22; 0 1 0; 0 0 1\]$" "transform: the wrong matrix named, not the step"
+	has "^$tmp/t-nostep-wrong.csv: 6 of 7 rows right, 1 wrong, 0 missing, 0 malformed$" "transform: the wrong matrix counted"
+fi
 # A product's entry wrong (step 3's -0.25 as 0.25) and a vertex's y' wrong.
 sed -e '4s/,\[0 -3 4; -0.25 0 -3; 0 0 1\]$/,[0 -3 4; 0.25 0 -3; 0 0 1]/' -e 's/^2,4,9,45,-4$/2,4,9,45,4/' \
 	"$tmp/t.csv" >"$tmp/t-wrong.csv"

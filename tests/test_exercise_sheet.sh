@@ -65,9 +65,15 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 		"$CGLAB" --exercise "$algo" --seed "$seed" --key >"$tmp/k.csv"
 		cat "$tmp/statement" "$tmp/k.csv" >>"$tmp/keys"
 		# The sheet's tables (transform: two, a blank line between): each
-		# header, then each row's first cell alone.
-		{ cat "$tmp/statement"; awk 'BEGIN { h = 1 } $0 == "" { h = 1; next } h { print; h = 0; next }
-			{ sub(/,.*/, ""); print }' "$tmp/k.csv"; } >>"$tmp/labels"
+		# header, then each row's first cell alone (transform: its first
+		# table's step too, given, not asked; quoted when it has a comma).
+		steps=0
+		[ "$algo" = transform ] && steps=1
+		{ cat "$tmp/statement"; awk -v steps=$steps 'BEGIN { h = 1; t = 0 } $0 == "" { h = 1; t++; next }
+			h { print; h = 0; next }
+			{ k = $0; sub(/,.*/, "", k); step = substr($0, length(k) + 2)
+			  if (step ~ /^"/) { step = substr(step, 2); sub(/".*/, "", step) } else sub(/,.*/, "", step)
+			  print (steps && t == 0) ? k " " step : k }' "$tmp/k.csv"; } >>"$tmp/labels"
 	done
 	words "$tmp/statements" >"$tmp/want"
 	check "$algo: each page the seed's task, in order" 'in_order "$tmp/want" "$tmp/sheet.words"'
@@ -96,6 +102,16 @@ pdftotext -raw "$tmp/b.pdf" "$tmp/b.txt"
 pdftotext -raw "$tmp/bk.pdf" "$tmp/bk.txt"
 check "bresenham seed 2: no p_k < 0 on the sheet" '! grep -q -- "-8" "$tmp/b.txt"'
 check "bresenham seed 2: the key's p_k on its page" 'grep -q "^1 0 21 21$" "$tmp/bk.txt" && grep -q "^2 -8 22 21$" "$tmp/bk.txt"'
+
+# Transform seed 2's sheet gives each step's text (the statement's step
+# spelled out), but none of its matrices.
+"$CGLAB" --exercise-sheet transform --seeds 2 -o "$tmp/t.pdf"
+pdftotext -raw "$tmp/t.pdf" "$tmp/t.txt"
+printf '%s\n' "1 scale-about 0.5 -1 about (0, 2) = T(0, 2) S(0.5, -1) T(0, -2)" \
+	"2 scale-about 0.5 3 about (6, 4) = T(6, 4) S(0.5, 3) T(-6, -4)" "3 rotate 270" \
+	"4 reflect-line through (11, 0) and (11, 1)" | tr -d ' ' >"$tmp/want"
+check "transform seed 2: the sheet shows each step's text" 'in_text "$tmp/want" "$tmp/t.txt"'
+check "transform seed 2: no product on the sheet" '! grep -q -- "-0.25" "$tmp/t.txt"'
 
 # Bad uses: one line on stderr, status 2, no file.
 usage() {

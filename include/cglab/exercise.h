@@ -153,6 +153,16 @@ Trace *exercise_key(const ExerciseTask *t);
  */
 int64_t exercise_steps(ExerciseAlgo a, const Trace *key);
 
+/*
+ * exercise_col_given tells whether column col, after the first (a row's
+ * k), of table number table of a task's key (0 the key itself, 1 the
+ * table after it) is given by the statement and not asked: transform's
+ * step column (the step's kind and numbers, spelled out as matrices).  A
+ * given column is printed on the blank sheet, and not marked: its cell
+ * may be empty, abbreviated or anything.
+ */
+bool exercise_col_given(ExerciseAlgo a, int table, size_t col);
+
 /* The marking of one answer table, row by row. */
 typedef enum {
 	MARK_RIGHT,

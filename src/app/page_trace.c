@@ -27,7 +27,7 @@ bool page_trace_row(void *ctx, int64_t k, PageCell *cells)
 		return false;
 	for (size_t j = 0; j < trace_cols(s->t); j++) {
 		snprintf(cells[j].text, sizeof cells[j].text, "%s", s->cells[j].text);
-		if (s->blank && j) {
+		if (s->blank && j && !s->given[j]) {
 			size_t n = s->width[j] < sizeof cells[j].text ? s->width[j] : sizeof cells[j].text - 1;
 			memset(cells[j].text, ' ', n);
 			cells[j].text[n] = 0;

@@ -16,7 +16,8 @@
 typedef struct {
 	Trace *t;
 	TraceCell *cells; /* room for TRACE_MAX_COLS cells, the caller's */
-	bool blank;       /* only each row's first cell (its k), the others blank */
+	bool blank;       /* only each row's first cell (its k), the others blank ... */
+	bool given[TRACE_MAX_COLS]; /* ... but these columns (given, not asked), the caller's */
 	/* A blank column's width in spaces, the same in every row so that a blank
 	 * cell tells nothing of its own answer: page_trace_blank_widths sets it. */
 	size_t width[TRACE_MAX_COLS];

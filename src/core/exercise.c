@@ -449,6 +449,11 @@ int64_t exercise_steps(ExerciseAlgo a, const Trace *key)
 	}
 }
 
+bool exercise_col_given(ExerciseAlgo a, int table, size_t col)
+{
+	return a == EXERCISE_TRANSFORM && table == 0 && col == 1;
+}
+
 /* Writes the polygon's vertices at buf, each as fmt makes it, after the first sep. */
 static void polygon_text(const ExerciseTask *t, const char *fmt, const char *sep, char *buf,
                          size_t len)

@@ -387,11 +387,12 @@ static bool cell_right(ExerciseAlgo a, size_t col, const TraceCell *key, const c
 	return exercise_cell_matches(key, answer);
 }
 
-static bool row_matches(ExerciseAlgo a, const TraceCell *key, const char *const *cells,
+/* Whether the student's row is the key's: every cell but the given ones (exercise_col_given). */
+static bool row_matches(ExerciseAlgo a, int table, const TraceCell *key, const char *const *cells,
                         size_t ncols, size_t *first_wrong)
 {
 	for (size_t i = 0; i < ncols; i++)
-		if (!cell_right(a, i, &key[i], cells[i])) {
+		if ((!i || !exercise_col_given(a, table, i)) && !cell_right(a, i, &key[i], cells[i])) {
 			if (first_wrong)
 				*first_wrong = i;
 			return false;
@@ -426,9 +427,10 @@ bool exercise_mark(ExerciseMarker *m, const char *const *cells, Mark *out)
 		m->k++;
 		return true;
 	}
-	if (cells && row_matches(a, out->expected, cells, ncols, &out->col))
+	int table = m->table != m->key;
+	if (cells && row_matches(a, table, out->expected, cells, ncols, &out->col))
 		out->verdict = MARK_RIGHT;
-	else if (cells && out->tie && row_matches(a, out->other, cells, ncols, NULL))
+	else if (cells && out->tie && row_matches(a, table, out->other, cells, ncols, NULL))
 		out->verdict = MARK_RIGHT_TIE;
 	char bits[5];
 	out->not_four_bits = out->verdict == MARK_WRONG && cells && is_outcode(a, out->col) &&

@@ -39,6 +39,7 @@ typedef struct {
 	Answer *answers;                 /* by k */
 	char (*labels)[TRACE_CELL_MAX];  /* the key's first cell of each row: its k, iter, y, ... */
 	bool numeric[TRACE_MAX_COLS];    /* the columns that need a number */
+	bool given[TRACE_MAX_COLS];      /* the columns not asked (exercise_col_given): anything */
 	long header;                     /* the line of its header, 0 when not read */
 } Table;
 
@@ -142,7 +143,7 @@ static void read_row(char *line, long lineno, Table *tb, Tally *tally)
 	answers[k].line = lineno;
 	for (size_t i = 1; i < ncols; i++) {
 		char *c = csv_trim(cells[i]);
-		if (!*c || (tb->numeric[i] && !is_number(c))) {
+		if (!tb->given[i] && (!*c || (tb->numeric[i] && !is_number(c)))) {
 			printf("%s:%ld: malformed: row %s = %s: %s %s%s%s\n", path, lineno,
 			       trace_header(key, 0), kt, trace_header(key, i), *c ? "'" : "is empty", c,
 			       *c ? "' is not a number" : "");
@@ -210,11 +211,12 @@ static bool mark_rows(ExerciseMarker *m, Table *tables, int ntables, Tally *tall
 }
 
 /*
- * Prepares table tb for key: its rows' labels (the key's first cell of
- * each row) and which columns need a number: those whose every row is
- * one.  false when memory ran out.
+ * Prepares table tb for key, table number index of a task of algorithm a:
+ * its rows' labels (the key's first cell of each row), which columns need
+ * a number (those whose every row is one) and which are given.  false
+ * when memory ran out.
  */
-static bool table_init(Table *tb, Trace *key)
+static bool table_init(Table *tb, Trace *key, ExerciseAlgo a, int index)
 {
 	TraceCell c[TRACE_MAX_COLS];
 	*tb = (Table){.key = key, .rows = trace_rows(key)};
@@ -222,8 +224,10 @@ static bool table_init(Table *tb, Trace *key)
 	tb->labels = calloc((size_t)tb->rows + 1, sizeof *tb->labels);
 	if (!tb->answers || !tb->labels)
 		return false;
-	for (size_t i = 0; i < trace_cols(key); i++)
+	for (size_t i = 0; i < trace_cols(key); i++) {
 		tb->numeric[i] = true;
+		tb->given[i] = i && exercise_col_given(a, index, i);
+	}
 	for (int64_t k = 0; k < tb->rows; k++) {
 		if (!trace_row(key, k, c))
 			return false;
@@ -288,7 +292,7 @@ static int mark_file(const ExerciseTask *task, const char *path)
 	bool ready = m != NULL;
 	for (Trace *key = m ? exercise_marker_key(m) : NULL; ready && key && ntables < MAX_TABLES;
 	     key = key->next) {
-		ready = table_init(&tables[ntables], key);
+		ready = table_init(&tables[ntables], key, task->algo, ntables);
 		rows += tables[ntables++].rows;
 	}
 	Tally tally = {name, 0, 0, 0, 0, 0};

@@ -65,11 +65,14 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 	          page_paragraph(p, statement) &&
 	          (!answers || !key->notes[0] || page_preformatted(p, key->notes));
 	/* Each table of the key in turn (transform: the steps', then the vertices'). */
-	for (Trace *tb = key; ok && tb; tb = tb->next) {
+	int index = 0;
+	for (Trace *tb = key; ok && tb; tb = tb->next, index++) {
 		const char *headers[TRACE_MAX_COLS];
-		for (size_t j = 0; j < trace_cols(tb); j++)
-			headers[j] = trace_header(tb, j);
 		PageTraceSource src = {.t = tb, .cells = cells, .blank = !answers};
+		for (size_t j = 0; j < trace_cols(tb); j++) {
+			headers[j] = trace_header(tb, j);
+			src.given[j] = exercise_col_given(algo, index, j);
+		}
 		char title[TRACE_TITLE_MAX + 16];
 		if (tb == key)
 			snprintf(title, sizeof title, "%s", answers ? "The trace table" : "Fill in the trace table");
