@@ -242,6 +242,8 @@ START_TEST(circle_session_e_or_se)
 	a = lab_run("circles", more, &c);
 	status_has(a, "exercise: 6 of 7 right, 0 after a hint");
 	ck_assert(panel_line(&c, 3, 0, "Exercise done: 6 of 7 right, 0 after a hint.", THEME_ACCENT));
+	/* The key that leaves it in every lab: the shell's Alt+e, not e (a lab's own key). */
+	ck_assert(panel_line(&c, 3, 1, "Alt+e or Escape: leave the exercise", THEME_TEXT));
 	canvas_free(&c);
 	app_free(a);
 }

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "app/exercise_mode.h"
+#include "app/shellkeys.h"
 #include "cglab/exercise.h"
 #include "ui/keys.h"
 
@@ -348,6 +349,21 @@ void exmode_score(const ExerciseMode *e, char *buf, size_t len)
 	snprintf(buf, len, "%d of %d right, %d after a hint", e->right, e->asked, e->after_hint);
 }
 
+/*
+ * The exercise's key in every lab, as the shell's table binds it: its menu
+ * row's (Alt+e), not the plain e, which some labs take (Transformations:
+ * rotate clockwise).
+ */
+static void exercise_key_label(char *buf, size_t len)
+{
+	snprintf(buf, len, "Alt+e");
+	for (size_t i = 0; i < shell_keys_len; i++)
+		if (shell_keys[i].action == ACT_EXERCISE && shell_keys[i].label) {
+			key_label(shell_keys[i].key, shell_keys[i].mods, buf, len);
+			return;
+		}
+}
+
 void exmode_prompt(const ExerciseMode *e, int64_t j, const StepQuestion *q, char *buf,
                    size_t len)
 {
@@ -355,8 +371,10 @@ void exmode_prompt(const ExerciseMode *e, int64_t j, const StepQuestion *q, char
 	exmode_score(e, score, sizeof score);
 	size_t used;
 	if (!q) {
-		used = (size_t)snprintf(buf, len, "Exercise done: %s.\ne or Escape: leave the exercise",
-		                        score);
+		char key[32];
+		exercise_key_label(key, sizeof key);
+		used = (size_t)snprintf(buf, len, "Exercise done: %s.\n%s or Escape: leave the exercise",
+		                        score, key);
 	} else if (q->ncells > 0) {
 		used = (size_t)snprintf(buf, len, "Exercise, step %lld of %lld: %s?\n> %s_   (Return: mark it)"
 		                        " | %s", (long long)j + 1, (long long)e->n,
