@@ -152,6 +152,16 @@ START_TEST(order_chooses_the_drawn_pixels)
 		canvas_free(&c);
 		app_free(a);
 	}
+	/* Not animated, the span fill runs, which has no order: the caption names none. */
+	char script[1024];
+	snprintf(script, sizeof script, "%skey f\nkey N\nclick 1 200 200\nmotion 0 470", square);
+	Canvas c;
+	App *a = lab_run("fill", script, &c);
+	ck_assert_uint_eq(at(&c, 299, 202), RED);
+	ck_assert(text_shown(&c, THEME_CAPTION_X + 18, THEME_CAPTION_Y, "flood fill, 4-connected, red",
+	                     THEME_ACCENT));
+	canvas_free(&c);
+	app_free(a);
 }
 END_TEST
 

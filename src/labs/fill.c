@@ -804,9 +804,12 @@ static void draw_from(Fill *s, Canvas *c, const Canvas *picture, bool outlines)
 	}
 	char title[160];
 	char conn[48] = "";
-	if (s->tool != TOOL_SCANLINE) /* connectivity and order are the seed fills' */
+	/* Connectivity is the seed fills'; the order only the animated (teaching)
+	 * fill's, the span fill and the Draw tool having none. */
+	bool order_runs = s->animate && (s->tool == TOOL_FLOOD || s->tool == TOOL_BOUNDARY);
+	if (s->tool != TOOL_SCANLINE)
 		snprintf(conn, sizeof conn, ", %d-connected%s", s->conn,
-		         s->order == FILL_ORDER_BOUNDARY ? ", boundaryFill order" : "");
+		         order_runs && s->order == FILL_ORDER_BOUNDARY ? ", boundaryFill order" : "");
 	char speed[16] = "", animated[48] = "";
 	if (s->speed != 1)
 		snprintf(speed, sizeof speed, " x%g", s->speed);
