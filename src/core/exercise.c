@@ -314,7 +314,11 @@ static void draw_candidate(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 	}
 	case EXERCISE_TRANSFORM:
 		/* The polygon first, so that a pivot can be one of its vertices. */
-		draw_polygon(g, t, prng_range(g, 6, 10), prng_range(g, 6, 10), 5);
+	{
+		/* Drawn one at a time: the order of a call's arguments is unspecified. */
+		int cy = prng_range(g, 6, 10), cx = prng_range(g, 6, 10);
+		draw_polygon(g, t, cx, cy, 5);
+	}
 		t->nxform = prng_range(g, 2, EXERCISE_MAX_XFORM);
 		for (int i = 0; i < t->nxform; i++)
 			draw_xform_step(g, t, &t->xform[i]);
