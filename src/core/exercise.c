@@ -312,17 +312,19 @@ static void draw_candidate(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 		}
 		break;
 	}
-	case EXERCISE_TRANSFORM:
-		/* The polygon first, so that a pivot can be one of its vertices. */
-	{
-		/* Drawn one at a time: the order of a call's arguments is unspecified. */
+	case EXERCISE_TRANSFORM: {
+		/*
+		 * The polygon first, so that a pivot can be one of its vertices.
+		 * Its centre is drawn one number at a time (y first): the order of
+		 * a call's arguments is unspecified.
+		 */
 		int cy = prng_range(g, 6, 10), cx = prng_range(g, 6, 10);
 		draw_polygon(g, t, cx, cy, 5);
-	}
 		t->nxform = prng_range(g, 2, EXERCISE_MAX_XFORM);
 		for (int i = 0; i < t->nxform; i++)
 			draw_xform_step(g, t, &t->xform[i]);
 		break;
+	}
 	default: /* EXERCISE_KOCH */
 		t->depth = prng_range(g, 3, 5);
 		t->length = prng_range(g, 1, 2);
