@@ -128,6 +128,7 @@ SH_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/private_tmp.sh $(SHELL)
 TEST_LIBS = tests/libtestmain.a libcgapp.a libcgpage.a libcgpng.a libcgcore.a $(CHECK_LIBS) $(PNG_LIBS) $(CAIRO_LIBS) $(LIBS)
 LDADD = $(TEST_LIBS)
 tests_libtestmain_a_SOURCES = tests/check_main.c tests/testutil.h tests/testutil.c tests/labutil.h \
+	tests/exerciseutil.h \
 	tests/xvfb.c tests/xvfb.h
 
 ## The X suites also need Xlib, and the window suites XTest.

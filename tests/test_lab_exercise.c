@@ -10,49 +10,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ui/theme.h"
 #include "ui/zoom.h"
-#include "labutil.h"
+#include "exerciseutil.h"
 
 /* The line (100, 100) -> (130, 120) in window pixels, Bresenham, then e. */
 static const char *const bresenham_line = "key b\nclick 1 100 100\nclick 1 130 120\nkey e\n";
-
-static void status_has(App *a, const char *want)
-{
-	char st[512];
-	app_status(a, st, sizeof st);
-	ck_assert_msg(strstr(st, want) != NULL, "status '%s' lacks '%s'", st, want);
-}
-
-/* The text of row k's last column ("yours") of the table the app shows. */
-static void yours(App *a, int64_t k, char *buf, size_t len)
-{
-	Trace *t = app_trace(a);
-	ck_assert_ptr_nonnull(t);
-	size_t n = trace_cols(t);
-	ck_assert_str_eq(trace_header(t, n - 1), "yours");
-	TraceCell cells[TRACE_MAX_COLS];
-	ck_assert(trace_row(t, k, cells));
-	snprintf(buf, len, "%s", cells[n - 1].text);
-}
-
-static void yours_is(App *a, int64_t k, const char *want)
-{
-	char got[TRACE_CELL_MAX];
-	yours(a, k, got, sizeof got);
-	ck_assert_msg(!strcmp(got, want), "row %lld: '%s', expected '%s'", (long long)k, got, want);
-}
-
-/*
- * The exercise panel's line i of lines, drawn at the bottom of the lab's
- * canvas (8 from its edges, 4 inside, a line every FONT_CELL_H + 2).
- */
-static bool panel_line(const Canvas *c, int lines, int i, const char *text, uint32_t color)
-{
-	int lab_h = c->height - THEME_STATUS_H, line_h = FONT_CELL_H + 2;
-	int y0 = lab_h - 8 - lines * line_h - 8;
-	return text_shown(c, 12, y0 + 4 + i * line_h, text, color);
-}
 
 /*
  * dx = 30, dy = 20 (y up: the line falls, so the minor step is y - 1 in
@@ -71,36 +33,34 @@ START_TEST(bresenham_session_marks_and_scores)
 	         "%skey 2\nkey 2\nkey 2\nkey p\nkey 3\nkey 0\nkey Return\nkey 2\n"
 	         "key p\nkey 1\nkey 1\nkey Return\nkey 2\n",
 	         bresenham_line);
-	Canvas c;
-	App *a = lab_run("lines", script, &c);
-	status_has(a, "step 3 of 30");
-	status_has(a, "exercise: 2 of 3 right, 0 after a hint");
-	yours_is(a, 0, "(-219, 131) right");
-	yours_is(a, 1, "(-218, 130) wrong");
-	yours_is(a, 2, "(-217, 130) 30 right");
-	yours_is(a, 3, "");
 	/* Step 4 is asked again after the wrong value, with the hint: the notes' rule line. */
-	ck_assert(panel_line(&c, 4, 2, "Not (-216, 129) with that value: try again with the hint.",
-	                     THEME_ERROR));
-	ck_assert(panel_line(&c, 4, 3,
-	                     "Hint: p < 0: x + 1, same y, p += 2dy; p >= 0: x + 1, y - 1, p += 2dy - 2dx",
-	                     THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "lines", script,
+	    &(ExerciseWant){
+	        .status = {"step 3 of 30", "exercise: 2 of 3 right, 0 after a hint"},
+	        .yours = {{0, "(-219, 131) right"},
+	                  {1, "(-218, 130) wrong"},
+	                  {2, "(-217, 130) 30 right"},
+	                  {3, ""}},
+	        .panel_at = {
+	            {"Not (-216, 129) with that value: try again with the hint.", THEME_ERROR, 4,
+	             2},
+	            {"Hint: p < 0: x + 1, same y, p += 2dy; p >= 0: x + 1, y - 1, p += 2dy - 2dx",
+	             THEME_TEXT, 4, 3}}});
 
 	snprintf(script + strlen(script), sizeof script - strlen(script), "key 2\n");
-	a = lab_run("lines", script, &c);
-	status_has(a, "step 4 of 30"); /* 4 shown, the 5th asked */
-	status_has(a, "exercise: 3 of 4 right, 1 after a hint");
-	yours_is(a, 3, "(-216, 129) right after a hint");
-	ck_assert(panel_line(&c, 3, 0,
-	                     "Exercise, step 5 of 30: which pixel next?  1: x + 1, same y (-215, 129)  "
-	                     "2: x + 1, y - 1 (-215, 128)",
-	                     THEME_ACCENT));
-	ck_assert(panel_line(&c, 3, 2, "Right after the hint: step 4 plots (-216, 129), p_k = 10.",
-	                     THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "lines", script,
+	    &(ExerciseWant){
+	        .status = {"step 4 of 30", /* 4 shown, the 5th asked */
+	                   "exercise: 3 of 4 right, 1 after a hint"},
+	        .yours = {{3, "(-216, 129) right after a hint"}},
+	        .panel_at = {
+	            {"Exercise, step 5 of 30: which pixel next?  1: x + 1, same y (-215, 129)  "
+	             "2: x + 1, y - 1 (-215, 128)",
+	             THEME_ACCENT, 3, 0},
+	            {"Right after the hint: step 4 plots (-216, 129), p_k = 10.", THEME_TEXT, 3,
+	             2}}});
 }
 END_TEST
 
@@ -121,24 +81,19 @@ START_TEST(clicks_in_the_zoom_answer)
 #define CLICK(x, y) panel.x0 + ((x) - left) * f + f / 2, panel.y0 + ((y) - top) * f + f / 2
 	snprintf(script, sizeof script, "%skey 2\nclick 1 %d %d\nclick 1 %d %d\n", bresenham_line,
 	         CLICK(102, 102), CLICK(102, 101));
-	Canvas c;
-	App *a = lab_run("lines", script, &c);
-	status_has(a, "step 2 of 30");
-	status_has(a, "exercise: 2 of 2 right, 1 after a hint");
-	yours_is(a, 1, "(-218, 131) right after a hint");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "lines", script,
+	    &(ExerciseWant){.status = {"step 2 of 30", "exercise: 2 of 2 right, 1 after a hint"},
+	                    .yours = {{1, "(-218, 131) right after a hint"}}});
 	/* Step 3 plots (103, 102); the magnifier follows (102, 101) now. */
 	left = 102 - cols / 2;
 	top = 101 - rows / 2;
 	snprintf(script + strlen(script), sizeof script - strlen(script), "click 1 %d %d\nclick 1 %d %d\n",
 	         CLICK(104, 98), CLICK(104, 98));
 #undef CLICK
-	a = lab_run("lines", script, &c);
-	status_has(a, "exercise: 2 of 3 right, 1 after a hint");
-	yours_is(a, 2, "(-216, 134) wrong");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("lines", script,
+	                &(ExerciseWant){.status = {"exercise: 2 of 3 right, 1 after a hint"},
+	                                .yours = {{2, "(-216, 134) wrong"}}});
 }
 END_TEST
 
@@ -163,8 +118,7 @@ START_TEST(zoom_marks_the_candidates)
 		ck_assert_msg(c.pixels[(size_t)y * (size_t)c.stride + (size_t)x] == THEME_ACCENT,
 		              "candidate (101, %d) not marked at (%d, %d)", ys[i], x, y);
 	}
-	canvas_free(&c);
-	app_free(a);
+	lab_run_free(a, &c);
 	/* One factor up (] works while a step is asked), the candidates are their keys, 1 and 2. */
 	char script[512], st[512];
 	snprintf(script, sizeof script, "%skey bracketright\n", bresenham_line);
@@ -183,8 +137,7 @@ START_TEST(zoom_marks_the_candidates)
 		                         panel.y0 + (ys[i] - top) * f + (f - FONT_CELL_H) / 2,
 		                         i == 0 ? "1" : "2", THEME_ACCENT),
 		              "no key %d in candidate (101, %d) at %dx", i + 1, ys[i], f);
-	canvas_free(&c);
-	app_free(a);
+	lab_run_free(a, &c);
 }
 END_TEST
 
@@ -201,15 +154,11 @@ START_TEST(dda_tie_takes_either_pixel)
 	char script[512];
 	snprintf(script, sizeof script,
 	         "key d\nclick 1 100 100\nclick 1 110 95\nkey e\nkey 1\nkey 1\n");
-	Canvas c;
-	App *a = lab_run("lines", script, &c);
-	status_has(a, "step 3 of 11");
-	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
-	yours_is(a, 0, "given");
-	yours_is(a, 1, "(-219, 132) right (tie)");
-	yours_is(a, 2, "(-218, 133) right");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "lines", script,
+	    &(ExerciseWant){
+	        .status = {"step 3 of 11", "exercise: 2 of 2 right, 0 after a hint"},
+	        .yours = {{0, "given"}, {1, "(-219, 132) right (tie)"}, {2, "(-218, 133) right"}}});
 }
 END_TEST
 
@@ -223,29 +172,25 @@ START_TEST(circle_session_e_or_se)
 {
 	const char *script = "click 1 320 232\nclick 1 330 232\nkey e\n"
 	                     "key 1\nkey 1\nkey 1\nkey 2\nkey 2\nkey 2\nkey p\nkey 8\nkey Return\nkey 2\n";
-	Canvas c;
-	App *a = lab_run("circles", script, &c);
-	status_has(a, "step 6 of 7");
-	status_has(a, "exercise: 5 of 6 right, 0 after a hint");
-	yours_is(a, 3, "(4, 9) right");
-	yours_is(a, 4, "(5, 8) wrong");
-	yours_is(a, 5, "(6, 8) 8 right");
-	ck_assert(panel_line(&c, 3, 0,
-	                     "Exercise, step 7 of 7: which pixel next?  1: E (x + 1, y) (7, 8)  "
-	                     "2: SE (x + 1, y - 1) (7, 7)",
-	                     THEME_ACCENT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "circles", script,
+	    &(ExerciseWant){
+	        .status = {"step 6 of 7", "exercise: 5 of 6 right, 0 after a hint"},
+	        .yours = {{3, "(4, 9) right"}, {4, "(5, 8) wrong"}, {5, "(6, 8) 8 right"}},
+	        .panel_at = {{"Exercise, step 7 of 7: which pixel next?  1: E (x + 1, "
+	                      "y) (7, 8)  2: SE (x + 1, y - 1) (7, 7)",
+	                      THEME_ACCENT, 3, 0}}});
 	/* The last step, then the score of the whole run. */
 	char more[512];
 	snprintf(more, sizeof more, "%skey 2\n", script);
-	a = lab_run("circles", more, &c);
-	status_has(a, "exercise: 6 of 7 right, 0 after a hint");
-	ck_assert(panel_line(&c, 3, 0, "Exercise done: 6 of 7 right, 0 after a hint.", THEME_ACCENT));
-	/* The key that leaves it in every lab: the shell's Alt+e, not e (a lab's own key). */
-	ck_assert(panel_line(&c, 3, 1, "Alt+e or Escape: leave the exercise", THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "circles", more,
+	    &(ExerciseWant){
+	        .status = {"exercise: 6 of 7 right, 0 after a hint"},
+	        .panel_at = {{"Exercise done: 6 of 7 right, 0 after a hint.", THEME_ACCENT, 3, 0},
+	                     /* The key that leaves it in every lab: the shell's Alt+e, not e
+	                        (a lab's own key). */
+	                     {"Alt+e or Escape: leave the exercise", THEME_TEXT, 3, 1}}});
 }
 END_TEST
 
@@ -259,20 +204,13 @@ START_TEST(stepper_held_while_asked)
 	char script[512];
 	snprintf(script, sizeof script, "%skey Right\nkey Right\nkey space\nkey shift+End\n",
 	         bresenham_line);
-	Canvas c;
-	App *a = lab_run("lines", script, &c);
-	status_has(a, "step 0 of 30");
-	status_has(a, "exercise: 0 of 0 right");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("lines", script,
+	                &(ExerciseWant){.status = {"step 0 of 30", "exercise: 0 of 0 right"}});
 	snprintf(script + strlen(script), sizeof script - strlen(script), "key Escape\nkey Right\n");
-	a = lab_run("lines", script, &c);
-	status_has(a, "step 1 of 30");
 	char st[512];
-	app_status(a, st, sizeof st);
+	lab_status("lines", script, st, sizeof st);
+	ck_assert_msg(strstr(st, "step 1 of 30") != NULL, "%s", st);
 	ck_assert_msg(strstr(st, "exercise") == NULL, "%s", st);
-	canvas_free(&c);
-	app_free(a);
 }
 END_TEST
 
@@ -285,20 +223,12 @@ START_TEST(new_run_and_labs_without_questions)
 {
 	char script[512];
 	snprintf(script, sizeof script, "%skey 2\nclick 1 200 200\nclick 1 210 200\n", bresenham_line);
-	Canvas c;
-	App *a = lab_run("lines", script, &c);
-	status_has(a, "step 0 of 10");
-	status_has(a, "exercise: 0 of 0 right");
-	canvas_free(&c);
-	app_free(a);
-	a = lab_run("primitives", "menu Exercise", &c);
-	status_has(a, "This lab has no exercise yet");
-	canvas_free(&c);
-	app_free(a);
-	a = lab_run("lines", "key Delete\nkey e", &c);
-	status_has(a, "Nothing to exercise on yet");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("lines", script,
+	                &(ExerciseWant){.status = {"step 0 of 10", "exercise: 0 of 0 right"}});
+	exercise_expect("primitives", "menu Exercise",
+	                &(ExerciseWant){.status = {"This lab has no exercise yet"}});
+	exercise_expect("lines", "key Delete\nkey e",
+	                &(ExerciseWant){.status = {"Nothing to exercise on yet"}});
 }
 END_TEST
 
@@ -318,18 +248,11 @@ START_TEST(alt_e_in_every_lab)
 	const char *translate = "key t\nkey 4\nkey 5\nkey space\nkey 3\nkey 0\nkey Return\n";
 	char script[512];
 	snprintf(script, sizeof script, "%skey alt+e\n", translate);
-	Canvas c;
-	App *a = lab_run("transform", script, &c);
-	status_has(a, "exercise: 0 of 0 right");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("transform", script, &(ExerciseWant){.status = {"exercise: 0 of 0 right"}});
 	snprintf(script, sizeof script, "%skey e\n", translate);
-	a = lab_run("transform", script, &c);
 	char st[512];
-	app_status(a, st, sizeof st);
+	lab_status("transform", script, st, sizeof st);
 	ck_assert_msg(strstr(st, "exercise") == NULL, "e started the exercise: %s", st);
-	canvas_free(&c);
-	app_free(a);
 }
 END_TEST
 
@@ -359,12 +282,9 @@ END_TEST
 START_TEST(exercise_on_a_run_of_billions_of_steps)
 {
 	const char *script = "click 1 -1000000000 300\nclick 1 1000000000 301\nkey e\nkey 1\n";
-	Canvas c;
-	App *a = lab_run("lines", script, &c);
-	status_has(a, "exercise: 1 of 1 right, 0 after a hint");
-	yours_is(a, 1999999999, "");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("lines", script,
+	                &(ExerciseWant){.status = {"exercise: 1 of 1 right, 0 after a hint"},
+	                                .yours = {{1999999999, ""}}});
 }
 END_TEST
 

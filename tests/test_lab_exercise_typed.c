@@ -12,9 +12,8 @@
 
 #include "app/exercise_mode.h"
 #include "ui/keys.h"
-#include "ui/theme.h"
 #include "ui/zoom.h"
-#include "labutil.h"
+#include "exerciseutil.h"
 
 /* Appends to script the keys that type text, then Return (a "\n" in text is Return too). */
 static void type(char *script, size_t len, const char *text)
@@ -37,37 +36,6 @@ static void lines(char *script, size_t len, const char *text)
 	size_t n = strlen(script);
 	ck_assert(n + strlen(text) < len);
 	snprintf(script + n, len - n, "%s", text);
-}
-
-static void status_has(App *a, const char *want)
-{
-	char st[512];
-	app_status(a, st, sizeof st);
-	ck_assert_msg(strstr(st, want) != NULL, "status '%s' lacks '%s'", st, want);
-}
-
-/* Row k's "yours" of table 0 is want. */
-static void yours_is(App *a, int64_t k, const char *want)
-{
-	Trace *t = app_trace(a);
-	ck_assert_ptr_nonnull(t);
-	size_t n = trace_cols(t);
-	ck_assert_str_eq(trace_header(t, n - 1), "yours");
-	TraceCell cells[TRACE_MAX_COLS];
-	ck_assert(trace_row(t, k, cells));
-	ck_assert_msg(!strcmp(cells[n - 1].text, want), "row %lld: '%s', expected '%s'", (long long)k,
-	              cells[n - 1].text, want);
-}
-
-/* The exercise panel along the bottom of the frame has a line that starts with text. */
-static bool panel_has(const Canvas *c, const char *text, uint32_t color)
-{
-	int lab_h = c->height - THEME_STATUS_H, line_h = FONT_CELL_H + 2;
-	for (int lines = 1; lines <= 4; lines++)
-		for (int i = 0; i < lines; i++)
-			if (text_shown(c, 12, lab_h - 8 - lines * line_h - 8 + 4 + i * line_h, text, color))
-				return true;
-	return false;
 }
 
 /*
@@ -101,17 +69,13 @@ START_TEST(outcode_typed_as_four_bits)
 	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
 	lines(script, sizeof script, "key e\n");
 	type(script, sizeof script, "1");
-	Canvas c;
-	App *a = lab_run("clipping", script, &c);
-	ck_assert(panel_has(&c, "Not 1: try again with the hint.", THEME_ERROR));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){.panel = {{"Not 1: try again with the hint.", THEME_ERROR}}});
 
 	type(script, sizeof script, "0001");
-	a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 1 of 1 right, 1 after a hint");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("clipping", script,
+	                &(ExerciseWant){.status = {"exercise: 1 of 1 right, 1 after a hint"}});
 }
 END_TEST
 
@@ -121,33 +85,30 @@ START_TEST(cohen_sutherland_outcodes_verdict_boundary_endpoint)
 	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
 	lines(script, sizeof script, "key e\n");
 	type(script, sizeof script, "0001\n1000\nclip\nright");
-	Canvas c;
-	App *a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 3 of 3 right, 0 after a hint");
-	ck_assert(panel_has(&c, "Exercise, step 1 of 3: the boundary: left, right, bottom or top?",
-	                    THEME_ACCENT));
-	ck_assert(panel_has(&c, "Not right: try again with the hint.", THEME_ERROR));
-	ck_assert(panel_has(&c, "Hint: an outside endpoint moves to the boundary of its highest set bit",
-	                    THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){
+	        .status = {"exercise: 3 of 3 right, 0 after a hint"},
+	        .panel = {{"Exercise, step 1 of 3: the boundary: left, right, bottom or top?",
+	                   THEME_ACCENT},
+	                  {"Not right: try again with the hint.", THEME_ERROR},
+	                  {"Hint: an outside endpoint moves to the boundary of its highest set bit",
+	                   THEME_TEXT}}});
 
 	type(script, sizeof script, "left\n(0, 60)\n0100\n0100\n1000\nclip\ntop\n40 100");
-	a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 9 of 10 right, 1 after a hint");
-	status_has(a, "step 2 of 3");
-	yours_is(a, 0, "0001 | 1000 | clip | left | (0, 60) right after a hint");
-	yours_is(a, 1, "0100 | 1000 | clip | top | 40 100 wrong (4 of 5 right)");
-	ck_assert(panel_has(&c, "Right: the new endpoint (x, y) is (40, 100).", THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){
+	        .status = {"exercise: 9 of 10 right, 1 after a hint", "step 2 of 3"},
+	        .yours = {{0, "0001 | 1000 | clip | left | (0, 60) right after a hint"},
+	                  {1, "0100 | 1000 | clip | top | 40 100 wrong (4 of 5 right)"}},
+	        .panel = {{"Right: the new endpoint (x, y) is (40, 100).", THEME_TEXT}}});
 
 	type(script, sizeof script, "0000\n0000\naccept");
-	a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 12 of 13 right, 1 after a hint");
-	ck_assert(panel_has(&c, "Exercise done: 12 of 13 right, 1 after a hint.", THEME_ACCENT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("clipping", script,
+	                &(ExerciseWant){.status = {"exercise: 12 of 13 right, 1 after a hint"},
+	                                .panel = {{"Exercise done: 12 of 13 right, 1 after a hint.",
+	                                           THEME_ACCENT}}});
 }
 END_TEST
 
@@ -164,13 +125,11 @@ START_TEST(liang_barsky_u1_u2)
 	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
 	lines(script, sizeof script, "key 2\nkey e\n");
 	type(script, sizeof script, "0.25\n1\n0.25\n1\n0.25\n1\n0.25\n0.7\n0.7\n");
-	Canvas c;
-	App *a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 7 of 8 right, 0 after a hint");
-	yours_is(a, 3, "0.25 | 0.7 wrong (1 of 2 right)");
-	ck_assert(panel_has(&c, "Wrong: u2 after this boundary is 0.75.", THEME_ERROR));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){.status = {"exercise: 7 of 8 right, 0 after a hint"},
+	                    .yours = {{3, "0.25 | 0.7 wrong (1 of 2 right)"}},
+	                    .panel = {{"Wrong: u2 after this boundary is 0.75.", THEME_ERROR}}});
 }
 END_TEST
 
@@ -185,15 +144,13 @@ START_TEST(seed_fill_next_pixel)
 	char script[4096] = "key Delete\nclick 1 100 100\nclick 1 300 100\nclick 1 300 300\n"
 	                    "click 1 100 300\nkey Return\nkey a\nkey f\nclick 1 200 200\nkey e\n";
 	type(script, sizeof script, "201 200\n(202, 200)\n200 201\n200 201");
-	Canvas c;
-	App *a = lab_run("fill", script, &c);
-	status_has(a, "exercise: 2 of 3 right, 0 after a hint");
-	yours_is(a, 0, "given");
-	yours_is(a, 2, "(202, 200) right");
-	yours_is(a, 3, "200 201 wrong (0 of 1 right)");
-	ck_assert(panel_has(&c, "Wrong: the next pixel set (x, y) is 203, 200.", THEME_ERROR));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("fill", script,
+	                &(ExerciseWant){.status = {"exercise: 2 of 3 right, 0 after a hint"},
+	                                .yours = {{0, "given"},
+	                                          {2, "(202, 200) right"},
+	                                          {3, "200 201 wrong (0 of 1 right)"}},
+	                                .panel = {{"Wrong: the next pixel set (x, y) is 203, 200.",
+	                                           THEME_ERROR}}});
 }
 END_TEST
 
@@ -217,13 +174,10 @@ START_TEST(seed_fill_pixel_clicked)
 	snprintf(script + n, sizeof script - n, "click 1 %d %d\nclick 1 %d %d\nclick 1 %d %d\n",
 	         CLICK(200, 200, 201, 200), CLICK(201, 200, 200, 201), CLICK(201, 200, 202, 200));
 #undef CLICK
-	Canvas c;
-	App *a = lab_run("fill", script, &c);
-	status_has(a, "exercise: 2 of 2 right, 1 after a hint");
-	yours_is(a, 1, "201, 200 right");
-	yours_is(a, 2, "202, 200 right after a hint");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "fill", script,
+	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 1 after a hint"},
+	                    .yours = {{1, "201, 200 right"}, {2, "202, 200 right after a hint"}}});
 }
 END_TEST
 
@@ -244,29 +198,25 @@ START_TEST(span_fill_next_span_pushed)
 	char script[4096] = "key Delete\nclick 1 100 100\nclick 1 300 100\nclick 1 300 300\n"
 	                    "click 1 100 300\nkey Return\nkey f\nclick 1 200 200\nkey e\n";
 	type(script, sizeof script, "200 200 200\n201 101 299\n199 101 299");
-	Canvas c;
-	App *a = lab_run("fill", script, &c);
-	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
-	ck_assert(panel_has(&c, "Not 199 101 299: try again with the hint.", THEME_ERROR));
-	ck_assert(panel_has(&c,
-	                    "Hint: after a fill: push line y + dir over the run, and the leaks past "
-	                    "the parent on line y - dir",
-	                    THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "fill", script,
+	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 0 after a hint"},
+	                    .panel = {{"Not 199 101 299: try again with the hint.", THEME_ERROR},
+	                              {"Hint: after a fill: push line y + dir over the run, "
+	                               "and the leaks past the parent on line y - dir",
+	                               THEME_TEXT}}});
 
 	type(script, sizeof script, "199 101 200\n199 200 299\n199 200 299");
-	a = lab_run("fill", script, &c);
-	status_has(a, "exercise: 3 of 4 right, 1 after a hint");
-	yours_is(a, 0, "200 200 200 right");
-	yours_is(a, 1, "given"); /* the pop, shown */
-	yours_is(a, 3, "201 101 299 right");
-	yours_is(a, 4, "199 101 200 right after a hint");
-	yours_is(a, 5, "199 200 299 wrong (0 of 1 right)");
-	ck_assert(panel_has(&c, "Wrong: the next span pushed: y, x0, x1 is 199, 201, 299.",
-	                    THEME_ERROR));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "fill", script,
+	    &(ExerciseWant){.status = {"exercise: 3 of 4 right, 1 after a hint"},
+	                    .yours = {{0, "200 200 200 right"},
+	                              {1, "given"}, /* the pop, shown */
+	                              {3, "201 101 299 right"},
+	                              {4, "199 101 200 right after a hint"},
+	                              {5, "199 200 299 wrong (0 of 1 right)"}},
+	                    .panel = {{"Wrong: the next span pushed: y, x0, x1 is 199, 201, 299.",
+	                               THEME_ERROR}}});
 }
 END_TEST
 
@@ -285,8 +235,11 @@ START_TEST(transform_products_and_vertices)
 	type(script, sizeof script, "1 0 45 0 1 30 0 0 1\n[2 0 90; 0 2 60; 0 0 1]");
 	Canvas c;
 	App *a = lab_run("transform", script, &c);
-	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
-	ck_assert(panel_has(&c, "Exercise, step 2 of 2: vertex 1 transformed: x', y'?", THEME_ACCENT));
+	exercise_check(
+	    a, &c,
+	    &(ExerciseWant){
+	        .status = {"exercise: 2 of 2 right, 0 after a hint"},
+	        .panel = {{"Exercise, step 2 of 2: vertex 1 transformed: x', y'?", THEME_ACCENT}}});
 	/* The vertices, as the table after the steps lists them before the steps. */
 	Trace *t = app_trace(a);
 	ck_assert_ptr_nonnull(t);
@@ -301,16 +254,12 @@ START_TEST(transform_products_and_vertices)
 		         2 * atof(cells[2].text) + 60);
 		type(script, sizeof script, xy);
 	}
-	canvas_free(&c);
-	app_free(a);
-	a = lab_run("transform", script, &c);
+	lab_run_free(a, &c);
 	char want[64];
 	int64_t asked = 2 + (nv < 7 ? nv : 7);
 	snprintf(want, sizeof want, "exercise: %lld of %lld right, 0 after a hint", (long long)asked,
 	         (long long)asked);
-	status_has(a, want);
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("transform", script, &(ExerciseWant){.status = {want}});
 }
 END_TEST
 
@@ -332,13 +281,10 @@ START_TEST(koch_segments_and_length)
 	snprintf(answers, sizeof answers, "%lld\n%.2f", 4 * atoll(cells[1].text),
 	         atof(cells[3].text) * 4 / 3);
 	yours_is(a, 0, "given");
-	canvas_free(&c);
-	app_free(a);
+	lab_run_free(a, &c);
 	type(script, sizeof script, answers);
-	a = lab_run("curves", script, &c);
-	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("curves", script,
+	                &(ExerciseWant){.status = {"exercise: 2 of 2 right, 0 after a hint"}});
 }
 END_TEST
 
@@ -349,18 +295,12 @@ START_TEST(typed_keys_are_the_answers)
 	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
 	lines(script, sizeof script,
 	      "key e\nkey Right\nkey e\nkey p\nkey BackSpace\nkey BackSpace\nkey 1\n");
-	Canvas c;
-	App *a = lab_run("clipping", script, &c);
-	status_has(a, "step 0 of 3");
-	ck_assert(panel_has(&c, "> 1_", THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){.status = {"step 0 of 3"}, .panel = {{"> 1_", THEME_TEXT}}});
 	/* Escape clears the text, then leaves. */
 	lines(script, sizeof script, "key Escape\n");
-	a = lab_run("clipping", script, &c);
-	ck_assert(panel_has(&c, "> _", THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("clipping", script, &(ExerciseWant){.panel = {{"> _", THEME_TEXT}}});
 	lines(script, sizeof script, "key Escape\n");
 	char st[512];
 	lab_status("clipping", script, st, sizeof st);
@@ -384,20 +324,18 @@ START_TEST(question_changed_half_answered)
 	type(script, sizeof script, "0001\n1000\nclip\nleft");
 	lines(script, sizeof script, "menu Type window\n");
 	type(script, sizeof script, "10 10 100 100");
-	Canvas c;
-	App *a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 4 of 4 right, 0 after a hint");
-	ck_assert(panel_has(&c, "Exercise, step 1 of 3: code0, p0's outcode (four bits, TBRL)?",
-	                    THEME_ACCENT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){.status = {"exercise: 4 of 4 right, 0 after a hint"},
+	                    .panel = {{"Exercise, step 1 of 3: code0, p0's outcode (four "
+	                               "bits, TBRL)?",
+	                               THEME_ACCENT}}});
 
 	type(script, sizeof script, "0001\n1000\nclip\nleft\n(10, 70)");
-	a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 9 of 9 right, 0 after a hint");
-	yours_is(a, 0, "0001 | 1000 | clip | left | (10, 70) right");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){.status = {"exercise: 9 of 9 right, 0 after a hint"},
+	                    .yours = {{0, "0001 | 1000 | clip | left | (10, 70) right"}}});
 }
 END_TEST
 
@@ -415,26 +353,20 @@ START_TEST(question_changed_half_typed)
 	type(script, sizeof script, "0001\n1000\nclip\nleft");
 	type(script, sizeof script, "(0, 6");
 	script[strlen(script) - strlen("key Return\n")] = 0; /* typed, not marked */
-	Canvas c;
-	App *a = lab_run("clipping", script, &c);
-	ck_assert(panel_has(&c, "> (0, 6_", THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("clipping", script, &(ExerciseWant){.panel = {{"> (0, 6_", THEME_TEXT}}});
 
 	lines(script, sizeof script, "menu Type window\n");
 	type(script, sizeof script, "10 10 100 100");
-	a = lab_run("clipping", script, &c);
-	ck_assert(panel_has(&c, "Exercise, step 1 of 3: code0, p0's outcode (four bits, TBRL)?",
-	                    THEME_ACCENT));
-	ck_assert(panel_has(&c, "> _", THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){.panel = {{"Exercise, step 1 of 3: code0, p0's outcode (four "
+	                               "bits, TBRL)?",
+	                               THEME_ACCENT},
+	                              {"> _", THEME_TEXT}}});
 
 	type(script, sizeof script, "0001");
-	a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 5 of 5 right, 0 after a hint");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("clipping", script,
+	                &(ExerciseWant){.status = {"exercise: 5 of 5 right, 0 after a hint"}});
 }
 END_TEST
 
@@ -552,23 +484,20 @@ START_TEST(cyrus_beck_t0_t1)
 	type(script, sizeof script, "-20 40 60 120");
 	lines(script, sizeof script, "key 3\nkey e\n");
 	type(script, sizeof script, "0\n1\n0\n0.5");
-	Canvas c;
-	App *a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 3 of 3 right, 0 after a hint");
-	ck_assert(panel_has(&c, "Not 0.5: try again with the hint.", THEME_ERROR));
-	ck_assert(panel_has(&c, "Hint: p = -n . (b - a), q = n . (a - edge start), r = q/p",
-	                    THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){.status = {"exercise: 3 of 3 right, 0 after a hint"},
+	                    .panel = {{"Not 0.5: try again with the hint.", THEME_ERROR},
+	                              {"Hint: p = -n . (b - a), q = n . (a - edge start), r = q/p",
+	                               THEME_TEXT}}});
 
 	type(script, sizeof script, "0.5\n0\n0.75\n0.25\n0.75");
-	a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 7 of 8 right, 0 after a hint");
-	yours_is(a, 1, "0 | 0.5 wrong (1 of 2 right)");
-	yours_is(a, 3, "0.25 | 0.75 right");
-	ck_assert(panel_has(&c, "Exercise done: 7 of 8 right, 0 after a hint.", THEME_ACCENT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){
+	        .status = {"exercise: 7 of 8 right, 0 after a hint"},
+	        .yours = {{1, "0 | 0.5 wrong (1 of 2 right)"}, {3, "0.25 | 0.75 right"}},
+	        .panel = {{"Exercise done: 7 of 8 right, 0 after a hint.", THEME_ACCENT}}});
 }
 END_TEST
 
@@ -589,22 +518,20 @@ START_TEST(sutherland_hodgman_output_list)
 	type(script, sizeof script, "20 -20 80 40 20 40");
 	lines(script, sizeof script, "key e\n");
 	type(script, sizeof script, "20 0 80 40 20 40");
-	Canvas c;
-	App *a = lab_run("clipping", script, &c);
-	ck_assert(panel_has(&c, "Exercise, step 1 of 4: the output list after this clip edge?",
-	                    THEME_ACCENT));
-	ck_assert(panel_has(&c, "Not 20 0 80 40 20 40: try again with the hint.", THEME_ERROR));
-	ck_assert(panel_has(&c, "Hint: edge s -> p: in-in emits p, in-out the crossing", THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){
+	        .panel = {
+	            {"Exercise, step 1 of 4: the output list after this clip edge?", THEME_ACCENT},
+	            {"Not 20 0 80 40 20 40: try again with the hint.", THEME_ERROR},
+	            {"Hint: edge s -> p: in-in emits p, in-out the crossing", THEME_TEXT}}});
 
 	type(script, sizeof script, "(20, 0) (40, 0) (80, 40) (20, 40)\n20 0 40 0 80 40 20 40");
-	a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 2 of 2 right, 1 after a hint");
-	yours_is(a, 0, "(20, 0) (40, 0) (80, 40) (20, 40) right after a hint");
-	yours_is(a, 1, "20 0 40 0 80 40 20 40 right");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "clipping", script,
+	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 1 after a hint"},
+	                    .yours = {{0, "(20, 0) (40, 0) (80, 40) (20, 40) right after a hint"},
+	                              {1, "20 0 40 0 80 40 20 40 right"}}});
 }
 END_TEST
 
@@ -631,14 +558,11 @@ START_TEST(sutherland_hodgman_long_list_exported)
 	type(script, sizeof script, polygon);
 	lines(script, sizeof script, "key e\n");
 	type(script, sizeof script, list);
-	Canvas c;
-	App *a = lab_run("clipping", script, &c);
-	status_has(a, "exercise: 1 of 1 right, 0 after a hint");
 	char want[600];
 	snprintf(want, sizeof want, "%s right", list);
-	yours_is(a, 0, want);
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("clipping", script,
+	                &(ExerciseWant){.status = {"exercise: 1 of 1 right, 0 after a hint"},
+	                                .yours = {{0, want}}});
 
 	static char csv[1 << 16];
 	lab_table_csv("clipping", script, csv, sizeof csv);
@@ -658,23 +582,20 @@ START_TEST(de_casteljau_levels)
 	char script[8192] = "key b\nclick 1 100 300\nclick 1 200 100\nclick 1 400 100\n"
 	                    "click 1 500 300\nkey e\n";
 	type(script, sizeof script, "150 200 300 100 450 200\n225 150 375 150\n300 140");
-	Canvas c;
-	App *a = lab_run("curves", script, &c);
-	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
-	ck_assert(panel_has(&c, "Exercise, step 4 of 4: the points of level 3 (x, y each)?",
-	                    THEME_ACCENT));
-	ck_assert(panel_has(&c, "Not 300 140: try again with the hint.", THEME_ERROR));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "curves", script,
+	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 0 after a hint"},
+	                    .panel = {{"Exercise, step 4 of 4: the points of level 3 (x, y each)?",
+	                               THEME_ACCENT},
+	                              {"Not 300 140: try again with the hint.", THEME_ERROR}}});
 
 	type(script, sizeof script, "300 140");
-	a = lab_run("curves", script, &c);
-	status_has(a, "exercise: 2 of 3 right, 0 after a hint");
-	yours_is(a, 0, "given");
-	yours_is(a, 1, "150 200 300 100 450 200 right");
-	ck_assert(panel_has(&c, "Wrong: the points of level 3 (x, y each) is (300, 150).", THEME_ERROR));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "curves", script,
+	    &(ExerciseWant){.status = {"exercise: 2 of 3 right, 0 after a hint"},
+	                    .yours = {{0, "given"}, {1, "150 200 300 100 450 200 right"}},
+	                    .panel = {{"Wrong: the points of level 3 (x, y each) is (300, 150).",
+	                               THEME_ERROR}}});
 }
 END_TEST
 
@@ -701,12 +622,9 @@ START_TEST(de_casteljau_rounded_every_level_right)
 	                            "265 263.25 327 328 341.5 318.75 347.75 241.5\n"
 	                            "296 295.63 334.25 323.38 344.63 280.13\n"
 	                            "315.13 309.51 339.44 301.76\n327.29 305.64");
-	Canvas c;
-	App *a = lab_run("curves", script, &c);
-	status_has(a, "exercise: 5 of 5 right, 0 after a hint");
-	yours_is(a, 5, "327.29 305.64 right");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("curves", script,
+	                &(ExerciseWant){.status = {"exercise: 5 of 5 right, 0 after a hint"},
+	                                .yours = {{5, "327.29 305.64 right"}}});
 }
 END_TEST
 
@@ -723,14 +641,12 @@ START_TEST(de_casteljau_slip_wrong_there_only)
 	                    "click 1 500 300\nkey e\n";
 	type(script, sizeof script, "150 200 300 110 450 200\n(150, 200) (300, 110) (450, 200)");
 	type(script, sizeof script, "225 155 375 155\n300 155");
-	Canvas c;
-	App *a = lab_run("curves", script, &c);
-	status_has(a, "exercise: 2 of 3 right, 0 after a hint");
-	yours_is(a, 1, "(150, 200) (300, 110) (450, 200) wrong (0 of 1 right)");
-	yours_is(a, 2, "225 155 375 155 right");
-	yours_is(a, 3, "300 155 right");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "curves", script,
+	    &(ExerciseWant){.status = {"exercise: 2 of 3 right, 0 after a hint"},
+	                    .yours = {{1, "(150, 200) (300, 110) (450, 200) wrong (0 of 1 right)"},
+	                              {2, "225 155 375 155 right"},
+	                              {3, "300 155 right"}}});
 }
 END_TEST
 
@@ -747,22 +663,20 @@ START_TEST(scan_line_crossings_and_spans)
 	char script[8192] = "key Delete\nclick 1 100 100\nclick 1 300 100\nclick 1 100 300\n"
 	                    "key Return\nkey s\nclick 1 150 150\nkey e\n";
 	type(script, sizeof script, "100 300\n100..299\n100 300");
-	Canvas c;
-	App *a = lab_run("fill", script, &c);
-	status_has(a, "exercise: 2 of 2 right, 0 after a hint");
-	ck_assert(panel_has(&c, "Not 100 300: try again with the hint.", THEME_ERROR));
-	ck_assert(panel_has(&c, "Hint: an edge is active on scan lines y_top <= y < y_max", THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "fill", script,
+	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 0 after a hint"},
+	                    .panel = {{"Not 100 300: try again with the hint.", THEME_ERROR},
+	                              {"Hint: an edge is active on scan lines y_top <= y < y_max",
+	                               THEME_TEXT}}});
 
 	type(script, sizeof script, "100, 299\n100..299\n100..299");
-	a = lab_run("fill", script, &c);
-	status_has(a, "exercise: 3 of 4 right, 1 after a hint");
-	yours_is(a, 0, "100 300 | 100..299 right");
-	yours_is(a, 1, "100, 299 | 100..299 wrong (1 of 2 right)");
-	ck_assert(panel_has(&c, "Wrong: its spans (x0..x1 each) is 100..298.", THEME_ERROR));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("fill", script,
+	                &(ExerciseWant){.status = {"exercise: 3 of 4 right, 1 after a hint"},
+	                                .yours = {{0, "100 300 | 100..299 right"},
+	                                          {1, "100, 299 | 100..299 wrong (1 of 2 right)"}},
+	                                .panel = {{"Wrong: its spans (x0..x1 each) is 100..298.",
+	                                           THEME_ERROR}}});
 }
 END_TEST
 
@@ -783,29 +697,26 @@ END_TEST
 START_TEST(dda_value_typed_within_precision)
 {
 	char script[4096] = "key d\nclick 1 100 100\nclick 1 109 97\nkey e\n";
-	Canvas c;
-	App *a = lab_run("lines", script, &c);
-	ck_assert(panel_has(&c, "1, 2 or a click in the zoom; v: type y_k first", THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("lines", script,
+	                &(ExerciseWant){.panel = {{"1, 2 or a click in the zoom; v: type y_k first",
+	                                           THEME_TEXT}}});
 
 	type(script, sizeof script, "v132.33");
 	lines(script, sizeof script, "key 1\n");
 	type(script, sizeof script, "v132.6");
 	lines(script, sizeof script, "key 2\n");
-	a = lab_run("lines", script, &c);
-	ck_assert(panel_has(&c, "Not (-218, 133) with that value: try again with the hint.",
-	                    THEME_ERROR));
-	ck_assert(panel_has(&c, "Hint: plotted pixel: floor(v + 1/2)", THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "lines", script,
+	    &(ExerciseWant){.panel = {{"Not (-218, 133) with that value: try again with the hint.",
+	                               THEME_ERROR},
+	                              {"Hint: plotted pixel: floor(v + 1/2)", THEME_TEXT}}});
 
 	lines(script, sizeof script, "key 2\n");
-	a = lab_run("lines", script, &c);
-	ck_assert(panel_has(&c, "Right after the hint: step 3 plots (-218, 133), y_k = 132.666666666667.",
-	                    THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "lines", script,
+	    &(ExerciseWant){.panel = {{"Right after the hint: step 3 plots (-218, 133), y_k = "
+	                               "132.666666666667.",
+	                               THEME_TEXT}}});
 
 	type(script, sizeof script, "v133");
 	lines(script, sizeof script, "key 1\n");
@@ -813,15 +724,13 @@ START_TEST(dda_value_typed_within_precision)
 	lines(script, sizeof script, "key 1\n");
 	type(script, sizeof script, "v133.34");
 	lines(script, sizeof script, "key 1\n");
-	a = lab_run("lines", script, &c);
-	status_has(a, "exercise: 4 of 4 right, 2 after a hint");
-	yours_is(a, 0, "given");
-	yours_is(a, 1, "(-219, 132) 132.33 right");
-	yours_is(a, 2, "(-218, 133) right after a hint");
-	yours_is(a, 3, "(-217, 133) 133 right");
-	yours_is(a, 4, "(-216, 133) 133.34 right after a hint");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("lines", script,
+	                &(ExerciseWant){.status = {"exercise: 4 of 4 right, 2 after a hint"},
+	                                .yours = {{0, "given"},
+	                                          {1, "(-219, 132) 132.33 right"},
+	                                          {2, "(-218, 133) right after a hint"},
+	                                          {3, "(-217, 133) 133 right"},
+	                                          {4, "(-216, 133) 133.34 right after a hint"}}});
 }
 END_TEST
 
@@ -835,14 +744,12 @@ START_TEST(dda_value_y_major_is_x)
 	char script[4096] = "key d\nclick 1 100 100\nclick 1 103 91\nkey e\n";
 	type(script, sizeof script, "v-219.67");
 	lines(script, sizeof script, "key 1\n");
-	Canvas c;
-	App *a = lab_run("lines", script, &c);
-	status_has(a, "exercise: 1 of 1 right, 0 after a hint");
-	yours_is(a, 1, "(-220, 133) -219.67 right");
-	ck_assert(panel_has(&c, "Right: step 2 plots (-220, 133), x_k = -219.666666666667.",
-	                    THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "lines", script,
+	    &(ExerciseWant){.status = {"exercise: 1 of 1 right, 0 after a hint"},
+	                    .yours = {{1, "(-220, 133) -219.67 right"}},
+	                    .panel = {{"Right: step 2 plots (-220, 133), x_k = -219.666666666667.",
+	                               THEME_TEXT}}});
 }
 END_TEST
 
@@ -868,25 +775,20 @@ START_TEST(de_casteljau_points_clicked)
 	snprintf(script + n, sizeof script - n, "click 1 225 150\nclick 1 %d %d\n",
 	         panel.x0 + (310 - (300 - cols / 2)) * f + f / 2,
 	         panel.y0 + (105 - (100 - rows / 2)) * f + f / 2);
-	Canvas c;
-	App *a = lab_run("curves", script, &c);
-	yours_is(a, 1, "(150, 200), (300, 100), (450, 200) right");
-	ck_assert(panel_has(&c, "> (225, 150), (310, 105)_", THEME_TEXT));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("curves", script,
+	                &(ExerciseWant){.yours = {{1, "(150, 200), (300, 100), (450, 200) right"}},
+	                                .panel = {{"> (225, 150), (310, 105)_", THEME_TEXT}}});
 
 	type(script, sizeof script, "");
-	a = lab_run("curves", script, &c);
-	ck_assert(panel_has(&c, "Not (225, 150), (310, 105): try again with the hint.", THEME_ERROR));
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect(
+	    "curves", script,
+	    &(ExerciseWant){
+	        .panel = {{"Not (225, 150), (310, 105): try again with the hint.", THEME_ERROR}}});
 
 	type(script, sizeof script, "225 150 375 150");
-	a = lab_run("curves", script, &c);
-	status_has(a, "exercise: 2 of 2 right, 1 after a hint");
-	yours_is(a, 2, "225 150 375 150 right after a hint");
-	canvas_free(&c);
-	app_free(a);
+	exercise_expect("curves", script,
+	                &(ExerciseWant){.status = {"exercise: 2 of 2 right, 1 after a hint"},
+	                                .yours = {{2, "225 150 375 150 right after a hint"}}});
 }
 END_TEST
 
