@@ -360,12 +360,10 @@ void vclock_show(void)
 	show();
 }
 
+/* A poll is a delay of POLL_MS: the picture shown, then that time passes. */
 void vclock_poll(void)
 {
-	show();
-	vc.now_ms += POLL_MS;
-	if (vc.now_ms >= vc.limit_ms)
-		stop();
+	vclock_delay(POLL_MS);
 }
 
 bool vclock_kbhit(void)
