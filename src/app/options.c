@@ -166,7 +166,8 @@ bool parse_size(const char *s, int *w, int *h)
 	return true;
 }
 
-/* The options, whatever their spelling. */
+/* The options, whatever their spelling.  An enum, then a table of its words:
+ * alike in shape to headless/trace.c's pipe_words only, a different job. */
 typedef enum {
 	OPT_HELP, OPT_VERSION, OPT_LIST, OPT_DISPLAY, OPT_GEOMETRY, OPT_LAB, OPT_NO_SHM, OPT_RENDER,
 	OPT_SIZE, OPT_SCRIPT, OPT_OUTPUT, OPT_FPS, OPT_FRAMES, OPT_FRAME_LOG, OPT_FORMAT, OPT_RECORD,

@@ -497,6 +497,7 @@ static void xform_steps_text(const ExerciseTask *t, const char *prefix, const ch
 	}
 }
 
+/* exercise_statement opens alike, on purpose (see there). */
 void exercise_args(const ExerciseTask *t, char *buf, size_t len)
 {
 	char poly[128];
@@ -538,6 +539,8 @@ void exercise_args(const ExerciseTask *t, char *buf, size_t len)
 	}
 }
 
+/* Opens as exercise_args does, on purpose: the same task in words for the
+ * student rather than as --trace's arguments, each case's words in one switch. */
 void exercise_statement(const ExerciseTask *t, char *buf, size_t len)
 {
 	char poly[160];

@@ -120,6 +120,10 @@ static bool reserve(Stack *st, size_t k)
 {
 	if (st->n + k <= st->cap)
 		return true;
+	/* Grown by hand, as core's other arrays are (trace_fill.c's frames and
+	 * visits, trace_span.c's, check/records.c's plots): core has no grow helper
+	 * (ui/grow.h is the labs'), and the arrays differ in type, first size, cap
+	 * and what a failure sets. */
 	size_t cap = st->cap ? st->cap * 2 : 256;
 	while (cap < st->n + k)
 		cap *= 2;

@@ -37,6 +37,7 @@ static bool inside(const SeedTrace *t, int x, int y)
 
 static bool enter(SeedTrace *t, int x, int y, SeedStep *out)
 {
+	/* Grown by hand as core/fill.c's reserve grows its stack (see there). */
 	if (t->depth == t->cap) {
 		size_t cap = t->cap ? 2 * t->cap : 1024;
 		SeedFrame *f = realloc(t->frame, cap * sizeof *f);
@@ -91,6 +92,9 @@ bool seed_record(SeedRecord *r, const Canvas *c, int x, int y, uint32_t color,
 	                           INT64_MAX);
 }
 
+/* Records as trace_span.c's span_record does, alike on purpose: the two
+ * tracers and their steps differ in type, so one function would take its tracer
+ * through callbacks and casts. */
 bool seed_record_at_most(SeedRecord *r, const Canvas *c, int x, int y, uint32_t color,
                          bool boundary_mode, uint32_t boundary, Connectivity conn, FillOrder order,
                          int64_t max)

@@ -139,6 +139,7 @@ bool span_trace_next(SpanTrace *t, SpanStep *out)
 	return true;
 }
 
+/* Records as trace_fill.c's seed_record_at_most does, on purpose (see there). */
 bool span_record(SpanRecord *r, const Canvas *c, int x, int y, uint32_t color,
                  bool boundary_mode, uint32_t boundary, Connectivity conn)
 {

@@ -27,7 +27,7 @@
  * lines, HATCH_FILL a light grid every 4 pixels, XHATCH_FILL a heavy
  * cross-hatch of diamonds, INTERLEAVE_FILL interleaving lines (a check of
  * 2 x 1 cells), WIDE_DOT_FILL and CLOSE_DOT_FILL widely and closely
- * spaced dots.
+ * spaced dots.  One row a pattern, alike by nature: eight bytes of bits.
  */
 static const unsigned char patterns[USER_FILL][8] = {
 	[EMPTY_FILL] = {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00},
@@ -95,6 +95,8 @@ void getfillpattern(char *pattern)
 		memcpy(pattern, gfx()->userpattern, sizeof gfx()->userpattern);
 }
 
+/* Alike in shape to modes.c's getlinesettings and gettextsettings, on purpose:
+ * each of BGI's get*settings copies the state into its own struct. */
 void getfillsettings(struct fillsettingstype *fillinfo)
 {
 	Gfx *g = gfx();

@@ -166,6 +166,9 @@ void getaspectratio(int *xasp, int *yasp)
 		*yasp = g->yasp ? g->yasp : 10000;
 }
 
+/* This and gettextsettings are alike in shape to fillstyle.c's
+ * getfillsettings, on purpose: each of BGI's get*settings copies the state
+ * into its own struct. */
 void getlinesettings(struct linesettingstype *lineinfo)
 {
 	Gfx *g = gfx();
@@ -176,6 +179,7 @@ void getlinesettings(struct linesettingstype *lineinfo)
 	lineinfo->thickness = g->thickness;
 }
 
+/* Alike in shape to getlinesettings, on purpose (see there). */
 void gettextsettings(struct textsettingstype *texttypeinfo)
 {
 	Gfx *g = gfx();

@@ -138,6 +138,9 @@ static int clamp_int(int64_t v)
 	return v > INT_MAX ? INT_MAX : v < 0 ? 0 : (int)v;
 }
 
+/* textwidth and textheight open alike, on purpose: each measures in its own
+ * axis, by the bitmap font's measure or the stroked font's, and a shared
+ * opening would be a function returning two things for five lines. */
 int textwidth(const char *textstring)
 {
 	if (!textstring)
@@ -154,6 +157,7 @@ int textwidth(const char *textstring)
 	return clamp_int(w);
 }
 
+/* Opens as textwidth does, on purpose (see there). */
 int textheight(const char *textstring)
 {
 	if (!textstring)

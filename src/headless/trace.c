@@ -598,6 +598,7 @@ enum { MAX_PIPE_VERTS = 256, MAX_VIEWPORT = 4096 };
 /*
  * The state words of --trace pipeline: each with the number of values after
  * it, and whether those are real numbers (read before the word applies them).
+ * Alike in shape only to app/options.c's spellings (an enum and its words).
  */
 typedef enum {
 	W_ORTHO, W_FRUSTUM, W_TRANSLATE, W_TRANSLATE_Z, W_ROTATE, W_SCALE, W_VIEWPORT, W_PLANE,

@@ -266,6 +266,7 @@ static void demo(Fill *s)
 				              BOUNDARY, FILL_4, NULL);
 }
 
+/* The Lab callbacks from here open as every lab's do, by design (lab.h). */
 static void *create(int width, int height)
 {
 	Fill *s = calloc(1, sizeof *s);
