@@ -78,7 +78,7 @@ libcgapp_a_SOURCES = \
 	src/ui/theme.h \
 	src/ui/plane.h src/ui/plane.c \
 	src/ui/prompt.h src/ui/prompt.c \
-	src/ui/zoom.h src/ui/zoom.c \
+	src/ui/zoom.h src/ui/zoom_factors.h src/ui/zoom.c \
 	src/ui/question.h src/ui/question.c \
 	src/ui/tablepanel.h src/ui/tablepanel.c \
 	src/ui/runview.h src/ui/runview.c \
@@ -161,7 +161,7 @@ EXTRA_DIST += cglab.1 tools/man-keys.c
 MAN_KEYS_C_FILES = $(top_srcdir)/tools/man-keys.c $(top_srcdir)/src/app/shellkeys.c \
 	$(top_srcdir)/src/app/shellkeys_doc.c $(top_srcdir)/src/ui/keys.c
 MAN_KEYS_H_FILES = $(top_srcdir)/src/app/shellkeys.h $(top_srcdir)/src/app/shellkeys_doc.h \
-	$(top_srcdir)/src/ui/keys.h
+	$(top_srcdir)/src/ui/keys.h $(top_srcdir)/src/ui/zoom_factors.h
 man-keys: $(MAN_KEYS_C_FILES) $(MAN_KEYS_H_FILES)
 	$(AM_V_CCLD)$(CC_FOR_BUILD) -std=c99 $(WARN_CFLAGS) $(CFLAGS_FOR_BUILD) \
 		-I$(top_srcdir)/src -o $@ $(MAN_KEYS_C_FILES)

@@ -100,7 +100,8 @@ END_TEST
 /*
  * While a pixel is asked the magnifier marks its two candidates in the
  * accent colour: hollow squares (a quarter of the square in from its
- * edges), or, where a digit fits (13x and more), their keys 1 and 2.
+ * edges), or from ZOOM_KEYS_FROM (16x, the first factor where a digit
+ * fits, which the man page names) on, their keys 1 and 2.
  * bresenham_line's first decision, from the start (100, 100) that the
  * magnifier follows: (101, 100), same y, or (101, 101), the diagonal down
  * in window pixels.
@@ -127,7 +128,7 @@ START_TEST(zoom_marks_the_candidates)
 	const char *z = strstr(st, "zoom ");
 	ck_assert_ptr_nonnull(z);
 	f = atoi(z + 5);
-	ck_assert_int_gt(f, ZOOM_DEFAULT);
+	ck_assert_int_eq(f, ZOOM_KEYS_FROM); /* the step after the default's squares */
 	cols = (panel.x1 - panel.x0) / f;
 	rows = (panel.y1 - panel.y0) / f;
 	left = 100 - cols / 2;
@@ -138,6 +139,85 @@ START_TEST(zoom_marks_the_candidates)
 		                         i == 0 ? "1" : "2", THEME_ACCENT),
 		              "no key %d in candidate (101, %d) at %dx", i + 1, ys[i], f);
 	lab_run_free(a, &c);
+}
+END_TEST
+
+/*
+ * Replays bresenham_line at w x h, then ] ups times, then, when (dx, dy)
+ * is not (0, 0), a middle-button drag by that much from inside the panel
+ * (the picture moves with the pointer: the magnifier's centre by -dx / f,
+ * -dy / f pixels).
+ */
+static App *candidates_at(int w, int h, int ups, int dx, int dy, Canvas *c)
+{
+	Rect panel = zoom_panel(w, h - THEME_STATUS_H);
+	char script[1024];
+	size_t n = (size_t)snprintf(script, sizeof script, "%s", bresenham_line);
+	for (int i = 0; i < ups; i++)
+		n += (size_t)snprintf(script + n, sizeof script - n, "key bracketright\n");
+	int x = panel.x0 + 1, y = panel.y0 + 1;
+	if (dx || dy)
+		snprintf(script + n, sizeof script - n, "press 2 %d %d\nmotion %d %d\nrelease 2 %d %d\n",
+		         x, y, x + dx, y + dy, x + dx, y + dy);
+	return lab_run_size("lines", script, w, h, c);
+}
+
+/*
+ * A candidate's key is drawn in its square only where the square is
+ * wholly in the panel: the panel is seldom a multiple of the factor, and
+ * in the partial last column or row the digit, drawn unclipped, landed
+ * past the panel's edge (at 800x600 and 24x, 8 pixels past it).  At each
+ * size and each factor with keys, the magnifier is dragged until the
+ * candidate (101, 100) sits in the last column the panel shows, and again
+ * until (101, 101) sits in the last row: no pixel outside the panel (its
+ * frame included; the status line, which names the zoom's centre, aside)
+ * differs from the frame where the magnifier follows the step, its
+ * candidates in the middle.  The magnifier starts on bresenham_line's
+ * start, (100, 100).
+ */
+START_TEST(candidate_keys_stay_in_the_panel)
+{
+	static const int sizes[][2] = {{640, 480}, {800, 600}, {1920, 1080}};
+	for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
+		int w = sizes[s][0], h = sizes[s][1];
+		Rect p = zoom_panel(w, h - THEME_STATUS_H);
+		for (int ups = 1; ups <= 3; ups++) {
+			Canvas followed;
+			App *a = candidates_at(w, h, ups, 0, 0, &followed);
+			char st[512];
+			app_status(a, st, sizeof st);
+			app_free(a);
+			const char *z = strstr(st, "zoom ");
+			ck_assert_ptr_nonnull(z);
+			int f = atoi(z + 5);
+			ck_assert_int_ge(f, ZOOM_KEYS_FROM);
+			int cols = (p.x1 - p.x0) / f, rows = (p.y1 - p.y0) / f;
+			/* The centre that puts the candidate in the last whole column (row) or the partial one. */
+			int partial_x = (p.x1 - p.x0) % f != 0, partial_y = (p.y1 - p.y0) % f != 0;
+			int cx = 101 - (cols - 1 + partial_x) + cols / 2, cy = 101 - (rows - 1 + partial_y) + rows / 2;
+			const int drags[2][2] = {{(100 - cx) * f, 0}, {0, (100 - cy) * f}};
+			for (int d = 0; d < 2; d++) {
+				Canvas edge;
+				a = candidates_at(w, h, ups, drags[d][0], drags[d][1], &edge);
+				app_status(a, st, sizeof st);
+				char want[64];
+				snprintf(want, sizeof want, "zoom %dx at (%d, %d), panned", f, d ? 100 : cx, d ? cy : 100);
+				ck_assert_msg(strstr(st, want) != NULL, "%s: no '%s'", st, want);
+				for (int y = 0; y < h - THEME_STATUS_H; y++)
+					for (int x = 0; x < w; x++) {
+						bool in = x >= p.x0 && x < p.x1 && y >= p.y0 && y < p.y1;
+						size_t i = (size_t)y * (size_t)edge.stride + (size_t)x;
+						if (!in && edge.pixels[i] != followed.pixels[i])
+							ck_abort_msg("%dx%d at %dx, candidate in the last %s: pixel (%d, %d) "
+							             "outside the panel [%d, %d) x [%d, %d) changed",
+							             w, h, f, d ? "row" : "column", x, y, p.x0, p.x1, p.y0, p.y1);
+					}
+				canvas_free(&edge);
+				app_free(a);
+			}
+			canvas_free(&followed);
+		}
+	}
 }
 END_TEST
 
@@ -295,6 +375,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, bresenham_session_marks_and_scores);
 	tcase_add_test(t, clicks_in_the_zoom_answer);
 	tcase_add_test(t, zoom_marks_the_candidates);
+	tcase_add_test(t, candidate_keys_stay_in_the_panel);
 	tcase_add_test(t, dda_tie_takes_either_pixel);
 	tcase_add_test(t, circle_session_e_or_se);
 	tcase_add_test(t, stepper_held_while_asked);

@@ -1,4 +1,5 @@
 #include "app/shellkeys_doc.h"
+#include "ui/zoom_factors.h"
 
 /*
  * Roff, as the man page holds it: a line starting with a dot is a request
@@ -189,7 +190,7 @@ const ShellKeyDoc shell_key_docs[] = {
 		".B 2\n"
 		"(while a step is asked they are the answers, not the lab's keys), or click\n"
 		"the pixel in the zoom, which marks the two candidates (hollow squares, or\n"
-		"their keys 1 and 2 from 13x on); to answer the decision parameter too, first type\n"
+		"their keys 1 and 2 from " ZOOM_KEYS_FROM_TEXT "x on); to answer the decision parameter too, first type\n"
 		".B p\n"
 		"and the integer\n"
 		".RB ( p_k ,\n"

@@ -578,19 +578,24 @@ static const Canvas *magnified(Stepping *s, const Lab *lab, void *state, const C
 	return &s->picture;
 }
 
+/* A key's digit fits in a square of ZOOM_KEYS_FROM with a pixel clear above and below. */
+typedef char zoom_keys_fit_their_squares[ZOOM_KEYS_FROM >= FONT_CELL_H + 2 ? 1 : -1];
+
 /*
  * The candidates of the pixel question asked, in the magnifier, in the
- * accent colour: each its answer key (1, 2) where its square is wholly in
- * the panel and tall enough for a digit, else a hollow square.
+ * accent colour: each its answer key (1, 2) from ZOOM_KEYS_FROM on where
+ * its square is wholly in the panel (the digit is drawn unclipped: in the
+ * partial last column or row it would land past the panel's edge), else a
+ * hollow square, which zoom_mark clips.
  */
 static void draw_candidates(const ZoomView *v, Canvas *c, const StepQuestion *q)
 {
 	int f = v->factor, cols, rows;
-	zoom_cells(v, &cols, &rows);
+	zoom_whole_cells(v, &cols, &rows);
 	for (int i = 0; i < 2; i++) {
 		Point p = q->pixel[i];
 		int64_t col = (int64_t)p.x - v->left, row = (int64_t)p.y - v->top;
-		if (f < FONT_CELL_H + 2 || col < 0 || col >= cols || row < 0 || row >= rows) {
+		if (f < ZOOM_KEYS_FROM || col < 0 || col >= cols || row < 0 || row >= rows) {
 			zoom_mark(v, c, p.x, p.y, ZOOM_REJECTED, THEME_ACCENT);
 			continue;
 		}

@@ -6,8 +6,7 @@
 #include "ui/theme.h"
 #include "ui/zoom.h"
 
-/* The factors [ ] and the wheel step through: about 1.5x apart. */
-static const int factors[] = {4, 6, 8, 12, 16, 24, 32};
+static const int factors[] = {ZOOM_FACTORS};
 enum { NFACTORS = sizeof factors / sizeof factors[0], PAN_STEP = 4 };
 
 void zoom_init(Zoom *z)
@@ -134,6 +133,12 @@ void zoom_cells(const ZoomView *v, int *cols, int *rows)
 {
 	*cols = (v->panel.x1 - v->panel.x0 + v->factor - 1) / v->factor;
 	*rows = (v->panel.y1 - v->panel.y0 + v->factor - 1) / v->factor;
+}
+
+void zoom_whole_cells(const ZoomView *v, int *cols, int *rows)
+{
+	*cols = (v->panel.x1 - v->panel.x0) / v->factor;
+	*rows = (v->panel.y1 - v->panel.y0) / v->factor;
 }
 
 /* Draws into dst clipped to the panel as well as dst's own clip. */

@@ -26,8 +26,10 @@
 #include "cglab/canvas.h"
 #include "cglab/geom.h"
 #include "labs/lab.h"
+#include "ui/zoom_factors.h"
 
 enum { ZOOM_MIN = 4, ZOOM_MAX = 32, ZOOM_DEFAULT = 12 };
+
 
 typedef struct {
 	bool on;
@@ -84,8 +86,14 @@ Rect zoom_panel(int width, int height);
 /* zoom_view fixes the mapping for one frame. */
 ZoomView zoom_view(const Zoom *z, Rect panel);
 
-/* zoom_cells is how many canvas pixels the view shows across and down. */
+/*
+ * zoom_cells is how many canvas pixels the view shows across and down, a
+ * partial last column and row included (the panel need not be a multiple
+ * of the factor); zoom_whole_cells counts only the squares wholly inside
+ * the panel, where something drawn unclipped in a square stays in it.
+ */
 void zoom_cells(const ZoomView *v, int *cols, int *rows);
+void zoom_whole_cells(const ZoomView *v, int *cols, int *rows);
 
 /*
  * zoom_draw_pixels draws the region of src that the view shows into dst's
