@@ -11,6 +11,7 @@ AM_LDFLAGS = $(SAN_CFLAGS)
 ## Set here, before any fragment is included, so each fragment only adds.
 EXTRA_DIST =
 CLEANFILES =
+EXTRA_PROGRAMS =
 
 bin_PROGRAMS = cglab
 noinst_LIBRARIES = libcgcore.a libcgpng.a libcgpage.a libcgapp.a libcgheadless.a libcgx11.a
@@ -119,6 +120,7 @@ libcgapp_a_SOURCES = \
 	src/app/stepping.h src/app/stepping.c \
 	src/app/exercise_mode.h src/app/exercise_mode.c \
 	src/app/shellkeys.h src/app/shellkeys.c src/app/shellkeys_doc.h src/app/shellkeys_doc.c \
+	src/app/labkeys_doc.h src/app/labkeys_doc.c \
 	src/app/snapshot.h src/app/snapshot.c \
 	src/app/userdirs.h src/app/userdirs.c \
 	src/app/trace_export.h src/app/trace_export.c \
@@ -169,6 +171,17 @@ cglab.1: cglab.1.sub man-keys
 	$(AM_V_GEN)./man-keys cglab.1.sub >$@.tmp && mv $@.tmp $@
 CLEANFILES += man-keys
 DISTCLEANFILES = cglab.1
+## The labs' key lists in the LABS section are written from the labs' choice
+## tables by man-labs, which links the labs and so runs on the host: not
+## during the build but by `make update-man`, into the source tree's
+## cglab.1.in; test_fittings fails while the page differs from the tables.
+EXTRA_PROGRAMS += man-labs
+man_labs_SOURCES = tools/man-labs.c
+man_labs_LDADD = libcgapp.a libcgpage.a libcgpng.a libcgcore.a $(PNG_LIBS) $(CAIRO_LIBS) $(LIBS)
+CLEANFILES += man-labs$(EXEEXT)
+update-man: man-labs$(EXEEXT)
+	./man-labs$(EXEEXT) $(srcdir)/cglab.1.in
+.PHONY: update-man
 desktopdir = $(datadir)/applications
 dist_desktop_DATA = data/cglab.desktop
 iconsdir = $(datadir)/icons/hicolor/scalable/apps

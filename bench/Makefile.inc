@@ -1,7 +1,7 @@
 ## Benchmarks (included from the top Makefile.am): built by `make bench`,
 ## never by `make check`; they measure, they do not assert.
 
-EXTRA_PROGRAMS = bench/cgbench
+EXTRA_PROGRAMS += bench/cgbench
 bench_cgbench_SOURCES = bench/bench.c bench/bench.h bench/bench_foundation.c bench/bench_lines.c bench/bench_fill.c bench/bench_clip.c bench/bench_curves.c bench/bench_anim.c \
 	bench/bench_steps.c bench/bench_fill_steps.c bench/bench_graphics.c bench/bench_check.c \
 	tests/xvfb.c tests/xvfb.h

@@ -1,5 +1,5 @@
 /*
- * The fittings the labs share: choice tables (and the README's key tables
+ * The fittings the labs share: choice tables (and the man page's key lists
  * made from them), polygon entry, canvas_copy, and the lists that grow
  * instead of dropping what does not fit.
  */
@@ -11,6 +11,7 @@
 
 #include "cglab/line.h"
 #include "cglab/polyfill.h"
+#include "app/labkeys_doc.h"
 #include "ui/choice.h"
 #include "ui/keys.h"
 #include "ui/polyedit.h"
@@ -79,33 +80,93 @@ START_TEST(choice_keys)
 }
 END_TEST
 
+/* The line of text that p starts within, for a message: "N: TEXT". */
+static void line_at(const char *text, const char *p, char *buf, size_t len)
+{
+	int n = 1;
+	const char *start = text;
+	for (const char *q = text; q < p; q++)
+		if (*q == '\n') {
+			n++;
+			start = q + 1;
+		}
+	snprintf(buf, len, "%d: %.*s", n, (int)strcspn(start, "\n"), start);
+}
+
 /*
  * The man page, the reference, lists each lab's keys as the lab's choice
- * table makes them: in the lab's section, as ".TP 14", ".B KEY", "LABEL"
- * after the heading and the lab's summary ('-' written "\\-" for roff),
- * row for row.  The message is the whole list as it should read.
+ * table makes them (app/labkeys_doc.h): cglab.1.in is what man_lab_keys,
+ * which `make update-man` runs, makes of it.  The message names the first
+ * line that differs.
  */
 START_TEST(man_key_lists_are_the_choice_tables)
 {
 	char *man = test_read_source("cglab.1.in");
 	ck_assert_msg(man != NULL, "cglab.1.in not found (top_srcdir)");
-	for (size_t i = 0; i < lab_count(); i++) {
-		const Lab *l = lab_at(i);
-		char want[8192];
-		size_t len = (size_t)snprintf(want, sizeof want, ".SS %d. %s (\\fB%s\\fR)\n%s\n",
-		                              l->number, l->title, l->name, l->summary);
-		for (size_t k = 0; k < l->menu_len; k++) {
-			if (!l->menu[k].label)
-				continue;
-			char key[32];
-			key_label(l->menu[k].key, l->menu[k].mods, key, sizeof key);
-			len += (size_t)snprintf(want + len, sizeof want - len, ".TP 14\n.B %s\n%s\n",
-			                        strcmp(key, "-") == 0 ? "\\-" : key, l->menu[k].label);
-		}
-		const char *sec = strstr(man, want);
-		ck_assert_msg(sec && strncmp(sec + len, ".TP", 3) != 0,
-		              "cglab.1.in: the section of %s should read\n%s", l->name, want);
+	char err[256];
+	char *want = man_lab_keys(man, err, sizeof err);
+	ck_assert_msg(want != NULL, "cglab.1.in: %s", err);
+	size_t at = 0;
+	while (man[at] && man[at] == want[at])
+		at++;
+	char is[256], should[256];
+	line_at(man, man + at, is, sizeof is);
+	line_at(want, want + at, should, sizeof should);
+	ck_assert_msg(!man[at] && !want[at],
+	              "cglab.1.in's lab key lists are not the choice tables (make update-man):\n"
+	              "line %s\nshould read\nline %s", is, should);
+	free(want);
+	free(man);
+}
+END_TEST
+
+/* replace_once returns text with its first from replaced by to (from must be there). */
+static char *replace_once(const char *text, const char *from, const char *to)
+{
+	const char *at = strstr(text, from);
+	ck_assert_msg(at, "'%s' not found", from);
+	size_t head = (size_t)(at - text);
+	char *out = malloc(strlen(text) - strlen(from) + strlen(to) + 1);
+	ck_assert_ptr_nonnull(out);
+	memcpy(out, text, head);
+	strcpy(out + head, to);
+	strcat(out, at + strlen(from));
+	return out;
+}
+
+/*
+ * man_lab_keys writes a lab's list anew: a key changed, a row dropped or
+ * one too many in the page all come back as the table has them, the text
+ * around them kept; a page without a lab's section is refused.
+ */
+START_TEST(man_lab_keys_rewrites_the_lists)
+{
+	char *man = test_read_source("cglab.1.in");
+	ck_assert_msg(man != NULL, "cglab.1.in not found (top_srcdir)");
+	static const struct {
+		const char *from, *to;
+	} edits[] = {
+		{".TP 14\n.B d\nDDA\n", ".TP 14\n.B x\nDDA\n"},
+		{".TP 14\n.B d\nDDA\n", ""},
+		{".TP 14\n.B d\nDDA\n", ".TP 14\n.B d\nDDA\n.TP 14\n.B y\nYet another\n"},
+		{"\n.SS 8. Animation", "\n.SS 8. Old title"},
+	};
+	char err[256];
+	char *fresh = man_lab_keys(man, err, sizeof err); /* the page as the tables make it */
+	ck_assert_msg(fresh != NULL, "cglab.1.in: %s", err);
+	for (size_t i = 0; i < sizeof edits / sizeof edits[0]; i++) {
+		char *edited = replace_once(fresh, edits[i].from, edits[i].to);
+		char *out = man_lab_keys(edited, err, sizeof err);
+		ck_assert_msg(out != NULL, "edit %zu: %s", i, err);
+		ck_assert_msg(strcmp(out, fresh) == 0, "edit %zu not undone", i);
+		free(out);
+		free(edited);
 	}
+	char *none = replace_once(fresh, "\n.SS 3. ", "\n.SS x3. ");
+	ck_assert(man_lab_keys(none, err, sizeof err) == NULL);
+	ck_assert_str_eq(err, "LABS has 0 sections of lab 3 (circles), not 1");
+	free(none);
+	free(fresh);
 	free(man);
 }
 END_TEST
@@ -510,6 +571,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, choice_rows_apply_and_check);
 	tcase_add_test(t, choice_keys);
 	tcase_add_test(t, man_key_lists_are_the_choice_tables);
+	tcase_add_test(t, man_lab_keys_rewrites_the_lists);
 	suite_add_tcase(s, t);
 	t = tcase_create("polyedit");
 	tcase_add_test(t, polyedit_closing_rule);

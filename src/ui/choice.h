@@ -5,8 +5,9 @@
  * A lab's choices as data, in the manner of an Xt resource list: one table
  * row per menu item gives its label, its key, what it changes in the lab's
  * state and how.  The menu, the accelerators, the check marks, the help
- * overlay and the README's key tables (checked by a test) all come from that
- * table, so adding a menu item is adding one row.
+ * overlay and the man page's key lists (written by make update-man:
+ * app/labkeys_doc.h) all come from that table, so adding a menu item is
+ * adding one row.
  *
  *   RADIO   sets the int field to value; checked while the field holds it.
  *   TOGGLE  flips the bool field; checked while it is true.
