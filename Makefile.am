@@ -285,4 +285,4 @@ EXTRA_DIST += autogen.sh README.md LICENSE NEWS BENCHMARKS.md cglab.1.in \
 	tools/debian-deps.sh tools/screenshots.sh tools/fuzz.sh tools/soak.sh doc/screenshots \
 	tools/check-reproducible.sh tools/ci-variants.sh tools/same-pixels.sh doc/HACKING.md \
 	tools/valgrind-errors.sh tools/misc-fixed-glyphs.py tests/valgrind.supp \
-	tools/tsan-window.sh
+	tools/tsan-window.sh tools/pixel-bisect.sh

@@ -62,6 +62,8 @@ SCRIPT_TESTS = tests/test_cli.sh tests/test_install.sh tests/test_trace_cli.sh
 SCRIPT_TESTS += tests/test_records.sh tests/test_metainfo.sh
 ## The include graph follows the layers of the design.
 SCRIPT_TESTS += tests/test_layers.sh
+## tools/pixel-bisect.sh names the commits that changed a picture.
+SCRIPT_TESTS += tests/test_pixel_bisect.sh
 SCRIPT_TESTS += tests/test_outputs.sh
 ## graphics.h's headers, its manual page and the lab-program corpus agree.
 SCRIPT_TESTS += tests/test_api_docs.sh
