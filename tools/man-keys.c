@@ -79,7 +79,15 @@ static bool write_entries(FILE *out)
 			fprintf(stderr, "man-keys: entry %zu has no key to name\n", i + 1);
 			return false;
 		}
-		fputs(shell_key_docs[i].text, out);
+		const char *part[] = {shell_key_docs[i].text, shell_key_docs[i].more};
+		for (size_t k = 0; k < 2 && part[k]; k++) {
+			if (strlen(part[k]) > SHELL_KEY_DOC_LITERAL_MAX) {
+				fprintf(stderr, "man-keys: entry %zu's text is over %d characters: split it (.more)\n",
+				        i + 1, SHELL_KEY_DOC_LITERAL_MAX);
+				return false;
+			}
+			fputs(part[k], out);
+		}
 	}
 	return true;
 }

@@ -214,7 +214,8 @@ const ShellKeyDoc shell_key_docs[] = {
 		"pixel; the DDA's first step, its start, is given.\n"
 		"A right answer shows the step; a wrong one gets one hint, the line of the\n"
 		"run's trace notes that states the step's rule, and the same question again;\n"
-		"a second wrong answer is marked wrong and the step shown.\n"
+		"a second wrong answer is marked wrong and the step shown.\n",
+	 .more = /* the typed answers: the text is longer than one literal may be */
 		".IP\n"
 		"In Fill, Clipping, Transformations and Curves a step's answers are typed:\n"
 		"the panel names the cell asked and shows what is typed after\n"

@@ -23,7 +23,15 @@ typedef struct {
 	const char *tag;
 	ActionKind action; /* with tag NULL: the rows this entry documents */
 	const char *text;  /* the entry's roff, every line ended by a newline */
+	/*
+	 * NULL, or the rest of the entry's roff, written after text: no string
+	 * literal is to be longer than C99's least limit, 4095 characters
+	 * (5.2.4.1), and man-keys fails on a text or more that is.
+	 */
+	const char *more;
 } ShellKeyDoc;
+
+enum { SHELL_KEY_DOC_LITERAL_MAX = 4095 };
 
 extern const ShellKeyDoc shell_key_docs[];
 extern const size_t shell_key_docs_len;
