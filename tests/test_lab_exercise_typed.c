@@ -309,6 +309,20 @@ START_TEST(typed_keys_are_the_answers)
 END_TEST
 
 /*
+ * The Cohen-Sutherland exercise below (window 0 0 100 100), the first
+ * iteration's cells answered as typed, then the window retyped from the
+ * menu (the lab's prompt takes the keys) as window.
+ */
+static void window_retyped(char *script, size_t len, const char *typed, const char *window)
+{
+	clipping_line(script, len, "0 0 100 100", "-20 40 60 120");
+	lines(script, len, "key e\n");
+	type(script, len, typed);
+	lines(script, len, "menu Type window\n");
+	type(script, len, window);
+}
+
+/*
  * The window retyped (from the menu: the lab's prompt takes the keys)
  * while the first iteration is half answered: the title (the line) and
  * the rows (clip, clip, accept) stay, but in the window 10 10 .. 100 100
@@ -319,11 +333,7 @@ END_TEST
 START_TEST(question_changed_half_answered)
 {
 	char script[8192];
-	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
-	lines(script, sizeof script, "key e\n");
-	type(script, sizeof script, "0001\n1000\nclip\nleft");
-	lines(script, sizeof script, "menu Type window\n");
-	type(script, sizeof script, "10 10 100 100");
+	window_retyped(script, sizeof script, "0001\n1000\nclip\nleft", "10 10 100 100");
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){.status = {"exercise: 4 of 4 right, 0 after a hint"},
@@ -370,6 +380,36 @@ START_TEST(question_changed_half_typed)
 }
 END_TEST
 
+/*
+ * The window retyped as 0 0 100 110 while the first iteration is half
+ * answered, the boundary wrong once (its hint shown): p0 (-20, 40) is
+ * still left (0001), p1 (60, 120) still above (1000), clip at left x = 0,
+ * (0, 60): the iteration asks exactly the same cells, but of another
+ * task (the second iteration now clips p1 at y = 110).  A new task's
+ * question starts fresh: code0 again, no hint, and the boundary, right
+ * this time, is right, not right after a hint.  The three cells marked
+ * stay in the score.
+ */
+START_TEST(same_cells_of_another_task_asked_afresh)
+{
+	char script[8192];
+	window_retyped(script, sizeof script, "0001\n1000\nclip\nright", "0 0 100 110");
+	Canvas c;
+	App *a = lab_run("clipping", script, &c);
+	status_has(a, "exercise: 3 of 3 right, 0 after a hint");
+	ck_assert(panel_has(&c, "Exercise, step 1 of 3: code0, p0's outcode (four bits, TBRL)?",
+	                    THEME_ACCENT));
+	ck_assert(!panel_has(&c, "Hint:", THEME_TEXT));
+	canvas_free(&c);
+	app_free(a);
+
+	type(script, sizeof script, "0001\n1000\nclip\nleft\n(0, 60)");
+	exercise_expect("clipping", script,
+	                &(ExerciseWant){.status = {"exercise: 8 of 8 right, 0 after a hint"},
+	                                .yours = {{0, "0001 | 1000 | clip | left | (0, 60) right"}}});
+}
+END_TEST
+
 /* A table of one column, "k", its rows numbered. */
 static bool one_row(Trace *t, int64_t k, TraceCell *cells)
 {
@@ -396,7 +436,7 @@ static bool answer(ExerciseMode *e, int64_t j, const StepQuestion *q, const char
 START_TEST(question_shrinks_half_answered)
 {
 	ExerciseMode e = {0};
-	ck_assert(exmode_start(&e, "a run", 2));
+	ck_assert(exmode_start(&e, "a run", "", 2));
 	StepQuestion five = {0}, three = {0};
 	for (int i = 0; i < 5; i++)
 		snprintf(question_cell(&five, 0, 0, -1, 0, NULL, "five's %d", i)->text,
@@ -435,7 +475,7 @@ END_TEST
 START_TEST(record_of_long_texts_cut_visibly)
 {
 	ExerciseMode e = {0};
-	ck_assert(exmode_start(&e, "a run", 1));
+	ck_assert(exmode_start(&e, "a run", "", 1));
 	StepQuestion q = {0};
 	char text[201];
 	memset(text, 'x', 200);
@@ -807,6 +847,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, typed_keys_are_the_answers);
 	tcase_add_test(t, question_changed_half_answered);
 	tcase_add_test(t, question_changed_half_typed);
+	tcase_add_test(t, same_cells_of_another_task_asked_afresh);
 	tcase_add_test(t, question_shrinks_half_answered);
 	tcase_add_test(t, record_of_long_texts_cut_visibly);
 	tcase_add_test(t, cyrus_beck_t0_t1);

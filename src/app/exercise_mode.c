@@ -32,7 +32,7 @@ static StepAnswer *answer_slot(ExerciseMode *e, int64_t j)
 	return &e->answers[j];
 }
 
-bool exmode_start(ExerciseMode *e, const char *run, int64_t n)
+bool exmode_start(ExerciseMode *e, const char *run, const char *notes, int64_t n)
 {
 	exmode_stop(e);
 	if (n <= 0)
@@ -44,7 +44,17 @@ bool exmode_start(ExerciseMode *e, const char *run, int64_t n)
 	}
 	e->on = true;
 	snprintf(e->run, sizeof e->run, "%s", run);
+	snprintf(e->notes, sizeof e->notes, "%s", notes);
 	return true;
+}
+
+void exmode_new_task(ExerciseMode *e, const char *notes)
+{
+	if (!e->on || !strcmp(e->notes, notes))
+		return;
+	snprintf(e->notes, sizeof e->notes, "%s", notes);
+	/* No question asked: exmode_ask then starts the next one as a new question. */
+	e->has_question = false;
 }
 
 void exmode_stop(ExerciseMode *e)

@@ -75,6 +75,7 @@ typedef struct {
 	bool on;
 	int64_t n;                    /* the run's steps */
 	char run[TRACE_TITLE_MAX];    /* the run's title: another run starts again */
+	char notes[TRACE_NOTES_MAX];  /* its notes: other notes, another task of the same steps */
 	StepAnswer *answers;          /* the first cap of the n steps' (the others are open): */
 	int64_t cap;                  /* grown as the steps are answered, not n at once */
 	/*
@@ -95,8 +96,23 @@ typedef struct {
 	char hint[EXERCISE_SAID_MAX]; /* the hint of the step asked now, or "" */
 } ExerciseMode;
 
-/* exmode_start begins an exercise on a run of n steps titled run; false if out of memory. */
-bool exmode_start(ExerciseMode *e, const char *run, int64_t n);
+/*
+ * exmode_start begins an exercise on a run of n steps titled run, with
+ * the trace notes notes; false if out of memory.
+ */
+bool exmode_start(ExerciseMode *e, const char *run, const char *notes, int64_t n);
+
+/*
+ * exmode_new_task tells e that the run was changed into another task of
+ * the same title and steps, whose trace notes are notes (the clip window
+ * retyped under the same line): the steps answered stay answered and in
+ * the score, and the question asked is asked afresh, from its first
+ * cell, without its hint, even where the new task's step asks exactly
+ * the same cells (a student expects a new task's question to start
+ * fresh, not half answered for another window).  Notes equal to e's are
+ * the same task: nothing changes.
+ */
+void exmode_new_task(ExerciseMode *e, const char *notes);
 /* exmode_stop ends it (the record goes with it). */
 void exmode_stop(ExerciseMode *e);
 

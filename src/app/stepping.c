@@ -230,7 +230,7 @@ static const char *exercise_begin(Stepping *s, const Lab *lab, void *state)
 	if (n <= 0)
 		return "Nothing to exercise on yet: draw first, then Alt+e.";
 	Trace *t = stepping_trace(s, lab, state);
-	if (!t || !exmode_start(&s->exercise, t->title, n))
+	if (!t || !exmode_start(&s->exercise, t->title, t->notes, n))
 		return "No memory for the exercise.";
 	s->stale = true;
 	stepper_start(&s->stepper, n);
@@ -242,7 +242,11 @@ static const char *exercise_begin(Stepping *s, const Lab *lab, void *state)
 	return NULL;
 }
 
-/* A changed run ends the exercise on the old one and starts it on the new. */
+/*
+ * A changed run ends the exercise on the old one and starts it on the new;
+ * a run of the same title and length with other notes is another task on
+ * the same steps (exmode_new_task).
+ */
 static void exercise_follow(Stepping *s, const Lab *lab, void *state)
 {
 	if (!s->exercise.on)
@@ -254,6 +258,8 @@ static void exercise_follow(Stepping *s, const Lab *lab, void *state)
 	}
 	if (trace_rows(t) != s->exercise.n || strcmp(t->title, s->exercise.run) != 0)
 		exercise_begin(s, lab, state);
+	else
+		exmode_new_task(&s->exercise, t->notes);
 }
 
 const char *stepping_toggle_exercise(Stepping *s, const Lab *lab, void *state)
