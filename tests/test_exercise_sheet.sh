@@ -37,13 +37,24 @@ pages() {
 	pdfinfo "$1" | sed -n 's/^Pages: *//p'
 }
 
+# starts PDF HEADING: the seeds of the pages whose first line is "HEADING N",
+# run together (a task's table continued on a page of its own is no task).
+starts() {
+	i=1 n=$(pages "$1")
+	while [ "$i" -le "$n" ]; do
+		pdftotext -raw -f "$i" -l "$i" "$1" - | head -1 | sed -n "s/^$2 \([0-9]*\)$/\1/p"
+		i=$((i + 1))
+	done | tr -d '\n'
+}
+
 for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky \
 	sutherland-hodgman scanline koch bezier transform; do
 	if ! exits 0 "$algo: the sheet of seeds 7-9" "$CGLAB" --exercise-sheet "$algo" --seeds 7-9 -o "$tmp/sheet.pdf" ||
 		! exits 0 "$algo: the key of seeds 7-9" "$CGLAB" --exercise-sheet "$algo" --seeds 7-9 --answers -o "$tmp/key.pdf"; then
 		continue
 	fi
-	check "$algo: a page a seed" '[ "$(pages "$tmp/sheet.pdf")" = 3 ] && [ "$(pages "$tmp/key.pdf")" = 3 ]'
+	check "$algo: each seed's task begins a page" \
+		'[ "$(starts "$tmp/sheet.pdf" "Exercise: $algo, seed")" = 789 ] && [ "$(starts "$tmp/key.pdf" "Answer key: $algo, seed")" = 789 ]'
 	pdftotext -raw "$tmp/sheet.pdf" "$tmp/sheet.txt"
 	pdftotext -raw "$tmp/key.pdf" "$tmp/key.txt"
 	words "$tmp/sheet.txt" >"$tmp/sheet.words"
@@ -82,7 +93,7 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 	# Blank: the words of the sheet are the statements', the tables' labels and the page's own.
 	words "$tmp/labels" | sort -u >"$tmp/allowed"
 	printf '%s\n' Exercise "$algo" seed Name Seed Steps Fill in the trace table sheet seeds 7-9 \
-		page of Vertices before and after all steps >>"$tmp/allowed"
+		page of Vertices before and after all steps continued >>"$tmp/allowed"
 	"$CGLAB" --version | head -1 | tr ' ' '\n' >>"$tmp/allowed"
 	sort -u "$tmp/allowed" -o "$tmp/allowed"
 	sort -u "$tmp/sheet.words" | comm -23 - "$tmp/allowed" | grep -v '^[0-9.]*$' >"$tmp/extra" || :

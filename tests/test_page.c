@@ -145,6 +145,21 @@ START_TEST(test_long_table_over_pages)
 }
 END_TEST
 
+/* The top of the word in pdftotext's boxes (the first such word). */
+static double word_top(const char *box, const char *word)
+{
+	char tail[64];
+	snprintf(tail, sizeof tail, "\">%s</word>", word);
+	const char *end = strstr(box, tail);
+	ck_assert_msg(end != NULL, "no word %s on the page", word);
+	const char *at = end;
+	while (at > box && strncmp(at, "<word ", 6) != 0)
+		at--;
+	double x0 = 0, y0 = 0;
+	ck_assert_int_eq(sscanf(at, "<word xMin=\"%lf\" yMin=\"%lf\"", &x0, &y0), 2);
+	return y0;
+}
+
 static bool word_row(void *ctx, int64_t k, PageCell *cells)
 {
 	(void)ctx;
@@ -169,13 +184,8 @@ static void row_tops(double row_height, int n, double *top)
 	char *box = run("pdftotext -bbox '%s' -", path);
 	for (int k = 0; k < n; k++) {
 		char word[32];
-		snprintf(word, sizeof word, ">row%d</word>", k);
-		const char *at = strstr(box, word);
-		ck_assert_msg(at != NULL, "%s is missing", word);
-		while (at > box && strncmp(at, "<word ", 6))
-			at--;
-		double x0;
-		ck_assert_int_eq(sscanf(at, "<word xMin=\"%lf\" yMin=\"%lf\"", &x0, &top[k]), 2);
+		snprintf(word, sizeof word, "row%d", k);
+		top[k] = word_top(box, word);
 	}
 	unlink(path);
 	free(box);
@@ -198,12 +208,26 @@ START_TEST(test_rows_to_write_in)
 }
 END_TEST
 
+/* The blank table of table index (0 the key, 1 the next) of a's task of seed, as a sheet prints it. */
+static PageTable sheet_table(ExerciseAlgo a, Trace *tb, int index, PageTraceSource *src,
+                             const char **headers)
+{
+	*src = (PageTraceSource){.t = tb, .cells = src->cells, .blank = true};
+	for (size_t j = 0; j < trace_cols(tb); j++) {
+		headers[j] = trace_header(tb, j);
+		src->given[j] = exercise_col_given(a, index, j);
+	}
+	return (PageTable){.ncols = trace_cols(tb), .headers = headers, .nrows = trace_rows(tb),
+	                   .row = page_trace_row, .ctx = src, .row_height = PAGE_WRITING_PT};
+}
+
 /*
- * A blank sheet's cell is as wide in every row of its column, the column's
- * longest answer twice over (12 spaces at least): its width tells nothing of
- * its own row's answer.  Sutherland-Hodgman's seed 2 has output lists of
- * different lengths, the longest over six characters (so wider than the
- * 12 spaces every cell has at least), checked here first.
+ * A blank sheet's cell tells nothing of its own answer: its column is one
+ * width, and every row of the table is as high, though the answers differ
+ * in length (Sutherland-Hodgman's seed 2: output lists of three to five
+ * points, checked here first), the lines of handwriting the layout gives
+ * them room for.  Each blank cell holds its answer as a
+ * hand writes it, decimals to two places, and none of it is printed.
  */
 START_TEST(test_blank_cells_one_width)
 {
@@ -212,35 +236,130 @@ START_TEST(test_blank_cells_one_width)
 	Trace *key = exercise_key(&task);
 	TraceCell *cells = calloc(TRACE_MAX_COLS, sizeof *cells);
 	ck_assert(key && cells);
-	PageTraceSource s = {.t = key, .cells = cells, .blank = true};
-	ck_assert(page_trace_blank_widths(&s));
-	size_t cols = trace_cols(key), longest[TRACE_MAX_COLS] = {0}, shortest[TRACE_MAX_COLS];
-	for (size_t j = 0; j < cols; j++)
-		shortest[j] = (size_t)-1;
+	size_t cols = trace_cols(key), longest = 0, shortest = (size_t)-1;
 	for (int64_t k = 0; k < trace_rows(key); k++) {
 		ck_assert(trace_row(key, k, cells));
-		for (size_t j = 1; j < cols; j++) {
-			size_t n = strlen(cells[j].text);
-			longest[j] = n > longest[j] ? n : longest[j];
-			shortest[j] = n < shortest[j] ? n : shortest[j];
-		}
+		size_t n = strlen(cells[cols - 1].text);
+		longest = n > longest ? n : longest;
+		shortest = n < shortest ? n : shortest;
 	}
-	bool varied = false;
-	for (size_t j = 1; j < cols; j++)
-		varied = varied || (longest[j] > 6 && shortest[j] < longest[j]);
-	ck_assert_msg(varied, "no column has answers of different lengths over six characters: the test proves nothing");
+	ck_assert_msg(shortest + 8 < longest, "the outputs are %zu to %zu long: the test proves nothing",
+	              shortest, longest);
+	PageTraceSource src = {.cells = cells};
+	const char *headers[TRACE_MAX_COLS];
+	PageTable t = sheet_table(EXERCISE_SUTHERLAND_HODGMAN, key, 0, &src, headers);
 	PageCell row[TRACE_MAX_COLS];
 	for (int64_t k = 0; k < trace_rows(key); k++) {
-		ck_assert(page_trace_row(&s, k, row));
+		ck_assert(page_trace_row(&src, k, row));
+		ck_assert(!row[0].hand);
 		for (size_t j = 1; j < cols; j++) {
-			size_t want = 2 * longest[j] < 12 ? 12 : 2 * longest[j];
-			ck_assert_msg(strlen(row[j].text) == want && strspn(row[j].text, " ") == want,
-			              "row %lld, column %zu: %zu characters, not %zu blanks", (long long)k,
-			              j, strlen(row[j].text), want);
+			ck_assert_msg(row[j].hand, "row %lld, column %zu not blank", (long long)k, j);
+			for (const char *d = strchr(row[j].text, '.'); d; d = strchr(d + 1, '.'))
+				ck_assert_msg(strspn(d + 1, "0123456789") <= 2, "more than two decimals: %s",
+				              row[j].text);
 		}
 	}
+	Page *p = page_new("Blank", NULL, NULL);
+	ck_assert_msg(page_table(p, &t), "%s", page_error(p));
+	char *path = write_pdf(p);
+	char *box = run("pdftotext -bbox '%s' -", path);
+	double top[EXERCISE_MAX_ROWS];
+	int64_t rows = trace_rows(key);
+	for (int64_t k = 0; k < rows; k++) {
+		char word[32];
+		snprintf(word, sizeof word, "%lld", (long long)k + 1);
+		top[k] = word_top(box, word);
+	}
+	for (int64_t k = 2; k < rows; k++)
+		ck_assert_msg(fabs((top[k] - top[k - 1]) - (top[1] - top[0])) < 0.05,
+		              "rows %g and %g high", top[1] - top[0], top[k] - top[k - 1]);
+	/* As high as the lines of handwriting the layout gives them room for, more than one. */
+	double w[PAGE_MAX_COLS];
+	size_t lines;
+	ck_assert(page_table_layout(p, &t, w, &lines));
+	ck_assert_msg(lines > 1 && top[1] - top[0] >= (double)lines * PAGE_WRITING_PT - 0.05,
+	              "rows %g pt high for %zu lines", top[1] - top[0], lines);
+	ck_assert_msg(strstr(box, "in-in") == NULL && strstr(box, "ymin") == NULL, "an answer printed");
+	unlink(path);
+	free(box);
+	free(path);
+	page_free(p);
 	free(cells);
 	trace_free(key);
+}
+END_TEST
+
+/*
+ * The room a hand has on every algorithm's sheet, seeds 1-60: each blank
+ * column at least four digits wide (PAGE_HAND_LEAST_PT; -123 or 1001),
+ * each blank cell's answer, written by hand (page_hand_width: 4 mm a
+ * digit), in the lines its row has room for without a number broken over
+ * two, and every table within the margins.  Bresenham's seed 2 (the line
+ * 35,11 to 19,23: p down to -8) gets columns at least 16 mm wide.
+ */
+START_TEST(test_sheet_room_to_write)
+{
+	TraceCell *cells = calloc(TRACE_MAX_COLS, sizeof *cells);
+	Page *p = page_new("Room", NULL, NULL);
+	ck_assert(cells && p);
+	double most_lines = 0;
+	for (int a = 0; a < EXERCISE_ALGO_COUNT; a++)
+		for (uint64_t seed = 1; seed <= 60; seed++) {
+			ExerciseTask task;
+			exercise_generate((ExerciseAlgo)a, seed, &task);
+			Trace *key = exercise_key(&task);
+			ck_assert_ptr_nonnull(key);
+			int index = 0;
+			for (Trace *tb = key; tb; tb = tb->next, index++) {
+				PageTraceSource src = {.cells = cells};
+				const char *headers[TRACE_MAX_COLS];
+				PageTable t = sheet_table((ExerciseAlgo)a, tb, index, &src, headers);
+				double w[PAGE_MAX_COLS], sum = 0;
+				size_t lines;
+				ck_assert_msg(page_table_layout(p, &t, w, &lines), "%s", page_error(p));
+				for (size_t j = 0; j < t.ncols; j++)
+					sum += w[j];
+				ck_assert_msg(sum <= PAGE_WIDTH_PT - 2 * PAGE_MARGIN_PT + 0.01,
+				              "%s seed %llu table %d: %g pt wide", exercise_name((ExerciseAlgo)a),
+				              (unsigned long long)seed, index, sum);
+				most_lines = (double)lines > most_lines ? (double)lines : most_lines;
+				PageCell row[TRACE_MAX_COLS];
+				for (int64_t k = 0; k < t.nrows; k++) {
+					ck_assert(page_trace_row(&src, k, row));
+					for (size_t j = 0; j < t.ncols; j++) {
+						if (!row[j].hand)
+							continue;
+						size_t n = page_hand_lines(row[j].text, w[j]);
+						ck_assert_msg(w[j] >= PAGE_HAND_LEAST_PT && (n >= 1 || !row[j].text[0]) && n <= lines,
+						              "%s seed %llu, %s of row %lld: \"%s\" in %g pt: %zu lines of %zu",
+						              exercise_name((ExerciseAlgo)a), (unsigned long long)seed,
+						              headers[j], (long long)k, row[j].text, w[j], n, lines);
+					}
+				}
+				if (a == EXERCISE_BRESENHAM && seed == 2)
+					for (size_t j = 1; j < t.ncols; j++)
+						ck_assert_msg(w[j] >= 16 * PAGE_MM_PT, "column %s %g mm", headers[j],
+						              w[j] / PAGE_MM_PT);
+			}
+			trace_free(key);
+		}
+	ck_assert_msg(most_lines > 1, "no answer needs two lines: the wrapping is not tested");
+	page_free(p);
+	free(cells);
+}
+END_TEST
+
+/* Handwriting's widths: 4 mm a digit or sign, 3 a letter, 2 a space or a narrow mark. */
+START_TEST(test_hand_width)
+{
+	ck_assert(fabs(page_hand_width("(23, 14)", 8) - 24 * PAGE_MM_PT) < 1e-9);
+	ck_assert(fabs(page_hand_width("-12", 3) - 12 * PAGE_MM_PT) < 1e-9);
+	ck_assert(fabs(page_hand_width("continue", 8) - 24 * PAGE_MM_PT) < 1e-9);
+	ck_assert(fabs(page_hand_width("x\xe2\x80\xb2", 4) - 7 * PAGE_MM_PT) < 1e-9); /* x′: one character */
+	/* "(23, 14)" in 20 mm: on two lines, broken after the comma; in 10 mm "(23," does not fit. */
+	ck_assert_uint_eq(page_hand_lines("(23, 14)", 40 * PAGE_MM_PT), 1);
+	ck_assert_uint_eq(page_hand_lines("(23, 14)", 20 * PAGE_MM_PT), 2);
+	ck_assert_uint_eq(page_hand_lines("(23, 14)", 10 * PAGE_MM_PT), 0);
 }
 END_TEST
 
@@ -283,21 +402,6 @@ START_TEST(test_words_inside_margins)
 	page_free(p);
 }
 END_TEST
-
-/* The top of the word in pdftotext's boxes (the first such word). */
-static double word_top(const char *box, const char *word)
-{
-	char tail[64];
-	snprintf(tail, sizeof tail, "\">%s</word>", word);
-	const char *end = strstr(box, tail);
-	ck_assert_msg(end != NULL, "no word %s on the page", word);
-	const char *at = end;
-	while (at > box && strncmp(at, "<word ", 6) != 0)
-		at--;
-	double x0 = 0, y0 = 0;
-	ck_assert_int_eq(sscanf(at, "<word xMin=\"%lf\" yMin=\"%lf\"", &x0, &y0), 2);
-	return y0;
-}
 
 /*
  * A paragraph and a preformatted block leave a gap below them: the next
@@ -401,6 +505,8 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_words_inside_margins);
 	tcase_add_test(tc, test_rows_to_write_in);
 	tcase_add_test(tc, test_blank_cells_one_width);
+	tcase_add_test(tc, test_sheet_room_to_write);
+	tcase_add_test(tc, test_hand_width);
 	tcase_add_test(tc, test_blocks_leave_a_gap);
 	tcase_add_test(tc, test_raster_has_figure);
 	tcase_add_test(tc, test_failures);

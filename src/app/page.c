@@ -160,6 +160,29 @@ void page_show_text(cairo_t *cr, double x, double y, const char *s, size_t len)
 	cairo_show_text(cr, buf);
 }
 
+double page_hand_width(const char *s, size_t len)
+{
+	double w = 0;
+	for (size_t i = 0; i < len; i++) {
+		unsigned char c = (unsigned char)s[i];
+		if (c >= 0x80 && c < 0xC0)
+			continue; /* inside a UTF-8 character: counted at its first byte */
+		if (strchr(" .,;:()[]'", c) && c)
+			w += PAGE_HAND_NARROW_PT;
+		else if (c >= 'a' && c <= 'z')
+			w += PAGE_HAND_LETTER_PT;
+		else
+			w += PAGE_HAND_DIGIT_PT;
+	}
+	return w;
+}
+
+/* The width of s[0..len): in cr's font, or written by hand when cr is NULL. */
+static double width_of(cairo_t *cr, const char *s, size_t len)
+{
+	return cr ? page_text_width(cr, s, len) : page_hand_width(s, len);
+}
+
 /* The bytes of the UTF-8 character at s (1 at a stray continuation byte). */
 static size_t utf8_len(const char *s, size_t left)
 {
@@ -199,7 +222,7 @@ static size_t fit_units(cairo_t *cr, const char *s, size_t from, size_t n, doubl
 		size_t shown = next;
 		while (shown > from && s[shown - 1] == ' ')
 			shown--; /* a trailing space takes no room */
-		if (page_text_width(cr, s + from, shown - from) > width)
+		if (width_of(cr, s + from, shown - from) > width)
 			break;
 		end = next;
 	}
@@ -209,7 +232,8 @@ static size_t fit_units(cairo_t *cr, const char *s, size_t from, size_t n, doubl
 /*
  * wrap breaks the line s[0..n) (no '\n') into lines at most width wide in
  * cr's font, writing at most max of them to out; returns how many there
- * are (a count over max means they were not all stored).  Each line is
+ * are (a count over max means they were not all stored); cr NULL: as
+ * written by hand (page_hand_width).  Each line is
  * the most units that fit (breaks outside parentheses first, then inside,
  * then between characters); leading spaces of a continued line are dropped.
  */
@@ -224,7 +248,7 @@ size_t page_wrap(cairo_t *cr, const char *s, size_t n, double width, Span *out, 
 			end = pos + utf8_len(s + pos, n - pos);
 			while (end < n) {
 				size_t next = end + utf8_len(s + end, n - end);
-				if (page_text_width(cr, s + pos, next - pos) > width)
+				if (width_of(cr, s + pos, next - pos) > width)
 					break;
 				end = next;
 			}

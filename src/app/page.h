@@ -20,6 +20,12 @@
  *    width their widest cell needs when all fit, else the narrow ones keep
  *    theirs and the wide ones share the rest, their cells wrapped.  A row
  *    is never split over pages.  Numeric cells are right-aligned.
+ *  - A table with cells left blank for a hand (PageCell.hand) is laid out
+ *    for handwriting instead: each blank column has room for its longest
+ *    answer as a hand writes it (page_hand_width), on as few lines as the
+ *    width allows, every data row as high as the tallest needs (so neither
+ *    a cell's width nor its row's height tells its answer), and light rules
+ *    between the columns.
  *  - Every page ends in a footer: the document's footer text (page_new)
  *    and "page N of M", laid out when the document is written.
  * Nothing is printed and nothing exits: failures are a false return with a
@@ -88,13 +94,15 @@ bool page_fields(Page *p, const PageField *fields, size_t n);
 bool page_figure(Page *p, const Canvas *c, double max_height, const char *caption);
 
 /*
- * A table's rows come from its source on demand, in order, once to measure
- * and once to draw: row writes the ncols cells of row k (0 <= k < nrows)
- * and says which are numbers; false if it could not (out of memory).
+ * A table's rows come from its source on demand, as often and in whatever
+ * order the layout needs (to measure, then to draw): row writes the ncols
+ * cells of row k (0 <= k < nrows) and says which are numbers and which are
+ * left blank for a hand; false if it could not (out of memory).
  */
 typedef struct {
 	char text[PAGE_CELL_MAX];
 	bool numeric;
+	bool hand; /* blank on the page, for a hand to write text in: text is only measured */
 } PageCell;
 
 typedef struct {
@@ -112,7 +120,54 @@ typedef struct {
 /* A ruled line of an exercise book, 8 mm: room to write a row's cells by hand. */
 #define PAGE_WRITING_PT 22.68
 
+/*
+ * Handwriting's widths, a character at a time, for the blank cells of an
+ * exercise sheet (a student writes in them with a pen, not in the sheet's
+ * 8 pt type).  Derivation:
+ *  - A digit: squared school paper gives each digit a 5 mm square, and a
+ *    hand writing on the sheet's 8 mm lines (PAGE_WRITING_PT) writes
+ *    digits about 4 to 5 mm apart.  4 mm is the most the page allows: the
+ *    widest table, Cohen-Sutherland's nine columns, must hold side by side
+ *    each column's widest piece that cannot be broken over lines, measured
+ *    over every task of seeds 1-60 ("(10.77," in p0 and the new endpoint,
+ *    "(25.92," in p1, "1001" in each of the codes, "bottom", "continue"):
+ *    156 mm of handwriting at 4 mm a digit, 174 mm with the iter column and
+ *    the cells' padding, of the 176 mm between the margins; at 4.5 mm a
+ *    digit (and the rest in proportion) it is 194 mm.
+ *  - Letters are written joined, about three quarters of a digit: 3 mm
+ *    ("continue" 24 mm).  Capitals, signs (- + =) and other characters are
+ *    a digit's 4 mm.
+ *  - Space and the narrow marks . , ; : ( ) [ ] ' take 2 mm, half a digit.
+ * Decimals are written to two places (the marking's precision, 0.01): the
+ * source gives the answer in that form.
+ */
+#define PAGE_MM_PT (72.0 / 25.4)
+#define PAGE_HAND_DIGIT_PT (4.0 * PAGE_MM_PT)
+#define PAGE_HAND_LETTER_PT (3.0 * PAGE_MM_PT)
+#define PAGE_HAND_NARROW_PT (2.0 * PAGE_MM_PT)
+/* A blank column is at least four digits wide: -123 or 1001 fits, whatever its answers. */
+#define PAGE_HAND_LEAST_PT (4 * PAGE_HAND_DIGIT_PT)
+
+/* page_hand_width is s[0..len) written by hand, in points (the widths above). */
+double page_hand_width(const char *s, size_t len);
+
+/*
+ * page_hand_lines is the number of lines s takes written by hand in a
+ * column width points wide (its cell's padding inside), broken where a
+ * table cell's text is (at spaces, after ',' and ';'); 0 when a piece of it
+ * between such breaks is wider than the column.
+ */
+size_t page_hand_lines(const char *s, double width);
+
 bool page_table(Page *p, const PageTable *t);
+
+/*
+ * page_table_layout is the layout page_table gives t, drawing nothing:
+ * each column's width in points (widths[0..t->ncols)) and the lines of
+ * handwriting each data row has room for (0 for a table with no blank
+ * cell).  False on failure (page_error says why).
+ */
+bool page_table_layout(Page *p, const PageTable *t, double *widths, size_t *hand_lines);
 
 /* page_break starts a new page (nothing happens on a page still empty). */
 bool page_break(Page *p);

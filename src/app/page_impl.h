@@ -94,8 +94,8 @@ typedef struct {
 
 /*
  * page_wrap breaks the line s[0..n) (no '\n') into lines at most width wide
- * in cr's font, storing at most max of them in out; returns how many there
- * are.  Each line is the most units that fit (breaks outside parentheses
+ * in cr's font (cr NULL: written by hand, page_hand_width), storing at
+ * most max of them in out; returns how many there are.  Each line is the most units that fit (breaks outside parentheses
  * first, then inside, then between characters).
  */
 size_t page_wrap(cairo_t *cr, const char *s, size_t n, double width, Span *out, size_t max);

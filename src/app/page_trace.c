@@ -1,23 +1,30 @@
+#include <ctype.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "app/page_trace.h"
 
-bool page_trace_blank_widths(PageTraceSource *s)
+/*
+ * Copies the answer s to out as a hand writes it: each number's decimals
+ * after the second dropped (the marking's precision is 0.01, so
+ * "0.6521739130434783" is written 0.65).  Only its length matters: it is
+ * measured, never printed.
+ */
+static void hand_form(const char *s, char *out, size_t size)
 {
-	size_t cols = trace_cols(s->t);
-	for (size_t j = 0; j < cols; j++)
-		s->width[j] = 12;
-	for (int64_t k = 0; k < trace_rows(s->t); k++) {
-		if (!trace_row(s->t, k, s->cells))
-			return false;
-		for (size_t j = 0; j < cols; j++) {
-			size_t n = 2 * strlen(s->cells[j].text);
-			if (n > s->width[j])
-				s->width[j] = n;
+	size_t o = 0;
+	for (size_t i = 0; s[i] && o + 1 < size; i++) {
+		out[o++] = s[i];
+		bool point = s[i] == '.' && i > 0 && isdigit((unsigned char)s[i - 1]);
+		if (point && isdigit((unsigned char)s[i + 1])) {
+			size_t d = 0;
+			for (i++; isdigit((unsigned char)s[i]); i++)
+				if (d++ < 2 && o + 1 < size)
+					out[o++] = s[i];
+			i--;
 		}
 	}
-	return true;
+	out[o] = 0;
 }
 
 bool page_trace_row(void *ctx, int64_t k, PageCell *cells)
@@ -26,12 +33,11 @@ bool page_trace_row(void *ctx, int64_t k, PageCell *cells)
 	if (!trace_row(s->t, k, s->cells))
 		return false;
 	for (size_t j = 0; j < trace_cols(s->t); j++) {
-		snprintf(cells[j].text, sizeof cells[j].text, "%s", s->cells[j].text);
-		if (s->blank && j && !s->given[j]) {
-			size_t n = s->width[j] < sizeof cells[j].text ? s->width[j] : sizeof cells[j].text - 1;
-			memset(cells[j].text, ' ', n);
-			cells[j].text[n] = 0;
-		}
+		cells[j].hand = s->blank && j && !s->given[j];
+		if (cells[j].hand)
+			hand_form(s->cells[j].text, cells[j].text, sizeof cells[j].text);
+		else
+			snprintf(cells[j].text, sizeof cells[j].text, "%s", s->cells[j].text);
 		cells[j].numeric = s->cells[j].numeric;
 	}
 	return true;

@@ -18,19 +18,13 @@ typedef struct {
 	TraceCell *cells; /* room for TRACE_MAX_COLS cells, the caller's */
 	bool blank;       /* only each row's first cell (its k), the others blank ... */
 	bool given[TRACE_MAX_COLS]; /* ... but these columns (given, not asked), the caller's */
-	/* A blank column's width in spaces, the same in every row so that a blank
-	 * cell tells nothing of its own answer: page_trace_blank_widths sets it. */
-	size_t width[TRACE_MAX_COLS];
 } PageTraceSource;
 
 /*
- * For a blank table: each column as wide as its longest answer written by
- * hand (two spaces a character, a space being about half a digit wide; 12
- * at least), read from every row of s->t.  False if memory ran out.
+ * page_trace_row is a PageTable's row: ctx is a PageTraceSource.  A blank
+ * cell (PageCell.hand) holds its answer as a hand writes it, decimals to
+ * two places, for the table to make room for (page.h), never printed.
  */
-bool page_trace_blank_widths(PageTraceSource *s);
-
-/* page_trace_row is a PageTable's row: ctx is a PageTraceSource. */
 bool page_trace_row(void *ctx, int64_t k, PageCell *cells);
 
 #endif

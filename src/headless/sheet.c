@@ -84,7 +84,7 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 			.row = page_trace_row, .ctx = &src, .last_note = NULL,
 			.row_height = answers ? 0 : PAGE_WRITING_PT,
 		};
-		ok = (!src.blank || page_trace_blank_widths(&src)) && page_table(p, &table);
+		ok = page_table(p, &table);
 	}
 	trace_free(key);
 	return ok;
