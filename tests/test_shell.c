@@ -489,34 +489,115 @@ static bool is_shell_key(const char *name, ActionKind action)
 	return false;
 }
 
-/* Whether word is a word of tag, bounded by its ends, spaces or quotes. */
-static bool word_of(const char *tag, const char *word)
+/*
+ * tag_keys splits a .B or .BR tag line into its bold words (the keys; .BR
+ * alternates them with the roman words between): at most max, each at most
+ * 63 characters.  Returns how many, or -1 for a line that is neither.
+ */
+static int tag_keys(const char *line, char keys[][64], int max)
 {
-	for (const char *p = strstr(tag, word); p; p = strstr(p + 1, word))
-		if ((p == tag || strchr(" \"", p[-1])) && strchr(" \"", p[strlen(word)]))
+	bool alternate = !strncmp(line, ".BR ", 4);
+	if (!alternate && strncmp(line, ".B ", 3))
+		return -1;
+	if (!alternate) { /* one key, perhaps of two words */
+		snprintf(keys[0], 64, "%s", line + 3);
+		return 1;
+	}
+	int n = 0;
+	const char *w = line + 4;
+	for (int k = 0; *w; k++) {
+		size_t len;
+		const char *word = w;
+		if (*w == '"') {
+			word = w + 1;
+			len = strcspn(word, "\"");
+			w = word + len + (word[len] == '"');
+		} else {
+			len = strcspn(w, " ");
+			w += len;
+		}
+		w += strspn(w, " ");
+		if (k % 2 == 0 && n < max)
+			snprintf(keys[n++], 64, "%.*s", (int)len, word);
+	}
+	return n;
+}
+
+/*
+ * The menu label of the shell's table that text starts with (the longest,
+ * as a whole word: "Save picture and table", not "Save picture"), the row
+ * in *row, or NULL.
+ */
+static const char *label_opening(const char *text, const ShellKey **row)
+{
+	const char *best = NULL;
+	for (size_t i = 0; i < shell_keys_len; i++) {
+		const char *label = shell_keys[i].label;
+		size_t n = label ? strlen(label) : 0;
+		if (label && !strncmp(text, label, n) && !isalnum((unsigned char)text[n]) &&
+		    (!best || n > strlen(best))) {
+			best = label;
+			*row = &shell_keys[i];
+		}
+	}
+	return best;
+}
+
+/*
+ * What the program shows the user as its keys, besides the shell's table:
+ * the accelerators of the home screen's menu (the labs' F2 .. F9) and the
+ * text drawn on the home screen and on a lab's help overlay (the status
+ * line's "right button: menu", the stepper's "Right: start stepping"),
+ * one string a line.
+ */
+static char *shown_keys(void)
+{
+	size_t cap = 1 << 16, used = 0;
+	char *out = malloc(cap);
+	ck_assert_ptr_nonnull(out);
+	out[0] = '\0';
+	static const char *const screens[][2] = {{NULL, ""}, {"lines", "key h\n"}};
+	for (size_t s = 0; s < sizeof screens / sizeof screens[0]; s++) {
+		Canvas c;
+		App *a = lab_run_size(screens[s][0], screens[s][1], 1920, 1080, &c);
+		TextLog log = {0};
+		textlog_start(&log, &c);
+		app_draw(a, &c);
+		for (size_t i = 0; i < log.n; i++)
+			if (log.boxes[i].kind == TEXT_INK && used + strlen(log.boxes[i].text) + 2 < cap)
+				used += (size_t)snprintf(out + used, cap - used, "%s\n", log.boxes[i].text);
+		size_t n;
+		const MenuEntry *e = app_menu(a, &n);
+		for (size_t i = 0; i < n; i++)
+			if (e[i].label && used + strlen(e[i].accel) + 2 < cap)
+				used += (size_t)snprintf(out + used, cap - used, "%s\n", e[i].accel);
+		textlog_free(&log);
+		canvas_free(&c);
+		app_free(a);
+	}
+	return out;
+}
+
+/* Whether shown (shown_keys) shows key: a menu accelerator, or "KEY:" opening a word. */
+static bool shows_key(const char *shown, const char *key)
+{
+	size_t n = strlen(key);
+	for (const char *p = strstr(shown, key); p; p = strstr(p + 1, key))
+		if ((p == shown || strchr(" \n", p[-1])) && strchr(":\n", p[n]))
 			return true;
 	return false;
 }
 
 /*
- * Whether the tag of the man page's entry for doc may name key: a key of a
- * row with doc's action, or, for keys that are no row of the shell's table
- * (the menu's button, the labs' F2 .. F9, the stepper's keys), a word of
- * the tag doc spells.
- */
-static bool entry_names(const ShellKeyDoc *doc, const char *key)
-{
-	return doc->tag ? word_of(doc->tag, key) : is_shell_key(key, doc->action);
-}
-
-/*
- * The other direction: the man page's KEYS IN EVERY LAB, as the build
- * writes it, has one .TP entry for each of shell_key_docs, in order, its
- * text the entry's, and every key its tag names (the .B or .BR line's bold words) is a key of a
- * row of the shell's table with the entry's action, or a word of the tag
- * the entry spells, as many as the action's rows with in_man.  So the
- * section documents no key the shell does not take, none under another
- * action, and with shell_keys_documented, every key it takes.
+ * The other direction, held to what the program runs and shows, not to
+ * shellkeys_doc.c: every .TP entry of the man page's KEYS IN EVERY LAB, as
+ * the build writes it, either opens with a menu label of the shell's table
+ * and its tag names just the keys of that label's action (each a row of
+ * the table with the action, as shell_key_find matches a press; as many as
+ * the action's rows with in_man), or its tag names keys the program shows
+ * as keys elsewhere (shown_keys).  So the section documents no key the
+ * shell does not take, none under another action's text, and with
+ * shell_keys_documented, every key it takes.
  */
 START_TEST(documented_keys_are_shell_keys)
 {
@@ -527,55 +608,33 @@ START_TEST(documented_keys_are_shell_keys)
 	char *end = strstr(from + 1, "\n.SH ");
 	if (end)
 		end[1] = '\0'; /* the section, its last newline kept */
-	size_t tags = 0;
+	char *shown = shown_keys();
+	size_t entries = 0;
 	for (char *p = strstr(from, "\n.TP"); p; p = strstr(p + 1, "\n.TP")) {
 		char *tag = strchr(p + 1, '\n');
 		ck_assert_ptr_nonnull(tag);
-		char line[256];
+		char line[256], keys[8][64];
 		snprintf(line, sizeof line, "%.*s", (int)strcspn(tag + 1, "\n"), tag + 1);
-		ck_assert_msg(tags < shell_key_docs_len, "more entries than shell_key_docs: %s", line);
-		const ShellKeyDoc *doc = &shell_key_docs[tags++];
 		const char *text = tag + 1 + strcspn(tag + 1, "\n"); /* the tag line's end */
-		ck_assert_msg(*text == '\n' && !strncmp(text + 1, doc->text, strlen(doc->text)),
-		              "the text under %s is not its entry's in shell_key_docs", line);
-		bool alternate = !strncmp(line, ".BR ", 4);
-		ck_assert_msg(alternate || !strncmp(line, ".B ", 3), "a tag not in bold: %s", line);
+		ck_assert(*text == '\n');
+		text++;
+		int n = tag_keys(line, keys, 8);
+		ck_assert_msg(n > 0, "a tag not in bold: %s", line);
+		entries++;
+		const ShellKey *row = NULL;
+		const char *label = label_opening(text, &row);
+		for (int k = 0; k < n; k++)
+			ck_assert_msg(label ? is_shell_key(keys[k], row->action) : shows_key(shown, keys[k]),
+			              label ? "the man page's %s (%s) is no key of the shell's table for '%s'"
+			                    : "the man page's %s (%s) is no key the program shows%s",
+			              keys[k], line, label ? label : "");
 		size_t named = 0; /* the rows the tag should name: those with the action, in_man */
-		for (size_t i = 0; !doc->tag && i < shell_keys_len; i++)
-			named += shell_keys[i].action == doc->action && shell_keys[i].in_man;
-		if (!alternate) { /* one key, perhaps of two words */
-			const char *key = line + 3;
-			ck_assert_msg(entry_names(doc, key),
-			              "the man page's %s is no key of the shell's table for its entry", key);
-			ck_assert_msg(doc->tag || named == 1, "%s names 1 key, not %zu", line, named);
-			continue;
-		}
-		/* .BR's words alternate bold and roman: the keys, and what stands between them. */
-		char *w = line + 4;
-		size_t keys = 0;
-		for (int k = 0; *w; k++) {
-			char word[64];
-			size_t n;
-			if (*w == '"') {
-				n = strcspn(w + 1, "\"");
-				snprintf(word, sizeof word, "%.*s", (int)n, w + 1);
-				w += n + 1 + (w[n + 1] == '"');
-			} else {
-				n = strcspn(w, " ");
-				snprintf(word, sizeof word, "%.*s", (int)n, w);
-				w += n;
-			}
-			w += strspn(w, " ");
-			if (k % 2 == 0) {
-				ck_assert_msg(entry_names(doc, word),
-				              "the man page's %s (%s) is no key of the shell's table for its entry",
-				              word, line);
-				keys++;
-			}
-		}
-		ck_assert_msg(doc->tag || keys == named, "%s names %zu keys, not %zu", line, keys, named);
+		for (size_t i = 0; label && i < shell_keys_len; i++)
+			named += shell_keys[i].action == row->action && shell_keys[i].in_man;
+		ck_assert_msg(!label || (size_t)n == named, "%s names %d keys, not %zu", line, n, named);
 	}
-	ck_assert_uint_eq(tags, shell_key_docs_len);
+	ck_assert_uint_eq(entries, shell_key_docs_len); /* man-keys wrote every entry */
+	free(shown);
 	free(man);
 }
 END_TEST
