@@ -16,14 +16,11 @@
 # a header declaring an undocumented function must both be reported, and
 # so must an inventory missing a function, naming a test that does not
 # exist or a program that does not call its function.
-set -u
+. "$(dirname "$0")/harness.sh"
 : "${top_srcdir:=.}"
 s=$top_srcdir
 HEADERS="$s/src/graphics/graphics.h $s/src/graphics/conio.h $s/src/graphics/dos.h \
 $s/src/graphics/process.h $s/src/graphics/windows.h $s/src/graphics/bgicolors.h"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/api-docs.XXXXXX") || exit 99
-trap 'rm -rf "$tmp"' EXIT
-status=0
 
 # The headers' functions, a name a line, macros' names for their cglab_ functions.
 header_functions() {
@@ -47,20 +44,19 @@ man_functions() {
 
 # compare HEADER_LIST MAN_LIST: prints each difference, false if there is one.
 compare() {
-	ok=0
+	differ=0
 	for f in $(LC_ALL=C comm -23 "$1" "$2"); do
-		echo "$f: declared in a header, not in cglab-graphics(3)'s FUNCTIONS"; ok=1
+		echo "$f: declared in a header, not in cglab-graphics(3)'s FUNCTIONS"; differ=1
 	done
 	for f in $(LC_ALL=C comm -13 "$1" "$2"); do
-		echo "$f: in cglab-graphics(3)'s FUNCTIONS, declared in no header"; ok=1
+		echo "$f: in cglab-graphics(3)'s FUNCTIONS, declared in no header"; differ=1
 	done
-	return $ok
+	return $differ
 }
 
 # check_effects INVENTORY HEADER_LIST: prints each line of the inventory
 # that does not hold and each function without one, false if there is one.
 check_effects() {
-	ok=0
 	grep -v '^#' "$1" | while read -r f t p rest; do
 		file=${t%%:*}
 		case $t in
@@ -94,41 +90,27 @@ check_effects() {
 header_functions $HEADERS >"$tmp/h"
 grep -v 'setactivepage' "$s/cglab-graphics.3.in" >"$tmp/man"
 man_functions "$tmp/man" >"$tmp/m"
-if compare "$tmp/h" "$tmp/m" | grep -q '^setactivepage: declared in a header'; then
-	echo "ok - the checker finds an undocumented function"
-else
-	echo "not ok - the checker missed setactivepage taken out of the page"; status=1
-fi
+check "the checker finds setactivepage taken out of the page" \
+	'compare "$tmp/h" "$tmp/m" | grep -q "^setactivepage: declared in a header"'
 cp "$s/src/graphics/graphics.h" "$tmp/extra.h"
 echo 'void undocumented_call(int x);' >>"$tmp/extra.h"
 header_functions "$tmp/extra.h" >"$tmp/h2"
 man_functions "$s/cglab-graphics.3.in" >"$tmp/m2"
-if compare "$tmp/h2" "$tmp/m2" | grep -q '^undocumented_call: declared in a header'; then
-	echo "ok - the checker finds a function missing from the page"
-else
-	echo "not ok - the checker missed a planted declaration"; status=1
-fi
+check "the checker finds a function missing from the page" \
+	'compare "$tmp/h2" "$tmp/m2" | grep -q "^undocumented_call: declared in a header"'
 
 grep -v '^sound ' "$s/tests/api-effects.txt" |
 	sed 's/:test_fill_patterns /:test_no_such_test /; s/^arc \([^ ]*\) [^ ]*/arc \1 tests\/bgi\/menu.c/' \
 	>"$tmp/effects"
 check_effects "$tmp/effects" "$tmp/h" >"$tmp/effects-out"
 for want in 'sound: no line' 'no test test_no_such_test in tests/test_bgi.c' 'arc: not called by tests/bgi/menu.c'; do
-	if grep -q "$want" "$tmp/effects-out"; then
-		echo "ok - the inventory's checker finds '$want'"
-	else
-		echo "not ok - the inventory's checker missed '$want'"; status=1
-	fi
+	check "the inventory's checker finds '$want'" 'grep -q "$want" "$tmp/effects-out"'
 done
 
 # The real headers and page.
 man_functions "$s/cglab-graphics.3.in" >"$tmp/m"
 n=$(wc -l <"$tmp/h")
-if compare "$tmp/h" "$tmp/m"; then
-	echo "ok - the $n functions of the headers are the manual page's"
-else
-	echo "not ok - the headers and the manual page differ"; status=1
-fi
+check "the $n functions of the headers are the manual page's" 'compare "$tmp/h" "$tmp/m"'
 
 # Every function called by a program of the corpus.
 CORPUS=$(ls "$s"/tests/bgi/*.c "$s"/tests/bgi/*.cc "$s"/tests/graphics_*.c "$s"/examples/*.c \
@@ -137,15 +119,8 @@ missing=
 for f in $(cat "$tmp/h"); do
 	grep -q "\\b$f *(" $CORPUS || missing="$missing $f"
 done
-if [ -z "$missing" ]; then
-	echo "ok - every one is called by a lab program a test runs"
-else
-	echo "not ok - called by no program of the corpus:$missing"; status=1
-fi
+check "every one is called by a lab program a test runs${missing:+ (not:$missing)}" '[ -z "$missing" ]'
 
-if check_effects "$s/tests/api-effects.txt" "$tmp/h"; then
-	echo "ok - each of the $n functions has the test of its effect in tests/api-effects.txt"
-else
-	echo "not ok - tests/api-effects.txt is not whole"; status=1
-fi
-exit $status
+check "each of the $n functions has the test of its effect in tests/api-effects.txt" \
+	'check_effects "$s/tests/api-effects.txt" "$tmp/h"'
+summary

@@ -8,12 +8,11 @@
 # reach the machine even if the sandbox were broken.  Run as root, the
 # whole suite runs again as an ordinary user (see the end).  Prints "N
 # passed, N failed".
-set -u
-cglab=${CGLAB:-./cglab}
+. "$(dirname "$0")/harness.sh"
+cglab=$CGLAB
 srcdir=${top_srcdir:-.}
 builddir=${top_builddir:-.}
 dir="$srcdir/tests/check"
-tmp=$(mktemp -d)
 pids=
 weak=
 msqid=
@@ -22,17 +21,13 @@ cleanup() {
 	[ -z "$msqid" ] || ipcrm -q "$msqid" 2>/dev/null
 	rm -rf "$tmp" ${weak:+"$weak"}
 }
-trap cleanup EXIT
+trap cleanup EXIT # $tmp (harness.sh) too
 # Killed (interrupted, or by a harness's timeout), the script exits, so that
 # cleanup still removes the message queue and the files; SIGKILL leaves
 # them, and the next run removes the queue (see below).
 trap 'exit 129' HUP
 trap 'exit 130' INT
 trap 'exit 143' TERM
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok: $1"; }
-bad() { failed=$((failed + 1)); echo "FAILED: $1"; }
 
 CGLAB_GRAPHICS_CFLAGS="-I$srcdir/src/graphics"
 export CGLAB_GRAPHICS_CFLAGS
@@ -589,6 +584,7 @@ if [ "$(id -u)" -eq 0 ] && [ -z "${CGLAB_ATTACKS_INNER:-}" ]; then
 	cp "$srcdir"/src/graphics/*.h "$user/src/src/graphics/"
 	cp "$cglab" "$user/bin/cglab"
 	cp "$0" "$user/test_check_attacks.sh"
+	cp "$srcdir/tests/harness.sh" "$user/"
 	chmod -R a+rX "$user"
 	chown 65534:65534 "$user/tmp"
 	if ! command -v setpriv >/dev/null; then
@@ -599,12 +595,12 @@ if [ "$(id -u)" -eq 0 ] && [ -z "${CGLAB_ATTACKS_INNER:-}" ]; then
 			setpriv --reuid=65534 --regid=65534 --clear-groups \
 			sh "$user/test_check_attacks.sh" >"$tmp/user.log" 2>&1
 		sed 's/^/as an ordinary user: /' "$tmp/user.log"
-		summary=$(tail -n 1 "$tmp/user.log")
-		p=${summary%% passed*}
-		f=${summary#*passed, }
+		last=$(tail -n 1 "$tmp/user.log")
+		p=${last%% passed*}
+		f=${last#*passed, }
 		f=${f%% failed}
 		case $p$f in
-		*[!0-9]*|'') bad "the ordinary user's run ended without its summary: $summary" ;;
+		*[!0-9]*|'') bad "the ordinary user's run ended without its summary: $last" ;;
 		*) [ "$p" -gt 20 ] && ok "the ordinary user's run checked $p things" ||
 			bad "the ordinary user's run passed only $p checks"
 		   passed=$((passed + p)); failed=$((failed + f)) ;;
@@ -612,5 +608,4 @@ if [ "$(id -u)" -eq 0 ] && [ -z "${CGLAB_ATTACKS_INNER:-}" ]; then
 	fi
 fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary

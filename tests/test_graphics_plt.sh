@@ -5,7 +5,7 @@
 # or getche's getch) costs a PLT jump each (BENCHMARKS.md, "The PLT").  No
 # instruction of .libs/libcglab-graphics.so may jump or call to the PLT entry
 # of a function the installed headers declare.
-set -u
+. "$(dirname "$0")/harness.sh"
 : "${top_srcdir:=.}" "${top_builddir:=.}"
 so=$top_builddir/.libs/libcglab-graphics.so
 # Configured --disable-shared (libtool's record names no shared library):
@@ -18,8 +18,6 @@ if test ! -f "$so"; then
 	echo "no shared library $so, although libtool built one" >&2
 	exit 1
 fi
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/graphics-plt.XXXXXX") || exit 99
-trap 'rm -rf "$tmp"' EXIT
 s=$top_srcdir
 sh "$s/tools/api-symbols.sh" "$s/src/graphics/graphics.h" "$s/src/graphics/conio.h" \
 	"$s/src/graphics/dos.h" "$s/src/graphics/process.h" "$s/src/graphics/windows.h" \
@@ -32,7 +30,8 @@ grep -oE '(call|jmp)[a-z]* +[0-9a-f]+ <[^>]+@plt>' "$tmp/dis" |
 test -s "$tmp/plt" || { echo "no PLT calls at all in $so: is the disassembly read right?" >&2; exit 1; }
 comm -12 "$tmp/api" "$tmp/plt" >"$tmp/bad"
 if test -s "$tmp/bad"; then
-	echo "$so calls its own API through the PLT:" $(cat "$tmp/bad") >&2
-	exit 1
+	bad "$so calls its own API through the PLT: $(echo $(cat "$tmp/bad"))"
+else
+	ok "no API function of $(wc -l <"$tmp/api") is called through the PLT"
 fi
-echo "no API function of $(wc -l <"$tmp/api") is called through the PLT"
+summary

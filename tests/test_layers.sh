@@ -9,7 +9,7 @@
 # files that call it and by no header, which would show it to every file
 # including that header.  The checker
 # proves itself first on a small tree with planted upward includes.
-set -u
+. "$(dirname "$0")/harness.sh"
 : "${top_srcdir:=.}"
 
 # LAYER: the layers it may include besides itself.  ui may see the lab
@@ -150,9 +150,7 @@ check_tree() {
 	}')
 }
 
-work=$(mktemp -d "${TMPDIR:-/tmp}/layers.XXXXXX") || exit 99
-trap 'rm -rf "$work"' EXIT
-failed=0
+work=$tmp/tree
 
 # The checker first, on a tree with planted faults: each must be named.
 # (src/core/font.c and textlog.c including each other is a module cycle.)
@@ -175,25 +173,21 @@ for want in 'src/core/canvas.c:2: core includes "app/app.h"' \
 	'src/ui/zoom.c:2: ui includes <X11/Xlib.h>' \
 	'include/cglab/imm.h:1: a header includes "cglab/raster.h"' \
 	'modules include each other: core/'; do
-	if ! printf '%s\n' "$out" | grep -qF "$want"; then
-		echo "FAILED: the planted fault went unnoticed: $want"
-		failed=1
-	fi
+	check "the checker names the planted fault: $want" 'printf "%s\n" "$out" | grep -qF "$want"'
 done
-if [ "$status" -eq 0 ] || [ "$(printf '%s\n' "$out" | grep -c '^src/\|^include/\|^modules')" -ne 5 ]; then
-	echo "FAILED: the planted tree gave status $status and:"
+if [ "$status" -ne 0 ] && [ "$(printf '%s\n' "$out" | grep -c '^src/\|^include/\|^modules')" -eq 5 ]; then
+	ok "the planted tree fails with its five faults and no other"
+else
+	bad "the planted tree gave status $status and:"
 	printf '%s\n' "$out"
-	failed=1
 fi
 
 # Then the real tree: no disallowed edge, and every layer read.
 out=$(check_tree "$top_srcdir")
 status=$?
 printf '%s\n' "$out"
-[ "$status" -eq 0 ] || failed=1
+check "every include follows the layers" '[ "$status" -eq 0 ]'
 for l in core ui labs app headless x11 main xlib graphics check; do
-	printf '%s\n' "$out" | grep -q "^read includes:.* $l=[1-9]" || {
-		echo "FAILED: no include of layer $l was read (is the tree where it was?)"; failed=1; }
+	check "includes of layer $l were read" 'printf "%s\n" "$out" | grep -q "^read includes:.* $l=[1-9]"'
 done
-[ "$failed" -eq 0 ] && echo "ok: every include follows the layers"
-exit "$failed"
+summary
