@@ -282,18 +282,6 @@ START_TEST(circles_last_step_and_same_pixels)
 }
 END_TEST
 
-static char *slurp_file(const char *path)
-{
-	FILE *f = fopen(path, "rb");
-	if (!f)
-		return NULL;
-	static char buf[8192];
-	size_t n = fread(buf, 1, sizeof buf - 1, f);
-	buf[n] = 0;
-	fclose(f);
-	return buf;
-}
-
 /*
  * The clicks (40, 100), (380, 300) are the line (-160, 132) -> (180, -68)
  * of the 400-pixel world panel, whose window is (-100, -80) - (100, 80).
@@ -324,13 +312,14 @@ START_TEST(clipping_steps)
 	snprintf(script, sizeof script, "%skey ctrl+e\nkey ctrl+e", line);
 	status_after("clipping", script, st, sizeof st);
 	ck_assert_msg(strstr(st, "cglab-clipping-2.csv") != NULL, "%s", st);
-	char *csv = slurp_file("cglab-clipping-1.csv");
+	char *csv = test_read_file("cglab-clipping-1.csv", NULL);
 	ck_assert_ptr_nonnull(csv);
 	ck_assert_msg(strstr(csv, "\n1,\"(-160, 132)\",\"(180, -68)\",1001,0010,0000,top y = 80,"
 	                          "\"p0 = (-71.6, 80)\",continue\n") != NULL, "%s", csv);
 	ck_assert_msg(strstr(csv, "\n2,\"(-71.6, 80)\",\"(180, -68)\",0000,0010,0000,right x = 100,")
 	              != NULL, "%s", csv);
 	ck_assert_msg(strstr(csv, ",accept\n") != NULL, "%s", csv);
+	free(csv);
 	ck_assert(remove("cglab-clipping-1.csv") == 0 && remove("cglab-clipping-2.csv") == 0);
 	ck_assert(chdir(cwd) == 0);
 
