@@ -428,6 +428,103 @@ static bool answer(ExerciseMode *e, int64_t j, const StepQuestion *q, const char
 }
 
 /*
+ * Adds to q n typed cells of row row, given as text: cell i labelled
+ * "<label> i", its answer "<answer>i".
+ */
+static void add_cells(StepQuestion *q, int n, int64_t row, const char *label, const char *answer)
+{
+	for (int i = 0; i < n; i++)
+		snprintf(question_cell(q, 0, row, -1, 0, NULL, "%s %d", label, i)->text, QUESTION_TEXT_MAX,
+		         "%s%d", answer, i);
+}
+
+/*
+ * Asks q at step j (exmode_ask, as the stepper does, before the keys) and
+ * answers its cells 0 .. n - 1 right, n short of its last.
+ */
+static void answer_cells(ExerciseMode *e, int64_t j, const StepQuestion *q, int n,
+                         const char *answer_prefix)
+{
+	exmode_ask(e, j, q);
+	for (int i = 0; i < n; i++) {
+		char text[16];
+		snprintf(text, sizeof text, "%s%d", answer_prefix, i);
+		ck_assert(!answer(e, j, q, text));
+	}
+}
+
+/* The score as the status line shows it. */
+static void score_is(const ExerciseMode *e, const char *want)
+{
+	char score[96];
+	exmode_score(e, score, sizeof score);
+	ck_assert_str_eq(score, want);
+}
+
+/*
+ * The score's rule, part by part, as the man page states it: "X of Y
+ * right, Z after a hint" counts answers marked, a pixel step one answer
+ * and each typed cell one; a first wrong answer is not marked (it gets
+ * the hint); right at the second try is right and after a hint (in X and
+ * in Z); wrong at the second try is marked wrong (in Y only); a tie's
+ * other pixel is right; a step the task gives counts nothing.  Last, the
+ * "4 of 6" of a run where the cells were marked against the wrong cell:
+ * four right, two cells wrong twice each, a third wrong once (its hint
+ * pending), counted by the same rule.
+ */
+START_TEST(score_rule_part_by_part)
+{
+	ExerciseMode e = {0};
+	ck_assert(exmode_start(&e, "a run", "", 8));
+	StepQuestion q = {.pixel = {{1, 0}, {1, 1}}, .table = {{1, 0}, {1, 1}}, .right = 1};
+	Point straight = q.pixel[0], diagonal = q.pixel[1];
+	exmode_give(&e, 0);
+	score_is(&e, "0 of 0 right, 0 after a hint");
+	ck_assert(exmode_answer(&e, 1, &q, diagonal, ""));
+	score_is(&e, "1 of 1 right, 0 after a hint");
+	ck_assert(!exmode_answer(&e, 2, &q, straight, "")); /* the hint: nothing marked yet */
+	score_is(&e, "1 of 1 right, 0 after a hint");
+	ck_assert(exmode_answer(&e, 2, &q, diagonal, ""));
+	score_is(&e, "2 of 2 right, 1 after a hint");
+	ck_assert(!exmode_answer(&e, 3, &q, straight, ""));
+	ck_assert(exmode_answer(&e, 3, &q, straight, ""));
+	score_is(&e, "2 of 3 right, 1 after a hint");
+	StepQuestion tie = q;
+	tie.tie = true;
+	ck_assert(exmode_answer(&e, 4, &tie, straight, ""));
+	score_is(&e, "3 of 4 right, 1 after a hint");
+	ck_assert_int_eq(e.answers[4].mark, ANSWER_RIGHT_TIE);
+	/* A typed step of three cells: right; wrong, then right; wrong twice. */
+	StepQuestion typed = {0};
+	add_cells(&typed, 3, 5, "cell", "c");
+	answer_cells(&e, 5, &typed, 1, "c");
+	ck_assert(!answer(&e, 5, &typed, "x"));
+	ck_assert(!answer(&e, 5, &typed, "c1"));
+	score_is(&e, "5 of 6 right, 2 after a hint");
+	ck_assert(!answer(&e, 5, &typed, "x"));
+	ck_assert(answer(&e, 5, &typed, "x"));
+	score_is(&e, "5 of 7 right, 2 after a hint");
+	ck_assert_int_eq(e.answers[5].mark, ANSWER_WRONG);
+	exmode_stop(&e);
+
+	/* The "4 of 6": four cells right, then answers each meant for another cell. */
+	ck_assert(exmode_start(&e, "a run", "", 3));
+	StepQuestion five = {0}, next = {0};
+	add_cells(&five, 5, 0, "five's", "f");
+	add_cells(&next, 5, 1, "next's", "n");
+	answer_cells(&e, 0, &five, 4, "f");
+	ck_assert(!answer(&e, 0, &five, "f0"));
+	ck_assert(answer(&e, 0, &five, "f1")); /* the last cell wrong twice: the step shown */
+	exmode_ask(&e, 1, &next);
+	ck_assert(!answer(&e, 1, &next, "f2"));
+	ck_assert(!answer(&e, 1, &next, "f3"));
+	ck_assert(!answer(&e, 1, &next, "f4")); /* wrong once: its hint, not marked */
+	score_is(&e, "4 of 6 right, 0 after a hint");
+	exmode_stop(&e);
+}
+END_TEST
+
+/*
  * A question of five cells answered up to its last, then one of three
  * asked at the same step: the prompt, the answer expected and the marking
  * all take the new question's first cell, and its three cells finish the
@@ -438,18 +535,9 @@ START_TEST(question_shrinks_half_answered)
 	ExerciseMode e = {0};
 	ck_assert(exmode_start(&e, "a run", "", 2));
 	StepQuestion five = {0}, three = {0};
-	for (int i = 0; i < 5; i++)
-		snprintf(question_cell(&five, 0, 0, -1, 0, NULL, "five's %d", i)->text,
-		         QUESTION_TEXT_MAX, "%d", i);
-	for (int i = 0; i < 3; i++)
-		snprintf(question_cell(&three, 0, 0, -1, 0, NULL, "three's %d", i)->text,
-		         QUESTION_TEXT_MAX, "t%d", i);
-	exmode_ask(&e, 0, &five);
-	for (int i = 0; i < 4; i++) {
-		char text[8];
-		snprintf(text, sizeof text, "%d", i);
-		ck_assert(!answer(&e, 0, &five, text));
-	}
+	add_cells(&five, 5, 0, "five's", "");
+	add_cells(&three, 3, 0, "three's", "t");
+	answer_cells(&e, 0, &five, 4, "");
 	exmode_ask(&e, 0, &three);
 	char prompt[1024];
 	exmode_prompt(&e, 0, &three, prompt, sizeof prompt);
@@ -848,6 +936,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, question_changed_half_answered);
 	tcase_add_test(t, question_changed_half_typed);
 	tcase_add_test(t, same_cells_of_another_task_asked_afresh);
+	tcase_add_test(t, score_rule_part_by_part);
 	tcase_add_test(t, question_shrinks_half_answered);
 	tcase_add_test(t, record_of_long_texts_cut_visibly);
 	tcase_add_test(t, cyrus_beck_t0_t1);
