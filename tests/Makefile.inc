@@ -312,21 +312,40 @@ endif
 ## one headless and asserts its picture and output.  tests/bgi/README says
 ## why the programs repeat each other.
 EXTRA_DIST += tests/bgi/README tests/test_check_modes.sh
-BGI_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput tests/bgi/winbgim tests/bgi/clock tests/bgi/randoms tests/bgi/flipbook \
-	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/modes tests/bgi/styles \
+BGI_C_CORPUS = tests/bgi/ball tests/bgi/endless tests/bgi/menu tests/bgi/lineinput tests/bgi/clock tests/bgi/randoms tests/bgi/flipbook \
+	tests/bgi/patterns tests/bgi/piechart tests/bgi/images tests/bgi/palette tests/bgi/styles \
 	tests/bgi/fonts tests/bgi/pages tests/bgi/thick tests/bgi/leftovers tests/bgi/textscreen tests/bgi/walker \
-	tests/bgi/thickarcs tests/bgi/smiley tests/bgi/bresenham tests/bgi/traffic tests/bgi/koch \
+	tests/bgi/thickarcs tests/bgi/smiley tests/bgi/bresenham tests/bgi/traffic \
 	tests/bgi/hilbert tests/bgi/midcircle \
-	tests/bgi/dda tests/bgi/cohen tests/bgi/transform tests/bgi/bezier tests/bgi/analog tests/bgi/rain tests/bgi/solar \
+	tests/bgi/dda tests/bgi/cohen tests/bgi/bezier tests/bgi/analog tests/bgi/rain tests/bgi/solar \
 	tests/bgi/barchart tests/bgi/boundary tests/bgi/flood8 tests/bgi/midellipse tests/bgi/flag tests/bgi/hut \
 	tests/bgi/chess tests/bgi/sine tests/bgi/sierpinski tests/bgi/concentric tests/bgi/olympic tests/bgi/car tests/bgi/bounce \
 	tests/bgi/sysinfo tests/bgi/textgraph tests/bgi/siren tests/bgi/drivers tests/bgi/scanfill tests/bgi/piefan \
 	tests/bgi/fanspin tests/bgi/crtmode
+BGI_CXX_CORPUS = tests/bgi/winbgim tests/bgi/modes tests/bgi/koch tests/bgi/transform
+BGI_CORPUS = $(BGI_C_CORPUS) $(BGI_CXX_CORPUS)
+## Each is built by the suffix rule for its source (tests/bgi/NAME.c, or
+## .cc for the C++ ones), compiled and linked in one step as a program of
+## the library is linked (GFX_PROG_LINK), rather than as an automake
+## program each with its five lines of flags; a change to the library or
+## its headers rebuilds them all.
 BGI_CPPFLAGS = -I$(top_srcdir)/src/graphics
 BGI_CFLAGS = $(SAN_CFLAGS) $(VOID_MAIN_CFLAGS)
-BGI_LDADD = libcglab-graphics.la
+BGI_LIB = libcglab-graphics.la
+BGI_LINK = $(LIBTOOL) $(AM_V_lt) $(AM_LIBTOOLFLAGS) $(LIBTOOLFLAGS) --mode=link
+EXTRA_DIST += $(BGI_C_CORPUS:=.c) $(BGI_CXX_CORPUS:=.cc)
+CLEANFILES += $(BGI_CORPUS)
+$(BGI_CORPUS): $(BGI_LIB) $(cglabinclude_HEADERS)
+SUFFIXES = .cc
+.c:
+	$(AM_V_CCLD)$(MKDIR_P) $(@D) && $(BGI_LINK) --tag=CC $(CC) $(BGI_CPPFLAGS) $(CPPFLAGS) \
+		$(BGI_CFLAGS) $(CFLAGS) $(GFX_PROG_LINK) $(LDFLAGS) -o $@ $< $(BGI_LIB) $(LIBS)
+.cc:
+	$(AM_V_CXXLD)$(MKDIR_P) $(@D) && $(BGI_LINK) --tag=CXX $(CXX) $(BGI_CPPFLAGS) $(CPPFLAGS) \
+		$(SAN_CFLAGS) $(CXXFLAGS) $(GFX_PROG_LINK) $(LDFLAGS) -o $@ $< $(BGI_LIB) $(LIBS)
 if HAVE_CHECK
-check_PROGRAMS += $(BGI_CORPUS) tests/test_bgi
+check_DATA += $(BGI_CORPUS)
+check_PROGRAMS += tests/test_bgi
 TESTS += tests/test_bgi
 tests_test_bgi_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"' \
 	-DHERSHEY_FONTS_DIR='"$(HERSHEY_FONTS_DIR)"'
@@ -358,26 +377,6 @@ TESTS += tests/test_bgi_geometry
 tests_test_bgi_geometry_SOURCES = tests/test_bgi_geometry.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_geometry_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_geometry_LDADD = $(TEST_LIBS)
-tests_bgi_dda_SOURCES = tests/bgi/dda.c
-tests_bgi_dda_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_dda_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_dda_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_dda_LDADD = $(BGI_LDADD)
-tests_bgi_cohen_SOURCES = tests/bgi/cohen.c
-tests_bgi_cohen_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_cohen_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_cohen_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_cohen_LDADD = $(BGI_LDADD)
-tests_bgi_transform_SOURCES = tests/bgi/transform.cc
-tests_bgi_transform_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_transform_CXXFLAGS = $(SAN_CFLAGS)
-tests_bgi_transform_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_transform_LDADD = $(BGI_LDADD)
-tests_bgi_bezier_SOURCES = tests/bgi/bezier.c
-tests_bgi_bezier_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_bezier_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_bezier_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_bezier_LDADD = $(BGI_LDADD)
 ## Animated scenes (an analog clock, a man in the rain, a solar system), their
 ## last frames computed from what they must show.
 check_PROGRAMS += tests/test_bgi_scenes
@@ -385,21 +384,6 @@ TESTS += tests/test_bgi_scenes
 tests_test_bgi_scenes_SOURCES = tests/test_bgi_scenes.c tests/bgioracle.h tests/bgioracle.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_scenes_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_scenes_LDADD = $(TEST_LIBS)
-tests_bgi_analog_SOURCES = tests/bgi/analog.c
-tests_bgi_analog_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_analog_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_analog_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_analog_LDADD = $(BGI_LDADD)
-tests_bgi_rain_SOURCES = tests/bgi/rain.c
-tests_bgi_rain_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_rain_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_rain_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_rain_LDADD = $(BGI_LDADD)
-tests_bgi_solar_SOURCES = tests/bgi/solar.c
-tests_bgi_solar_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_solar_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_solar_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_solar_LDADD = $(BGI_LDADD)
 ## Still pictures of first labs (bar3d charts, recursive fills, a float midpoint
 ## ellipse, a flag, a hut, a chessboard, waves, Sierpinski, circles, rings).
 check_PROGRAMS += tests/test_bgi_drawings
@@ -407,141 +391,6 @@ TESTS += tests/test_bgi_drawings
 tests_test_bgi_drawings_SOURCES = tests/test_bgi_drawings.c tests/bgioracle.h tests/bgioracle.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_drawings_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_drawings_LDADD = $(TEST_LIBS)
-tests_bgi_barchart_SOURCES = tests/bgi/barchart.c
-tests_bgi_barchart_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_barchart_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_barchart_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_barchart_LDADD = $(BGI_LDADD)
-tests_bgi_boundary_SOURCES = tests/bgi/boundary.c
-tests_bgi_boundary_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_boundary_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_boundary_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_boundary_LDADD = $(BGI_LDADD)
-tests_bgi_flood8_SOURCES = tests/bgi/flood8.c
-tests_bgi_flood8_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_flood8_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_flood8_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_flood8_LDADD = $(BGI_LDADD)
-tests_bgi_midellipse_SOURCES = tests/bgi/midellipse.c
-tests_bgi_midellipse_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_midellipse_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_midellipse_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_midellipse_LDADD = $(BGI_LDADD)
-tests_bgi_flag_SOURCES = tests/bgi/flag.c
-tests_bgi_flag_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_flag_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_flag_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_flag_LDADD = $(BGI_LDADD)
-tests_bgi_hut_SOURCES = tests/bgi/hut.c
-tests_bgi_hut_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_hut_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_hut_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_hut_LDADD = $(BGI_LDADD)
-tests_bgi_chess_SOURCES = tests/bgi/chess.c
-tests_bgi_chess_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_chess_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_chess_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_chess_LDADD = $(BGI_LDADD)
-tests_bgi_sine_SOURCES = tests/bgi/sine.c
-tests_bgi_sine_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_sine_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_sine_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_sine_LDADD = $(BGI_LDADD)
-tests_bgi_sierpinski_SOURCES = tests/bgi/sierpinski.c
-tests_bgi_sierpinski_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_sierpinski_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_sierpinski_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_sierpinski_LDADD = $(BGI_LDADD)
-tests_bgi_concentric_SOURCES = tests/bgi/concentric.c
-tests_bgi_concentric_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_concentric_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_concentric_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_concentric_LDADD = $(BGI_LDADD)
-tests_bgi_olympic_SOURCES = tests/bgi/olympic.c
-tests_bgi_olympic_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_olympic_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_olympic_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_olympic_LDADD = $(BGI_LDADD)
-tests_bgi_car_SOURCES = tests/bgi/car.c
-tests_bgi_car_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_car_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_car_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_car_LDADD = $(BGI_LDADD)
-tests_bgi_bounce_SOURCES = tests/bgi/bounce.c
-tests_bgi_bounce_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_bounce_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_bounce_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_bounce_LDADD = $(BGI_LDADD)
-tests_bgi_sysinfo_SOURCES = tests/bgi/sysinfo.c
-tests_bgi_sysinfo_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_sysinfo_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_sysinfo_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_sysinfo_LDADD = $(BGI_LDADD)
-tests_bgi_textgraph_SOURCES = tests/bgi/textgraph.c
-tests_bgi_textgraph_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_textgraph_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_textgraph_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_textgraph_LDADD = $(BGI_LDADD)
-tests_bgi_crtmode_SOURCES = tests/bgi/crtmode.c
-tests_bgi_crtmode_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_crtmode_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_crtmode_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_crtmode_LDADD = $(BGI_LDADD)
-tests_bgi_siren_SOURCES = tests/bgi/siren.c
-tests_bgi_siren_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_siren_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_siren_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_siren_LDADD = $(BGI_LDADD)
-tests_bgi_drivers_SOURCES = tests/bgi/drivers.c
-tests_bgi_drivers_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_drivers_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_drivers_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_drivers_LDADD = $(BGI_LDADD)
-tests_bgi_scanfill_SOURCES = tests/bgi/scanfill.c
-tests_bgi_scanfill_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_scanfill_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_scanfill_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_scanfill_LDADD = $(BGI_LDADD)
-tests_bgi_piefan_SOURCES = tests/bgi/piefan.c
-tests_bgi_piefan_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_piefan_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_piefan_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_piefan_LDADD = $(BGI_LDADD)
-tests_bgi_fanspin_SOURCES = tests/bgi/fanspin.c
-tests_bgi_fanspin_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_fanspin_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_fanspin_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_fanspin_LDADD = $(BGI_LDADD)
-tests_bgi_bresenham_SOURCES = tests/bgi/bresenham.c
-tests_bgi_bresenham_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_bresenham_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_bresenham_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_bresenham_LDADD = $(BGI_LDADD)
-tests_bgi_traffic_SOURCES = tests/bgi/traffic.c
-tests_bgi_traffic_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_traffic_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_traffic_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_traffic_LDADD = $(BGI_LDADD)
-tests_bgi_hilbert_SOURCES = tests/bgi/hilbert.c
-tests_bgi_hilbert_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_hilbert_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_hilbert_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_hilbert_LDADD = $(BGI_LDADD)
-tests_bgi_midcircle_SOURCES = tests/bgi/midcircle.c
-tests_bgi_midcircle_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_midcircle_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_midcircle_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_midcircle_LDADD = $(BGI_LDADD)
-tests_bgi_koch_SOURCES = tests/bgi/koch.cc
-tests_bgi_koch_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_koch_CXXFLAGS = $(SAN_CFLAGS)
-tests_bgi_koch_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_koch_LDADD = $(BGI_LDADD)
-tests_bgi_smiley_SOURCES = tests/bgi/smiley.c
-tests_bgi_smiley_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_smiley_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_smiley_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_smiley_LDADD = $(BGI_LDADD)
 tests_test_bgi_arcs_SOURCES = tests/test_bgi_arcs.c tests/bgirun.h tests/bgirun.c
 tests_test_bgi_arcs_CPPFLAGS = $(AM_CPPFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_arcs_LDADD = $(TEST_LIBS)
@@ -549,109 +398,4 @@ tests_test_bgi_anim_SOURCES = tests/test_bgi_anim.c tests/bgirun.h tests/bgirun.
 	tests/pngdecode.c tests/pngdecode.h tests/bgioracle.h tests/bgioracle.c
 tests_test_bgi_anim_CPPFLAGS = $(AM_CPPFLAGS) $(PNG_CFLAGS) -DBGI_CORPUS_DIR='"$(abs_top_builddir)/tests/bgi"'
 tests_test_bgi_anim_LDADD = $(TEST_LIBS)
-tests_bgi_thickarcs_SOURCES = tests/bgi/thickarcs.c
-tests_bgi_thickarcs_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_thickarcs_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_thickarcs_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_thickarcs_LDADD = $(BGI_LDADD)
-tests_bgi_ball_SOURCES = tests/bgi/ball.c
-tests_bgi_ball_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_ball_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_ball_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_ball_LDADD = $(BGI_LDADD)
-tests_bgi_endless_SOURCES = tests/bgi/endless.c
-tests_bgi_endless_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_endless_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_endless_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_endless_LDADD = $(BGI_LDADD)
-tests_bgi_menu_SOURCES = tests/bgi/menu.c
-tests_bgi_menu_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_menu_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_menu_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_menu_LDADD = $(BGI_LDADD)
-tests_bgi_lineinput_SOURCES = tests/bgi/lineinput.c
-tests_bgi_lineinput_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_lineinput_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_lineinput_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_lineinput_LDADD = $(BGI_LDADD)
-tests_bgi_winbgim_SOURCES = tests/bgi/winbgim.cc
-tests_bgi_winbgim_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_winbgim_CXXFLAGS = $(SAN_CFLAGS)
-tests_bgi_winbgim_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_winbgim_LDADD = $(BGI_LDADD)
-tests_bgi_clock_SOURCES = tests/bgi/clock.c
-tests_bgi_clock_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_clock_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_clock_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_clock_LDADD = $(BGI_LDADD)
-tests_bgi_randoms_SOURCES = tests/bgi/randoms.c
-tests_bgi_randoms_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_randoms_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_randoms_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_randoms_LDADD = $(BGI_LDADD)
-tests_bgi_flipbook_SOURCES = tests/bgi/flipbook.c
-tests_bgi_flipbook_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_flipbook_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_flipbook_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_flipbook_LDADD = $(BGI_LDADD)
-tests_bgi_fonts_SOURCES = tests/bgi/fonts.c
-tests_bgi_fonts_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_fonts_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_fonts_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_fonts_LDADD = $(BGI_LDADD)
-tests_bgi_pages_SOURCES = tests/bgi/pages.c
-tests_bgi_pages_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_pages_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_pages_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_pages_LDADD = $(BGI_LDADD)
-tests_bgi_thick_SOURCES = tests/bgi/thick.c
-tests_bgi_thick_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_thick_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_thick_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_thick_LDADD = $(BGI_LDADD)
-tests_bgi_leftovers_SOURCES = tests/bgi/leftovers.c
-tests_bgi_leftovers_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_leftovers_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_leftovers_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_leftovers_LDADD = $(BGI_LDADD)
-tests_bgi_textscreen_SOURCES = tests/bgi/textscreen.c
-tests_bgi_textscreen_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_textscreen_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_textscreen_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_textscreen_LDADD = $(BGI_LDADD)
-tests_bgi_walker_SOURCES = tests/bgi/walker.c
-tests_bgi_walker_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_walker_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_walker_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_walker_LDADD = $(BGI_LDADD)
-tests_bgi_patterns_SOURCES = tests/bgi/patterns.c
-tests_bgi_patterns_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_patterns_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_patterns_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_patterns_LDADD = $(BGI_LDADD)
-tests_bgi_piechart_SOURCES = tests/bgi/piechart.c
-tests_bgi_piechart_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_piechart_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_piechart_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_piechart_LDADD = $(BGI_LDADD)
-tests_bgi_images_SOURCES = tests/bgi/images.c
-tests_bgi_images_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_images_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_images_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_images_LDADD = $(BGI_LDADD)
-tests_bgi_palette_SOURCES = tests/bgi/palette.c
-tests_bgi_palette_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_palette_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_palette_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_palette_LDADD = $(BGI_LDADD)
-tests_bgi_modes_SOURCES = tests/bgi/modes.cc
-tests_bgi_modes_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_modes_CXXFLAGS = $(SAN_CFLAGS)
-tests_bgi_modes_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_modes_LDADD = $(BGI_LDADD)
-tests_bgi_styles_SOURCES = tests/bgi/styles.c
-tests_bgi_styles_CPPFLAGS = $(BGI_CPPFLAGS)
-tests_bgi_styles_CFLAGS = $(BGI_CFLAGS)
-tests_bgi_styles_LDFLAGS = $(GFX_PROG_LINK)
-tests_bgi_styles_LDADD = $(BGI_LDADD)
 endif
