@@ -256,6 +256,14 @@ sed -e 's/^1,"[^"]*",/1,,/' -e 's/^2,"[^"]*",/2,scale-about,/' -e 's/^3,rotate 2
 if marks 0 "$tmp/t-nosteps.csv" transform 2 "transform: the step cells empty or abbreviated"; then
 	has "^$tmp/t-nosteps.csv: 7 of 7 rows right, 0 wrong, 0 missing, 0 malformed$" "transform: the step column not marked"
 fi
+# The vertices' x and y are given too (the statement's polygon): empty or
+# anything, the vertex rows are right when x' and y' are.
+sed -e 's/^\([0-9]*\),[0-9.-]*,[0-9.-]*,\([0-9.-]*,[0-9.-]*\)$/\1,,,\2/' -e '/^i,/,$s/^3,,,/3,99,x,/' \
+	"$tmp/t.csv" >"$tmp/t-noxy.csv"
+if marks 0 "$tmp/t-noxy.csv" transform 2 "transform: the vertices' x and y empty or anything"; then
+	check "transform: the test's file has the x and y cells empty" 'grep -q "^1,,,54,-4.5$" "$tmp/t-noxy.csv" && grep -q "^3,99,x," "$tmp/t-noxy.csv"'
+	has "^$tmp/t-noxy.csv: 7 of 7 rows right, 0 wrong, 0 missing, 0 malformed$" "transform: x and y not marked"
+fi
 sed -e 's/^4,"[^"]*",\[-1 0 22;/4,reflect,[1 0 22;/' "$tmp/t.csv" >"$tmp/t-nostep-wrong.csv"
 if marks 1 "$tmp/t-nostep-wrong.csv" transform 2 "transform: an abbreviated step with a wrong matrix"; then
 	has "^$tmp/t-nostep-wrong.csv:5: row k = 4: wrong: matrix is \[1 0 22; 0 1 0; 0 0 1\], the key has \[-1 0 22; 0 1 0; 0 0 1\]$" "transform: the wrong matrix named, not the step"

@@ -77,14 +77,16 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 		cat "$tmp/statement" "$tmp/k.csv" >>"$tmp/keys"
 		# The sheet's tables (transform: two, a blank line between): each
 		# header, then each row's first cell alone (transform: its first
-		# table's step too, given, not asked; quoted when it has a comma).
+		# table's step too, given, not asked, quoted when it has a comma;
+		# and its vertices' x and y, given by the statement).
 		steps=0
 		[ "$algo" = transform ] && steps=1
 		{ cat "$tmp/statement"; awk -v steps=$steps 'BEGIN { h = 1; t = 0 } $0 == "" { h = 1; t++; next }
 			h { print; h = 0; next }
 			{ k = $0; sub(/,.*/, "", k); step = substr($0, length(k) + 2)
 			  if (step ~ /^"/) { step = substr(step, 2); sub(/".*/, "", step) } else sub(/,.*/, "", step)
-			  print (steps && t == 0) ? k " " step : k }' "$tmp/k.csv"; } >>"$tmp/labels"
+			  split($0, f, ",")
+			  print (steps && t == 0) ? k " " step : (steps && t == 1) ? k " " f[2] " " f[3] : k }' "$tmp/k.csv"; } >>"$tmp/labels"
 	done
 	words "$tmp/statements" >"$tmp/want"
 	check "$algo: each page the seed's task, in order" 'in_order "$tmp/want" "$tmp/sheet.words"'
@@ -93,7 +95,7 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 	# Blank: the words of the sheet are the statements', the tables' labels and the page's own.
 	words "$tmp/labels" | sort -u >"$tmp/allowed"
 	printf '%s\n' Exercise "$algo" seed Name Seed Steps Fill in the trace table sheet seeds 7-9 \
-		page of Vertices before and after all steps continued >>"$tmp/allowed"
+		page of each vertex after steps continued >>"$tmp/allowed"
 	"$CGLAB" --version | head -1 | tr ' ' '\n' >>"$tmp/allowed"
 	sort -u "$tmp/allowed" -o "$tmp/allowed"
 	sort -u "$tmp/sheet.words" | comm -23 - "$tmp/allowed" | grep -v '^[0-9.]*$' >"$tmp/extra" || :
@@ -123,6 +125,10 @@ printf '%s\n' "1 scale-about 0.5 -1 about (0, 2) = T(0, 2) S(0.5, -1) T(0, -2)" 
 	"4 reflect-line through (11, 0) and (11, 1)" | tr -d ' ' >"$tmp/want"
 check "transform seed 2: the sheet shows each step's text" 'in_text "$tmp/want" "$tmp/t.txt"'
 check "transform seed 2: no product on the sheet" '! grep -q -- "-0.25" "$tmp/t.txt"'
+# Its vertex table asks what the steps make of each vertex, its own given.
+check "transform seed 2: the vertex table's title" 'grep -q "^Fill in: each vertex after the 4 steps$" "$tmp/t.txt"'
+check "transform seed 2: each vertex's x and y on the sheet" \
+	'grep -q "^1 6 12$" "$tmp/t.txt" && grep -q "^2 4 9$" "$tmp/t.txt" && grep -q "^3 13 6$" "$tmp/t.txt"'
 
 # Bad uses: one line on stderr, status 2, no file.
 usage() {

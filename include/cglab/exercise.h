@@ -157,11 +157,21 @@ int64_t exercise_steps(ExerciseAlgo a, const Trace *key);
  * exercise_col_given tells whether column col, after the first (a row's
  * k), of table number table of a task's key (0 the key itself, 1 the
  * table after it) is given by the statement and not asked: transform's
- * step column (the step's kind and numbers, spelled out as matrices).  A
+ * step column (the step's kind and numbers, spelled out as matrices) and
+ * its vertex table's x and y (the polygon's own vertices).  A
  * given column is printed on the blank sheet, and not marked: its cell
  * may be empty, abbreviated or anything.
  */
 bool exercise_col_given(ExerciseAlgo a, int table, size_t col);
+
+/*
+ * exercise_sheet_title writes at buf what a blank sheet asks of table
+ * number table (after the first) of key, a task's key of algorithm a,
+ * where its own title would not say it (transform's vertices: "each vertex
+ * after the 4 steps", the vertices before being given); false where the
+ * table's title stands.
+ */
+bool exercise_sheet_title(ExerciseAlgo a, int table, const Trace *key, char *buf, size_t len);
 
 /* The marking of one answer table, row by row. */
 typedef enum {

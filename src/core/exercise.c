@@ -457,7 +457,17 @@ int64_t exercise_steps(ExerciseAlgo a, const Trace *key)
 
 bool exercise_col_given(ExerciseAlgo a, int table, size_t col)
 {
-	return a == EXERCISE_TRANSFORM && table == 0 && col == 1;
+	/* Transformations: the steps' text, and the vertices' own x and y (the statement's polygon). */
+	return a == EXERCISE_TRANSFORM && ((table == 0 && col == 1) || (table == 1 && (col == 1 || col == 2)));
+}
+
+bool exercise_sheet_title(ExerciseAlgo a, int table, const Trace *key, char *buf, size_t len)
+{
+	if (a != EXERCISE_TRANSFORM || table != 1)
+		return false;
+	/* 2 to 4 steps: never one. */
+	snprintf(buf, len, "each vertex after the %lld steps", (long long)trace_rows(key));
+	return true;
 }
 
 /* Writes the polygon's vertices at buf, each as fmt makes it, after the first sep. */

@@ -73,11 +73,14 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 			headers[j] = trace_header(tb, j);
 			src.given[j] = exercise_col_given(algo, index, j);
 		}
-		char title[TRACE_TITLE_MAX + 16];
+		char title[TRACE_TITLE_MAX + 16], asked[TRACE_TITLE_MAX];
 		if (tb == key)
 			snprintf(title, sizeof title, "%s", answers ? "The trace table" : "Fill in the trace table");
+		else if (answers)
+			snprintf(title, sizeof title, "%s", tb->title);
 		else
-			snprintf(title, sizeof title, "%s%s", answers ? "" : "Fill in: ", tb->title);
+			snprintf(title, sizeof title, "Fill in: %s",
+			         exercise_sheet_title(algo, index, key, asked, sizeof asked) ? asked : tb->title);
 		PageTable table = {
 			.title = title,
 			.ncols = trace_cols(tb), .headers = headers, .nrows = trace_rows(tb),
