@@ -118,6 +118,16 @@ START_TEST(seed_table)
 		{EXERCISE_TRANSFORM, 2, "scale-about 0.5 -1 0 2 scale-about 0.5 3 6 4 rotate 270 reflect-line 11 0 11 1 6 12 4 9 13 6"},
 		{EXERCISE_TRANSFORM, 60, "shear-x -1 -2 shear-y 1 1 4 4 13 3 14 10 8 7"},
 		{EXERCISE_TRANSFORM, 2147483647, "rotate-cw 270 reflect-diagonal translate 2 7 6 5 10 7 12 11"},
+		{EXERCISE_PIPELINE, 0, "GL_TRIANGLES translate 1 4 ortho 0 4 -6 14 viewport 9 3 193 270 -- "
+		                       "0 5 FF0000 1 0 00FF00 0 6 0000FF"},
+		{EXERCISE_PIPELINE, 1, "GL_LINES translate -3 -2 translate-z -4 frustum -2 2 -5 5 2 6 "
+		                       "viewport 33 25 203 254 -- 3 2 FF0000 0 10 00FF00"},
+		{EXERCISE_PIPELINE, 2, "GL_LINE_LOOP scale 2 2 ortho -6 4 -1 9 viewport 9 7 163 195 -- "
+		                       "0 4 FF0000 0 2 00FF00"},
+		{EXERCISE_PIPELINE, 60, "GL_POLYGON rotate 270 ortho -5 3 -6 -2 viewport 4 14 194 332 -- "
+		                        "4 1 FF0000 3 2 00FF00 4 2 0000FF"},
+		{EXERCISE_PIPELINE, 2147483647, "GL_POINTS rotate 270 translate-z -2 frustum -5 5 -1 1 1 5 "
+		                                "viewport 36 14 49 342 -- 1 9 FF0000 1 1 00FF00 0 3 0000FF"},
 	};
 	for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
 		ExerciseTask t;
@@ -184,6 +194,20 @@ static int64_t steps_of(ExerciseAlgo a, Trace *key)
 			steps++;
 		}
 	}
+	/* The pipeline: an input vertex's eye and clip, then each vertex after assembly's clip, NDC,
+	 * window and fragment, counted from the cells (the first table's above counted one a row). */
+	if (a == EXERCISE_PIPELINE) {
+		steps = 0;
+		for (int64_t k = 0; k < trace_rows(key); k++) {
+			REQUIRE(trace_row(key, k, c));
+			steps += (c[2].text[0] == '(') + (c[3].text[0] == '(');
+		}
+		for (int64_t k = 0; key->next && k < trace_rows(key->next); k++) {
+			REQUIRE(trace_row(key->next, k, c));
+			for (size_t col = 3; col <= 6; col++)
+				steps += c[col].text[0] == '(';
+		}
+	}
 	/* The vertices after the steps: x' and y' of each. */
 	for (int64_t k = 0; a == EXERCISE_TRANSFORM && key->next && k < trace_rows(key->next); k++) {
 		REQUIRE(trace_row(key->next, k, c));
@@ -236,7 +260,7 @@ START_TEST(tasks_sized_and_varied)
 				REQUIRE(t.x0 >= 0 && t.y0 >= 0 && t.x1 >= 0 && t.y1 >= 0);
 			} else if (a == EXERCISE_CIRCLE || a == EXERCISE_BRESENHAM_CIRCLE) {
 				REQUIRE(t.r > 0);
-			} else if (t.npoly) {
+			} else if (t.npoly && a != EXERCISE_PIPELINE) { /* a primitive: 2 points may be one */
 				(void)concave(&t);
 			}
 			if (line || a == EXERCISE_CIRCLE) {
@@ -273,15 +297,20 @@ START_TEST(tasks_sized_and_varied)
 }
 END_TEST
 
-/* Whether a cell has a number with more than 4 digits after its point. */
-static bool short_decimals_exceeded(const char *s)
+/* Whether a cell has a number with more than max digits after its point. */
+static bool decimals_exceed(const char *s, size_t max)
 {
 	for (const char *p = s; (p = strchr(p, '.')); p++) {
 		size_t n = strspn(p + 1, "0123456789");
-		if (n > 4)
+		if (n > max)
 			return true;
 	}
 	return false;
+}
+
+static bool short_decimals_exceeded(const char *s)
+{
+	return decimals_exceed(s, 4);
 }
 
 /* The last row's cell col of key (the verdict, the note, ...), copied into out. */
@@ -313,6 +342,7 @@ START_TEST(other_tasks_varied)
 	int sh_cut_twice = 0, scan_concave = 0, scan_convex = 0, scan_tri = 0, scan_quad = 0;
 	int koch_depth[6] = {0}, bezier_half = 0, bezier_other = 0;
 	int xform_about = 0, xform_on_vertex = 0, xform_reflect = 0;
+	int pipe_frustum = 0, pipe_ortho = 0, pipe_tri = 0, pipe_line = 0, pipe_rot = 0, pipe_frac = 0;
 	char cell[TRACE_CELL_MAX];
 	for (uint64_t seed = 1; seed <= 60; seed++) {
 		ExerciseTask t;
@@ -389,6 +419,35 @@ START_TEST(other_tasks_varied)
 					}
 				break;
 			}
+			case EXERCISE_PIPELINE: {
+				/* The vertices' two tables, nothing clipped: one row after assembly an input
+				 * vertex takes there, each "input i"; every cell a short decimal. */
+				REQUIRE(key->next && !key->next->next && trace_rows(key) == t.npoly);
+				TraceCell c[TRACE_MAX_COLS];
+				for (Trace *tb = key; tb; tb = tb->next)
+					for (int64_t k = 0; k < trace_rows(tb); k++) {
+						REQUIRE(trace_row(tb, k, c));
+						if (tb != key) {
+							REQUIRE(!strncmp(c[2].text, "input ", 6));
+							/* The window's x or y not whole: the fragment is its floor, not itself. */
+							pipe_frac += strcmp(c[5].text, c[6].text) != 0;
+						}
+						for (size_t col = 0; col < trace_cols(tb); col++)
+							ck_assert_msg(!decimals_exceed(c[col].text, 3) &&
+							              !strchr(c[col].text, 'e'), "pipeline seed %llu: %s",
+							              (unsigned long long)seed, c[col].text);
+					}
+				for (int i = 0; i < t.npoly; i++)
+					REQUIRE(t.px[i] <= 12 && t.py[i] <= 12);
+				pipe_frustum += t.frustum;
+				pipe_ortho += !t.frustum;
+				pipe_tri += t.prim >= IMM_TRIANGLES;
+				pipe_line += t.prim >= IMM_LINES && t.prim <= IMM_LINE_LOOP;
+				REQUIRE(t.nmv >= 1 && t.nmv <= EXERCISE_MAX_MV);
+				for (int i = 0; i < t.nmv; i++)
+					pipe_rot += t.mv_kind[i] == MV_ROTATE;
+				break;
+			}
 			default: { /* koch */
 				REQUIRE(t.depth >= 3 && t.depth <= 5);
 				int third = t.length;
@@ -420,6 +479,11 @@ START_TEST(other_tasks_varied)
 	ck_assert_msg(xform_about >= 20 && xform_on_vertex >= 8 && xform_reflect >= 30,
 	              "transform: %d steps about a pivot, %d of them a vertex, %d reflections",
 	              xform_about, xform_on_vertex, xform_reflect);
+	ck_assert_msg(pipe_frustum >= 20 && pipe_ortho >= 15 && pipe_tri >= 20 && pipe_line >= 10 &&
+	              pipe_rot >= 10 && pipe_frac >= 40,
+	              "pipeline: %d frustum, %d ortho, %d triangles, %d lines, %d rotations, "
+	              "%d vertices off the pixel grid",
+	              pipe_frustum, pipe_ortho, pipe_tri, pipe_line, pipe_rot, pipe_frac);
 }
 END_TEST
 
@@ -933,6 +997,50 @@ START_TEST(bezier_points_shape)
 }
 END_TEST
 
+/*
+ * A pipeline task is marked over its two tables, the inputs' then the
+ * vertices' after assembly: its given columns (the object point, the
+ * colours, the vertex and where it came from) anything, a window
+ * coordinate to two decimals right, an NDC one off wrong and named.
+ * Seed 0: GL_TRIANGLES translate 1 4, ortho 0 4 -6 14, viewport (9, 3,
+ * 193, 270): (0, 5) -> eye (1, 9) -> clip (-0.5, 0.5) -> window
+ * (9 + 0.5 * 96.5, 3 + 1.5 * 135) = (57.25, 205.5), fragment (57, 205).
+ */
+START_TEST(pipeline_marked_over_both_tables)
+{
+	ExerciseTask t;
+	exercise_generate(EXERCISE_PIPELINE, 0, &t);
+	ExerciseMarker *m = exercise_marker_new(&t);
+	REQUIRE(m);
+	Trace *key = exercise_marker_key(m);
+	REQUIRE(trace_rows(key) == 3 && key->next && trace_rows(key->next) == 3);
+	REQUIRE(!strcmp(trace_header(key->next, 5), "window"));
+	Mark mk;
+	const char *in0[] = {"1", "", "(1, 9, 0, 1)", "(-0.5, 0.5, 0, 1)", "red"};
+	REQUIRE(exercise_mark(m, in0, &mk));
+	ck_assert_int_eq(mk.verdict, MARK_RIGHT);
+	const char *in1[] = {"2", "(1, 0)", "(2, 4, 0, 1)", "(0, 0.5, 0, 1)", ""};
+	REQUIRE(exercise_mark(m, in1, &mk));
+	ck_assert_int_eq(mk.verdict, MARK_WRONG); /* eye (2, 4): x_c = 2 (2 - 0) / 4 - 1 = 0, y_c = 2 (4 + 6) / 20 - 1 = 0 */
+	ck_assert_uint_eq(mk.col, 3);
+	ck_assert_str_eq(mk.expected[3].text, "(0, 0, 0, 1)");
+	REQUIRE(exercise_mark(m, NULL, &mk)); /* the third input missing */
+	const char *out0[] = {"1", "", "", "(-0.5, 0.5, 0, 1)", "(-0.5, 0.5, 0)", "(57.26, 205.5)",
+	                      "(57, 205)", ""};
+	REQUIRE(exercise_mark(m, out0, &mk));
+	ck_assert_int_eq(mk.verdict, MARK_RIGHT);
+	const char *out1[] = {"1", "", "", "(0, 0, 0, 1)", "(0, 0, 0)", "(105.5, 138)", "(105, 138)", ""};
+	REQUIRE(exercise_mark(m, out1, &mk));
+	ck_assert_msg(mk.verdict == MARK_RIGHT, "%s %s", mk.expected[5].text, mk.expected[6].text);
+	const char *out2[] = {"1", "3", "input 3", "(-0.5, 0.6, 0, 1)", "(-0.5, 0.7, 0)",
+	                      "(57.25, 232.5)", "(57, 232)", "(0, 0, 255)"};
+	REQUIRE(exercise_mark(m, out2, &mk));
+	ck_assert_int_eq(mk.verdict, MARK_WRONG); /* y_n = y_c / 1 = 0.6, not 0.7 */
+	ck_assert_uint_eq(mk.col, 4);
+	exercise_marker_free(m);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("exercise");
@@ -957,6 +1065,7 @@ Suite *make_suite(void)
 	tcase_add_test(k, bezier_slip_wrong_there_only);
 	tcase_add_test(k, bezier_points_shape);
 	tcase_add_test(k, bezier_wrong_level_number_not_carried);
+	tcase_add_test(k, pipeline_marked_over_both_tables);
 	suite_add_tcase(s, k);
 	return s;
 }

@@ -12,7 +12,7 @@ task_args() {
 
 # The key of each task of a class of 60 equals cglab --trace's CSV of that task.
 for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky \
-	sutherland-hodgman scanline koch bezier transform; do
+	sutherland-hodgman scanline koch bezier transform pipeline; do
 	differ=""
 	for seed in $(seq 1 60); do
 		args=$(task_args "$algo" "$seed")
@@ -21,6 +21,11 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 		# Bezier's key is the first table, the levels (the Bernstein table is no question).
 		if [ "$algo" = bezier ]; then
 			sed '/^$/,$d' "$tmp/trace.csv" >"$tmp/levels.csv" && mv "$tmp/levels.csv" "$tmp/trace.csv"
+		fi
+		# The pipeline's is its first two tables, the vertices' (the fragments are no question).
+		if [ "$algo" = pipeline ]; then
+			awk '$0 == "" { blank++ } blank < 2' "$tmp/trace.csv" >"$tmp/vertices.csv" &&
+				mv "$tmp/vertices.csv" "$tmp/trace.csv"
 		fi
 		"$CGLAB" --exercise "$algo" --seed "$seed" --key >"$tmp/key.csv" 2>&1
 		if [ -z "$args" ] || ! cmp -s "$tmp/trace.csv" "$tmp/key.csv"; then
@@ -293,6 +298,63 @@ if marks 2 "$tmp/t-steps.csv" transform 2 "transform: no vertices"; then
 	has "^$tmp/t-steps.csv: the table i,x,y,x',y' is missing (no header)$" "transform: the vertices' table named missing"
 	has "^$tmp/t-steps.csv: row i = 3 is missing$" "transform: a vertex named missing"
 	has "^$tmp/t-steps.csv: 4 of 7 rows right, 0 wrong, 3 missing, 0 malformed$" "transform: the vertices counted missing"
+fi
+
+# The pipeline, seed 0: GL_TRIANGLES (0, 5), (1, 0), (0, 6), translate 1 4,
+# glOrtho(0, 4, -6, 14), glViewport(9, 3, 193, 270).  Its two tables: the
+# inputs' (eye, clip), then the vertices' after assembly (clip, NDC, window,
+# fragment), whose rows are named by their vertex (all three are piece 1).
+"$CGLAB" --exercise pipeline --seed 0 --task >"$tmp/p.task"
+check "pipeline seed 0 is the task above, its two tables' columns given" \
+	'grep -q "^Take the GL_TRIANGLES (0, 5), (1, 0), (0, 6) through the pipeline: modelview glTranslate(1, 4), glOrtho(0, 4, -6, 14, -1, 1), glViewport(9, 3, 193, 270)\." "$tmp/p.task" &&
+	 grep -q "^3 rows (18 steps): i,object,eye,clip,colour; then 3 rows: piece,vertex,from,clip,NDC,window,in fragment,colour$" "$tmp/p.task"'
+"$CGLAB" --exercise pipeline --seed 0 --key >"$tmp/p.csv"
+if marks 0 "$tmp/p.csv" pipeline 0 "pipeline: the key itself"; then
+	has "^$tmp/p.csv: 6 of 6 rows right, 0 wrong, 0 missing, 0 malformed$" "pipeline: every vertex right"
+fi
+# Typed by hand: the given columns (object, colour, from) left empty, the
+# vertices after assembly out of order, a window coordinate 0.01 short of
+# the key's 57.25, blanks of its own.
+cat >"$tmp/p-hand.csv" <<'EOF'
+i,object,eye,clip,colour
+1,,"(1,9,0,1)","(-0.5, 0.5, 0, 1)",
+2,,"(2, 4, 0, 1)","(0, 0, 0, 1)",
+3,,"(1, 10, 0, 1)","(-0.50, 0.60, 0, 1)",
+piece,vertex,from,clip,NDC,window,in fragment,colour
+1,3,,"(-0.5, 0.6, 0, 1)","(-0.5, 0.6, 0)","(57.24, 219)","(57, 219)",
+1,1,,"(-0.5, 0.5, 0, 1)","(-0.5, 0.5, 0)","(57.25, 205.5)","(57, 205)",
+1,2,,"(0, 0, 0, 1)","(0, 0, 0)","(105.5, 138)","(105, 138)",
+EOF
+if marks 0 "$tmp/p-hand.csv" pipeline 0 "pipeline: a hand-typed right file"; then
+	has "^$tmp/p-hand.csv: 6 of 6 rows right, 0 wrong, 0 missing, 0 malformed$" "pipeline: the hand-typed file all right"
+fi
+# NDC not divided right (y 0.6 written 0.7), a fragment rounded up instead
+# of cut, and the eye of vertex 2 without its w.
+sed -e 's/"(-0.5, 0.6, 0)","(57.24/"(-0.5, 0.7, 0)","(57.24/' -e 's/"(57, 205)"/"(58, 206)"/' \
+	-e 's/^2,,"(2, 4, 0, 1)"/2,,"(2, 4, 0)"/' "$tmp/p-hand.csv" >"$tmp/p-wrong.csv"
+if marks 1 "$tmp/p-wrong.csv" pipeline 0 "pipeline: a wrong NDC, fragment and eye"; then
+	has "^$tmp/p-wrong.csv:3: row i = 2: wrong: eye is (2, 4, 0), the key has (2, 4, 0, 1)$" "pipeline: the wrong eye named"
+	has "^$tmp/p-wrong.csv:6: row vertex = 3: wrong: NDC is (-0.5, 0.7, 0), the key has (-0.5, 0.6, 0)$" "pipeline: the wrong NDC named by its vertex"
+	has "^$tmp/p-wrong.csv:7: row vertex = 1: wrong: in fragment is (58, 206), the key has (57, 205)$" "pipeline: the wrong fragment named"
+	has "^$tmp/p-wrong.csv: 3 of 6 rows right, 3 wrong, 0 missing, 0 malformed$" "pipeline: the wrong rows counted"
+fi
+# A clip cell empty, a vertex row short, a vertex no task has, and vertex 2 left out.
+sed -e 's/^1,,"(1,9,0,1)","(-0.5, 0.5, 0, 1)",$/1,,"(1,9,0,1)",,/' \
+	-e 's/^1,3,,.*$/1,3,,"(-0.5, 0.6, 0, 1)"/' -e '/^1,2,,/d' "$tmp/p-hand.csv" >"$tmp/p-bad.csv"
+echo '1,4,,"(0, 0, 0, 1)","(0, 0, 0)","(105.5, 138)","(105, 138)",' >>"$tmp/p-bad.csv"
+if marks 2 "$tmp/p-bad.csv" pipeline 0 "pipeline: an empty cell, a short row, a row too many, a missing vertex"; then
+	has "^$tmp/p-bad.csv:2: malformed: row i = 1: clip is empty$" "pipeline: the empty clip named"
+	has "^$tmp/p-bad.csv:6: malformed: row vertex = 3: expected 8 cells (piece,vertex,from,clip,NDC,window,in fragment,colour), got 4$" "pipeline: the short row named by its vertex"
+	has "^$tmp/p-bad.csv:8: malformed: vertex '4' is not a row of this task (1 to 3)$" "pipeline: a vertex too many named"
+	has "^$tmp/p-bad.csv: row vertex = 2 is missing$" "pipeline: the missing vertex named"
+	has "^$tmp/p-bad.csv: 3 of 6 rows right, 0 wrong, 1 missing, 3 malformed$" "pipeline: the summary"
+fi
+# The inputs' table alone: the vertices' table named missing, and each of its rows.
+sed '/^$/,$d' "$tmp/p.csv" >"$tmp/p-in.csv"
+if marks 2 "$tmp/p-in.csv" pipeline 0 "pipeline: no vertices after assembly"; then
+	has "^$tmp/p-in.csv: the table piece,vertex,from,clip,NDC,window,in fragment,colour is missing (no header)$" "pipeline: the second table named missing"
+	has "^$tmp/p-in.csv: row vertex = 3 is missing$" "pipeline: its vertex named missing"
+	has "^$tmp/p-in.csv: 3 of 6 rows right, 0 wrong, 3 missing, 0 malformed$" "pipeline: the summary without it"
 fi
 
 # Only the header, or not even that.

@@ -48,7 +48,7 @@ starts() {
 }
 
 for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky \
-	sutherland-hodgman scanline koch bezier transform; do
+	sutherland-hodgman scanline koch bezier transform pipeline; do
 	if ! exits 0 "$algo: the sheet of seeds 7-9" "$CGLAB" --exercise-sheet "$algo" --seeds 7-9 -o "$tmp/sheet.pdf" ||
 		! exits 0 "$algo: the key of seeds 7-9" "$CGLAB" --exercise-sheet "$algo" --seeds 7-9 --answers -o "$tmp/key.pdf"; then
 		continue
@@ -75,18 +75,33 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 		fi
 		"$CGLAB" --exercise "$algo" --seed "$seed" --key >"$tmp/k.csv"
 		cat "$tmp/statement" "$tmp/k.csv" >>"$tmp/keys"
-		# The sheet's tables (transform: two, a blank line between): each
-		# header, then each row's first cell alone (transform: its first
-		# table's step too, given, not asked, quoted when it has a comma;
-		# and its vertices' x and y, given by the statement).
-		steps=0
-		[ "$algo" = transform ] && steps=1
-		{ cat "$tmp/statement"; awk -v steps=$steps 'BEGIN { h = 1; t = 0 } $0 == "" { h = 1; t++; next }
+		# The sheet's tables (transform, pipeline: two, a blank line
+		# between): each header, then each row's first cell and the cells
+		# given, not asked (g0 of the first table, g1 of the second, counted
+		# from 1): transform's step, and its vertices' x and y, given by the
+		# statement; the pipeline's object point and colour, then its
+		# vertex, where it came from and its colour.
+		g0=1 g1=1
+		[ "$algo" = transform ] && g0="1 2" g1="1 2 3"
+		[ "$algo" = pipeline ] && g0="1 2 5" g1="1 2 3 8"
+		{ cat "$tmp/statement"; awk -v g0="$g0" -v g1="$g1" '
+			function csv(line, f,   n, i, c, q, cur) {
+				n = 0; cur = ""; q = 0
+				for (i = 1; i <= length(line); i++) {
+					c = substr(line, i, 1)
+					if (q) { if (c == "\"") q = 0; else cur = cur c }
+					else if (c == "\"") q = 1
+					else if (c == ",") { f[++n] = cur; cur = "" }
+					else cur = cur c
+				}
+				f[++n] = cur
+				return n
+			}
+			BEGIN { h = 1; t = 0 } $0 == "" { h = 1; t++; next }
 			h { print; h = 0; next }
-			{ k = $0; sub(/,.*/, "", k); step = substr($0, length(k) + 2)
-			  if (step ~ /^"/) { step = substr(step, 2); sub(/".*/, "", step) } else sub(/,.*/, "", step)
-			  split($0, f, ",")
-			  print (steps && t == 0) ? k " " step : (steps && t == 1) ? k " " f[2] " " f[3] : k }' "$tmp/k.csv"; } >>"$tmp/labels"
+			{ csv($0, f); n = split(t ? g1 : g0, g, " "); out = ""
+			  for (i = 1; i <= n; i++) out = out (i > 1 ? " " : "") f[g[i]]
+			  print out }' "$tmp/k.csv"; } >>"$tmp/labels"
 	done
 	words "$tmp/statements" >"$tmp/want"
 	check "$algo: each page the seed's task, in order" 'in_order "$tmp/want" "$tmp/sheet.words"'
@@ -96,6 +111,8 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 	words "$tmp/labels" | sort -u >"$tmp/allowed"
 	printf '%s\n' Exercise "$algo" seed Name Seed Steps Fill in the trace table sheet seeds 7-9 \
 		page of each vertex after steps continued >>"$tmp/allowed"
+	# The pipeline's second table's title, --trace's.
+	[ "$algo" = pipeline ] && printf '%s\n' After assembly primitives clipping NDC window pixel >>"$tmp/allowed"
 	"$CGLAB" --version | head -1 | tr ' ' '\n' >>"$tmp/allowed"
 	sort -u "$tmp/allowed" -o "$tmp/allowed"
 	sort -u "$tmp/sheet.words" | comm -23 - "$tmp/allowed" | grep -v '^[0-9.]*$' >"$tmp/extra" || :

@@ -53,7 +53,21 @@
  *     angles 90, 180 or 270 degrees, factors 2, 3, 0.5 or -1 (scales) and
  *     1, 2, 0.5 or -1 (shears), whole translations, pivots and mirror
  *     lines, a pivot half the time one of the polygon's vertices (the
- *     exam's "about the vertex A").
+ *     exam's "about the vertex A");
+ *   pipeline: 2 an input vertex (eye, clip) and 4 a vertex after
+ *     assembly (clip, NDC, window, fragment), on the first two tables of
+ *     --trace pipeline (the fragments' table, hundreds of rows for a
+ *     triangle, is no question): 2 or 3 vertices of GL_POINTS, GL_LINES,
+ *     GL_LINE_STRIP, GL_LINE_LOOP or one of the triangles' primitives, in
+ *     [0, 12] x [0, 12]; 1 or 2 modelview words (translations in
+ *     [-4, 4], not both 0, scales 2, 0.5 or -1 an axis, rotations by 90,
+ *     180 or 270); glOrtho
+ *     with a width and height of 4, 5, 8, 10 or 20, or (half the tasks)
+ *     a symmetric glFrustum with near 1 or 2 and the plane moved to a
+ *     whole z between near and far; a viewport of whole numbers.  Every
+ *     vertex lies inside the view volume (nothing is clipped: the stages
+ *     are the question, not the clipping), and every cell of both tables
+ *     is a decimal of at most 3 digits after the point.
  * A candidate that does not fit is drawn again, so the draws of a seed
  * are still fixed.
  * The drawing order of the draws is part of the contract (the test pins a
@@ -84,6 +98,7 @@
 #include <stdint.h>
 
 #include "cglab/geom.h"
+#include "cglab/pipeline.h"
 #include "cglab/trace.h"
 #include "cglab/trace_xform.h"
 
@@ -99,6 +114,7 @@ typedef enum {
 	EXERCISE_KOCH,
 	EXERCISE_BEZIER,
 	EXERCISE_TRANSFORM,
+	EXERCISE_PIPELINE,
 	EXERCISE_ALGO_COUNT,
 } ExerciseAlgo;
 
@@ -108,7 +124,11 @@ enum {
 	EXERCISE_MAX_POLY = 4,
 	EXERCISE_MAX_CTRL = 6,
 	EXERCISE_MAX_XFORM = 4,
+	EXERCISE_MAX_MV = 2,
 };
+
+/* pipeline: a modelview word of --trace pipeline, as OpenGL's glTranslate, glScale, glRotate. */
+typedef enum { MV_TRANSLATE, MV_SCALE, MV_ROTATE, MV_COUNT } ExerciseMvKind;
 
 /* Reals of the key are accepted this close (two decimals, rounded or cut). */
 #define EXERCISE_TOLERANCE 0.01
@@ -127,6 +147,14 @@ typedef struct {
 	int t100;
 	int nxform;                 /* transform: the steps, then the polygon's vertices */
 	XformStep xform[EXERCISE_MAX_XFORM];
+	int prim;                   /* pipeline: an ImmPrim on the vertices px, py (npoly) */
+	int nmv;                    /* pipeline: the modelview's words, the last acting first */
+	ExerciseMvKind mv_kind[EXERCISE_MAX_MV];
+	double mv[EXERCISE_MAX_MV][2]; /* translate x y, scale x y, rotate degrees */
+	int eye_z;                  /* pipeline: translate-z (frustum only) */
+	bool frustum;               /* pipeline: glFrustum, not glOrtho */
+	int proj[6];                /* left, right, bottom, top (and near, far: frustum) */
+	int vp[4];                  /* the viewport x, y, width, height */
 } ExerciseTask;
 
 /* exercise_name is the algorithm's --trace name ("bresenham", ...). */
@@ -143,6 +171,9 @@ void exercise_args(const ExerciseTask *t, char *buf, size_t len);
 /* exercise_statement writes the task in one sentence, as a sheet asks it. */
 void exercise_statement(const ExerciseTask *t, char *buf, size_t len);
 
+/* exercise_pipe_state is a pipeline task's state, as --trace pipeline reads its words. */
+void exercise_pipe_state(const ExerciseTask *t, PipeState *s);
+
 /* exercise_key is the task's trace table (NULL when memory runs out). */
 Trace *exercise_key(const ExerciseTask *t);
 
@@ -158,8 +189,9 @@ int64_t exercise_steps(ExerciseAlgo a, const Trace *key);
  * k), of table number table of a task's key (0 the key itself, 1 the
  * table after it) is given by the statement and not asked: transform's
  * step column (the step's kind and numbers, spelled out as matrices) and
- * its vertex table's x and y (the polygon's own vertices).  A
- * given column is printed on the blank sheet, and not marked: its cell
+ * its vertex table's x and y (the polygon's own vertices); pipeline's
+ * object point and colour, and after assembly its vertex's source and
+ * colour.  A given column is printed on the blank sheet, and not marked: its cell
  * may be empty, abbreviated or anything.
  */
 bool exercise_col_given(ExerciseAlgo a, int table, size_t col);
@@ -172,6 +204,15 @@ bool exercise_col_given(ExerciseAlgo a, int table, size_t col);
  * table's title stands.
  */
 bool exercise_sheet_title(ExerciseAlgo a, int table, const Trace *key, char *buf, size_t len);
+
+/*
+ * exercise_label_col is the column of table number table of a task's key
+ * that names its rows (a row's k): 0, but pipeline's second table's
+ * "vertex" (its first column, "piece", repeats in the rows of one
+ * primitive).  The label column is given, and not marked: rows are found
+ * by it.
+ */
+size_t exercise_label_col(ExerciseAlgo a, int table);
 
 /* The marking of one answer table, row by row. */
 typedef enum {

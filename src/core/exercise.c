@@ -1,12 +1,15 @@
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "cglab/exercise.h"
+#include "cglab/pipeline.h"
 #include "cglab/prng.h"
 #include "cglab/trace_circle.h"
 #include "cglab/trace_clip.h"
 #include "cglab/trace_curve.h"
 #include "cglab/trace_line.h"
+#include "cglab/trace_pipeline.h"
 #include "cglab/trace_scan.h"
 
 static const char *const names[EXERCISE_ALGO_COUNT] = {
@@ -21,6 +24,7 @@ static const char *const names[EXERCISE_ALGO_COUNT] = {
 	[EXERCISE_KOCH] = "koch",
 	[EXERCISE_BEZIER] = "bezier",
 	[EXERCISE_TRANSFORM] = "transform",
+	[EXERCISE_PIPELINE] = "pipeline",
 };
 
 const char *exercise_name(ExerciseAlgo a)
@@ -278,6 +282,114 @@ static void draw_xform_step(Prng *g, const ExerciseTask *t, XformStep *s)
 	}
 }
 
+void exercise_pipe_state(const ExerciseTask *t, PipeState *s)
+{
+	/* As --trace pipeline reads its words: the modelview's in turn, each right-multiplied. */
+	pipe_state_init(s, 64, 64);
+	for (int i = 0; i < t->nmv; i++) {
+		const double *p = t->mv[i];
+		Mat3 m = t->mv_kind[i] == MV_TRANSLATE ? xf_translate(p[0], p[1])
+		         : t->mv_kind[i] == MV_SCALE   ? xf_scale(p[0], p[1])
+		                                       : xf_rotate(p[0]);
+		s->modelview = xf_mul(s->modelview, m);
+	}
+	s->eye_z = t->eye_z;
+	s->frustum = t->frustum;
+	s->left = t->proj[0];
+	s->right = t->proj[1];
+	s->bottom = t->proj[2];
+	s->top = t->proj[3];
+	if (t->frustum) {
+		s->znear = t->proj[4];
+		s->zfar = t->proj[5];
+	}
+	s->vx = t->vp[0];
+	s->vy = t->vp[1];
+	s->vw = t->vp[2];
+	s->vh = t->vp[3];
+}
+
+/* The pipeline's vertex colours, in turn: given, not asked. */
+static const uint32_t pipe_colors[EXERCISE_MAX_POLY] = {0xFF0000, 0x00FF00, 0x0000FF, 0xFFFF00};
+
+/*
+ * A pipeline task's primitive and state, then its vertices: the primitive
+ * and its number of vertices (GL_TRIANGLES with probability 3/10, the 7
+ * others 1/10 each: the triangles are what a class is asked most, and
+ * fit least often), the number of modelview words (1 or 2),
+ * each word's kind and numbers, glOrtho or glFrustum and its numbers, the
+ * viewport, then each vertex in [0, 12] x [0, 12], drawn again (at most
+ * 40 times) until it lies strictly inside the view volume.
+ */
+static void draw_pipeline(Prng *g, ExerciseTask *t)
+{
+	static const struct {
+		ImmPrim prim;
+		int n;
+	} prims[] = {
+		{IMM_POINTS, 3}, {IMM_LINES, 2}, {IMM_LINE_STRIP, 2}, {IMM_LINE_LOOP, 2},
+		{IMM_TRIANGLES, 3}, {IMM_TRIANGLES, 3}, {IMM_TRIANGLES, 3},
+		{IMM_TRIANGLE_STRIP, 3}, {IMM_TRIANGLE_FAN, 3}, {IMM_POLYGON, 3},
+	};
+	static const double angles[] = {90, 180, 270}, scales[] = {2, 0.5, -1};
+	static const int sizes[] = {4, 5, 8, 10, 20}, halves[] = {1, 2, 4, 5};
+	int which = (int)prng_below(g, sizeof prims / sizeof prims[0]);
+	t->prim = (int)prims[which].prim;
+	t->npoly = prims[which].n;
+	t->nmv = prng_range(g, 1, EXERCISE_MAX_MV);
+	for (int i = 0; i < t->nmv; i++) {
+		t->mv_kind[i] = (ExerciseMvKind)prng_below(g, MV_COUNT);
+		double *p = t->mv[i];
+		p[0] = p[1] = 0;
+		if (t->mv_kind[i] == MV_TRANSLATE) {
+			do {
+				p[0] = prng_range(g, -4, 4);
+				p[1] = prng_range(g, -4, 4);
+			} while (p[0] == 0 && p[1] == 0);
+		} else if (t->mv_kind[i] == MV_SCALE) {
+			p[0] = pick(g, scales, 3);
+			p[1] = pick(g, scales, 3);
+		} else {
+			p[0] = pick(g, angles, 3);
+		}
+	}
+	t->frustum = prng_below(g, 2);
+	int *pr = t->proj;
+	if (t->frustum) {
+		int a = halves[prng_below(g, 4)];
+		int b = halves[prng_below(g, 4)];
+		pr[0] = -a;
+		pr[1] = a;
+		pr[2] = -b;
+		pr[3] = b;
+		pr[4] = prng_range(g, 1, 2);
+		pr[5] = pr[4] + prng_range(g, 2, 8);
+		t->eye_z = -prng_range(g, pr[4] + 1, pr[5] - 1);
+	} else {
+		pr[0] = prng_range(g, -6, 0);
+		pr[1] = pr[0] + sizes[prng_below(g, 5)];
+		pr[2] = prng_range(g, -6, 0);
+		pr[3] = pr[2] + sizes[prng_below(g, 5)];
+		pr[4] = pr[5] = 0;
+		t->eye_z = 0;
+	}
+	t->vp[0] = prng_range(g, 0, 40);
+	t->vp[1] = prng_range(g, 0, 40);
+	t->vp[2] = prng_range(g, 40, 400);
+	t->vp[3] = prng_range(g, 40, 400);
+	PipeState st;
+	exercise_pipe_state(t, &st);
+	for (int i = 0; i < t->npoly; i++)
+		for (int tries = 0; tries < 40; tries++) {
+			t->px[i] = prng_range(g, 0, 12);
+			t->py[i] = prng_range(g, 0, 12);
+			PipeVertex v = pipe_vertex(&st, t->px[i], t->py[i], pipe_colors[i]);
+			double w = v.clip[3];
+			if (w > 0 && fabs(v.clip[0]) < w && fabs(v.clip[1]) < w && fabs(v.clip[2]) < w)
+				break;
+		}
+}
+
 /* Draws a candidate task of a (neither a line nor a circle) from g. */
 static void draw_candidate(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 {
@@ -325,6 +437,9 @@ static void draw_candidate(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 			draw_xform_step(g, t, &t->xform[i]);
 		break;
 	}
+	case EXERCISE_PIPELINE:
+		draw_pipeline(g, t);
+		break;
 	default: /* EXERCISE_KOCH */
 		t->depth = prng_range(g, 3, 5);
 		t->length = prng_range(g, 1, 2);
@@ -375,13 +490,60 @@ static bool cs_rejects(const ExerciseTask *t)
 	return !run.visible;
 }
 
+/* Whether a cell's every number has at most 3 digits after the point (and no exponent). */
+static bool short_decimals(const char *s)
+{
+	for (const char *p = s; *p; p++) {
+		if (*p == 'e' || *p == 'E')
+			return false;
+		if (*p == '.' && strspn(p + 1, "0123456789") > 3)
+			return false;
+	}
+	return true;
+}
+
+/*
+ * Whether a pipeline candidate is a task: its vertices distinct, a
+ * triangle's not on a line, each strictly inside the view volume (the
+ * draw may have given up), and every cell of the key's two tables a short
+ * decimal (false also when memory ran out).
+ */
+static bool pipeline_fits(const ExerciseTask *t)
+{
+	for (int i = 0; i < t->npoly; i++)
+		for (int j = 0; j < i; j++)
+			if (t->px[i] == t->px[j] && t->py[i] == t->py[j])
+				return false;
+	if (t->prim >= IMM_TRIANGLES && !polygon_proper(t))
+		return false;
+	PipeState st;
+	exercise_pipe_state(t, &st);
+	for (int i = 0; i < t->npoly; i++) {
+		PipeVertex v = pipe_vertex(&st, t->px[i], t->py[i], pipe_colors[i]);
+		double w = v.clip[3];
+		if (!(w > 0 && fabs(v.clip[0]) < w && fabs(v.clip[1]) < w && fabs(v.clip[2]) < w))
+			return false;
+	}
+	Trace *key = exercise_key(t);
+	bool ok = key != NULL;
+	TraceCell c[TRACE_MAX_COLS];
+	for (Trace *tb = key; ok && tb; tb = tb->next)
+		for (int64_t k = 0; ok && k < trace_rows(tb); k++) {
+			ok = trace_row(tb, k, c);
+			for (size_t col = 0; ok && col < trace_cols(tb); col++)
+				ok = short_decimals(c[col].text);
+		}
+	trace_free(key);
+	return ok;
+}
+
 /*
  * Whether the candidate is a task: its polygon (if any) proper and its
  * table of 10 to 20 steps (false also when memory ran out).
  */
 static bool fits(const ExerciseTask *t)
 {
-	if (t->npoly && !polygon_proper(t))
+	if (t->algo == EXERCISE_PIPELINE ? !pipeline_fits(t) : t->npoly && !polygon_proper(t))
 		return false;
 	Trace *key = exercise_key(t);
 	int64_t steps = key ? exercise_steps(t->algo, key) : 0;
@@ -440,6 +602,8 @@ int64_t exercise_steps(ExerciseAlgo a, const Trace *key)
 		return 4 * (rows - 1);
 	case EXERCISE_BEZIER: /* level r has rows - r points */
 		return rows * (rows - 1) / 2;
+	case EXERCISE_PIPELINE: /* eye and clip an input vertex; clip, NDC, window, fragment an output */
+		return 2 * rows + (key->next ? 4 * trace_rows(key->next) : 0);
 	case EXERCISE_TRANSFORM: /* matrix and product a step; x' and y' a vertex */
 		return 2 * rows + (key->next ? 2 * trace_rows(key->next) : 0);
 	case EXERCISE_SUTHERLAND_HODGMAN: {
@@ -457,6 +621,8 @@ int64_t exercise_steps(ExerciseAlgo a, const Trace *key)
 
 bool exercise_col_given(ExerciseAlgo a, int table, size_t col)
 {
+	if (a == EXERCISE_PIPELINE) /* the object point and colour; the vertex, its source and colour */
+		return table == 0 ? col == 1 || col == 4 : col == 1 || col == 2 || col == 7;
 	/* Transformations: the steps' text, and the vertices' own x and y (the statement's polygon). */
 	return a == EXERCISE_TRANSFORM && ((table == 0 && col == 1) || (table == 1 && (col == 1 || col == 2)));
 }
@@ -468,6 +634,29 @@ bool exercise_sheet_title(ExerciseAlgo a, int table, const Trace *key, char *buf
 	/* 2 to 4 steps: never one. */
 	snprintf(buf, len, "each vertex after the %lld steps", (long long)trace_rows(key));
 	return true;
+}
+
+size_t exercise_label_col(ExerciseAlgo a, int table)
+{
+	return a == EXERCISE_PIPELINE && table == 1 ? 1 : 0;
+}
+
+/* The modelview words of a pipeline task, each after sep ("translate 2 1"). */
+static void mv_text(const ExerciseTask *t, bool calls, char *buf, size_t len)
+{
+	static const char *const words[MV_COUNT] = {"translate", "scale", "rotate"};
+	static const char *const gl[MV_COUNT] = {"glTranslate", "glScale", "glRotate"};
+	size_t used = 0;
+	buf[0] = 0;
+	for (int i = 0; i < t->nmv && used < len; i++) {
+		const double *p = t->mv[i];
+		int n = t->mv_kind[i] == MV_ROTATE
+		            ? snprintf(buf + used, len - used, calls ? "%s%s(%g)" : "%s%s %g",
+		                       i ? " " : "", calls ? gl[MV_ROTATE] : words[MV_ROTATE], p[0])
+		            : snprintf(buf + used, len - used, calls ? "%s%s(%g, %g)" : "%s%s %g %g",
+		                       i ? " " : "", (calls ? gl : words)[t->mv_kind[i]], p[0], p[1]);
+		used += n > 0 ? (size_t)n : 0;
+	}
 }
 
 /* Writes the polygon's vertices at buf, each as fmt makes it, after the first sep. */
@@ -537,6 +726,25 @@ void exercise_args(const ExerciseTask *t, char *buf, size_t len)
 		snprintf(buf, len, "%s %s", steps, poly);
 		break;
 	}
+	case EXERCISE_PIPELINE: {
+		/* The statement has the same shape, on purpose: OpenGL's calls there, --trace's words here. */
+		char mv[128], z[32] = "", proj[96];
+		const int *p = t->proj;
+		mv_text(t, false, mv, sizeof mv);
+		if (t->frustum) {
+			snprintf(z, sizeof z, " translate-z %d", t->eye_z);
+			snprintf(proj, sizeof proj, "frustum %d %d %d %d %d %d", p[0], p[1], p[2], p[3], p[4], p[5]);
+		} else {
+			snprintf(proj, sizeof proj, "ortho %d %d %d %d", p[0], p[1], p[2], p[3]);
+		}
+		size_t used = (size_t)snprintf(buf, len, "%s%s%s%s %s viewport %d %d %d %d --",
+		                               imm_prim_name((ImmPrim)t->prim), t->nmv ? " " : "", mv, z,
+		                               proj, t->vp[0], t->vp[1], t->vp[2], t->vp[3]);
+		for (int i = 0; i < t->npoly && used < len; i++)
+			used += (size_t)snprintf(buf + used, len - used, " %d %d %06X", t->px[i], t->py[i],
+			                         (unsigned)pipe_colors[i]);
+		break;
+	}
 	case EXERCISE_BEZIER: {
 		size_t used = (size_t)snprintf(buf, len, "%g", t->t100 / 100.0);
 		for (int i = 0; i < t->nctrl && used < len; i++)
@@ -601,6 +809,25 @@ void exercise_statement(const ExerciseTask *t, char *buf, size_t len)
 		         "so far, then the vertices after all the steps.", poly, steps);
 		break;
 	}
+	case EXERCISE_PIPELINE: {
+		char mv[160], z[64] = "", proj[96];
+		const int *p = t->proj;
+		mv_text(t, true, mv, sizeof mv);
+		if (t->frustum) {
+			snprintf(z, sizeof z, ", the plane z = 0 moved to z = %d", t->eye_z);
+			snprintf(proj, sizeof proj, "glFrustum(%d, %d, %d, %d, %d, %d)", p[0], p[1], p[2], p[3],
+			         p[4], p[5]);
+		} else {
+			snprintf(proj, sizeof proj, "glOrtho(%d, %d, %d, %d, -1, 1)", p[0], p[1], p[2], p[3]);
+		}
+		snprintf(buf, len, "Take the %s %s through the pipeline: modelview %s%s%s, %s, "
+		         "glViewport(%d, %d, %d, %d).  Each vertex's eye and clip coordinates; then, after "
+		         "assembly, each vertex's clip, NDC and window coordinates and its fragment.",
+		         imm_prim_name((ImmPrim)t->prim), poly, t->nmv ? mv : "the identity",
+		         t->nmv > 1 ? " (the last acts first)" : "", z, proj, t->vp[0], t->vp[1], t->vp[2],
+		         t->vp[3]);
+		break;
+	}
 	default: /* EXERCISE_KOCH */
 		snprintf(buf, len, "Trace the Koch curve on a segment of length %d to depth %d.",
 		         t->length, t->depth);
@@ -651,6 +878,22 @@ Trace *exercise_key(const ExerciseTask *t)
 		for (int i = 0; i < t->npoly; i++)
 			p[i] = (PointF){t->px[i], t->py[i]};
 		return trace_transform(t->xform, (size_t)t->nxform, p, (size_t)t->npoly);
+	}
+	case EXERCISE_PIPELINE: {
+		PipeState st;
+		double xy[EXERCISE_MAX_POLY][2];
+		exercise_pipe_state(t, &st);
+		for (int i = 0; i < t->npoly; i++) {
+			xy[i][0] = t->px[i];
+			xy[i][1] = t->py[i];
+		}
+		Trace *in = trace_pipeline(&st, (ImmPrim)t->prim, (const double(*)[2])xy, pipe_colors,
+		                           (size_t)t->npoly);
+		if (in && in->next) { /* the vertices' two tables: the fragments are no question */
+			trace_free(in->next->next);
+			in->next->next = NULL;
+		}
+		return in;
 	}
 	default: /* EXERCISE_KOCH */
 		return trace_koch(t->depth, t->length);

@@ -37,7 +37,8 @@ typedef struct {
 	Trace *key;
 	int64_t rows;
 	Answer *answers;                 /* by k */
-	char (*labels)[TRACE_CELL_MAX];  /* the key's first cell of each row: its k, iter, y, ... */
+	size_t label;                    /* the column that names a row (exercise_label_col) */
+	char (*labels)[TRACE_CELL_MAX];  /* the key's label of each row: its k, iter, y, ... */
 	bool numeric[TRACE_MAX_COLS];    /* the columns that need a number */
 	bool given[TRACE_MAX_COLS];      /* the columns not asked (exercise_col_given): anything */
 	long header;                     /* the line of its header, 0 when not read */
@@ -50,7 +51,7 @@ typedef struct {
 
 enum { MAX_TABLES = 2 };
 
-/* The row of the table whose first cell is label, or -1. */
+/* The row of the table whose label is label, or -1. */
 static int64_t row_of(const Table *tb, const char *label)
 {
 	for (int64_t k = 0; k < tb->rows; k++)
@@ -103,7 +104,9 @@ static void read_row(char *line, long lineno, Table *tb, Tally *tally)
 		free(line);
 		return;
 	}
-	char *kt = csv_trim(cells[0]);
+	/* n < ncols when the row is short: then its label may not be there. */
+	const char *kt = tb->label < n ? csv_trim(cells[tb->label]) : "";
+	const char *kname = trace_header(key, tb->label);
 	int64_t k = row_of(tb, kt);
 	bool is_row = k >= 0;
 	Answer *answers = tb->answers;
@@ -111,7 +114,7 @@ static void read_row(char *line, long lineno, Table *tb, Tally *tally)
 		/* Named once, as this row's when its k says which: not missing as well. */
 		printf("%s:%ld: malformed: ", path, lineno);
 		if (is_row)
-			printf("row %s = %s: ", trace_header(key, 0), kt);
+			printf("row %s = %s: ", kname, kt);
 		printf("expected %zu cells (", ncols);
 		write_header(stdout, key);
 		printf("), got %zu\n", n);
@@ -126,14 +129,14 @@ static void read_row(char *line, long lineno, Table *tb, Tally *tally)
 	}
 	if (!is_row) {
 		printf("%s:%ld: malformed: %s '%s' is not a row of this task (%s to %s)\n", path, lineno,
-		       trace_header(key, 0), kt, tb->labels[0], tb->labels[tb->rows - 1]);
+		       kname, kt, tb->labels[0], tb->labels[tb->rows - 1]);
 		tally->malformed++;
 		free(line);
 		return;
 	}
 	if (answers[k].line) {
 		printf("%s:%ld: malformed: row %s = %s again (first on line %ld)\n", path, lineno,
-		       trace_header(key, 0), kt, answers[k].line);
+		       kname, kt, answers[k].line);
 		tally->malformed++;
 		answers[k].bad = true; /* neither copy is marked */
 		free(line);
@@ -141,11 +144,13 @@ static void read_row(char *line, long lineno, Table *tb, Tally *tally)
 	}
 	answers[k].text = line;
 	answers[k].line = lineno;
-	for (size_t i = 1; i < ncols; i++) {
+	for (size_t i = 0; i < ncols; i++) {
+		if (i == tb->label)
+			continue;
 		char *c = csv_trim(cells[i]);
 		if (!tb->given[i] && (!*c || (tb->numeric[i] && !is_number(c)))) {
-			printf("%s:%ld: malformed: row %s = %s: %s %s%s%s\n", path, lineno,
-			       trace_header(key, 0), kt, trace_header(key, i), *c ? "'" : "is empty", c,
+			printf("%s:%ld: malformed: row %s = %s: %s %s%s%s\n", path, lineno, kname, kt,
+			       trace_header(key, i), *c ? "'" : "is empty", c,
 			       *c ? "' is not a number" : "");
 			tally->malformed++;
 			answers[k].bad = true;
@@ -166,7 +171,7 @@ static bool mark_rows(ExerciseMarker *m, Table *tables, int ntables, Tally *tall
 	for (int ti = 0; ti < ntables; ti++) {
 		Table *tb = &tables[ti];
 		Trace *key = tb->key;
-		const char *k_name = trace_header(key, 0);
+		const char *k_name = trace_header(key, tb->label);
 		if (!tb->header) {
 			printf("%s: the table ", tally->path);
 			write_header(stdout, key);
@@ -219,19 +224,19 @@ static bool mark_rows(ExerciseMarker *m, Table *tables, int ntables, Tally *tall
 static bool table_init(Table *tb, Trace *key, ExerciseAlgo a, int index)
 {
 	TraceCell c[TRACE_MAX_COLS];
-	*tb = (Table){.key = key, .rows = trace_rows(key)};
+	*tb = (Table){.key = key, .rows = trace_rows(key), .label = exercise_label_col(a, index)};
 	tb->answers = calloc((size_t)tb->rows + 1, sizeof *tb->answers);
 	tb->labels = calloc((size_t)tb->rows + 1, sizeof *tb->labels);
 	if (!tb->answers || !tb->labels)
 		return false;
 	for (size_t i = 0; i < trace_cols(key); i++) {
 		tb->numeric[i] = true;
-		tb->given[i] = i && exercise_col_given(a, index, i);
+		tb->given[i] = i && i != tb->label && exercise_col_given(a, index, i);
 	}
 	for (int64_t k = 0; k < tb->rows; k++) {
 		if (!trace_row(key, k, c))
 			return false;
-		snprintf(tb->labels[k], TRACE_CELL_MAX, "%s", c[0].text);
+		snprintf(tb->labels[k], TRACE_CELL_MAX, "%s", c[tb->label].text);
 		for (size_t i = 0; i < trace_cols(key); i++)
 			tb->numeric[i] = tb->numeric[i] && c[i].numeric;
 	}
