@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cglab/exercise.h"
+#include "cglab/fill_order.h"
 #include "cglab/prng.h"
 #include "cglab/trace_line.h"
 #include "testutil.h"
@@ -133,10 +134,145 @@ START_TEST(seed_table)
 		ExerciseTask t;
 		char args[256];
 		exercise_generate(table[i].algo, table[i].seed, &t);
-		exercise_args(&t, args, sizeof args);
+		exercise_args(&t, "p.ppm", args, sizeof args);
 		ck_assert_msg(!strcmp(args, table[i].args), "%s seed %llu: '%s', expected '%s'",
 		              exercise_name(table[i].algo), (unsigned long long)table[i].seed, args,
 		              table[i].args);
+	}
+}
+END_TEST
+
+/* A fill task's picture as rows of '.' white, '#' black and 'b' blue, '/' between them. */
+static void picture_rows(const ExerciseTask *t, char *buf)
+{
+	static const char mark[] = {[PIC_BACKGROUND] = '.', [PIC_OUTLINE] = '#', [PIC_ISLAND] = 'b'};
+	for (int y = 0; y < EXERCISE_PIC_H; y++) {
+		for (int x = 0; x < EXERCISE_PIC_W; x++)
+			*buf++ = mark[t->pic[y][x]];
+		*buf++ = y + 1 < EXERCISE_PIC_H ? '/' : 0;
+	}
+}
+
+/* The fills' seed -> task table: the --trace arguments and the picture. */
+START_TEST(fill_seed_table)
+{
+	static const struct {
+		ExerciseAlgo algo;
+		uint64_t seed;
+		const char *args, *picture;
+	} table[] = {
+		{EXERCISE_FLOOD_FILL, 0, "p.ppm 5 5 4", "........../........../....#####./....#...#./....#...#./....#...#./....#...#./....#####."},
+		{EXERCISE_FLOOD_FILL, 1, "p.ppm 7 3 8", "........../....######/....#....#/....#...b#/....#....#/....######/........../.........."},
+		{EXERCISE_FLOOD_FILL, 2, "manual-boundary p.ppm 6 6 8", "........../........../.....####./..####..#./..#.....#./..#b....#./..#.....#./..#######."},
+		{EXERCISE_FLOOD_FILL, 60, "p.ppm 7 4 4", "..########/..#......#/..#......#/..######.#/..#...b..#/..########/........../.........."},
+		{EXERCISE_FLOOD_FILL, 2147483647, "manual-boundary p.ppm 3 4 8", "#####...../#...#...../#...#...../#...#...../#...#...../#...#...../#####...../.........."},
+		{EXERCISE_BOUNDARY_FILL, 0, "manual-boundary p.ppm 5 4 000000 4", "........../..#####.../..#...#.../..#...#.../..#b..#.../..#...#.../..#####.../.........."},
+		{EXERCISE_BOUNDARY_FILL, 1, "p.ppm 3 3 000000 4", "..#######./..#.....#./..#.....#./..#..####./..#..#..../..#..#..../..####..../.........."},
+		{EXERCISE_BOUNDARY_FILL, 2, "p.ppm 4 2 000000 4", "........../...#####../...#...#../...#...#../...#...#../...#...#../...#####../.........."},
+		{EXERCISE_BOUNDARY_FILL, 60, "manual-boundary p.ppm 4 3 000000 8", "........../...#######/...#.....#/...#..####/...#..####/...#.....#/...#######/.........."},
+		{EXERCISE_BOUNDARY_FILL, 2147483647, "p.ppm 4 5 000000 4", "........../........../........../...#######/...#.....#/...#.....#/...#.....#/...#######"},
+		{EXERCISE_SPAN_FLOOD_FILL, 0, "p.ppm 6 6 4", "........../........../..########/..#......#/..#......#/..#.....b#/..#......#/..########"},
+		{EXERCISE_SPAN_FLOOD_FILL, 1, "p.ppm 5 3 4", "........../........../....#####./....#.#.#./....#..b#./....#...#./....#####./.........."},
+		{EXERCISE_SPAN_FLOOD_FILL, 2, "p.ppm 7 5 4", "........../........../....######/....#b...#/....#....#/....#....#/....#....#/....######"},
+		{EXERCISE_SPAN_FLOOD_FILL, 60, "p.ppm 3 3 4", "..#####.../..#...#.../..#...#.../..#...#.../..#b#.#.../..#####.../........../.........."},
+		{EXERCISE_SPAN_FLOOD_FILL, 2147483647, "p.ppm 7 4 4", "........../........../....#####./....#..b#./....###.#./......#.#./......###./.........."},
+	};
+	for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
+		ExerciseTask t;
+		char args[256], picture[EXERCISE_PIC_H * (EXERCISE_PIC_W + 1)];
+		exercise_generate(table[i].algo, table[i].seed, &t);
+		exercise_args(&t, "p.ppm", args, sizeof args);
+		picture_rows(&t, picture);
+		ck_assert_msg(!strcmp(args, table[i].args) && !strcmp(picture, table[i].picture),
+		              "%s seed %llu: '%s' '%s', expected '%s' '%s'", exercise_name(table[i].algo),
+		              (unsigned long long)table[i].seed, args, picture, table[i].args,
+		              table[i].picture);
+	}
+}
+END_TEST
+
+/*
+ * The fills' tasks of a class (seeds 1..60) meet the cases an exam asks
+ * about: 4- and 8-connected ones, rectangles and other shapes (an L, a
+ * notch), an island (blue) that a flood fill goes round and a boundary
+ * fill paints, the manual-boundary order; the seed is inside the outline
+ * and the fill never reaches the picture's edge (the outline holds, for
+ * either connectivity).  The picture is as exercise_picture draws it.
+ */
+START_TEST(fill_tasks_varied)
+{
+	for (int a = EXERCISE_FLOOD_FILL; a <= EXERCISE_SPAN_FLOOD_FILL; a++) {
+		int eight = 0, four = 0, rect = 0, other = 0, islands = 0, island_filled = 0, manual = 0;
+		for (uint64_t seed = 1; seed <= 60; seed++) {
+			ExerciseTask t;
+			exercise_generate((ExerciseAlgo)a, seed, &t);
+			REQUIRE(exercise_has_picture((ExerciseAlgo)a));
+			REQUIRE(t.x0 > 0 && t.x0 < EXERCISE_PIC_W - 1 && t.y0 > 0 && t.y0 < EXERCISE_PIC_H - 1);
+			REQUIRE(t.pic[t.y0][t.x0] == PIC_BACKGROUND);
+			eight += t.conn == 8;
+			four += t.conn == 4;
+			manual += t.order == FILL_ORDER_BOUNDARY;
+			/* The region: the white pixels inside the outline's box, which are all its own. */
+			int x0 = EXERCISE_PIC_W, y0 = EXERCISE_PIC_H, x1 = -1, y1 = -1, inside = 0, island = 0;
+			for (int y = 0; y < EXERCISE_PIC_H; y++)
+				for (int x = 0; x < EXERCISE_PIC_W; x++)
+					if (t.pic[y][x] == PIC_OUTLINE) {
+						x0 = x < x0 ? x : x0;
+						y0 = y < y0 ? y : y0;
+						x1 = x > x1 ? x : x1;
+						y1 = y > y1 ? y : y1;
+					}
+			for (int y = y0 + 1; y < y1; y++)
+				for (int x = x0 + 1; x < x1; x++)
+					inside += t.pic[y][x] != PIC_OUTLINE;
+			bool is_rect = inside == (x1 - x0 - 1) * (y1 - y0 - 1);
+			rect += is_rect;
+			other += !is_rect;
+			Canvas c;
+			REQUIRE(exercise_picture(&t, &c));
+			for (int y = 0; y < EXERCISE_PIC_H; y++)
+				for (int x = 0; x < EXERCISE_PIC_W; x++) {
+					static const uint32_t colour[] = {EXERCISE_BACKGROUND, EXERCISE_OUTLINE,
+					                                  EXERCISE_ISLAND};
+					REQUIRE((canvas_get(&c, x, y, 1) & 0xffffff) == colour[t.pic[y][x]]);
+					island += t.pic[y][x] == PIC_ISLAND;
+				}
+			canvas_free(&c);
+			REQUIRE(island <= 1);
+			islands += island;
+			Trace *key = exercise_key(&t);
+			REQUIRE(key);
+			TraceCell cell[TRACE_MAX_COLS];
+			for (int64_t k = 0; k < trace_rows(key); k++) {
+				REQUIRE(trace_row(key, k, cell));
+				if (a == EXERCISE_SPAN_FLOOD_FILL) { /* a run filled: y, x0, x1 */
+					int y = atoi(cell[2].text), lo = atoi(cell[3].text), hi = atoi(cell[4].text);
+					REQUIRE(strcmp(cell[1].text, "fill") ||
+					        (y > 0 && y < EXERCISE_PIC_H - 1 && lo > 0 && hi < EXERCISE_PIC_W - 1));
+					continue;
+				}
+				int x = atoi(cell[1].text), y = atoi(cell[2].text);
+				REQUIRE(x > 0 && x < EXERCISE_PIC_W - 1 && y > 0 && y < EXERCISE_PIC_H - 1);
+				REQUIRE(k || (x == t.x0 && y == t.y0));
+				REQUIRE(t.pic[y][x] != PIC_OUTLINE);
+				/* A flood fill of the white pixels never sets the blue one. */
+				REQUIRE(a == EXERCISE_BOUNDARY_FILL || t.pic[y][x] == PIC_BACKGROUND);
+				island_filled += t.pic[y][x] == PIC_ISLAND;
+			}
+			trace_free(key);
+		}
+		const char *name = exercise_name((ExerciseAlgo)a);
+		/* The span fill is 4-connected: 8 takes more than 20 rows (cglab/exercise.h). */
+		bool span = a == EXERCISE_SPAN_FLOOD_FILL;
+		ck_assert_msg((span ? !eight : eight >= 15) && four >= 15 && rect >= 10 && other >= 20 && islands >= 15,
+		              "%s: %d 8-connected, %d 4-connected, %d rectangles, %d other shapes, "
+		              "%d islands", name, eight, four, rect, other, islands);
+		if (a == EXERCISE_BOUNDARY_FILL)
+			ck_assert_msg(island_filled >= 15 && manual >= 15,
+			              "boundary-fill: %d islands painted, %d in the manual-boundary order",
+			              island_filled, manual);
+		if (a == EXERCISE_FLOOD_FILL)
+			ck_assert_msg(manual >= 5, "flood-fill: %d in the manual-boundary order", manual);
 	}
 }
 END_TEST
@@ -346,7 +482,7 @@ START_TEST(other_tasks_varied)
 	char cell[TRACE_CELL_MAX];
 	for (uint64_t seed = 1; seed <= 60; seed++) {
 		ExerciseTask t;
-		for (int a = EXERCISE_COHEN_SUTHERLAND; a < EXERCISE_ALGO_COUNT; a++) {
+		for (int a = EXERCISE_COHEN_SUTHERLAND; a <= EXERCISE_PIPELINE; a++) { /* fills apart */
 			exercise_generate((ExerciseAlgo)a, seed, &t);
 			Trace *key = exercise_key(&t);
 			REQUIRE(key);
@@ -1050,6 +1186,8 @@ Suite *make_suite(void)
 	tcase_add_test(g, seed_table);
 	tcase_add_test(g, tasks_sized_and_varied);
 	tcase_add_test(g, other_tasks_varied);
+	tcase_add_test(g, fill_seed_table);
+	tcase_add_test(g, fill_tasks_varied);
 	suite_add_tcase(s, g);
 	TCase *k = tcase_create("mark");
 	tcase_add_test(k, cells_match);

@@ -5,17 +5,24 @@
 # with the file and its line).  Prints "N passed, N failed".
 . "$(dirname "$0")/harness.sh"
 
-# task_args ALGO SEED: the task's --trace arguments, from the last line of --task.
+# task_args ALGO SEED [OPTION...]: the task's --trace arguments, from the
+# line of --task that gives them (a fill's picture written with --picture).
 task_args() {
-	"$CGLAB" --exercise "$1" --seed "$2" --task | sed -n 's/^(cglab --trace [a-z-]* \(.*\))$/\1/p'
+	algo=$1 seed=$2
+	shift 2
+	"$CGLAB" --exercise "$algo" --seed "$seed" --task "$@" | sed -n 's/^(cglab --trace [a-z-]* \(.*\))$/\1/p'
 }
 
-# The key of each task of a class of 60 equals cglab --trace's CSV of that task.
+# The key of each task of a class of 60 equals cglab --trace's CSV of that
+# task (a fill's on the picture --picture writes).
 for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky \
-	sutherland-hodgman scanline koch bezier transform pipeline; do
+	sutherland-hodgman scanline koch bezier transform pipeline flood-fill boundary-fill span-flood-fill; do
 	differ=""
 	for seed in $(seq 1 60); do
-		args=$(task_args "$algo" "$seed")
+		case $algo in
+		*-fill) args=$(task_args "$algo" "$seed" --picture "$tmp/p.ppm") ;;
+		*) args=$(task_args "$algo" "$seed") ;;
+		esac
 		# shellcheck disable=SC2086 # the arguments are words
 		"$CGLAB" --trace "$algo" $args --format csv >"$tmp/trace.csv" 2>&1
 		# Bezier's key is the first table, the levels (the Bernstein table is no question).
@@ -357,6 +364,73 @@ if marks 2 "$tmp/p-in.csv" pipeline 0 "pipeline: no vertices after assembly"; th
 	has "^$tmp/p-in.csv: 3 of 6 rows right, 0 wrong, 3 missing, 0 malformed$" "pipeline: the summary without it"
 fi
 
+# The fills' pictures: --picture writes the task's P6 picture, which --task
+# names in its --trace command; without it --task says how to write it.
+if exits 0 "flood-fill: --picture alone" "$CGLAB" --exercise flood-fill --seed 1 --picture "$tmp/f.ppm"; then
+	check "flood-fill: --picture writes a 10x8 P6 picture and nothing else" \
+		'[ ! -s "$tmp/out" ] && [ "$(head -c 12 "$tmp/f.ppm" | tr "\n" " ")" = "P6 10 8 255 " ] &&
+		 [ "$(wc -c <"$tmp/f.ppm")" -eq $((12 + 10 * 8 * 3)) ]'
+fi
+if exits 0 "flood-fill: --task --picture" "$CGLAB" --exercise flood-fill --seed 1 --task --picture "$tmp/g.ppm"; then
+	check "flood-fill seed 1: the task names the picture written" \
+		'grep -q "^(cglab --trace flood-fill $tmp/g.ppm 7 3 8)$" "$tmp/out" && cmp -s "$tmp/f.ppm" "$tmp/g.ppm"'
+	check "flood-fill seed 1: the task shows the picture, the island and the seed" \
+		'grep -q "^  3   \.  \.  \.  \.  #  \.  \.  @  b  #$" "$tmp/out"'
+fi
+if exits 0 "flood-fill: --task alone" "$CGLAB" --exercise flood-fill --seed 1 --task; then
+	check "flood-fill: without --picture the task says how to write it" \
+		'grep -q "^(cglab --trace flood-fill PICTURE.ppm 7 3 8)$" "$tmp/out" &&
+		 grep -q "^(PICTURE.ppm: cglab --exercise flood-fill --seed 1 --picture PICTURE.ppm)$" "$tmp/out"'
+fi
+if exits 1 "flood-fill: a picture that cannot be written" "$CGLAB" --exercise flood-fill --seed 1 --picture "$tmp/none/p.ppm"; then
+	check "the picture's file named on stderr" 'grep -q "^cglab: --exercise: cannot write $tmp/none/p.ppm: " "$tmp/err"'
+fi
+
+# Flood fill, seed 1: 8-connected, FloodFill4's order then the diagonals,
+# from (7, 3), an island at (8, 3).  The key itself; then typed by hand, the
+# stack's frames without blanks and "+N more" in capitals.
+"$CGLAB" --exercise flood-fill --seed 1 --key >"$tmp/f.csv"
+if marks 0 "$tmp/f.csv" flood-fill 1 "flood-fill: the key itself"; then
+	has "^$tmp/f.csv: 11 of 11 rows right, 0 wrong, 0 missing, 0 malformed$" "flood-fill: all right"
+fi
+sed -e 's/, /,/g' -e 's/) (/)(/g' -e 's/more/MORE/' "$tmp/f.csv" >"$tmp/f-hand.csv"
+check "flood-fill: the hand-typed table differs from the key" '! cmp -s "$tmp/f-hand.csv" "$tmp/f.csv"'
+if marks 0 "$tmp/f-hand.csv" flood-fill 1 "flood-fill: typed by hand"; then
+	has "^$tmp/f-hand.csv: 11 of 11 rows right, 0 wrong, 0 missing, 0 malformed$" "flood-fill: the hand-typed table right"
+fi
+# A wrong pixel (order 7 at (6, 2), not (5, 2)), a stack without its "+1
+# more", a row of four cells, a depth not a number, a missing row.
+sed -e 's/^7,5,2,4,/7,6,2,4,/' -e 's/^4,6,4,5,"\(.*\) +1 more"$/4,6,4,5,"\1"/' -e 's/^2,5,3,3,.*$/2,5,3,3/' \
+	-e 's/^3,5,4,4,/3,5,4,four,/' -e '/^10,/d' "$tmp/f.csv" >"$tmp/f-bad.csv"
+if marks 2 "$tmp/f-bad.csv" flood-fill 1 "flood-fill: wrong, malformed and missing rows"; then
+	has "^$tmp/f-bad.csv:9: row order = 7: wrong: x is 6, the key has 5$" "flood-fill: the wrong pixel named"
+	has "^$tmp/f-bad.csv:6: row order = 4: wrong: stack (top first) is (6, 4) (5, 4) (5, 3) (6, 3), the key has (6, 4) (5, 4) (5, 3) (6, 3) +1 more$" "flood-fill: the short stack named"
+	has "^$tmp/f-bad.csv:4: malformed: row order = 2: expected 5 cells (order,x,y,depth,stack (top first)), got 4$" "flood-fill: the short row named"
+	has "^$tmp/f-bad.csv:5: malformed: row order = 3: depth 'four' is not a number$" "flood-fill: the depth not a number named"
+	has "^$tmp/f-bad.csv: row order = 10 is missing$" "flood-fill: the missing row named"
+	has "^$tmp/f-bad.csv: 6 of 11 rows right, 2 wrong, 1 missing, 2 malformed$" "flood-fill: the summary"
+fi
+
+# Boundary fill, seed 3: boundaryFill4's order from (6, 4); a pixel's y wrong.
+"$CGLAB" --exercise boundary-fill --seed 3 --key | sed -e 's/^1,7,4,2,/1,7,5,2,/' >"$tmp/bf.csv"
+if marks 1 "$tmp/bf.csv" boundary-fill 3 "boundary-fill: a wrong pixel"; then
+	has "^$tmp/bf.csv:3: row order = 1: wrong: y is 5, the key has 4$" "boundary-fill: the wrong y named"
+fi
+
+# The span fill, seed 2: after the fill of line 4 the next span pushed is
+# line 3 over 5..8; a student pushing 5..7, and popping where the key
+# pushes; typed in capitals.
+"$CGLAB" --exercise span-flood-fill --seed 2 --key >"$tmp/s.csv"
+if marks 0 "$tmp/s.csv" span-flood-fill 2 "span-flood-fill: the key itself"; then
+	has "^$tmp/s.csv: 18 of 18 rows right, 0 wrong, 0 missing, 0 malformed$" "span-flood-fill: all right"
+fi
+sed -e 's/^8,push,3,5,8,up,3$/8,PUSH,3,5,7,UP,3/' -e 's/^11,push,/11,pop,/' "$tmp/s.csv" >"$tmp/s-bad.csv"
+if marks 1 "$tmp/s-bad.csv" span-flood-fill 2 "span-flood-fill: a wrong span and a wrong operation"; then
+	has "^$tmp/s-bad.csv:10: row step = 8: wrong: x1 is 7, the key has 8$" "span-flood-fill: the wrong span named"
+	has "^$tmp/s-bad.csv:13: row step = 11: wrong: op is pop, the key has push$" "span-flood-fill: the wrong operation named"
+	has "^$tmp/s-bad.csv: 16 of 18 rows right, 2 wrong" "span-flood-fill: the summary"
+fi
+
 # Only the header, or not even that.
 head -1 "$tmp/b.csv" >"$tmp/header.csv"
 if marks 2 "$tmp/header.csv" bresenham 2 "no rows"; then
@@ -405,6 +479,13 @@ usage "a seed too large" "bad --seed '2147483648'" bresenham --seed 2147483648 -
 usage "no action" "needs --task, --key or --answers FILE" bresenham --seed 1
 usage "two actions" "one of --task, --key and --answers at a time" bresenham --seed 1 --key --task
 usage "--answers without a file" "option '--answers' needs a value" bresenham --seed 1 --answers
+usage "--picture for a task without one" "--picture: bresenham's tasks have no picture" bresenham --seed 1 --picture "$tmp/x.ppm"
+usage "--picture without a file" "option '--picture' needs a value" flood-fill --seed 1 --picture
+usage "a fill with no action" "needs --task, --key or --answers FILE (or --picture FILE.ppm)" flood-fill --seed 1
+check "cglab --exercise help lists the fills and --picture" \
+	'"$CGLAB" --exercise help >"$tmp/help" && grep -q "^  span-flood-fill$" "$tmp/help" && grep -q -- "--picture" "$tmp/help"'
+check "no picture written for a bad use" '[ ! -e "$tmp/x.ppm" ]'
+
 check "cglab --exercise help lists the algorithms" \
 	'"$CGLAB" --exercise help | grep -q "^  bresenham-circle$"'
 

@@ -48,7 +48,7 @@ starts() {
 }
 
 for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky \
-	sutherland-hodgman scanline koch bezier transform pipeline; do
+	sutherland-hodgman scanline koch bezier transform pipeline flood-fill boundary-fill span-flood-fill; do
 	if ! exits 0 "$algo: the sheet of seeds 7-9" "$CGLAB" --exercise-sheet "$algo" --seeds 7-9 -o "$tmp/sheet.pdf" ||
 		! exits 0 "$algo: the key of seeds 7-9" "$CGLAB" --exercise-sheet "$algo" --seeds 7-9 --answers -o "$tmp/key.pdf"; then
 		continue
@@ -65,7 +65,10 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 		cat "$tmp/statement" >>"$tmp/statements"
 		# The key's notes: --trace's of the task, the lines under its title
 		# (indented two spaces) up to the first blank line.
-		args=$("$CGLAB" --exercise "$algo" --seed "$seed" --task | sed -n 's/^(cglab --trace [a-z-]* \(.*\))$/\1/p')
+		picture=""
+		case $algo in *-fill) picture="--picture $tmp/p.ppm" ;; esac
+		# shellcheck disable=SC2086 # no option, or --picture and its file
+		args=$("$CGLAB" --exercise "$algo" --seed "$seed" --task $picture | sed -n 's/^(cglab --trace [a-z-]* \(.*\))$/\1/p')
 		# shellcheck disable=SC2086 # the arguments are words
 		"$CGLAB" --trace "$algo" $args | sed -n '2,/^$/s/^  \(..*\)/\1/p' >"$tmp/n.txt"
 		if [ -s "$tmp/n.txt" ]; then
@@ -105,6 +108,13 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 	done
 	words "$tmp/statements" >"$tmp/want"
 	check "$algo: each page the seed's task, in order" 'in_order "$tmp/want" "$tmp/sheet.words"'
+	# A fill's page shows its picture, a grid of 10 x 8 pixels labelled with x and y.
+	case $algo in *-fill)
+		for f in sheet key; do
+			check "$algo: each page of the $f the picture's grid" \
+				'[ "$(grep -c "^0 1 2 3 4 5 6 7 8 9$" "$tmp/$f.txt")" = 3 ]'
+		done ;;
+	esac
 	words "$tmp/labels" >"$tmp/want"
 	check "$algo: the sheet's tables have the key's columns and rows" 'in_order "$tmp/want" "$tmp/sheet.words"'
 	# Blank: the words of the sheet are the statements', the tables' labels and the page's own.

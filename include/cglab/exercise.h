@@ -68,6 +68,26 @@
  *     vertex lies inside the view volume (nothing is clipped: the stages
  *     are the question, not the clipping), and every cell of both tables
  *     is a decimal of at most 3 digits after the point.
+ *   flood-fill, boundary-fill, span-flood-fill: one a row (a pixel set; a
+ *     stack operation or a run filled), 10-20 rows: a region of 10-20
+ *     pixels (the span fill's: of 10-20 steps) on a picture of
+ *     EXERCISE_PIC_W x EXERCISE_PIC_H pixels, white, the region's outline
+ *     black (every pixel 8-adjacent to the region and not in it, so that
+ *     neither connectivity leaks).  The draws, in order: the shape, a
+ *     rectangle, an L (a corner cut away) or a notched rectangle (a notch
+ *     cut into one side), each with probability 1/3; its width 3-6 and
+ *     height 3-5; the cut's width and height (at least one pixel of the
+ *     rectangle left on each side of a notch) and the corner or side;
+ *     the position, the region in [1, 8] x [1, 6]; for a seed fill
+ *     8-connected with probability 1/2 (the span fill is 4-connected: an
+ *     8-connected one pushes each run's widened line both ways, more than
+ *     20 rows for a 3 x 3 square already), and the manual-boundary order
+ *     (boundaryFill4/8) with probability 1/2 (boundary-fill) or 1/4
+ *     (flood-fill); with probability 1/2 an island, one pixel of the
+ *     region blue, EXERCISE_ISLAND (a flood fill goes round it, a
+ *     boundary fill paints it, a span fill's line is split in two runs);
+ *     the seed, one of the region's other pixels.  The fill colour is
+ *     --trace's default, #ff0000.
  * A candidate that does not fit is drawn again, so the draws of a seed
  * are still fixed.
  * The drawing order of the draws is part of the contract (the test pins a
@@ -97,6 +117,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "cglab/canvas.h"
 #include "cglab/geom.h"
 #include "cglab/pipeline.h"
 #include "cglab/trace.h"
@@ -115,6 +136,9 @@ typedef enum {
 	EXERCISE_BEZIER,
 	EXERCISE_TRANSFORM,
 	EXERCISE_PIPELINE,
+	EXERCISE_FLOOD_FILL,
+	EXERCISE_BOUNDARY_FILL,
+	EXERCISE_SPAN_FLOOD_FILL,
 	EXERCISE_ALGO_COUNT,
 } ExerciseAlgo;
 
@@ -125,10 +149,24 @@ enum {
 	EXERCISE_MAX_CTRL = 6,
 	EXERCISE_MAX_XFORM = 4,
 	EXERCISE_MAX_MV = 2,
+	EXERCISE_PIC_W = 10,
+	EXERCISE_PIC_H = 8,
 };
 
 /* pipeline: a modelview word of --trace pipeline, as OpenGL's glTranslate, glScale, glRotate. */
 typedef enum { MV_TRANSLATE, MV_SCALE, MV_ROTATE, MV_COUNT } ExerciseMvKind;
+
+/* A fill task's picture: its pixels' kinds, and their colours (0xRRGGBB). */
+typedef enum {
+	PIC_BACKGROUND,
+	PIC_OUTLINE,
+	PIC_ISLAND,
+} PicPixel;
+
+#define EXERCISE_BACKGROUND 0xffffffu
+#define EXERCISE_OUTLINE 0x000000u
+#define EXERCISE_ISLAND 0x0000ffu
+#define EXERCISE_FILL_COLOR 0xff0000u
 
 /* Reals of the key are accepted this close (two decimals, rounded or cut). */
 #define EXERCISE_TOLERANCE 0.01
@@ -155,6 +193,10 @@ typedef struct {
 	bool frustum;               /* pipeline: glFrustum, not glOrtho */
 	int proj[6];                /* left, right, bottom, top (and near, far: frustum) */
 	int vp[4];                  /* the viewport x, y, width, height */
+	/* fills: the seed is (x0, y0) */
+	int conn;                   /* 4 or 8 */
+	int order;                  /* the seed fills' FillOrder (fill_order.h) */
+	unsigned char pic[EXERCISE_PIC_H][EXERCISE_PIC_W]; /* PicPixel */
 } ExerciseTask;
 
 /* exercise_name is the algorithm's --trace name ("bresenham", ...). */
@@ -165,8 +207,20 @@ bool exercise_lookup(const char *name, ExerciseAlgo *out);
 /* exercise_generate draws the task of seed for algorithm a. */
 void exercise_generate(ExerciseAlgo a, uint64_t seed, ExerciseTask *t);
 
-/* exercise_args writes the task as `cglab --trace ALGO`'s arguments ("20 10 30 18"). */
-void exercise_args(const ExerciseTask *t, char *buf, size_t len);
+/*
+ * exercise_args writes the task as `cglab --trace ALGO`'s arguments ("20
+ * 10 30 18"); a fill's name picture as the picture's file.
+ */
+void exercise_args(const ExerciseTask *t, const char *picture, char *buf, size_t len);
+
+/* exercise_has_picture tells whether a's tasks are on a picture (the fills). */
+bool exercise_has_picture(ExerciseAlgo a);
+
+/*
+ * exercise_picture makes out the task's picture (a new canvas, to be
+ * freed with canvas_free); false when memory runs out.
+ */
+bool exercise_picture(const ExerciseTask *t, Canvas *out);
 
 /* exercise_statement writes the task in one sentence, as a sheet asks it. */
 void exercise_statement(const ExerciseTask *t, char *buf, size_t len);

@@ -454,6 +454,77 @@ bool page_figure(Page *p, const Canvas *c, double max_height, const char *captio
 	return page_check(p);
 }
 
+/* ---- The grid of pixels ---- */
+
+/* Shows the number n centred on (x, baseline). */
+static void show_centred(cairo_t *cr, double x, double baseline, int n)
+{
+	char num[16];
+	int len = snprintf(num, sizeof num, "%d", n);
+	page_show_text(cr, x - page_text_width(cr, num, (size_t)len) / 2, baseline, num, (size_t)len);
+}
+
+bool page_grid(Page *p, const Canvas *c, double cell, int mark_x, int mark_y,
+               const char *caption)
+{
+	if (p->error[0])
+		return false;
+	if (c->width <= 0 || c->height <= 0 || cell <= 0)
+		return page_fail(p, "an empty grid");
+	cairo_t *cr = p->cr;
+	page_use_font(cr, FONT_CELL);
+	char widest[16];
+	int len = snprintf(widest, sizeof widest, "%d", c->height - 1);
+	double label_w = page_text_width(cr, widest, (size_t)len) + 2 * CELL_PAD;
+	double label_h = page_line_height(FONT_CELL);
+	double w = c->width * cell, h = c->height * cell;
+	double caption_h = caption ? 4 + page_line_height(FONT_CAPTION) * 2 : 0;
+	if (!page_room(p, label_h + h + caption_h))
+		return false;
+	double x = LEFT + (RIGHT - LEFT - w - label_w) / 2 + label_w, y = p->y + label_h;
+	cairo_set_source_rgb(cr, 0, 0, 0);
+	for (int i = 0; i < c->width; i++)
+		show_centred(cr, x + (i + 0.5) * cell, y - CELL_PAD - 1, i);
+	for (int j = 0; j < c->height; j++)
+		show_centred(cr, x - label_w / 2, y + (j + 0.5) * cell + TABLE_PT / 3, j);
+	for (int j = 0; j < c->height; j++)
+		for (int i = 0; i < c->width; i++) {
+			uint32_t v = canvas_get(c, i, j, 0);
+			cairo_set_source_rgb(cr, (v >> 16 & 0xff) / 255.0, (v >> 8 & 0xff) / 255.0,
+			                     (v & 0xff) / 255.0);
+			cairo_rectangle(cr, x + i * cell, y + j * cell, cell, cell);
+			cairo_fill(cr);
+		}
+	cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+	cairo_set_line_width(cr, 0.5);
+	for (int i = 0; i <= c->width; i++) {
+		cairo_move_to(cr, x + i * cell, y);
+		cairo_line_to(cr, x + i * cell, y + h);
+	}
+	for (int j = 0; j <= c->height; j++) {
+		cairo_move_to(cr, x, y + j * cell);
+		cairo_line_to(cr, x + w, y + j * cell);
+	}
+	cairo_stroke(cr);
+	if (mark_x >= 0 && mark_x < c->width && mark_y >= 0 && mark_y < c->height) {
+		cairo_set_source_rgb(cr, 0, 0, 0);
+		cairo_set_line_width(cr, 1.2);
+		cairo_new_path(cr);
+		cairo_arc(cr, x + (mark_x + 0.5) * cell, y + (mark_y + 0.5) * cell, cell * 0.32, 0,
+		          2 * 3.14159265358979);
+		cairo_stroke(cr);
+		cairo_arc(cr, x + (mark_x + 0.5) * cell, y + (mark_y + 0.5) * cell, cell * 0.1, 0,
+		          2 * 3.14159265358979);
+		cairo_fill(cr);
+	}
+	p->y = y + h + 4;
+	p->empty = false;
+	if (caption && !page_flow_text(p, caption, FONT_CAPTION, x - label_w, w + label_w))
+		return false;
+	p->y += BLOCK_GAP;
+	return page_check(p);
+}
+
 /* ---- Writing ---- */
 
 /* Replays page i onto cr (in points) and draws its footer. */

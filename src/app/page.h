@@ -94,6 +94,16 @@ bool page_fields(Page *p, const PageField *fields, size_t n);
 bool page_figure(Page *p, const Canvas *c, double max_height, const char *caption);
 
 /*
+ * page_grid draws the canvas c as a grid of pixels, each a square cell
+ * points wide in its colour, centred, with grey grid lines, each column's
+ * x above it and each row's y at its left (y down, as the canvas has it),
+ * and the pixel (mark_x, mark_y) ringed (none when it is outside c), the
+ * caption (may be NULL) below: a picture a student reads pixels off.
+ */
+bool page_grid(Page *p, const Canvas *c, double cell, int mark_x, int mark_y,
+               const char *caption);
+
+/*
  * A table's rows come from its source on demand, as often and in whatever
  * order the layout needs (to measure, then to draw): row writes the ncols
  * cells of row k (0 <= k < nrows) and says which are numbers and which are

@@ -4,10 +4,12 @@
 
 #include "cglab/exercise.h"
 #include "cglab/pipeline.h"
+#include "cglab/fill_order.h"
 #include "cglab/prng.h"
 #include "cglab/trace_circle.h"
 #include "cglab/trace_clip.h"
 #include "cglab/trace_curve.h"
+#include "cglab/trace_fill.h"
 #include "cglab/trace_line.h"
 #include "cglab/trace_pipeline.h"
 #include "cglab/trace_scan.h"
@@ -25,6 +27,9 @@ static const char *const names[EXERCISE_ALGO_COUNT] = {
 	[EXERCISE_BEZIER] = "bezier",
 	[EXERCISE_TRANSFORM] = "transform",
 	[EXERCISE_PIPELINE] = "pipeline",
+	[EXERCISE_FLOOD_FILL] = "flood-fill",
+	[EXERCISE_BOUNDARY_FILL] = "boundary-fill",
+	[EXERCISE_SPAN_FLOOD_FILL] = "span-flood-fill",
 };
 
 const char *exercise_name(ExerciseAlgo a)
@@ -390,6 +395,107 @@ static void draw_pipeline(Prng *g, ExerciseTask *t)
 		}
 }
 
+bool exercise_has_picture(ExerciseAlgo a)
+{
+	return a == EXERCISE_FLOOD_FILL || a == EXERCISE_BOUNDARY_FILL ||
+	       a == EXERCISE_SPAN_FLOOD_FILL;
+}
+
+/*
+ * A fill's picture (cglab/exercise.h): the region, the rectangle w x h at
+ * (x, y) less the cut rectangle cw x ch at (cx, cy), its outline every
+ * other pixel 8-adjacent to it.  in[][] receives the region.
+ */
+static void draw_picture(ExerciseTask *t, int x, int y, int w, int h, int cx, int cy, int cw,
+                         int ch, bool in[EXERCISE_PIC_H][EXERCISE_PIC_W])
+{
+	for (int j = 0; j < EXERCISE_PIC_H; j++)
+		for (int i = 0; i < EXERCISE_PIC_W; i++) {
+			bool cut = i >= cx && i < cx + cw && j >= cy && j < cy + ch;
+			in[j][i] = i >= x && i < x + w && j >= y && j < y + h && !cut;
+		}
+	for (int j = 0; j < EXERCISE_PIC_H; j++)
+		for (int i = 0; i < EXERCISE_PIC_W; i++) {
+			bool near = false;
+			for (int dj = -1; dj <= 1; dj++)
+				for (int di = -1; di <= 1; di++) {
+					int u = i + di, v = j + dj;
+					near |= u >= 0 && u < EXERCISE_PIC_W && v >= 0 && v < EXERCISE_PIC_H &&
+					        in[v][u];
+				}
+			t->pic[j][i] = near && !in[j][i] ? PIC_OUTLINE : PIC_BACKGROUND;
+		}
+}
+
+static bool has_island(const ExerciseTask *t)
+{
+	for (int y = 0; y < EXERCISE_PIC_H; y++)
+		if (memchr(t->pic[y], PIC_ISLAND, EXERCISE_PIC_W))
+			return true;
+	return false;
+}
+
+/* The n-th pixel of the region in raster order, skipping the island (if any). */
+static void region_pixel(const ExerciseTask *t, bool in[EXERCISE_PIC_H][EXERCISE_PIC_W],
+                         int n, int *x, int *y)
+{
+	for (int j = 0; j < EXERCISE_PIC_H; j++)
+		for (int i = 0; i < EXERCISE_PIC_W; i++)
+			if (in[j][i] && t->pic[j][i] != PIC_ISLAND && n-- == 0) {
+				*x = i;
+				*y = j;
+				return;
+			}
+}
+
+/* A fill's candidate task, drawn in the order cglab/exercise.h gives. */
+static void draw_fill(ExerciseAlgo a, Prng *g, ExerciseTask *t)
+{
+	int shape = prng_range(g, 0, 2); /* a rectangle, an L, a notched rectangle */
+	int w = prng_range(g, 3, 6);
+	int h = prng_range(g, 3, 5);
+	int cw = 0, ch = 0, side = 0, ox = 0, oy = 0; /* the cut: its size, its offset in the rectangle */
+	if (shape == 1) { /* a corner, 0 top left, 1 top right, 2 bottom left, 3 bottom right */
+		cw = prng_range(g, 1, w - 1);
+		ch = prng_range(g, 1, h - 1);
+		side = prng_range(g, 0, 3);
+		ox = side % 2 ? w - cw : 0;
+		oy = side / 2 ? h - ch : 0;
+	} else if (shape == 2) { /* a notch into side 0 top, 1 bottom, 2 left, 3 right */
+		side = prng_range(g, 0, 3);
+		int along = side < 2 ? w : h, across = side < 2 ? h : w;
+		int len = prng_range(g, 1, along - 2), depth = prng_range(g, 1, across - 1);
+		int at = prng_range(g, 1, along - 1 - len); /* a pixel of the side left each end */
+		cw = side < 2 ? len : depth;
+		ch = side < 2 ? depth : len;
+		ox = side < 2 ? at : side == 2 ? 0 : w - depth;
+		oy = side < 2 ? (side == 0 ? 0 : h - depth) : at;
+	}
+	int x = prng_range(g, 1, EXERCISE_PIC_W - 1 - w);
+	int y = prng_range(g, 1, EXERCISE_PIC_H - 1 - h);
+	int cx = x + ox, cy = y + oy;
+	bool in[EXERCISE_PIC_H][EXERCISE_PIC_W];
+	draw_picture(t, x, y, w, h, cx, cy, cw, ch, in);
+	/* An 8-connected span fill takes more than 20 rows for any region of 3 x 3 or more. */
+	t->conn = a != EXERCISE_SPAN_FLOOD_FILL && prng_below(g, 2) ? 8 : 4;
+	t->order = FILL_ORDER_FLOOD;
+	if (a == EXERCISE_BOUNDARY_FILL && prng_below(g, 2))
+		t->order = FILL_ORDER_BOUNDARY;
+	else if (a == EXERCISE_FLOOD_FILL && prng_below(g, 4) == 0)
+		t->order = FILL_ORDER_BOUNDARY;
+	int count = 0;
+	for (int j = 0; j < EXERCISE_PIC_H; j++)
+		for (int i = 0; i < EXERCISE_PIC_W; i++)
+			count += in[j][i];
+	if (prng_below(g, 2)) {
+		int ix = 0, iy = 0;
+		region_pixel(t, in, (int)prng_below(g, (uint64_t)count), &ix, &iy);
+		t->pic[iy][ix] = PIC_ISLAND;
+		count--;
+	}
+	region_pixel(t, in, (int)prng_below(g, (uint64_t)count), &t->x0, &t->y0);
+}
+
 /* Draws a candidate task of a (neither a line nor a circle) from g. */
 static void draw_candidate(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 {
@@ -439,6 +545,11 @@ static void draw_candidate(ExerciseAlgo a, Prng *g, ExerciseTask *t)
 	}
 	case EXERCISE_PIPELINE:
 		draw_pipeline(g, t);
+		break;
+	case EXERCISE_FLOOD_FILL:
+	case EXERCISE_BOUNDARY_FILL:
+	case EXERCISE_SPAN_FLOOD_FILL:
+		draw_fill(a, g, t);
 		break;
 	default: /* EXERCISE_KOCH */
 		t->depth = prng_range(g, 3, 5);
@@ -551,13 +662,38 @@ static bool fits(const ExerciseTask *t)
 	return steps >= EXERCISE_MIN_ROWS && steps <= EXERCISE_MAX_ROWS;
 }
 
+/*
+ * Each algorithm's number folded into the seed, so that one roll number
+ * gives a student other tasks in other labs.  A salt is part of the seed ->
+ * task contract (the tests pin it): it is the algorithm's place in
+ * ExerciseAlgo when it was added, and never changes when algorithms are
+ * added.  pipeline and flood-fill were added side by side and share 11;
+ * they read the draws so differently (a primitive and matrices; a shape on
+ * a picture) that their tasks are still unrelated.
+ */
+static const unsigned char salts[EXERCISE_ALGO_COUNT] = {
+	[EXERCISE_BRESENHAM] = 0,
+	[EXERCISE_DDA] = 1,
+	[EXERCISE_CIRCLE] = 2,
+	[EXERCISE_BRESENHAM_CIRCLE] = 3,
+	[EXERCISE_COHEN_SUTHERLAND] = 4,
+	[EXERCISE_LIANG_BARSKY] = 5,
+	[EXERCISE_SUTHERLAND_HODGMAN] = 6,
+	[EXERCISE_SCANLINE] = 7,
+	[EXERCISE_KOCH] = 8,
+	[EXERCISE_BEZIER] = 9,
+	[EXERCISE_TRANSFORM] = 10,
+	[EXERCISE_PIPELINE] = 11,
+	[EXERCISE_FLOOD_FILL] = 11,
+	[EXERCISE_BOUNDARY_FILL] = 12,
+	[EXERCISE_SPAN_FLOOD_FILL] = 13,
+};
+
 void exercise_generate(ExerciseAlgo a, uint64_t seed, ExerciseTask *t)
 {
 	*t = (ExerciseTask){.algo = a, .seed = seed};
 	Prng g;
-	/* The algorithm is folded into the seed, so that one roll number gives a
-	 * student unrelated tasks in different labs. */
-	prng_seed(&g, seed ^ ((uint64_t)a << 56));
+	prng_seed(&g, seed ^ ((uint64_t)salts[a] << 56));
 	if (a == EXERCISE_CIRCLE || a == EXERCISE_BRESENHAM_CIRCLE)
 		generate_circle(a, &g, t);
 	else if (a == EXERCISE_BRESENHAM || a == EXERCISE_DDA)
@@ -697,7 +833,7 @@ static void xform_steps_text(const ExerciseTask *t, const char *prefix, const ch
 }
 
 /* exercise_statement opens alike, on purpose (see there). */
-void exercise_args(const ExerciseTask *t, char *buf, size_t len)
+void exercise_args(const ExerciseTask *t, const char *picture, char *buf, size_t len)
 {
 	char poly[128];
 	polygon_text(t, "%d %d", " ", poly, sizeof poly);
@@ -751,6 +887,15 @@ void exercise_args(const ExerciseTask *t, char *buf, size_t len)
 			used += (size_t)snprintf(buf + used, len - used, " %d %d", t->cx[i], t->cy[i]);
 		break;
 	}
+	case EXERCISE_FLOOD_FILL:
+	case EXERCISE_BOUNDARY_FILL:
+	case EXERCISE_SPAN_FLOOD_FILL:
+		/* --trace's defaults left out: the order manual-flood (the span fill takes none). */
+		snprintf(buf, len, "%s%s%s %d %d%s %d",
+		         t->order == FILL_ORDER_FLOOD ? "" : fill_orders[t->order].word,
+		         t->order == FILL_ORDER_FLOOD ? "" : " ", picture, t->x0, t->y0,
+		         t->algo == EXERCISE_BOUNDARY_FILL ? " 000000" : "", t->conn);
+		break;
 	default:
 		snprintf(buf, len, "%d %d %d %d", t->x0, t->y0, t->x1, t->y1);
 		break;
@@ -828,6 +973,29 @@ void exercise_statement(const ExerciseTask *t, char *buf, size_t len)
 		         t->vp[3]);
 		break;
 	}
+	case EXERCISE_FLOOD_FILL:
+	case EXERCISE_BOUNDARY_FILL: {
+		const FillOrderInfo *o = &fill_orders[t->order];
+		bool eight = t->conn == 8, boundary = t->algo == EXERCISE_BOUNDARY_FILL;
+		snprintf(buf, len, "%s from the seed (%d, %d), ringed, %d-connected, by the manual's "
+		         "%s (neighbours %s%s%s).%s  Each pixel set in order, the stack's depth and "
+		         "frames, top first (after four, \"+N more\").",
+		         boundary ? "Boundary-fill the region inside the black boundary"
+		                  : "Flood-fill the white region",
+		         t->x0, t->y0, t->conn, eight ? o->source8 : o->source4, o->names4,
+		         eight ? ", " : "", eight ? o->names8 : "",
+		         !has_island(t) ? "" : boundary ? "  The blue pixel is no boundary."
+		                                        : "  The blue pixel is not white.");
+		break;
+	}
+	case EXERCISE_SPAN_FLOOD_FILL:
+		snprintf(buf, len, "Span-fill the white region from the seed (%d, %d), ringed, "
+		         "%d-connected: each segment pushed and popped and each run filled, in order; "
+		         "after a fill the spans pushed are line y + dir over the run%s, then the leaks "
+		         "past the parent on line y - dir.%s", t->x0, t->y0, t->conn,
+		         t->conn == 8 ? " and a pixel each side" : "",
+		         has_island(t) ? "  The blue pixel is not white." : "");
+		break;
 	default: /* EXERCISE_KOCH */
 		snprintf(buf, len, "Trace the Koch curve on a segment of length %d to depth %d.",
 		         t->length, t->depth);
@@ -895,7 +1063,39 @@ Trace *exercise_key(const ExerciseTask *t)
 		}
 		return in;
 	}
+	case EXERCISE_FLOOD_FILL:
+	case EXERCISE_BOUNDARY_FILL:
+	case EXERCISE_SPAN_FLOOD_FILL: {
+		Canvas c;
+		if (!exercise_picture(t, &c))
+			return NULL;
+		bool boundary = t->algo == EXERCISE_BOUNDARY_FILL;
+		Connectivity conn = t->conn == 8 ? FILL_8 : FILL_4;
+		/* A task's region has at most 20 pixels: a candidate is cut short past that. */
+		Trace *key = t->algo == EXERCISE_SPAN_FLOOD_FILL
+		                     ? trace_span_fill(&c, t->x0, t->y0, EXERCISE_FILL_COLOR, false, 0, conn)
+		                     : trace_seed_fill(&c, t->x0, t->y0, EXERCISE_FILL_COLOR, boundary,
+		                                       EXERCISE_OUTLINE, conn, (FillOrder)t->order,
+		                                       EXERCISE_MAX_ROWS + 1);
+		canvas_free(&c);
+		return key;
+	}
 	default: /* EXERCISE_KOCH */
 		return trace_koch(t->depth, t->length);
 	}
+}
+
+bool exercise_picture(const ExerciseTask *t, Canvas *out)
+{
+	static const uint32_t colour[] = {
+		[PIC_BACKGROUND] = EXERCISE_BACKGROUND,
+		[PIC_OUTLINE] = EXERCISE_OUTLINE,
+		[PIC_ISLAND] = EXERCISE_ISLAND,
+	};
+	if (!canvas_new(out, EXERCISE_PIC_W, EXERCISE_PIC_H))
+		return false;
+	for (int y = 0; y < EXERCISE_PIC_H; y++)
+		for (int x = 0; x < EXERCISE_PIC_W; x++)
+			canvas_put(out, x, y, colour[t->pic[y][x]]);
+	return true;
 }

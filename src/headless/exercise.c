@@ -5,6 +5,7 @@
 #include <strings.h>
 
 #include "cglab/exercise.h"
+#include "cglab/ppm.h"
 #include "app/csvread.h"
 #include "app/number.h"
 #include "app/trace_export.h"
@@ -14,9 +15,10 @@ enum { SEED_MAX = 2147483647, LINE_MAX_BYTES = 4096 };
 
 static void list_algos(FILE *f)
 {
-	fputs("Usage: cglab --exercise ALGO --seed N --task|--key|--answers FILE\n"
+	fputs("Usage: cglab --exercise ALGO --seed N [--picture FILE.ppm] --task|--key|--answers FILE\n"
 	      "A task for each seed (a student's roll number), 10 to 20 steps of the\n"
-	      "algorithm's trace table.  ALGO is one of:\n", f);
+	      "algorithm's trace table.  A fill's task is on a picture: --picture writes it\n"
+	      "(a P6 PPM, the file its --trace command reads).  ALGO is one of:\n", f);
 	for (int a = 0; a < EXERCISE_ALGO_COUNT; a++)
 		fprintf(f, "  %s\n", exercise_name((ExerciseAlgo)a));
 }
@@ -380,18 +382,43 @@ static int usage_error(const char *fmt, const char *what)
 	return 2;
 }
 
-static int print_task(const ExerciseTask *t)
+/*
+ * Prints a fill's picture as text, a pixel three characters wide: '.'
+ * white, '#' the black outline, 'b' the blue island, '@' the seed (the
+ * sheet's ring).
+ */
+static void print_picture(const ExerciseTask *t)
 {
-	char statement[512], args[256];
+	static const char mark[] = {[PIC_BACKGROUND] = '.', [PIC_OUTLINE] = '#', [PIC_ISLAND] = 'b'};
+	fputs("y\\x ", stdout);
+	for (int x = 0; x < EXERCISE_PIC_W; x++)
+		printf("%3d", x);
+	fputs("\n", stdout);
+	for (int y = 0; y < EXERCISE_PIC_H; y++) {
+		printf("%3d ", y);
+		for (int x = 0; x < EXERCISE_PIC_W; x++)
+			printf("%3c", x == t->x0 && y == t->y0 ? '@' : mark[t->pic[y][x]]);
+		fputs("\n", stdout);
+	}
+	fputs("(. white, # black, b blue, @ the seed)\n", stdout);
+}
+
+/* The task; picture names the file of a fill's picture (NULL: not written). */
+static int print_task(const ExerciseTask *t, const char *picture)
+{
+	char statement[640], args[256];
 	exercise_statement(t, statement, sizeof statement);
-	exercise_args(t, args, sizeof args);
+	exercise_args(t, picture ? picture : "PICTURE.ppm", args, sizeof args);
 	Trace *key = exercise_key(t);
 	if (!key) {
 		fprintf(stderr, "cglab: --exercise: out of memory\n");
 		return 1;
 	}
 	int64_t rows = trace_rows(key), steps = exercise_steps(t->algo, key);
-	printf("%s\n%lld rows", statement, (long long)rows);
+	printf("%s\n", statement);
+	if (exercise_has_picture(t->algo))
+		print_picture(t);
+	printf("%lld rows", (long long)rows);
 	if (steps != rows)
 		printf(" (%lld steps)", (long long)steps);
 	fputs(": ", stdout);
@@ -402,9 +429,30 @@ static int print_task(const ExerciseTask *t)
 		write_header(stdout, next);
 	}
 	printf("\n(cglab --trace %s %s)\n", exercise_name(t->algo), args);
+	if (exercise_has_picture(t->algo) && !picture)
+		printf("(PICTURE.ppm: cglab --exercise %s --seed %llu --picture PICTURE.ppm)\n",
+		       exercise_name(t->algo), (unsigned long long)t->seed);
 	trace_free(key);
 	if (fflush(stdout) || ferror(stdout)) {
 		fprintf(stderr, "cglab: --exercise: standard output: %s\n", strerror(errno));
+		return 1;
+	}
+	return 0;
+}
+
+/* Writes a fill's picture to path; the exit status. */
+static int write_picture(const ExerciseTask *t, const char *path)
+{
+	Canvas c;
+	if (!exercise_picture(t, &c)) {
+		fprintf(stderr, "cglab: --exercise: out of memory\n");
+		return 1;
+	}
+	PpmStatus st = ppm_save(path, &c);
+	canvas_free(&c);
+	if (st != PPM_OK) {
+		fprintf(stderr, "cglab: --exercise: cannot write %s: %s\n", path,
+		        st == PPM_ERR_IO ? strerror(errno) : ppm_strerror(st));
 		return 1;
 	}
 	return 0;
@@ -439,14 +487,14 @@ int exercise_run(int argc, char **argv)
 	ExerciseAlgo algo;
 	if (!exercise_lookup(argv[0], &algo))
 		return usage_error("unknown algorithm '%s'", argv[0]);
-	const char *seed = NULL, *answers = NULL, *action = NULL;
+	const char *seed = NULL, *answers = NULL, *action = NULL, *picture = NULL;
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i];
-		bool takes = !strcmp(a, "--seed") || !strcmp(a, "--answers");
+		bool takes = !strcmp(a, "--seed") || !strcmp(a, "--answers") || !strcmp(a, "--picture");
 		if (takes && i + 1 >= argc)
 			return usage_error("option '%s' needs a value", a);
-		if (!strcmp(a, "--seed")) {
-			seed = argv[++i];
+		if (!strcmp(a, "--seed") || !strcmp(a, "--picture")) {
+			*(!strcmp(a, "--seed") ? &seed : &picture) = argv[++i];
 			continue;
 		}
 		if (strcmp(a, "--task") && strcmp(a, "--key") && strcmp(a, "--answers"))
@@ -462,12 +510,19 @@ int exercise_run(int argc, char **argv)
 		return usage_error("%sneeds --seed N", "");
 	if (!seed_parse(seed, &n))
 		return usage_error("bad --seed '%s': expected a whole number from 0 to 2147483647", seed);
-	if (!action)
-		return usage_error("%sneeds --task, --key or --answers FILE", "");
+	if (picture && !exercise_has_picture(algo))
+		return usage_error("--picture: %s's tasks have no picture", exercise_name(algo));
+	if (!action && !picture)
+		return usage_error("needs --task, --key or --answers FILE%s",
+		                   exercise_has_picture(algo) ? " (or --picture FILE.ppm)" : "");
 	ExerciseTask t;
 	exercise_generate(algo, n, &t);
+	if (picture && write_picture(&t, picture))
+		return 1;
+	if (!action)
+		return 0;
 	if (!strcmp(action, "--task"))
-		return print_task(&t);
+		return print_task(&t, picture);
 	if (!strcmp(action, "--key"))
 		return print_key(&t);
 	return mark_file(&t, answers);

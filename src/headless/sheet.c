@@ -14,6 +14,13 @@
 /* A class's seeds at most: a sheet of more pages is no class's. */
 enum { SEED_MAX = 2147483647, SHEET_MAX_SEEDS = 1000 };
 
+/*
+ * A fill's pixel on the sheet, in points (about 4.2 mm): large enough to
+ * read a pixel's coordinates off, small enough that the picture and a
+ * blank table of 20 rows fit on one page.
+ */
+#define SHEET_PIXEL_PT 12.0
+
 static int usage_error(const char *fmt, const char *what)
 {
 	fputs("cglab: --exercise-sheet: ", stderr);
@@ -41,6 +48,17 @@ static bool seeds_parse(const char *s, long *first, long *last)
 	return parse_whole(dash + 1, 0, SEED_MAX, last) && *last >= *first;
 }
 
+/* A fill's picture as a grid of pixels, the seed ringed. */
+static bool add_picture(Page *p, const ExerciseTask *t)
+{
+	Canvas c;
+	if (!exercise_picture(t, &c))
+		return false;
+	bool ok = page_grid(p, &c, SHEET_PIXEL_PT, t->x0, t->y0, NULL);
+	canvas_free(&c);
+	return ok;
+}
+
 /* The task of one seed on a page of its own: blank for the student, or the key. */
 static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceCell *cells)
 {
@@ -62,7 +80,7 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 	};
 	bool ok = page_break(p) && page_heading(p, 1, heading) &&
 	          page_fields(p, answers ? fields + 1 : fields, answers ? 2 : 3) &&
-	          page_paragraph(p, statement) &&
+	          page_paragraph(p, statement) && (!exercise_has_picture(algo) || add_picture(p, &t)) &&
 	          (!answers || !key->notes[0] || page_preformatted(p, key->notes));
 	/* Each table of the key in turn (transform: the steps', then the vertices'). */
 	int index = 0;
