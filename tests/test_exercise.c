@@ -693,15 +693,33 @@ static void key_row(Trace *key, int64_t k, Row *row)
 		row->texts[i] = row->c[i].text;
 }
 
+/* A marker for task t and, apart from it, t's key (*key); the test fails without them. */
+static ExerciseMarker *marker_and_key(const ExerciseTask *t, Trace **key)
+{
+	ExerciseMarker *m = exercise_marker_new(t);
+	*key = exercise_key(t);
+	REQUIRE(m && *key);
+	return m;
+}
+
+static void marker_and_key_free(ExerciseMarker *m, Trace *key)
+{
+	trace_free(key);
+	exercise_marker_free(m);
+}
+
+/* The rising x-major line of the two Bresenham tie tests: p = 0 at rows 1 and 5 and more. */
+static const ExerciseTask rising_bresenham = {
+	.algo = EXERCISE_BRESENHAM, .x0 = 19, .y0 = 11, .x1 = 35, .y1 = 23};
+
 /* The key's own rows are right, every one; a changed cell is wrong, and named. */
 START_TEST(key_is_right_and_a_change_is_wrong)
 {
 	for (int a = 0; a < EXERCISE_ALGO_COUNT; a++) {
 		ExerciseTask t;
 		exercise_generate((ExerciseAlgo)a, 7, &t);
-		ExerciseMarker *m = exercise_marker_new(&t);
-		Trace *key = exercise_key(&t);
-		REQUIRE(m && key);
+		Trace *key;
+		ExerciseMarker *m = marker_and_key(&t, &key);
 		for (int64_t k = 0; k < trace_rows(key); k++) {
 			Row row;
 			key_row(key, k, &row);
@@ -722,8 +740,7 @@ START_TEST(key_is_right_and_a_change_is_wrong)
 				              exercise_name((ExerciseAlgo)a), (long long)k, mk.verdict);
 			}
 		}
-		trace_free(key);
-		exercise_marker_free(m);
+		marker_and_key_free(m, key);
 	}
 }
 END_TEST
@@ -735,10 +752,8 @@ END_TEST
  */
 START_TEST(bresenham_tie_either_way)
 {
-	ExerciseTask t = {.algo = EXERCISE_BRESENHAM, .x0 = 19, .y0 = 11, .x1 = 35, .y1 = 23};
-	ExerciseMarker *m = exercise_marker_new(&t);
-	Trace *key = exercise_key(&t);
-	REQUIRE(m && key);
+	Trace *key;
+	ExerciseMarker *m = marker_and_key(&rising_bresenham, &key);
 	int dx = 16, dy = 12, p = 2 * dy - dx, x = 19, y = 11, ties = 0, differ = 0;
 	for (int k = 0; k < dx; k++) {
 		bool tie = p == 0;
@@ -763,18 +778,15 @@ START_TEST(bresenham_tie_either_way)
 	}
 	ck_assert_int_ge(ties, 2);
 	ck_assert_int_ge(differ, 4);
-	trace_free(key);
-	exercise_marker_free(m);
+	marker_and_key_free(m, key);
 }
 END_TEST
 
 /* A missing or wrong row at a tie goes on as the key does: the next row is the key's. */
 START_TEST(bresenham_missing_row_follows_key)
 {
-	ExerciseTask t = {.algo = EXERCISE_BRESENHAM, .x0 = 19, .y0 = 11, .x1 = 35, .y1 = 23};
-	ExerciseMarker *m = exercise_marker_new(&t);
-	Trace *key = exercise_key(&t);
-	REQUIRE(m && key);
+	Trace *key;
+	ExerciseMarker *m = marker_and_key(&rising_bresenham, &key);
 	Mark mk;
 	Row row;
 	key_row(key, 0, &row);
@@ -787,8 +799,7 @@ START_TEST(bresenham_missing_row_follows_key)
 		REQUIRE(exercise_mark(m, row.texts, &mk));
 		ck_assert_int_eq(mk.verdict, MARK_RIGHT);
 	}
-	trace_free(key);
-	exercise_marker_free(m);
+	marker_and_key_free(m, key);
 }
 END_TEST
 
