@@ -239,6 +239,31 @@ static void quit_and_replay(Run *r, const char *lab, bool ctrl_q, Canvas *c)
 	ck_assert_int_eq(ppm_load(out, c), PPM_OK);
 }
 
+/*
+ * Renders a headless at its size and polls the window until it shows that
+ * picture, into got; the test fails, saying fails, if it does not.
+ */
+static void expect_window_shows(Run *r, App *a, Canvas *got, const char *fails)
+{
+	int w, h;
+	app_size(a, &w, &h);
+	Canvas want;
+	canvas_new(&want, w, h);
+	app_draw(a, &want);
+	ck_assert_msg(wait_for_picture(r, &want, 10000, got) == 0, "%s", fails);
+	canvas_free(&want);
+}
+
+/* Ends the session as quit_and_replay does; the replayed record must be got, the window's picture. */
+static void expect_replay_shows(Run *r, const char *lab, bool ctrl_q, const Canvas *got)
+{
+	Canvas replayed;
+	quit_and_replay(r, lab, ctrl_q, &replayed);
+	ck_assert_msg(xd_differences(got, &replayed) == 0,
+	              "the replayed record differs from the window");
+	canvas_free(&replayed);
+}
+
 /* A piece of text the record must hold (kept) or must not, and what its absence (presence) means. */
 typedef struct {
 	const char *text;
@@ -284,19 +309,10 @@ static void record_and_compare(const RecordCase *rc)
 	run_start(&r, rc->lab);
 	inject(&r, rc->lab, rc->script);
 	App *a = replay(rc->lab, rc->script, (size_t)-1);
-	int w, h;
-	app_size(a, &w, &h);
-	Canvas want, got, replayed;
-	canvas_new(&want, w, h);
-	app_draw(a, &want);
-	ck_assert_msg(wait_for_picture(&r, &want, 10000, &got) == 0,
-	              "the window differs from the render of the injected script");
-	quit_and_replay(&r, rc->lab, rc->ctrl_q, &replayed);
-	ck_assert_msg(xd_differences(&got, &replayed) == 0,
-	              "the replayed record differs from the window");
-	canvas_free(&want);
+	Canvas got;
+	expect_window_shows(&r, a, &got, "the window differs from the render of the injected script");
+	expect_replay_shows(&r, rc->lab, rc->ctrl_q, &got);
 	canvas_free(&got);
-	canvas_free(&replayed);
 	app_free(a);
 	expect_record(rc->want);
 	remove_dir();
@@ -347,7 +363,7 @@ START_TEST(record_replays_animation)
 	XTestFakeMotionEvent(r.dpy, 0, 320, 200, 0);
 	fake_key(r.dpy, XK_3, false);
 	XSync(r.dpy, False);
-	Canvas got, prev, replayed;
+	Canvas got, prev;
 	canvas_new(&got, WIN_W, WIN_H);
 	canvas_new(&prev, WIN_W, WIN_H);
 	/* Pause only once the scene has moved, so that ticks were recorded however slow the machine. */
@@ -369,9 +385,7 @@ START_TEST(record_replays_animation)
 		memcpy(prev.pixels, got.pixels, (size_t)WIN_W * WIN_H * 4);
 	}
 	ck_assert_msg(same == 5, "the paused animation kept changing");
-	quit_and_replay(&r, "anim", false, &replayed);
-	ck_assert_msg(xd_differences(&got, &replayed) == 0,
-	              "the replayed record differs from the window");
+	expect_replay_shows(&r, "anim", false, &got);
 	static const RecordText want[] = {
 		{"\ntick ", true, "no tick was recorded"},
 		{"key space\n", true, "no pause was recorded"},
@@ -380,7 +394,6 @@ START_TEST(record_replays_animation)
 	expect_record(want);
 	canvas_free(&got);
 	canvas_free(&prev);
-	canvas_free(&replayed);
 	remove_dir();
 }
 END_TEST
@@ -402,16 +415,10 @@ START_TEST(record_replays_in_a_window_of_another_size)
 	run_start_script(&r, "lines", script);
 	App *a = replay("lines", "resize 300 200\nkey F3\nclick 1 100 100\nclick 1 250 150\n"
 	                         "motion 20 30\nresize 640 480\n", (size_t)-1);
-	Canvas want, got, replayed;
-	canvas_new(&want, WIN_W, WIN_H);
-	app_draw(a, &want);
-	ck_assert_int_eq(wait_for_picture(&r, &want, 10000, &got), 0);
-	quit_and_replay(&r, "lines", false, &replayed);
-	ck_assert_msg(xd_differences(&got, &replayed) == 0,
-	              "the replayed record differs from the window");
-	canvas_free(&want);
+	Canvas got;
+	expect_window_shows(&r, a, &got, "the window differs from the render of the old record");
+	expect_replay_shows(&r, "lines", false, &got);
 	canvas_free(&got);
-	canvas_free(&replayed);
 	app_free(a);
 	remove_dir();
 }
@@ -435,31 +442,22 @@ START_TEST(record_keeps_a_drag_past_a_close_that_asks)
 	App *asked = replay("curves", before, (size_t)-1);
 	app_close(asked);
 	ck_assert(app_quit_asked(asked));
-	Canvas want, got, replayed;
-	canvas_new(&want, WIN_W, WIN_H);
-	app_draw(asked, &want);
-	ck_assert_msg(wait_for_picture(&r, &want, 10000, &got) == 0,
-	              "the window does not show the close's question");
+	Canvas got;
+	expect_window_shows(&r, asked, &got, "the window does not show the close's question");
 	canvas_free(&got);
 	inject(&r, "curves", after);
 	char script[256];
 	snprintf(script, sizeof script, "%s%s", before, after);
 	App *a = replay("curves", script, (size_t)-1);
-	app_draw(a, &want);
-	ck_assert_msg(wait_for_picture(&r, &want, 10000, &got) == 0,
-	              "the window differs from the render of the injected script");
-	quit_and_replay(&r, "curves", false, &replayed);
-	ck_assert_msg(xd_differences(&got, &replayed) == 0,
-	              "the replayed record differs from the window");
+	expect_window_shows(&r, a, &got, "the window differs from the render of the injected script");
+	expect_replay_shows(&r, "curves", false, &got);
 	static const RecordText want_record[] = {
 		{"motion 320 120\n", true, "the drag after the close was lost"},
 		{"release 1 320 120\n", true, "the release after the close was lost"},
 		{NULL, false, NULL},
 	};
 	expect_record(want_record);
-	canvas_free(&want);
 	canvas_free(&got);
-	canvas_free(&replayed);
 	app_free(asked);
 	app_free(a);
 	remove_dir();
@@ -525,11 +523,8 @@ START_TEST(record_replays_an_exercise)
 	char st[512];
 	app_status(a, st, sizeof st);
 	ck_assert_msg(strstr(st, "exercise: 3 of 4 right, 1 after a hint") != NULL, "%s", st);
-	Canvas want, got, replayed;
-	canvas_new(&want, WIN_W, WIN_H);
-	app_draw(a, &want);
-	ck_assert_msg(wait_for_picture(&r, &want, 10000, &got) == 0,
-	              "the window differs from the render of the injected script");
+	Canvas got, replayed;
+	expect_window_shows(&r, a, &got, "the window differs from the render of the injected script");
 	work_in("replay");
 	quit_and_replay(&r, "lines", true, &replayed);
 	ck_assert(chdir(cwd) == 0);
@@ -544,7 +539,6 @@ START_TEST(record_replays_an_exercise)
 	ck_assert_msg(!strcmp(window_csv, replayed_csv),
 	              "the replayed answers differ from the window's:\n%s\nreplayed:\n%s", window_csv,
 	              replayed_csv);
-	canvas_free(&want);
 	canvas_free(&got);
 	canvas_free(&replayed);
 	app_free(a);
