@@ -56,11 +56,53 @@ START_TEST(bresenham_session_marks_and_scores)
 	                   "exercise: 3 of 4 right, 1 after a hint"},
 	        .yours = {{3, "(-216, 129) right after a hint"}},
 	        .panel_at = {
-	            {"Exercise, step 5 of 30: which pixel next?  1: x + 1, same y (-215, 129)  "
+	            {"Exercise, k = 4: which pixel next?  1: x + 1, same y (-215, 129)  "
 	             "2: x + 1, y - 1 (-215, 128)",
 	             THEME_ACCENT, 3, 0},
-	            {"Right after the hint: step 4 plots (-216, 129), p_k = 10.", THEME_TEXT, 3,
+	            {"Right after the hint: k = 3 plots (-216, 129), p_k = 10.", THEME_TEXT, 3,
 	             2}}});
+}
+END_TEST
+
+/*
+ * The panel names the step asked as the trace table's first column does,
+ * not by a count of its own: a line's first decision is the table's row
+ * k = 0 (the textbook's p0), a Cohen-Sutherland line's first iteration
+ * the row iter = 1 (that table counts from 1), and the verdict names the
+ * step answered so too.  The clipping line is (-20, 40) -> (60, 120)
+ * typed in the window 0 0 .. 100 100, both endpoints outside.
+ */
+static void panel_names_row(const char *lab, const char *script, const char *header,
+                            const char *first, const char *want)
+{
+	Canvas c;
+	App *a = lab_run(lab, script, &c);
+	Trace *t = app_trace(a);
+	ck_assert_ptr_nonnull(t);
+	TraceCell cells[TRACE_MAX_COLS];
+	ck_assert(trace_row(t, 0, cells));
+	ck_assert_str_eq(trace_header(t, 0), header);
+	ck_assert_str_eq(cells[0].text, first);
+	ck_assert_msg(panel_has(&c, want, THEME_ACCENT), "the panel lacks '%s'", want);
+	lab_run_free(a, &c);
+}
+
+START_TEST(panel_names_the_step_as_the_table)
+{
+	panel_names_row("lines", bresenham_line, "k", "0", "Exercise, k = 0: which pixel next?");
+	char script[1024];
+	snprintf(script, sizeof script, "%skey 2\n", bresenham_line);
+	exercise_expect("lines", script,
+	                &(ExerciseWant){.panel = {{"Exercise, k = 1: which pixel next?", THEME_ACCENT},
+	                                          {"Right: k = 0 plots (-219, 131), p_k = 10.",
+	                                           THEME_TEXT}}});
+	const char *clip = "key Delete\nkey W\n"
+	                   "key 0\nkey space\nkey 0\nkey space\nkey 1\nkey 0\nkey 0\nkey space\n"
+	                   "key 1\nkey 0\nkey 0\nkey Return\nkey L\n"
+	                   "key minus\nkey 2\nkey 0\nkey space\nkey 4\nkey 0\nkey space\n"
+	                   "key 6\nkey 0\nkey space\nkey 1\nkey 2\nkey 0\nkey Return\nkey e\n";
+	panel_names_row("clipping", clip, "iter", "1",
+	                "Exercise, iter = 1: code0, p0's outcode (four bits, TBRL)?");
 }
 END_TEST
 
@@ -257,7 +299,7 @@ START_TEST(circle_session_e_or_se)
 	    &(ExerciseWant){
 	        .status = {"step 6 of 7", "exercise: 5 of 6 right, 0 after a hint"},
 	        .yours = {{3, "(4, 9) right"}, {4, "(5, 8) wrong"}, {5, "(6, 8) 8 right"}},
-	        .panel_at = {{"Exercise, step 7 of 7: which pixel next?  1: E (x + 1, "
+	        .panel_at = {{"Exercise, k = 6: which pixel next?  1: E (x + 1, "
 	                      "y) (7, 8)  2: SE (x + 1, y - 1) (7, 7)",
 	                      THEME_ACCENT, 3, 0}}});
 	/* The last step, then the score of the whole run. */
@@ -373,6 +415,7 @@ Suite *make_suite(void)
 	Suite *s = suite_create("lab_exercise");
 	TCase *t = tcase_create("exercise");
 	tcase_add_test(t, bresenham_session_marks_and_scores);
+	tcase_add_test(t, panel_names_the_step_as_the_table);
 	tcase_add_test(t, clicks_in_the_zoom_answer);
 	tcase_add_test(t, zoom_marks_the_candidates);
 	tcase_add_test(t, candidate_keys_stay_in_the_panel);

@@ -89,7 +89,7 @@ START_TEST(cohen_sutherland_outcodes_verdict_boundary_endpoint)
 	    "clipping", script,
 	    &(ExerciseWant){
 	        .status = {"exercise: 3 of 3 right, 0 after a hint"},
-	        .panel = {{"Exercise, step 1 of 3: the boundary: left, right, bottom or top?",
+	        .panel = {{"Exercise, iter = 1: the boundary: left, right, bottom or top?",
 	                   THEME_ACCENT},
 	                  {"Not right: try again with the hint.", THEME_ERROR},
 	                  {"Hint: an outside endpoint moves to the boundary of its highest set bit",
@@ -239,7 +239,7 @@ START_TEST(transform_products_and_vertices)
 	    a, &c,
 	    &(ExerciseWant){
 	        .status = {"exercise: 2 of 2 right, 0 after a hint"},
-	        .panel = {{"Exercise, step 2 of 2: vertex 1 transformed: x', y'?", THEME_ACCENT}}});
+	        .panel = {{"Exercise, k = 2: vertex 1 transformed: x', y'?", THEME_ACCENT}}});
 	/* The vertices, as the table after the steps lists them before the steps. */
 	Trace *t = app_trace(a);
 	ck_assert_ptr_nonnull(t);
@@ -337,7 +337,7 @@ START_TEST(question_changed_half_answered)
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){.status = {"exercise: 4 of 4 right, 0 after a hint"},
-	                    .panel = {{"Exercise, step 1 of 3: code0, p0's outcode (four "
+	                    .panel = {{"Exercise, iter = 1: code0, p0's outcode (four "
 	                               "bits, TBRL)?",
 	                               THEME_ACCENT}}});
 
@@ -369,7 +369,7 @@ START_TEST(question_changed_half_typed)
 	type(script, sizeof script, "10 10 100 100");
 	exercise_expect(
 	    "clipping", script,
-	    &(ExerciseWant){.panel = {{"Exercise, step 1 of 3: code0, p0's outcode (four "
+	    &(ExerciseWant){.panel = {{"Exercise, iter = 1: code0, p0's outcode (four "
 	                               "bits, TBRL)?",
 	                               THEME_ACCENT},
 	                              {"> _", THEME_TEXT}}});
@@ -397,7 +397,7 @@ START_TEST(same_cells_of_another_task_asked_afresh)
 	Canvas c;
 	App *a = lab_run("clipping", script, &c);
 	status_has(a, "exercise: 3 of 3 right, 0 after a hint");
-	ck_assert(panel_has(&c, "Exercise, step 1 of 3: code0, p0's outcode (four bits, TBRL)?",
+	ck_assert(panel_has(&c, "Exercise, iter = 1: code0, p0's outcode (four bits, TBRL)?",
 	                    THEME_ACCENT));
 	ck_assert(!panel_has(&c, "Hint:", THEME_TEXT));
 	canvas_free(&c);
@@ -650,7 +650,7 @@ START_TEST(sutherland_hodgman_output_list)
 	    "clipping", script,
 	    &(ExerciseWant){
 	        .panel = {
-	            {"Exercise, step 1 of 4: the output list after this clip edge?", THEME_ACCENT},
+	            {"Exercise, edge = 1: the output list after this clip edge?", THEME_ACCENT},
 	            {"Not 20 0 80 40 20 40: try again with the hint.", THEME_ERROR},
 	            {"Hint: edge s -> p: in-in emits p, in-out the crossing", THEME_TEXT}}});
 
@@ -713,7 +713,7 @@ START_TEST(de_casteljau_levels)
 	exercise_expect(
 	    "curves", script,
 	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 0 after a hint"},
-	                    .panel = {{"Exercise, step 4 of 4: the points of level 3 (x, y each)?",
+	                    .panel = {{"Exercise, level = 3: the points of level 3 (x, y each)?",
 	                               THEME_ACCENT},
 	                              {"Not 300 140: try again with the hint.", THEME_ERROR}}});
 
@@ -842,7 +842,7 @@ START_TEST(dda_value_typed_within_precision)
 	lines(script, sizeof script, "key 2\n");
 	exercise_expect(
 	    "lines", script,
-	    &(ExerciseWant){.panel = {{"Right after the hint: step 3 plots (-218, 133), y_k = "
+	    &(ExerciseWant){.panel = {{"Right after the hint: k = 2 plots (-218, 133), y_k = "
 	                               "132.666666666667.",
 	                               THEME_TEXT}}});
 
@@ -876,7 +876,7 @@ START_TEST(dda_value_y_major_is_x)
 	    "lines", script,
 	    &(ExerciseWant){.status = {"exercise: 1 of 1 right, 0 after a hint"},
 	                    .yours = {{1, "(-220, 133) -219.67 right"}},
-	                    .panel = {{"Right: step 2 plots (-220, 133), x_k = -219.666666666667.",
+	                    .panel = {{"Right: k = 1 plots (-220, 133), x_k = -219.666666666667.",
 	                               THEME_TEXT}}});
 }
 END_TEST

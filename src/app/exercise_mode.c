@@ -126,6 +126,21 @@ static void step_text(const StepQuestion *q, char *buf, size_t len)
 		snprintf(buf, len, "(%d, %d)", p.x, p.y);
 }
 
+/*
+ * Step j as the panel names it: as the run's table does (q->step, "k = 0"),
+ * or, unnamed, counted from 1 ("step 1", of_n: "step 1 of 30").
+ */
+static void step_name(const ExerciseMode *e, int64_t j, const StepQuestion *q, bool of_n,
+                      char *buf, size_t len)
+{
+	if (q->step[0])
+		snprintf(buf, len, "%s", q->step);
+	else if (of_n)
+		snprintf(buf, len, "step %lld of %lld", (long long)j + 1, (long long)e->n);
+	else
+		snprintf(buf, len, "step %lld", (long long)j + 1);
+}
+
 void exmode_ask(ExerciseMode *e, int64_t j, const StepQuestion *q)
 {
 	if (e->has_question && e->question_step == j && question_same(&e->question, q))
@@ -200,8 +215,9 @@ bool exmode_answer(ExerciseMode *e, int64_t j, const StepQuestion *q, Point pixe
 		[ANSWER_RIGHT] = "Right", [ANSWER_RIGHT_TIE] = "Right (a tie: either pixel)",
 		[ANSWER_RIGHT_HINT] = "Right after the hint", [ANSWER_WRONG] = "Wrong",
 	};
-	snprintf(e->said, sizeof e->said, "%s: step %lld plots %s.", verdict[a->mark],
-	         (long long)j + 1, step);
+	char name[QUESTION_STEP_MAX + 32];
+	step_name(e, j, q, false, name, sizeof name);
+	snprintf(e->said, sizeof e->said, "%s: %s plots %s.", verdict[a->mark], name, step);
 	question_done(e);
 	return true;
 }
@@ -377,8 +393,10 @@ static void exercise_key_label(char *buf, size_t len)
 void exmode_prompt(const ExerciseMode *e, int64_t j, const StepQuestion *q, char *buf,
                    size_t len)
 {
-	char score[96];
+	char score[96], name[QUESTION_STEP_MAX + 32];
 	exmode_score(e, score, sizeof score);
+	if (q)
+		step_name(e, j, q, true, name, sizeof name);
 	size_t used;
 	if (!q) {
 		char key[32];
@@ -386,14 +404,13 @@ void exmode_prompt(const ExerciseMode *e, int64_t j, const StepQuestion *q, char
 		used = (size_t)snprintf(buf, len, "Exercise done: %s.\n%s or Escape: leave the exercise",
 		                        score, key);
 	} else if (q->ncells > 0) {
-		used = (size_t)snprintf(buf, len, "Exercise, step %lld of %lld: %s?\n> %s_   (Return: mark it)"
-		                        " | %s", (long long)j + 1, (long long)e->n,
-		                        exmode_cell(e, j, q)->label, e->typed, score);
+		used = (size_t)snprintf(buf, len, "Exercise, %s: %s?\n> %s_   (Return: mark it)"
+		                        " | %s", name, exmode_cell(e, j, q)->label, e->typed, score);
 	} else {
 		used = (size_t)snprintf(buf, len,
-		                        "Exercise, step %lld of %lld: which pixel next?  1: %s (%d, %d)"
+		                        "Exercise, %s: which pixel next?  1: %s (%d, %d)"
 		                        "  2: %s (%d, %d)\n",
-		                        (long long)j + 1, (long long)e->n, q->name[0], q->table[0].x,
+		                        name, q->name[0], q->table[0].x,
 		                        q->table[0].y, q->name[1], q->table[1].x, q->table[1].y);
 		if (used < len && e->typing)
 			used += (size_t)snprintf(buf + used, len - used,

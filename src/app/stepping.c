@@ -186,6 +186,18 @@ static void cell_expected(Stepping *s, const Lab *lab, void *state, QuestionCell
 		table_text(s, lab, state, c, c->row - 1, c->before, sizeof c->before);
 }
 
+/* Names step j in q as the run's table does: its first column's header and cell, "k = 0". */
+static void step_name(Stepping *s, const Lab *lab, void *state, int64_t j, StepQuestion *q)
+{
+	Trace *t = stepping_trace(s, lab, state);
+	char cell[QUESTION_TEXT_MAX];
+	table_text(s, lab, state, &(QuestionCell){.row = j, .col = 0, .count = 1}, j, cell,
+	           sizeof cell);
+	q->step[0] = 0;
+	if (t && trace_cols(t) > 0 && strcmp(cell, "?") != 0)
+		snprintf(q->step, sizeof q->step, "%.20s = %.20s", trace_header(t, 0), cell);
+}
+
 /*
  * The exercise.  The step asked is step j = k of the stepper (k steps
  * shown, the next one asked), while j < n and the lab poses it: q, its
@@ -204,6 +216,7 @@ static bool asking(Stepping *s, const Lab *lab, void *state, StepQuestion *q)
 		QuestionCell value = {.row = j, .col = q->real_col, .count = 1};
 		table_text(s, lab, state, &value, j, q->real_text, sizeof q->real_text);
 	}
+	step_name(s, lab, state, j, q);
 	exmode_ask(&s->exercise, j, q);
 	return true;
 }

@@ -39,7 +39,7 @@
 
 /* QUESTION_TEXT_MAX holds a trace cell's text (TRACE_CELL_MAX, cglab/trace.h). */
 enum { QUESTION_NAME_MAX = 32, QUESTION_CELLS_MAX = 8, QUESTION_LABEL_MAX = 64,
-       QUESTION_TEXT_MAX = 512, QUESTION_REAL_MAX = 48 };
+       QUESTION_TEXT_MAX = 512, QUESTION_REAL_MAX = 48, QUESTION_STEP_MAX = 48 };
 
 /* The part of a cell's text that is asked. */
 typedef enum {
@@ -82,6 +82,12 @@ typedef struct {
 } QuestionCell;
 
 typedef struct StepQuestion {
+	/*
+	 * The step as the run's table names it, its first column's header and
+	 * cell ("k = 0", Cohen-Sutherland's "iter = 1"), which the stepper
+	 * reads when it asks; "" unnamed (the panel then counts it from 1).
+	 */
+	char step[QUESTION_STEP_MAX];
 	Point pixel[2];                      /* the candidates in canvas pixels */
 	Point table[2];                      /* the same in the trace table's coordinates */
 	char name[2][QUESTION_NAME_MAX];     /* what each is: "x + 1, same y", "E" */
