@@ -347,8 +347,11 @@ START_TEST(new_run_and_labs_without_questions)
 	snprintf(script, sizeof script, "%skey 2\nclick 1 200 200\nclick 1 210 200\n", bresenham_line);
 	exercise_expect("lines", script,
 	                &(ExerciseWant){.status = {"step 0 of 10", "exercise: 0 of 0 right"}});
-	exercise_expect("primitives", "menu Exercise",
+	exercise_expect("anim", "menu Exercise",
 	                &(ExerciseWant){.status = {"This lab has no exercise yet"}});
+	/* Primitives steps in its pipeline view only: outside it, no run. */
+	exercise_expect("primitives", "menu Exercise",
+	                &(ExerciseWant){.status = {"Nothing to exercise on yet"}});
 	exercise_expect("lines", "key Delete\nkey e",
 	                &(ExerciseWant){.status = {"Nothing to exercise on yet"}});
 }

@@ -920,6 +920,80 @@ START_TEST(de_casteljau_points_clicked)
 }
 END_TEST
 
+/*
+ * Primitives' pipeline view: the draw view's triangle clicked at canvas
+ * (100, 100), (300, 100), (200, 300) on the 640 x 480 lab (a 464-high
+ * canvas over the status line), each vertex its pixel's centre.  v0 is
+ * (100.5, 100.5); the modelview is the identity, so its eye coordinates
+ * are (100.5, 100.5, 0, 1).  glOrtho(0, 640, 464, 0): x_c = 2 (100.5 -
+ * 0) / 640 - 1 = -0.6859375, y_c = 2 (100.5 - 464) / (0 - 464) - 1 =
+ * 263/464 = 0.566810..., z_c = 0, w_c = 1.  Nothing is clipped, and w = 1:
+ * NDC (-0.6859375, 0.566810, 0).  The view's viewport, as its notes state
+ * it, is (185, 191, 270, 196): x_w = 185 + 0.3140625 * 135 = 227.398...,
+ * y_w = 191 + 1.566810 * 98 = 344.547....  Typed to three or four
+ * places, every number is within EXERCISE_TOLERANCE (0.01); 227.42 is
+ * not (0.022 off).  The steps: 1 eye, 2 clip, 3 clipping (given), 4 NDC,
+ * 5 window, 6 fragments and 7 the framebuffer (given).
+ */
+static const char prim_triangle[] = "key g\nclick 1 100 100\nclick 1 300 100\nclick 1 200 300\n"
+                                    "key v\nmenu Exercise\n";
+
+START_TEST(primitives_eye_clip_ndc_window)
+{
+	char script[4096];
+	snprintf(script, sizeof script, "%s", prim_triangle);
+	exercise_expect(
+	    "primitives", script,
+	    &(ExerciseWant){.panel = {{"Exercise, step = 1: eye coordinates of v0 (input 1): x, y, z, "
+	                               "w?", THEME_ACCENT}}});
+	/* All right: 4 of 4. */
+	type(script, sizeof script, "100.5 100.5 0 1\n(-0.6859, 0.5668, 0, 1)\n-0.686 0.567 0\n"
+	                            "227.4 344.55");
+	exercise_expect("primitives", script,
+	                &(ExerciseWant){.status = {"exercise: 4 of 4 right, 0 after a hint"},
+	                                .yours = {{0, "100.5 100.5 0 1 right"},
+	                                          {1, "(-0.6859, 0.5668, 0, 1) right"},
+	                                          {2, "given"},
+	                                          {3, "-0.686 0.567 0 right"},
+	                                          {4, "227.4 344.55 right"},
+	                                          {6, "given"}}});
+}
+END_TEST
+
+/*
+ * The same triangle: the NDC typed as the eye coordinates gets the hint of
+ * the stage's rule, then right; the window's x twice 227.42, outside the
+ * tolerance, wrong.  Asked 4: right the eye, the clip and the NDC after
+ * the hint, wrong the window: 3 of 4 right, 1 after a hint.
+ */
+START_TEST(primitives_hint_then_wrong_twice)
+{
+	char script[4096];
+	snprintf(script, sizeof script, "%s", prim_triangle);
+	type(script, sizeof script, "100.5 100.5 0 1\n-0.6859 0.5668 0 1\n100.5 100.5 0");
+	exercise_expect(
+	    "primitives", script,
+	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 0 after a hint"},
+	                    .panel = {{"Not 100.5 100.5 0: try again with the hint.", THEME_ERROR},
+	                              {"Hint: view volume -w <= x, y, z <= w; NDC = clip / w",
+	                               THEME_TEXT}}});
+	type(script, sizeof script, "-0.6859 0.5668 0\n227.42 344.55");
+	exercise_expect(
+	    "primitives", script,
+	    &(ExerciseWant){.status = {"exercise: 3 of 3 right, 1 after a hint"},
+	                    .yours = {{3, "-0.6859 0.5668 0 right after a hint"}},
+	                    .panel = {{"Not 227.42 344.55: try again with the hint.", THEME_ERROR},
+	                              {"Hint: viewport (185, 191, 270, 196): x_w = 185 + (x_n + 1) "
+	                               "270 / 2", THEME_TEXT}}});
+	type(script, sizeof script, "227.42 344.55");
+	exercise_expect("primitives", script,
+	                &(ExerciseWant){.status = {"exercise: 3 of 4 right, 1 after a hint"},
+	                                .yours = {{4, "227.42 344.55 wrong (0 of 1 right)"}},
+	                                .panel = {{"Exercise done: 3 of 4 right, 1 after a hint.",
+	                                           THEME_ACCENT}}});
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_exercise_typed");
@@ -949,6 +1023,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, dda_value_typed_within_precision);
 	tcase_add_test(t, dda_value_y_major_is_x);
 	tcase_add_test(t, de_casteljau_points_clicked);
+	tcase_add_test(t, primitives_eye_clip_ndc_window);
+	tcase_add_test(t, primitives_hint_then_wrong_twice);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -199,6 +199,20 @@ static void step_name(Stepping *s, const Lab *lab, void *state, int64_t j, StepQ
 }
 
 /*
+ * The run's trace notes, where a hint's rule is found and a new task is
+ * told from the old: its table's, or where that has none the first of the
+ * tables after it that has (the pipeline view's table of steps comes before
+ * the run's, which states the matrices and the viewport).
+ */
+static const char *run_notes(const Trace *t)
+{
+	for (const Trace *n = t; n; n = n->next)
+		if (n->notes[0])
+			return n->notes;
+	return "";
+}
+
+/*
  * The exercise.  The step asked is step j = k of the stepper (k steps
  * shown, the next one asked), while j < n and the lab poses it: q, its
  * typed cells' answers and the DDA's value read from the tables, and the
@@ -243,7 +257,7 @@ static const char *exercise_begin(Stepping *s, const Lab *lab, void *state)
 	if (n <= 0)
 		return "Nothing to exercise on yet: draw first, then Alt+e.";
 	Trace *t = stepping_trace(s, lab, state);
-	if (!t || !exmode_start(&s->exercise, t->title, t->notes, n))
+	if (!t || !exmode_start(&s->exercise, t->title, run_notes(t), n))
 		return "No memory for the exercise.";
 	s->stale = true;
 	stepper_start(&s->stepper, n);
@@ -272,7 +286,7 @@ static void exercise_follow(Stepping *s, const Lab *lab, void *state)
 	if (trace_rows(t) != s->exercise.n || strcmp(t->title, s->exercise.run) != 0)
 		exercise_begin(s, lab, state);
 	else
-		exmode_new_task(&s->exercise, t->notes);
+		exmode_new_task(&s->exercise, run_notes(t));
 }
 
 const char *stepping_toggle_exercise(Stepping *s, const Lab *lab, void *state)
@@ -290,7 +304,7 @@ static void exercise_answer(Stepping *s, const Lab *lab, void *state, const Step
                             Point pixel)
 {
 	Trace *t = stepping_trace(s, lab, state);
-	if (exmode_answer(&s->exercise, s->stepper.k, q, pixel, t ? t->notes : "")) {
+	if (exmode_answer(&s->exercise, s->stepper.k, q, pixel, run_notes(t))) {
 		stepper_goto(&s->stepper, s->stepper.k + 1);
 		skip_given(s, lab, state);
 	}
@@ -300,7 +314,7 @@ static void exercise_answer(Stepping *s, const Lab *lab, void *state, const Step
 static void exercise_answer_text(Stepping *s, const Lab *lab, void *state, const StepQuestion *q)
 {
 	Trace *t = stepping_trace(s, lab, state);
-	if (exmode_answer_text(&s->exercise, s->stepper.k, q, t ? t->notes : "")) {
+	if (exmode_answer_text(&s->exercise, s->stepper.k, q, run_notes(t))) {
 		stepper_goto(&s->stepper, s->stepper.k + 1);
 		skip_given(s, lab, state);
 	}

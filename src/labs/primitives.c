@@ -30,6 +30,7 @@
 #include "labs/primitives/matstack.h"
 #include "labs/primitives/pipeview.h"
 #include "ui/prompt.h"
+#include "ui/question.h"
 #include "ui/theme.h"
 
 /* Notes for the help overlay, below the table of keys. */
@@ -543,6 +544,59 @@ static void steps_overlay(const void *self, const ZoomView *v, Canvas *c, int64_
 	pipeview_overlay(&in, k < 0 ? STAGE_FRAMEBUFFER : (PipeStage)k, v, c);
 }
 
+/*
+ * The questions of step j (question.h), typed, on one vertex: the first
+ * input vertex that comes through clipping as it is (the first vertex
+ * after clipping that is an input's, not one a plane made), else input 1
+ * and the first vertex after clipping.  Step j shows stage j + 1: before
+ * the eye and the clip stage it asks that vertex's eye and clip
+ * coordinates (x, y, z, w, the input table's), before the NDC and the
+ * window stage its NDC (x, y, z) and window (x, y) coordinates (the
+ * clipped table's); the clipping, the fragments and the framebuffer ask
+ * nothing.  A wrong answer's hint is the trace notes' line of the stage's
+ * rule, as pipeview's rule band shows it ("view volume ...; NDC = clip / w").
+ */
+static bool steps_question(const void *self, int64_t j, StepQuestion *q)
+{
+	*q = (StepQuestion){0};
+	PipeStage st = (PipeStage)(j + 1);
+	if (st != STAGE_EYE && st != STAGE_CLIP && st != STAGE_NDC && st != STAGE_WINDOW)
+		return false;
+	PipeInput in = pipeline_input(self);
+	PipeRun r;
+	bool ran = pipe_run(&in.state, in.prim, in.xy, in.colors, in.n, &r);
+	size_t nin = ran ? r.nin : 0, nout = ran ? r.nout : 0, out = 0;
+	while (out < nout && r.out[out].v.plane != PIPE_ORIGINAL)
+		out++;
+	bool original = out < nout;
+	size_t v = original ? r.out[out].v.source : 0;
+	if (!original)
+		out = 0;
+	pipe_run_free(&r);
+	/* The tables: 0 the steps', 1 the input vertices, 2 the vertices after clipping. */
+	if (st == STAGE_EYE || st == STAGE_CLIP) {
+		if (v >= nin)
+			return false;
+		bool eye = st == STAGE_EYE;
+		question_cell(q, 1, (int64_t)v, eye ? 2 : 3, 1, eye ? "modelview" : "projection",
+		              "%s coordinates of v%zu (input %zu): x, y, z, w", eye ? "eye" : "clip", v,
+		              v + 1);
+		return true;
+	}
+	if (out >= nout)
+		return false; /* nothing comes through clipping */
+	char who[48];
+	if (original)
+		snprintf(who, sizeof who, "v%zu (clipped vertex %zu)", v, out + 1);
+	else
+		snprintf(who, sizeof who, "clipped vertex %zu", out + 1);
+	if (st == STAGE_NDC)
+		question_cell(q, 2, (int64_t)out, 4, 1, "view volume", "NDC of %s: x, y, z", who);
+	else
+		question_cell(q, 2, (int64_t)out, 5, 1, "viewport", "window coordinates of %s: x, y", who);
+	return true;
+}
+
 static const char *refusal(const void *self)
 {
 	return ((const Primitives *)self)->refused;
@@ -581,6 +635,7 @@ const Lab lab_primitives = {
 	.release = release, .motion = motion, .resize = lab_view_resize, .key = on_key,
 	.captures_keys = captures_keys,
 	.steps = &(const LabSteps){
+		.question = steps_question,
 		LAB_STEPS("the pipeline view, one stage of the OpenGL pipeline a step\n"
 		          "(object, eye, clip, clipped, NDC, window, fragments, framebuffer)"),
 	},

@@ -119,25 +119,51 @@ static void stage_rule(const Trace *t, PipeStage st, char lines[RULE_LINES][TRAC
 	}
 }
 
-/* A table of the trace for the panel: cells of one row at a time. */
+/*
+ * A table of the trace for the panel: cells of one row at a time, those
+ * of columns hide0 .. hide1 - 1 blank.
+ */
 typedef struct {
 	Trace *t;
 	TraceCell *cells;
 	int64_t cached;
+	size_t hide0, hide1;
 	const char *headers[TABLE_MAX_COLS];
 } TableCtx;
+
+/*
+ * The columns of stage st's table (pipeview_table) that later stages
+ * compute, blank until then: the clip column before the clip stage, the
+ * eye's too at the object stage; NDC, window and pixel after clipping,
+ * window and pixel at the NDC stage.  So a stage shows what it has
+ * computed and no more, and the exercise's question on the next stage
+ * (a vertex's clip coordinates before the clip stage) is not answered
+ * in the band under it.
+ */
+static void hidden_cols(PipeStage st, size_t *from, size_t *to)
+{
+	/* trace_pipeline.h's columns: input i, object, eye, clip, colour; clipped piece,
+	   vertex, from, clip, NDC, window, in fragment, colour. */
+	*from = st == STAGE_OBJECT ? 2 : st == STAGE_EYE ? 3 : st == STAGE_CLIPPED ? 4
+	      : st == STAGE_NDC ? 5 : 0;
+	*to = st == STAGE_OBJECT || st == STAGE_EYE ? 4 : st == STAGE_CLIPPED || st == STAGE_NDC ? 7 : 0;
+}
 
 static void table_cell(const void *ctx, int64_t row, size_t col, char *buf, size_t len)
 {
 	TableCtx *tc = (TableCtx *)ctx; /* the row cache is the only thing written */
 	if (row != tc->cached)
 		tc->cached = trace_row(tc->t, row, tc->cells) ? row : -1;
-	snprintf(buf, len, "%s", tc->cached == row && col < trace_cols(tc->t) ? tc->cells[col].text : "?");
+	if (col >= tc->hide0 && col < tc->hide1)
+		buf[0] = '\0';
+	else
+		snprintf(buf, len, "%s", tc->cached == row && col < trace_cols(tc->t) ? tc->cells[col].text : "?");
 }
 
-static bool draw_table(Canvas *c, Rect r, Trace *t)
+static bool draw_table(Canvas *c, Rect r, Trace *t, PipeStage st)
 {
-	TableCtx tc = {t, malloc(TRACE_MAX_COLS * sizeof(TraceCell)), -1, {0}};
+	TableCtx tc = {t, malloc(TRACE_MAX_COLS * sizeof(TraceCell)), -1, 0, 0, {0}};
+	hidden_cols(st, &tc.hide0, &tc.hide1);
 	if (!tc.cells)
 		return false;
 	size_t ncols = trace_cols(t) > TABLE_MAX_COLS ? TABLE_MAX_COLS : trace_cols(t);
@@ -442,7 +468,7 @@ bool pipeview_draw(const PipeInput *in, PipeStage st, Canvas *c)
 			}
 			canvas_set_clip(c, saved);
 		}
-		ok = ok && draw_table(c, band, pipeview_table(t, st));
+		ok = ok && draw_table(c, band, pipeview_table(t, st), st);
 	}
 	pipe_run_free(&r);
 	trace_free(t);
