@@ -38,20 +38,15 @@ check() {
 	"$cglab" --check "$@" --seed 0 >"$tmp/out" 2>"$tmp/err"
 	checked_status=$?
 }
-has() {
-	if grep -qxF -- "$1" "$tmp/out" "$tmp/err"; then
-		ok "$checked -> $1"
-	else
-		bad "$checked (status $checked_status) did not print: $1"
-		echo "  it printed: $(cat "$tmp/out" "$tmp/err")"
-	fi
-}
+has() { output_has -qxF "$1" "$1" "did not print: $1"; }
 # has_re RE: a line of the output matches the extended regular expression RE whole.
-has_re() {
-	if grep -qEx -- "$1" "$tmp/out" "$tmp/err"; then
-		ok "$checked -> /$1/"
+has_re() { output_has -qEx "$1" "/$1/" "printed no line matching: $1"; }
+# output_has GREP-FLAGS PATTERN SHOWN FAILED: what has and has_re share.
+output_has() {
+	if grep "$1" -- "$2" "$tmp/out" "$tmp/err"; then
+		ok "$checked -> $3"
 	else
-		bad "$checked (status $checked_status) printed no line matching: $1"
+		bad "$checked (status $checked_status) $4"
 		echo "  it printed: $(cat "$tmp/out" "$tmp/err")"
 	fi
 }
