@@ -34,6 +34,7 @@ while [ "$n" -gt 0 ]; do
 	--unshare-user) ;; # in $unshare already
 	--disable-userns) has userns || set -- "$@" "$a" ;;
 	--clearenv) has env || set -- "$@" "$a" ;;
+	# --hostname and --seccomp alike on purpose: each takes a value, dropped with it.
 	--hostname)
 		if has uts; then
 			shift

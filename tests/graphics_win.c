@@ -226,6 +226,7 @@ int main(int argc, char **argv)
 	if (graphresult() != grOk)
 		return 2;
 	scene();
+	/* The modes below are written alike on purpose: each its own drawing, then closegraph. */
 	if (strcmp(mode, "keys") == 0) {
 		int c;
 		while ((c = getch()) != 'q') {

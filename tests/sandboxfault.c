@@ -67,6 +67,10 @@ __attribute__((constructor)) static void unload_from_children(void)
 	unsetenv("LD_PRELOAD");
 }
 
+/*
+ * The interposers below are written alike on purpose: each is one libc
+ * call, its plant's fault when planted, else the real call (from dlsym).
+ */
 int setgroups(size_t n, const gid_t *list)
 {
 	static int (*real)(size_t, const gid_t *);

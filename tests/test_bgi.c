@@ -111,6 +111,12 @@ static int turns_before_key(int poll_ms, int d, int s_ms)
 	}
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* while (!kbhit()) with cleardevice frames: it ends at S by itself, and its picture is the last frame. */
 START_TEST(test_ball_runs_until_the_virtual_key)
 {

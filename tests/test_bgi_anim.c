@@ -172,6 +172,12 @@ static void pic_path(const Run *r, char *path, size_t n)
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * flipbook.c draws five circles, each shown by a 100 ms delay and then
  * cleared: the animation is the five circles (the blank screens between
  * them never replace a frame), 100 ms each, the last until closegraph at

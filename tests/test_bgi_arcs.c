@@ -36,6 +36,12 @@ static void end_point(int cx, int cy, int t, int r, int *x, int *y)
 	*y = cy - (int)lround(r * sin(t * M_PI / 180.0));
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 START_TEST(test_thick_arc_and_pie_slice)
 {
 	Run r;

@@ -42,6 +42,12 @@ static void expect_picture(const char *name, const char *input, Canvas *want)
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * bar3d as Borland defines it: the bar filled, its front outlined, the
  * top (topflag) from the front's top corners back by depth up and right,
  * and the side from the top right corner down to depth above the bottom.

@@ -17,6 +17,12 @@
 #include "bgirun.h"
 #include "testutil.h"
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* The smiley: three fillellipses, their outlines in the current colour, and an arc of the core's circle. */
 START_TEST(test_smiley_fillellipse)
 {

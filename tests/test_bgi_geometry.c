@@ -39,6 +39,12 @@ static int dda_round(int v1, int d, int steps, int k)
 	return (int)((2 * num + steps) / (2 * steps));
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 START_TEST(test_student_dda)
 {
 	static const int lines[][4] = {

@@ -18,6 +18,12 @@
 #include "bgirun.h"
 #include "testutil.h"
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* The student's Bresenham is the core's line, whichever way round, ties stepping diagonally. */
 START_TEST(test_student_bresenham)
 {

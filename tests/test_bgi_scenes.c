@@ -37,6 +37,12 @@ static void clock_hand(Canvas *c, double degrees, int length, uint32_t colour)
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * The clock's last frame shows the time it printed, which lies between
  * the real time before the run and that after it plus the run's 3 virtual
  * seconds (gettime is the real time at the start and the virtual clock

@@ -8,6 +8,12 @@
 #include "cglab/canvas.h"
 #include "testutil.h"
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* A new canvas is black, with the clip rectangle covering it. */
 START_TEST(new_is_black_and_unclipped)
 {

@@ -21,6 +21,12 @@ static int kind_index(const char *name, size_t len)
 	return -1;
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 START_TEST(seeds_name_their_kind)
 {
 	const char *top = getenv("top_srcdir");

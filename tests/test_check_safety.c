@@ -28,6 +28,12 @@ static const char *esc(const char *s, EscapeMode mode)
 	return buf;
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Terminal controls (ESC, BEL, CSI as C1, DEL), a bidi override and bad UTF-8 become \xHH. */
 START_TEST(line_escapes_controls)
 {

@@ -6,6 +6,12 @@
 #include "cglab/circle.h"
 #include "testutil.h"
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Radius 3: the textbook octant (0,3) (1,3) (2,2) and its mirror images. */
 START_TEST(radius_three)
 {

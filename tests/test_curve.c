@@ -10,6 +10,12 @@ static double rnd(unsigned long long *s, double lo, double hi)
 	return lo + (hi - lo) * (double)(test_rand(s) >> 11) / 9007199254740992.0;
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Bernstein and de Casteljau agree within 1e-9 for degrees 1..25 at random t. */
 START_TEST(bernstein_equals_casteljau)
 {

@@ -21,6 +21,12 @@
 			ck_abort_msg("%s:%d: failed: %s", __FILE__, __LINE__, #c); \
 	} while (0)
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* The first outputs from seed 0, as Vigna's reference splitmix64.c prints them. */
 START_TEST(prng_is_splitmix64)
 {

@@ -136,6 +136,12 @@ static void compare_with_reference(Kind kind, int percent, bool boundary_mode, b
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * Span flood fill equals the reference search on empty, noisy, maze,
  * diagonal, corridor and checkerboard images.
  */

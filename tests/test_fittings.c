@@ -41,6 +41,12 @@ static const Choice toy_menu[] = {
 };
 enum { TOY_N = sizeof toy_menu / sizeof toy_menu[0] };
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* A radio row stores its value and is checked while the field holds it; toggles flip. */
 START_TEST(choice_rows_apply_and_check)
 {

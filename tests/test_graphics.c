@@ -96,6 +96,12 @@ static void plane_plot(void *ctx, int x, int y, int64_t i)
 	canvas_put(p->c, p->cx + x, p->cy - y, p->color);
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* The lines example is the core's DDA and Bresenham lines, every slope and both axes. */
 START_TEST(test_example_lines)
 {

@@ -164,6 +164,12 @@ static void feed_ticks(Run *r, Clock *c, int n, Tally *oracle)
 	}
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* 100000 marks in a row are one entry; Undo takes back one mark at a time, Redo gives it back. */
 START_TEST(repeats_are_one_entry)
 {

@@ -23,6 +23,12 @@ static void groups(ImmPrim p, size_t n, char *out)
 	}
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Each type groups vertices as OpenGL's specification says. */
 START_TEST(grouping_follows_opengl)
 {

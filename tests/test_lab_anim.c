@@ -12,6 +12,12 @@ static bool same(const Canvas *a, const Canvas *b)
 	return memcmp(a->pixels, b->pixels, (size_t)a->width * a->height * 4) == 0;
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* The same scene time gives the same pixels, however the time was ticked. */
 START_TEST(same_time_same_pixels)
 {

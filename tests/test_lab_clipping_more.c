@@ -44,6 +44,12 @@ static const char LINES[] = "key Delete\nkey 2\nclick 1 20 100\nclick 1 380 330\
                             "click 1 150 20\nclick 1 260 440\nclick 1 30 420\nclick 1 390 60\n";
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * The mapping's identity: a viewport typed with the window's own size in
  * pixels (201 x 161) has sx = sy = 1, and shows the window's line pixels
  * exactly, moved by the integral offset from the window's corner to the

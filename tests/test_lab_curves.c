@@ -10,6 +10,12 @@
 #include "ui/zoom.h"
 #include "labutil.h"
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Three clicks make a quadratic through the first and last points, near its closed form. */
 START_TEST(clicked_quadratic)
 {

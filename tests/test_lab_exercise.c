@@ -17,6 +17,12 @@
 static const char *const bresenham_line = "key b\nclick 1 100 100\nclick 1 130 120\nkey e\n";
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * dx = 30, dy = 20 (y up: the line falls, so the minor step is y - 1 in
  * the lab's coordinates).  The textbook: p0 = 2dy - dx = 10 >= 0, the
  * diagonal (2); p1 = 10 + 2dy - 2dx = -10 < 0, straight on (1); p2 = -10 +

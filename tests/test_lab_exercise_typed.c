@@ -60,6 +60,12 @@ static void clipping_line(char *script, size_t len, const char *window, const ch
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * An outcode is marked as --exercise --answers marks it: as four bits, so
  * "1" is not p0's 0001 (it gets the hint), and "0001" then is.
  */

@@ -13,6 +13,12 @@ static const char *const square =
 	"key Delete\n"
 	"click 1 100 100\nclick 1 300 100\nclick 1 300 300\nclick 1 100 300\nkey Return\n";
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* A clicked polygon, closed with Enter, flood-filled from inside. */
 START_TEST(flood_inside_polygon)
 {

@@ -58,6 +58,12 @@ static int cell_x(const Cells *k, int x) { return k->panel.x0 + (x - k->left) * 
 static int cell_y(const Cells *k, int y) { return k->panel.y0 + (y - k->top) * k->f; }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * The teaching flood fill of the square from (200, 200) sets (200, 200) at
  * step 0 and its right neighbour (201, 200) at step 1, on top of it on the
  * stack.  After two steps the magnifier, following (201, 200), shows that

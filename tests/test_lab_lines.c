@@ -22,6 +22,12 @@ static Rect lab_rect(const Plane *p)
 	return (Rect){-p->ox, p->oy - (LAB_H - THEME_STATUS_H) + 1, LAB_W - p->ox, p->oy + 1};
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* A line joins exactly the two clicked pixels, in the first palette colour. */
 START_TEST(line_between_clicked_pixels)
 {

@@ -80,6 +80,12 @@ static void oracle(Canvas *o, const RasterState *rs, const RasterVertex *v, size
 static const Rect inside = {170, 130, 230, 200};
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * s (glShadeModel(GL_SMOOTH)): the triangle's pixels are raster.h's
  * barycentric colours, within one unit: the lab's window coordinates come
  * through glOrtho and the viewport in floating point, the oracle's straight

@@ -58,6 +58,12 @@ static uint32_t at(const Canvas *c, Point p, int dx, int dy)
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * Opened at the first wrong step: the status says step 4 of 7; in the
  * magnifier (centred on the student's wrong pixel) the student's pixels are
  * filled orange squares and the reference's sky-blue outlines, and at the

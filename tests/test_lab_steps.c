@@ -33,6 +33,12 @@ static uint32_t at(const Canvas *c, int x, int y)
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * The line (100, 100) -> (130, 120) in window pixels (y down): dx = 30,
  * dy = 20, so by the textbook p0 = 2dy - dx = 10 >= 0 plots (101, 101),
  * p1 = 10 + 2dy - 2dx = -10 < 0 plots (102, 101) and rejects (102, 102),

@@ -10,6 +10,12 @@
 #include "ui/zoom.h"
 #include "labutil.h"
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Numbers separated by spaces or commas are accepted, in the expected count. */
 START_TEST(prompt_accepts_numbers)
 {

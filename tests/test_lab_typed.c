@@ -81,6 +81,12 @@ static void two_clicks(char *script, int x1, int y1, int x2, int y2)
 	add(script, "click 1 %d %d\n", q.x, q.y);
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Lines: x1 y1 x2 y2 typed (by key and from the menu) is the line of two clicks, in each algorithm. */
 START_TEST(lines_typed_as_clicked)
 {

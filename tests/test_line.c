@@ -8,6 +8,12 @@
 #include "cglab/line_dda_acc.h"
 #include "testutil.h"
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* A gentle slope: the exact staircase, both endpoints lit. */
 START_TEST(staircase)
 {

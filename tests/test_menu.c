@@ -29,6 +29,12 @@ static int mid(int i)
 	return (layout.top[i] + layout.bottom[i]) / 2;
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Entries are stacked without gaps or overlaps, inside the menu. */
 START_TEST(layout_stacks)
 {

@@ -73,6 +73,12 @@ static const char *line_rows(const RasterState *s, Grid *g, int64_t *counter, Ra
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * Points: a size-1 point is the fragment (floor x_w, floor y_w); a size s
  * point is every fragment whose centre lies in the s x s square centred on
  * (floor x_w + 1/2, floor y_w + 1/2) for odd s, on (floor(x_w + 1/2),

@@ -64,6 +64,12 @@ static void assert_same_pixels(const Canvas *a, const Canvas *b)
 				              b->pixels[y * b->stride + x], a->pixels[y * a->stride + x]);
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Every 24-bit value of a pseudo-random canvas survives PNG exactly. */
 START_TEST(random_pixels_round_trip)
 {

@@ -6,6 +6,12 @@
 #include "cglab/polyfill.h"
 #include "testutil.h"
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* A square [1,5) x [1,4): left and top edges in, right and bottom out. */
 START_TEST(square_half_open)
 {

@@ -17,6 +17,12 @@ static void make_dir(void)
 	ck_assert_ptr_nonnull(mkdtemp(dir));
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Saving then loading gives back every pixel exactly. */
 START_TEST(round_trip)
 {

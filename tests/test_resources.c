@@ -44,6 +44,12 @@ static Options parsed(int argc, const char **argv)
 	return o;
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Good values fill what the command line left unset, and warn about nothing. */
 START_TEST(values_apply)
 {

@@ -4,6 +4,12 @@
 #include "app/script.h"
 #include "testutil.h"
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Every command of the format parses to the event it names. */
 START_TEST(good_lines)
 {

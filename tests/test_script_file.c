@@ -127,6 +127,12 @@ static void scratch_teardown(void)
 	test_remove_tree(scratch);
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 START_TEST(regular_file)
 {
 	char path[4200];

@@ -24,6 +24,12 @@ static App *run(const char *lab, const char *script, Canvas *c)
 	return lab_run(lab, script, c);
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* The home screen lists the labs; a number key opens one. */
 START_TEST(home_opens_lab)
 {

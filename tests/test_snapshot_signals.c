@@ -174,6 +174,12 @@ static void expect_nothing_left(bool beside, int after_create, bool in_fclose,
 	              beside, after_create, in_fclose, left);
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Without a signal the picture and its companion are written. */
 START_TEST(no_signal_writes_both)
 {

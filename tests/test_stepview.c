@@ -18,6 +18,12 @@ static uint32_t px(const Canvas *c, int x, int y)
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * A 4x4 picture at 4x in a 16x16 panel at (20, 10): canvas pixel (i, j) is
  * the 3x3 square at (20 + 4i, 10 + 4j), the fourth row and column the grid.
  */

@@ -259,6 +259,12 @@ static void wheel(App *a, int w, int h, unsigned button, int64_t times)
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * Every cell of every lab's table can be brought on screen whole at every
  * size: from each column on (Ctrl+Right), the wheel scrolls the rows from
  * the first to the last, and each row is read in every column shown.

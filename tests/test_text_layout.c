@@ -186,6 +186,12 @@ static const char *work_of(const char *lab)
 	return "";
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Every lab's demo, and each of its menu choices alone and followed by mouse work. */
 START_TEST(menu_choices_keep_text_apart)
 {

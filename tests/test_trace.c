@@ -59,6 +59,12 @@ static const char *cell(Trace *t, int64_t k, size_t col)
 	return cells[col].text;
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Hearn & Baker's worked example (20,10) -> (30,18): p_k and the pixels, as the book prints them. */
 START_TEST(bresenham_hearn_baker)
 {

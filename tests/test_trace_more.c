@@ -26,6 +26,12 @@ static const char *cell(Trace *t, int64_t k, size_t col)
 	return cells[col].text;
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* A worked example: (-20,10)->(130,70) against x 0..100, y 0..50, by hand. */
 START_TEST(cohen_sutherland_example)
 {

@@ -19,6 +19,12 @@ static const char *find(const char *text, const char *key)
 	return userdirs_parse(text, key, "/home/ann", out, sizeof out) ? out : NULL;
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* The forms the desktop writes, and the lines that are no value. */
 START_TEST(parses_as_the_shell_would)
 {

@@ -62,6 +62,12 @@ static long segment_bytes(pid_t pid, long *mode)
 	return total;
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* WM_DELETE_WINDOW ends cglab with status 0 and no shared segment left. */
 START_TEST(wm_delete_exits_cleanly)
 {

@@ -25,6 +25,12 @@ static void window_shows(const char *script)
 	run_close(&r);
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* The leak's message and the framed swatch, in the window. */
 START_TEST(leak_message_in_window)
 {

@@ -134,6 +134,12 @@ static void assert_glyph(uint32_t cp, bool ink[BOX_H][BOX_W])
 			              (unsigned)cp, x, y, font_glyph_ink(cp, x, y) ? "ink" : "paper");
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 START_TEST(glyphs_are_misc_fixed)
 {
 	connect_server();

@@ -255,6 +255,12 @@ static void end_at_eof(Prog *p)
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * The picture appears while the program blocks in scanf (no delay, getch or
  * kbhit to present it), equals the headless one, survives being covered,
  * and closing the window then ends the program with status 0.

@@ -14,6 +14,12 @@
 
 #include "xrun.h"
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Ctrl+Q in a lab and q on the home screen end cglab with status 0. */
 START_TEST(ctrl_q_exits_zero)
 {

@@ -19,6 +19,12 @@ static void right_click_menu(Run *r, XEvent *ev)
 	ck_assert(xd_wait_event(r->dpy, MapNotify, 0, 30000, ev));
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* A right click opens the menu, drawn as the pure menu_draw draws it. */
 START_TEST(right_click_opens_menu)
 {

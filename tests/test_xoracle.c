@@ -106,6 +106,12 @@ static void check_polygons(Shape shape, FillRule rule, int count, const char *ta
 	check_polygons_of(shape, rule, count, 40, tag);
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Convex polygons fill exactly as XFillPolygon fills them. */
 START_TEST(convex_equals_xfillpolygon)
 {

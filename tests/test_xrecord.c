@@ -329,6 +329,12 @@ static const RecordCase lines_case = {
 	 {"motion 400 350\n", true, "the last motion was lost"}},
 };
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 START_TEST(record_replays_lines)
 {
 	record_and_compare(&lines_case);

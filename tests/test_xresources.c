@@ -91,6 +91,12 @@ static void expect_lab(const char *const *extra, const char *lab, const Recolour
 	canvas_free(&want);
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* cglab.lab and cglab.fps from xrdb choose the lab; good values give no warning. */
 START_TEST(lab_from_xrdb)
 {

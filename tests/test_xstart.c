@@ -22,6 +22,12 @@ static const char *const scene =
 	"key w\n"
 	"motion 333 222\n";
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* The window shows exactly the headless render of the same script. */
 START_TEST(window_equals_render)
 {

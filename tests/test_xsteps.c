@@ -90,6 +90,12 @@ static void step_in_window(const char *lab, const char *draw, int row, int64_t n
 }
 
 /*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
+/*
  * Lines: the line (100, 100) -> (300, 180) in window pixels, 200 steps; row
  * 5 clicked: x-major, dx = 200, dy = 80, the walk from (100, 100) has step
  * 5's pixel at (105, 102), and (104, 102) is not plotted.

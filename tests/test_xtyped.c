@@ -60,6 +60,12 @@ static void typed_shows_clicked(const char *lab, const char *open, const char *t
 	app_free(u);
 }
 
+/*
+ * The cases below are written alike on purpose, here and in the other
+ * suites: each holds its own input and expected values, and make_suite
+ * is check's usual listing of them.
+ */
+
 /* Lines: endpoints typed (negative ones too) are the line of two clicks. */
 START_TEST(lines_endpoints_typed)
 {
