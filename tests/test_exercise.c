@@ -1019,6 +1019,25 @@ START_TEST(bezier_rounded_every_level_right)
 END_TEST
 
 /*
+ * A marker for the Bezier task t that has marked levels 0 to 2 as cells
+ * hold them (each "r" and its points), ready for level 3.
+ */
+static ExerciseMarker *marker_up_to_level_3(const ExerciseTask *t,
+                                            char (*cells)[TRACE_CELL_MAX])
+{
+	ExerciseMarker *m = exercise_marker_new(t);
+	REQUIRE(m);
+	for (int r = 0; r < 3; r++) {
+		char level[16];
+		snprintf(level, sizeof level, "%d", r);
+		const char *texts[2] = {level, cells[r]};
+		Mark mk;
+		REQUIRE(exercise_mark(m, texts, &mk));
+	}
+	return m;
+}
+
+/*
  * A slip at one level (its first x one off) is wrong there only: the
  * levels after it, worked from it, are right though they are not the
  * key's.  A level wrong from both the key and the student's level before
@@ -1055,15 +1074,8 @@ START_TEST(bezier_slip_wrong_there_only)
 	exercise_generate(EXERCISE_BEZIER, 3, &t);
 	char cells[EXERCISE_MAX_CTRL][TRACE_CELL_MAX];
 	casteljau_by_hand(&t, 2, cells);
-	ExerciseMarker *m = exercise_marker_new(&t);
-	REQUIRE(m);
+	ExerciseMarker *m = marker_up_to_level_3(&t, cells);
 	Mark mk;
-	for (int r = 0; r < 3; r++) {
-		char level[16];
-		snprintf(level, sizeof level, "%d", r);
-		const char *texts[2] = {level, cells[r]};
-		REQUIRE(exercise_mark(m, texts, &mk));
-	}
 	ck_assert_str_eq(cells[2], "(18.50, 23.63) (10.44, 20.81) (21.00, 16.25) (12.88, 15.06)");
 	const char *wrong[2] = {"3", "(12.3, 21.52) (18.36, 17.39) (14.91, 15.36)"};
 	REQUIRE(exercise_mark(m, wrong, &mk));
@@ -1097,15 +1109,8 @@ START_TEST(bezier_wrong_level_number_not_carried)
 		{"3", "(12.3, 21.52) (18.36, 17.39) (14.91, 15.36)", 1, true},
 	};
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-		ExerciseMarker *m = exercise_marker_new(&t);
-		REQUIRE(m);
+		ExerciseMarker *m = marker_up_to_level_3(&t, cells);
 		Mark mk;
-		for (int r = 0; r < 3; r++) {
-			char level[16];
-			snprintf(level, sizeof level, "%d", r);
-			const char *texts[2] = {level, cells[r]};
-			REQUIRE(exercise_mark(m, texts, &mk));
-		}
 		const char *row3[2] = {cases[i].level, cases[i].points};
 		REQUIRE(exercise_mark(m, row3, &mk));
 		ck_assert_int_eq(mk.verdict, MARK_WRONG);
