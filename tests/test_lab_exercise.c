@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ui/tablepanel.h"
 #include "ui/zoom.h"
 #include "exerciseutil.h"
 
@@ -387,7 +388,7 @@ START_TEST(alt_e_in_every_lab)
 }
 END_TEST
 
-/* Ctrl+E exports the table with the answers column. */
+/* Ctrl+E exports the table with the answers column, every row of it, asked or not. */
 START_TEST(export_has_the_answers)
 {
 	char script[512], csv[8192];
@@ -400,6 +401,52 @@ START_TEST(export_has_the_answers)
 	ck_assert_msg(strstr(csv, "1,-10,-218,131,(-218, 131) right") != NULL ||
 	                  strstr(csv, "1,-10,-218,131,\"(-218, 131) right\"") != NULL,
 	              "%s", csv);
+	/* The rows not yet asked too: the panel blanks them, the export has them (the man page). */
+	ck_assert_msg(strstr(csv, "\n2,30,-217,130,") != NULL, "%s", csv);
+}
+END_TEST
+
+/*
+ * The table panel gives no answer away: while step 2 is asked its row and
+ * the rows after it are blank (the text colour nowhere in their lines),
+ * the row of step 1, answered, is there; once the exercise is left
+ * (Escape) every row shows again, as at step 1 without an exercise.  Row i's line is the panel's line 2 + i
+ * (the title and the header before it).
+ */
+static long row_ink(const Canvas *c, int i)
+{
+	Rect r = table_panel(LAB_W, LAB_H - THEME_STATUS_H);
+	int row_h = FONT_CELL_H + 2, y = r.y0 + 4 + (2 + i) * row_h;
+	return count_color(c, (Rect){r.x0, y, r.x1, y + FONT_CELL_H}, THEME_TEXT);
+}
+
+START_TEST(table_hides_the_rows_not_revealed)
+{
+	char script[512];
+	snprintf(script, sizeof script, "%skey T\nkey 2\n", bresenham_line);
+	Canvas c;
+	App *a = lab_run("lines", script, &c);
+	status_has(a, "exercise: 1 of 1 right");
+	ck_assert_int_gt(row_ink(&c, 0), 0);
+	for (int i = 1; i < 6; i++)
+		ck_assert_msg(row_ink(&c, i) == 0, "row %d shown while step 2 is asked", i);
+	lab_run_free(a, &c);
+	/* Left at step 1: the rows as at step 1 without an exercise. */
+	snprintf(script + strlen(script), sizeof script - strlen(script), "key Escape\n");
+	a = lab_run("lines", script, &c);
+	Canvas plain;
+	App *b = lab_run("lines", "key b\nclick 1 100 100\nclick 1 130 120\nkey T\nkey Right\n",
+	                 &plain);
+	Rect r = table_panel(LAB_W, LAB_H - THEME_STATUS_H);
+	for (int i = 0; i < 6; i++) {
+		char k[4] = {(char)('0' + i), 0};
+		ck_assert_msg(row_ink(&c, i) == row_ink(&plain, i) &&
+		                  text_shown(&c, r.x0 + 4, r.y0 + 4 + (2 + i) * (FONT_CELL_H + 2), k,
+		                             THEME_TEXT),
+		              "row %d not all shown after the exercise", i);
+	}
+	lab_run_free(b, &plain);
+	lab_run_free(a, &c);
 }
 END_TEST
 
@@ -434,6 +481,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, new_run_and_labs_without_questions);
 	tcase_add_test(t, alt_e_in_every_lab);
 	tcase_add_test(t, export_has_the_answers);
+	tcase_add_test(t, table_hides_the_rows_not_revealed);
 	tcase_add_test(t, exercise_on_a_run_of_billions_of_steps);
 	suite_add_tcase(s, t);
 	return s;

@@ -160,7 +160,14 @@ const ShellKeyDoc shell_key_docs[] = {
 		"and the whole text is in the journal page (Ctrl+p) and the export (Ctrl+E).\n"
 		"In Lines the table is in the lab's coordinates as clicked (y up), the table\n"
 		".B cglab \\-\\-trace\n"
-		"prints for them.\n"},
+		"prints for them.\n"
+		"In an exercise (Alt+e) the table shows only what is revealed: the rows of\n"
+		"the steps shown, the column\n"
+		".BR yours ,\n"
+		"and the cells of the step asked already marked; the rows not yet revealed\n"
+		"and the tables after the run's (the vertices transformed) stay blank until\n"
+		"the exercise is done or left.\n"
+		"The export (Ctrl+E, Ctrl+Shift+s) has every row.\n"},
 	{.action = ACT_EXPORT,
 	 .text =
 		"Export trace table: CSV into the current directory as\n"

@@ -449,6 +449,34 @@ bool stepping_key(Stepping *s, const Lab *lab, void *state, unsigned key, unsign
 	return false;
 }
 
+/*
+ * Whether the panel shows cell (row, col) of the table shown while an
+ * exercise is asked (predict, then reveal): of the run's table the rows of
+ * the steps shown (row < k) and the answers column, of the tables after
+ * it nothing; and of either the cells of the question asked now that are
+ * answered.  The export (Ctrl+E) reads the tables, not the panel: it has
+ * them all.
+ */
+static bool revealed(const Stepping *s, int64_t row, size_t col)
+{
+	const ExerciseMode *e = &s->exercise;
+	if (!e->on || !s->stepper.active || s->stepper.k >= e->n)
+		return true; /* no exercise, or it is done */
+	int table = 0;
+	for (const Trace *t = s->trace; t && t != s->shown; t = t->next)
+		table++;
+	if (table == 0 && (row < s->stepper.k || col + 1 == trace_cols(s->shown)))
+		return true;
+	bool asked = e->has_question && e->question_step == s->stepper.k;
+	for (int i = 0; asked && i < e->cell && i < e->question.ncells; i++) {
+		const QuestionCell *c = &e->question.cell[i];
+		if (c->table == table && c->row == row && c->col >= 0 && col >= (size_t)c->col &&
+		    col < (size_t)c->col + (size_t)c->count)
+			return true;
+	}
+	return false;
+}
+
 /* The table as the panel reads it: cells of the cached row of the table shown. */
 static void table_cell(const void *ctx, int64_t row, size_t col, char *buf, size_t len)
 {
@@ -459,6 +487,8 @@ static void table_cell(const void *ctx, int64_t row, size_t col, char *buf, size
 		s->cached = trace_row(t, row, s->cells) ? row : -1;
 	}
 	snprintf(buf, len, "%s", s->cached == row && col < trace_cols(t) ? s->cells[col].text : "?");
+	if (!revealed(s, row, col))
+		buf[0] = 0; /* blank until revealed */
 }
 
 /* The panel's source for table t (the run's trace or one after it), until the next call. */
