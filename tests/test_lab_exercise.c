@@ -381,6 +381,12 @@ START_TEST(alt_e_in_every_lab)
 	char script[512];
 	snprintf(script, sizeof script, "%skey alt+e\n", translate);
 	exercise_expect("transform", script, &(ExerciseWant){.status = {"exercise: 0 of 0 right"}});
+	/* Return on nothing typed is no answer: nothing marked, no hint. */
+	snprintf(script, sizeof script, "%skey alt+e\nkey Return\n", translate);
+	exercise_expect("transform", script,
+	                &(ExerciseWant){.status = {"exercise: 0 of 0 right"},
+	                                .panel = {{"No answer typed: type the product after step 1",
+	                                           THEME_TEXT}}});
 	snprintf(script, sizeof script, "%skey e\n", translate);
 	char st[512];
 	lab_status("transform", script, st, sizeof st);

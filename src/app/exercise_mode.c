@@ -288,6 +288,10 @@ bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const
 	exmode_ask(e, j, q);
 	const QuestionCell *c = &q->cell[e->cell];
 	const char *expected = c->text;
+	if (!e->typed[0]) { /* Return on nothing typed: no answer, no hint spent */
+		snprintf(e->said, sizeof e->said, "No answer typed: type %s, then Return.", c->label);
+		return false;
+	}
 	char typed[EXERCISE_TYPED_MAX];
 	snprintf(typed, sizeof typed, "%s", e->typed);
 	e->typed[0] = 0;
@@ -297,8 +301,7 @@ bool exmode_answer_text(ExerciseMode *e, int64_t j, const StepQuestion *q, const
 		e->hinted = true;
 		rule_line(notes, c->rule, e->hint, sizeof e->hint);
 		/* A long answer is cut to what the panel's line can show. */
-		snprintf(e->said, sizeof e->said, "Not %.200s: try again with the hint.",
-		         typed[0] ? typed : "nothing");
+		snprintf(e->said, sizeof e->said, "Not %.200s: try again with the hint.", typed);
 		return false;
 	}
 	record_text(a, typed);
