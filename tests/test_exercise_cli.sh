@@ -385,6 +385,20 @@ fi
 if exits 1 "flood-fill: a picture that cannot be written" "$CGLAB" --exercise flood-fill --seed 1 --picture "$tmp/none/p.ppm"; then
 	check "the picture's file named on stderr" 'grep -q "^cglab: --exercise: cannot write $tmp/none/p.ppm: " "$tmp/err"'
 fi
+# A picture's name a shell would split or expand is quoted in --task's
+# command, so that the command can be pasted: run as printed, it gives the key.
+mkdir -p "$tmp/my pics"
+odd="$tmp/my pics/it's \$HOME.ppm"
+if exits 0 "flood-fill: --task, a name to quote" "$CGLAB" --exercise flood-fill --seed 1 --task --picture "$odd"; then
+	cmd=$(sed -n 's/^(cglab \(--trace .*\))$/\1/p' "$tmp/out")
+	"$CGLAB" --exercise flood-fill --seed 1 --key >"$tmp/odd-key.csv"
+	check "the quoted command, run by the shell, reads the picture and gives the key" \
+		'[ -f "$odd" ] && eval "\"\$CGLAB\" $cmd --format csv" >"$tmp/odd-trace.csv" && cmp -s "$tmp/odd-key.csv" "$tmp/odd-trace.csv"'
+fi
+long=$(printf '%01025d' 0)
+if exits 2 "flood-fill: a picture's name over 1024 bytes" "$CGLAB" --exercise flood-fill --seed 1 --task --picture "$long"; then
+	check "the name's limit said on stderr" 'grep -q "^cglab: --exercise: --picture: the file name is longer than 1024 bytes" "$tmp/err"'
+fi
 
 # Flood fill, seed 1: 8-connected, FloodFill4's order then the diagonals,
 # from (7, 3), an island at (8, 3).  The key itself; then typed by hand, the

@@ -403,12 +403,41 @@ static void print_picture(const ExerciseTask *t)
 	fputs("(. white, # black, b blue, @ the seed)\n", stdout);
 }
 
+/* The longest --picture name taken: --task prints it in a command. */
+enum { PICTURE_NAME_MAX = 1024 };
+
+/*
+ * Writes name at buf as one shell word: as it is when it holds only
+ * characters no shell treats specially, else in single quotes (each ' as
+ * '\''), so that --task's --trace command can be pasted.  buf holds at
+ * least 4 * PICTURE_NAME_MAX + 3 bytes.
+ */
+static void shell_word(const char *name, char *buf)
+{
+	if (*name && strspn(name, "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_./+-,:=@%") ==
+	                 strlen(name)) {
+		strcpy(buf, name);
+		return;
+	}
+	*buf++ = '\'';
+	for (; *name; name++)
+		if (*name == '\'') {
+			memcpy(buf, "'\\''", 4);
+			buf += 4;
+		} else {
+			*buf++ = *name;
+		}
+	*buf++ = '\'';
+	*buf = 0;
+}
+
 /* The task; picture names the file of a fill's picture (NULL: not written). */
 static int print_task(const ExerciseTask *t, const char *picture)
 {
-	char statement[640], args[256];
+	char statement[640], word[4 * PICTURE_NAME_MAX + 3], args[sizeof word + 256];
 	exercise_statement(t, statement, sizeof statement);
-	exercise_args(t, picture ? picture : "PICTURE.ppm", args, sizeof args);
+	shell_word(picture ? picture : "PICTURE.ppm", word);
+	exercise_args(t, word, args, sizeof args);
 	Trace *key = exercise_key(t);
 	if (!key) {
 		fprintf(stderr, "cglab: --exercise: out of memory\n");
@@ -512,6 +541,11 @@ int exercise_run(int argc, char **argv)
 		return usage_error("bad --seed '%s': expected a whole number from 0 to 2147483647", seed);
 	if (picture && !exercise_has_picture(algo))
 		return usage_error("--picture: %s's tasks have no picture", exercise_name(algo));
+	if (picture && strlen(picture) > PICTURE_NAME_MAX) {
+		char most[16];
+		snprintf(most, sizeof most, "%d", PICTURE_NAME_MAX);
+		return usage_error("--picture: the file name is longer than %s bytes", most);
+	}
 	if (!action && !picture)
 		return usage_error("needs --task, --key or --answers FILE%s",
 		                   exercise_has_picture(algo) ? " (or --picture FILE.ppm)" : "");
