@@ -226,6 +226,18 @@ tests_test_xfill_SOURCES = tests/test_xfill.c
 tests_test_xfill_CPPFLAGS = $(AM_CPPFLAGS)
 tests_test_xfill_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
 tests_test_xfill_LDADD = $(X_RUN_LIBS)
+tests_test_xclipping_SOURCES = tests/test_xclipping.c
+tests_test_xclipping_CPPFLAGS = $(AM_CPPFLAGS)
+tests_test_xclipping_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
+tests_test_xclipping_LDADD = $(X_RUN_LIBS)
+tests_test_xtyped_SOURCES = tests/test_xtyped.c
+tests_test_xtyped_CPPFLAGS = $(AM_CPPFLAGS)
+tests_test_xtyped_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
+tests_test_xtyped_LDADD = $(X_RUN_LIBS)
+tests_test_xdesktop_SOURCES = tests/test_xdesktop.c
+tests_test_xdesktop_CPPFLAGS = $(X_DRIVE_CPPFLAGS)
+tests_test_xdesktop_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
+tests_test_xdesktop_LDADD = tests/libxdrive.a $(X_TEST_LIBS) $(XTST_LIBS)
 else
 X_SKIP_CPPFLAGS = $(AM_CPPFLAGS) -DSKIP_REASON='"libXtst was not found by configure"'
 tests_test_xstart_SOURCES = tests/skip.c
@@ -249,6 +261,15 @@ tests_test_xsteps_LDADD =
 tests_test_xfill_SOURCES = tests/skip.c
 tests_test_xfill_CPPFLAGS = $(X_SKIP_CPPFLAGS)
 tests_test_xfill_LDADD =
+tests_test_xclipping_SOURCES = tests/skip.c
+tests_test_xclipping_CPPFLAGS = $(X_SKIP_CPPFLAGS)
+tests_test_xclipping_LDADD =
+tests_test_xtyped_SOURCES = tests/skip.c
+tests_test_xtyped_CPPFLAGS = $(X_SKIP_CPPFLAGS)
+tests_test_xtyped_LDADD =
+tests_test_xdesktop_SOURCES = tests/skip.c
+tests_test_xdesktop_CPPFLAGS = $(X_SKIP_CPPFLAGS)
+tests_test_xdesktop_LDADD =
 endif
 
 EXTRA_DIST += $(SCRIPT_TESTS) tests/harness.sh tests/no_check.sh tests/private_tmp.sh \
@@ -264,45 +285,15 @@ check-local: check-TESTS
 CLEANFILES += cglab-*-ours.ppm cglab-*-x.ppm cglab-*-diff.ppm
 
 ## The Clipping lab's window input: the viewport dragged and typed, a convex window.
-X_SUITES += tests/test_xclipping
-if HAVE_XTST
-tests_test_xclipping_SOURCES = tests/test_xclipping.c
-tests_test_xclipping_CPPFLAGS = $(AM_CPPFLAGS)
-tests_test_xclipping_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
-tests_test_xclipping_LDADD = $(X_RUN_LIBS)
-else
-tests_test_xclipping_SOURCES = tests/skip.c
-tests_test_xclipping_CPPFLAGS = $(X_SKIP_CPPFLAGS)
-tests_test_xclipping_LDADD =
-endif
+X_SUITES += tests/test_xclipping  # built in the HAVE_XTST block above
 
 ## Typed inputs in the window: keys typed through XTest draw what the clicks draw.
-X_SUITES += tests/test_xtyped
-if HAVE_XTST
-tests_test_xtyped_SOURCES = tests/test_xtyped.c
-tests_test_xtyped_CPPFLAGS = $(AM_CPPFLAGS)
-tests_test_xtyped_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
-tests_test_xtyped_LDADD = $(X_RUN_LIBS)
-else
-tests_test_xtyped_SOURCES = tests/skip.c
-tests_test_xtyped_CPPFLAGS = $(X_SKIP_CPPFLAGS)
-tests_test_xtyped_LDADD =
-endif
+X_SUITES += tests/test_xtyped  # built in the HAVE_XTST block above
 
 ## The desktop suites: the interface scale, small windows, and the window on
 ## small and HiDPI screens (an X suite, built from tests/skip.c without XTest).
 UNIT_SUITES += tests/test_uiscale tests/test_smallwin
-X_SUITES += tests/test_xdesktop
-if HAVE_XTST
-tests_test_xdesktop_SOURCES = tests/test_xdesktop.c
-tests_test_xdesktop_CPPFLAGS = $(X_DRIVE_CPPFLAGS)
-tests_test_xdesktop_CFLAGS = $(X_TEST_CFLAGS) $(XTST_CFLAGS)
-tests_test_xdesktop_LDADD = tests/libxdrive.a $(X_TEST_LIBS) $(XTST_LIBS)
-else
-tests_test_xdesktop_SOURCES = tests/skip.c
-tests_test_xdesktop_CPPFLAGS = $(X_SKIP_CPPFLAGS)
-tests_test_xdesktop_LDADD =
-endif
+X_SUITES += tests/test_xdesktop  # built in the HAVE_XTST block above
 
 ## Lab programs in the styles of Turbo C and WinBGIm (tests/bgi/: void main,
 ## conio.h and dos.h, initgraph with a DOS path, scanf, while (!kbhit()), C++),
