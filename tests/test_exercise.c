@@ -629,6 +629,104 @@ START_TEST(other_tasks_varied)
 }
 END_TEST
 
+/* Row k's pixel of a line or circle key: its cells xc and yc. */
+static Point key_pixel(Trace *key, int64_t k, size_t xc, size_t yc)
+{
+	TraceCell c[TRACE_MAX_COLS];
+	REQUIRE(trace_row(key, k, c));
+	return (Point){atoi(c[xc].text), atoi(c[yc].text)};
+}
+
+/*
+ * A line's or circle's statement says where the walk starts and what row 0
+ * is, and the key walks so: Bresenham's from the end with the smaller major
+ * coordinate (row 0 one step on, the last row the other end), the DDA's
+ * from the first end given (row 0 that pixel, the last row the other end),
+ * a circle's from (0, r) (row 0 at x = 1).  The statements of Bresenham
+ * seed 2 (exchanged) and DDA seed 1 word for word.
+ */
+START_TEST(statement_says_walk_start)
+{
+	static const ExerciseAlgo algos[] = {EXERCISE_BRESENHAM, EXERCISE_DDA, EXERCISE_CIRCLE,
+	                                     EXERCISE_BRESENHAM_CIRCLE};
+	char st[640];
+	for (size_t i = 0; i < sizeof algos / sizeof algos[0]; i++) {
+		ExerciseAlgo a = algos[i];
+		bool dda = a == EXERCISE_DDA, line = a == EXERCISE_BRESENHAM || dda;
+		for (uint64_t seed = 1; seed <= 60; seed++) {
+			ExerciseTask t;
+			exercise_generate(a, seed, &t);
+			exercise_statement(&t, st, sizeof st);
+			/* "walks from (x, y)", "walks from the end ...: from (x, y)", "walks as given: from (x, y)". */
+			const char *w = strstr(st, "walks ");
+			w = w ? strstr(w, "from (") : NULL;
+			Point p;
+			ck_assert_msg(w && sscanf(w, "from (%d, %d)", &p.x, &p.y) == 2,
+			              "%s seed %llu: no start in '%s'", exercise_name(a),
+			              (unsigned long long)seed, st);
+			ck_assert_msg(strstr(st, dda ? "; row 0 is that pixel itself." : "; row 0 is the first "),
+			              "%s seed %llu: no row 0 in '%s'", exercise_name(a),
+			              (unsigned long long)seed, st);
+			Trace *key = exercise_key(&t);
+			REQUIRE(key);
+			Point r0 = key_pixel(key, 0, dda ? 3 : 2, dda ? 4 : 3);
+			Point last = key_pixel(key, trace_rows(key) - 1, dda ? 3 : 2, dda ? 4 : 3);
+			trace_free(key);
+			bool ok;
+			if (dda) {
+				ok = p.x == t.x0 && p.y == t.y0 && r0.x == p.x && r0.y == p.y && last.x == t.x1 &&
+				     last.y == t.y1;
+			} else if (line) {
+				bool from0 = p.x == t.x0 && p.y == t.y0, from1 = p.x == t.x1 && p.y == t.y1;
+				Point end = from0 ? (Point){t.x1, t.y1} : (Point){t.x0, t.y0};
+				bool xmajor = abs(t.x1 - t.x0) >= abs(t.y1 - t.y0);
+				int da = xmajor ? r0.x - p.x : r0.y - p.y, db = xmajor ? r0.y - p.y : r0.x - p.x;
+				ok = (from0 || from1) && da == 1 && abs(db) <= 1 && last.x == end.x &&
+				     last.y == end.y;
+			} else {
+				ok = p.x == 0 && p.y == t.r && r0.x == 1 && (r0.y == t.r || r0.y == t.r - 1);
+			}
+			ck_assert_msg(ok, "%s seed %llu: '%s' but row 0 is (%d, %d), the last row (%d, %d)",
+			              exercise_name(a), (unsigned long long)seed, st, r0.x, r0.y, last.x,
+			              last.y);
+		}
+	}
+	ExerciseTask t;
+	exercise_generate(EXERCISE_BRESENHAM, 2, &t);
+	exercise_statement(&t, st, sizeof st);
+	ck_assert_str_eq(st, "Trace the Bresenham line from (35, 11) to (19, 23).  cglab's Bresenham "
+	                     "walks from the end with the smaller x: from (19, 23); row 0 is the "
+	                     "first pixel after it.");
+	exercise_generate(EXERCISE_DDA, 1, &t);
+	exercise_statement(&t, st, sizeof st);
+	ck_assert_str_eq(st, "Trace the DDA line from (33, 5) to (23, 0).  cglab's DDA walks as "
+	                     "given: from (33, 5); row 0 is that pixel itself.");
+}
+END_TEST
+
+/* Every Koch length of seeds 1-60 is whole in the key's cells (its CSV): L/3^n by construction. */
+START_TEST(koch_lengths_whole)
+{
+	for (uint64_t seed = 1; seed <= 60; seed++) {
+		ExerciseTask t;
+		exercise_generate(EXERCISE_KOCH, seed, &t);
+		Trace *key = exercise_key(&t);
+		REQUIRE(key);
+		for (int64_t k = 0; k < trace_rows(key); k++) {
+			TraceCell c[TRACE_MAX_COLS];
+			REQUIRE(trace_row(key, k, c));
+			for (size_t col = 2; col <= 3; col++) {
+				const char *s = c[col].text;
+				ck_assert_msg(*s && strspn(s, "0123456789") == strlen(s),
+				              "koch seed %llu row %lld: %s is '%s'", (unsigned long long)seed,
+				              (long long)k, trace_header(key, col), s);
+			}
+		}
+		trace_free(key);
+	}
+}
+END_TEST
+
 /* Cells: numbers by value (integers exactly, reals within the tolerance), words by letters. */
 START_TEST(cells_match)
 {
@@ -1210,6 +1308,8 @@ Suite *make_suite(void)
 	tcase_add_test(g, other_tasks_varied);
 	tcase_add_test(g, fill_seed_table);
 	tcase_add_test(g, fill_tasks_varied);
+	tcase_add_test(g, statement_says_walk_start);
+	tcase_add_test(g, koch_lengths_whole);
 	suite_add_tcase(s, g);
 	TCase *k = tcase_create("mark");
 	tcase_add_test(k, cells_match);

@@ -32,6 +32,21 @@ in_text() {
 		END { for (i = 0; i < n; i++) { at = index(s, want[i]); if (!at) exit 1; s = substr(s, at + length(want[i])) } }' "$1" "$2"
 }
 
+# rounded: standard input with each number of more than 4 decimals rounded
+# to 4, trailing zeros dropped, as the answer key prints its reals (one
+# after a letter, a digit or a point, as in x1 or 100..298, is left alone).
+rounded() {
+	awk '{ out = ""; s = $0
+		while (match(s, /-?[0-9]+\.[0-9][0-9][0-9][0-9][0-9]+([eE][-+]?[0-9]+)?/)) {
+			pre = substr(s, 1, RSTART - 1); num = substr(s, RSTART, RLENGTH); s = substr(s, RSTART + RLENGTH)
+			if (pre != "" && substr(pre, length(pre), 1) ~ /[A-Za-z0-9.]/) { out = out pre num; continue }
+			r = sprintf("%.4f", num + 0); sub(/0+$/, "", r); sub(/\.$/, "", r)
+			if (r == "-0") r = "0"
+			out = out pre r
+		}
+		print out s }'
+}
+
 # pages PDF: its number of pages.
 pages() {
 	pdfinfo "$1" | sed -n 's/^Pages: *//p'
@@ -127,13 +142,22 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 	sort -u "$tmp/allowed" -o "$tmp/allowed"
 	sort -u "$tmp/sheet.words" | comm -23 - "$tmp/allowed" | grep -v '^[0-9.]*$' >"$tmp/extra" || :
 	check "$algo: the sheet gives no answer (extra words: $(tr '\n' ' ' <"$tmp/extra"))" '[ ! -s "$tmp/extra" ]'
-	words "$tmp/keys" >"$tmp/want"
-	check "$algo: the key has every cell of --key, in order" 'in_text "$tmp/want" "$tmp/key.txt"'
+	rounded <"$tmp/keys" >"$tmp/r" && words "$tmp/r" >"$tmp/want"
+	check "$algo: the key has every cell of --key (reals to 4 decimals), in order" 'in_text "$tmp/want" "$tmp/key.txt"'
 	# Each page of the key: the statement, then the notes of that seed's --trace.
-	tr -d ' \t' <"$tmp/notes" >"$tmp/want"
+	rounded <"$tmp/notes" | tr -d ' \t' >"$tmp/want"
 	check "$algo: the key has each seed's --trace notes under its statement" \
 		'in_text "$tmp/want" "$tmp/key.txt"'
 done
+
+# The scan-line key's thirds and sevenths (0.3333333333333333 in --key) are
+# printed to 4 decimals, and each page says so.
+"$CGLAB" --exercise-sheet scanline --seeds 1-4 --answers -o "$tmp/sk.pdf"
+pdftotext -raw "$tmp/sk.pdf" "$tmp/sk.txt"
+check "scanline seeds 1-4: no number in the key has more than 4 decimals" \
+	'grep -q "(6, 0.3333, 35)" "$tmp/sk.txt" && ! grep -E -q "[0-9]\.[0-9]{5}" "$tmp/sk.txt"'
+check "scanline seeds 1-4: each page of the key says its reals are rounded" \
+	'[ "$(tr "\n" " " <"$tmp/sk.txt" | grep -o "Reals are rounded to 4 decimals here" | wc -l)" -eq 4 ]'
 
 # Bresenham seed 2's sheet holds none of its p_k column; its key all of them.
 "$CGLAB" --exercise-sheet bresenham --seeds 2 -o "$tmp/b.pdf"

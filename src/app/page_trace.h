@@ -18,6 +18,7 @@ typedef struct {
 	TraceCell *cells; /* room for TRACE_MAX_COLS cells, the caller's */
 	bool blank;       /* only each row's first cell (its k), the others blank ... */
 	bool given[TRACE_MAX_COLS]; /* ... but these columns (given, not asked), the caller's */
+	int decimals; /* > 0: a number's decimals past this many rounded away (the answer key's) */
 } PageTraceSource;
 
 /*
@@ -26,5 +27,13 @@ typedef struct {
  * two places, for the table to make room for (page.h), never printed.
  */
 bool page_trace_row(void *ctx, int64_t k, PageCell *cells);
+
+/*
+ * Copies s to out with each number of more than places decimals rounded to
+ * places, trailing zeros dropped ("0.3333333333333333" is 0.3333, "2.50004"
+ * 2.5, "-0.00001" 0); a number of fewer decimals, a word, a span "100..298"
+ * or a colour 00FF00 is copied as it is.
+ */
+void page_trace_rounded(const char *s, int places, char *out, size_t size);
 
 #endif

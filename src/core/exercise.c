@@ -909,15 +909,27 @@ void exercise_statement(const ExerciseTask *t, char *buf, size_t len)
 	char poly[160];
 	polygon_text(t, "(%d, %d)", ", ", poly, sizeof poly);
 	switch (t->algo) {
-	case EXERCISE_BRESENHAM:
+	/* Each walk's start and row 0 said as the key has them: a student who
+	 * traces literally from the first endpoint given fills the key's rows. */
+	case EXERCISE_BRESENHAM: {
+		BresenhamTrace b;
+		bresenham_trace_init(&b, t->x0, t->y0, t->x1, t->y1);
+		Point s = bresenham_trace_start(&b);
+		snprintf(buf, len, "Trace the Bresenham line from (%d, %d) to (%d, %d).  cglab's "
+		         "Bresenham walks from the end with the smaller %s: from (%d, %d); row 0 is "
+		         "the first pixel after it.", t->x0, t->y0, t->x1, t->y1, b.xmajor ? "x" : "y",
+		         s.x, s.y);
+		break;
+	}
 	case EXERCISE_DDA:
-		snprintf(buf, len, "Trace the %s line from (%d, %d) to (%d, %d).",
-		         t->algo == EXERCISE_DDA ? "DDA" : "Bresenham", t->x0, t->y0, t->x1, t->y1);
+		snprintf(buf, len, "Trace the DDA line from (%d, %d) to (%d, %d).  cglab's DDA walks "
+		         "as given: from (%d, %d); row 0 is that pixel itself.", t->x0, t->y0, t->x1,
+		         t->y1, t->x0, t->y0);
 		break;
 	case EXERCISE_CIRCLE:
 	case EXERCISE_BRESENHAM_CIRCLE:
 		snprintf(buf, len, "Trace the %s circle of radius %d centred at the origin, "
-		         "first octant, from (0, %d).",
+		         "first octant: it walks from (0, %d); row 0 is the first point after it.",
 		         t->algo == EXERCISE_CIRCLE ? "midpoint" : "Bresenham", t->r, t->r);
 		break;
 	case EXERCISE_COHEN_SUTHERLAND:

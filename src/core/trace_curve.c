@@ -125,8 +125,15 @@ static bool koch_row(Trace *tr, int64_t n, TraceCell *cells)
 	const KochState *s = tr->state;
 	cell_int(&cells[0], n);
 	cell_int(&cells[1], (int64_t)1 << (2 * n));
-	cell_real(&cells[2], s->length / pow(3, (double)n));
-	cell_real(&cells[3], s->length * pow(4.0 / 3.0, (double)n));
+	/* L/3^n with 3^n a whole number (exact in a double to depth 33), and the
+	 * total 4^n of those, exact: a whole L/3^n gives a whole total, where
+	 * L (4/3)^n rounded 384 to 383.9999999999999. */
+	double three_n = 1;
+	for (int64_t i = 0; i < n; i++)
+		three_n *= 3;
+	double seg = s->length / three_n;
+	cell_real(&cells[2], seg);
+	cell_real(&cells[3], ldexp(seg, (int)(2 * n)));
 	cell_int(&cells[4], (int64_t)koch_points((int)n));
 	/* The similarity dimension of this depth: N = 4^n copies at scale 3^-n. */
 	if (n == 0)

@@ -21,6 +21,9 @@ enum { SEED_MAX = 2147483647, SHEET_MAX_SEEDS = 1000 };
  */
 #define SHEET_PIXEL_PT 12.0
 
+/* The answer key's reals rounded to this many places: the marking's 0.01 and two more. */
+enum { KEY_DECIMALS = 4 };
+
 static int usage_error(const char *fmt, const char *what)
 {
 	fputs("cglab: --exercise-sheet: ", stderr);
@@ -71,6 +74,10 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 	snprintf(heading, sizeof heading, "%s %s, seed %ld", answers ? "Answer key:" : "Exercise:",
 	         exercise_name(algo), seed);
 	exercise_statement(&t, statement, sizeof statement);
+	char rounding[128], notes[TRACE_NOTES_MAX];
+	page_trace_rounded(key->notes, KEY_DECIMALS, notes, sizeof notes);
+	snprintf(rounding, sizeof rounding, "Reals are rounded to %d decimals here (--key has them in "
+	         "full; the marking accepts 0.01).", KEY_DECIMALS);
 	snprintf(seed_text, sizeof seed_text, "%ld", seed);
 	snprintf(steps, sizeof steps, "%lld", (long long)exercise_steps(algo, key));
 	PageField fields[] = {
@@ -81,12 +88,14 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 	bool ok = page_break(p) && page_heading(p, 1, heading) &&
 	          page_fields(p, answers ? fields + 1 : fields, answers ? 2 : 3) &&
 	          page_paragraph(p, statement) && (!exercise_has_picture(algo) || add_picture(p, &t)) &&
-	          (!answers || !key->notes[0] || page_preformatted(p, key->notes));
+	          (!answers || !key->notes[0] || page_preformatted(p, notes)) &&
+	          (!answers || page_paragraph(p, rounding));
 	/* Each table of the key in turn (transform: the steps', then the vertices'). */
 	int index = 0;
 	for (Trace *tb = key; ok && tb; tb = tb->next, index++) {
 		const char *headers[TRACE_MAX_COLS];
-		PageTraceSource src = {.t = tb, .cells = cells, .blank = !answers};
+		PageTraceSource src = {.t = tb, .cells = cells, .blank = !answers,
+		                       .decimals = answers ? KEY_DECIMALS : 0};
 		for (size_t j = 0; j < trace_cols(tb); j++) {
 			headers[j] = trace_header(tb, j);
 			src.given[j] = exercise_col_given(algo, index, j);
