@@ -2,7 +2,9 @@
 # cglab --exercise as a teacher's script meets it: every task's key is the
 # --trace table of that task, and answer tables are marked with exit status
 # 0 (all right), 1 (some wrong) or 2 (a malformed or missing row, each named
-# with the file and its line).  Prints "N passed, N failed".
+# with the file and its line).  Prints "N passed, N failed".  The
+# algorithms' marking checks below are written alike on purpose: each holds
+# its own task, its own answer files and the marks expected of them.
 . "$(dirname "$0")/harness.sh"
 
 # task_args ALGO SEED [OPTION...]: the task's --trace arguments, from the
