@@ -181,6 +181,22 @@ if marks 1 "$tmp/cs-bits.csv" cohen-sutherland 1 "cohen-sutherland: an outcode o
 	has "^$tmp/cs-bits.csv:4: row iter = 2: wrong: code0 is 1, the key has 0001 (an outcode is four bits, TBRL)$" "the short outcode named"
 fi
 
+# Liang-Barsky, seed 3: the note column states the rule a boundary applies
+# ("leaving: u2 = min(u2, r)"), given, not asked: its cells empty or
+# anything are right; a wrong u1 beside an empty note still wrong.
+"$CGLAB" --exercise liang-barsky --seed 3 --key >"$tmp/lb-key.csv"
+sed -e 's/,"[^"]*"$/,/' -e '4s/,$/,u1 stays/' "$tmp/lb-key.csv" >"$tmp/lb.csv"
+if marks 0 "$tmp/lb.csv" liang-barsky 3 "liang-barsky: the note cells empty or anything"; then
+	check "liang-barsky: the test's file has the note cells empty" \
+		'grep -q "^1,left,48,38,0.7916666666666666,0,0.7916666666666666,$" "$tmp/lb.csv" && grep -q ",u1 stays$" "$tmp/lb.csv"'
+	has "^$tmp/lb.csv: 4 of 4 rows right, 0 wrong, 0 missing, 0 malformed$" "liang-barsky: the note not marked"
+fi
+sed -e '3s/^2,right,-48,-8,0.16666666666666666,0.16666666666666666,/2,right,-48,-8,0.16666666666666666,0.2,/' \
+	"$tmp/lb.csv" >"$tmp/lb-wrong.csv"
+if marks 1 "$tmp/lb-wrong.csv" liang-barsky 3 "liang-barsky: a wrong u1 beside an empty note"; then
+	has "^$tmp/lb-wrong.csv:3: row k = 2: wrong: u1 is 0.2, the key has 0.16666666666666666$" "liang-barsky: the wrong u1 named, not the note"
+fi
+
 # Koch, seed 2: depth 3 on 27; the total length at depth 3 is 64 (the key's
 # 63.999999999999986 is the sum in doubles), a segment count wrong.
 "$CGLAB" --exercise koch --seed 2 --key | sed -e 's/,63.999999999999986,/,64,/' -e '4s/^2,16,/2,12,/' >"$tmp/koch.csv"

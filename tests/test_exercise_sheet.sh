@@ -98,9 +98,11 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 		# given, not asked (g0 of the first table, g1 of the second, counted
 		# from 1): transform's step, and its vertices' x and y, given by the
 		# statement; the pipeline's object point and colour, then its
-		# vertex, where it came from and its colour.
+		# vertex, where it came from and its colour; Liang-Barsky's note,
+		# the rule its boundary applies.
 		g0=1 g1=1
 		[ "$algo" = transform ] && g0="1 2" g1="1 2 3"
+		[ "$algo" = liang-barsky ] && g0="1 8"
 		[ "$algo" = pipeline ] && g0="1 2 5" g1="1 2 3 8"
 		{ cat "$tmp/statement"; awk -v g0="$g0" -v g1="$g1" '
 			function csv(line, f,   n, i, c, q, cur) {

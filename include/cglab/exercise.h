@@ -245,7 +245,8 @@ int64_t exercise_steps(ExerciseAlgo a, const Trace *key);
  * step column (the step's kind and numbers, spelled out as matrices) and
  * its vertex table's x and y (the polygon's own vertices); pipeline's
  * object point and colour, and after assembly its vertex's source and
- * colour.  A given column is printed on the blank sheet, and not marked: its cell
+ * colour; Liang-Barsky's note (the rule a boundary applies, "entering:
+ * u1 = max(u1, r)").  A given column is printed on the blank sheet, and not marked: its cell
  * may be empty, abbreviated or anything.
  */
 bool exercise_col_given(ExerciseAlgo a, int table, size_t col);

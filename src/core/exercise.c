@@ -759,6 +759,9 @@ bool exercise_col_given(ExerciseAlgo a, int table, size_t col)
 {
 	if (a == EXERCISE_PIPELINE) /* the object point and colour; the vertex, its source and colour */
 		return table == 0 ? col == 1 || col == 4 : col == 1 || col == 2 || col == 7;
+	/* Liang-Barsky's note, the rule it applies ("entering: u1 = max(u1, r)"), not an answer. */
+	if (a == EXERCISE_LIANG_BARSKY)
+		return table == 0 && col == 7;
 	/* Transformations: the steps' text, and the vertices' own x and y (the statement's polygon). */
 	return a == EXERCISE_TRANSFORM && ((table == 0 && col == 1) || (table == 1 && (col == 1 || col == 2)));
 }
