@@ -30,6 +30,7 @@ const ShellKeyDoc shell_key_docs[] = {
 	 .text =
 		"Open lab 1 .. 8.\n"
 		"Each lab keeps its work for the session: coming back shows what was there.\n"},
+	/* Entries alike in shape on purpose: one entry a key, as the key table has. */
 	{.action = ACT_CLEAR,
 	 .text =
 		"Clear the lab's work: the one way to start over.\n"},
