@@ -506,7 +506,7 @@ static int tag_keys(const char *line, char keys[][64], int max)
 	if (!alternate && strncmp(line, ".B ", 3))
 		return -1;
 	if (!alternate) { /* one key, perhaps of two words */
-		snprintf(keys[0], 64, "%s", line + 3);
+		snprintf(keys[0], 64, "%.63s", line + 3);
 		return 1;
 	}
 	int n = 0;
