@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "app/iopaths.h"
@@ -45,6 +46,44 @@ static int check(char *program, int argc, char **argv)
 	return shown ? 2 : status; /* no window (no display there): as bad usage */
 }
 
+/*
+ * cglab --exercise: headless, or the window on the task with the window
+ * options that followed it.
+ */
+static int exercise(int argc, char **argv)
+{
+	char **rest = malloc(((size_t)argc + 1) * sizeof *rest);
+	if (!rest) {
+		fprintf(stderr, "cglab: out of memory\n");
+		return 1;
+	}
+	ExerciseWindow w = {.argv = rest};
+	rest[0] = argv[0];
+	int status = exercise_run(argc - 2, argv + 2, &w);
+	Options o;
+	char err[256];
+	if (w.open) {
+		rest[w.argc] = NULL;
+		status = 2;
+		if (!options_parse(w.argc, rest, &o, err, sizeof err))
+			fprintf(stderr, "cglab: %s\n", err);
+		else if (o.mode != MODE_WINDOW || o.lab)
+			fprintf(stderr, "cglab: --exercise ALGO --seed N opens the window on the task's "
+			                "lab; --lab and the headless options do not go with it\n");
+		else if (!io_paths_check(&o, err, sizeof err))
+			fprintf(stderr, "cglab: %s\n", err);
+		else {
+			o.argc = argc; /* WM_COMMAND: the whole command line */
+			o.argv = argv;
+			o.exercise = w.algo;
+			o.exercise_seed = w.seed;
+			status = x11_run(&o);
+		}
+	}
+	free(rest);
+	return status;
+}
+
 static int list_labs(void)
 {
 	for (size_t i = 0; i < lab_count(); i++) {
@@ -73,9 +112,9 @@ int main(int argc, char **argv)
 	/* --check takes its own arguments (src/check/check.h). */
 	if (argc >= 2 && !strcmp(argv[1], "--check"))
 		return check(argv[0], argc - 2, argv + 2);
-	/* So does --exercise (src/headless/exercise.h). */
+	/* So does --exercise (src/headless/exercise.h), which may open the window. */
 	if (argc >= 2 && !strcmp(argv[1], "--exercise"))
-		return exercise_run(argc - 2, argv + 2);
+		return exercise(argc, argv);
 	/* And --exercise-sheet (src/headless/sheet.h). */
 	if (argc >= 2 && !strcmp(argv[1], "--exercise-sheet"))
 		return exercise_sheet_run(argc - 2, argv + 2);

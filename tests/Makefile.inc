@@ -49,6 +49,8 @@ UNIT_SUITES += tests/test_tableview
 UNIT_SUITES += tests/test_exercise
 ## The exercise mode in the window's labs, driven by event scripts.
 UNIT_SUITES += tests/test_lab_exercise tests/test_lab_exercise_typed
+## Exercise tasks posed in the labs: each lab's run on a task is its key.
+UNIT_SUITES += tests/test_lab_pose
 ## Typed inputs draw what the clicks giving the same values draw.
 UNIT_SUITES += tests/test_lab_typed
 ## The canvas suite again, on a canvas built without its run-time-chosen

@@ -508,12 +508,18 @@ usage "an unknown algorithm" "unknown algorithm 'bresenhma'" bresenhma --seed 1 
 usage "no seed" "needs --seed N" bresenham --key
 usage "a negative seed" "bad --seed '-1'" bresenham --seed -1 --key
 usage "a seed too large" "bad --seed '2147483648'" bresenham --seed 2147483648 --key
-usage "no action" "needs --task, --key or --answers FILE" bresenham --seed 1
+usage "a window option with --key" "unknown option '-geometry'" bresenham --seed 1 --key -geometry 640x480
+usage "a bad option for the window" "unknown option '--bogus'" bresenham --seed 1 --bogus
+usage "--lab for the window" "--lab and the headless options do not go with it" bresenham --seed 1 --lab lines
+usage "--render for the window" "--lab and the headless options do not go with it" bresenham --seed 1 --render lines -o "$tmp/x.png"
 usage "two actions" "one of --task, --key and --answers at a time" bresenham --seed 1 --key --task
 usage "--answers without a file" "option '--answers' needs a value" bresenham --seed 1 --answers
 usage "--picture for a task without one" "--picture: bresenham's tasks have no picture" bresenham --seed 1 --picture "$tmp/x.ppm"
 usage "--picture without a file" "option '--picture' needs a value" flood-fill --seed 1 --picture
-usage "a fill with no action" "needs --task, --key or --answers FILE (or --picture FILE.ppm)" flood-fill --seed 1
+# No action: the window on the task, which needs a display.
+if exits 1 "no action and no display" env -u DISPLAY "$CGLAB" --exercise flood-fill --seed 1; then
+	check "no action and no display: says so" 'grep -q "^cglab: cannot open display" "$tmp/err"'
+fi
 check "cglab --exercise help lists the fills and --picture" \
 	'"$CGLAB" --exercise help >"$tmp/help" && grep -q "^  span-flood-fill$" "$tmp/help" && grep -q -- "--picture" "$tmp/help"'
 check "no picture written for a bad use" '[ ! -e "$tmp/x.ppm" ]'

@@ -151,6 +151,7 @@ enum {
 	EXERCISE_MAX_MV = 2,
 	EXERCISE_PIC_W = 10,
 	EXERCISE_PIC_H = 8,
+	EXERCISE_SEED_MAX = 2147483647, /* seeds are 0 to this: a roll number, an int */
 };
 
 /* pipeline: a modelview word of --trace pipeline, as OpenGL's glTranslate, glScale, glRotate. */
@@ -171,7 +172,7 @@ typedef enum {
 /* Reals of the key are accepted this close (two decimals, rounded or cut). */
 #define EXERCISE_TOLERANCE 0.01
 
-typedef struct {
+typedef struct ExerciseTask {
 	ExerciseAlgo algo;
 	uint64_t seed;
 	int x0, y0, x1, y1;         /* lines; the clipped segment */

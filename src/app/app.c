@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "config.h"
+#include "cglab/exercise.h"
 #include "cglab/font.h"
 #include "cglab/textlog.h"
 #include "ui/label.h"
@@ -608,7 +609,7 @@ static size_t inputs_total(const App *a)
 
 /*
  * The labs whose work a quit would lose: an action completed since their
- * last Clear, when anything was input since the last save or print.
+ * last Clear or posed task (a task posed is not the user's work), when anything was input since the last save or print.
  */
 static int unsaved_labs(const App *a)
 {
@@ -621,7 +622,8 @@ static int unsaved_labs(const App *a)
 			labs++;
 			continue;
 		}
-		for (size_t k = h->n; k-- > 0 && h->log[k].kind != INPUT_CLEAR;)
+		for (size_t k = h->n;
+		     k-- > 0 && h->log[k].kind != INPUT_CLEAR && h->log[k].kind != INPUT_POSE;)
 			if (h->log[k].progress == LAB_COMPLETED) {
 				labs++;
 				break;
@@ -888,6 +890,37 @@ static bool shell_key(App *a, unsigned key, unsigned mods)
 		return true;
 	}
 	return false;
+}
+
+bool app_pose_exercise(App *a, int algo, int seed, char *err, size_t errlen)
+{
+	const Lab *lab = lab_posing(algo);
+	if (!lab) {
+		snprintf(err, errlen, "no lab poses %s tasks", exercise_name((ExerciseAlgo)algo));
+		return false;
+	}
+	if (a->lab != lab && !app_open(a, lab)) {
+		snprintf(err, errlen, "out of memory");
+		return false;
+	}
+	feed_input(a, (Input){.kind = INPUT_POSE, .choice = algo, .ev.id = seed});
+	a->refusal[0] = 0;
+	a->dirty = true;
+	build_menu(a);
+	view_changed(a);
+	void *self;
+	const Lab *v = viewed(a, &self, NULL);
+	const char *why = stepping_start_exercise(&a->steps, v, self);
+	if (why) { /* no memory for the lab's run or the exercise */
+		snprintf(err, errlen, "%s", why);
+		return false;
+	}
+	ExerciseTask t;
+	exercise_generate((ExerciseAlgo)algo, (uint64_t)seed, &t);
+	char statement[sizeof a->notice - 64];
+	exercise_statement(&t, statement, sizeof statement);
+	snprintf(a->notice, sizeof a->notice, "Seed %d: %s", seed, statement);
+	return true;
 }
 
 void app_notice(App *a, const char *text)

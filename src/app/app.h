@@ -86,6 +86,16 @@ struct StudentRun;
 bool app_show_run(App *a, const struct StudentRun *run);
 
 /*
+ * app_pose_exercise opens the lab that poses tasks of algorithm algo (an
+ * ExerciseAlgo: lab.h's pose) and poses there the task of seed, through the
+ * lab's history (Undo takes it back), then starts the exercise on its run
+ * as Alt+e does, the task's statement in the status line (cglab --exercise
+ * ALGO --seed N in the window; a script's exercise line).  false with the
+ * reason in err: no lab poses algo's tasks, or memory ran out.
+ */
+bool app_pose_exercise(App *a, int algo, int seed, char *err, size_t errlen);
+
+/*
  * app_event feeds one event.  Pointer coordinates are window coordinates.
  * EV_MENU events carry the index of an entry of app_menu, not a lab id.
  */

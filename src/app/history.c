@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "app/history.h"
+#include "cglab/exercise.h"
 #include "ui/grow.h"
 
 /* The bound history.h states: an entry is at most 64 bytes (C99 has no _Static_assert). */
@@ -34,15 +35,21 @@ static bool apply(const Lab *lab, void *state, const Input *in)
 		return true;
 	case INPUT_CLEAR:
 		return lab->clear(state);
+	case INPUT_POSE: {
+		ExerciseTask t;
+		exercise_generate((ExerciseAlgo)in->choice, (uint64_t)in->ev.id, &t);
+		lab->pose(state, &t);
+		return true;
+	}
 	}
 	return false;
 }
 
-/* Where in left the work: Clear always completes an action, otherwise the lab says. */
+/* Where in left the work: Clear and a pose always complete an action, otherwise the lab says. */
 static LabProgress progress(const Lab *lab, void *state, const Input *in)
 {
 	LabProgress p = lab->progress ? lab->progress(state) : LAB_SETTLED;
-	return in->kind == INPUT_CLEAR ? LAB_COMPLETED : p;
+	return in->kind == INPUT_CLEAR || in->kind == INPUT_POSE ? LAB_COMPLETED : p;
 }
 
 /* Input that only follows what was done: motion, time, a release, a resize. */
@@ -74,6 +81,8 @@ static bool same_input(const Input *a, const Input *b)
 	if (a->kind != b->kind || a->choice != b->choice || a->progress != b->progress)
 		return false;
 	const Event *x = &a->ev, *y = &b->ev;
+	if (a->kind == INPUT_POSE)
+		return x->id == y->id;
 	return a->kind != INPUT_EVENT ||
 	       (x->type == y->type && x->x == y->x && x->y == y->y && x->button == y->button &&
 	        x->key == y->key && x->mods == y->mods && x->id == y->id && x->width == y->width &&

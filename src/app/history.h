@@ -35,14 +35,19 @@
 
 #include "labs/lab.h"
 
-typedef enum { INPUT_EVENT, INPUT_CHOICE, INPUT_CLEAR } InputKind;
+/*
+ * INPUT_POSE poses an exercise task (lab.h: pose): the task of algorithm
+ * choice (an ExerciseAlgo) and seed ev.id, drawn again by exercise_generate
+ * when it is replayed (a task is a function of its seed).
+ */
+typedef enum { INPUT_EVENT, INPUT_CHOICE, INPUT_CLEAR, INPUT_POSE } InputKind;
 
 /* An input, or in a log an entry: its fields in the order that packs them in 64 bytes. */
 typedef struct {
 	InputKind kind;
 	uint32_t repeats;     /* in a log: the inputs it stands for, less one (see above) */
-	Event ev;             /* INPUT_EVENT */
-	int choice;           /* INPUT_CHOICE: the index in the lab's table */
+	Event ev;             /* INPUT_EVENT; INPUT_POSE: ev.id is the seed */
+	int choice;           /* INPUT_CHOICE: the index in the lab's table; INPUT_POSE: the algorithm */
 	LabProgress progress; /* as the lab reported it after this input */
 } Input;
 

@@ -11,6 +11,7 @@
 #include "app/snapshot.h"
 #include "app/tempfiles.h"
 #include "app/trace_export.h"
+#include "cglab/exercise.h"
 #include "ui/keys.h"
 
 /* One table of the run, its title the table's own, cut at max_rows saying so. */
@@ -138,6 +139,11 @@ void journal_inputs(const History *h, const Lab *lab, char *out, size_t len)
 			snprintf(times, sizeof times, " (%lu times)", (unsigned long)in->repeats + 1);
 		if (in->kind == INPUT_CLEAR) {
 			add_line(&l, "clear%s", times);
+			continue;
+		}
+		if (in->kind == INPUT_POSE) {
+			add_line(&l, "exercise %s, seed %d%s", exercise_name((ExerciseAlgo)in->choice),
+			         in->ev.id, times);
 			continue;
 		}
 		if (in->kind == INPUT_CHOICE) {

@@ -56,7 +56,8 @@ bool journal_save(Page *p, const char *dir, const char *lab, const struct tm *wh
 /*
  * journal_inputs writes the input of history h (as the lab received it:
  * lab-canvas pixels) as lines a person reads: "click (x, y)", "press",
- * "drag to", "release", "key NAME", "choose LABEL", "clear"; an input
+ * "drag to", "release", "key NAME", "choose LABEL", "clear",
+ * "exercise ALGO, seed N"; an input
  * repeated at once is one line ending in "(N times)".  A drag's
  * motions are one line; the pointer's other motions are left out.  Text
  * that does not fit ends in a line saying how many inputs were left out.

@@ -325,6 +325,7 @@ bool options_parse(int argc, char **argv, Options *o, char *err, size_t errlen)
 	o->fps = DEFAULT_FPS;
 	o->scale = 1;
 	o->max_rows = TRACE_DEFAULT_MAX_ROWS;
+	o->exercise = -1;
 	o->argc = argc;
 	o->argv = argv;
 	const char *given[OPT_COUNT] = {0};

@@ -59,6 +59,8 @@ typedef struct {
 	const char *xrm[16];    /* -xrm 'RESOURCE: VALUE', in order */
 	int nxrm;
 	const struct StudentRun *show; /* --check --show: the window opens on this run (runview.h) */
+	int exercise;         /* cglab --exercise ALGO --seed N: the window poses that task */
+	int exercise_seed;    /* (an ExerciseAlgo, app_pose_exercise), or exercise = -1 */
 	int64_t max_rows;     /* --max-rows N: of the trace tables Ctrl+E and Ctrl+Shift+S write */
 	int argc;             /* the whole command line, for WM_COMMAND (argv is the */
 	char **argv;          /* caller's, not copied) */

@@ -58,6 +58,10 @@ static bool replay_step(void *ctx, const ScriptStep *st, char *err, size_t errle
 		app_event(a, &(Event){.type = EV_MENU, .id = idx});
 		break;
 	}
+	case STEP_EXERCISE:
+		if (!app_pose_exercise(a, st->a, st->b, err, errlen))
+			return false;
+		break;
 	case STEP_EVENT:
 		if (ev->type == EV_PRESS || ev->type == EV_RELEASE)
 			button(p, ev->type, ev->button, ev->x, ev->y);

@@ -7,6 +7,7 @@
 
 #include "app/number.h"
 #include "app/script.h"
+#include "cglab/exercise.h"
 
 enum { COORD_LIMIT = 1000000000, MAX_TICK = 3600000, MAX_SIDE = 8192, MAX_WORDS = 8 };
 
@@ -171,8 +172,17 @@ static const char *parse_line(char *line, int lineno, ScriptStep *out, bool *run
 			msg = "expected 'resize W H' with sizes from 1 to 8192";
 		else
 			st.type = EV_RESIZE, st.a = (int)v[0], st.b = (int)v[1];
+	} else if (!strcmp(cmd, "exercise")) {
+		ExerciseAlgo algo;
+		if (w.n != 3 || !exercise_lookup(w.word[1], &algo) ||
+		    !parse_whole(w.word[2], 0, EXERCISE_SEED_MAX, &v[0]))
+			msg = "expected 'exercise ALGO N': an algorithm of cglab --exercise help and a "
+			      "seed from 0 to 2147483647";
+		else
+			st.kind = STEP_EXERCISE, st.a = (int)algo, st.b = (int)v[0];
 	} else {
-		msg = "unknown command; expected click, press, release, motion, key, menu, tick or resize";
+		msg = "unknown command; expected click, press, release, motion, key, menu, tick, "
+		      "resize or exercise";
 	}
 	free(rest);
 	if (msg)

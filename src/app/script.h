@@ -14,6 +14,9 @@
  *   menu LABEL       choose the menu item labelled LABEL (the rest of the line)
  *   tick MS          let MS milliseconds of animation time pass (0..3600000)
  *   resize W H       resize the window to W x H (1..8192)
+ *   exercise ALGO N  open the lab of ALGO's exercise tasks on the task of
+ *                    seed N (0..2147483647) and start the exercise there,
+ *                    as cglab --exercise ALGO --seed N opens the window
  *
  * Coordinates are integers from -1000000000 to 1000000000.  Parsing is all
  * or nothing: a bad line yields an error naming its line number and what was
@@ -31,6 +34,7 @@ typedef enum {
 	STEP_EVENT, /* deliver ev */
 	STEP_CLICK, /* press then release ev.button at (ev.x, ev.y) */
 	STEP_MENU,  /* choose the menu entry labelled label */
+	STEP_EXERCISE, /* pose the task of algorithm a (an ExerciseAlgo) and seed b */
 	STEP_NONE,  /* a blank or comment line: nothing to do */
 } StepKind;
 
@@ -44,7 +48,7 @@ typedef struct {
 	unsigned char button; /* press, release, click: 1..5 */
 	unsigned char mods;   /* key: MOD_* bits */
 	int line;
-	int a, b;    /* x y (pointer), width height (resize), ms (tick), key (key) */
+	int a, b;    /* x y (pointer), width height (resize), ms (tick), key (key), algo seed */
 	char *label; /* STEP_MENU only */
 } ScriptStep;
 

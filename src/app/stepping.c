@@ -289,6 +289,11 @@ static void exercise_follow(Stepping *s, const Lab *lab, void *state)
 		exmode_new_task(&s->exercise, run_notes(t));
 }
 
+const char *stepping_start_exercise(Stepping *s, const Lab *lab, void *state)
+{
+	return exercise_begin(s, lab, state);
+}
+
 const char *stepping_toggle_exercise(Stepping *s, const Lab *lab, void *state)
 {
 	if (s->exercise.on) {

@@ -90,6 +90,8 @@ void stepping_toggle_table(Stepping *s);
  * student draws again) starts the exercise again on it.
  */
 const char *stepping_toggle_exercise(Stepping *s, const Lab *lab, void *state);
+/* stepping_start_exercise starts it, or starts it again, on the current run. */
+const char *stepping_start_exercise(Stepping *s, const Lab *lab, void *state);
 bool stepping_exercise_key(Stepping *s, const Lab *lab, void *state, unsigned key,
                            unsigned mods);
 

@@ -11,11 +11,12 @@
 #include "app/trace_export.h"
 #include "headless/exercise.h"
 
-enum { SEED_MAX = 2147483647, LINE_MAX_BYTES = 4096 };
+enum { LINE_MAX_BYTES = 4096 };
 
 static void list_algos(FILE *f)
 {
 	fputs("Usage: cglab --exercise ALGO --seed N [--picture FILE.ppm] --task|--key|--answers FILE\n"
+	      "       cglab --exercise ALGO --seed N [WINDOW-OPTION...]  (the window, on the task)\n"
 	      "A task for each seed (a student's roll number), 10 to 20 steps of the\n"
 	      "algorithm's trace table.  A fill's task is on a picture: --picture writes it\n"
 	      "(a P6 PPM, the file its --trace command reads).  ALGO is one of:\n", f);
@@ -364,11 +365,11 @@ static int mark_file(const ExerciseTask *task, const char *path)
 	return status;
 }
 
-/* Reads --seed's value: a whole number from 0 to SEED_MAX. */
+/* Reads --seed's value: a whole number from 0 to EXERCISE_SEED_MAX. */
 static bool seed_parse(const char *s, uint64_t *out)
 {
 	long v;
-	if (!parse_whole(s, 0, SEED_MAX, &v))
+	if (!parse_whole(s, 0, EXERCISE_SEED_MAX, &v))
 		return false;
 	*out = (uint64_t)v;
 	return true;
@@ -505,7 +506,7 @@ static int print_key(const ExerciseTask *t)
 	return 0;
 }
 
-int exercise_run(int argc, char **argv)
+int exercise_run(int argc, char **argv, ExerciseWindow *window)
 {
 	if (argc < 1)
 		return usage_error("%sneeds an algorithm", "");
@@ -517,6 +518,8 @@ int exercise_run(int argc, char **argv)
 	if (!exercise_lookup(argv[0], &algo))
 		return usage_error("unknown algorithm '%s'", argv[0]);
 	const char *seed = NULL, *answers = NULL, *action = NULL, *picture = NULL;
+	const char *other = NULL; /* the first argument not ours: a window option, or a mistake */
+	int rest = 1;             /* window->argv's arguments, and its [0] */
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i];
 		bool takes = !strcmp(a, "--seed") || !strcmp(a, "--answers") || !strcmp(a, "--picture");
@@ -526,8 +529,11 @@ int exercise_run(int argc, char **argv)
 			*(!strcmp(a, "--seed") ? &seed : &picture) = argv[++i];
 			continue;
 		}
-		if (strcmp(a, "--task") && strcmp(a, "--key") && strcmp(a, "--answers"))
-			return usage_error("unknown option '%s'", a);
+		if (strcmp(a, "--task") && strcmp(a, "--key") && strcmp(a, "--answers")) {
+			other = other ? other : a;
+			window->argv[rest++] = argv[i];
+			continue;
+		}
 		if (action)
 			return usage_error("%s: one of --task, --key and --answers at a time", a);
 		action = a;
@@ -546,9 +552,12 @@ int exercise_run(int argc, char **argv)
 		snprintf(most, sizeof most, "%d", PICTURE_NAME_MAX);
 		return usage_error("--picture: the file name is longer than %s bytes", most);
 	}
-	if (!action && !picture)
-		return usage_error("needs --task, --key or --answers FILE%s",
-		                   exercise_has_picture(algo) ? " (or --picture FILE.ppm)" : "");
+	if (other && (action || picture))
+		return usage_error("unknown option '%s'", other);
+	if (!action && !picture) { /* the window, on the task */
+		*window = (ExerciseWindow){true, (int)algo, (int)n, rest, window->argv};
+		return 0;
+	}
 	ExerciseTask t;
 	exercise_generate(algo, n, &t);
 	if (picture && write_picture(&t, picture))

@@ -12,7 +12,7 @@
 #include "headless/sheet.h"
 
 /* A class's seeds at most: a sheet of more pages is no class's. */
-enum { SEED_MAX = 2147483647, SHEET_MAX_SEEDS = 1000 };
+enum { SHEET_MAX_SEEDS = 1000 };
 
 /*
  * A fill's pixel on the sheet, in points (about 4.2 mm): large enough to
@@ -32,7 +32,7 @@ static int usage_error(const char *fmt, const char *what)
 	return 2;
 }
 
-/* Reads --seeds' value: N or A-B, whole numbers from 0 to SEED_MAX, A <= B. */
+/* Reads --seeds' value: N or A-B, whole numbers from 0 to EXERCISE_SEED_MAX, A <= B. */
 static bool seeds_parse(const char *s, long *first, long *last)
 {
 	char a[32];
@@ -42,13 +42,13 @@ static bool seeds_parse(const char *s, long *first, long *last)
 		return false;
 	memcpy(a, s, n);
 	a[n] = 0;
-	if (!parse_whole(a, 0, SEED_MAX, first))
+	if (!parse_whole(a, 0, EXERCISE_SEED_MAX, first))
 		return false;
 	if (!dash) {
 		*last = *first;
 		return true;
 	}
-	return parse_whole(dash + 1, 0, SEED_MAX, last) && *last >= *first;
+	return parse_whole(dash + 1, 0, EXERCISE_SEED_MAX, last) && *last >= *first;
 }
 
 /* A fill's picture as a grid of pixels, the seed ringed. */

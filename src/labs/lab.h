@@ -59,6 +59,7 @@ typedef enum {
 struct ZoomView;     /* zoom.h */
 struct StudentRun;   /* runview.h */
 struct StepQuestion; /* question.h */
+struct ExerciseTask; /* cglab/exercise.h */
 
 /*
  * A lab's stepping interface (optional): the shell's stepper, magnifier and
@@ -188,6 +189,27 @@ typedef struct Lab {
 	 * input (its Clear ends the run).
 	 */
 	const struct StudentRun *(*shown)(const void *self, Point *pointer);
+	/*
+	 * poses (with pose) is the set of the exercise tasks the lab poses, a
+	 * bit 1u << a for each ExerciseAlgo a (cglab/exercise.h); 0 for none.
+	 */
+	unsigned poses;
+	/*
+	 * pose (may be NULL) sets the lab up on task t, one of poses' (cglab
+	 * --exercise ALGO --seed N in the window; a script's exercise line):
+	 * the user's work is cleared as by Clear, the lab's choices the task
+	 * needs are made as its menu makes them (the line algorithm, the
+	 * connectivity), and the task's input is drawn as the user would give
+	 * it (the line, the window and segment, the control points), so that
+	 * the lab's current run is the task's: its trace (LabSteps.trace) has
+	 * the rows of exercise_key(t) with the same cells, but where the lab's
+	 * own table words a cell otherwise, which the lab's pose comment says.
+	 * The task's numbers are the lab's own coordinates (pixels, y down,
+	 * or the lab's plane where it has one) and must be shown where the
+	 * magnifier can follow the run.  false only when memory ran out (the
+	 * lab is then as Clear leaves it).
+	 */
+	bool (*pose)(void *self, const struct ExerciseTask *t);
 } Lab;
 
 /*
@@ -237,5 +259,7 @@ size_t lab_count(void);
 const Lab *lab_at(size_t i);
 /* lab_find matches a name ("primitives") or a course number ("1"). */
 const Lab *lab_find(const char *name);
+/* lab_posing is the lab that poses tasks of algorithm algo (an ExerciseAlgo), or NULL. */
+const Lab *lab_posing(int algo);
 
 #endif

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "cglab/circle.h"
+#include "cglab/exercise.h"
 #include "cglab/font.h"
 #include "cglab/line.h"
 #include "cglab/line_dda_acc.h"
@@ -263,6 +264,21 @@ static bool clear(void *self)
 	s->compare = false;
 	s->prompt.active = false;
 	return true;
+}
+
+/*
+ * pose (lab.h): the task's line typed, in lab coordinates (y up, as the
+ * trace's), simple, by the task's algorithm; its table is the key's.
+ */
+static bool pose_task(void *self, const ExerciseTask *t)
+{
+	Lines *s = self;
+	clear(s);
+	s->algo = t->algo == EXERCISE_DDA ? LINE_DDA : LINE_BRESENHAM;
+	s->kind = STYLE_SIMPLE;
+	s->refused = NULL;
+	add_line(s, (Point){t->x0, t->y0}, (Point){t->x1, t->y1}, false);
+	return s->refused == NULL;
 }
 
 /*
@@ -761,7 +777,7 @@ const Lab lab_lines = {
 	.summary = "DDA and Bresenham lines: simple, dotted, dashed and solid, in every octant.",
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .press = press, .key = on_key,
 	.captures_keys = captures_keys, .motion = plane_view_motion, .resize = plane_view_resize, .show_run = show_run,
-	.shown = shown,
+	.shown = shown, .pose = pose_task, .poses = 1u << EXERCISE_BRESENHAM | 1u << EXERCISE_DDA,
 	.steps = &(const LabSteps){
 		LAB_STEPS("the last line, one pixel decision a step\n"
 		        "(lab coordinates as clicked, y up; the zoom marks chosen, rejected and the point tested)"),

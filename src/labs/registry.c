@@ -33,6 +33,14 @@ const Lab *lab_find(const char *name)
 	return NULL;
 }
 
+const Lab *lab_posing(int algo)
+{
+	for (size_t i = 0; i < lab_count(); i++)
+		if (algo >= 0 && algo < 32 && registry[i]->pose && (registry[i]->poses >> algo & 1u))
+			return registry[i];
+	return NULL;
+}
+
 bool lab_event(const Lab *l, void *self, const Event *ev)
 {
 	switch (ev->type) {

@@ -33,6 +33,7 @@
 #include "app/recorder.h"
 #include "app/replay.h"
 #include "app/uiscale.h"
+#include "cglab/exercise.h"
 #include "xlib/backbuffer.h"
 #include "x11/menuwin.h"
 #include "x11/window.h"
@@ -498,6 +499,28 @@ static int replay_file(X *x, const char *path)
 }
 
 /*
+ * cglab --exercise ALGO --seed N: the script line that poses the task
+ * (script.h), recorded and replayed before the --script; 0, or the status
+ * of its failure (reported).
+ */
+static int pose_exercise(X *x, const Options *o)
+{
+	char line[96], err[512];
+	snprintf(line, sizeof line, "exercise %s %d\n", exercise_name((ExerciseAlgo)o->exercise),
+	         o->exercise_seed);
+	if (x->record)
+		record_write(x, line);
+	Script s;
+	if (!script_parse(line, &s, err, sizeof err) || !replay_script(x->app, &s, err, sizeof err)) {
+		script_free(&s);
+		fprintf(stderr, "cglab: --exercise: %s\n", err);
+		return 1;
+	}
+	script_free(&s);
+	return 0;
+}
+
+/*
  * Opens the --record file and writes the session's start: the window's size
  * and the starting screen (the --script replayed at start-up follows, as
  * replay_file reads it).
@@ -589,6 +612,8 @@ int x11_run(const Options *o)
 		status = 1;
 		goto out;
 	}
+	if (o->exercise >= 0 && (status = pose_exercise(&x, o)) != 0)
+		goto out;
 	if (o->script && (status = replay_file(&x, o->script)) != 0)
 		goto out;
 	int aw, ah; /* a script (a recorded one) may have resized the shell: back to the window */
