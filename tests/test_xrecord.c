@@ -70,10 +70,11 @@ static pid_t spawn(const char *const *argv)
 }
 
 /*
- * Starts cglab --lab lab --record DIR/rec.txt (and --script script unless
- * NULL) and waits for its window.
+ * Starts cglab with the nfirst arguments first (--lab LAB, or --exercise
+ * ALGO --seed N), -geometry, --record DIR/rec.txt (and --script script
+ * unless NULL) and waits for its window.
  */
-static void run_start_script(Run *r, const char *lab, const char *script)
+static void run_start_with(Run *r, const char *const *first, int nfirst, const char *script)
 {
 	r->dpy = XOpenDisplay(server.display);
 	ck_assert_ptr_nonnull(r->dpy);
@@ -82,8 +83,14 @@ static void run_start_script(Run *r, const char *lab, const char *script)
 	char geometry[32], record[300];
 	snprintf(geometry, sizeof geometry, "%dx%d+0+0", WIN_W, WIN_H);
 	snprintf(record, sizeof record, "%s/rec.txt", dir);
-	const char *argv[] = {CGLAB_BIN, "-display", server.display, "-geometry", geometry, "--lab",
-	                      lab, "--record", record, script ? "--script" : NULL, script, NULL};
+	const char *argv[16] = {CGLAB_BIN};
+	int n = 1;
+	for (int i = 0; i < nfirst; i++)
+		argv[n++] = first[i];
+	const char *const rest[] = {"-display", server.display, "-geometry", geometry, "--record",
+	                            record, script ? "--script" : NULL, script, NULL};
+	for (size_t i = 0; i < sizeof rest / sizeof rest[0]; i++)
+		argv[n++] = rest[i];
 	r->pid = spawn(argv);
 	XEvent ev;
 	ck_assert_msg(xd_wait_event(r->dpy, MapNotify, 0, 10000, &ev), "cglab's window never mapped");
@@ -91,6 +98,12 @@ static void run_start_script(Run *r, const char *lab, const char *script)
 	r->w = WIN_W;
 	r->h = WIN_H;
 	XSelectInput(r->dpy, r->win, StructureNotifyMask);
+}
+
+static void run_start_script(Run *r, const char *lab, const char *script)
+{
+	const char *const first[] = {"--lab", lab};
+	run_start_with(r, first, 2, script);
 }
 
 static void run_start(Run *r, const char *lab) { run_start_script(r, lab, NULL); }
@@ -552,6 +565,40 @@ START_TEST(record_replays_an_exercise)
 }
 END_TEST
 
+/*
+ * cglab --exercise bresenham --seed 7: the window opens in the Lines lab on
+ * seed 7's task, from (27, 18) to (26, 30), steep, walked up y: dx = -1,
+ * dy = 12, p_0 = 2|dx| - |dy| = -10 < 0: x stays (1); p_1 = -10 + 2 = -8,
+ * x stays (answered 2: wrong, then 1 after the hint).  The window is the
+ * headless render of the script line and the answers, the record starts
+ * with that line, and its replay is the window.
+ */
+START_TEST(record_replays_a_posed_task)
+{
+	static const char answers[] = "key 1\nkey 2\nkey 1\nmotion 320 240\n";
+	make_dir();
+	Run r = {0};
+	const char *const first[] = {"--exercise", "bresenham", "--seed", "7"};
+	run_start_with(&r, first, 4, NULL);
+	inject(&r, "lines", answers);
+	char script[256];
+	snprintf(script, sizeof script, "exercise bresenham 7\n%s", answers);
+	App *a = replay("lines", script, (size_t)-1);
+	char st[512];
+	app_status(a, st, sizeof st);
+	ck_assert_msg(strstr(st, "2 of 2 right, 1 after a hint") != NULL, "%s", st);
+	Canvas got;
+	expect_window_shows(&r, a, &got, "the window differs from the render of the posed task");
+	expect_replay_shows(&r, "lines", true, &got);
+	canvas_free(&got);
+	app_free(a);
+	const RecordText want[] = {{"\nexercise bresenham 7\n", true, "no exercise line in"},
+	                           {NULL, false, NULL}};
+	expect_record(want);
+	remove_dir();
+}
+END_TEST
+
 /* Ctrl+S in the window saves, in $XDG_PICTURES_DIR, the picture the window showed. */
 START_TEST(ctrl_s_saves_the_window)
 {
@@ -604,6 +651,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, record_replays_in_a_window_of_another_size);
 	tcase_add_test(t, ctrl_s_saves_the_window);
 	tcase_add_test(t, record_replays_an_exercise);
+	tcase_add_test(t, record_replays_a_posed_task);
 	suite_add_tcase(s, t);
 	return s;
 }
