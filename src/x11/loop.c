@@ -499,24 +499,21 @@ static int replay_file(X *x, const char *path)
 }
 
 /*
- * cglab --exercise ALGO --seed N: the script line that poses the task
- * (script.h), recorded and replayed before the --script; 0, or the status
- * of its failure (reported).
+ * cglab --exercise ALGO --seed N: poses the task before the --script, and
+ * records it as the script line that poses it (script.h); 0, or 1 when it
+ * cannot be posed (reported).
  */
 static int pose_exercise(X *x, const Options *o)
 {
-	char line[96], err[512];
+	char line[96], err[256];
 	snprintf(line, sizeof line, "exercise %s %d\n", exercise_name((ExerciseAlgo)o->exercise),
 	         o->exercise_seed);
 	if (x->record)
 		record_write(x, line);
-	Script s;
-	if (!script_parse(line, &s, err, sizeof err) || !replay_script(x->app, &s, err, sizeof err)) {
-		script_free(&s);
+	if (!app_pose_exercise(x->app, o->exercise, o->exercise_seed, err, sizeof err)) {
 		fprintf(stderr, "cglab: --exercise: %s\n", err);
 		return 1;
 	}
-	script_free(&s);
 	return 0;
 }
 
