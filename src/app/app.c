@@ -609,7 +609,8 @@ static size_t inputs_total(const App *a)
 
 /*
  * The labs whose work a quit would lose: an action completed since their
- * last Clear or posed task (a task posed is not the user's work), when anything was input since the last save or print.
+ * last Clear or posed task (a task posed is not the user's work), when
+ * anything was input since the last save or print.
  */
 static int unsaved_labs(const App *a)
 {

@@ -38,7 +38,7 @@ static bool apply(const Lab *lab, void *state, const Input *in)
 	case INPUT_POSE: {
 		ExerciseTask t;
 		exercise_generate((ExerciseAlgo)in->choice, (uint64_t)in->ev.id, &t);
-		lab->pose(state, &t);
+		lab->pose(state, &t); /* false: out of memory, and the lab is as Clear leaves it */
 		return true;
 	}
 	}
