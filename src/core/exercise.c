@@ -671,7 +671,7 @@ static bool fits(const ExerciseTask *t)
  * they read the draws so differently (a primitive and matrices; a shape on
  * a picture) that their tasks are still unrelated.
  */
-static const unsigned char salts[EXERCISE_ALGO_COUNT] = {
+static const unsigned char salts[] = {
 	[EXERCISE_BRESENHAM] = 0,
 	[EXERCISE_DDA] = 1,
 	[EXERCISE_CIRCLE] = 2,
@@ -688,6 +688,20 @@ static const unsigned char salts[EXERCISE_ALGO_COUNT] = {
 	[EXERCISE_BOUNDARY_FILL] = 12,
 	[EXERCISE_SPAN_FLOOD_FILL] = 13,
 };
+
+/*
+ * An algorithm without a salt would get 0, Bresenham's, and its tasks
+ * would follow Bresenham's draws; so the table must name every one (C99
+ * has no _Static_assert: the array's size is -1 when it does not).  The
+ * table is sized by its last entry, which catches an algorithm added at
+ * the end of ExerciseAlgo; SALTED_ALGOS, the algorithms it was written
+ * for, catches one added anywhere else.  A new algorithm: give it the
+ * next unused salt above (never change one given), then raise this.
+ */
+enum { SALTED_ALGOS = 15 };
+typedef char salts_name_every_algorithm
+	[sizeof salts / sizeof salts[0] == EXERCISE_ALGO_COUNT && EXERCISE_ALGO_COUNT == SALTED_ALGOS
+	 ? 1 : -1];
 
 void exercise_generate(ExerciseAlgo a, uint64_t seed, ExerciseTask *t)
 {
