@@ -356,9 +356,12 @@ START_TEST(new_run_and_labs_without_questions)
 	                &(ExerciseWant){.status = {"step 0 of 10", "exercise: 0 of 0 right"}});
 	exercise_expect("anim", "menu Exercise",
 	                &(ExerciseWant){.status = {"This lab has no exercise yet"}});
-	/* Primitives steps in its pipeline view only: outside it, no run. */
+	/* Primitives steps in its pipeline view only: outside it, no run, and v to open it. */
 	exercise_expect("primitives", "menu Exercise",
-	                &(ExerciseWant){.status = {"Nothing to exercise on yet"}});
+	                &(ExerciseWant){.status = {"Nothing to exercise on yet: the exercise asks in "
+	                                           "the pipeline view; v opens it, then Alt+e."}});
+	exercise_expect("primitives", "key alt+e",
+	                &(ExerciseWant){.status = {"v opens it, then Alt+e."}});
 	exercise_expect("lines", "key Delete\nkey e",
 	                &(ExerciseWant){.status = {"Nothing to exercise on yet"}});
 }

@@ -255,7 +255,8 @@ static const char *exercise_begin(Stepping *s, const Lab *lab, void *state)
 		return "This lab has no exercise yet: its steps ask no questions.";
 	int64_t n = run_steps(lab, state);
 	if (n <= 0)
-		return "Nothing to exercise on yet: draw first, then Alt+e.";
+		return lab->steps->no_run ? lab->steps->no_run
+		                          : "Nothing to exercise on yet: draw first, then Alt+e.";
 	Trace *t = stepping_trace(s, lab, state);
 	if (!t || !exmode_start(&s->exercise, t->title, run_notes(t), n))
 		return "No memory for the exercise.";

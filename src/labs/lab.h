@@ -92,6 +92,12 @@ typedef struct {
 	 * 0 plots the start, which the task gives).
 	 */
 	bool (*question)(const void *self, int64_t j, struct StepQuestion *q);
+	/*
+	 * no_run (may be NULL) is what the exercise (Alt+e) says while there is
+	 * no run, when "draw first" would not help: Primitives steps in its
+	 * pipeline view only.
+	 */
+	const char *no_run;
 } LabSteps;
 
 /*

@@ -636,6 +636,8 @@ const Lab lab_primitives = {
 	.captures_keys = captures_keys,
 	.steps = &(const LabSteps){
 		.question = steps_question,
+		.no_run = "Nothing to exercise on yet: the exercise asks in the pipeline view; "
+		          "v opens it, then Alt+e.",
 		LAB_STEPS("the pipeline view, one stage of the OpenGL pipeline a step\n"
 		          "(object, eye, clip, clipped, NDC, window, fragments, framebuffer)"),
 	},
