@@ -213,6 +213,58 @@ START_TEST(bad_lines_refused)
 }
 END_TEST
 
+/*
+ * Circles.  Seed 1's midpoint circle has r = 14: p_0 = 1 - r = -13 < 0,
+ * E (1, 14), p_1 = -13 + 2x + 1 = -10 (x = 1 after the step), E (2, 14),
+ * p_2 = -10 + 5 = -5, E (3, 14), p_3 = -5 + 7 = 2 >= 0, SE (4, 13), p_4 =
+ * 2 + 2x + 1 - 2y = 2 + 9 - 26 = -15, E (5, 13), p_5 = -15 + 11 = -4, E
+ * (6, 13).  Answers: E three times, right; E at k = 3, wrong (the hint),
+ * then SE, right after the hint; p_4 = -15 typed with E, right; SE at
+ * k = 5 twice, wrong (the answer shown): 5 of 6 right, 1 after a hint.
+ */
+START_TEST(circle_posed_and_answered)
+{
+	Canvas c;
+	App *a = lab_run(NULL, "exercise circle 1\n", &c);
+	ck_assert_ptr_eq(app_lab(a), lab_find("circles"));
+	status_has(a, "Seed 1: Trace the midpoint circle of radius 14 centred at the origin");
+	ck_assert(panel_has(&c, "Exercise, k = 0: which pixel next?", THEME_ACCENT));
+	lab_run_free(a, &c);
+	exercise_expect(NULL,
+	                "exercise circle 1\nkey 1\nkey 1\nkey 1\nkey 1\nkey 2\n"
+	                "key p\nkey minus\nkey 1\nkey 5\nkey Return\nkey 1\nkey 2\nkey 2\n",
+	                &(ExerciseWant){.status = {"exercise: 5 of 6 right, 1 after a hint"},
+	                                .yours = {{2, "(3, 14) right"},
+	                                          {3, "(4, 13) right after a hint"},
+	                                          {4, "(5, 13) -15 right"},
+	                                          {5, "(6, 12) wrong"}}});
+}
+END_TEST
+
+/*
+ * Seed 2's Bresenham circle has r = 18: d_0 = 3 - 2r = -33 < 0, E (1, 18),
+ * d_1 = -33 + 4x + 6 = -27 (x = 0 before the step), E (2, 18), d_2 = -27 +
+ * 4 + 6 = -17, E (3, 18), d_3 = -17 + 8 + 6 = -3, E (4, 18), d_4 = -3 + 12
+ * + 6 = 15 >= 0, SE (5, 17).  Answers: E, right; d_1 = -27 typed with E,
+ * right; d_2 = -18 typed with E, wrong (the hint), then E, right after the
+ * hint; SE at k = 3 twice, wrong; SE at k = 4, right: 4 of 5 right, 1
+ * after a hint.
+ */
+START_TEST(bresenham_circle_posed_and_answered)
+{
+	exercise_expect(NULL,
+	                "exercise bresenham-circle 2\nkey 1\n"
+	                "key p\nkey minus\nkey 2\nkey 7\nkey Return\nkey 1\n"
+	                "key p\nkey minus\nkey 1\nkey 8\nkey Return\nkey 1\nkey 1\n"
+	                "key 2\nkey 2\nkey 2\n",
+	                &(ExerciseWant){.status = {"exercise: 4 of 5 right, 1 after a hint"},
+	                                .yours = {{1, "(2, 18) -27 right"},
+	                                          {2, "(3, 18) right after a hint"},
+	                                          {3, "(4, 17) wrong"},
+	                                          {4, "(5, 17) right"}}});
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_pose");
@@ -225,6 +277,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, pose_is_undone);
 	tcase_add_test(t, journal_names_the_task);
 	tcase_add_test(t, bad_lines_refused);
+	tcase_add_test(t, circle_posed_and_answered);
+	tcase_add_test(t, bresenham_circle_posed_and_answered);
 	suite_add_tcase(s, t);
 	return s;
 }

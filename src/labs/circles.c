@@ -18,6 +18,7 @@
 
 #include "cglab/circle.h"
 #include "cglab/circle_bresenham.h"
+#include "cglab/exercise.h"
 #include "cglab/trace_circle.h"
 #include "cglab/font.h"
 #include "cglab/line.h"
@@ -214,6 +215,23 @@ static bool clear(void *self)
 	s->placing = s->dragging = false;
 	s->prompt.active = false;
 	return true;
+}
+
+/*
+ * pose (lab.h): the task's circle, centred at the lab's origin as the task
+ * says, a plain circle (not filled) by the task's algorithm, All quadrants
+ * as chosen (at the origin its four copies are one); its table is the key's.
+ */
+static bool pose_task(void *self, const ExerciseTask *t)
+{
+	Circles *s = self;
+	clear(s);
+	s->kind = OBJ_CIRCLE;
+	s->filled = false;
+	s->algo = t->algo == EXERCISE_BRESENHAM_CIRCLE ? 1 : 0;
+	s->refused = NULL;
+	place_at(s, (Point){0, 0}, t->r);
+	return s->refused == NULL;
 }
 
 static void ring(Canvas *c, Point d, int r, bool filled, bool bresenham, uint32_t color)
@@ -520,7 +538,7 @@ const Lab lab_circles = {
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .press = press, .release = release,
 	.key = on_key, .captures_keys = captures_keys, .motion = plane_view_motion, .resize = plane_view_resize,
 	.show_run = show_run,
-	.shown = shown,
+	.shown = shown, .pose = pose_task, .poses = 1u << EXERCISE_CIRCLE | 1u << EXERCISE_BRESENHAM_CIRCLE,
 	.steps = &(const LabSteps){
 		LAB_STEPS("the last object's circle, one first-octant decision a step\n"
 		        "(E or SE from (0, r) while x < y, each point with its 8 mirror images)"),
