@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cglab/exercise.h"
 #include "labs/clipping/clipping.h"
 #include "ui/grow.h"
 
@@ -734,6 +735,38 @@ static bool clear(void *self)
 	return true;
 }
 
+/*
+ * pose (lab.h): the task's window typed as a rectangle and its segment
+ * typed, clipped by the task's clipper, or its polygon typed, clipped
+ * round the window from the bottom (Sutherland-Hodgman's bottom, right,
+ * top, left: --trace's order); inside, not exterior, in lab coordinates
+ * (y up, as the trace's).  Its table is the key's.
+ */
+static bool pose_task(void *self, const ExerciseTask *t)
+{
+	Clipping *s = self;
+	clear(s);
+	s->refused = NULL;
+	s->clip_on = true;
+	s->exterior = false;
+	set_rect_window(s, (ClipRect){t->xmin, t->ymin, t->xmax, t->ymax});
+	if (t->algo != EXERCISE_SUTHERLAND_HODGMAN) {
+		s->tool = TOOL_LINE;
+		s->clipper = t->algo == EXERCISE_LIANG_BARSKY ? CLIP_LIANG_BARSKY : CLIP_COHEN_SUTHERLAND;
+		return add_line(s, (PointF){t->x0, t->y0}, (PointF){t->x1, t->y1});
+	}
+	s->tool = TOOL_POLYGON;
+	s->sh_order = CLIP_SH_BRTL;
+	PointF *f = malloc((size_t)t->npoly * sizeof *f);
+	if (!f) {
+		s->refused = "out of memory: polygon refused";
+		return false;
+	}
+	for (int i = 0; i < t->npoly; i++)
+		f[i] = (PointF){t->px[i], t->py[i]};
+	return keep_poly(s, f, (size_t)t->npoly);
+}
+
 static void draw(void *self, Canvas *c)
 {
 	Clipping *s = self;
@@ -789,5 +822,7 @@ const Lab lab_clipping = {
 	.summary = "Cohen-Sutherland, Liang-Barsky, Cyrus-Beck and Sutherland-Hodgman; window to viewport.",
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .press = on_press, .release = on_release,
 	.motion = on_motion, .key = on_key, .resize = on_resize, .captures_keys = captures_keys,
-	.steps = &clipping_steps,
+	.steps = &clipping_steps, .pose = pose_task,
+	.poses = 1u << EXERCISE_COHEN_SUTHERLAND | 1u << EXERCISE_LIANG_BARSKY |
+	         1u << EXERCISE_SUTHERLAND_HODGMAN,
 };
