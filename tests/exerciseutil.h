@@ -13,8 +13,27 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ui/keys.h"
 #include "ui/theme.h"
 #include "labutil.h"
+
+/*
+ * Appends to script the keys that type text, then Return (a "\n" in text
+ * is Return too): a student's typed answers.
+ */
+static inline void exercise_type(char *script, size_t len, const char *text)
+{
+	for (const char *p = text;; p++) {
+		char name[32];
+		unsigned key = !*p || *p == '\n' ? KEY_RETURN : (unsigned char)*p;
+		ck_assert(key_name(key, name, sizeof name));
+		size_t n = strlen(script);
+		ck_assert(n + strlen(name) + 6 < len);
+		snprintf(script + n, len - n, "key %s\n", name);
+		if (!*p)
+			return;
+	}
+}
 
 /* The status line has want in it. */
 static inline void status_has(App *a, const char *want)

@@ -15,21 +15,6 @@
 #include "ui/zoom.h"
 #include "exerciseutil.h"
 
-/* Appends to script the keys that type text, then Return (a "\n" in text is Return too). */
-static void type(char *script, size_t len, const char *text)
-{
-	for (const char *p = text;; p++) {
-		char name[32];
-		unsigned key = !*p || *p == '\n' ? KEY_RETURN : (unsigned char)*p;
-		ck_assert(key_name(key, name, sizeof name));
-		size_t n = strlen(script);
-		ck_assert(n + strlen(name) + 6 < len);
-		snprintf(script + n, len - n, "key %s\n", name);
-		if (!*p)
-			return;
-	}
-}
-
 /* Appends the script lines of text to script. */
 static void lines(char *script, size_t len, const char *text)
 {
@@ -54,9 +39,9 @@ static void clipping_line(char *script, size_t len, const char *window, const ch
 {
 	script[0] = 0;
 	lines(script, len, "key Delete\nkey W\n");
-	type(script, len, window);
+	exercise_type(script, len, window);
 	lines(script, len, "key L\n");
-	type(script, len, line);
+	exercise_type(script, len, line);
 }
 
 /*
@@ -74,12 +59,12 @@ START_TEST(outcode_typed_as_four_bits)
 	char script[8192];
 	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
 	lines(script, sizeof script, "key e\n");
-	type(script, sizeof script, "1");
+	exercise_type(script, sizeof script, "1");
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){.panel = {{"Not 1: try again with the hint.", THEME_ERROR}}});
 
-	type(script, sizeof script, "0001");
+	exercise_type(script, sizeof script, "0001");
 	exercise_expect("clipping", script,
 	                &(ExerciseWant){.status = {"exercise: 1 of 1 right, 1 after a hint"}});
 }
@@ -90,7 +75,7 @@ START_TEST(cohen_sutherland_outcodes_verdict_boundary_endpoint)
 	char script[8192];
 	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
 	lines(script, sizeof script, "key e\n");
-	type(script, sizeof script, "0001\n1000\nclip\nright");
+	exercise_type(script, sizeof script, "0001\n1000\nclip\nright");
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){
@@ -101,7 +86,7 @@ START_TEST(cohen_sutherland_outcodes_verdict_boundary_endpoint)
 	                  {"Hint: an outside endpoint moves to the boundary of its highest set bit",
 	                   THEME_TEXT}}});
 
-	type(script, sizeof script, "left\n(0, 60)\n0100\n0100\n1000\nclip\ntop\n40 100");
+	exercise_type(script, sizeof script, "left\n(0, 60)\n0100\n0100\n1000\nclip\ntop\n40 100");
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){
@@ -110,7 +95,7 @@ START_TEST(cohen_sutherland_outcodes_verdict_boundary_endpoint)
 	                  {1, "0100 | 1000 | clip | top | 40 100 wrong (4 of 5 right)"}},
 	        .panel = {{"Right: the new endpoint (x, y) is (40, 100).", THEME_TEXT}}});
 
-	type(script, sizeof script, "0000\n0000\naccept");
+	exercise_type(script, sizeof script, "0000\n0000\naccept");
 	exercise_expect("clipping", script,
 	                &(ExerciseWant){.status = {"exercise: 12 of 13 right, 1 after a hint"},
 	                                .panel = {{"Exercise done: 12 of 13 right, 1 after a hint.",
@@ -130,7 +115,7 @@ START_TEST(liang_barsky_u1_u2)
 	char script[8192];
 	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
 	lines(script, sizeof script, "key 2\nkey e\n");
-	type(script, sizeof script, "0.25\n1\n0.25\n1\n0.25\n1\n0.25\n0.7\n0.7\n");
+	exercise_type(script, sizeof script, "0.25\n1\n0.25\n1\n0.25\n1\n0.25\n0.7\n0.7\n");
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){.status = {"exercise: 7 of 8 right, 0 after a hint"},
@@ -149,7 +134,7 @@ START_TEST(seed_fill_next_pixel)
 {
 	char script[4096] = "key Delete\nclick 1 100 100\nclick 1 300 100\nclick 1 300 300\n"
 	                    "click 1 100 300\nkey Return\nkey a\nkey f\nclick 1 200 200\nkey e\n";
-	type(script, sizeof script, "201 200\n(202, 200)\n200 201\n200 201");
+	exercise_type(script, sizeof script, "201 200\n(202, 200)\n200 201\n200 201");
 	exercise_expect("fill", script,
 	                &(ExerciseWant){.status = {"exercise: 2 of 3 right, 0 after a hint"},
 	                                .yours = {{0, "given"},
@@ -203,7 +188,7 @@ START_TEST(span_fill_next_span_pushed)
 {
 	char script[4096] = "key Delete\nclick 1 100 100\nclick 1 300 100\nclick 1 300 300\n"
 	                    "click 1 100 300\nkey Return\nkey f\nclick 1 200 200\nkey e\n";
-	type(script, sizeof script, "200 200 200\n201 101 299\n199 101 299");
+	exercise_type(script, sizeof script, "200 200 200\n201 101 299\n199 101 299");
 	exercise_expect(
 	    "fill", script,
 	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 0 after a hint"},
@@ -212,7 +197,7 @@ START_TEST(span_fill_next_span_pushed)
 	                               "and the leaks past the parent on line y - dir",
 	                               THEME_TEXT}}});
 
-	type(script, sizeof script, "199 101 200\n199 200 299\n199 200 299");
+	exercise_type(script, sizeof script, "199 101 200\n199 200 299\n199 200 299");
 	exercise_expect(
 	    "fill", script,
 	    &(ExerciseWant){.status = {"exercise: 3 of 4 right, 1 after a hint"},
@@ -234,11 +219,11 @@ END_TEST
 START_TEST(transform_products_and_vertices)
 {
 	char script[8192] = "key t\n";
-	type(script, sizeof script, "45 30");
+	exercise_type(script, sizeof script, "45 30");
 	snprintf(script + strlen(script), sizeof script - strlen(script), "key s\n");
-	type(script, sizeof script, "2 2");
+	exercise_type(script, sizeof script, "2 2");
 	snprintf(script + strlen(script), sizeof script - strlen(script), "menu Exercise\n");
-	type(script, sizeof script, "1 0 45 0 1 30 0 0 1\n[2 0 90; 0 2 60; 0 0 1]");
+	exercise_type(script, sizeof script, "1 0 45 0 1 30 0 0 1\n[2 0 90; 0 2 60; 0 0 1]");
 	Canvas c;
 	App *a = lab_run("transform", script, &c);
 	exercise_check(
@@ -258,7 +243,7 @@ START_TEST(transform_products_and_vertices)
 		char xy[64];
 		snprintf(xy, sizeof xy, "%g %g", 2 * atof(cells[1].text) + 90,
 		         2 * atof(cells[2].text) + 60);
-		type(script, sizeof script, xy);
+		exercise_type(script, sizeof script, xy);
 	}
 	lab_run_free(a, &c);
 	char want[64];
@@ -288,7 +273,7 @@ START_TEST(koch_segments_and_length)
 	         atof(cells[3].text) * 4 / 3);
 	yours_is(a, 0, "given");
 	lab_run_free(a, &c);
-	type(script, sizeof script, answers);
+	exercise_type(script, sizeof script, answers);
 	exercise_expect("curves", script,
 	                &(ExerciseWant){.status = {"exercise: 2 of 2 right, 0 after a hint"}});
 }
@@ -323,9 +308,9 @@ static void window_retyped(char *script, size_t len, const char *typed, const ch
 {
 	clipping_line(script, len, "0 0 100 100", "-20 40 60 120");
 	lines(script, len, "key e\n");
-	type(script, len, typed);
+	exercise_type(script, len, typed);
 	lines(script, len, "menu Type window\n");
-	type(script, len, window);
+	exercise_type(script, len, window);
 }
 
 /*
@@ -347,7 +332,7 @@ START_TEST(question_changed_half_answered)
 	                               "bits, TBRL)?",
 	                               THEME_ACCENT}}});
 
-	type(script, sizeof script, "0001\n1000\nclip\nleft\n(10, 70)");
+	exercise_type(script, sizeof script, "0001\n1000\nclip\nleft\n(10, 70)");
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){.status = {"exercise: 9 of 9 right, 0 after a hint"},
@@ -366,13 +351,13 @@ START_TEST(question_changed_half_typed)
 	char script[8192];
 	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
 	lines(script, sizeof script, "key e\n");
-	type(script, sizeof script, "0001\n1000\nclip\nleft");
-	type(script, sizeof script, "(0, 6");
+	exercise_type(script, sizeof script, "0001\n1000\nclip\nleft");
+	exercise_type(script, sizeof script, "(0, 6");
 	script[strlen(script) - strlen("key Return\n")] = 0; /* typed, not marked */
 	exercise_expect("clipping", script, &(ExerciseWant){.panel = {{"> (0, 6_", THEME_TEXT}}});
 
 	lines(script, sizeof script, "menu Type window\n");
-	type(script, sizeof script, "10 10 100 100");
+	exercise_type(script, sizeof script, "10 10 100 100");
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){.panel = {{"Exercise, iter = 1: code0, p0's outcode (four "
@@ -380,7 +365,7 @@ START_TEST(question_changed_half_typed)
 	                               THEME_ACCENT},
 	                              {"> _", THEME_TEXT}}});
 
-	type(script, sizeof script, "0001");
+	exercise_type(script, sizeof script, "0001");
 	exercise_expect("clipping", script,
 	                &(ExerciseWant){.status = {"exercise: 5 of 5 right, 0 after a hint"}});
 }
@@ -409,7 +394,7 @@ START_TEST(same_cells_of_another_task_asked_afresh)
 	canvas_free(&c);
 	app_free(a);
 
-	type(script, sizeof script, "0001\n1000\nclip\nleft\n(0, 60)");
+	exercise_type(script, sizeof script, "0001\n1000\nclip\nleft\n(0, 60)");
 	exercise_expect("clipping", script,
 	                &(ExerciseWant){.status = {"exercise: 8 of 8 right, 0 after a hint"},
 	                                .yours = {{0, "0001 | 1000 | clip | left | (0, 60) right"}}});
@@ -613,11 +598,11 @@ END_TEST
 START_TEST(cyrus_beck_t0_t1)
 {
 	char script[8192] = "key Delete\nkey K\n";
-	type(script, sizeof script, "0 0 100 0 100 100 0 100");
+	exercise_type(script, sizeof script, "0 0 100 0 100 100 0 100");
 	lines(script, sizeof script, "key L\n");
-	type(script, sizeof script, "-20 40 60 120");
+	exercise_type(script, sizeof script, "-20 40 60 120");
 	lines(script, sizeof script, "key 3\nkey e\n");
-	type(script, sizeof script, "0\n1\n0\n0.5");
+	exercise_type(script, sizeof script, "0\n1\n0\n0.5");
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){.status = {"exercise: 3 of 3 right, 0 after a hint"},
@@ -625,7 +610,7 @@ START_TEST(cyrus_beck_t0_t1)
 	                              {"Hint: p = -n . (b - a), q = n . (a - edge start), r = q/p",
 	                               THEME_TEXT}}});
 
-	type(script, sizeof script, "0.5\n0\n0.75\n0.25\n0.75");
+	exercise_type(script, sizeof script, "0.5\n0\n0.75\n0.25\n0.75");
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){
@@ -649,9 +634,9 @@ START_TEST(sutherland_hodgman_output_list)
 	char script[8192];
 	clipping_line(script, sizeof script, "0 0 100 100", "-20 40 60 120");
 	lines(script, sizeof script, "key G\n");
-	type(script, sizeof script, "20 -20 80 40 20 40");
+	exercise_type(script, sizeof script, "20 -20 80 40 20 40");
 	lines(script, sizeof script, "key e\n");
-	type(script, sizeof script, "20 0 80 40 20 40");
+	exercise_type(script, sizeof script, "20 0 80 40 20 40");
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){
@@ -660,7 +645,7 @@ START_TEST(sutherland_hodgman_output_list)
 	            {"Not 20 0 80 40 20 40: try again with the hint.", THEME_ERROR},
 	            {"Hint: edge s -> p: in-in emits p, in-out the crossing", THEME_TEXT}}});
 
-	type(script, sizeof script, "(20, 0) (40, 0) (80, 40) (20, 40)\n20 0 40 0 80 40 20 40");
+	exercise_type(script, sizeof script, "(20, 0) (40, 0) (80, 40) (20, 40)\n20 0 40 0 80 40 20 40");
 	exercise_expect(
 	    "clipping", script,
 	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 1 after a hint"},
@@ -689,9 +674,9 @@ START_TEST(sutherland_hodgman_long_list_exported)
 	char script[16384];
 	clipping_line(script, sizeof script, "0 0 400 400", "-20 40 60 120");
 	lines(script, sizeof script, "key G\n");
-	type(script, sizeof script, polygon);
+	exercise_type(script, sizeof script, polygon);
 	lines(script, sizeof script, "key e\n");
-	type(script, sizeof script, list);
+	exercise_type(script, sizeof script, list);
 	char want[600];
 	snprintf(want, sizeof want, "%s right", list);
 	exercise_expect("clipping", script,
@@ -715,7 +700,7 @@ START_TEST(de_casteljau_levels)
 {
 	char script[8192] = "key b\nclick 1 100 300\nclick 1 200 100\nclick 1 400 100\n"
 	                    "click 1 500 300\nkey e\n";
-	type(script, sizeof script, "150 200 300 100 450 200\n225 150 375 150\n300 140");
+	exercise_type(script, sizeof script, "150 200 300 100 450 200\n225 150 375 150\n300 140");
 	exercise_expect(
 	    "curves", script,
 	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 0 after a hint"},
@@ -723,7 +708,7 @@ START_TEST(de_casteljau_levels)
 	                               THEME_ACCENT},
 	                              {"Not 300 140: try again with the hint.", THEME_ERROR}}});
 
-	type(script, sizeof script, "300 140");
+	exercise_type(script, sizeof script, "300 140");
 	exercise_expect(
 	    "curves", script,
 	    &(ExerciseWant){.status = {"exercise: 2 of 3 right, 0 after a hint"},
@@ -752,7 +737,7 @@ START_TEST(de_casteljau_rounded_every_level_right)
 {
 	char script[8192] = "key b\nclick 1 286 155\nclick 1 137 273\nclick 1 500 352\n"
 	                    "click 1 171 335\nclick 1 524 253\nclick 1 172 125\nkey e\n";
-	type(script, sizeof script, "211.5 214 318.5 312.5 335.5 343.5 347.5 294 348 189\n"
+	exercise_type(script, sizeof script, "211.5 214 318.5 312.5 335.5 343.5 347.5 294 348 189\n"
 	                            "265 263.25 327 328 341.5 318.75 347.75 241.5\n"
 	                            "296 295.63 334.25 323.38 344.63 280.13\n"
 	                            "315.13 309.51 339.44 301.76\n327.29 305.64");
@@ -773,8 +758,8 @@ START_TEST(de_casteljau_slip_wrong_there_only)
 {
 	char script[8192] = "key b\nclick 1 100 300\nclick 1 200 100\nclick 1 400 100\n"
 	                    "click 1 500 300\nkey e\n";
-	type(script, sizeof script, "150 200 300 110 450 200\n(150, 200) (300, 110) (450, 200)");
-	type(script, sizeof script, "225 155 375 155\n300 155");
+	exercise_type(script, sizeof script, "150 200 300 110 450 200\n(150, 200) (300, 110) (450, 200)");
+	exercise_type(script, sizeof script, "225 155 375 155\n300 155");
 	exercise_expect(
 	    "curves", script,
 	    &(ExerciseWant){.status = {"exercise: 2 of 3 right, 0 after a hint"},
@@ -796,7 +781,7 @@ START_TEST(scan_line_crossings_and_spans)
 {
 	char script[8192] = "key Delete\nclick 1 100 100\nclick 1 300 100\nclick 1 100 300\n"
 	                    "key Return\nkey s\nclick 1 150 150\nkey e\n";
-	type(script, sizeof script, "100 300\n100..299\n100 300");
+	exercise_type(script, sizeof script, "100 300\n100..299\n100 300");
 	exercise_expect(
 	    "fill", script,
 	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 0 after a hint"},
@@ -804,7 +789,7 @@ START_TEST(scan_line_crossings_and_spans)
 	                              {"Hint: an edge is active on scan lines y_top <= y < y_max",
 	                               THEME_TEXT}}});
 
-	type(script, sizeof script, "100, 299\n100..299\n100..299");
+	exercise_type(script, sizeof script, "100, 299\n100..299\n100..299");
 	exercise_expect("fill", script,
 	                &(ExerciseWant){.status = {"exercise: 3 of 4 right, 1 after a hint"},
 	                                .yours = {{0, "100 300 | 100..299 right"},
@@ -835,9 +820,9 @@ START_TEST(dda_value_typed_within_precision)
 	                &(ExerciseWant){.panel = {{"1, 2 or a click in the zoom; v: type y_k first",
 	                                           THEME_TEXT}}});
 
-	type(script, sizeof script, "v132.33");
+	exercise_type(script, sizeof script, "v132.33");
 	lines(script, sizeof script, "key 1\n");
-	type(script, sizeof script, "v132.6");
+	exercise_type(script, sizeof script, "v132.6");
 	lines(script, sizeof script, "key 2\n");
 	exercise_expect(
 	    "lines", script,
@@ -852,11 +837,11 @@ START_TEST(dda_value_typed_within_precision)
 	                               "132.666666666667.",
 	                               THEME_TEXT}}});
 
-	type(script, sizeof script, "v133");
+	exercise_type(script, sizeof script, "v133");
 	lines(script, sizeof script, "key 1\n");
-	type(script, sizeof script, "v133.3");
+	exercise_type(script, sizeof script, "v133.3");
 	lines(script, sizeof script, "key 1\n");
-	type(script, sizeof script, "v133.34");
+	exercise_type(script, sizeof script, "v133.34");
 	lines(script, sizeof script, "key 1\n");
 	exercise_expect("lines", script,
 	                &(ExerciseWant){.status = {"exercise: 4 of 4 right, 2 after a hint"},
@@ -876,7 +861,7 @@ END_TEST
 START_TEST(dda_value_y_major_is_x)
 {
 	char script[4096] = "key d\nclick 1 100 100\nclick 1 103 91\nkey e\n";
-	type(script, sizeof script, "v-219.67");
+	exercise_type(script, sizeof script, "v-219.67");
 	lines(script, sizeof script, "key 1\n");
 	exercise_expect(
 	    "lines", script,
@@ -904,7 +889,7 @@ START_TEST(de_casteljau_points_clicked)
 	ck_assert_int_gt(panel.x0, 225); /* the canvas clicks miss the magnifier */
 	char script[8192] = "key b\nclick 1 100 300\nclick 1 200 100\nclick 1 400 100\n"
 	                    "click 1 500 300\nkey e\nclick 1 150 200\n";
-	type(script, sizeof script, ", (300, 100), (450, 200)");
+	exercise_type(script, sizeof script, ", (300, 100), (450, 200)");
 	size_t n = strlen(script);
 	snprintf(script + n, sizeof script - n, "click 1 225 150\nclick 1 %d %d\n",
 	         panel.x0 + (310 - (300 - cols / 2)) * f + f / 2,
@@ -913,13 +898,13 @@ START_TEST(de_casteljau_points_clicked)
 	                &(ExerciseWant){.yours = {{1, "(150, 200), (300, 100), (450, 200) right"}},
 	                                .panel = {{"> (225, 150), (310, 105)_", THEME_TEXT}}});
 
-	type(script, sizeof script, "");
+	exercise_type(script, sizeof script, "");
 	exercise_expect(
 	    "curves", script,
 	    &(ExerciseWant){
 	        .panel = {{"Not (225, 150), (310, 105): try again with the hint.", THEME_ERROR}}});
 
-	type(script, sizeof script, "225 150 375 150");
+	exercise_type(script, sizeof script, "225 150 375 150");
 	exercise_expect("curves", script,
 	                &(ExerciseWant){.status = {"exercise: 2 of 2 right, 1 after a hint"},
 	                                .yours = {{2, "225 150 375 150 right after a hint"}}});
@@ -953,7 +938,7 @@ START_TEST(primitives_eye_clip_ndc_window)
 	    &(ExerciseWant){.panel = {{"Exercise, step = 1: eye coordinates of v0 (input 1): x, y, z, "
 	                               "w?", THEME_ACCENT}}});
 	/* All right: 4 of 4. */
-	type(script, sizeof script, "100.5 100.5 0 1\n(-0.6859, 0.5668, 0, 1)\n-0.686 0.567 0\n"
+	exercise_type(script, sizeof script, "100.5 100.5 0 1\n(-0.6859, 0.5668, 0, 1)\n-0.686 0.567 0\n"
 	                            "227.4 344.55");
 	exercise_expect("primitives", script,
 	                &(ExerciseWant){.status = {"exercise: 4 of 4 right, 0 after a hint"},
@@ -976,14 +961,14 @@ START_TEST(primitives_hint_then_wrong_twice)
 {
 	char script[4096];
 	snprintf(script, sizeof script, "%s", prim_triangle);
-	type(script, sizeof script, "100.5 100.5 0 1\n-0.6859 0.5668 0 1\n100.5 100.5 0");
+	exercise_type(script, sizeof script, "100.5 100.5 0 1\n-0.6859 0.5668 0 1\n100.5 100.5 0");
 	exercise_expect(
 	    "primitives", script,
 	    &(ExerciseWant){.status = {"exercise: 2 of 2 right, 0 after a hint"},
 	                    .panel = {{"Not 100.5 100.5 0: try again with the hint.", THEME_ERROR},
 	                              {"Hint: view volume -w <= x, y, z <= w; NDC = clip / w",
 	                               THEME_TEXT}}});
-	type(script, sizeof script, "-0.6859 0.5668 0\n227.42 344.55");
+	exercise_type(script, sizeof script, "-0.6859 0.5668 0\n227.42 344.55");
 	exercise_expect(
 	    "primitives", script,
 	    &(ExerciseWant){.status = {"exercise: 3 of 3 right, 1 after a hint"},
@@ -991,7 +976,7 @@ START_TEST(primitives_hint_then_wrong_twice)
 	                    .panel = {{"Not 227.42 344.55: try again with the hint.", THEME_ERROR},
 	                              {"Hint: viewport (185, 191, 270, 196): x_w = 185 + (x_n + 1) "
 	                               "270 / 2", THEME_TEXT}}});
-	type(script, sizeof script, "227.42 344.55");
+	exercise_type(script, sizeof script, "227.42 344.55");
 	exercise_expect("primitives", script,
 	                &(ExerciseWant){.status = {"exercise: 3 of 4 right, 1 after a hint"},
 	                                .yours = {{4, "227.42 344.55 wrong (0 of 1 right)"}},

@@ -265,6 +265,123 @@ START_TEST(bresenham_circle_posed_and_answered)
 }
 END_TEST
 
+/*
+ * The Clipping lab's tasks (cohen-sutherland, liang-barsky,
+ * sutherland-hodgman): a session is the script line, then the cells a
+ * student types, each ended by Return.  The cases are alike on purpose,
+ * as the typed exercise suite's: each holds its own task and answers.
+ */
+static void clip_session(char *script, size_t len, const char *line, const char *typed)
+{
+	snprintf(script, len, "%s", line);
+	exercise_type(script, len, typed);
+}
+
+/*
+ * Cohen-Sutherland, seed 7: the window x 15..39, y 15..30, the line from
+ * (54, 13) to (38, 50).  Iteration 1: p0 is below and right (TBRL 0110),
+ * p1 above (1000); the AND is 0000: clip.  p0's highest bit is bottom:
+ * y = 15, x = 54 - 16 * 2/37 = 1966/37 = 53.135.  Iteration 2: p0 is
+ * right (0010), p1 1000: clip p0 at right x = 39, y = 15 + 35 * (523/37)
+ * / (560/37) = 15 + 523/16 = 47.6875.  Iteration 3: p0 (39, 47.69) is
+ * above (1000), as p1: the AND is 1000, reject.  Answers: iteration 1
+ * right; iteration 2's code0 first given as 0110 (the hint), then right;
+ * iteration 3's verdict accept twice (wrong, the answer shown): 12 of the
+ * 13 cells right, 1 after a hint.
+ */
+START_TEST(posed_cohen_sutherland_session)
+{
+	char script[8192];
+	clip_session(script, sizeof script, "exercise cohen-sutherland 7\n",
+	             "0110\n1000\nclip\nbottom\n53.14 15\n0110");
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){
+	                    .status = {"exercise: 5 of 5 right, 0 after a hint"},
+	                    .panel = {{"Not 0110: try again with the hint.", THEME_ERROR},
+	                              {"Hint: outcodes TBRL: top y > ymax", THEME_TEXT}}});
+	clip_session(script, sizeof script, "exercise cohen-sutherland 7\n",
+	             "0110\n1000\nclip\nbottom\n53.14 15\n0110\n0010\n1000\nclip\nright\n"
+	             "(39, 47.69)\n1000\n1000\naccept\naccept");
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){
+	                    .status = {"exercise: 12 of 13 right, 1 after a hint"},
+	                    .yours = {{0, "0110 | 1000 | clip | bottom | 53.14 15 right"},
+	                              {1, "0010 | 1000 | clip | right | (39, 47.69) right after a hint"},
+	                              {2, "1000 | 1000 | accept wrong (2 of 3 right)"}},
+	                    .panel = {{"Exercise done: 12 of 13 right, 1 after a hint.",
+	                               THEME_ACCENT}}});
+}
+END_TEST
+
+/*
+ * Liang-Barsky, seed 7: the window x 20..45, y 17..38, the line from
+ * (8, 1) to (44, 10): dx = 36, dy = 9.  Left: p = -36, q = 8 - 20 =
+ * -12, r = 1/3, entering: u1 = max(0, 1/3) = 1/3, u2 = 1.  Right: p = 36,
+ * q = 45 - 8 = 37, r = 37/36 > 1, leaving: u2 = min(1, 37/36) = 1.
+ * Bottom: p = -9, q = 1 - 17 = -16, r = 16/9 > u2: rejected, u1 and u2
+ * as they were.  Answers: right, but the right boundary's u2 given as
+ * 1.03 (r itself) twice: wrong, the answer shown; 5 of 6 right.
+ */
+START_TEST(posed_liang_barsky_session)
+{
+	char script[8192];
+	clip_session(script, sizeof script, "exercise liang-barsky 7\n", "0.33\n1\n0.33\n1.03");
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){
+	                    .status = {"exercise: 3 of 3 right, 0 after a hint"},
+	                    .panel = {{"Not 1.03: try again with the hint.", THEME_ERROR},
+	                              {"Hint: p = -dx, dx, -dy, dy", THEME_TEXT}}});
+	clip_session(script, sizeof script, "exercise liang-barsky 7\n",
+	             "0.33\n1\n0.33\n1.03\n1.03\n0.333\n1");
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){.status = {"exercise: 5 of 6 right, 0 after a hint"},
+	                                .yours = {{0, "0.33 | 1 right"},
+	                                          {1, "0.33 | 1.03 wrong (1 of 2 right)"},
+	                                          {2, "0.333 | 1 right"}},
+	                                .panel = {{"Exercise done: 5 of 6 right, 0 after a hint.",
+	                                           THEME_ACCENT}}});
+}
+END_TEST
+
+/*
+ * Sutherland-Hodgman, seed 7: the window x 14..36, y 19..40, the polygon
+ * v0 (10, 18), v1 (16, 13), v2 (19, 26), v3 (13, 24), clipped bottom,
+ * right, top, left.  Bottom (y >= 19), s -> p from v3 -> v0: in-out, the
+ * crossing (13 - 3 * 5/6, 19) = (10.5, 19); v0 -> v1 out-out; v1 -> v2
+ * out-in, (16 + 3 * 6/13, 19) = (17.38, 19) and v2; v2 -> v3 in-in, v3.
+ * Right (x <= 36) and top (y <= 40) keep all four.  Left (x >= 14): from
+ * (13, 24) -> (10.5, 19) out-out; -> (17.38, 19) out-in, (14, 19) and
+ * (17.38, 19); -> (19, 26) in-in; -> (13, 24) in-out, (14, 26 - 2 * 5/6)
+ * = (14, 24.33).  Answers: the bottom's list first without its
+ * crossings (the hint), then right; the others right: 4 of 4, 1 after a
+ * hint.
+ */
+START_TEST(posed_sutherland_hodgman_session)
+{
+	char script[8192];
+	clip_session(script, sizeof script, "exercise sutherland-hodgman 7\n",
+	             "(19, 26) (13, 24)");
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){
+	                    .panel = {{"Exercise, edge = 1: the output list after this clip edge?",
+	                               THEME_ACCENT},
+	                              {"Not (19, 26) (13, 24): try again with the hint.", THEME_ERROR},
+	                              {"Hint: edge s -> p: in-in emits p, in-out the crossing",
+	                               THEME_TEXT}}});
+	clip_session(script, sizeof script, "exercise sutherland-hodgman 7\n",
+	             "(19, 26) (13, 24)\n(10.5, 19) (17.38, 19) (19, 26) (13, 24)\n"
+	             "10.5 19 17.38 19 19 26 13 24\n(10.5, 19) (17.38, 19) (19, 26) (13, 24)\n"
+	             "(14, 19) (17.38, 19) (19, 26) (14, 24.33)");
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){
+	                    .status = {"exercise: 4 of 4 right, 1 after a hint"},
+	                    .yours = {{0, "(10.5, 19) (17.38, 19) (19, 26) (13, 24) right after a hint"},
+	                              {3, "(14, 19) (17.38, 19) (19, 26) (14, 24.33) right"}},
+	                    .panel = {{"Exercise done: 4 of 4 right, 1 after a hint.",
+	                               THEME_ACCENT}}});
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_pose");
@@ -279,6 +396,9 @@ Suite *make_suite(void)
 	tcase_add_test(t, bad_lines_refused);
 	tcase_add_test(t, circle_posed_and_answered);
 	tcase_add_test(t, bresenham_circle_posed_and_answered);
+	tcase_add_test(t, posed_cohen_sutherland_session);
+	tcase_add_test(t, posed_liang_barsky_session);
+	tcase_add_test(t, posed_sutherland_hodgman_session);
 	suite_add_tcase(s, t);
 	return s;
 }
