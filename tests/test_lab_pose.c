@@ -382,6 +382,67 @@ START_TEST(posed_sutherland_hodgman_session)
 }
 END_TEST
 
+/*
+ * Seed 3's scan-line task in the Fill lab: the polygon (9, 16) (29, 16)
+ * (23, 20) (10, 27), even-odd.  The edge (9, 16)-(29, 16) is horizontal,
+ * never active; (29, 16)-(23, 20) is active on 16 <= y < 20, x = 29 at
+ * y = 16, 1/m = -6/4 = -1.5; (10, 27)-(9, 16) on 16 <= y < 27, x = 9,
+ * 1/m = 1/11.  Line 16 crosses them at 9 and 29, its span ceil(9) ..
+ * ceil(29) - 1 = 9..28; line 17 at 9 + 1/11 = 9.09 and 29 - 1.5 = 27.5,
+ * its span ceil(9.09) .. ceil(27.5) - 1 = 10..27; line 18 at 9.18 and 26,
+ * 10..25.  Answers: line 16 right; line 17's crossings right, its span
+ * 10..28 wrong (the hint), then right after it; line 18's crossings
+ * right, its span 10..26 wrong twice (the answer shown): 5 of 6 right,
+ * one after a hint.
+ */
+START_TEST(scanline_task_answered)
+{
+	exercise_expect(NULL, "exercise scanline 3\n",
+	                &(ExerciseWant){.status = {"Seed 3: Fill the polygon (9, 16), (29, 16), "
+	                                           "(23, 20), (10, 27)"},
+	                                .panel = {{"Exercise, y = 16: this scan line's crossings (x)?",
+	                                           THEME_ACCENT}}});
+
+	char script[8192] = "exercise scanline 3\n";
+	exercise_type(script, sizeof script, "9 29\n9..28\n9.09 27.5\n10..28\n10..27\n9.18 26\n"
+	                                     "10..26\n10..26");
+	exercise_expect(
+	    NULL, script,
+	    &(ExerciseWant){.status = {"Polygon filling | scan-line fill",
+	                               "exercise: 5 of 6 right, 1 after a hint"},
+	                    .yours = {{0, "9 29 | 9..28 right"},
+	                              {1, "9.09 27.5 | 10..27 right after a hint"},
+	                              {2, "9.18 26 | 10..26 wrong (1 of 2 right)"}},
+	                    .panel = {{"Wrong: its spans (x0..x1 each) is 10..25.", THEME_ERROR}}});
+}
+END_TEST
+
+/*
+ * The magnifier's picture of a posed task is the task's pixels: the Fill
+ * lab's caption swatch (12 pixels square at (10, 8), under the caption's
+ * text, which that picture hides) is not drawn over them.  Seed 3's
+ * polygon's top edge runs along y = 16 from x = 9, in the lab's outline
+ * colour, THEME_TEXT; (12, 12) above it is the paper.
+ */
+START_TEST(fill_magnifier_shows_the_task)
+{
+	const Lab *lab = lab_find("fill");
+	ExerciseTask t;
+	exercise_generate(EXERCISE_SCANLINE, 3, &t);
+	void *state = lab->create(LAB_W, LAB_H - THEME_STATUS_H);
+	ck_assert(state && lab->pose(state, &t));
+	Canvas c;
+	ck_assert(canvas_new(&c, LAB_W, LAB_H - THEME_STATUS_H));
+	font_hide_text(&c);
+	lab->steps->draw(state, &c, 0);
+	font_show_text();
+	ck_assert_uint_eq(canvas_get(&c, 15, 16, 0), THEME_TEXT);
+	ck_assert_uint_eq(canvas_get(&c, 12, 12, 0), THEME_BG);
+	canvas_free(&c);
+	lab->destroy(state);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_pose");
@@ -399,6 +460,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, posed_cohen_sutherland_session);
 	tcase_add_test(t, posed_liang_barsky_session);
 	tcase_add_test(t, posed_sutherland_hodgman_session);
+	tcase_add_test(t, scanline_task_answered);
+	tcase_add_test(t, fill_magnifier_shows_the_task);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cglab/exercise.h"
 #include "cglab/fill.h"
 #include "cglab/font.h"
 #include "cglab/line.h"
@@ -767,6 +768,30 @@ static bool clear(void *self)
 	return true;
 }
 
+/*
+ * pose (lab.h): a scan-line task's polygon drawn (pixels, y down, as
+ * --trace scanline takes them) and filled by scan-line fill, even-odd.
+ */
+static bool pose_task(void *self, const ExerciseTask *t)
+{
+	Fill *s = self;
+	clear(s);
+	s->message[0] = 0;
+	s->refused = NULL;
+	Point v[EXERCISE_MAX_POLY];
+	for (int i = 0; i < t->npoly; i++)
+		v[i] = (Point){t->px[i], t->py[i]};
+	s->tool = TOOL_SCANLINE;
+	s->nonzero = false;
+	add_polygon(s, v, (size_t)t->npoly);
+	s->view.pointer = v[0];
+	scanline_fill(s, v[0].x, v[0].y); /* the only polygon, wherever clicked */
+	if (s->run.kind != LAST_NONE)
+		return true;
+	clear(s); /* out of memory */
+	return false;
+}
+
 static bool captures_keys(const void *self)
 {
 	return ((const Fill *)self)->prompt.active;
@@ -824,8 +849,10 @@ static void draw_from(Fill *s, Canvas *c, const Canvas *picture, bool outlines)
 	                                          "vertex closes.  f, b, s choose a fill."
 	                   : s->tool == TOOL_SCANLINE ? "Click a polygon (or anywhere: the last drawn) to fill it."
 	                                              : "Click a seed pixel to fill from it.";
-	caption_draw_swatch(c, theme_fill_colours[s->colour], title, hint,
-	                    s->refused ? s->refused : s->message);
+	/* Not on the magnifier's picture (its text hidden): the swatch would cover pixels. */
+	if (!font_text_hidden(c))
+		caption_draw_swatch(c, theme_fill_colours[s->colour], title, hint,
+		                    s->refused ? s->refused : s->message);
 }
 
 static void draw(void *self, Canvas *c)
@@ -941,6 +968,7 @@ const Lab lab_fill = {
 	.summary = "Flood, boundary and scan-line fills, 4- and 8-connected, step by step.",
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .animating = animating, .press = press,
 	.key = on_key, .captures_keys = captures_keys, .tick = tick, .motion = lab_view_motion, .resize = resize, .failure = failure,
+	.pose = pose_task, .poses = 1u << EXERCISE_SCANLINE,
 	.steps = &(const LabSteps){
 		.question = steps_question,
 		LAB_STEPS("the last fill; a step is one pixel and its stack (Animate),\n"
