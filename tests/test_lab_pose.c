@@ -443,6 +443,39 @@ START_TEST(fill_magnifier_shows_the_task)
 }
 END_TEST
 
+/*
+ * Transformations.  Seed 5 transforms the triangle (10, 6), (11, 9), (4,
+ * 10) by scale 2 2, then reflect-y: S = [2 0 0; 0 2 0; 0 0 1] is the
+ * product after step 1; the mirror in the y axis, [-1 0 0; 0 1 0; 0 0 1],
+ * on the left of it gives [-2 0 0; 0 2 0; 0 0 1]: (x, y) goes to (-2x,
+ * 2y), the vertices to (-20, 12), (-22, 18) and (-8, 20).  Answers: S,
+ * right; [2 0 0; 0 -2 0; 0 0 1] (the x axis's mirror), wrong (the hint),
+ * then the product, right after the hint; (-20, 12), right; (22, 18)
+ * twice, wrong (the answer shown); (-8, 20), right: 4 of 5 right, 1 after
+ * a hint.
+ */
+START_TEST(transform_posed_and_answered)
+{
+	Canvas c;
+	App *a = lab_run(NULL, "exercise transform 5\n", &c);
+	ck_assert_ptr_eq(app_lab(a), lab_find("transform"));
+	status_has(a, "Seed 5: Transform the polygon (10, 6), (11, 9), (4, 10) by scale 2 2, "
+	              "then reflect-y");
+	ck_assert(panel_has(&c, "Exercise, k = 1: the product after step 1", THEME_ACCENT));
+	lab_run_free(a, &c);
+	static const char *const answers[] = {
+		"2 0 0 0 2 0 0 0 1", "2 0 0 0 -2 0 0 0 1", "-2 0 0 0 2 0 0 0 1",
+		"-20 12",            "22 18",              "22 18",
+		"-8 20",
+	};
+	char script[4096] = "exercise transform 5\n";
+	for (size_t i = 0; i < sizeof answers / sizeof answers[0]; i++)
+		lab_type_text(script, sizeof script, answers[i]);
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){.status = {"exercise: 4 of 5 right, 1 after a hint"}});
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_pose");
@@ -462,6 +495,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, posed_sutherland_hodgman_session);
 	tcase_add_test(t, scanline_task_answered);
 	tcase_add_test(t, fill_magnifier_shows_the_task);
+	tcase_add_test(t, transform_posed_and_answered);
 	suite_add_tcase(s, t);
 	return s;
 }

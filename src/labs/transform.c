@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cglab/exercise.h"
 #include "cglab/font.h"
 #include "cglab/textlog.h"
 #include "cglab/line.h"
@@ -528,6 +529,29 @@ static bool clear(void *self)
 	return true;
 }
 
+/*
+ * pose (lab.h): the task's polygon as Type vertices gives it (lab
+ * coordinates, y up), then its steps in order as their prompts give them
+ * (the numbers, then the pivot or the mirror line's points), shown still
+ * even with Animate on; the steps' and the vertices' tables are the key's.
+ */
+static bool pose_task(void *self, const ExerciseTask *t)
+{
+	Transform *s = self;
+	clear(s);
+	size_t n = (size_t)t->npoly;
+	PointF *v = malloc(n * sizeof *v);
+	if (!v)
+		return false;
+	for (size_t i = 0; i < n; i++)
+		v[i] = (PointF){t->px[i], t->py[i]};
+	reset_object(s, v, n);
+	for (int i = 0; i < t->nxform; i++)
+		apply(s, t->xform[i]);
+	s->anim_ms = ANIM_MS;
+	return true;
+}
+
 static bool animating(const void *self)
 {
 	return ((const Transform *)self)->anim_ms < ANIM_MS;
@@ -787,6 +811,7 @@ const Lab lab_transform = {
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .animating = animating,
 	.captures_keys = captures_keys, .press = press, .key = on_key, .tick = tick,
 	.motion = plane_view_motion, .resize = plane_view_resize,
+	.pose = pose_task, .poses = 1u << EXERCISE_TRANSFORM,
 	.steps = &(const LabSteps){
 		.question = steps_question,
 		LAB_STEPS("the composite, one matrix a step (rotation about p: T(p) R T(-p))\n"
