@@ -242,6 +242,20 @@ START_TEST(circle_posed_and_answered)
 END_TEST
 
 /*
+ * The tie: seed 1's walk (above) goes on p_5 = -4 + 13 = 9 >= 0, SE (7,
+ * 12), p_6 = 9 + 15 - 24 = 0: the rule's SE (8, 11), but p = 0 is a tie
+ * (exercise.h), and E (8, 12) is right too, as --answers marks it.
+ * Answers: E E E SE E E SE right, then E at k = 7: right (the tie).
+ */
+START_TEST(circle_tie_takes_either_pixel)
+{
+	exercise_expect(NULL, "exercise circle 1\nkey 1\nkey 1\nkey 1\nkey 2\nkey 1\nkey 1\nkey 2\nkey 1\n",
+	                &(ExerciseWant){.status = {"exercise: 8 of 8 right"},
+	                                .yours = {{7, "(8, 12) right (tie)"}}});
+}
+END_TEST
+
+/*
  * Seed 2's Bresenham circle has r = 18: d_0 = 3 - 2r = -33 < 0, E (1, 18),
  * d_1 = -33 + 4x + 6 = -27 (x = 0 before the step), E (2, 18), d_2 = -27 +
  * 4 + 6 = -17, E (3, 18), d_3 = -17 + 8 + 6 = -3, E (4, 18), d_4 = -3 + 12
@@ -489,6 +503,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, journal_names_the_task);
 	tcase_add_test(t, bad_lines_refused);
 	tcase_add_test(t, circle_posed_and_answered);
+	tcase_add_test(t, circle_tie_takes_either_pixel);
 	tcase_add_test(t, bresenham_circle_posed_and_answered);
 	tcase_add_test(t, posed_cohen_sutherland_session);
 	tcase_add_test(t, posed_liang_barsky_session);

@@ -700,8 +700,8 @@ static const unsigned char salts[] = {
  */
 enum { SALTED_ALGOS = 15 };
 typedef char salts_name_every_algorithm
-	[sizeof salts / sizeof salts[0] == EXERCISE_ALGO_COUNT && EXERCISE_ALGO_COUNT == SALTED_ALGOS
-	 ? 1 : -1];
+	[sizeof salts / sizeof salts[0] == EXERCISE_ALGO_COUNT &&
+	 (int)EXERCISE_ALGO_COUNT == (int)SALTED_ALGOS ? 1 : -1];
 
 void exercise_generate(ExerciseAlgo a, uint64_t seed, ExerciseTask *t)
 {

@@ -487,8 +487,11 @@ static void steps_overlay(const void *self, const ZoomView *v, Canvas *c, int64_
 /*
  * The question of step j (question.h): from (x, y), E (x + 1, y) or SE
  * (x + 1, y - 1), by the sign of p_j (d_j for Bresenham's circle), in the
- * clicked copy's first octant.  Neither parameter is ever 0 (p_k is the
- * midpoint's f less 1/4, d_k = 2p_k + 1 is odd), so no step is a tie.
+ * clicked copy's first octant.  The midpoint circle's p_j = 0 is a tie, as
+ * --answers marks it (cglab/exercise.h): p_k is the midpoint's f less 1/4,
+ * so the midpoint is just outside and SE is the rule's, but the textbooks
+ * that step E at p <= 0 (E when f(midpoint) <= 1/4) are right too.  The
+ * Bresenham circle's d_k = 2p_k + 1 is odd, never 0: never a tie.
  */
 static bool steps_question(const void *self, int64_t j, StepQuestion *q)
 {
@@ -508,6 +511,7 @@ static bool steps_question(const void *self, int64_t j, StepQuestion *q)
 	snprintf(q->name[0], sizeof q->name[0], "E (x + 1, y)");
 	snprintf(q->name[1], sizeof q->name[1], "SE (x + 1, y - 1)");
 	q->right = st.pixel.y == prev.y ? 0 : 1;
+	q->tie = !o->bresenham && st.p == 0;
 	q->has_value = true;
 	q->value = st.p;
 	q->value_name = o->bresenham ? "d_k" : "p_k";
