@@ -490,6 +490,97 @@ START_TEST(transform_posed_and_answered)
 }
 END_TEST
 
+/*
+ * The Curves lab opened by script (an exercise line) on its task: the
+ * status line states it, the panel asks the first step.  The cases that
+ * use it are written alike on purpose, as the typed exercise suite's:
+ * each holds its own task, answers and expected values.
+ */
+static App *curves_posed(const char *script, const char *statement, const char *asked, Canvas *c)
+{
+	App *a = lab_run(NULL, script, c);
+	ck_assert_ptr_eq(app_lab(a), lab_find("curves"));
+	status_has(a, statement);
+	ck_assert(panel_has(c, asked, THEME_ACCENT));
+	return a;
+}
+
+/*
+ * Curves, seed 4's Bezier task: t = 0.5, the control points (34, 9),
+ * (19, 25), (4, 2), (7, 19), (24, 24), so each level is the midpoints of
+ * the one before.  Level 1: (26.5, 17) (11.5, 13.5) (5.5, 10.5)
+ * (15.5, 21.5); level 2: (19, 15.25) (8.5, 12) (10.5, 16); level 3:
+ * (13.75, 13.625) (9.5, 14); level 4, the curve's point:
+ * ((13.75 + 9.5) / 2, (13.625 + 14) / 2) = (11.625, 13.8125).  Typed:
+ * level 1 right; level 2 with 61 for 16 (the hint), then right; level 3
+ * rounded to two decimals, 13.63 (within 0.01); level 4 "12 14" twice
+ * (0.375 off, wrong also as worked from the level 3 typed).  Four levels
+ * asked, three right, one after a hint.  The caption moves off the
+ * points under it, (34, 9) and (7, 19) on its line (y 8 to 18): to
+ * 34 + 3 (the point's square) + 10 = 47.
+ */
+START_TEST(curves_poses_the_bezier_task)
+{
+	char script[8192] = "exercise bezier 4\n";
+	Canvas c;
+	App *a = curves_posed(script,
+	                      "Seed 4: Find the point at t = 0.5 of the Bezier curve with the "
+	                      "control points (34, 9), (19, 25)",
+	                      "Exercise, level = 1: the points of level 1 (x, y each)?", &c);
+	ck_assert(text_shown(&c, 47, THEME_CAPTION_Y, "Bezier of degree 4", THEME_ACCENT));
+	lab_run_free(a, &c);
+
+	exercise_type(script, sizeof script,
+	              "26.5 17 11.5 13.5 5.5 10.5 15.5 21.5\n19 15.25 8.5 12 10.5 61");
+	exercise_expect("curves", script,
+	                &(ExerciseWant){.status = {"exercise: 1 of 1 right, 0 after a hint"},
+	                                .panel = {{"Not 19 15.25 8.5 12 10.5 61: try again with the hint.",
+	                                           THEME_ERROR}}});
+
+	exercise_type(script, sizeof script,
+	              "19 15.25 8.5 12 10.5 16\n13.75 13.63 9.5 14\n12 14\n12 14");
+	exercise_expect(
+	    "curves", script,
+	    &(ExerciseWant){.status = {"exercise: 3 of 4 right, 1 after a hint"},
+	                    .yours = {{2, "19 15.25 8.5 12 10.5 16 right after a hint"},
+	                              {3, "13.75 13.63 9.5 14 right"},
+	                              {4, "12 14 wrong (0 of 1 right)"}}});
+}
+END_TEST
+
+/*
+ * Curves, seed 2's Koch task: the Koch curve to depth 3 on a segment of
+ * 27 pixels.  Depth n has 4^n segments of 27 / 3^n and a total length of
+ * 27 (4/3)^n: 4 and 36, 16 and 48, 64 and 64.  Typed: depth 1 right;
+ * depth 2's length 38 (the hint), then 48; depth 3's segments right, its
+ * length 81 twice (wrong).  Six cells asked, five right, one after a
+ * hint.  The segment lies in the left half of the 640 pixel canvas,
+ * beside the magnifier: from (320 - 27) / 2 = 146.5 to 173.5, so column
+ * 160 has its pixels.
+ */
+START_TEST(curves_poses_the_koch_task)
+{
+	char script[4096] = "exercise koch 2\n";
+	Canvas c;
+	App *a = curves_posed(script, "Seed 2: Trace the Koch curve on a segment of length 27 to depth 3.",
+	                      "Exercise, n = 1: the number of segments at depth 1?", &c);
+	bool drawn = false;
+	for (int y = 0; y < c.height; y++)
+		drawn |= canvas_get(&c, 160, y, 0) == THEME_PREVIEW;
+	ck_assert_msg(drawn, "no pixel of the segment in column 160");
+	lab_run_free(a, &c);
+
+	exercise_type(script, sizeof script, "4\n36\n16\n38");
+	exercise_expect("curves", script,
+	                &(ExerciseWant){.status = {"exercise: 3 of 3 right, 0 after a hint"},
+	                                .panel = {{"Not 38: try again with the hint.", THEME_ERROR}}});
+
+	exercise_type(script, sizeof script, "48\n64\n81\n81");
+	exercise_expect("curves", script,
+	                &(ExerciseWant){.status = {"exercise: 5 of 6 right, 1 after a hint"}});
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_pose");
@@ -511,6 +602,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, scanline_task_answered);
 	tcase_add_test(t, fill_magnifier_shows_the_task);
 	tcase_add_test(t, transform_posed_and_answered);
+	tcase_add_test(t, curves_poses_the_bezier_task);
+	tcase_add_test(t, curves_poses_the_koch_task);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "cglab/curve.h"
+#include "cglab/exercise.h"
 #include "cglab/font.h"
 #include "cglab/line.h"
 #include "cglab/polyfill.h"
@@ -61,6 +62,7 @@ typedef struct {
 	bool construction, bernstein;
 	int depth;
 	int shape;             /* KochShape */
+	double koch_length;    /* Koch mode's curve: its segment in pixels (a task's), 0 fitted */
 	double roughness;
 	uint64_t seed;
 	char message[96];
@@ -213,6 +215,37 @@ static bool clear(void *self)
 	Curves *s = self;
 	forget(s, 0);
 	s->nctrl = 0;
+	s->koch_length = 0;
+	return true;
+}
+
+/*
+ * pose (lab.h): a Bezier task's control points put at its numbers, canvas
+ * pixels (y down, as clicked and as the table lists them), and its t, the
+ * construction drawn by de Casteljau; a Koch task's curve (not a
+ * snowflake) to its depth on a segment of its length in pixels, centred
+ * on the canvas however wide (Clear gives the fitted segment back).
+ */
+static bool pose_task(void *self, const ExerciseTask *t)
+{
+	Curves *s = self;
+	clear(s);
+	s->dragging = -1;
+	s->refused = NULL;
+	if (t->algo == EXERCISE_KOCH) {
+		s->mode = MODE_KOCH;
+		s->shape = KOCH_CURVE;
+		s->depth = t->depth;
+		s->koch_length = t->length;
+		return true;
+	}
+	s->mode = MODE_BEZIER;
+	s->construction = true;
+	s->bernstein = false;
+	s->t = t->t100 / 100.0;
+	for (int i = 0; i < t->nctrl; i++)
+		s->ctrl[i] = (PointF){t->cx[i], t->cy[i]};
+	s->nctrl = (size_t)t->nctrl;
 	return true;
 }
 
@@ -289,9 +322,17 @@ static int koch_depth_shown(const Curves *s)
 	return s->shown < 0 ? s->depth : (int)(s->shown < s->depth + 1 ? s->shown : s->depth + 1) - 1;
 }
 
+/* Whether the Koch figure is Koch mode's curve on a posed segment, which keeps its length. */
+static bool koch_posed(const Curves *s)
+{
+	return s->mode == MODE_KOCH && s->shape == KOCH_CURVE && s->koch_length > 0;
+}
+
 /* The Koch curve's segment, or the snowflake's circumradius, in a w x h rectangle. */
 static double koch_size(const Curves *s, int w, int h)
 {
+	if (koch_posed(s))
+		return s->koch_length;
 	return s->shape == KOCH_CURVE ? w * 0.9 : fmin(w, h) * 0.4;
 }
 
@@ -314,9 +355,15 @@ static PointF *koch_figure(const Curves *s, int depth, Rect r, size_t *n)
 		return NULL;
 	double size = koch_size(s, w, h);
 	if (s->shape == KOCH_CURVE) {
-		/* y up in the curve's own frame: flip into the canvas. */
-		double y = r.y0 + h * 0.7;
-		*n = koch_curve((PointF){r.x0 + w * 0.05, -y}, (PointF){r.x0 + w * 0.95, -y}, depth, p, cap);
+		/*
+		 * Across 0.9 of the width, or a posed segment centred in the left
+		 * half, beside the magnifier (zoom_panel), where it fits; y up in
+		 * the curve's own frame: flip into the canvas.
+		 */
+		double y = r.y0 + h * 0.7, x = r.x0 + w * 0.05;
+		if (koch_posed(s))
+			x = r.x0 + fmax(w * 0.05, (w / 2.0 - size) / 2);
+		*n = koch_curve((PointF){x, -y}, (PointF){x + size, -y}, depth, p, cap);
 	} else {
 		*n = koch_snowflake((PointF){r.x0 + w / 2.0, -(r.y0 + h / 2.0 + size * 0.1)}, size, depth,
 		                    s->shape == KOCH_ANTI, p, cap);
@@ -413,6 +460,27 @@ static void label(Canvas *c, Rect r, const char *text)
 	font_draw(c, r.x0 + 8, r.y0 + 6, text, THEME_DIM, 1);
 }
 
+/*
+ * How far right Bezier mode's caption cap moves so that it hides no
+ * control point (a posed task's, near the corner): past the points under
+ * it, where it then fits in the width; else 0.
+ */
+static int caption_shift(const Curves *s, Rect cap, int width)
+{
+	int dx = 0;
+	for (bool moved = s->mode == MODE_BEZIER; moved;) {
+		moved = false;
+		for (size_t i = 0; i < s->nctrl; i++) {
+			int x = (int)s->ctrl[i].x, y = (int)s->ctrl[i].y;
+			if (x + 3 > cap.x0 + dx && x - 2 < cap.x1 + dx && y + 3 > cap.y0 && y - 2 < cap.y1) {
+				dx = x + 3 + THEME_CAPTION_X - cap.x0;
+				moved = true;
+			}
+		}
+	}
+	return cap.x1 + dx <= width ? dx : 0;
+}
+
 static void draw(void *self, Canvas *c)
 {
 	Curves *s = self;
@@ -472,10 +540,12 @@ static void draw(void *self, Canvas *c)
 		         (unsigned long long)s->seed);
 		break;
 	}
-	caption_draw(c, title,
-	             s->mode == MODE_BEZIER && s->nctrl == 0 ? "Click control points; drag one to move it."
-	                                                     : NULL,
-	             s->message);
+	const char *hint =
+		s->mode == MODE_BEZIER && s->nctrl == 0 ? "Click control points; drag one to move it." : NULL;
+	Canvas right;
+	canvas_sub(c, (Rect){caption_shift(s, caption_rect(title, hint, s->message), c->width), 0,
+	                     c->width, c->height}, &right);
+	caption_draw(&right, title, hint, s->message);
 }
 
 static const char *refusal(const void *self)
@@ -667,7 +737,8 @@ const Lab lab_curves = {
 	.number = 7, .name = "curves", .title = "Curves and fractals",
 	.summary = "Bezier curves, the Koch snowflake, fractal terrain and a fern.",
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .press = press, .release = release,
-	.motion = motion, .resize = lab_view_resize,
+	.motion = motion, .resize = lab_view_resize, .pose = pose_task,
+	.poses = 1u << EXERCISE_BEZIER | 1u << EXERCISE_KOCH,
 	.steps = &(const LabSteps){
 		.question = steps_question,
 		LAB_STEPS("the Bezier construction at t, one de Casteljau level a step\n"
