@@ -581,6 +581,88 @@ START_TEST(curves_poses_the_koch_task)
 }
 END_TEST
 
+/*
+ * Whether the one-line text is drawn in colour with its first cell's
+ * top-left corner anywhere in r: text_shown's test, quiet, at each place.
+ */
+static bool text_in(const Canvas *c, Rect r, const char *text, uint32_t color)
+{
+	for (int y = r.y0; y < r.y1; y++)
+		for (int x = r.x0; x < r.x1; x++) {
+			bool all = true;
+			for (int i = 0; text[i] && all; i++)
+				for (int gy = 0; gy < FONT_CELL_H && all; gy++)
+					for (int gx = 0; gx < FONT_CELL_W && all; gx++) {
+						bool ink = gx < FONT_GLYPH_W && gy < FONT_GLYPH_H &&
+						           font_glyph_ink(text[i], gx, gy);
+						int px = x + i * FONT_CELL_W + gx, py = y + gy;
+						all = ink == (canvas_get(c, px, py, ~color) == color);
+					}
+			if (all)
+				return true;
+		}
+	return false;
+}
+
+/* The world panel of the Clipping lab at 640x480: left of the viewport panel. */
+static const Rect WORLD = {0, 0, 400, LAB_H - THEME_STATUS_H};
+
+/* The Clipping lab in exercise mode after the script: its frame in *c. */
+static App *clip_frame(const char *line, const char *typed, Canvas *c)
+{
+	char script[8192];
+	clip_session(script, sizeof script, line, typed);
+	if (!typed[0]) /* nothing typed: the task alone, no Return */
+		snprintf(script, sizeof script, "%s", line);
+	return lab_run(NULL, script, c);
+}
+
+/*
+ * Nothing shown before its step (issue #28): Cohen-Sutherland, seed 7 (the
+ * task of posed_cohen_sutherland_session).  At k = 0 the picture labels
+ * neither endpoint's outcode (0110, 1000: step 0's questions) nor numbers
+ * a crossing; after step 0 both outcodes and crossing 1 show, crossing 2
+ * not; after step 1, crossing 2.
+ */
+START_TEST(cohen_sutherland_reveals_by_step)
+{
+	Canvas c;
+	App *a = clip_frame("exercise cohen-sutherland 7\n", "", &c);
+	ck_assert(panel_has(&c, "Exercise, iter = 1", THEME_ACCENT));
+	ck_assert(!text_in(&c, WORLD, "0110", THEME_OUTSIDE));
+	ck_assert(!text_in(&c, WORLD, "1000", THEME_OUTSIDE));
+	ck_assert(!text_in(&c, WORLD, "1", THEME_TEXT));
+	lab_run_free(a, &c);
+	a = clip_frame("exercise cohen-sutherland 7\n", "0110\n1000\nclip\nbottom\n53.14 15", &c);
+	ck_assert(panel_has(&c, "Exercise, iter = 2", THEME_ACCENT));
+	ck_assert(text_in(&c, WORLD, "0110", THEME_OUTSIDE));
+	ck_assert(text_in(&c, WORLD, "1000", THEME_OUTSIDE));
+	ck_assert(text_in(&c, WORLD, "1", THEME_TEXT));
+	ck_assert(!text_in(&c, WORLD, "2", THEME_TEXT));
+	lab_run_free(a, &c);
+	a = clip_frame("exercise cohen-sutherland 7\n",
+	               "0110\n1000\nclip\nbottom\n53.14 15\n0010\n1000\nclip\nright\n39 47.69", &c);
+	ck_assert(panel_has(&c, "Exercise, iter = 3", THEME_ACCENT));
+	ck_assert(text_in(&c, WORLD, "2", THEME_TEXT));
+	lab_run_free(a, &c);
+}
+END_TEST
+
+/*
+ * Sutherland-Hodgman, seed 7 (posed_sutherland_hodgman_session's task):
+ * while the polygon is stepped the caption's first line names
+ * Sutherland-Hodgman, not the line clipper.
+ */
+START_TEST(sutherland_hodgman_caption_names_it)
+{
+	Canvas c;
+	App *a = clip_frame("exercise sutherland-hodgman 7\n", "", &c);
+	ck_assert(text_shown(&c, THEME_CAPTION_X, THEME_CAPTION_Y, "Sutherland-Hodgman, clipped",
+	                     THEME_ACCENT));
+	lab_run_free(a, &c);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_pose");
@@ -604,6 +686,8 @@ Suite *make_suite(void)
 	tcase_add_test(t, transform_posed_and_answered);
 	tcase_add_test(t, curves_poses_the_bezier_task);
 	tcase_add_test(t, curves_poses_the_koch_task);
+	tcase_add_test(t, cohen_sutherland_reveals_by_step);
+	tcase_add_test(t, sutherland_hodgman_caption_names_it);
 	suite_add_tcase(s, t);
 	return s;
 }

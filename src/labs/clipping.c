@@ -771,7 +771,7 @@ static void draw(void *self, Canvas *c)
 {
 	Clipping *s = self;
 	clipping_draw_world(s, c, -1);
-	clipping_draw_viewport(s, c);
+	clipping_draw_viewport(s, c, false);
 	prompt_draw(&s->prompt, c);
 }
 

@@ -153,12 +153,17 @@ enum { CLIPPING_LABEL_TOP = THEME_CAPTION_Y + 2 * FONT_CELL_H + 4 };
 Rect clipping_label_box(Rect bounds, Point anchor, int gap, int w, int h);
 
 /*
- * The two panels (clipping_draw.c).  In the world, the last polygon shows
- * Sutherland-Hodgman's stage sh_stage (its input clipped by the window's
- * first sh_stage edges, the next edge marked), or its result when -1.
+ * The two panels (clipping_draw.c).  step is -1 but while the last item is
+ * stepped, and then the world shows only what its first step steps
+ * computed: a polygon, Sutherland-Hodgman's stage step (its input clipped
+ * by the window's first step edges, the next edge marked; 0..n, n its
+ * result, the caption naming Sutherland-Hodgman); a line (0..n - 1, -1
+ * when done), not its clipped pixels, only the crossings found so far and,
+ * under Cohen-Sutherland, its outcodes from step 1 on.  The viewport, with
+ * hide, leaves the last item (and its clipped vertices) out.
  */
-void clipping_draw_world(Clipping *s, Canvas *c, long sh_stage);
-void clipping_draw_viewport(Clipping *s, Canvas *c);
+void clipping_draw_world(Clipping *s, Canvas *c, long step);
+void clipping_draw_viewport(Clipping *s, Canvas *c, bool hide);
 
 /* Stepping the lab's last item (clipping_steps.c). */
 extern const LabSteps clipping_steps;

@@ -172,11 +172,13 @@ static void draw_clipped_poly(const Clipping *s, Canvas *w, const Poly *p, uint3
 /*
  * Cohen-Sutherland's intersections, ringed (spots NULL) or numbered in the
  * order clip_cs computed them (its trace's order), each number inside the
- * panel, clear of the other labels (spots).
+ * panel, clear of the other labels (spots); only the first shown of them
+ * (-1: all), those that many steps have found.
  */
-static void number_rings(const Clipping *s, Canvas *w, const ClipCsTrace *t, Labels *spots)
+static void number_rings(const Clipping *s, Canvas *w, const ClipCsTrace *t, Labels *spots,
+                         long shown)
 {
-	for (int k = 0; k < t->steps; k++) {
+	for (int k = 0; k < t->steps && (shown < 0 || k < shown); k++) {
 		Point q = clipping_dev(s, t->point[k]);
 		if (!spots) {
 			circle_draw(w, q.x, q.y, 3, THEME_TEXT);
@@ -192,24 +194,30 @@ static void number_rings(const Clipping *s, Canvas *w, const ClipCsTrace *t, Lab
 /*
  * A line: drawn (spots NULL), or, once every item is drawn, its text
  * (spots: where labels may go): the rings' numbers and the outcodes.
+ * While it is stepped with steps done (-1: not stepped, or done), it shows
+ * only what they computed: not its clipped pixels, the crossings they found
+ * and, under Cohen-Sutherland, its outcodes once the first step has.
  */
 static void draw_line_item(const Clipping *s, Canvas *w, const Line *l, uint32_t col,
-                           Labels *spots)
+                           Labels *spots, long steps)
 {
 	Point da = clipping_dev(s, l->a), db = clipping_dev(s, l->b);
+	bool cs = clipping_line_clipper(s) == CLIP_COHEN_SUTHERLAND;
 	if (!spots)
 		line_draw(w, da.x, da.y, db.x, db.y, s->clip_on ? THEME_AXIS : col);
 	if (s->clip_on) {
 		Keeper keep = {w, s, world_to_lab(s), !s->exterior, col};
-		if (!spots)
+		if (!spots && steps < 0)
 			draw_kept(&keep, da, db);
-		if (clipping_line_clipper(s) == CLIP_COHEN_SUTHERLAND) {
+		if (cs) {
 			ClipCsTrace t;
 			PointF a = l->a, b = l->b;
 			clip_cs(s->win, &a, &b, &t);
-			number_rings(s, w, &t, spots);
+			number_rings(s, w, &t, spots, steps);
 		}
 	}
+	if (cs && steps == 0)
+		return; /* the outcodes are step 0's to compute */
 	if (s->win_rect && spots) { /* outcodes are a rectangle's regions */
 		outcode_label(spots, w, da, db, clip_outcode(s->win, l->a));
 		outcode_label(spots, w, db, da, clip_outcode(s->win, l->b));
@@ -221,7 +229,8 @@ static void caption(const Clipping *s, Canvas *w, long sh_stage)
 {
 	char title[128], hint[128];
 	LineClipper lc = clipping_line_clipper(s);
-	snprintf(title, sizeof title, "%s%s%s", clipping_clipper_names[lc],
+	snprintf(title, sizeof title, "%s%s%s",
+	         sh_stage >= 0 ? "Sutherland-Hodgman" : clipping_clipper_names[lc],
 	         s->win_rect ? "" : ", convex window",
 	         !s->clip_on ? ", not clipped" : s->exterior ? ", exterior" : ", clipped");
 	if (sh_stage >= 0 && (size_t)sh_stage < s->win_n)
@@ -242,8 +251,21 @@ static void caption(const Clipping *s, Canvas *w, long sh_stage)
 	caption_draw(w, title, hint, s->refused ? s->refused : s->message);
 }
 
-void clipping_draw_world(Clipping *s, Canvas *c, long sh_stage)
+/* Whether the lab's last item, the one stepped, is of kind k. */
+static bool last_is(const Clipping *s, ItemKind k)
 {
+	return s->nitems && s->order[s->nitems - 1] == k;
+}
+
+/* The steps shown of line i: step for the last line while it is stepped, else -1 (all). */
+static long item_steps(const Clipping *s, size_t i, long step)
+{
+	return last_is(s, ITEM_LINE) && i + 1 == s->nlines ? step : -1;
+}
+
+void clipping_draw_world(Clipping *s, Canvas *c, long step)
+{
+	long sh_stage = last_is(s, ITEM_POLY) ? step : -1;
 	Canvas w;
 	canvas_sub(c, world_bounds(s), &w);
 	plane_draw(&w, &s->plane);
@@ -258,12 +280,13 @@ void clipping_draw_world(Clipping *s, Canvas *c, long sh_stage)
 			outline(&w, dv, p->n, s->clip_on ? THEME_AXIS : col, false);
 			free(dv);
 		}
-		bool last = s->nitems && s->order[s->nitems - 1] == ITEM_POLY && i + 1 == s->npolys;
+		bool last = last_is(s, ITEM_POLY) && i + 1 == s->npolys;
 		if (s->clip_on || (last && sh_stage >= 0))
 			draw_clipped_poly(s, &w, p, col, last ? sh_stage : -1);
 	}
 	for (size_t i = 0; i < s->nlines; i++)
-		draw_line_item(s, &w, &s->lines[i], theme_palette[i % THEME_PALETTE_LEN], NULL);
+		draw_line_item(s, &w, &s->lines[i], theme_palette[i % THEME_PALETTE_LEN], NULL,
+		               item_steps(s, i, step));
 	Point a = clipping_dev(s, s->start);
 	Point b = plane_to_device(&s->plane, s->pointer.x, s->pointer.y);
 	if (s->entry == ENTRY_LINE)
@@ -274,7 +297,7 @@ void clipping_draw_world(Clipping *s, Canvas *c, long sh_stage)
 	labels_start(&spots, label_bounds(s));
 	plane_take_labels(&s->plane, &spots);
 	for (size_t i = 0; i < s->nlines; i++)
-		draw_line_item(s, &w, &s->lines[i], 0, &spots);
+		draw_line_item(s, &w, &s->lines[i], 0, &spots, item_steps(s, i, step));
 	if (s->entry == ENTRY_LINE && s->win_rect)
 		outcode_label(&spots, &w, a, b, clip_outcode(s->win, s->start));
 	caption(s, &w, sh_stage);
@@ -282,11 +305,13 @@ void clipping_draw_world(Clipping *s, Canvas *c, long sh_stage)
 
 /*
  * A window point to show the formula on: the first polygon's first vertex
- * after clipping, else the first line end inside the window; false if none.
+ * after clipping (but not the last polygon's while it is stepped: hide),
+ * else the first line end inside the window; false if none.
  */
-static bool formula_sample(const Clipping *s, PointF *w)
+static bool formula_sample(const Clipping *s, PointF *w, bool hide)
 {
-	for (size_t i = 0; i < s->npolys; i++) {
+	size_t np = hide && last_is(s, ITEM_POLY) ? s->npolys - 1 : s->npolys;
+	for (size_t i = 0; i < np; i++) {
 		ClipShResult r;
 		if (!clipping_sh(s, s->polys[i].v, s->polys[i].n, &r))
 			continue;
@@ -312,7 +337,7 @@ static bool formula_sample(const Clipping *s, PointF *w)
  * lower-left) with the numbers it computes with, and a window point worked
  * through it, drawn where the formula puts it.
  */
-static void draw_numbers(const Clipping *s, Canvas *c, Mat3 m, ClipRect t)
+static void draw_numbers(const Clipping *s, Canvas *c, Mat3 m, ClipRect t, bool hide)
 {
 	Rect p = clipping_viewport_panel(s), room = clipping_viewport_room(s), v = s->vp;
 	char text[640];
@@ -330,7 +355,7 @@ static void draw_numbers(const Clipping *s, Canvas *c, Mat3 m, ClipRect t)
 	                 t.ymax, m.m[0][0], m.m[1][1], s->keep_aspect ? "  (aspect kept)" : "");
 	PointF w;
 	if (n > 0 && (size_t)n < sizeof text) {
-		PointF q = formula_sample(s, &w) ? xf_apply(m, w) : (PointF){NAN, NAN};
+		PointF q = formula_sample(s, &w, hide) ? xf_apply(m, w) : (PointF){NAN, NAN};
 		if (isnan(q.x))
 			snprintf(text + n, sizeof text - (size_t)n, "\n(no point in the window to map)");
 		else
@@ -345,15 +370,17 @@ static void draw_numbers(const Clipping *s, Canvas *c, Mat3 m, ClipRect t)
 	font_draw(c, r.x0, r.y0, text, THEME_DIM, 1);
 }
 
-void clipping_draw_viewport(Clipping *s, Canvas *c)
+void clipping_draw_viewport(Clipping *s, Canvas *c, bool hide)
 {
+	size_t np = hide && last_is(s, ITEM_POLY) ? s->npolys - 1 : s->npolys;
+	size_t nl = hide && last_is(s, ITEM_LINE) ? s->nlines - 1 : s->nlines;
 	Rect p = clipping_viewport_panel(s), v = s->vp;
 	canvas_fill_rect(c, (Rect){p.x0 - 1, 0, p.x1, p.y1}, THEME_HELP_BG);
 	canvas_fill_rect(c, (Rect){p.x0 - 1, 0, p.x0, p.y1}, THEME_AXIS);
 	font_draw(c, p.x0 + 11, THEME_CAPTION_Y, "Viewport", THEME_ACCENT, 1);
 	ClipRect t;
 	Mat3 m = clipping_mapping(s, &t);
-	draw_numbers(s, c, m, t);
+	draw_numbers(s, c, m, t, hide);
 	canvas_fill_rect(c, v, THEME_BG);
 	canvas_frame(c, (Rect){v.x0 - 1, v.y0 - 1, v.x1 + 1, v.y1 + 1}, THEME_ACCENT);
 	canvas_fill_rect(c, (Rect){v.x1 - 2, v.y1 - 2, v.x1 + 2, v.y1 + 2}, THEME_ACCENT);
@@ -364,7 +391,7 @@ void clipping_draw_viewport(Clipping *s, Canvas *c)
 	}
 	Canvas inside = *c;
 	canvas_set_clip(&inside, v);
-	for (size_t i = 0; i < s->npolys; i++) {
+	for (size_t i = 0; i < np; i++) {
 		ClipShResult r;
 		if (!clipping_sh(s, s->polys[i].v, s->polys[i].n, &r))
 			continue;
@@ -389,7 +416,7 @@ void clipping_draw_viewport(Clipping *s, Canvas *c)
 	Mat3 back, to_device = xf_mul(clipping_panel_to_device(s), m);
 	if (!xf_inverse(to_device, &back))
 		return;
-	for (size_t i = 0; i < s->nlines; i++) {
+	for (size_t i = 0; i < nl; i++) {
 		Keeper keep = {&inside, s, back, true, theme_palette[i % THEME_PALETTE_LEN]};
 		draw_kept(&keep, clipping_panel_pixel(s, xf_apply(m, s->lines[i].a)),
 		          clipping_panel_pixel(s, xf_apply(m, s->lines[i].b)));

@@ -117,8 +117,11 @@ static void steps_draw(void *self, Canvas *c, int64_t k)
 	Clipping *s = self;
 	ClipRun r;
 	bool run = clip_run(s, &r);
-	clipping_draw_world(s, c, run && r.kind == RUN_SH ? (long)k : -1);
-	clipping_draw_viewport(s, c);
+	int64_t n = steps_count(s);
+	/* A line's picture at its end is the lab's own; a polygon's names its stage. */
+	bool done = run && r.kind != RUN_SH && k >= n;
+	clipping_draw_world(s, c, !run || done ? -1 : (long)k);
+	clipping_draw_viewport(s, c, run && k < n);
 	if (!run || r.kind == RUN_SH)
 		return;
 	PointF p0, p1, found;
