@@ -438,22 +438,136 @@ END_TEST
  * polygon's top edge runs along y = 16 from x = 9, in the lab's outline
  * colour, THEME_TEXT; (12, 12) above it is the paper.
  */
-START_TEST(fill_magnifier_shows_the_task)
+/*
+ * The Fill lab posed on seed's task of algo, ms of time passed, its
+ * stepper's picture at step 0 drawn as the magnifier's (its text hidden)
+ * into c, a new canvas.
+ */
+static void fill_posed_picture(ExerciseAlgo algo, int seed, unsigned ms, Canvas *c)
 {
 	const Lab *lab = lab_find("fill");
 	ExerciseTask t;
-	exercise_generate(EXERCISE_SCANLINE, 3, &t);
+	exercise_generate(algo, (uint64_t)seed, &t);
 	void *state = lab->create(LAB_W, LAB_H - THEME_STATUS_H);
 	ck_assert(state && lab->pose(state, &t));
-	Canvas c;
-	ck_assert(canvas_new(&c, LAB_W, LAB_H - THEME_STATUS_H));
-	font_hide_text(&c);
-	lab->steps->draw(state, &c, 0);
+	if (ms)
+		ck_assert(lab->tick(state, ms, 0));
+	ck_assert(canvas_new(c, LAB_W, LAB_H - THEME_STATUS_H));
+	font_hide_text(c);
+	lab->steps->draw(state, c, 0);
 	font_show_text();
+	lab->destroy(state);
+}
+
+START_TEST(fill_magnifier_shows_the_task)
+{
+	Canvas c;
+	fill_posed_picture(EXERCISE_SCANLINE, 3, 0, &c);
 	ck_assert_uint_eq(canvas_get(&c, 15, 16, 0), THEME_TEXT);
 	ck_assert_uint_eq(canvas_get(&c, 12, 12, 0), THEME_BG);
 	canvas_free(&c);
-	lab->destroy(state);
+}
+END_TEST
+
+/*
+ * Seed 3's flood-fill task: the region of white pixels x 3..5, y 1..4 in
+ * a black ring, the blue island (3, 2) not in it, 4-connected, FloodFill4
+ * (right, left, down, up), from (4, 2), given.  fill(5, 2) (right), whose
+ * right is black and left set: down, (5, 3); its right black, left (4, 3);
+ * its right set, left (3, 3); its left black, down (3, 4).  Answers: (5, 2)
+ * right; (5, 1) (up before down: the hint) then (5, 3) right after it;
+ * (4, 3) and (3, 3) right; the island (3, 2) twice, wrong (the answer
+ * shown, (3, 4)): 4 of 5 right, 1 after a hint.
+ */
+START_TEST(flood_fill_task_answered)
+{
+	char script[8192] = "exercise flood-fill 3\n";
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){.status = {"Seed 3: Flood-fill the white region from the seed "
+	                                           "(4, 2), ringed, 4-connected"},
+	                                .panel = {{"Exercise, order = 1: the next pixel set (x, y)?",
+	                                           THEME_ACCENT}}});
+	exercise_type(script, sizeof script, "5 2\n5 1\n5 3\n4 3\n3 3\n3 2\n3 2");
+	exercise_expect(
+	    NULL, script,
+	    &(ExerciseWant){.status = {"flood fill, 4-connected", "exercise: 4 of 5 right, 1 after a hint"},
+	                    .yours = {{0, "given"},
+	                              {1, "5 2 right"},
+	                              {2, "5 3 right after a hint"},
+	                              {5, "3 2 wrong (0 of 1 right)"}},
+	                    .panel = {{"Wrong: the next pixel set (x, y) is 3, 4.", THEME_ERROR}}});
+}
+END_TEST
+
+/*
+ * Seed 3's boundary-fill task: inside the black boundary, the pixels
+ * (7, 1), (7, 2) and x 4..7, y 3..5, 4-connected, the manual's
+ * boundaryFill4 (right, down, left, up), from (6, 4).  fill(7, 4)
+ * (right); its right is the boundary: down, (7, 5); its right and down
+ * boundary: left, (6, 5).  Answers: (7, 4) right; the boundary pixel
+ * (8, 4) (the hint), then (7, 5) right after it; (6, 5) right: 3 of 3,
+ * 1 after a hint.
+ */
+START_TEST(boundary_fill_task_answered)
+{
+	char script[8192] = "exercise boundary-fill 3\n";
+	exercise_type(script, sizeof script, "7 4\n8 4\n7 5\n6 5");
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){.status = {"boundary fill, 4-connected",
+	                                           "exercise: 3 of 3 right, 1 after a hint"},
+	                                .yours = {{1, "7 4 right"},
+	                                          {2, "7 5 right after a hint"},
+	                                          {3, "6 5 right"}}});
+}
+END_TEST
+
+/*
+ * Seed 3's span-fill task: the white pixels x 4..8, y 2..5 in a black
+ * ring, 4-connected, from (4, 2).  The seed is pushed (line 2 over 4..4,
+ * down), popped and its run filled, 4..8 (black at 3 and 9); after a
+ * fill, line y + dir over the run is pushed, (3, 4..8), then the leaks on
+ * line y - dir past the parent, the seed's empty one at x 4: left of it
+ * 4..4, right of it 5..8.  Line 3's pop, fill (4..8) and push of line 4
+ * over 4..8 follow (no leak: the run is its parent's), then line 4's of
+ * line 5 over 4..8.  Answers: (2, 4, 4), (3, 4, 8) right; line 1 over the
+ * whole run (the hint), then 4..4 right after it; (1, 5, 8), (4, 4, 8)
+ * right; line 5 over 4..7 twice, wrong (the answer shown): 5 of 6 right,
+ * 1 after a hint.
+ */
+START_TEST(span_fill_task_answered)
+{
+	char script[8192] = "exercise span-flood-fill 3\n";
+	exercise_type(script, sizeof script,
+	              "2 4 4\n3 4 8\n1 4 8\n1 4 4\n1 5 8\n4 4 8\n5 4 7\n5 4 7");
+	exercise_expect(
+	    NULL, script,
+	    &(ExerciseWant){.status = {"flood fill, 4-connected", "exercise: 5 of 6 right, 1 after a hint"},
+	                    .yours = {{0, "2 4 4 right"},
+	                              {4, "1 4 4 right after a hint"},
+	                              {13, "5 4 7 wrong (0 of 1 right)"}},
+	                    .panel = {{"Wrong: the next span pushed: y, x0, x1 is 5, 4, 8.",
+	                               THEME_ERROR}}});
+}
+END_TEST
+
+/*
+ * A posed seed fill's paper is the task's: white, the picture at the
+ * top-left (seed 3's flood fill: black at (2, 0), blue at (3, 2)), white
+ * beyond it.  Animate is on, and after 20 ms (6 of the 11 pixels at 300 a
+ * second) its fill has set pixels of the paper, but the stepper's picture
+ * is the run's at step 0, without the animation's marker (a frame in the
+ * accent colour round its last pixel).
+ */
+START_TEST(seed_fill_paper_is_the_task)
+{
+	Canvas c;
+	fill_posed_picture(EXERCISE_FLOOD_FILL, 3, 20, &c);
+	ck_assert_uint_eq(canvas_get(&c, 2, 0, 0), EXERCISE_OUTLINE);
+	ck_assert_uint_eq(canvas_get(&c, 3, 2, 0), EXERCISE_ISLAND);
+	ck_assert_uint_eq(canvas_get(&c, 4, 2, 0), EXERCISE_BACKGROUND);
+	ck_assert_uint_eq(canvas_get(&c, 100, 100, 0), EXERCISE_BACKGROUND);
+	ck_assert_int_eq(count_color(&c, (Rect){0, 0, 16, 16}, THEME_ACCENT), 0);
+	canvas_free(&c);
 }
 END_TEST
 
@@ -688,6 +802,10 @@ Suite *make_suite(void)
 	tcase_add_test(t, curves_poses_the_koch_task);
 	tcase_add_test(t, cohen_sutherland_reveals_by_step);
 	tcase_add_test(t, sutherland_hodgman_caption_names_it);
+	tcase_add_test(t, flood_fill_task_answered);
+	tcase_add_test(t, boundary_fill_task_answered);
+	tcase_add_test(t, span_fill_task_answered);
+	tcase_add_test(t, seed_fill_paper_is_the_task);
 	suite_add_tcase(s, t);
 	return s;
 }

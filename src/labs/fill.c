@@ -78,6 +78,13 @@ typedef struct {
 typedef struct {
 	LabView view; /* first: the canvas size and the pointer (lab.h) */
 	Canvas paper;
+	/*
+	 * The paper's colour and its ink, the outlines' colour, at which a
+	 * boundary fill stops: the lab's own, or a posed task's (white, black),
+	 * whose picture (pose_task) lies at the paper's top-left corner.
+	 */
+	uint32_t ground, ink;
+	Canvas picture;       /* the posed task's picture, or none (width 0) */
 	int tool;             /* Tool */
 	int conn;             /* Connectivity */
 	int order;            /* FillOrder: the animated (teaching) fill's neighbour order */
@@ -123,7 +130,7 @@ static void outline_on(const Fill *s, Canvas *c, const Polygon *p)
 {
 	for (size_t i = 0; i < p->n; i++) {
 		Point a = p->v[i], b = p->v[(i + 1) % p->n];
-		(s->outline4 ? line_draw4 : line_draw)(c, a.x, a.y, b.x, b.y, BOUNDARY);
+		(s->outline4 ? line_draw4 : line_draw)(c, a.x, a.y, b.x, b.y, s->ink);
 	}
 }
 
@@ -228,9 +235,20 @@ static void forget_polygons(Fill *s)
 	s->npolys = 0;
 }
 
+/* The paper with nothing drawn on it: its colour, and a posed task's picture. */
+static void lay_ground(Fill *s)
+{
+	canvas_clear(&s->paper, s->ground);
+	if (s->picture.width > 0)
+		canvas_copy(&s->paper, &s->picture, s->picture.clip);
+}
+
 static void clear_paper(Fill *s)
 {
-	canvas_clear(&s->paper, THEME_BG);
+	canvas_free(&s->picture);
+	s->ground = THEME_BG;
+	s->ink = BOUNDARY;
+	lay_ground(s);
 	forget_polygons(s);
 	polyedit_clear(&s->current);
 	s->filled_once = false;
@@ -264,7 +282,7 @@ static void demo(Fill *s)
 			if ((i + j) % 2 == 0)
 				fill_boundary(&s->paper, 3 * w / 4 + (i - j) * u,
 				              3 * h / 4 - u / 2 + (i + j + 1) * u - 4 * u, theme_fill_colours[2],
-				              BOUNDARY, FILL_4, NULL);
+				              s->ink, FILL_4, NULL);
 }
 
 /* The Lab callbacks from here open as every lab's do, by design (lab.h). */
@@ -292,6 +310,7 @@ static void destroy(void *self)
 	free(s->anim.visits);
 	last_fill_free(&s->run);
 	canvas_free(&s->paper);
+	canvas_free(&s->picture);
 	forget_polygons(s);
 	free(s->polys);
 	polyedit_free(&s->current);
@@ -305,7 +324,7 @@ static bool resize(void *self, int w, int h)
 	Canvas n;
 	if (w < 1 || h < 1 || !canvas_new(&n, w, h))
 		return true;
-	canvas_clear(&n, THEME_BG);
+	canvas_clear(&n, s->ground);
 	canvas_copy(&n, &s->paper, (Rect){0, 0, w, h});
 	canvas_free(&s->paper);
 	s->paper = n;
@@ -341,7 +360,7 @@ static FillStatus fill_on(Fill *s, Canvas *c, int x, int y, Connectivity conn, F
 {
 	uint32_t col = theme_fill_colours[s->colour];
 	if (s->tool == TOOL_BOUNDARY)
-		return fill_boundary(c, x, y, col, BOUNDARY, conn, stats);
+		return fill_boundary(c, x, y, col, s->ink, conn, stats);
 	return fill_flood(c, x, y, col, conn, stats);
 }
 
@@ -362,7 +381,7 @@ static const char leak_flood_gap[] =
 static void judge_leak(Fill *s, const Canvas *before, const Canvas *after, int x, int y)
 {
 	bool inside;
-	if (fill_leaked(before, after, s->polys, s->npolys, BOUNDARY, x, y, &inside) == 0)
+	if (fill_leaked(before, after, s->polys, s->npolys, s->ink, x, y, &inside) == 0)
 		return;
 	const char *why = s->tool == TOOL_BOUNDARY ? leak_boundary_gap : leak_flood_gap;
 	Canvas twin;
@@ -370,7 +389,7 @@ static void judge_leak(Fill *s, const Canvas *before, const Canvas *after, int x
 		canvas_copy(&twin, before, twin.clip);
 		FillStats unused;
 		if (fill_on(s, &twin, x, y, FILL_4, &unused) == FILL_OK &&
-		    fill_leaked(before, &twin, s->polys, s->npolys, BOUNDARY, x, y, NULL) == 0)
+		    fill_leaked(before, &twin, s->polys, s->npolys, s->ink, x, y, NULL) == 0)
 			why = leak_diagonal;
 		canvas_free(&twin);
 	}
@@ -425,7 +444,7 @@ static void seed_fill(Fill *s, int x, int y)
 	}
 	canvas_copy(&before, &s->paper, before.clip);
 	bool kept = last_fill_seed(&s->run, &before, x, y, theme_fill_colours[s->colour],
-	                           s->tool == TOOL_BOUNDARY, BOUNDARY, (Connectivity)s->conn,
+	                           s->tool == TOOL_BOUNDARY, s->ink, (Connectivity)s->conn,
 	                           (FillOrder)s->order, s->animate);
 	FillStatus st = FILL_OK;
 	if (s->animate) {
@@ -644,7 +663,7 @@ static void redraw_outlines(void *self, int unused)
 {
 	Fill *s = self;
 	(void)unused;
-	canvas_clear(&s->paper, THEME_BG);
+	lay_ground(s);
 	anim_stop(&s->anim);
 	s->filled_once = false;
 	s->leak = NULL;
@@ -769,8 +788,16 @@ static bool clear(void *self)
 }
 
 /*
- * pose (lab.h): a scan-line task's polygon drawn (pixels, y down, as
- * --trace scanline takes them) and filled by scan-line fill, even-odd.
+ * pose (lab.h).  A scan-line task: its polygon drawn (pixels, y down, as
+ * --trace scanline takes them) and filled by scan-line fill, even-odd.  A
+ * seed fill's: the paper becomes the task's (exercise_picture's) white,
+ * with its picture at the top-left corner, so that the run's pixels are
+ * the key's, and black ink (the picture's outline, where a boundary fill
+ * stops and a polygon drawn after is outlined; Clear gives back the lab's
+ * own paper); the fill, the connectivity and the order are chosen, Animate
+ * is turned on for flood and boundary fill (the lab's textbook-order
+ * fill, the one whose pixels are asked, is the animated one) and off for
+ * the span fill (the fast fill is the span fill), and the seed is clicked.
  */
 static bool pose_task(void *self, const ExerciseTask *t)
 {
@@ -778,14 +805,26 @@ static bool pose_task(void *self, const ExerciseTask *t)
 	clear(s);
 	s->message[0] = 0;
 	s->refused = NULL;
-	Point v[EXERCISE_MAX_POLY];
-	for (int i = 0; i < t->npoly; i++)
-		v[i] = (Point){t->px[i], t->py[i]};
-	s->tool = TOOL_SCANLINE;
-	s->nonzero = false;
-	add_polygon(s, v, (size_t)t->npoly);
-	s->view.pointer = v[0];
-	scanline_fill(s, v[0].x, v[0].y); /* the only polygon, wherever clicked */
+	if (t->algo == EXERCISE_SCANLINE) {
+		Point v[EXERCISE_MAX_POLY];
+		for (int i = 0; i < t->npoly; i++)
+			v[i] = (Point){t->px[i], t->py[i]};
+		s->tool = TOOL_SCANLINE;
+		s->nonzero = false;
+		add_polygon(s, v, (size_t)t->npoly);
+		s->view.pointer = v[0];
+		scanline_fill(s, v[0].x, v[0].y); /* the only polygon, wherever clicked */
+	} else if (exercise_picture(t, &s->picture)) {
+		s->ground = EXERCISE_BACKGROUND;
+		s->ink = EXERCISE_OUTLINE;
+		lay_ground(s);
+		s->tool = t->algo == EXERCISE_BOUNDARY_FILL ? TOOL_BOUNDARY : TOOL_FLOOD;
+		s->conn = t->conn == 8 ? FILL_8 : FILL_4;
+		s->order = t->order;
+		s->animate = t->algo != EXERCISE_SPAN_FLOOD_FILL;
+		s->view.pointer = (Point){t->x0, t->y0};
+		seed_fill(s, t->x0, t->y0);
+	}
 	if (s->run.kind != LAST_NONE)
 		return true;
 	clear(s); /* out of memory */
@@ -815,16 +854,18 @@ static bool animating(const void *self)
 
 /*
  * Draws the lab with picture in place of the paper (a step of the last
- * fill), with the outlines over it again when outlines is set.
+ * fill), with the outlines over it again when outlines is set, and the
+ * animation's pixel when live (the paper, not a step of the run, whose
+ * own marks are the magnifier's).
  */
-static void draw_from(Fill *s, Canvas *c, const Canvas *picture, bool outlines)
+static void draw_from(Fill *s, Canvas *c, const Canvas *picture, bool outlines, bool live)
 {
 	canvas_copy(c, picture, (Rect){0, 0, c->width, c->height});
 	for (size_t i = 0; outlines && i < s->npolys; i++)
 		outline_on(s, c, &s->polys[i]);
 	/* The polygon being drawn, with its rubber-band edge. */
 	polyedit_draw(&s->current, c, NULL, (Point){s->view.pointer.x, s->view.pointer.y}, s->tool == TOOL_DRAW, true);
-	if (s->anim.on && !s->anim.rows && s->anim.shown > 0) {
+	if (live && s->anim.on && !s->anim.rows && s->anim.shown > 0) {
 		Point q = {s->anim.visits[s->anim.shown - 1].x, s->anim.visits[s->anim.shown - 1].y};
 		canvas_frame(c, (Rect){q.x - 3, q.y - 3, q.x + 4, q.y + 4}, THEME_ACCENT);
 	}
@@ -858,7 +899,7 @@ static void draw_from(Fill *s, Canvas *c, const Canvas *picture, bool outlines)
 static void draw(void *self, Canvas *c)
 {
 	Fill *s = self;
-	draw_from(s, c, &s->paper, false);
+	draw_from(s, c, &s->paper, false, true);
 	prompt_draw(&s->prompt, c);
 }
 
@@ -906,7 +947,7 @@ static int64_t steps_count(const void *self)
 static void steps_draw(void *self, Canvas *c, int64_t k)
 {
 	Fill *s = self;
-	draw_from(s, c, last_fill_at(&s->run, k), s->run.kind == LAST_SCAN);
+	draw_from(s, c, last_fill_at(&s->run, k), s->run.kind == LAST_SCAN, false);
 }
 
 static Trace *steps_trace(const void *self)
@@ -968,7 +1009,9 @@ const Lab lab_fill = {
 	.summary = "Flood, boundary and scan-line fills, 4- and 8-connected, step by step.",
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .animating = animating, .press = press,
 	.key = on_key, .captures_keys = captures_keys, .tick = tick, .motion = lab_view_motion, .resize = resize, .failure = failure,
-	.pose = pose_task, .poses = 1u << EXERCISE_SCANLINE,
+	.pose = pose_task,
+	.poses = 1u << EXERCISE_SCANLINE | 1u << EXERCISE_FLOOD_FILL | 1u << EXERCISE_BOUNDARY_FILL |
+	         1u << EXERCISE_SPAN_FLOOD_FILL,
 	.steps = &(const LabSteps){
 		.question = steps_question,
 		LAB_STEPS("the last fill; a step is one pixel and its stack (Animate),\n"
