@@ -125,32 +125,6 @@ START_TEST(liang_barsky_example)
 END_TEST
 
 /*
- * A note's reals read as the answer key prints them, rounded to
- * TRACE_NOTE_DECIMALS places, while the cells keep them in full: from
- * (-1, 0) to (2, 10) the left boundary cuts at u = 1/3, y = 10/3.
- */
-START_TEST(notes_round_reals_cells_keep_them)
-{
-	Trace *t = trace_liang_barsky((ClipRect){0, 0, 10, 10}, (PointF){-1, 0}, (PointF){2, 10});
-	ck_assert_ptr_nonnull(t);
-	ck_assert_msg(strstr(t->notes, "visible: (0, 3.3333) -> (2, 10)") != NULL, "notes: %s",
-	              t->notes);
-	TraceCell cells[TRACE_MAX_COLS];
-	ck_assert(trace_row(t, 0, cells));
-	ck_assert_str_eq(cells[1].text, "left");
-	ck_assert_str_eq(cells[4].text, "0.3333333333333333"); /* its r, in full */
-	trace_free(t);
-	char out[64];
-	static const char *const in[] = {"0.30000000000000004", "-0.00001", "2.50004", "1.5 100..298 00FF00 x1.23456"};
-	static const char *const want[] = {"0.3", "0", "2.5", "1.5 100..298 00FF00 x1.23456"};
-	for (size_t i = 0; i < sizeof in / sizeof in[0]; i++) {
-		trace_round_reals(in[i], TRACE_NOTE_DECIMALS, out, sizeof out);
-		ck_assert_str_eq(out, want[i]);
-	}
-}
-END_TEST
-
-/*
  * Sutherland-Hodgman: each boundary's cases, counted by the four rules,
  * give exactly clip_sh_rect's output count, and each case agrees with the
  * window's own inequalities for the input vertices.
@@ -637,7 +611,6 @@ Suite *make_suite(void)
 	tcase_add_test(c, cohen_sutherland_example);
 	tcase_add_test(c, clip_tables_random);
 	tcase_add_test(c, liang_barsky_example);
-	tcase_add_test(c, notes_round_reals_cells_keep_them);
 	tcase_add_test(c, sutherland_hodgman_cases);
 	suite_add_tcase(s, c);
 	TCase *f = tcase_create("fills");

@@ -33,7 +33,6 @@ enum {
 	TRACE_MAX_COLS = 12,
 	TRACE_TITLE_MAX = 256,
 	TRACE_NOTES_MAX = 1024,
-	TRACE_NOTE_DECIMALS = 4, /* a note's reals are rounded to this many places: trace_note */
 };
 
 typedef struct {
@@ -82,28 +81,12 @@ bool trace_row(Trace *t, int64_t k, TraceCell *cells);
 /* trace_free frees t and the tables after it. */
 void trace_free(Trace *t);
 
-/*
- * trace_note appends a line (printf-style) to t's notes, silently
- * truncated.  The notes state rules and start values for a reader, not
- * the algorithm's state (the cells keep that in full): each number of
- * more than TRACE_NOTE_DECIMALS decimals in the line is rounded to that
- * many, as trace_round_reals writes it, so a note reads as the answer key
- * prints it ("xinc = 0.3333", not 0.33333333333333331).
- */
+/* trace_note appends a line (printf-style) to t's notes, silently truncated. */
 void trace_note(Trace *t, const char *fmt, ...)
 #if defined(__GNUC__)
 	__attribute__((format(printf, 2, 3)))
 #endif
 	;
-
-/*
- * trace_round_reals copies s to out (size bytes, NUL included) with each
- * number of more than places decimals rounded to places, trailing zeros
- * dropped ("0.3333333333333333" is 0.3333, "2.50004" 2.5, "-0.00001" 0); a
- * number of fewer decimals, a word, a span "100..298" or a colour 00FF00 is
- * copied as it is.
- */
-void trace_round_reals(const char *s, int places, char *out, size_t size);
 
 /*
  * The constructors, one per algorithm, declared in the family headers:

@@ -28,6 +28,35 @@ static void hand_form(const char *s, char *out, size_t size)
 	out[o] = 0;
 }
 
+void page_trace_rounded(const char *s, int places, char *out, size_t size)
+{
+	size_t o = 0;
+	for (size_t i = 0; s[i] && o + 1 < size;) {
+		bool starts = isdigit((unsigned char)s[i]) ||
+		              (s[i] == '-' && isdigit((unsigned char)s[i + 1]));
+		bool after_word = i > 0 && (isalnum((unsigned char)s[i - 1]) || s[i - 1] == '.');
+		size_t n = starts && !after_word ? strspn(s + i + (s[i] == '-'), "0123456789") : 0;
+		const char *point = s + i + (s[i] == '-') + n;
+		if (!n || *point != '.' || strspn(point + 1, "0123456789") <= (size_t)places) {
+			out[o++] = s[i++];
+			continue;
+		}
+		char num[64], *end;
+		double v = strtod(s + i, &end); /* an exponent too */
+		snprintf(num, sizeof num, "%.*f", places, v);
+		size_t len = strlen(num);
+		while (len && num[len - 1] == '0')
+			num[--len] = 0;
+		if (len && num[len - 1] == '.')
+			num[--len] = 0;
+		o += (size_t)snprintf(out + o, size - o, "%s", strcmp(num, "-0") ? num : "0");
+		if (o >= size)
+			o = size - 1;
+		i = (size_t)(end - s);
+	}
+	out[o] = 0;
+}
+
 bool page_trace_row(void *ctx, int64_t k, PageCell *cells)
 {
 	PageTraceSource *s = ctx;
@@ -38,7 +67,7 @@ bool page_trace_row(void *ctx, int64_t k, PageCell *cells)
 		if (cells[j].hand)
 			hand_form(s->cells[j].text, cells[j].text, sizeof cells[j].text);
 		else if (s->decimals > 0)
-			trace_round_reals(s->cells[j].text, s->decimals, cells[j].text, sizeof cells[j].text);
+			page_trace_rounded(s->cells[j].text, s->decimals, cells[j].text, sizeof cells[j].text);
 		else
 			snprintf(cells[j].text, sizeof cells[j].text, "%s", s->cells[j].text);
 		cells[j].numeric = s->cells[j].numeric;

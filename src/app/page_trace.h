@@ -28,4 +28,12 @@ typedef struct {
  */
 bool page_trace_row(void *ctx, int64_t k, PageCell *cells);
 
+/*
+ * Copies s to out with each number of more than places decimals rounded to
+ * places, trailing zeros dropped ("0.3333333333333333" is 0.3333, "2.50004"
+ * 2.5, "-0.00001" 0); a number of fewer decimals, a word, a span "100..298"
+ * or a colour 00FF00 is copied as it is.
+ */
+void page_trace_rounded(const char *s, int places, char *out, size_t size);
+
 #endif

@@ -1,4 +1,3 @@
-#include <ctype.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -63,41 +62,10 @@ void trace_note(Trace *t, const char *fmt, ...)
 	size_t len = strlen(t->notes);
 	if (len && len + 1 < sizeof t->notes)
 		t->notes[len++] = '\n', t->notes[len] = 0;
-	char line[TRACE_NOTES_MAX];
 	va_list ap;
 	va_start(ap, fmt);
-	vsnprintf(line, sizeof line, fmt, ap);
+	vsnprintf(t->notes + len, sizeof t->notes - len, fmt, ap);
 	va_end(ap);
-	trace_round_reals(line, TRACE_NOTE_DECIMALS, t->notes + len, sizeof t->notes - len);
-}
-
-void trace_round_reals(const char *s, int places, char *out, size_t size)
-{
-	size_t o = 0;
-	for (size_t i = 0; s[i] && o + 1 < size;) {
-		bool starts = isdigit((unsigned char)s[i]) ||
-		              (s[i] == '-' && isdigit((unsigned char)s[i + 1]));
-		bool after_word = i > 0 && (isalnum((unsigned char)s[i - 1]) || s[i - 1] == '.');
-		size_t n = starts && !after_word ? strspn(s + i + (s[i] == '-'), "0123456789") : 0;
-		const char *point = s + i + (s[i] == '-') + n;
-		if (!n || *point != '.' || strspn(point + 1, "0123456789") <= (size_t)places) {
-			out[o++] = s[i++];
-			continue;
-		}
-		char num[64], *end;
-		double v = strtod(s + i, &end); /* an exponent too */
-		snprintf(num, sizeof num, "%.*f", places, v);
-		size_t len = strlen(num);
-		while (len && num[len - 1] == '0')
-			num[--len] = 0;
-		if (len && num[len - 1] == '.')
-			num[--len] = 0;
-		o += (size_t)snprintf(out + o, size - o, "%s", strcmp(num, "-0") ? num : "0");
-		if (o >= size)
-			o = size - 1;
-		i = (size_t)(end - s);
-	}
-	out[o] = 0;
 }
 
 void real_text(char *buf, size_t len, double v)

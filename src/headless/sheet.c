@@ -21,12 +21,8 @@ enum { SHEET_MAX_SEEDS = 1000 };
  */
 #define SHEET_PIXEL_PT 12.0
 
-/*
- * The answer key's reals rounded to this many places, the marking's 0.01
- * and two more: as the trace notes are (trace.h), so the key prints them as
- * they are and its table reads as they do.
- */
-enum { KEY_DECIMALS = TRACE_NOTE_DECIMALS };
+/* The answer key's reals rounded to this many places: the marking's 0.01 and two more. */
+enum { KEY_DECIMALS = 4 };
 
 static int usage_error(const char *fmt, const char *what)
 {
@@ -78,7 +74,8 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 	snprintf(heading, sizeof heading, "%s %s, seed %ld", answers ? "Answer key:" : "Exercise:",
 	         exercise_name(algo), seed);
 	exercise_statement(&t, statement, sizeof statement);
-	char rounding[128];
+	char rounding[128], notes[TRACE_NOTES_MAX];
+	page_trace_rounded(key->notes, KEY_DECIMALS, notes, sizeof notes);
 	snprintf(rounding, sizeof rounding, "Reals are rounded to %d decimals here (--key has them in "
 	         "full; the marking accepts 0.01).", KEY_DECIMALS);
 	snprintf(seed_text, sizeof seed_text, "%ld", seed);
@@ -91,7 +88,7 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 	bool ok = page_break(p) && page_heading(p, 1, heading) &&
 	          page_fields(p, answers ? fields + 1 : fields, answers ? 2 : 3) &&
 	          page_paragraph(p, statement) && (!exercise_has_picture(algo) || add_picture(p, &t)) &&
-	          (!answers || !key->notes[0] || page_preformatted(p, key->notes)) &&
+	          (!answers || !key->notes[0] || page_preformatted(p, notes)) &&
 	          (!answers || page_paragraph(p, rounding));
 	/* Each table of the key in turn (transform: the steps', then the vertices'). */
 	int index = 0;
