@@ -66,7 +66,10 @@ static bool same_table(Trace *mine, Trace *key, char *why, size_t len)
 /*
  * Every algorithm a lab poses: on each seed, the lab's run is the task's,
  * every table of the key (transform's vertices, the pipeline's vertices
- * after assembly) the lab's table of that number, cell by cell.
+ * after assembly) the lab's table of that number, cell by cell, counted
+ * from the lab's table of the key's first title: its first, but for the
+ * pipeline view's, whose first table is its steps (one a stage, lab.h's
+ * row a step) and the run's tables follow it.
  */
 START_TEST(each_pose_is_its_key)
 {
@@ -87,11 +90,16 @@ START_TEST(each_pose_is_its_key)
 			              seeds[i], lab->name);
 			ck_assert_ptr_nonnull(key);
 			ck_assert_int_eq(lab->steps->count(state), trace_rows(mine));
+			Trace *run = mine;
+			while (run && strcmp(run->title, key->title))
+				run = run->next;
+			ck_assert_msg(run != NULL, "%s seed %d: the %s lab has no table '%s'",
+			              exercise_name(t.algo), seeds[i], lab->name, key->title);
 			for (int n = 0; table_at(key, n); n++) {
 				char why[1200];
-				ck_assert_msg(table_at(mine, n), "%s seed %d: no table %d", exercise_name(t.algo),
+				ck_assert_msg(table_at(run, n), "%s seed %d: no table %d", exercise_name(t.algo),
 				              seeds[i], n);
-				ck_assert_msg(same_table(table_at(mine, n), table_at(key, n), why, sizeof why),
+				ck_assert_msg(same_table(table_at(run, n), table_at(key, n), why, sizeof why),
 				              "%s seed %d, table %d: %s", exercise_name(t.algo), seeds[i], n, why);
 			}
 			trace_free(mine);
