@@ -13,6 +13,7 @@
 #include "app/history.h"
 #include "app/journal.h"
 #include "cglab/exercise.h"
+#include "cglab/trace_pipeline.h"
 #include "exerciseutil.h"
 
 /* The seeds every pose is checked on: seed 0, the first 60 roll numbers, the largest. */
@@ -785,6 +786,160 @@ START_TEST(sutherland_hodgman_caption_names_it)
 }
 END_TEST
 
+/*
+ * Primitives.  The whole posed run is --trace pipeline's on the task, the
+ * fragments too (the key stops before them): the task's state as the
+ * generator makes it, the key's colours, --trace's rasterization state;
+ * and the view it opens is the pipeline view of the posed task, stage 0.
+ */
+START_TEST(pipeline_pose_is_the_whole_trace)
+{
+	const Lab *lab = lab_find("primitives");
+	for (size_t i = 0; i < sizeof seeds / sizeof seeds[0]; i++) {
+		ExerciseTask t;
+		exercise_generate(EXERCISE_PIPELINE, (uint64_t)seeds[i], &t);
+		void *state = lab->create(LAB_W, LAB_H - THEME_STATUS_H);
+		ck_assert_ptr_nonnull(state);
+		ck_assert(lab->pose(state, &t));
+		PipeState st;
+		exercise_pipe_state(&t, &st);
+		double xy[EXERCISE_MAX_POLY][2];
+		uint32_t colors[EXERCISE_MAX_POLY];
+		for (int v = 0; v < t.npoly; v++) {
+			xy[v][0] = t.px[v];
+			xy[v][1] = t.py[v];
+			colors[v] = exercise_pipe_color(v);
+		}
+		Trace *mine = lab->steps->trace(state);
+		Trace *cli = trace_pipeline(&st, (ImmPrim)t.prim, (const double(*)[2])xy, colors,
+		                            (size_t)t.npoly);
+		ck_assert_ptr_nonnull(mine);
+		ck_assert_ptr_nonnull(cli);
+		ck_assert_int_eq(trace_rows(mine), 7); /* the view's steps, object to framebuffer */
+		for (int n = 0; n < 3; n++) {
+			char why[1200];
+			ck_assert_msg(table_at(mine, n + 1) && table_at(cli, n), "seed %d: no table %d",
+			              seeds[i], n);
+			ck_assert_msg(same_table(table_at(mine, n + 1), table_at(cli, n), why, sizeof why),
+			              "seed %d, table %d: %s", seeds[i], n, why);
+		}
+		char status[512];
+		lab->status(state, status, sizeof status);
+		ck_assert_msg(strstr(status, "pipeline view of the posed task") == status, "%s", status);
+		trace_free(mine);
+		trace_free(cli);
+		lab->destroy(state);
+	}
+}
+END_TEST
+
+/*
+ * Seed 1: GL_LINES (3, 2), (0, 10), modelview glTranslate(-3, -2), the
+ * plane moved to z = -4, glFrustum(-2, 2, -5, 5, 2, 6), glViewport(33, 25,
+ * 203, 254).  v0 = (3, 2): eye (3 - 3, 2 - 2, -4, 1) = (0, 0, -4, 1);
+ * clip x_c = (2 n x_e + (r + l) z_e) / (r - l) = 0, y_c = 0, z_c = -((f +
+ * n) z_e + 2 f n) / (f - n) = -(8 (-4) + 24) / 4 = 2, w_c = -z_e = 4; NDC
+ * (0, 0, 2 / 4) = (0, 0, 0.5); window x_w = 33 + (0 + 1) 203 / 2 = 134.5,
+ * y_w = 25 + (0 + 1) 254 / 2 = 152.  All four right: 4 of 4.  Its
+ * opening checked as the Lines case's is, and its answers as the typed
+ * exercises' (test_lab_exercise_typed): alike on purpose, each lab's own
+ * task and words in the same few lines.
+ */
+START_TEST(pipeline_posed_and_answered)
+{
+	Canvas c;
+	App *a = lab_run(NULL, "exercise pipeline 1\n", &c);
+	ck_assert_ptr_eq(app_lab(a), lab_find("primitives"));
+	status_has(a, "Seed 1: Take the GL_LINES (3, 2), (0, 10) through the pipeline");
+	ck_assert(panel_has(&c, "Exercise, step = 1: eye coordinates of v0 (input 1): x, y, z, w?",
+	                    THEME_ACCENT));
+	lab_run_free(a, &c);
+	char script[4096] = "exercise pipeline 1\n";
+	static const char *const right[] = {"0 0 -4 1", "0 0 2 4", "0 0 0.5", "134.5 152"};
+	for (size_t i = 0; i < sizeof right / sizeof right[0]; i++)
+		lab_type_text(script, sizeof script, right[i]);
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){.status = {"exercise: 4 of 4 right, 0 after a hint"},
+	                                .yours = {{0, "0 0 -4 1 right"},
+	                                          {1, "0 0 2 4 right"},
+	                                          {2, "given"},
+	                                          {3, "0 0 0.5 right"},
+	                                          {4, "134.5 152 right"}}});
+}
+END_TEST
+
+/*
+ * Seed 2: GL_LINE_LOOP (0, 4), (0, 2), modelview glScale(2, 2),
+ * glOrtho(-6, 4, -1, 9, -1, 1), glViewport(9, 7, 163, 195).  v0 = (0, 4):
+ * eye (0, 8, 0, 1); clip x_c = 2 (0 + 6) / 10 - 1 = 0.2, y_c = 2 (8 + 1) /
+ * 10 - 1 = 0.8, z_c = 0, w_c = 1; NDC (0.2, 0.8, 0); window x_w = 9 + 1.2
+ * 163 / 2 = 106.8, y_w = 7 + 1.8 195 / 2 = 182.5.  The eye right; the eye
+ * typed again for the clip, wrong: the projection's rule as the hint, then
+ * right after it; the NDC right; the window's y cut to 182 (0.5 off), then
+ * 106 182: wrong.  3 of 4 right, 1 after a hint.
+ */
+START_TEST(pipeline_hint_and_wrong)
+{
+	char script[4096] = "exercise pipeline 2\n";
+	lab_type_text(script, sizeof script, "0 8 0 1");
+	lab_type_text(script, sizeof script, "0 8 0 1");
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){.status = {"exercise: 1 of 1 right, 0 after a hint"},
+	                                .panel = {{"Not 0 8 0 1: try again with the hint.", THEME_ERROR},
+	                                          {"Hint: projection glOrtho(-6, 4, -1, 9, -1, 1)",
+	                                           THEME_TEXT}}});
+	lab_type_text(script, sizeof script, "0.2 0.8 0 1");
+	lab_type_text(script, sizeof script, "0.2 0.8 0");
+	lab_type_text(script, sizeof script, "106.8 182");
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){.status = {"exercise: 3 of 3 right, 1 after a hint"},
+	                                .panel = {{"Hint: viewport (9, 7, 163, 195): x_w = 9 + (x_n + 1) "
+	                                           "163 / 2", THEME_TEXT}}});
+	lab_type_text(script, sizeof script, "106 182");
+	exercise_expect(NULL, script,
+	                &(ExerciseWant){.status = {"exercise: 3 of 4 right, 1 after a hint"},
+	                                .yours = {{1, "0.2 0.8 0 1 right after a hint"},
+	                                          {3, "0.2 0.8 0 right"},
+	                                          {4, "106 182 wrong (0 of 1 right)"}}});
+}
+END_TEST
+
+/*
+ * A posed task's vertices are its own (object coordinates, not pixels): in
+ * the draw view a click is refused and adds none; after Clear a click is
+ * the user's vertex again.
+ */
+START_TEST(pipeline_task_keeps_its_vertices)
+{
+	const Lab *lab = lab_find("primitives");
+	void *state = lab->create(LAB_W, LAB_H - THEME_STATUS_H);
+	ck_assert_ptr_nonnull(state);
+	ExerciseTask t;
+	exercise_generate(EXERCISE_PIPELINE, 2, &t);
+	ck_assert(lab->pose(state, &t));
+	const Choice *view = NULL;
+	for (size_t i = 0; i < lab->menu_len; i++)
+		if (lab->menu[i].label && !strcmp(lab->menu[i].label, "Pipeline view"))
+			view = &lab->menu[i];
+	ck_assert_ptr_nonnull(view);
+	choice_apply(view, state); /* the draw view */
+	ck_assert_int_eq(lab->steps->count(state), 0);
+	lab->press(state, 100, 100);
+	ck_assert_str_eq(lab->refusal(state),
+	                 "the posed task's vertices are its own: Delete clears it to click yours");
+	char st[512];
+	lab->status(state, st, sizeof st);
+	ck_assert_msg(strstr(st, "GL_LINE_LOOP | 2 vertices") == st, "%s", st);
+	lab->clear(state);
+	ck_assert(lab->press(state, 100, 100)); /* the gallery's type there, then a vertex */
+	ck_assert(lab->press(state, 100, 100));
+	ck_assert_ptr_null(lab->refusal(state));
+	lab->status(state, st, sizeof st);
+	ck_assert_msg(strstr(st, " | 1 vertices") != NULL, "%s", st);
+	lab->destroy(state);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("lab_pose");
@@ -814,6 +969,10 @@ Suite *make_suite(void)
 	tcase_add_test(t, boundary_fill_task_answered);
 	tcase_add_test(t, span_fill_task_answered);
 	tcase_add_test(t, seed_fill_paper_is_the_task);
+	tcase_add_test(t, pipeline_pose_is_the_whole_trace);
+	tcase_add_test(t, pipeline_posed_and_answered);
+	tcase_add_test(t, pipeline_hint_and_wrong);
+	tcase_add_test(t, pipeline_task_keeps_its_vertices);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -229,6 +229,9 @@ void exercise_statement(const ExerciseTask *t, char *buf, size_t len);
 /* exercise_pipe_state is a pipeline task's state, as --trace pipeline reads its words. */
 void exercise_pipe_state(const ExerciseTask *t, PipeState *s);
 
+/* exercise_pipe_color is a pipeline task's vertex i's colour (0xRRGGBB, given, not asked). */
+uint32_t exercise_pipe_color(int i);
+
 /* exercise_key is the task's trace table (NULL when memory runs out). */
 Trace *exercise_key(const ExerciseTask *t);
 

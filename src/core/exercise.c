@@ -317,6 +317,11 @@ void exercise_pipe_state(const ExerciseTask *t, PipeState *s)
 /* The pipeline's vertex colours, in turn: given, not asked. */
 static const uint32_t pipe_colors[EXERCISE_MAX_POLY] = {0xFF0000, 0x00FF00, 0x0000FF, 0xFFFF00};
 
+uint32_t exercise_pipe_color(int i)
+{
+	return i >= 0 && i < EXERCISE_MAX_POLY ? pipe_colors[i] : 0;
+}
+
 /*
  * A pipeline task's primitive and state, then its vertices: the primitive
  * and its number of vertices (GL_TRIANGLES with probability 3/10, the 7

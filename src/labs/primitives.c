@@ -10,7 +10,9 @@
  * (glShadeModel, glPolygonMode, glPointSize, glLineWidth, glLineStipple,
  * glPolygonStipple, GL_LINE_SMOOTH) and the user's clip planes; the
  * pipeline view (pipeview.h) takes the current primitive through the
- * stages one step at a time.
+ * stages one step at a time.  An exercise task (cglab --exercise pipeline)
+ * is posed as the user's vertices in object coordinates, drawn through
+ * the matrix stacks its OpenGL calls are typed into (pose_task).
  */
 
 #include <math.h>
@@ -18,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cglab/exercise.h"
 #include "cglab/font.h"
 #include "cglab/pipeline.h"
 #include "cglab/raster.h"
@@ -65,6 +68,7 @@ typedef struct {
 	int prim;     /* ImmPrim */
 	bool gallery; /* the gallery, or the user's own vertices */
 	bool pipeline; /* the pipeline view of the current primitive */
+	bool task;     /* the vertices are a posed task's, drawn through the matrix stacks */
 	/* The rasterization state, as the menu sets it. */
 	bool smooth;      /* glShadeModel(GL_SMOOTH), else GL_FLAT */
 	int polygon_mode; /* RasterPolygonMode */
@@ -125,8 +129,8 @@ static void destroy(void *self)
 	free(s);
 }
 
-/* Adds a vertex; false (with the reason in refused) if memory runs out. */
-static bool add_vertex(Primitives *s, int x, int y)
+/* Adds vertex (x, y) of colour color; false (with the reason in refused) if memory runs out. */
+static bool add_point(Primitives *s, double x, double y, uint32_t color)
 {
 	size_t cap = s->cap;
 	double(*p)[2] = lab_grow(s->verts, &cap, s->nverts, sizeof *p);
@@ -139,12 +143,18 @@ static bool add_vertex(Primitives *s, int x, int y)
 	}
 	s->cap = cap;
 	s->colors = c;
-	s->verts[s->nverts][0] = x + 0.5; /* the clicked pixel's centre */
-	s->verts[s->nverts][1] = y + 0.5;
-	s->colors[s->nverts] = theme_palette[s->nverts % THEME_PALETTE_LEN];
+	s->verts[s->nverts][0] = x;
+	s->verts[s->nverts][1] = y;
+	s->colors[s->nverts] = color;
 	s->nverts++;
 	s->done = true;
 	return true;
+}
+
+/* Adds the clicked pixel (x, y) as a vertex, its centre, in the palette's next colour. */
+static bool add_vertex(Primitives *s, int x, int y)
+{
+	return add_point(s, x + 0.5, y + 0.5, theme_palette[s->nverts % THEME_PALETTE_LEN]);
 }
 
 /* Choosing a type means drawing it: the gallery closes, the next click is a vertex. */
@@ -261,6 +271,10 @@ static void raster_state(const Primitives *s, RasterState *r)
  * its pixel's centre) or for sample i in [-1.2, 1.2]^2 (a margin round the
  * unit square leaves room for the labels), drawn into the viewport view
  * (canvas coordinates; GL's window is the whole canvas, raster.h's map).
+ * A posed task's vertices go through the matrix stacks as typed, GL's
+ * window the rectangle view itself, so that the window coordinates are the
+ * task's: glViewport counts from view's lower-left corner, as the matrix
+ * stack's (matstack.h) does.
  */
 static PipeInput lab_input(const Primitives *s, int sample, Rect view)
 {
@@ -269,9 +283,19 @@ static PipeInput lab_input(const Primitives *s, int sample, Rect view)
 	pipe_state_init(&in.state, win.x1 - win.x0, win.y1 - win.y0);
 	in.state.vx = win.x0;
 	in.state.vy = win.y0;
+	in.left = 0;
 	in.height = s->view.height;
 	raster_state(s, &in.state.raster);
-	if (sample >= 0) {
+	if (sample < 0 && s->task) {
+		in.state.vx = in.state.vy = 0;
+		in.left = view.x0;
+		in.height = view.y1;
+		matstack_to_state(&s->mats, &in.state, (Rect){0, 0, view.x1 - view.x0, view.y1 - view.y0});
+		in.prim = (ImmPrim)s->prim;
+		in.n = s->nverts;
+		in.xy = (const double(*)[2])s->verts;
+		in.colors = s->colors;
+	} else if (sample >= 0) {
 		in.state.left = in.state.bottom = -1.2;
 		in.state.right = in.state.top = 1.2;
 		in.prim = (ImmPrim)sample;
@@ -302,7 +326,11 @@ static bool press(void *self, int x, int y)
 	if (s->pipeline)
 		return false;
 	if (!s->gallery) {
-		if (!planes_grab(&s->planes, whole(s), x, y))
+		if (planes_grab(&s->planes, whole(s), x, y))
+			return true;
+		if (s->task) /* its vertices are object coordinates, not pixels */
+			s->refused = "the posed task's vertices are its own: Delete clears it to click yours";
+		else
 			add_vertex(s, x, y);
 		return true;
 	}
@@ -338,8 +366,67 @@ static bool clear(void *self)
 	Primitives *s = self;
 	s->nverts = 0;
 	s->gallery = true;
+	s->task = false;
 	planes_init(&s->planes);
 	matstack_init(&s->mats);
+	return true;
+}
+
+/* Types one matrix step of a posed task, as the m prompt takes it. */
+static bool type_step(Primitives *s, const char *fmt, const double *v, int n)
+{
+	char text[MATSTACK_STEP_LEN], err[96];
+	size_t used = (size_t)snprintf(text, sizeof text, "%s(", fmt);
+	for (int i = 0; i < n && used < sizeof text; i++)
+		used += (size_t)snprintf(text + used, sizeof text - used, "%s%g", i ? ", " : "", v[i]);
+	if (used < sizeof text)
+		snprintf(text + used, sizeof text - used, ")");
+	return matstack_apply(&s->mats, text, err, sizeof err);
+}
+
+/*
+ * pose (lab.h): the pipeline task t as OpenGL code would give it, each
+ * call typed into the matrix stacks as the m prompt takes it: its
+ * projection (glOrtho's four numbers, or glFrustum's six), then in
+ * GL_MODELVIEW the plane's glTranslatef(0, 0, z) when it is moved and the
+ * modelview's words in order (each right-multiplied, the last acting
+ * first), and glViewport, counted from the stage area's lower-left corner
+ * (GL's window is that area: the window coordinates are the task's); its
+ * primitive chosen, its vertices given in object coordinates in the key's
+ * colours, the rasterization state --trace pipeline's (flat, filled, size
+ * and width 1, no stipple, no smoothing, no clip plane); and the pipeline
+ * view opened.  Its tables after the view's table of steps are the key's.
+ */
+static bool pose_task(void *self, const ExerciseTask *t)
+{
+	Primitives *s = self;
+	clear(s);
+	s->smooth = s->polygon_stipple = s->line_smooth = false;
+	s->polygon_mode = RASTER_FILL;
+	s->point_size = s->line_width = 1;
+	s->stipple = 0;
+	s->prim = t->prim;
+	const int *p = t->proj;
+	double proj[6] = {p[0], p[1], p[2], p[3], p[4], p[5]};
+	double vp[4] = {t->vp[0], t->vp[1], t->vp[2], t->vp[3]}, z[3] = {0, 0, t->eye_z};
+	char err[96];
+	bool typed = matstack_apply(&s->mats, "glMatrixMode(GL_PROJECTION)", err, sizeof err) &&
+	             type_step(s, t->frustum ? "glFrustum" : "glOrtho", proj, t->frustum ? 6 : 4) &&
+	             matstack_apply(&s->mats, "glMatrixMode(GL_MODELVIEW)", err, sizeof err) &&
+	             (t->eye_z == 0 || type_step(s, "glTranslatef", z, 3));
+	static const char *const calls[MV_COUNT] = {"glTranslatef", "glScalef", "glRotatef"};
+	for (int i = 0; typed && i < t->nmv; i++)
+		typed = type_step(s, calls[t->mv_kind[i]], t->mv[i], t->mv_kind[i] == MV_ROTATE ? 1 : 2);
+	typed = typed && type_step(s, "glViewport", vp, 4);
+	for (int i = 0; typed && i < t->npoly; i++)
+		typed = add_point(s, t->px[i], t->py[i], exercise_pipe_color(i));
+	if (!typed) { /* out of memory (every task's calls are taken): as Clear leaves the lab */
+		clear(s);
+		return false;
+	}
+	s->gallery = false;
+	s->task = s->pipeline = true;
+	s->done = false;
 	return true;
 }
 
@@ -382,8 +469,10 @@ static void draw_stack(const Primitives *s, Canvas *c)
 static void draw_prim(const PipeInput *in, Canvas *c)
 {
 	PipeRun r;
+	Canvas w;
+	pipeview_window(in, c, &w);
 	if (pipe_run(&in->state, in->prim, in->xy, in->colors, in->n, &r))
-		pipeview_framebuffer(&r, c);
+		pipeview_framebuffer(&r, &w);
 	pipe_run_free(&r);
 	if (!is_area(in->prim) || in->state.raster.polygon_mode != RASTER_FILL)
 		return;
@@ -397,7 +486,7 @@ static void draw_prim(const PipeInput *in, Canvas *c)
 		white[i] = THEME_TEXT;
 	edges.colors = white;
 	if (pipe_run(&edges.state, edges.prim, edges.xy, white, edges.n, &r))
-		pipeview_framebuffer(&r, c);
+		pipeview_framebuffer(&r, &w);
 	pipe_run_free(&r);
 	free(white);
 }
@@ -412,7 +501,7 @@ static bool vertex_pixel(const PipeInput *in, size_t i, Point *p)
 	if (!(fabs(win[0]) < 1e9 && fabs(win[1]) < 1e9))
 		return false;
 	int fx = (int)floor(win[0]), fy = (int)floor(win[1]);
-	*p = (Point){fx, raster_canvas_row(in->height, fy)};
+	*p = pipeview_canvas_pixel(in, fx, fy);
 	return rect_contains((Rect){st->vx, st->vy, st->vx + st->vw, st->vy + st->vh}, fx, fy);
 }
 
@@ -467,7 +556,9 @@ static void draw_own(Primitives *s, Canvas *c)
 	snprintf(title, sizeof title, "%s: %zu vertices make %zu %s", imm_prim_name(prim),
 	         s->nverts, pieces, piece_word(prim, pieces));
 	caption_draw(c, title,
-	             s->nverts == 0 ? "Click to add vertices; 0-9 or the menu change the type." : NULL,
+	             s->task        ? "A posed task, through the matrix stacks: v opens its pipeline view."
+	             : s->nverts == 0 ? "Click to add vertices; 0-9 or the menu change the type."
+	                              : NULL,
 	             s->refused);
 }
 
@@ -476,6 +567,8 @@ static PipeInput pipeline_input(const Primitives *s)
 {
 	Rect area, band;
 	pipeview_layout(s->view.width, s->view.height, &area, &band);
+	if (s->task && !s->gallery) /* GL's window the stage area, the task's viewport in it */
+		return lab_input(s, -1, area);
 	/* The viewport: the canvas's shape (a square for a sample), as large as the area allows. */
 	int aw = area.x1 - area.x0, ah = area.y1 - area.y0;
 	int w = s->gallery ? 1 : s->view.width, h = s->gallery ? 1 : s->view.height;
@@ -619,7 +712,8 @@ static void status(const void *self, char *buf, size_t len)
 	         s->line_smooth ? ", antialiased" : "", s->planes.n);
 	if (s->pipeline)
 		snprintf(buf, len, "pipeline view of %s | %s | Right: step through the stages",
-		         s->gallery ? "the gallery's selected type" : "your vertices", state);
+		         s->gallery ? "the gallery's selected type" : s->task ? "the posed task" : "your vertices",
+		         state);
 	else if (s->gallery)
 		snprintf(buf, len, "gallery, %s selected | %s | (%d, %d)",
 		         imm_prim_name((ImmPrim)s->prim), state, s->view.pointer.x, s->view.pointer.y);
@@ -633,7 +727,7 @@ const Lab lab_primitives = {
 	.summary = "The ten OpenGL Begin/End primitive types on sample and clicked vertices.",
 	LAB_CALLBACKS(menu, help), .progress = progress, .refusal = refusal, .press = press,
 	.release = release, .motion = motion, .resize = lab_view_resize, .key = on_key,
-	.captures_keys = captures_keys,
+	.captures_keys = captures_keys, .pose = pose_task, .poses = 1u << EXERCISE_PIPELINE,
 	.steps = &(const LabSteps){
 		.question = steps_question,
 		.no_run = "Nothing to exercise on yet: the exercise asks in the pipeline view; "

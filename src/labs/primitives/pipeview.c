@@ -387,7 +387,21 @@ static void draw_clipped(const PipeInput *in, const PipeRun *r, PipeStage st, Ca
 	}
 }
 
-/* The canvas pixel of the fragment a clipped vertex lies in. */
+void pipeview_window(const PipeInput *in, const Canvas *c, Canvas *w)
+{
+	Canvas whole = *c;
+	canvas_reset_clip(&whole);
+	canvas_sub(&whole, (Rect){in->left, 0, c->width, in->height}, w);
+	Rect k = c->clip;
+	canvas_set_clip(w, (Rect){k.x0 - in->left, k.y0, k.x1 - in->left, k.y1});
+}
+
+Point pipeview_canvas_pixel(const PipeInput *in, int x, int y)
+{
+	return (Point){in->left + x, raster_canvas_row(in->height, y)};
+}
+
+/* The pixel of the fragment a clipped vertex lies in, on the canvas of the given height. */
 static Point out_pixel(const PipeOut *o, int height)
 {
 	return (Point){o->px, raster_canvas_row(height, o->py)};
@@ -454,19 +468,24 @@ bool pipeview_draw(const PipeInput *in, PipeStage st, Canvas *c)
 		else if (st <= STAGE_NDC)
 			draw_clipped(in, &r, st, c, area);
 		canvas_set_clip(c, saved);
-		if (st >= STAGE_WINDOW) {
-			canvas_frame(c, viewport(&in->state, c->height), THEME_IDEAL);
-			canvas_set_clip(c, rect_intersect(saved, viewport(&in->state, c->height)));
+		if (st >= STAGE_WINDOW) { /* drawn in GL's window, the run's own pixels */
+			Canvas w;
+			pipeview_window(in, c, &w);
+			/* Within the stage area: a posed task's viewport may be taller than it. */
+			Rect vp = viewport(&in->state, w.height);
+			canvas_set_clip(&w, rect_intersect(w.clip, (Rect){area.x0 - in->left, area.y0,
+			                                                  area.x1 - in->left, area.y1}));
+			canvas_frame(&w, vp, THEME_IDEAL);
+			canvas_set_clip(&w, rect_intersect(w.clip, vp));
 			if (st == STAGE_WINDOW) {
-				draw_window(&r, c);
+				draw_window(&r, &w);
 			} else if (st == STAGE_FRAGMENTS) {
 				for (size_t i = 0; i < r.nfrag; i++)
-					canvas_put(c, r.frags[i].x, raster_canvas_row(c->height, r.frags[i].y),
+					canvas_put(&w, r.frags[i].x, raster_canvas_row(w.height, r.frags[i].y),
 					           r.frags[i].color);
 			} else {
-				pipeview_framebuffer(&r, c);
+				pipeview_framebuffer(&r, &w);
 			}
-			canvas_set_clip(c, saved);
 		}
 		ok = ok && draw_table(c, band, pipeview_table(t, st), st);
 	}
@@ -481,9 +500,9 @@ Point pipeview_focus(const PipeInput *in, PipeStage st, Rect area)
 	Point p = {(area.x0 + area.x1) / 2, (area.y0 + area.y1) / 2};
 	if (st >= STAGE_WINDOW && pipe_run(&in->state, in->prim, in->xy, in->colors, in->n, &r)) {
 		if (st >= STAGE_FRAGMENTS && r.nfrag)
-			p = (Point){r.frags[0].x, raster_canvas_row(in->height, r.frags[0].y)};
+			p = pipeview_canvas_pixel(in, r.frags[0].x, r.frags[0].y);
 		else if (r.nout)
-			p = out_pixel(&r.out[0], in->height);
+			p = pipeview_canvas_pixel(in, r.out[0].px, r.out[0].py);
 	}
 	pipe_run_free(&r);
 	return p;
@@ -497,11 +516,14 @@ void pipeview_overlay(const PipeInput *in, PipeStage st, const ZoomView *v, Canv
 			size_t end = piece_end(&r, first), cnt = end - first;
 			for (size_t j = 0; cnt > 1 && j < (cnt == 2 ? 1 : cnt); j++) {
 				const PipeOut *a = &r.out[first + j], *b = &r.out[first + (j + 1) % cnt];
-				zoom_ideal_segment(v, c, raster_canvas_point(in->height, a->win[0], a->win[1]),
-				                   raster_canvas_point(in->height, b->win[0], b->win[1]), THEME_IDEAL);
+				PointF pa = raster_canvas_point(in->height, a->win[0], a->win[1]);
+				PointF pb = raster_canvas_point(in->height, b->win[0], b->win[1]);
+				pa.x += in->left;
+				pb.x += in->left;
+				zoom_ideal_segment(v, c, pa, pb, THEME_IDEAL);
 			}
 			for (size_t j = first; j < end; j++) {
-				Point p = out_pixel(&r.out[j], in->height);
+				Point p = pipeview_canvas_pixel(in, r.out[j].px, r.out[j].py);
 				zoom_mark(v, c, p.x, p.y, ZOOM_CURRENT, THEME_CURRENT);
 			}
 			first = end;

@@ -52,7 +52,14 @@ typedef struct {
 	const double (*xy)[2];
 	const uint32_t *colors;
 	const ClipPlanes *planes; /* the user planes as drawn (NDC), or NULL */
-	int height; /* the canvas's: GL's window is the canvas, origin lower-left (raster.h's map) */
+	/*
+	 * GL's window on the canvas (raster.h's map, moved): its lower-left
+	 * corner at canvas column left, its row y = 0 the canvas row height - 1.
+	 * The whole canvas (left 0, height the canvas's) but for a posed task,
+	 * whose window is the pipeline view's stage area; 0 <= left and height
+	 * at most the canvas's.
+	 */
+	int left, height;
 } PipeInput;
 
 const char *pipeview_stage_name(PipeStage st);
@@ -81,6 +88,15 @@ bool pipeview_draw(const PipeInput *in, PipeStage st, Canvas *c);
 
 /* pipeview_framebuffer writes run's fragments into c, blending by coverage as raster.h states. */
 void pipeview_framebuffer(const PipeRun *run, Canvas *c);
+
+/*
+ * pipeview_window makes w the view of c that is in's GL window, by
+ * raster.h's map: w's lower-left pixel is fragment (0, 0); c's clip kept.
+ */
+void pipeview_window(const PipeInput *in, const Canvas *c, Canvas *w);
+
+/* pipeview_canvas_pixel is the canvas pixel of fragment (x, y) of in's window. */
+Point pipeview_canvas_pixel(const PipeInput *in, int x, int y);
 
 /* pipeview_focus is the canvas pixel a stage is about: the first clipped vertex's, or the area's centre. */
 Point pipeview_focus(const PipeInput *in, PipeStage st, Rect area);
