@@ -56,7 +56,7 @@ static bool same_table(Trace *mine, Trace *key, char *why, size_t len)
 		ck_assert(trace_row(mine, k, a) && trace_row(key, k, b));
 		for (size_t c = 0; c < trace_cols(key); c++)
 			if (strcmp(a[c].text, b[c].text)) {
-				snprintf(why, len, "row %lld, %s: '%s', the key '%s'", (long long)k,
+				snprintf(why, len, "row %lld, %.40s: '%.500s', the key '%.500s'", (long long)k,
 				         trace_header(key, c), a[c].text, b[c].text);
 				return false;
 			}
