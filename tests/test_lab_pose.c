@@ -68,9 +68,10 @@ static bool same_table(Trace *mine, Trace *key, char *why, size_t len)
  * Every algorithm a lab poses: on each seed, the lab's run is the task's,
  * every table of the key (transform's vertices, the pipeline's vertices
  * after assembly) the lab's table of that number, cell by cell, counted
- * from the lab's table of the key's first title: its first, but for the
- * pipeline view's, whose first table is its steps (one a stage, lab.h's
- * row a step) and the run's tables follow it.
+ * from the lab's table of the key's first title (the pipeline view's
+ * first table is its steps, one a stage, lab.h's row a step, and the
+ * run's tables follow it), or from its first where none has that title
+ * (a lab may title its run in its own words: the Fill lab's).
  */
 START_TEST(each_pose_is_its_key)
 {
@@ -91,11 +92,11 @@ START_TEST(each_pose_is_its_key)
 			              seeds[i], lab->name);
 			ck_assert_ptr_nonnull(key);
 			ck_assert_int_eq(lab->steps->count(state), trace_rows(mine));
-			Trace *run = mine;
+			Trace *run = mine; /* the lab's table titled as the key's first, else its first */
 			while (run && strcmp(run->title, key->title))
 				run = run->next;
-			ck_assert_msg(run != NULL, "%s seed %d: the %s lab has no table '%s'",
-			              exercise_name(t.algo), seeds[i], lab->name, key->title);
+			if (!run)
+				run = mine;
 			for (int n = 0; table_at(key, n); n++) {
 				char why[1200];
 				ck_assert_msg(table_at(run, n), "%s seed %d: no table %d", exercise_name(t.algo),
