@@ -1256,7 +1256,7 @@ END_TEST
 /*
  * A pipeline task is marked over its two tables, the inputs' then the
  * vertices' after assembly: its given columns (the object point, the
- * colours, the vertex and where it came from) anything, a window
+ * colours, the piece, the vertex and where it came from) anything, a window
  * coordinate to two decimals right, an NDC one off wrong and named.
  * Seed 0: GL_TRIANGLES translate 1 4, ortho 0 4 -6 14, viewport (9, 3,
  * 193, 270): (0, 5) -> eye (1, 9) -> clip (-0.5, 0.5) -> window
@@ -1281,11 +1281,11 @@ START_TEST(pipeline_marked_over_both_tables)
 	ck_assert_uint_eq(mk.col, 3);
 	ck_assert_str_eq(mk.expected[3].text, "(0, 0, 0, 1)");
 	REQUIRE(exercise_mark(m, NULL, &mk)); /* the third input missing */
-	const char *out0[] = {"1", "", "", "(-0.5, 0.5, 0, 1)", "(-0.5, 0.5, 0)", "(57.26, 205.5)",
+	const char *out0[] = {"", "", "", "(-0.5, 0.5, 0, 1)", "(-0.5, 0.5, 0)", "(57.26, 205.5)",
 	                      "(57, 205)", ""};
 	REQUIRE(exercise_mark(m, out0, &mk));
 	ck_assert_int_eq(mk.verdict, MARK_RIGHT);
-	const char *out1[] = {"1", "", "", "(0, 0, 0, 1)", "(0, 0, 0)", "(105.5, 138)", "(105, 138)", ""};
+	const char *out1[] = {"2", "", "", "(0, 0, 0, 1)", "(0, 0, 0)", "(105.5, 138)", "(105, 138)", ""};
 	REQUIRE(exercise_mark(m, out1, &mk));
 	ck_assert_msg(mk.verdict == MARK_RIGHT, "%s %s", mk.expected[5].text, mk.expected[6].text);
 	const char *out2[] = {"1", "3", "input 3", "(-0.5, 0.6, 0, 1)", "(-0.5, 0.7, 0)",
@@ -1294,6 +1294,183 @@ START_TEST(pipeline_marked_over_both_tables)
 	ck_assert_int_eq(mk.verdict, MARK_WRONG); /* y_n = y_c / 1 = 0.6, not 0.7 */
 	ck_assert_uint_eq(mk.col, 4);
 	exercise_marker_free(m);
+}
+END_TEST
+
+/*
+ * A seed fill's stack the key cuts ("+N more") is right written whole,
+ * and cut, for every row of a class's tasks (seeds 0-59 of both fills):
+ * the whole stack worked here from the key's own pixels and depths (row
+ * k's pixel over the stack of the last row before it one frame less
+ * deep, its parent), of which the key's cut text is the top four frames
+ * and "+N more".  The whole stack with its bottom frame wrong is wrong,
+ * and the marking gives the whole stack beside the cut one.
+ */
+START_TEST(fill_stack_whole_or_cut)
+{
+	int cut_rows = 0;
+	for (int a = EXERCISE_FLOOD_FILL; a <= EXERCISE_BOUNDARY_FILL; a++)
+		for (int seed = 0; seed < 60; seed++) {
+			ExerciseTask t;
+			exercise_generate((ExerciseAlgo)a, (uint64_t)seed, &t);
+			Trace *key;
+			ExerciseMarker *m = marker_and_key(&t, &key), *bad = exercise_marker_new(&t);
+			REQUIRE(bad);
+			int64_t n = trace_rows(key);
+			static char whole[EXERCISE_MAX_ROWS + 1][TRACE_CELL_MAX];
+			int depth[EXERCISE_MAX_ROWS + 1];
+			REQUIRE(n <= EXERCISE_MAX_ROWS + 1);
+			for (int64_t k = 0; k < n; k++) {
+				Row row;
+				key_row(key, k, &row);
+				depth[k] = atoi(row.c[3].text);
+				int64_t parent = k - 1;
+				while (parent >= 0 && depth[parent] != depth[k] - 1)
+					parent--;
+				int len = snprintf(whole[k], sizeof whole[k], "(%d, %d)%s%s", atoi(row.c[1].text),
+				                   atoi(row.c[2].text), parent >= 0 ? " " : "",
+				                   parent >= 0 ? whole[parent] : "");
+				REQUIRE(len > 0 && (size_t)len < sizeof whole[k]);
+				/* The key's cut text: the top four frames, "+N more". */
+				char cut[TRACE_CELL_MAX] = "";
+				const char *p = whole[k];
+				for (int f = 0; f < 4 && *p; f++) {
+					const char *end = strchr(p, ')') + 1;
+					snprintf(cut + strlen(cut), sizeof cut - strlen(cut), "%s%.*s", f ? " " : "",
+					         (int)(end - p), p);
+					p = *end ? end + 1 : end;
+				}
+				if (depth[k] > 4)
+					snprintf(cut + strlen(cut), sizeof cut - strlen(cut), " +%d more", depth[k] - 4);
+				ck_assert_str_eq(row.c[4].text, cut);
+				bool is_cut = depth[k] > 4;
+				cut_rows += is_cut;
+				Mark mk;
+				/* A cut stack written cut at odd rows, whole at even ones. */
+				row.texts[4] = is_cut && k % 2 ? row.c[4].text : whole[k];
+				REQUIRE(exercise_mark(m, row.texts, &mk));
+				ck_assert_msg(mk.verdict == MARK_RIGHT && mk.cut == is_cut, "%s %d row %lld: %s",
+				              exercise_name((ExerciseAlgo)a), seed, (long long)k, whole[k]);
+				/* The bottom frame, the seed, one off in x. */
+				char wrong[TRACE_CELL_MAX];
+				snprintf(wrong, sizeof wrong, "%s", whole[k]);
+				char *last = strrchr(wrong, '(');
+				snprintf(last, sizeof wrong - (size_t)(last - wrong), "(%d, %d)", t.x0 + 1, t.y0);
+				row.texts[4] = wrong;
+				REQUIRE(exercise_mark(bad, row.texts, &mk));
+				ck_assert_int_eq(mk.verdict, MARK_WRONG);
+				ck_assert_uint_eq(mk.col, 4);
+				if (is_cut)
+					ck_assert_str_eq(mk.other[4].text, whole[k]);
+			}
+			marker_and_key_free(m, key);
+			exercise_marker_free(bad);
+		}
+	ck_assert_int_ge(cut_rows, 100);
+}
+END_TEST
+
+/*
+ * A key's "-" (none: a span fill's direction at a fill, a clip's
+ * boundary at a verdict, Koch's dimension at depth 0, an edge entering
+ * at no scan line) is right blank, for every algorithm's tasks of seeds
+ * 0-19: each key row with its "-" cells empty, or blanks, is right.  A
+ * blank where the key has a word is wrong.
+ */
+START_TEST(dash_right_blank)
+{
+	int dashes[EXERCISE_ALGO_COUNT] = {0};
+	for (int a = 0; a < EXERCISE_ALGO_COUNT; a++)
+		for (int seed = 0; seed < 20; seed++) {
+			ExerciseTask t;
+			exercise_generate((ExerciseAlgo)a, (uint64_t)seed, &t);
+			ExerciseMarker *m = exercise_marker_new(&t);
+			REQUIRE(m);
+			for (Trace *key = exercise_marker_key(m); key; key = key->next)
+				for (int64_t k = 0; k < trace_rows(key); k++) {
+					Row row;
+					key_row(key, k, &row);
+					for (size_t i = 0; i < trace_cols(key); i++)
+						if (!strcmp(row.c[i].text, "-")) {
+							row.texts[i] = dashes[a] % 2 ? " " : "";
+							dashes[a]++;
+						}
+					Mark mk;
+					REQUIRE(exercise_mark(m, row.texts, &mk));
+					ck_assert_msg(mk.verdict != MARK_WRONG, "%s %d row %lld: col %zu",
+					              exercise_name((ExerciseAlgo)a), seed, (long long)k, mk.col);
+				}
+			exercise_marker_free(m);
+		}
+	ck_assert_int_gt(dashes[EXERCISE_SPAN_FLOOD_FILL], 0);
+	ck_assert_int_gt(dashes[EXERCISE_COHEN_SUTHERLAND], 0);
+	ck_assert_int_gt(dashes[EXERCISE_SCANLINE], 0);
+	/* Span fill, seed 2: step 0 pushes line 5 down; its direction blank is wrong. */
+	ExerciseTask t;
+	exercise_generate(EXERCISE_SPAN_FLOOD_FILL, 2, &t);
+	Trace *key;
+	ExerciseMarker *m = marker_and_key(&t, &key);
+	Row row;
+	key_row(key, 0, &row);
+	ck_assert_str_eq(row.c[5].text, "down");
+	row.texts[5] = "";
+	Mark mk;
+	REQUIRE(exercise_mark(m, row.texts, &mk));
+	ck_assert_int_eq(mk.verdict, MARK_WRONG);
+	ck_assert_uint_eq(mk.col, 5);
+	marker_and_key_free(m, key);
+}
+END_TEST
+
+/*
+ * Liang-Barsky's boundary by any of its names: the word, the line as
+ * textbooks write it (x = xmin, Hearn and Baker's xwmin) or with the
+ * window's value, or both, case, blanks and underscores aside; another
+ * boundary's name, or a line of the wrong axis or end, is wrong.  Seed 3:
+ * the window x 19..49, y 12..30, the boundaries left, right, bottom, top.
+ */
+START_TEST(liang_barsky_boundary_names)
+{
+	ExerciseTask t;
+	exercise_generate(EXERCISE_LIANG_BARSKY, 3, &t);
+	REQUIRE(t.xmin == 19 && t.xmax == 49 && t.ymin == 12 && t.ymax == 30);
+	static const struct {
+		int64_t k;
+		const char *name;
+		MarkVerdict verdict;
+	} cases[] = {
+		{0, "left", MARK_RIGHT},           {0, "LEFT ", MARK_RIGHT},
+		{0, "x = xmin", MARK_RIGHT},       {0, "X=X_MIN", MARK_RIGHT},
+		{0, "x = xwmin", MARK_RIGHT},      {0, "x = 19", MARK_RIGHT},
+		{0, "left x = xmin", MARK_RIGHT},  {0, "Left: x = 19", MARK_RIGHT},
+		{0, "left (x = xw_min)", MARK_RIGHT},
+		{1, "right", MARK_RIGHT},          {1, "x = xmax", MARK_RIGHT},
+		{1, "x = 49", MARK_RIGHT},         {2, "y = ymin", MARK_RIGHT},
+		{2, "bottom y = 12", MARK_RIGHT},  {3, "Top", MARK_RIGHT},
+		{3, "y = yw max", MARK_RIGHT},     {3, "y = 30", MARK_RIGHT},
+		{0, "right", MARK_WRONG},          {0, "x = xmax", MARK_WRONG},
+		{0, "x = 49", MARK_WRONG},         {0, "y = xmin", MARK_WRONG},
+		{0, "xmin", MARK_WRONG},           {0, "left x = xmax", MARK_WRONG},
+		{0, "right x = xmin", MARK_WRONG}, {0, "x = 19.5", MARK_WRONG},
+		{0, "", MARK_WRONG},               {2, "y = ymax", MARK_WRONG},
+		{3, "top y = 12", MARK_WRONG},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		Trace *key;
+		ExerciseMarker *m = marker_and_key(&t, &key);
+		Mark mk;
+		Row row;
+		for (int64_t k = 0; k <= cases[i].k; k++) {
+			key_row(key, k, &row);
+			if (k == cases[i].k)
+				row.texts[1] = cases[i].name;
+			REQUIRE(exercise_mark(m, row.texts, &mk));
+		}
+		ck_assert_msg(mk.verdict == cases[i].verdict && (mk.verdict == MARK_RIGHT || mk.col == 1),
+		              "row %lld '%s': verdict %d, col %zu", (long long)cases[i].k, cases[i].name,
+		              mk.verdict, mk.col);
+		marker_and_key_free(m, key);
+	}
 }
 END_TEST
 
@@ -1326,6 +1503,9 @@ Suite *make_suite(void)
 	tcase_add_test(k, bezier_points_shape);
 	tcase_add_test(k, bezier_wrong_level_number_not_carried);
 	tcase_add_test(k, pipeline_marked_over_both_tables);
+	tcase_add_test(k, fill_stack_whole_or_cut);
+	tcase_add_test(k, dash_right_blank);
+	tcase_add_test(k, liang_barsky_boundary_names);
 	suite_add_tcase(s, k);
 	return s;
 }

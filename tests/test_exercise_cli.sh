@@ -197,6 +197,21 @@ if marks 1 "$tmp/lb-wrong.csv" liang-barsky 3 "liang-barsky: a wrong u1 beside a
 	has "^$tmp/lb-wrong.csv:3: row k = 2: wrong: u1 is 0.2, the key has 0.16666666666666666$" "liang-barsky: the wrong u1 named, not the note"
 fi
 
+# The boundary named as a student may name it: the line (x = xmin, Hearn
+# and Baker's x = xwmin) or with the window's value (x 19..49, y 12..30),
+# or the word and the line, case and blanks aside; another boundary's line
+# is wrong.
+sed -e '2s/,left,/,X = XMIN,/' -e '3s/,right,/,x=49,/' -e '4s/,bottom,/,Bottom: y = y_wmin,/' \
+	-e '5s/,top,/,top y = 30,/' "$tmp/lb-key.csv" >"$tmp/lb-names.csv"
+if marks 0 "$tmp/lb-names.csv" liang-barsky 3 "liang-barsky: the boundaries by their lines"; then
+	check "liang-barsky: the test's file names no boundary by its word alone" '! grep -q ",\(left\|right\|bottom\|top\)," "$tmp/lb-names.csv"'
+	has "^$tmp/lb-names.csv: 4 of 4 rows right, 0 wrong, 0 missing, 0 malformed$" "liang-barsky: every name right"
+fi
+sed -e '3s/,x=49,/,x = xmin,/' "$tmp/lb-names.csv" >"$tmp/lb-names-wrong.csv"
+if marks 1 "$tmp/lb-names-wrong.csv" liang-barsky 3 "liang-barsky: the right boundary named x = xmin"; then
+	has "^$tmp/lb-names-wrong.csv:3: row k = 2: wrong: boundary is x = xmin, the key has right$" "liang-barsky: the wrong line named"
+fi
+
 # Koch, seed 2: depth 3 on 27; the total length at depth 3 is 64 (the key's
 # 63.999999999999986 is the sum in doubles), a segment count wrong.
 "$CGLAB" --exercise koch --seed 2 --key | sed -e 's/,63.999999999999986,/,64,/' -e '4s/^2,16,/2,12,/' >"$tmp/koch.csv"
@@ -223,6 +238,15 @@ fi
 sed -e 's/(23, 23) (13.25/(23, 21.5) (13.25/' "$tmp/bz.csv" >"$tmp/bz-bad.csv"
 if marks 1 "$tmp/bz-bad.csv" bezier 2 "bezier: a wrong point"; then
 	has "^$tmp/bz-bad.csv:5: row level = 2: wrong: points is (32.75, 16) (23, 21.5) (13.25, 20.5) (12.75, 15.75), the key has (32.75, 16) (23, 23) (13.25, 20.5) (12.75, 15.75)$" "bezier: the wrong level named"
+fi
+
+# A points cell that is no points at all is malformed, named: "abc", and
+# bare numbers without the key's brackets.
+sed -e 's/^3,.*$/3,abc/' -e 's/^2,.*$/2,"32.75 16 23 23 13.25 20.5 12.75 15.75"/' "$tmp/bz.csv" >"$tmp/bz-abc.csv"
+if marks 2 "$tmp/bz-abc.csv" bezier 2 "bezier: a points cell that is not points"; then
+	has "^$tmp/bz-abc.csv:4: malformed: row level = 3: points 'abc' is not points, (x, y) (x, y) \.\.\.$" "bezier: abc named malformed"
+	has "^$tmp/bz-abc.csv:5: malformed: row level = 2: points '32.75 16 23 23 13.25 20.5 12.75 15.75' is not points, " "bezier: bare numbers named malformed"
+	has "^$tmp/bz-abc.csv: 4 of 6 rows right, 0 wrong, 0 missing, 2 malformed$" "bezier: the summary, nothing wrong"
 fi
 
 # The same slip carried on: levels 3 to 5 worked to two decimals from the
@@ -317,6 +341,25 @@ if marks 2 "$tmp/t-bad.csv" transform 2 "transform: a header written wrong, a sh
 	has "^$tmp/t-bad.csv: row k = 2 is missing$" "transform: the missing step named"
 	has "^$tmp/t-bad.csv: 5 of 7 rows right, 0 wrong, 1 missing, 2 malformed$" "transform: the summary"
 fi
+# The vertices' header left out: the first vertex row (five cells, not a
+# step's four) is named where the header was expected, and it and the rows
+# after it are marked as vertices (vertex 2's y' wrong).
+sed -e "/^i,x,y,x',y'\$/d" -e 's/^2,4,9,45,-4$/2,4,9,45,4/' "$tmp/t.csv" >"$tmp/t-nohead.csv"
+if marks 2 "$tmp/t-nohead.csv" transform 2 "transform: the vertices' header left out"; then
+	check "transform: the test's file has no vertices' header" '! grep -q "^i," "$tmp/t-nohead.csv" && sed -n 7p "$tmp/t-nohead.csv" | grep -q "^1,6,12,"'
+	has "^$tmp/t-nohead.csv:7: malformed: expected the header i,x,y,x',y' here, the key's next table's columns: this row of 5 cells and those after it are read as its rows$" "transform: the line of the missing header named"
+	has "^$tmp/t-nohead.csv:8: row i = 2: wrong: y' is 4, the key has -4$" "transform: the vertices after it marked as vertices"
+	hasnt "is missing" "transform: no table or row said missing"
+	has "^$tmp/t-nohead.csv: 6 of 7 rows right, 1 wrong, 0 missing, 1 malformed$" "transform: the summary, the header counted"
+fi
+# A step's text typed without its quotes (five cells, a vertex row's
+# number) before that step was given stays a step row, malformed, not the
+# vertices' table begun.
+sed -e '3s/^2,"[^"]*",/2,scale about (6, 4),/' "$tmp/t.csv" >"$tmp/t-unquoted.csv"
+if marks 2 "$tmp/t-unquoted.csv" transform 2 "transform: a step typed without quotes"; then
+	has "^$tmp/t-unquoted.csv:3: malformed: row k = 2: expected 4 cells (k,step,matrix,product), got 5$" "transform: the unquoted step named a step row"
+	has "^$tmp/t-unquoted.csv: 6 of 7 rows right, 0 wrong, 0 missing, 1 malformed$" "transform: the vertices still read under their header"
+fi
 # The steps' table alone: the vertices' table named missing, and each of its rows.
 sed '/^$/,$d' "$tmp/t.csv" >"$tmp/t-steps.csv"
 if marks 2 "$tmp/t-steps.csv" transform 2 "transform: no vertices"; then
@@ -352,6 +395,13 @@ piece,vertex,from,clip,NDC,window,in fragment,colour
 EOF
 if marks 0 "$tmp/p-hand.csv" pipeline 0 "pipeline: a hand-typed right file"; then
 	has "^$tmp/p-hand.csv: 6 of 6 rows right, 0 wrong, 0 missing, 0 malformed$" "pipeline: the hand-typed file all right"
+fi
+# The piece column is given too (the statement's primitive): a piece
+# empty or another number is right.
+sed -e 's/^1,3,,/,3,,/' -e 's/^1,1,,/2,1,,/' "$tmp/p-hand.csv" >"$tmp/p-piece.csv"
+if marks 0 "$tmp/p-piece.csv" pipeline 0 "pipeline: the piece cells empty or another number"; then
+	check "pipeline: the test's file has a piece empty and one 2" 'grep -q "^,3,," "$tmp/p-piece.csv" && grep -q "^2,1,," "$tmp/p-piece.csv"'
+	has "^$tmp/p-piece.csv: 6 of 6 rows right, 0 wrong, 0 missing, 0 malformed$" "pipeline: the piece not marked"
 fi
 # NDC not divided right (y 0.6 written 0.7), a fragment rounded up instead
 # of cut, and the eye of vertex 2 without its w.
@@ -436,11 +486,22 @@ sed -e 's/^7,5,2,4,/7,6,2,4,/' -e 's/^4,6,4,5,"\(.*\) +1 more"$/4,6,4,5,"\1"/' -
 	-e 's/^3,5,4,4,/3,5,4,four,/' -e '/^10,/d' "$tmp/f.csv" >"$tmp/f-bad.csv"
 if marks 2 "$tmp/f-bad.csv" flood-fill 1 "flood-fill: wrong, malformed and missing rows"; then
 	has "^$tmp/f-bad.csv:9: row order = 7: wrong: x is 6, the key has 5$" "flood-fill: the wrong pixel named"
-	has "^$tmp/f-bad.csv:6: row order = 4: wrong: stack (top first) is (6, 4) (5, 4) (5, 3) (6, 3), the key has (6, 4) (5, 4) (5, 3) (6, 3) +1 more$" "flood-fill: the short stack named"
+	has "^$tmp/f-bad.csv:6: row order = 4: wrong: stack (top first) is (6, 4) (5, 4) (5, 3) (6, 3), the key has (6, 4) (5, 4) (5, 3) (6, 3) +1 more (the whole stack: (6, 4) (5, 4) (5, 3) (6, 3) (7, 3))$" "flood-fill: the short stack named, and the whole one"
 	has "^$tmp/f-bad.csv:4: malformed: row order = 2: expected 5 cells (order,x,y,depth,stack (top first)), got 4$" "flood-fill: the short row named"
 	has "^$tmp/f-bad.csv:5: malformed: row order = 3: depth 'four' is not a number$" "flood-fill: the depth not a number named"
 	has "^$tmp/f-bad.csv: row order = 10 is missing$" "flood-fill: the missing row named"
 	has "^$tmp/f-bad.csv: 6 of 11 rows right, 2 wrong, 1 missing, 2 malformed$" "flood-fill: the summary"
+fi
+
+# The stacks the key cuts written whole (order 4: its 5 frames; order 6, 7
+# frames typed without blanks); order 5's whole stack with its bottom frame
+# wrong, named with the whole stack.
+sed -e 's/^4,6,4,5,.*$/4,6,4,5,"(6, 4) (5, 4) (5, 3) (6, 3) (7, 3)"/' \
+	-e 's/^6,8,4,7,.*$/6,8,4,7,"(8,4)(7,4)(6,4)(5,4)(5,3)(6,3)(7,3)"/' \
+	-e 's/^5,7,4,6,.*$/5,7,4,6,"(7, 4) (6, 4) (5, 4) (5, 3) (6, 3) (7, 4)"/' "$tmp/f.csv" >"$tmp/f-whole.csv"
+if marks 1 "$tmp/f-whole.csv" flood-fill 1 "flood-fill: the cut stacks written whole"; then
+	has "^$tmp/f-whole.csv:7: row order = 5: wrong: stack (top first) is (7, 4) (6, 4) (5, 4) (5, 3) (6, 3) (7, 4), the key has (7, 4) (6, 4) (5, 4) (5, 3) +2 more (the whole stack: (7, 4) (6, 4) (5, 4) (5, 3) (6, 3) (7, 3))$" "flood-fill: a wrong whole stack named with the whole one"
+	has "^$tmp/f-whole.csv: 10 of 11 rows right, 1 wrong, 0 missing, 0 malformed$" "flood-fill: the whole stacks right"
 fi
 
 # Boundary fill, seed 3: boundaryFill4's order from (6, 4); a pixel's y wrong.
@@ -461,6 +522,19 @@ if marks 1 "$tmp/s-bad.csv" span-flood-fill 2 "span-flood-fill: a wrong span and
 	has "^$tmp/s-bad.csv:10: row step = 8: wrong: x1 is 7, the key has 8$" "span-flood-fill: the wrong span named"
 	has "^$tmp/s-bad.csv:13: row step = 11: wrong: op is pop, the key has push$" "span-flood-fill: the wrong operation named"
 	has "^$tmp/s-bad.csv: 16 of 18 rows right, 2 wrong" "span-flood-fill: the summary"
+fi
+
+# A fill's direction is "-" in the key: blank (or blanks) is right there.
+# A push's direction left blank is still an empty cell, malformed.
+sed -e 's/^2,fill,5,5,8,-,0$/2,fill,5,5,8,,0/' -e 's/^7,fill,4,5,8,-,2$/7,fill,4,5,8,  ,2/' \
+	"$tmp/s.csv" >"$tmp/s-blank.csv"
+if marks 0 "$tmp/s-blank.csv" span-flood-fill 2 "span-flood-fill: a fill's direction blank"; then
+	check "span-flood-fill: the test's file has the directions blank" 'grep -q "^2,fill,5,5,8,,0" "$tmp/s-blank.csv" && grep -q "^7,fill,4,5,8,  ,2" "$tmp/s-blank.csv"'
+	has "^$tmp/s-blank.csv: 18 of 18 rows right, 0 wrong, 0 missing, 0 malformed$" "span-flood-fill: the blank for - right"
+fi
+sed -e 's/^3,push,6,5,8,down,1$/3,push,6,5,8,,1/' "$tmp/s-blank.csv" >"$tmp/s-noway.csv"
+if marks 2 "$tmp/s-noway.csv" span-flood-fill 2 "span-flood-fill: a push's direction blank"; then
+	has "^$tmp/s-noway.csv:5: malformed: row step = 3: dir is empty$" "span-flood-fill: the push's empty direction named"
 fi
 
 # Only the header, or not even that.

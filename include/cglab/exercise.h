@@ -96,8 +96,19 @@
  * Marking.  A student's row k is compared cell by cell with the key's row
  * k: each cell is read as words and numbers; the words must match (case
  * and spaces aside), integers of the key exactly, the key's other numbers
- * within EXERCISE_TOLERANCE.  A tie accepts either pixel: Bresenham's
- * p_k = 0 either candidate (and the rows after follow the student's
+ * within EXERCISE_TOLERANCE.  A key's "-" (none: a span fill's direction
+ * at a fill, a clip's boundary at a verdict, no edge entering, Koch's
+ * dimension at depth 0) is right written "-" or left blank.  A seed
+ * fill's stack that the key cuts, "(6, 4) (5, 4) (5, 3) (6, 3) +1 more",
+ * is right cut so or written whole, every frame of the run's stack (not
+ * of the cut text), and Mark.cut gives the whole stack.  Liang-Barsky's
+ * boundary is right by any of its names: the key's word (left, right,
+ * bottom, top), its line as textbooks write it (x = xmin, x = xmax, y =
+ * ymin, y = ymax; xwmin ... as Hearn and Baker do) or with the window's
+ * value (x = 19), or the word and the line ("left x = xmin"), case,
+ * blanks, underscores, colons, commas and brackets aside.  The given
+ * columns (exercise_col_given) are not marked.  A tie accepts either
+ * pixel: Bresenham's p_k = 0 either candidate (and the rows after follow the student's
  * choice: a walk that takes ties the other way, "p > 0 steps
  * diagonally", is right throughout), the DDA's .5 either rounding, the
  * midpoint circle's p_k = 0 E or SE (the rows after on the student's
@@ -111,6 +122,10 @@
  * at every level is right throughout (the key's exact points drift from
  * such a table by up to about 0.025 by level 5), and a slip at one level
  * is wrong at that level only, the levels after it worked from it.
+ * An answer file's cell that is no answer of its column's kind (empty
+ * where the key has no "-", not a number in a column of numbers, not
+ * points "(x, y) (x, y) ..." in a column of points, as Bezier's "abc") is
+ * not marked at all: --answers names it malformed (cglab(1)).
  */
 
 #include <stdbool.h>
@@ -243,15 +258,17 @@ Trace *exercise_key(const ExerciseTask *t);
 int64_t exercise_steps(ExerciseAlgo a, const Trace *key);
 
 /*
- * exercise_col_given tells whether column col, after the first (a row's
- * k), of table number table of a task's key (0 the key itself, 1 the
- * table after it) is given by the statement and not asked: transform's
- * step column (the step's kind and numbers, spelled out as matrices) and
- * its vertex table's x and y (the polygon's own vertices); pipeline's
- * object point and colour, and after assembly its vertex's source and
- * colour; Liang-Barsky's note (the rule a boundary applies, "entering:
- * u1 = max(u1, r)").  A given column is printed on the blank sheet, and not marked: its cell
- * may be empty, abbreviated or anything.
+ * exercise_col_given tells whether column col of table number table of a
+ * task's key (0 the key itself, 1 the table after it) is given by the
+ * statement and not asked: transform's step column (the step's kind and
+ * numbers, spelled out as matrices) and its vertex table's x and y (the
+ * polygon's own vertices); pipeline's object point and colour, and after
+ * assembly its piece (the primitive a vertex is in: column 0, where other
+ * tables have their k), its vertex (the rows' label) and the vertex's
+ * source and colour; Liang-Barsky's note (the rule a boundary applies,
+ * "entering: u1 = max(u1, r)").  A row's k is never given.  A given
+ * column is printed on the blank sheet, and not marked: its cell may be
+ * empty, abbreviated or anything.
  */
 bool exercise_col_given(ExerciseAlgo a, int table, size_t col);
 
@@ -268,8 +285,8 @@ bool exercise_sheet_title(ExerciseAlgo a, int table, const Trace *key, char *buf
  * exercise_label_col is the column of table number table of a task's key
  * that names its rows (a row's k): 0, but pipeline's second table's
  * "vertex" (its first column, "piece", repeats in the rows of one
- * primitive).  The label column is given, and not marked: rows are found
- * by it.
+ * primitive, and is given).  The label column is not marked: rows are
+ * found by it.
  */
 size_t exercise_label_col(ExerciseAlgo a, int table);
 
@@ -290,6 +307,8 @@ typedef struct {
 	bool carried;                     /* bezier: MARK_WRONG at the points (col 1), and other
 	                                     is the level worked from the student's level before,
 	                                     not the key's expected: both are answers to name */
+	bool cut;                         /* a seed fill's stack (col 4) the key cuts, "+N more":
+	                                     other[4] is the whole stack, right as well */
 } Mark;
 
 typedef struct ExerciseMarker ExerciseMarker;

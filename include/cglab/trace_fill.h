@@ -123,6 +123,12 @@ Trace *trace_seed_fill(const Canvas *c, int x, int y, uint32_t color, bool bound
  * no memory for the trace.
  */
 Trace *trace_seed_record(SeedRecord *r);
+/*
+ * trace_seed_stack writes row k's whole stack, top first, at most cap
+ * frames, of t, a table of trace_seed_fill or trace_seed_record (whose
+ * stack cell shows the top four frames and "+N more"); returns the depth.
+ */
+size_t trace_seed_stack(const Trace *t, int64_t k, Point *out, size_t cap);
 
 /*
  * Step recorder of the span fills (fill_flood, fill_boundary: Heckbert's

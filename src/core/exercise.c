@@ -776,8 +776,9 @@ int64_t exercise_steps(ExerciseAlgo a, const Trace *key)
 
 bool exercise_col_given(ExerciseAlgo a, int table, size_t col)
 {
-	if (a == EXERCISE_PIPELINE) /* the object point and colour; the vertex, its source and colour */
-		return table == 0 ? col == 1 || col == 4 : col == 1 || col == 2 || col == 7;
+	/* The object point and colour; the piece, the vertex (the rows' label), its source and colour. */
+	if (a == EXERCISE_PIPELINE)
+		return table == 0 ? col == 1 || col == 4 : col <= 2 || col == 7;
 	/* Liang-Barsky's note, the rule it applies ("entering: u1 = max(u1, r)"), not an answer. */
 	if (a == EXERCISE_LIANG_BARSKY)
 		return table == 0 && col == 7;

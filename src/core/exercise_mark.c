@@ -12,6 +12,7 @@
 #include "cglab/curve.h"
 #include "cglab/exercise.h"
 #include "cglab/trace_circle.h"
+#include "cglab/trace_fill.h"
 #include "cglab/trace_line.h"
 #include "core/trace_fmt.h"
 
@@ -380,23 +381,129 @@ bool exercise_outcode_matches(const TraceCell *key, const char *answer)
 	return four_bits(answer, bits) && !strcmp(bits, key->text);
 }
 
-static bool cell_right(ExerciseAlgo a, size_t col, const TraceCell *key, const char *answer)
+/*
+ * text lower case, without its blanks, underscores, colons, commas and
+ * brackets, at buf (len bytes); false when it does not fit.
+ */
+static bool squeeze(const char *text, char *buf, size_t len)
 {
-	if (is_outcode(a, col))
+	size_t n = 0;
+	for (; *text; text++) {
+		if (isspace((unsigned char)*text) || strchr("_:,()", *text))
+			continue;
+		if (n + 1 >= len)
+			return false;
+		buf[n++] = (char)tolower((unsigned char)*text);
+	}
+	buf[n] = 0;
+	return true;
+}
+
+/*
+ * Liang-Barsky's boundary (column 1) as a student may name it: the key's
+ * word (left, right, bottom, top), the boundary's line as textbooks write
+ * it (x = xmin, x = xmax, y = ymin, y = ymax; Hearn and Baker's xwmin ...)
+ * or with the window's value (x = 19), or the word and the line together
+ * ("left x = xmin", as Sutherland-Hodgman's key names a boundary), case,
+ * blanks, underscores, colons, commas and brackets aside.
+ */
+static bool boundary_matches(const ExerciseTask *t, const char *key, const char *answer)
+{
+	static const struct {
+		const char *word, *axis, *end;
+	} names[4] = {{"left", "x", "min"}, {"right", "x", "max"}, {"bottom", "y", "min"},
+	              {"top", "y", "max"}};
+	const int value[4] = {t->xmin, t->xmax, t->ymin, t->ymax};
+	char a[64];
+	if (!squeeze(answer, a, sizeof a))
+		return false;
+	for (int i = 0; i < 4; i++) {
+		if (strcmp(key, names[i].word))
+			continue;
+		if (!strcmp(a, names[i].word))
+			return true;
+		/* The line, alone or after the word. */
+		size_t w = strlen(names[i].word);
+		const char *line = !strncmp(a, names[i].word, w) ? a + w : a;
+		char forms[3][32];
+		snprintf(forms[0], sizeof forms[0], "%s=%s%s", names[i].axis, names[i].axis, names[i].end);
+		snprintf(forms[1], sizeof forms[1], "%s=%sw%s", names[i].axis, names[i].axis, names[i].end);
+		snprintf(forms[2], sizeof forms[2], "%s=%d", names[i].axis, value[i]);
+		for (int f = 0; f < 3; f++)
+			if (!strcmp(line, forms[f]))
+				return true;
+	}
+	return false;
+}
+
+/* Whether the text is blank: nothing but blanks. */
+static bool blank(const char *s)
+{
+	while (isspace((unsigned char)*s))
+		s++;
+	return !*s;
+}
+
+/*
+ * Whether answer is right for the key's cell in column col of the task's
+ * table number table: an outcode as four bits, Liang-Barsky's boundary by any of
+ * its names, a key's "-" (none: no boundary, no direction, no span) blank
+ * too, and any other cell by exercise_cell_matches.
+ */
+static bool cell_right(const ExerciseTask *t, int table, size_t col, const TraceCell *key,
+                       const char *answer)
+{
+	if (!strcmp(key->text, "-") && blank(answer))
+		return true;
+	if (is_outcode(t->algo, col))
 		return exercise_outcode_matches(key, answer);
+	if (t->algo == EXERCISE_LIANG_BARSKY && table == 0 && col == 1)
+		return boundary_matches(t, key->text, answer);
 	return exercise_cell_matches(key, answer);
 }
 
 /* Whether the student's row is the key's: every cell but the given ones (exercise_col_given). */
-static bool row_matches(ExerciseAlgo a, int table, const TraceCell *key, const char *const *cells,
-                        size_t ncols, size_t *first_wrong)
+static bool row_matches(const ExerciseTask *t, int table, const TraceCell *key,
+                        const char *const *cells, size_t ncols, size_t *first_wrong)
 {
 	for (size_t i = 0; i < ncols; i++)
-		if ((!i || !exercise_col_given(a, table, i)) && !cell_right(a, i, &key[i], cells[i])) {
+		if (!exercise_col_given(t->algo, table, i) && !cell_right(t, table, i, &key[i], cells[i])) {
 			if (first_wrong)
 				*first_wrong = i;
 			return false;
 		}
+	return true;
+}
+
+/*
+ * A seed fill's stack cell (column 4) that the key cuts, "(6, 4) (5, 4)
+ * (5, 3) (6, 3) +1 more": out->other[4] becomes the run's whole stack at
+ * row m->k, top first, and out->cut is set.  When the student wrote that
+ * whole stack, *whole holds the student's cells with the key's cut text
+ * for it (the two are one answer) and the result is true; else false.
+ */
+static bool whole_stack(const ExerciseMarker *m, const char *const *cells, size_t ncols,
+                        Mark *out, const char **whole)
+{
+	ExerciseAlgo a = m->task.algo;
+	const char *cut = out->expected[4].text;
+	size_t n = strlen(cut), more = sizeof " more" - 1;
+	if ((a != EXERCISE_FLOOD_FILL && a != EXERCISE_BOUNDARY_FILL) || n < more ||
+	    strcmp(cut + n - more, " more"))
+		return false;
+	/* A task's fill sets at most EXERCISE_MAX_ROWS + 1 pixels: no stack is deeper. */
+	Point p[EXERCISE_MAX_ROWS + 1];
+	size_t depth = trace_seed_stack(m->key, m->k, p, EXERCISE_MAX_ROWS + 1), len = 0;
+	TraceCell *full = &out->other[4];
+	full->text[0] = 0;
+	for (size_t i = 0; i < depth && i < EXERCISE_MAX_ROWS + 1; i++)
+		len += (size_t)snprintf(full->text + len, sizeof full->text - len, "%s(%d, %d)",
+		                        i ? " " : "", p[i].x, p[i].y);
+	out->cut = true;
+	if (!cells || !exercise_cell_matches(full, cells[4]))
+		return false;
+	memcpy(whole, cells, ncols * sizeof *whole);
+	whole[4] = cut;
 	return true;
 }
 
@@ -428,9 +535,12 @@ bool exercise_mark(ExerciseMarker *m, const char *const *cells, Mark *out)
 		return true;
 	}
 	int table = m->table != m->key;
-	if (cells && row_matches(a, table, out->expected, cells, ncols, &out->col))
+	const char *whole[TRACE_MAX_COLS];
+	if (whole_stack(m, cells, ncols, out, whole))
+		cells = whole;
+	if (cells && row_matches(&m->task, table, out->expected, cells, ncols, &out->col))
 		out->verdict = MARK_RIGHT;
-	else if (cells && out->tie && row_matches(a, table, out->other, cells, ncols, NULL))
+	else if (cells && out->tie && row_matches(&m->task, table, out->other, cells, ncols, NULL))
 		out->verdict = MARK_RIGHT_TIE;
 	char bits[5];
 	out->not_four_bits = out->verdict == MARK_WRONG && cells && is_outcode(a, out->col) &&

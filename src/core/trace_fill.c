@@ -190,6 +190,11 @@ static bool seed_row(Trace *tr, int64_t k, TraceCell *cells)
 
 static const TraceOps seed_ops = {5, seed_headers, seed_row, seed_destroy};
 
+size_t trace_seed_stack(const Trace *t, int64_t k, Point *out, size_t cap)
+{
+	return seed_record_stack(t->state, k, out, cap);
+}
+
 Trace *trace_seed_fill(const Canvas *c, int x, int y, uint32_t color, bool boundary_mode,
                        uint32_t boundary, Connectivity conn, FillOrder order, int64_t max_rows)
 {

@@ -43,6 +43,8 @@ typedef struct {
 	size_t label;                    /* the column that names a row (exercise_label_col) */
 	char (*labels)[TRACE_CELL_MAX];  /* the key's label of each row: its k, iter, y, ... */
 	bool numeric[TRACE_MAX_COLS];    /* the columns that need a number */
+	bool points[TRACE_MAX_COLS];     /* the columns that need points, (x, y) (x, y) ... */
+	bool (*dash)[TRACE_MAX_COLS];    /* the key's cells "-" of each row: may be blank */
 	bool given[TRACE_MAX_COLS];      /* the columns not asked (exercise_col_given): anything */
 	long header;                     /* the line of its header, 0 when not read */
 } Table;
@@ -72,6 +74,13 @@ static bool is_number(const char *s)
 	errno = 0;
 	(void)strtod(s, &end);
 	return !*end && (*s == '-' || *s == '+' || *s == '.' || (*s >= '0' && *s <= '9'));
+}
+
+/* A column of points needs a list of them as the key writes it (exercise_read_points). */
+static bool are_points(const char *s)
+{
+	PointF p[EXERCISE_LEVEL_MAX];
+	return exercise_read_points(s, false, p, EXERCISE_LEVEL_MAX) > 0;
 }
 
 static bool header_matches(char **cells, size_t n, const Trace *key)
@@ -151,10 +160,14 @@ static void read_row(char *line, long lineno, Table *tb, Tally *tally)
 		if (i == tb->label)
 			continue;
 		char *c = csv_trim(cells[i]);
-		if (!tb->given[i] && (!*c || (tb->numeric[i] && !is_number(c)))) {
-			printf("%s:%ld: malformed: row %s = %s: %s %s%s%s\n", path, lineno, kname, kt,
-			       trace_header(key, i), *c ? "'" : "is empty", c,
-			       *c ? "' is not a number" : "");
+		const char *fault = tb->given[i] || (!*c && tb->dash[k][i]) ? NULL
+		                  : !*c                                   ? "is empty"
+		                  : tb->numeric[i] && !is_number(c)       ? "is not a number"
+		                  : tb->points[i] && !are_points(c)       ? "is not points, (x, y) (x, y) ..."
+		                                                          : NULL;
+		if (fault) {
+			printf("%s:%ld: malformed: row %s = %s: %s %s%s%s%s\n", path, lineno, kname, kt,
+			       trace_header(key, i), *c ? "'" : "", c, *c ? "' " : "", fault);
 			tally->malformed++;
 			answers[k].bad = true;
 			return;
@@ -208,6 +221,8 @@ static bool mark_rows(ExerciseMarker *m, Table *tables, int ntables, Tally *tall
 				if (mk.carried)
 					printf(" (from your %s %s: %s)", k_name, tb->labels[k - 1],
 					       mk.other[mk.col].text);
+				if (mk.cut && mk.col == 4)
+					printf(" (the whole stack: %s)", mk.other[4].text);
 				if (mk.not_four_bits)
 					fputs(" (an outcode is four bits, TBRL)", stdout);
 				fputs("\n", stdout);
@@ -221,8 +236,8 @@ static bool mark_rows(ExerciseMarker *m, Table *tables, int ntables, Tally *tall
 /*
  * Prepares table tb for key, table number index of a task of algorithm a:
  * its rows' labels (the key's first cell of each row), which columns need
- * a number (those whose every row is one) and which are given.  false
- * when memory ran out.
+ * a number or points (those whose every row is one or that), which cells
+ * are "-" and which columns are given.  false when memory ran out.
  */
 static bool table_init(Table *tb, Trace *key, ExerciseAlgo a, int index)
 {
@@ -230,18 +245,22 @@ static bool table_init(Table *tb, Trace *key, ExerciseAlgo a, int index)
 	*tb = (Table){.key = key, .rows = trace_rows(key), .label = exercise_label_col(a, index)};
 	tb->answers = calloc((size_t)tb->rows + 1, sizeof *tb->answers);
 	tb->labels = calloc((size_t)tb->rows + 1, sizeof *tb->labels);
-	if (!tb->answers || !tb->labels)
+	tb->dash = calloc((size_t)tb->rows + 1, sizeof *tb->dash);
+	if (!tb->answers || !tb->labels || !tb->dash)
 		return false;
 	for (size_t i = 0; i < trace_cols(key); i++) {
-		tb->numeric[i] = true;
-		tb->given[i] = i && i != tb->label && exercise_col_given(a, index, i);
+		tb->numeric[i] = tb->points[i] = true;
+		tb->given[i] = i != tb->label && exercise_col_given(a, index, i);
 	}
 	for (int64_t k = 0; k < tb->rows; k++) {
 		if (!trace_row(key, k, c))
 			return false;
 		snprintf(tb->labels[k], TRACE_CELL_MAX, "%s", c[tb->label].text);
-		for (size_t i = 0; i < trace_cols(key); i++)
+		for (size_t i = 0; i < trace_cols(key); i++) {
 			tb->numeric[i] = tb->numeric[i] && c[i].numeric;
+			tb->points[i] = tb->points[i] && are_points(c[i].text);
+			tb->dash[k][i] = !strcmp(c[i].text, "-");
+		}
 	}
 	return true;
 }
@@ -252,16 +271,37 @@ static void table_free(Table *tb)
 		free(tb->answers[k].text);
 	free(tb->answers);
 	free(tb->labels);
+	free(tb->dash);
+}
+
+/*
+ * Whether a line of n cells, read among the rows of table tb, is the
+ * first row of the table after it, next, its header left out: it has
+ * next's number of cells and not tb's, its label is one of next's rows,
+ * and it is no row of tb still to come (so a row of tb with a cell too
+ * many, a step's text typed without its quotes, stays tb's: malformed
+ * there).
+ */
+static bool is_next_row(char **cells, size_t n, const Table *tb, const Table *next)
+{
+	if (n != trace_cols(next->key) || n == trace_cols(tb->key) ||
+	    row_of(next, csv_trim(cells[next->label])) < 0)
+		return false;
+	int64_t k = tb->label < n ? row_of(tb, csv_trim(cells[tb->label])) : -1;
+	return k < 0 || tb->answers[k].line;
 }
 
 /*
  * What a line of the file is: the header of the table after cur that it
  * names (its cells the header, or for the next table its first cell that
  * header's first: a header written wrong, named and counted), or -1 for
- * a row of table cur.
+ * a row of table cur.  The next table's first row where its header was
+ * expected (is_next_row) is named and counted, and the next table is
+ * returned with *row set: the line is read as its row, and the lines
+ * after it.
  */
 static int header_of(char *text, const Table *tables, int ntables, int cur, long lineno,
-                     Tally *tally)
+                     Tally *tally, bool *row)
 {
 	char *cells[TRACE_MAX_COLS], why[128];
 	size_t n;
@@ -278,6 +318,16 @@ static int header_of(char *text, const Table *tables, int ntables, int cur, long
 			puts(", the key's next table's columns");
 			tally->malformed++;
 			found = cur + 1;
+		}
+		if (found < 0 && cur >= 0 && cur + 1 < ntables &&
+		    is_next_row(cells, n, &tables[cur], &tables[cur + 1])) {
+			printf("%s:%ld: malformed: expected the header ", tally->path, lineno);
+			write_header(stdout, tables[cur + 1].key);
+			printf(" here, the key's next table's columns: this row of %zu cells and those after it"
+			       " are read as its rows\n", n);
+			tally->malformed++;
+			found = cur + 1;
+			*row = true;
 		}
 	}
 	free(copy);
@@ -318,12 +368,14 @@ static int mark_file(const ExerciseTask *task, const char *path)
 		char *text = lineno == 1 && !strncmp(line, "\xef\xbb\xbf", 3) ? line + 3 : line;
 		if (!*csv_trim(text))
 			continue; /* a blank line */
-		int h = header_of(text, tables, ntables, cur, lineno, &tally);
+		bool row = false;
+		int h = header_of(text, tables, ntables, cur, lineno, &tally, &row);
 		if (h >= 0) {
 			cur = h;
 			tables[cur].header = lineno;
-			continue;
 		}
+		if (h >= 0 && !row)
+			continue;
 		if (cur < 0) {
 			printf("%s:%ld: malformed: expected the header ", name, lineno);
 			write_header(stdout, tables[0].key);
