@@ -47,6 +47,8 @@ UNIT_SUITES += tests/test_page tests/test_journal
 ## Every lab's trace table in the window at three sizes: every column reachable.
 UNIT_SUITES += tests/test_tableview
 UNIT_SUITES += tests/test_exercise
+## A task's statement in a student's words; the rows and cells a sheet gives.
+UNIT_SUITES += tests/test_exercise_words
 ## The exercise mode in the window's labs, driven by event scripts.
 UNIT_SUITES += tests/test_lab_exercise tests/test_lab_exercise_typed
 ## Exercise tasks posed in the labs: each lab's run on a task is its key.

@@ -279,7 +279,7 @@ fi
 # steps' matrices, then the vertices), the columns as --task gives them.
 "$CGLAB" --exercise transform --seed 2 --task >"$tmp/t.task"
 check "transform seed 2 is the task above, its two tables' columns given" \
-	'grep -q "^Transform the polygon (6, 12), (4, 9), (13, 6) by scale-about 0.5 -1 0 2, then scale-about 0.5 3 6 4, then rotate 270, then reflect-line 11 0 11 1: " "$tmp/t.task" &&
+	'grep -q "^Transform the polygon (6, 12), (4, 9), (13, 6) by a scaling with sx = 0.5, sy = -1 about (0, 2), then a scaling with sx = 0.5, sy = 3 about (6, 4), then a rotation through 270 degrees anticlockwise about the origin, then a reflection in the line x = 11: " "$tmp/t.task" &&
 	 grep -q "^4 rows (14 steps): k,step,matrix,product; then 3 rows: i,x,y,x'"'"',y'"'"'$" "$tmp/t.task"'
 "$CGLAB" --exercise transform --seed 2 --key >"$tmp/t.csv"
 if marks 0 "$tmp/t.csv" transform 2 "transform: the key itself"; then

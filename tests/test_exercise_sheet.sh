@@ -73,7 +73,7 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 	pdftotext -raw "$tmp/sheet.pdf" "$tmp/sheet.txt"
 	pdftotext -raw "$tmp/key.pdf" "$tmp/key.txt"
 	words "$tmp/sheet.txt" >"$tmp/sheet.words"
-	: >"$tmp/statements" && : >"$tmp/keys" && : >"$tmp/labels" && : >"$tmp/notes"
+	: >"$tmp/statements" && : >"$tmp/keys" && : >"$tmp/labels" && : >"$tmp/notes" && : >"$tmp/steps"
 	for seed in 7 8 9; do
 		"$CGLAB" --exercise "$algo" --seed "$seed" --task | head -1 >"$tmp/statement"
 		echo "Seed $seed" >>"$tmp/statements"
@@ -99,12 +99,15 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 		# from 1): transform's step, and its vertices' x and y, given by the
 		# statement; the pipeline's object point and colour, then its
 		# vertex, where it came from and its colour; Liang-Barsky's note,
-		# the rule its boundary applies.
-		g0=1 g1=1
-		[ "$algo" = transform ] && g0="1 2" g1="1 2 3"
+		# the rule its boundary applies.  Transform's step is given in the
+		# statement's words, not the key's (checked for seed 2 below).
+		# Bezier's level 0 and Koch's n = 0 are given whole (w0).
+		g0=1 g1=1 w0=0
+		[ "$algo" = transform ] && g0="1" g1="1 2 3"
+		case $algo in bezier | koch) w0=1 ;; esac
 		[ "$algo" = liang-barsky ] && g0="1 8"
 		[ "$algo" = pipeline ] && g0="1 2 5" g1="1 2 3 8"
-		{ cat "$tmp/statement"; awk -v g0="$g0" -v g1="$g1" '
+		{ cat "$tmp/statement"; awk -v g0="$g0" -v g1="$g1" -v w0="$w0" -v steps="$tmp/steps" '
 			function csv(line, f,   n, i, c, q, cur) {
 				n = 0; cur = ""; q = 0
 				for (i = 1; i <= length(line); i++) {
@@ -118,8 +121,10 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 				return n
 			}
 			BEGIN { h = 1; t = 0 } $0 == "" { h = 1; t++; next }
-			h { print; h = 0; next }
+			h { print; h = 0; r = 0; next }
+			!t && w0 && !r++ { print; next }
 			{ csv($0, f); n = split(t ? g1 : g0, g, " "); out = ""
+			  if (!t) print f[2] >>steps
 			  for (i = 1; i <= n; i++) out = out (i > 1 ? " " : "") f[g[i]]
 			  print out }' "$tmp/k.csv"; } >>"$tmp/labels"
 	done
@@ -138,8 +143,11 @@ for algo in bresenham dda circle bresenham-circle cohen-sutherland liang-barsky 
 	words "$tmp/labels" | sort -u >"$tmp/allowed"
 	printf '%s\n' Exercise "$algo" seed Name Seed Steps Fill in the trace table sheet seeds 7-9 \
 		page of each vertex after steps continued >>"$tmp/allowed"
+	# Transform's step cells, the statement's words and the key's factors
+	# T(0, 2) S(0.5, -1) T(0, -2), given.
+	[ "$algo" = transform ] && words "$tmp/steps" >>"$tmp/allowed"
 	# The pipeline's second table's title, --trace's.
-	[ "$algo" = pipeline ] && printf '%s\n' After assembly primitives clipping NDC window pixel >>"$tmp/allowed"
+	[ "$algo" = pipeline ] && printf '%s\n' After assembly primitive primitives clipping NDC window pixel >>"$tmp/allowed"
 	"$CGLAB" --version | head -1 | tr ' ' '\n' >>"$tmp/allowed"
 	sort -u "$tmp/allowed" -o "$tmp/allowed"
 	sort -u "$tmp/sheet.words" | comm -23 - "$tmp/allowed" | grep -v '^[0-9.]*$' >"$tmp/extra" || :
@@ -169,19 +177,48 @@ pdftotext -raw "$tmp/bk.pdf" "$tmp/bk.txt"
 check "bresenham seed 2: no p_k < 0 on the sheet" '! grep -q -- "-8" "$tmp/b.txt"'
 check "bresenham seed 2: the key's p_k on its page" 'grep -q "^1 0 21 21$" "$tmp/bk.txt" && grep -q "^2 -8 22 21$" "$tmp/bk.txt"'
 
-# Transform seed 2's sheet gives each step's text (the statement's step
-# spelled out), but none of its matrices.
+# Transform seed 2's sheet gives each step in the statement's words (a
+# step about a point with its factors), none of --trace's words for the
+# steps, and none of its matrices; its key keeps --key's step cells.
 "$CGLAB" --exercise-sheet transform --seeds 2 -o "$tmp/t.pdf"
+"$CGLAB" --exercise-sheet transform --seeds 2 --answers -o "$tmp/tk.pdf"
 pdftotext -raw "$tmp/t.pdf" "$tmp/t.txt"
-printf '%s\n' "1 scale-about 0.5 -1 about (0, 2) = T(0, 2) S(0.5, -1) T(0, -2)" \
-	"2 scale-about 0.5 3 about (6, 4) = T(6, 4) S(0.5, 3) T(-6, -4)" "3 rotate 270" \
-	"4 reflect-line through (11, 0) and (11, 1)" | tr -d ' ' >"$tmp/want"
-check "transform seed 2: the sheet shows each step's text" 'in_text "$tmp/want" "$tmp/t.txt"'
+pdftotext -raw "$tmp/tk.pdf" "$tmp/tk.txt"
+printf '%s\n' "1 a scaling with sx = 0.5, sy = -1 about (0, 2) = T(0, 2) S(0.5, -1) T(0, -2)" \
+	"2 a scaling with sx = 0.5, sy = 3 about (6, 4) = T(6, 4) S(0.5, 3) T(-6, -4)" \
+	"3 a rotation through 270 degrees anticlockwise about the origin" \
+	"4 a reflection in the line x = 11" | tr -d ' ' >"$tmp/want"
+check "transform seed 2: the sheet shows each step in words" 'in_text "$tmp/want" "$tmp/t.txt"'
+check "transform seed 2: no --trace word for a step on the sheet" \
+	'! grep -E -q "scale-about|rotate [0-9]|reflect-line" "$tmp/t.txt"'
+check "transform seed 2: the key's step cells are --key's" \
+	'grep -q "^4 reflect-line through (11, 0) and (11, 1)" "$tmp/tk.txt"'
 check "transform seed 2: no product on the sheet" '! grep -q -- "-0.25" "$tmp/t.txt"'
 # Its vertex table asks what the steps make of each vertex, its own given.
 check "transform seed 2: the vertex table's title" 'grep -q "^Fill in: each vertex after the 4 steps$" "$tmp/t.txt"'
 check "transform seed 2: each vertex's x and y on the sheet" \
 	'grep -q "^1 6 12$" "$tmp/t.txt" && grep -q "^2 4 9$" "$tmp/t.txt" && grep -q "^3 13 6$" "$tmp/t.txt"'
+
+# The pipeline sheet of seeds 1-60 prints its given cells whole: no colour
+# "(255, 0, 0)" and no "input 1" wrapped to make room for the blanks; a
+# primitive is one, not "1 primitives".
+"$CGLAB" --exercise-sheet pipeline --seeds 1-60 -o "$tmp/p.pdf"
+pdftotext -layout "$tmp/p.pdf" "$tmp/p.txt"
+check "pipeline seeds 1-60: no given cell wrapped" \
+	'! grep -E -q "\(([0-9]+, )?[0-9]+,\$|input\$| input +\$" "$tmp/p.txt" && grep -q "(255, 0, 0)" "$tmp/p.txt"'
+check "pipeline seed 1: After assembly (1 primitive)" \
+	'grep -q "After assembly (1 primitive) and clipping" "$tmp/p.txt" && ! grep -q "(1 primitives)" "$tmp/p.txt"'
+
+# Scan-line seed 41 takes two pages: each says whose it is, the second
+# with a name line too; a task of one page (seed 42) says nothing more.
+"$CGLAB" --exercise-sheet scanline --seeds 41-42 -o "$tmp/s.pdf"
+check "scanline seeds 41-42: three pages" '[ "$(pages "$tmp/s.pdf")" = 3 ]'
+check "scanline seed 41: page 1 says whose it is" \
+	'pdftotext -layout -f 1 -l 1 "$tmp/s.pdf" - | head -1 | grep -q "^ *scanline, seed 41, page 1 of 2$"'
+check "scanline seed 41: page 2 has a name line and the seed" \
+	'pdftotext -layout -f 2 -l 2 "$tmp/s.pdf" - | head -1 | grep -q "^Name ___* *scanline, seed 41, page 2 of 2$"'
+check "scanline seed 42: one page, no page line" \
+	'! pdftotext -layout -f 3 -l 3 "$tmp/s.pdf" - | grep -q "seed 42, page"'
 
 # Bad uses: one line on stderr, status 2, no file.
 usage() {

@@ -387,7 +387,7 @@ START_TEST(stage_shows_its_table)
 	Rect area, band;
 	pipeview_layout(W, H, &area, &band);
 	ck_assert(text_shown(&c, band.x0 + 4, band.y0 + 4,
-	                     "After assembly (1 primitives) and clipping: NDC, window, pixel", THEME_TEXT));
+	                     "After assembly (1 primitive) and clipping: NDC, window, pixel", THEME_TEXT));
 	ck_assert(text_shown(&c, THEME_CAPTION_X, THEME_CAPTION_Y,
 	                     "Pipeline, step 3 of 7: after clipping (GL_TRIANGLES)", THEME_ACCENT));
 	app_free(a);

@@ -597,8 +597,8 @@ START_TEST(transform_posed_and_answered)
 	Canvas c;
 	App *a = lab_run(NULL, "exercise transform 5\n", &c);
 	ck_assert_ptr_eq(app_lab(a), lab_find("transform"));
-	status_has(a, "Seed 5: Transform the polygon (10, 6), (11, 9), (4, 10) by scale 2 2, "
-	              "then reflect-y");
+	status_has(a, "Seed 5: Transform the polygon (10, 6), (11, 9), (4, 10) by a scaling with "
+	              "sx = 2, sy = 2 about the origin, then a reflection in the y-axis");
 	ck_assert(panel_has(&c, "Exercise, k = 1: the product after step 1", THEME_ACCENT));
 	lab_run_free(a, &c);
 	static const char *const answers[] = {

@@ -208,15 +208,14 @@ START_TEST(test_rows_to_write_in)
 }
 END_TEST
 
-/* The blank table of table index (0 the key, 1 the next) of a's task of seed, as a sheet prints it. */
-static PageTable sheet_table(ExerciseAlgo a, Trace *tb, int index, PageTraceSource *src,
+/* The blank table tt (of a task's key: tb) as a sheet prints it. */
+static PageTable sheet_table(const PageTraceTask *tt, Trace *tb, PageTraceSource *src,
                              const char **headers)
 {
 	*src = (PageTraceSource){.t = tb, .cells = src->cells, .blank = true};
-	for (size_t j = 0; j < trace_cols(tb); j++) {
+	page_trace_given(src, tt);
+	for (size_t j = 0; j < trace_cols(tb); j++)
 		headers[j] = trace_header(tb, j);
-		src->given[j] = exercise_col_given(a, index, j);
-	}
 	return (PageTable){.ncols = trace_cols(tb), .headers = headers, .nrows = trace_rows(tb),
 	                   .row = page_trace_row, .ctx = src, .row_height = PAGE_WRITING_PT};
 }
@@ -247,7 +246,8 @@ START_TEST(test_blank_cells_one_width)
 	              shortest, longest);
 	PageTraceSource src = {.cells = cells};
 	const char *headers[TRACE_MAX_COLS];
-	PageTable t = sheet_table(EXERCISE_SUTHERLAND_HODGMAN, key, 0, &src, headers);
+	PageTraceTask tt = {&task, 0};
+	PageTable t = sheet_table(&tt, key, &src, headers);
 	PageCell row[TRACE_MAX_COLS];
 	for (int64_t k = 0; k < trace_rows(key); k++) {
 		ck_assert(page_trace_row(&src, k, row));
@@ -313,7 +313,8 @@ START_TEST(test_sheet_room_to_write)
 			for (Trace *tb = key; tb; tb = tb->next, index++) {
 				PageTraceSource src = {.cells = cells};
 				const char *headers[TRACE_MAX_COLS];
-				PageTable t = sheet_table((ExerciseAlgo)a, tb, index, &src, headers);
+				PageTraceTask tt = {&task, index};
+				PageTable t = sheet_table(&tt, tb, &src, headers);
 				double w[PAGE_MAX_COLS], sum = 0;
 				size_t lines;
 				ck_assert_msg(page_table_layout(p, &t, w, &lines), "%s", page_error(p));

@@ -273,6 +273,34 @@ int64_t exercise_steps(ExerciseAlgo a, const Trace *key);
 bool exercise_col_given(ExerciseAlgo a, int table, size_t col);
 
 /*
+ * exercise_row_given tells whether row row of table number table of a
+ * task's key is given whole by the statement, and printed on the blank
+ * sheet as the given columns are: Bezier's level 0 (the control points)
+ * and Koch's n = 0 (the segment itself).
+ */
+bool exercise_row_given(ExerciseAlgo a, int table, int64_t row);
+
+/*
+ * exercise_step_words writes at buf a composite's step in the words of a
+ * textbook, as the statement says it: "a translation with tx = 2, ty = -3",
+ * "a rotation through 90 degrees anticlockwise about (3, 4)", "a reflection in the
+ * line y = x", "a reflection in the line x = 7", "a shear in y
+ * (y' = y + 2x)", "a shear in x (x' = x - (y - 1))".
+ */
+void exercise_step_words(const XformStep *s, char *buf, size_t len);
+
+/*
+ * exercise_given_text writes at buf what a sheet prints in the given cell
+ * (row, col) of table number table of task t's key where it is not the
+ * key's own text, and says whether it does: transform's step column, the
+ * step in words (exercise_step_words), a step about a point with its
+ * factors, "... about (0, 2) = T(0, 2) S(0.5, -1) T(0, -2)".  The key's
+ * cell keeps --trace's words ("scale-about 0.5 -1 about (0, 2) = ...").
+ */
+bool exercise_given_text(const ExerciseTask *t, int table, int64_t row, size_t col, char *buf,
+                         size_t len);
+
+/*
  * exercise_sheet_title writes at buf what a blank sheet asks of table
  * number table (after the first) of key, a task's key of algorithm a,
  * where its own title would not say it (transform's vertices: "each vertex

@@ -34,6 +34,7 @@ typedef enum {
 typedef struct {
 	const char *word;   /* for cglab --trace: "manual-boundary" */
 	const char *source4, *source8; /* the manual's listing for 4 and for 8: "boundaryFill4" */
+	const char *order8; /* the 8-connected order in a sentence: "boundaryFill8 order" */
 	const char *names4; /* the edge neighbours: "right, down, left, up" */
 	const char *names8; /* the diagonals after them: "left-up, left-down, right-up, right-down" */
 	int dx[8], dy[8];

@@ -46,9 +46,12 @@ bool page_add_page(Page *p)
 	if (p->npages == p->cap) {
 		int cap = p->cap ? 2 * p->cap : 8;
 		cairo_surface_t **t = realloc(p->pages, (size_t)cap * sizeof *t);
-		if (!t)
+		if (t)
+			p->pages = t;
+		int *sec = t ? realloc(p->section, (size_t)cap * sizeof *sec) : NULL;
+		if (!sec)
 			return page_fail(p, "out of memory");
-		p->pages = t;
+		p->section = sec;
 		p->cap = cap;
 	}
 	cairo_rectangle_t extents = {0, 0, PAGE_WIDTH_PT, PAGE_HEIGHT_PT};
@@ -61,6 +64,7 @@ bool page_add_page(Page *p)
 	}
 	if (p->cr)
 		cairo_destroy(p->cr);
+	p->section[p->npages] = p->nsections - 1; /* the section begun last, or none */
 	p->pages[p->npages++] = s;
 	p->cr = cr;
 	set_font_options(cr);
@@ -93,6 +97,8 @@ void page_free(Page *p)
 	for (int i = 0; i < p->npages; i++)
 		cairo_surface_destroy(p->pages[i]);
 	free(p->pages);
+	free(p->section);
+	free(p->sections);
 	free(p);
 }
 
@@ -111,6 +117,27 @@ bool page_break(Page *p)
 	if (p->error[0])
 		return false;
 	return p->empty || page_add_page(p);
+}
+
+bool page_section(Page *p, const char *left, const char *right)
+{
+	if (p->error[0])
+		return false;
+	if (p->nsections == p->sections_cap) {
+		int cap = p->sections_cap ? 2 * p->sections_cap : 8;
+		PageSection *t = realloc(p->sections, (size_t)cap * sizeof *t);
+		if (!t)
+			return page_fail(p, "out of memory");
+		p->sections = t;
+		p->sections_cap = cap;
+	}
+	PageSection *sec = &p->sections[p->nsections++];
+	snprintf(sec->left, sizeof sec->left, "%s", left ? left : "");
+	snprintf(sec->right, sizeof sec->right, "%s", right ? right : "");
+	if (!p->empty)
+		return page_add_page(p);
+	p->section[p->npages - 1] = p->nsections - 1;
+	return true;
 }
 
 /* Makes room for h points: a new page unless they fit or the page is empty. */
@@ -545,6 +572,24 @@ static void replay(Page *p, cairo_t *cr, int i)
 	char num[64];
 	snprintf(num, sizeof num, "page %d of %d", i + 1, p->npages);
 	page_show_text(cr, RIGHT - page_text_width(cr, num, strlen(num)), y, num, strlen(num));
+	/* A section of more than one page: whose each page is, at its top. */
+	int sec = p->section[i], first = i, last = i;
+	while (sec >= 0 && first > 0 && p->section[first - 1] == sec)
+		first--;
+	while (sec >= 0 && last + 1 < p->npages && p->section[last + 1] == sec)
+		last++;
+	if (sec < 0 || first == last)
+		return;
+	const PageSection *s = &p->sections[sec];
+	char right[sizeof s->right + 64];
+	snprintf(right, sizeof right, "%s%spage %d of %d", s->right, s->right[0] ? ", " : "",
+	         i - first + 1, last - first + 1);
+	page_use_font(cr, FONT_HEAD_LINE);
+	cairo_set_source_rgb(cr, 0, 0, 0);
+	if (i > first) /* the first page's own heading says it */
+		page_show_text(cr, LEFT, TOP - HEAD_GAP, s->left, strlen(s->left));
+	page_show_text(cr, RIGHT - page_text_width(cr, right, strlen(right)), TOP - HEAD_GAP, right,
+	               strlen(right));
 }
 
 static cairo_status_t write_stream(void *closure, const unsigned char *data, unsigned int len)

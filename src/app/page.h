@@ -27,7 +27,8 @@
  *    a cell's width nor its row's height tells its answer), and light rules
  *    between the columns.
  *  - Every page ends in a footer: the document's footer text (page_new)
- *    and "page N of M", laid out when the document is written.
+ *    and "page N of M", laid out when the document is written; a page of
+ *    a section of several pages (page_section) begins with its line.
  * Nothing is printed and nothing exits: failures are a false return with a
  * one-line reason (page_error).  After a failure the document takes no
  * more blocks and writes nothing.
@@ -181,6 +182,17 @@ bool page_table_layout(Page *p, const PageTable *t, double *widths, size_t *hand
 
 /* page_break starts a new page (nothing happens on a page still empty). */
 bool page_break(Page *p);
+
+/*
+ * page_section starts a new page as page_break does, and a section there:
+ * the pages from it to the next section's first.  Each page of a section
+ * of more than one page says whose it is in a line at its top: "right,
+ * page i of n" at the right (i and n its number in the section and their
+ * count, laid out when the document is written), and after the first
+ * page, whose own heading says it, left at the left; a section of one
+ * page says nothing there.  left and right may be NULL.
+ */
+bool page_section(Page *p, const char *left, const char *right);
 
 /*
  * page_write_pdf writes the document to f as PDF, one PDF page a page;

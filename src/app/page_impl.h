@@ -27,6 +27,7 @@
 #define BLOCK_GAP 6.0   /* below a block */
 #define FIELD_GAP 8.0   /* between a field's label and its value */
 #define FOOTER_GAP 18.0 /* the body ends this far above the bottom margin's top */
+#define HEAD_GAP 14.0   /* a section's line has its baseline this far above the body */
 
 /* The body: inside the margins, above the footer. */
 #define LEFT PAGE_MARGIN_PT
@@ -36,9 +37,17 @@
 
 enum { MEASURE_MAX = 4096 }; /* bytes of one line measured: no line is longer */
 
+/* A run of pages that says whose they are at their top (page_section). */
+typedef struct {
+	char left[128], right[128];
+} PageSection;
+
 struct Page {
 	cairo_surface_t **pages; /* one recording a page */
+	int *section;            /* each page's section (an index of sections), -1 none */
 	int npages, cap;
+	PageSection *sections;
+	int nsections, sections_cap;
 	cairo_t *cr;             /* drawing on pages[npages - 1] */
 	double y;                /* where the next block starts */
 	bool empty;              /* nothing is on the current page yet */
@@ -59,6 +68,7 @@ typedef struct {
 #define FONT_HEAD ((Font){PAGE_SANS, TABLE_PT, true, false})
 #define FONT_CAPTION ((Font){PAGE_SANS, CAPTION_PT, false, true})
 #define FONT_FOOTER ((Font){PAGE_SANS, FOOTER_PT, false, false})
+#define FONT_HEAD_LINE ((Font){PAGE_SANS, BODY_PT, false, false})
 
 /* page_fail records the document's first failure (printf-style); returns false. */
 bool page_fail(Page *p, const char *fmt, ...)

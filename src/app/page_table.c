@@ -132,6 +132,17 @@ static bool fit_hand(TableLayout *L, const double *natural, const double *least)
 		}
 		if (sum > room_w)
 			continue;
+		/* Rows of several lines: the room left widens the printed columns first, towards
+		 * a line for each cell, so a given "(255, 0, 0)" is not wrapped to make room. */
+		double left = room_w - sum, need = 0;
+		for (size_t j = 0; j < n && lines > 1; j++)
+			need += L->hand[j] ? 0 : natural[j] - w[j];
+		for (size_t j = 0; j < n && need > 0; j++)
+			if (!L->hand[j]) {
+				double grow = (natural[j] - w[j]) * (left < need ? left / need : 1);
+				w[j] += grow;
+				sum += grow;
+			}
 		double slack = (room_w - sum) / (double)(lines == 1 ? n : hands);
 		if (lines == 1 && slack > COL_SLACK)
 			slack = COL_SLACK;

@@ -57,18 +57,43 @@ void page_trace_rounded(const char *s, int places, char *out, size_t size)
 	out[o] = 0;
 }
 
+static bool task_row_given(const void *ctx, int64_t k)
+{
+	const PageTraceTask *tt = ctx;
+	return exercise_row_given(tt->task->algo, tt->table, k);
+}
+
+static bool task_given_text(const void *ctx, int64_t k, size_t col, char *text, size_t len)
+{
+	const PageTraceTask *tt = ctx;
+	return exercise_given_text(tt->task, tt->table, k, col, text, len);
+}
+
+void page_trace_given(PageTraceSource *src, const PageTraceTask *tt)
+{
+	for (size_t j = 0; j < trace_cols(src->t) && j < TRACE_MAX_COLS; j++)
+		src->given[j] = exercise_col_given(tt->task->algo, tt->table, j);
+	src->given_ctx = tt;
+	src->given_row = task_row_given;
+	/* The key's cells stay --key's, cell for cell. */
+	src->given_text = src->blank ? task_given_text : NULL;
+}
+
 bool page_trace_row(void *ctx, int64_t k, PageCell *cells)
 {
 	PageTraceSource *s = ctx;
 	if (!trace_row(s->t, k, s->cells))
 		return false;
+	bool row_given = s->blank && s->given_row && s->given_row(s->given_ctx, k);
 	for (size_t j = 0; j < trace_cols(s->t); j++) {
-		cells[j].hand = s->blank && j && !s->given[j];
+		cells[j].hand = s->blank && j && !s->given[j] && !row_given;
+		bool own = !cells[j].hand && j && s->given_text &&
+		           s->given_text(s->given_ctx, k, j, cells[j].text, sizeof cells[j].text);
 		if (cells[j].hand)
 			hand_form(s->cells[j].text, cells[j].text, sizeof cells[j].text);
-		else if (s->decimals > 0)
+		else if (!own && s->decimals > 0)
 			page_trace_rounded(s->cells[j].text, s->decimals, cells[j].text, sizeof cells[j].text);
-		else
+		else if (!own)
 			snprintf(cells[j].text, sizeof cells[j].text, "%s", s->cells[j].text);
 		cells[j].numeric = s->cells[j].numeric;
 	}

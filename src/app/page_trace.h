@@ -11,6 +11,7 @@
 #include <stdint.h>
 
 #include "app/page.h"
+#include "cglab/exercise.h"
 #include "cglab/trace.h"
 
 typedef struct {
@@ -19,7 +20,27 @@ typedef struct {
 	bool blank;       /* only each row's first cell (its k), the others blank ... */
 	bool given[TRACE_MAX_COLS]; /* ... but these columns (given, not asked), the caller's */
 	int decimals; /* > 0: a number's decimals past this many rounded away (the answer key's) */
+	/* With blank, row k is printed whole, as given, when given_row(given_ctx, k) says
+	 * so (NULL: none is).  A printed cell's text is what given_text writes, where it
+	 * returns true (NULL, or false: the trace's own). */
+	bool (*given_row)(const void *given_ctx, int64_t k);
+	bool (*given_text)(const void *given_ctx, int64_t k, size_t col, char *text, size_t len);
+	const void *given_ctx;
 } PageTraceSource;
+
+/* Table number table (0 the key itself) of an exercise task's key. */
+typedef struct {
+	const ExerciseTask *task;
+	int table;
+} PageTraceTask;
+
+/*
+ * page_trace_given makes src (its t set) print what the task gives, as a
+ * blank sheet does: its given columns (exercise_col_given), with blank its
+ * given rows (exercise_row_given) and its given cells' own words
+ * (exercise_given_text).  tt must outlive src's use.
+ */
+void page_trace_given(PageTraceSource *src, const PageTraceTask *tt);
 
 /*
  * page_trace_row is a PageTable's row: ctx is a PageTraceSource.  A blank

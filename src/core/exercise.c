@@ -810,7 +810,7 @@ static void mv_text(const ExerciseTask *t, bool calls, char *buf, size_t len)
 	for (int i = 0; i < t->nmv && used < len; i++) {
 		const double *p = t->mv[i];
 		int n = t->mv_kind[i] == MV_ROTATE
-		            ? snprintf(buf + used, len - used, calls ? "%s%s(%g)" : "%s%s %g",
+		            ? snprintf(buf + used, len - used, calls ? "%s%s(%g) about z" : "%s%s %g",
 		                       i ? " " : "", calls ? gl[MV_ROTATE] : words[MV_ROTATE], p[0])
 		            : snprintf(buf + used, len - used, calls ? "%s%s(%g, %g)" : "%s%s %g %g",
 		                       i ? " " : "", (calls ? gl : words)[t->mv_kind[i]], p[0], p[1]);
@@ -853,6 +853,155 @@ static void xform_steps_text(const ExerciseTask *t, const char *prefix, const ch
 			used += n > 0 ? (size_t)n : 0;
 		}
 	}
+}
+
+/* A number as a sentence writes it: 2, 0.5, -1. */
+static void num(char *buf, size_t len, double v)
+{
+	snprintf(buf, len, "%g", fabs(v) < 5e-13 ? 0.0 : v);
+}
+
+/*
+ * A shear's rule in x (var "x", along "y") or y: "x' = x + 2y",
+ * "x' = x - (y - 1)", "x' = x + 0.5(y + 3)".
+ */
+static void shear_words(const char *var, const char *along, double f, double ref, char *buf,
+                        size_t len)
+{
+	char k[32] = "", r[32], inner[48];
+	if (fabs(f) != 1)
+		num(k, sizeof k, fabs(f));
+	num(r, sizeof r, fabs(ref));
+	if (ref == 0)
+		snprintf(inner, sizeof inner, "%s", along);
+	else
+		snprintf(inner, sizeof inner, "(%s %s %s)", along, ref > 0 ? "-" : "+", r);
+	snprintf(buf, len, "%s' = %s %s %s%s", var, var, f < 0 ? "-" : "+", k, inner);
+}
+
+/* The mirror line through (x1, y1) and (x2, y2) as an equation: "x = 7", "y = x - 4", "y = 2x + 1". */
+static void line_words(double x1, double y1, double x2, double y2, char *buf, size_t len)
+{
+	char a[32], b[32];
+	if (x1 == x2) {
+		num(a, sizeof a, x1);
+		snprintf(buf, len, "x = %s", a);
+		return;
+	}
+	double m = (y2 - y1) / (x2 - x1), c = y1 - m * x1;
+	if (m == 0) {
+		num(a, sizeof a, c);
+		snprintf(buf, len, "y = %s", a);
+		return;
+	}
+	num(a, sizeof a, m);
+	num(b, sizeof b, fabs(c));
+	snprintf(buf, len, "y = %s%s%s%s", m == 1 ? "" : m == -1 ? "-" : a, "x",
+	         c == 0 ? "" : c > 0 ? " + " : " - ", c == 0 ? "" : b);
+}
+
+void exercise_step_words(const XformStep *s, char *buf, size_t len)
+{
+	/* The mirrors of the reflections without numbers, in XformKind's order. */
+	static const char *const mirrors[] = {"the x-axis", "the y-axis", "the origin",
+	                                      "the line y = x", "the line y = -x"};
+	char a[32], b[32], c[32], d[32], rule[96];
+	const double *p = s->p;
+	num(a, sizeof a, p[0]);
+	num(b, sizeof b, p[1]);
+	num(c, sizeof c, p[2]);
+	num(d, sizeof d, p[3]);
+	switch (s->kind) {
+	case XS_TRANSLATE:
+		snprintf(buf, len, "a translation with tx = %s, ty = %s", a, b);
+		break;
+	case XS_SCALE:
+		snprintf(buf, len, "a scaling with sx = %s, sy = %s about the origin", a, b);
+		break;
+	case XS_SCALE_ABOUT:
+		snprintf(buf, len, "a scaling with sx = %s, sy = %s about (%s, %s)", a, b, c, d);
+		break;
+	case XS_ROTATE:
+	case XS_ROTATE_CW:
+		snprintf(buf, len, "a rotation through %s degrees %s about the origin", a,
+		         s->kind == XS_ROTATE ? "anticlockwise" : "clockwise");
+		break;
+	case XS_ROTATE_ABOUT:
+		snprintf(buf, len, "a rotation through %s degrees anticlockwise about (%s, %s)", a, b, c);
+		break;
+	case XS_REFLECT_X:
+	case XS_REFLECT_Y:
+	case XS_REFLECT_ORIGIN:
+	case XS_REFLECT_DIAGONAL:
+	case XS_REFLECT_ANTIDIAGONAL:
+		snprintf(buf, len, "a reflection in %s", mirrors[s->kind - XS_REFLECT_X]);
+		break;
+	case XS_REFLECT_LINE:
+		if (p[0] == p[2] && p[1] == p[3]) { /* no line: the identity (xform_step_matrix) */
+			snprintf(buf, len, "no reflection (the points (%s, %s) and (%s, %s) make no line)", a,
+			         b, c, d);
+			break;
+		}
+		line_words(p[0], p[1], p[2], p[3], rule, sizeof rule);
+		snprintf(buf, len, "a reflection in the line %s", rule);
+		break;
+	case XS_SHEAR_X:
+	case XS_SHEAR_Y:
+		shear_words(s->kind == XS_SHEAR_X ? "x" : "y", s->kind == XS_SHEAR_X ? "y" : "x", p[0],
+		            p[1], rule, sizeof rule);
+		snprintf(buf, len, "a shear in %s (%s)", s->kind == XS_SHEAR_X ? "x" : "y", rule);
+		break;
+	default:
+		snprintf(buf, len, "%s", xform_step_name(s->kind));
+		break;
+	}
+}
+
+/* The composite's steps in words at buf, ", then " between them. */
+static void xform_steps_words(const ExerciseTask *t, char *buf, size_t len)
+{
+	size_t used = 0;
+	buf[0] = 0;
+	for (int i = 0; i < t->nxform && used < len; i++) {
+		char w[160];
+		exercise_step_words(&t->xform[i], w, sizeof w);
+		int n = snprintf(buf + used, len - used, "%s%s", i ? ", then " : "", w);
+		used += n > 0 ? (size_t)n : 0;
+	}
+}
+
+bool exercise_given_text(const ExerciseTask *t, int table, int64_t row, size_t col, char *buf,
+                         size_t len)
+{
+	if (t->algo != EXERCISE_TRANSFORM || table != 0 || col != 1 || row < 0 || row >= t->nxform)
+		return false;
+	const XformStep *s = &t->xform[row];
+	char w[160], a[32], b[32], c[32], nx[32], ny[32], d[32];
+	exercise_step_words(s, w, sizeof w);
+	/* A step about a point keeps its factors, the matrices a student multiplies. */
+	if (s->kind == XS_ROTATE_ABOUT || s->kind == XS_SCALE_ABOUT) {
+		bool rot = s->kind == XS_ROTATE_ABOUT;
+		const double *q = s->p + (rot ? 1 : 2);
+		num(a, sizeof a, s->p[0]);
+		num(b, sizeof b, s->p[1]);
+		num(c, sizeof c, q[0]);
+		num(d, sizeof d, q[1]);
+		num(nx, sizeof nx, -q[0]);
+		num(ny, sizeof ny, -q[1]);
+		if (rot)
+			snprintf(buf, len, "%s = T(%s, %s) R(%s) T(%s, %s)", w, c, d, a, nx, ny);
+		else
+			snprintf(buf, len, "%s = T(%s, %s) S(%s, %s) T(%s, %s)", w, c, d, a, b, nx, ny);
+	} else {
+		snprintf(buf, len, "%s", w);
+	}
+	return true;
+}
+
+bool exercise_row_given(ExerciseAlgo a, int table, int64_t row)
+{
+	/* Bezier's level 0, the control points; Koch's n = 0, the segment itself. */
+	return table == 0 && row == 0 && (a == EXERCISE_BEZIER || a == EXERCISE_KOCH);
 }
 
 /* exercise_statement opens alike, on purpose (see there). */
@@ -983,8 +1132,8 @@ void exercise_statement(const ExerciseTask *t, char *buf, size_t len)
 		break;
 	}
 	case EXERCISE_TRANSFORM: {
-		char steps[256];
-		xform_steps_text(t, "", ", then ", steps, sizeof steps);
+		char steps[512];
+		xform_steps_words(t, steps, sizeof steps);
 		snprintf(buf, len, "Transform the polygon %s by %s: each step's matrix and the product "
 		         "so far, then the vertices after all the steps.", poly, steps);
 		break;
@@ -1012,12 +1161,14 @@ void exercise_statement(const ExerciseTask *t, char *buf, size_t len)
 	case EXERCISE_BOUNDARY_FILL: {
 		const FillOrderInfo *o = &fill_orders[t->order];
 		bool eight = t->conn == 8, boundary = t->algo == EXERCISE_BOUNDARY_FILL;
-		snprintf(buf, len, "%s from the seed (%d, %d), ringed, %d-connected, by the manual's "
-		         "%s (neighbours %s%s%s).%s  Each pixel set in order, the stack's depth and "
-		         "frames, top first (after four, \"+N more\").",
+		/* The order said plainly, as the recursion makes its calls (fill_order.h). */
+		snprintf(buf, len, "%s from the seed (%d, %d), ringed, %d-connected, by recursion in "
+		         "the manual's %s%s: fill(x, y) sets the pixel, then calls itself on its "
+		         "neighbours %s%s%s, in that order (y down, as on the grid).%s  Each pixel "
+		         "set in order, the stack's depth and frames, top first (after four, \"+N more\").",
 		         boundary ? "Boundary-fill the region inside the black boundary"
 		                  : "Flood-fill the white region",
-		         t->x0, t->y0, t->conn, eight ? o->source8 : o->source4, o->names4,
+		         t->x0, t->y0, t->conn, eight ? o->order8 : o->source4, eight ? "" : " order", o->names4,
 		         eight ? ", " : "", eight ? o->names8 : "",
 		         !has_island(t) ? "" : boundary ? "  The blue pixel is no boundary."
 		                                        : "  The blue pixel is not white.");

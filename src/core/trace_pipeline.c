@@ -162,11 +162,12 @@ Trace *trace_pipeline(const PipeState *s, ImmPrim prim, const double (*xy)[2],
 	}
 	t->next = o;
 	o->next = f;
-	snprintf(t->title, sizeof t->title, "Pipeline %s, %zu vertices: object -> eye -> clip",
-	         imm_prim_name(prim), n);
+	snprintf(t->title, sizeof t->title, "Pipeline %s, %zu vert%s: object -> eye -> clip",
+	         imm_prim_name(prim), n, n == 1 ? "ex" : "ices");
 	state_notes(t, s);
 	snprintf(o->title, sizeof o->title,
-	         "After assembly (%zu primitives) and clipping: NDC, window, pixel", r->npieces);
+	         "After assembly (%zu primitive%s) and clipping: NDC, window, pixel", r->npieces,
+	         r->npieces == 1 ? "" : "s");
 	snprintf(f->title, sizeof f->title, "Fragments (%zu), in rasterization order", r->nfrag);
 	return t;
 }

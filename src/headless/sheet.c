@@ -70,7 +70,7 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 	Trace *key = exercise_key(&t);
 	if (!key)
 		return false;
-	char heading[160], statement[512], seed_text[32], steps[64];
+	char heading[160], statement[1024], seed_text[32], steps[64];
 	snprintf(heading, sizeof heading, "%s %s, seed %ld", answers ? "Answer key:" : "Exercise:",
 	         exercise_name(algo), seed);
 	exercise_statement(&t, statement, sizeof statement);
@@ -85,7 +85,11 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 		{"Seed", seed_text},
 		{"Steps", steps},
 	};
-	bool ok = page_break(p) && page_heading(p, 1, heading) &&
+	/* A task of several pages: each says whose it is (a scan-line task often takes two). */
+	char whose[96];
+	snprintf(whose, sizeof whose, "%s, seed %ld", exercise_name(algo), seed);
+	bool ok = page_section(p, answers ? "Answer key" : "Name ______________________________", whose) &&
+	          page_heading(p, 1, heading) &&
 	          page_fields(p, answers ? fields + 1 : fields, answers ? 2 : 3) &&
 	          page_paragraph(p, statement) && (!exercise_has_picture(algo) || add_picture(p, &t)) &&
 	          (!answers || !key->notes[0] || page_preformatted(p, notes)) &&
@@ -96,10 +100,10 @@ static bool add_task(Page *p, ExerciseAlgo algo, long seed, bool answers, TraceC
 		const char *headers[TRACE_MAX_COLS];
 		PageTraceSource src = {.t = tb, .cells = cells, .blank = !answers,
 		                       .decimals = answers ? KEY_DECIMALS : 0};
-		for (size_t j = 0; j < trace_cols(tb); j++) {
+		PageTraceTask tt = {&t, index};
+		page_trace_given(&src, &tt);
+		for (size_t j = 0; j < trace_cols(tb); j++)
 			headers[j] = trace_header(tb, j);
-			src.given[j] = exercise_col_given(algo, index, j);
-		}
 		char title[TRACE_TITLE_MAX + 16], asked[TRACE_TITLE_MAX];
 		if (tb == key)
 			snprintf(title, sizeof title, "%s", answers ? "The trace table" : "Fill in the trace table");
