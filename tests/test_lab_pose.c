@@ -113,14 +113,14 @@ START_TEST(each_pose_is_its_key)
 }
 END_TEST
 
-/* A lab poses only tasks of its own algorithms, and no two labs pose one. */
+/* Every algorithm's tasks are posed by one lab, and a lab poses only its own. */
 START_TEST(one_lab_a_task)
 {
 	for (int a = 0; a < EXERCISE_ALGO_COUNT; a++) {
 		int labs = 0;
 		for (size_t i = 0; i < lab_count(); i++)
 			labs += lab_at(i)->pose && (lab_at(i)->poses >> a & 1u);
-		ck_assert_msg(labs <= 1, "%s is posed by %d labs", exercise_name((ExerciseAlgo)a), labs);
+		ck_assert_msg(labs == 1, "%s is posed by %d labs", exercise_name((ExerciseAlgo)a), labs);
 	}
 	for (size_t i = 0; i < lab_count(); i++) {
 		const Lab *l = lab_at(i);
