@@ -68,10 +68,13 @@ static inline bool panel_line(const Canvas *c, int lines, int i, const char *tex
 	return text_shown(c, 12, y0 + 4 + i * line_h, text, color);
 }
 
-/* Some line of the panel (of one to four lines) starts with text in color. */
+/*
+ * Some line of the panel (of one to eight lines: a posed task's statement,
+ * up to four, above the question's) starts with text in color.
+ */
 static inline bool panel_has(const Canvas *c, const char *text, uint32_t color)
 {
-	for (int lines = 1; lines <= 4; lines++)
+	for (int lines = 1; lines <= 8; lines++)
 		for (int i = 0; i < lines; i++)
 			if (panel_line(c, lines, i, text, color))
 				return true;

@@ -164,6 +164,28 @@ START_TEST(posed_task_is_answered)
 }
 END_TEST
 
+/*
+ * The statement stays in the panel above the question while the exercise
+ * runs on the task (the status line's notice goes at the first key): after
+ * an answer it still starts the panel; left (Escape) and begun again on a
+ * line of the student's own, the exercise has no statement.
+ */
+START_TEST(statement_stays_in_the_panel)
+{
+	static const char *const statement = "Seed 7: Trace the Bresenham line from (27, 18)";
+	Canvas c;
+	App *a = lab_run(NULL, "exercise bresenham 7\nkey 1\n", &c);
+	ck_assert(panel_has(&c, statement, THEME_DIM));
+	ck_assert(panel_has(&c, "Exercise, k = 1: which pixel next?", THEME_ACCENT));
+	lab_run_free(a, &c);
+	a = lab_run(NULL, "exercise bresenham 7\nkey 1\nkey Escape\nclick 1 100 100\n"
+	                  "click 1 130 120\nkey alt+e\n", &c);
+	ck_assert(panel_has(&c, "Exercise, k = 0: which pixel next?", THEME_ACCENT));
+	ck_assert(!panel_has(&c, "Seed 7:", THEME_DIM));
+	lab_run_free(a, &c);
+}
+END_TEST
+
 /* A task in another lab's place: the script line opens the task's lab. */
 START_TEST(task_opens_its_own_lab)
 {
@@ -950,6 +972,7 @@ Suite *make_suite(void)
 	tcase_add_test(t, script_line_opens_the_lab_on_the_task);
 	tcase_add_test(t, posed_task_is_answered);
 	tcase_add_test(t, task_opens_its_own_lab);
+	tcase_add_test(t, statement_stays_in_the_panel);
 	tcase_add_test(t, pose_is_undone);
 	tcase_add_test(t, journal_names_the_task);
 	tcase_add_test(t, bad_lines_refused);

@@ -921,6 +921,7 @@ bool app_pose_exercise(App *a, int algo, int seed, char *err, size_t errlen)
 	char statement[sizeof a->notice - 64];
 	exercise_statement(&t, statement, sizeof statement);
 	snprintf(a->notice, sizeof a->notice, "Seed %d: %s", seed, statement);
+	stepping_exercise_task(&a->steps, a->notice); /* kept in the panel while it runs */
 	return true;
 }
 

@@ -89,7 +89,8 @@ bool app_show_run(App *a, const struct StudentRun *run);
  * app_pose_exercise opens the lab that poses tasks of algorithm algo (an
  * ExerciseAlgo: lab.h's pose) and poses there the task of seed, through the
  * lab's history (Undo takes it back), then starts the exercise on its run
- * as Alt+e does, the task's statement in the status line (cglab --exercise
+ * as Alt+e does, the task's statement in the status line and, while the
+ * exercise runs on the task, in its panel (cglab --exercise
  * ALGO --seed N in the window; a script's exercise line).  false with the
  * reason in err: no lab poses algo's tasks, or memory ran out.
  */

@@ -55,6 +55,7 @@ void exmode_new_task(ExerciseMode *e, const char *notes)
 	snprintf(e->notes, sizeof e->notes, "%s", notes);
 	/* No question asked: exmode_ask then starts the next one as a new question. */
 	e->has_question = false;
+	e->task[0] = 0; /* the statement was the other task's */
 }
 
 void exmode_stop(ExerciseMode *e)

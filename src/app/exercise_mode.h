@@ -69,7 +69,7 @@ typedef struct {
  * which may be nearly as long as a cell of the table (a Sutherland-Hodgman
  * output list, a scan line's spans): as long as the record of texts holds.
  */
-enum { EXERCISE_TYPED_MAX = EXERCISE_ANSWER_MAX, EXERCISE_SAID_MAX = 256 };
+enum { EXERCISE_TYPED_MAX = EXERCISE_ANSWER_MAX, EXERCISE_SAID_MAX = 256, EXERCISE_TASK_MAX = 1024 };
 
 typedef struct {
 	bool on;
@@ -94,6 +94,12 @@ typedef struct {
 	int asked, right, after_hint; /* steps marked, right (after a hint included), after a hint */
 	char said[EXERCISE_SAID_MAX]; /* the last verdict and the step shown */
 	char hint[EXERCISE_SAID_MAX]; /* the hint of the step asked now, or "" */
+	/*
+	 * The statement of the task posed on this run (app_pose_exercise), or
+	 * "": the panel shows it above the question.  It goes with the run: a
+	 * new run or another task on the same steps (exmode_new_task) has none.
+	 */
+	char task[EXERCISE_TASK_MAX];
 } ExerciseMode;
 
 /*

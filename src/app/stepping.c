@@ -295,6 +295,12 @@ const char *stepping_start_exercise(Stepping *s, const Lab *lab, void *state)
 	return exercise_begin(s, lab, state);
 }
 
+void stepping_exercise_task(Stepping *s, const char *statement)
+{
+	if (s->exercise.on)
+		snprintf(s->exercise.task, sizeof s->exercise.task, "%s", statement);
+}
+
 const char *stepping_toggle_exercise(Stepping *s, const Lab *lab, void *state)
 {
 	if (s->exercise.on) {
@@ -390,20 +396,68 @@ static bool canvas_pixel(Stepping *s, const Lab *lab, void *state, int x, int y,
 	return x >= 0 && x < width && y >= 0 && y < height;
 }
 
-/* The exercise's panel along the bottom of the canvas: the question, the verdict, the hint. */
+/*
+ * The task's statement wrapped at spaces to lines of at most chars
+ * characters, '\n' after each, at most TASK_LINES of them (the last cut
+ * with "..." when the statement goes on), into out; the number of lines.
+ */
+enum { TASK_LINES = 4 };
+static int wrap_task(const char *text, int chars, char *out, size_t len)
+{
+	int lines = 0;
+	size_t used = 0;
+	out[0] = 0;
+	while (*text && lines < TASK_LINES && chars > 3) {
+		size_t n = strlen(text), take = n;
+		if (n > (size_t)chars) { /* break at the last space that fits, else cut */
+			take = (size_t)chars;
+			while (take > 0 && text[take] != ' ')
+				take--;
+			if (take == 0)
+				take = (size_t)chars;
+		}
+		bool more = take < n && lines == TASK_LINES - 1;
+		if (more && take > (size_t)chars - 3)
+			take = (size_t)chars - 3;
+		int w = snprintf(out + used, len - used, "%.*s%s\n", (int)take, text, more ? "..." : "");
+		if (w < 0 || (size_t)w >= len - used)
+			break;
+		used += (size_t)w;
+		lines++;
+		text += take;
+		text += strspn(text, " ");
+	}
+	return lines;
+}
+
+/*
+ * The exercise's panel along the bottom of the canvas: a posed task's
+ * statement, then the question, the verdict, the hint.
+ */
 static void draw_exercise(Stepping *s, const Lab *lab, void *state, Canvas *c)
 {
 	StepQuestion q;
 	bool ask = asking(s, lab, state, &q);
+	const int pad = 4, line_h = FONT_CELL_H + 2;
+	char task[EXERCISE_TASK_MAX + 4 * TASK_LINES];
+	int task_lines = wrap_task(s->exercise.task, (c->width - 16 - 2 * pad) / FONT_CELL_W, task,
+	                           sizeof task);
 	char text[4 * EXERCISE_SAID_MAX];
 	exmode_prompt(&s->exercise, s->stepper.k, ask ? &q : NULL, text, sizeof text);
 	int lines = 1;
 	for (const char *p = text; *p; p++)
 		lines += *p == '\n';
-	const int pad = 4, line_h = FONT_CELL_H + 2;
-	Rect box = {8, c->height - 8 - lines * line_h - 2 * pad, c->width - 8, c->height - 8};
+	Rect box = {8, c->height - 8 - (task_lines + lines) * line_h - 2 * pad, c->width - 8,
+	            c->height - 8};
 	canvas_fill_rect(c, box, THEME_HELP_BG);
 	int y = box.y0 + pad;
+	for (const char *line = task; *line; y += line_h) {
+		const char *end = strchr(line, '\n');
+		char one[EXERCISE_TASK_MAX];
+		snprintf(one, sizeof one, "%.*s", (int)(end - line), line);
+		font_draw(c, box.x0 + pad, y, one, THEME_DIM, 1);
+		line = end + 1;
+	}
 	for (const char *line = text; line; y += line_h) {
 		const char *end = strchr(line, '\n');
 		char one[EXERCISE_SAID_MAX * 2], fitted[EXERCISE_SAID_MAX * 2];

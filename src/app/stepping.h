@@ -92,6 +92,12 @@ void stepping_toggle_table(Stepping *s);
 const char *stepping_toggle_exercise(Stepping *s, const Lab *lab, void *state);
 /* stepping_start_exercise starts it, or starts it again, on the current run. */
 const char *stepping_start_exercise(Stepping *s, const Lab *lab, void *state);
+/*
+ * stepping_exercise_task gives the exercise on the current run the posed
+ * task's statement (ExerciseMode.task), which its panel shows above the
+ * question, wrapped to the canvas, while the exercise stays on that run.
+ */
+void stepping_exercise_task(Stepping *s, const char *statement);
 bool stepping_exercise_key(Stepping *s, const Lab *lab, void *state, unsigned key,
                            unsigned mods);
 
