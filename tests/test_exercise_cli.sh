@@ -235,6 +235,11 @@ EOF
 if marks 0 "$tmp/bz.csv" bezier 2 "bezier: a hand-worked table to two decimals"; then
 	has "^$tmp/bz.csv: 6 of 6 rows right, 0 wrong" "bezier: every level right"
 fi
+# Level 0, the control points, is given by the statement: a table without it is whole.
+grep -v '^0,' "$tmp/bz.csv" >"$tmp/bz-given.csv"
+if marks 0 "$tmp/bz-given.csv" bezier 2 "bezier: level 0 left out, as the sheet gives it"; then
+	has "^$tmp/bz-given.csv: 5 of 5 rows right, 0 wrong, 0 missing" "bezier: the given row not missing"
+fi
 sed -e 's/(23, 23) (13.25/(23, 21.5) (13.25/' "$tmp/bz.csv" >"$tmp/bz-bad.csv"
 if marks 1 "$tmp/bz-bad.csv" bezier 2 "bezier: a wrong point"; then
 	has "^$tmp/bz-bad.csv:5: row level = 2: wrong: points is (32.75, 16) (23, 21.5) (13.25, 20.5) (12.75, 15.75), the key has (32.75, 16) (23, 23) (13.25, 20.5) (12.75, 15.75)$" "bezier: the wrong level named"

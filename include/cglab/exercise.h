@@ -276,7 +276,8 @@ bool exercise_col_given(ExerciseAlgo a, int table, size_t col);
  * exercise_row_given tells whether row row of table number table of a
  * task's key is given whole by the statement, and printed on the blank
  * sheet as the given columns are: Bezier's level 0 (the control points)
- * and Koch's n = 0 (the segment itself).
+ * and Koch's n = 0 (the segment itself).  --answers takes a table without
+ * it (not missing); written, it is marked as the other rows.
  */
 bool exercise_row_given(ExerciseAlgo a, int table, int64_t row);
 

@@ -52,6 +52,7 @@ typedef struct {
 typedef struct {
 	const char *path;        /* as named in messages */
 	int64_t right, ties, wrong, missing, malformed;
+	int64_t left_out;        /* given rows (exercise_row_given) not written: not counted */
 } Tally;
 
 enum { MAX_TABLES = 2 };
@@ -182,7 +183,8 @@ static void read_row(char *line, long lineno, Table *tb, Tally *tally)
  * exercise_mark takes them): wrong and tie rows and missing ones named,
  * and a table whose header never came.
  */
-static bool mark_rows(ExerciseMarker *m, Table *tables, int ntables, Tally *tally)
+static bool mark_rows(ExerciseMarker *m, ExerciseAlgo algo, Table *tables, int ntables,
+                      Tally *tally)
 {
 	for (int ti = 0; ti < ntables; ti++) {
 		Table *tb = &tables[ti];
@@ -201,6 +203,10 @@ static bool mark_rows(ExerciseMarker *m, Table *tables, int ntables, Tally *tall
 				return false;
 			if (a->bad)
 				continue; /* malformed, named already */
+			if (!a->line && exercise_row_given(algo, ti, k)) {
+				tally->left_out++; /* given whole by the statement: it may be left out */
+				continue;
+			}
 			if (!a->line) {
 				printf("%s: row %s = %s is missing\n", tally->path, k_name, tb->labels[k]);
 				tally->missing++;
@@ -353,7 +359,7 @@ static int mark_file(const ExerciseTask *task, const char *path)
 		ready = table_init(&tables[ntables], key, task->algo, ntables);
 		rows += tables[ntables++].rows;
 	}
-	Tally tally = {name, 0, 0, 0, 0, 0};
+	Tally tally = {.path = name};
 	char *line = NULL;
 	size_t cap = 0;
 	ssize_t got;
@@ -392,7 +398,7 @@ static int mark_file(const ExerciseTask *task, const char *path)
 	int status = 2;
 	if (ferror(f)) {
 		fprintf(stderr, "cglab: --exercise: %s: %s\n", name, strerror(errno));
-	} else if (nomem || (cur >= 0 && !mark_rows(m, tables, ntables, &tally))) {
+	} else if (nomem || (cur >= 0 && !mark_rows(m, task->algo, tables, ntables, &tally))) {
 		fprintf(stderr, "cglab: --exercise: out of memory\n");
 	} else {
 		if (cur < 0 && !tally.malformed) {
@@ -401,7 +407,8 @@ static int mark_file(const ExerciseTask *task, const char *path)
 			puts("");
 			tally.malformed++;
 		}
-		printf("%s: %lld of %lld rows right", name, (long long)tally.right, (long long)rows);
+		printf("%s: %lld of %lld rows right", name, (long long)tally.right,
+		       (long long)(rows - tally.left_out));
 		if (tally.ties)
 			printf(" (%lld with a tie taken the other way)", (long long)tally.ties);
 		printf(", %lld wrong, %lld missing, %lld malformed\n", (long long)tally.wrong,
